@@ -1,0 +1,55 @@
+// Browser-test setup: find Chromium, build the app once, serve it with `vite preview`, share the URL.
+import { existsSync } from 'node:fs';
+import { mkdtemp, rm } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { build, preview, type PreviewServer } from 'vite';
+import type { TestProject } from 'vitest/node';
+
+declare module 'vitest' {
+  export interface ProvidedContext {
+    /** Absolute path of the Chromium binary, or '' when none was found (outside CI only). */
+    chromiumPath: string;
+    /** Origin + path where the built app is served, ending in '/'. */
+    baseUrl: string;
+  }
+}
+
+const INSTALL_HINT = 'install it with `apt-get install -y chromium`, or set CHROMIUM_PATH';
+
+/** Finds Chromium; under CI=true a missing browser is a failure, elsewhere a one-line skip notice. */
+function findChromium(): string {
+  const path = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
+  if (existsSync(path)) return path;
+  if (process.env.CI === 'true') {
+    throw new Error(`Browser tests cannot run: no Chromium at ${path}; ${INSTALL_HINT}.`);
+  }
+  console.warn(`Browser tests SKIPPED: no Chromium at ${path}; ${INSTALL_HINT}.`);
+  return '';
+}
+
+let server: PreviewServer | undefined;
+let outDir = '';
+
+export default async function setup(project: TestProject): Promise<() => Promise<void>> {
+  const chromiumPath = findChromium();
+  project.provide('chromiumPath', chromiumPath);
+  project.provide('baseUrl', '');
+  if (!chromiumPath) return async () => {};
+
+  outDir = await mkdtemp(join(tmpdir(), 'quaternions-dist-'));
+  await build({ logLevel: 'warn', build: { outDir, emptyOutDir: true } });
+  server = await preview({
+    logLevel: 'warn',
+    build: { outDir },
+    preview: { port: 0, host: '127.0.0.1', strictPort: false, open: false },
+  });
+  const url = server.resolvedUrls?.local[0];
+  if (!url) throw new Error('vite preview did not report a URL');
+  project.provide('baseUrl', url.endsWith('/') ? url : `${url}/`);
+
+  return async () => {
+    await server?.close();
+    await rm(outDir, { recursive: true, force: true });
+  };
+}
