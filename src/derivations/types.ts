@@ -1,0 +1,70 @@
+// Derivations are data: each step is { id, tex, why, check }, and check evaluates both sides
+// of the step at given numbers. Shared by the panels (live numbers) and the test suite.
+
+/** What a side of a step evaluates to: a number, or a tuple such as (w, x, y, z). */
+export type Value = number | readonly number[];
+
+/** The numbers a derivation is evaluated at, by input name (e.g. { a1: 0.5, b1: -2 }). */
+export type Inputs = Readonly<Record<string, number>>;
+
+/** One input the reader can change or draw at random. */
+export interface InputSpec {
+  /** Key in Inputs, e.g. 'a1'. */
+  readonly name: string;
+  /** How the input is typeset, e.g. 'a_1'. */
+  readonly tex: string;
+  /** Range for random draws ("new values"). */
+  readonly min: number;
+  readonly max: number;
+}
+
+/** How two sides are compared: as numbers/tuples, or as angles modulo 2π. */
+export type Comparison = 'value' | 'angle';
+
+/** A condition a step needs, e.g. a₁a₂ ≠ 0; where it fails, the step says so instead of checking. */
+export interface Assumption {
+  readonly tex: string;
+  readonly holds: (v: Inputs) => boolean;
+}
+
+/** The slide's own (wrong) version of a step, from ERRATA.md; its check must fail. */
+export interface Erratum {
+  /** The row number in ERRATA.md. */
+  readonly number: number;
+  /** What the slide has, typeset. */
+  readonly slideTex: string;
+  /** One sentence: "the slide has …; correct is …". */
+  readonly note: string;
+  /** Both sides of the slide's version; these differ for most inputs. */
+  readonly check: (v: Inputs) => readonly [Value, Value];
+}
+
+/** One line of a derivation. */
+export interface Step {
+  /** Unique within its derivation; the deep link is `#<derivation id>-<step id>`. */
+  readonly id: string;
+  /** The line, typeset. `\hl{…}` marks what changed since the previous step. */
+  readonly tex: string;
+  /** A one-line reason: "expand", "i² = −1", "by Lemma 3". */
+  readonly why: string;
+  /** Both sides of this step's equality, evaluated at v; they agree within tolerance. */
+  readonly check: (v: Inputs) => readonly [Value, Value];
+  readonly compare?: Comparison;
+  readonly assumes?: Assumption;
+  readonly erratum?: Erratum;
+}
+
+/** A derivation from one slide (or a run of slides), step by step. */
+export interface Derivation {
+  /** Unique id, also its embed id and deep-link prefix, e.g. 'polar-multiplication'. */
+  readonly id: string;
+  readonly title: string;
+  /** Title of the lecture slide it comes from, exactly as in the lecture text. */
+  readonly slide: string;
+  readonly inputs: readonly InputSpec[];
+  /** Random draws outside this set are redrawn (e.g. unit quaternions only). */
+  readonly normalizeInputs?: (v: Inputs) => Inputs;
+  readonly steps: readonly Step[];
+  /** Edge values the slide assumes away, checked by the tests and offered in the panel. */
+  readonly edges: readonly Inputs[];
+}
