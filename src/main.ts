@@ -1,2 +1,72 @@
-/** Composition root: wires state, sections, scenes and panels into the page. */
+/** Composition root: enhances the pre-rendered lecture (steppers, deep links, presenter, embed). */
+import 'katex/dist/katex.min.css';
+import './styles/main.css';
+import './styles/print.css';
+import type { Derivation } from './derivations/types';
+import { enterEmbed, embedIdFrom } from './ui/embed';
+import { setUpEmbedSnippets } from './ui/embed-snippets';
+import { watchOverflow } from './ui/overflow';
+import { readPageIndex, resolveHash } from './ui/page-index';
+import { createPresenter, type Presenter } from './ui/presenter';
+import { createStepper, type Stepper } from './ui/stepper';
+
+// The derivations' check functions (their TeX is already on the page). Globbed so the page still
+// builds while src/derivations/index.ts is being written.
+const derivationModules = import.meta.glob<{ derivations: readonly Derivation[] }>('./derivations/index.ts', {
+  eager: true,
+});
+const derivations: readonly Derivation[] = Object.values(derivationModules)[0]?.derivations ?? [];
+
+const embedId = embedIdFrom(location.search);
+if (embedId !== null) enterEmbed(document, embedId);
+
+let presenter: Presenter | undefined;
+const steppers = new Map<string, Stepper>();
+const byId = new Map(derivations.map((d) => [d.id, d]));
+for (const panel of document.querySelectorAll<HTMLElement>('[data-derivation]')) {
+  const d = byId.get(panel.dataset.derivation ?? '');
+  if (!d) continue;
+  steppers.set(
+    d.id,
+    createStepper(panel, d, {
+      keysTakenElsewhere: () => presenter?.active() ?? false,
+      onUserStep: (s, stepId) => {
+        if (!presenter?.active()) history.replaceState(null, '', `${location.pathname}${location.search}#${s.id}-${stepId}`);
+      },
+    }),
+  );
+}
+
+/** Opens the place a hash names: scrolls there, and opens a derivation to the named step. */
+function openHash(scroll: boolean): string | undefined {
+  const target = resolveHash(location.hash, readPageIndex(document));
+  if (!target) return undefined;
+  if (target.kind === 'step') steppers.get(target.derivation)?.show(target.index);
+  const domId =
+    target.kind === 'step'
+      ? `${target.derivation}-${target.step}`
+      : target.kind === 'scene'
+        ? `scene-${target.id}`
+        : target.kind === 'part'
+          ? `part-${target.id}`
+          : target.id;
+  const element = document.getElementById(domId);
+  if (scroll) element?.scrollIntoView({ block: 'start' });
+  return element?.closest<HTMLElement>('[data-section]')?.id;
+}
+
+if (embedId === null) {
+  presenter = createPresenter(document, steppers);
+  const sectionOfHash = openHash(true);
+  addEventListener('hashchange', () => openHash(true));
+  const presentButton = document.querySelector<HTMLButtonElement>('[data-action="present"]');
+  if (presentButton) {
+    presentButton.hidden = false;
+    presentButton.addEventListener('click', () => presenter?.enter());
+  }
+  if (new URLSearchParams(location.search).has('present')) presenter.enter(sectionOfHash);
+  setUpEmbedSnippets(document);
+}
+watchOverflow(document);
+
 document.documentElement.dataset.ready = 'true';

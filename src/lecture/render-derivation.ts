@@ -1,0 +1,88 @@
+// Build-time HTML of one derivation panel. Every step is pre-rendered, both in its correct form and,
+// where ERRATA.md lists a mistake, in the slide's form; the stepper (src/ui/stepper.ts) only toggles.
+import type { Derivation, Step } from '../derivations/types';
+import type { TexRenderer } from '../ui/tex';
+import { escapeHtml, renderInline } from './html';
+
+/** DOM id (and deep link) of a derivation step: `<derivation id>-<step id>`. */
+export function stepDomId(derivationId: string, stepId: string): string {
+  return `${derivationId}-${stepId}`;
+}
+
+function renderInputs(d: Derivation, tex: TexRenderer): string {
+  if (d.inputs.length === 0) return '';
+  const fields = d.inputs
+    .map((input) => {
+      const id = `${d.id}--input-${input.name}`;
+      return (
+        `<span class="input-field"><label for="${escapeHtml(id)}">${tex(input.tex, false)}` +
+        `<span class="visually-hidden"> (${escapeHtml(input.name)})</span></label>` +
+        `<input type="number" step="any" id="${escapeHtml(id)}" name="${escapeHtml(input.name)}"` +
+        ` data-min="${input.min}" data-max="${input.max}" inputmode="decimal"></span>`
+      );
+    })
+    .join('');
+  const edges = d.edges
+    .map(
+      (_edge, i) =>
+        `<button type="button" class="button-quiet" data-action="edge" data-edge="${i}">Edge case ${i + 1}</button>`,
+    )
+    .join('');
+  return (
+    `<fieldset class="inputs"><legend>Try it with numbers</legend>` +
+    `<div class="input-fields">${fields}</div>` +
+    `<div class="input-actions"><button type="button" data-action="new-values">New values</button>${edges}</div>` +
+    `</fieldset>`
+  );
+}
+
+function renderStep(d: Derivation, step: Step, index: number, tex: TexRenderer): string {
+  const id = stepDomId(d.id, step.id);
+  const parts = [
+    `<li class="step" id="${escapeHtml(id)}" data-step="${escapeHtml(step.id)}" data-index="${index}">`,
+    `<div class="step-head"><span class="step-number">Step ${index + 1}</span>` +
+      `<span class="why">${renderInline(step.why, tex)}</span></div>`,
+    `<div class="step-tex" data-version="correct">${tex(step.tex, true)}</div>`,
+  ];
+  if (step.erratum) {
+    const e = step.erratum;
+    parts.push(
+      `<div class="step-tex step-tex-slide" data-version="slide" hidden>${tex(e.slideTex, true)}</div>`,
+      `<aside class="erratum" aria-label="Erratum ${e.number}"><p><strong>Erratum ${e.number}.</strong> ` +
+        `${renderInline(e.note, tex)}</p>` +
+        `<button type="button" class="button-quiet" data-action="slide-version" aria-pressed="false">` +
+        `Show the slide’s version</button></aside>`,
+    );
+  }
+  if (step.assumes) {
+    parts.push(`<span class="assumption-tex" hidden>${tex(step.assumes.tex, false)}</span>`);
+  }
+  parts.push(`<p class="check" data-check></p>`, `</li>`);
+  return parts.join('');
+}
+
+/** The panel of derivation d: title, inputs, every step (correct and slide versions), and the controls. */
+export function renderDerivation(d: Derivation, tex: TexRenderer): string {
+  const titleId = `${d.id}--title`;
+  const steps = d.steps.map((step, i) => renderStep(d, step, i, tex)).join('');
+  return (
+    `<section class="derivation" id="${escapeHtml(d.id)}" data-derivation="${escapeHtml(d.id)}" ` +
+    `aria-labelledby="${escapeHtml(titleId)}">` +
+    `<header class="derivation-head"><h4 id="${escapeHtml(titleId)}">${renderInline(d.title, tex)}</h4>` +
+    `<p class="from-slide">From the slide “${escapeHtml(d.slide)}”</p></header>` +
+    renderInputs(d, tex) +
+    `<ol class="steps" aria-label="Steps of ${escapeHtml(stripTex(d.title))}">${steps}</ol>` +
+    `<div class="stepper-controls" role="group" aria-label="Step through ${escapeHtml(stripTex(d.title))}" hidden>` +
+    `<button type="button" data-action="prev">Previous</button>` +
+    `<button type="button" data-action="next">Next</button>` +
+    `<button type="button" data-action="all">Show all</button>` +
+    `<button type="button" data-action="reset">Reset</button>` +
+    `<span class="step-status" aria-live="polite"></span></div>` +
+    `</section>`
+  );
+}
+
+/** Plain text of a title with $…$ pieces kept as their TeX source (for aria labels). */
+function stripTex(text: string): string {
+  return text.replace(/\$/g, '');
+}

@@ -1,0 +1,146 @@
+// The lecture page as one HTML string, rendered at build time by the Vite plugin in vite.config.ts:
+// a pure function of the slide registry, the derivations and a `tex → html` function.
+import type { Derivation } from '../derivations/types';
+import type { TexRenderer } from '../ui/tex';
+import type { Part, Section } from './types';
+import { escapeHtml, renderDisplay, renderInline } from './html';
+import { renderDerivation } from './render-derivation';
+
+/** Everything the page is made of. */
+export interface PageInput {
+  readonly parts: readonly Part[];
+  readonly sections: readonly Section[];
+  readonly derivations: readonly Derivation[];
+  readonly tex: TexRenderer;
+}
+
+/** DOM id of a scene frame: `scene-<scene id>`. */
+export function sceneDomId(sceneId: string): string {
+  return `scene-${sceneId}`;
+}
+
+function renderToc(parts: readonly Part[], sections: readonly Section[], tex: TexRenderer): string {
+  const items = parts
+    .map((part) => {
+      const links = sections
+        .filter((s) => s.part === part.id)
+        .map((s) => `<li><a href="#${escapeHtml(s.id)}">${renderInline(s.title, tex)}</a></li>`)
+        .join('');
+      return `<li><a href="#part-${escapeHtml(part.id)}">${escapeHtml(part.title)}</a><ol>${links}</ol></li>`;
+    })
+    .join('');
+  return `<nav class="toc" id="contents" aria-labelledby="contents-title"><h2 id="contents-title">Contents</h2><ol>${items}</ol></nav>`;
+}
+
+function renderSceneFrame(section: Section, seen: Set<string>): string {
+  const scene = section.scene;
+  if (!scene) return '';
+  const first = !seen.has(scene.id);
+  seen.add(scene.id);
+  const id = first ? sceneDomId(scene.id) : `${sceneDomId(scene.id)}--${section.id}`;
+  const title = escapeHtml(scene.title);
+  return (
+    `<figure class="scene-frame" id="${escapeHtml(id)}" data-scene="${escapeHtml(scene.id)}">` +
+    `<figcaption>Scene: ${title}</figcaption>` +
+    `<p class="scene-placeholder">The interactive scene “${title}” (<code>${escapeHtml(scene.id)}</code>) will live here.</p>` +
+    `</figure>`
+  );
+}
+
+function renderEmbed(section: Section): string {
+  const id = escapeHtml(section.id);
+  const others = [
+    ...(section.scene ? [`scene <code>${escapeHtml(section.scene.id)}</code>`] : []),
+    ...section.derivations.map((d) => `derivation <code>${escapeHtml(d)}</code>`),
+  ];
+  const snippet = escapeHtml(embedSnippet(`index.html?embed=${section.id}`, section.id, section.title));
+  return (
+    `<details class="embed-snippet" data-embed-for="${id}"><summary>Embed</summary>` +
+    `<p>Copy this into a course page to show this section alone:</p>` +
+    `<textarea readonly rows="6" aria-label="Embed code for ${escapeHtml(section.title)}">${snippet}</textarea>` +
+    `<button type="button" data-action="copy-embed">Copy</button>` +
+    (others.length ? `<p>Also embeddable alone: ${others.join(', ')}.</p>` : '') +
+    `</details>`
+  );
+}
+
+/** The iframe snippet for embed id `id` at `src`, with a listener that sizes the frame from its height messages. */
+export function embedSnippet(src: string, id: string, title: string): string {
+  return (
+    `<iframe src="${src}" title="${title.replace(/"/g, '&quot;')}" data-quaternions-embed="${id}" ` +
+    `style="width:100%;height:480px;border:0" loading="lazy"></iframe>\n` +
+    `<script>addEventListener('message',(e)=>{const m=e.data;if(!m||m.type!=='quaternions:height')return;` +
+    `for(const f of document.querySelectorAll('iframe[data-quaternions-embed]'))` +
+    `if(f.contentWindow===e.source)f.style.height=m.height+'px';});</script>`
+  );
+}
+
+function renderSection(
+  section: Section,
+  byId: ReadonlyMap<string, Derivation>,
+  seenScenes: Set<string>,
+  tex: TexRenderer,
+): string {
+  const id = escapeHtml(section.id);
+  const prose = section.prose.map((p) => `<p>${renderInline(p, tex)}</p>`).join('');
+  const formulas = section.formulas.map((f) => renderDisplay(f, tex)).join('');
+  const errata = (section.errata ?? [])
+    .map(
+      (e) =>
+        `<aside class="erratum" aria-label="Erratum ${e.number}"><p><strong>Erratum ${e.number}.</strong> ` +
+        `${renderInline(e.note, tex)}</p></aside>`,
+    )
+    .join('');
+  const panels = section.derivations
+    .map((dId) => {
+      const d = byId.get(dId);
+      return d
+        ? renderDerivation(d, tex)
+        : `<p class="missing-derivation">The derivation “${escapeHtml(dId)}” is not written yet.</p>`;
+    })
+    .join('');
+  const slides = section.slides.map((s) => `“${escapeHtml(s)}”`).join(', ');
+  return (
+    `<section class="lecture-section" id="${id}" data-section="${id}" aria-labelledby="${id}--title">` +
+    `<header class="section-head"><h3 id="${id}--title">${renderInline(section.title, tex)}</h3>` +
+    `<p class="slides">Slides: ${slides}</p></header>` +
+    `<div class="prose">${prose}</div>` +
+    (formulas ? `<div class="formulas">${formulas}</div>` : '') +
+    errata +
+    renderSceneFrame(section, seenScenes) +
+    panels +
+    renderEmbed(section) +
+    `</section>`
+  );
+}
+
+/** The page body: header with the agenda and the Present button, contents, the three parts, footer. */
+export function renderPage({ parts, sections, derivations, tex }: PageInput): string {
+  const byId = new Map(derivations.map((d) => [d.id, d]));
+  const seenScenes = new Set<string>();
+  const agenda = parts.map((p) => `<li><a href="#part-${escapeHtml(p.id)}">${escapeHtml(p.title)}</a></li>`).join('');
+  const body = parts
+    .map((part) => {
+      const inner = sections
+        .filter((s) => s.part === part.id)
+        .map((s) => renderSection(s, byId, seenScenes, tex))
+        .join('');
+      return (
+        `<section class="part" id="part-${escapeHtml(part.id)}" aria-labelledby="part-${escapeHtml(part.id)}--title">` +
+        `<h2 id="part-${escapeHtml(part.id)}--title">${escapeHtml(part.title)}</h2>${inner}</section>`
+      );
+    })
+    .join('');
+  return (
+    `<a class="skip-link" href="#app">Skip to the lecture</a>` +
+    `<header class="site-header"><div class="site-header-inner">` +
+    `<h1>Quaternions, interactively</h1>` +
+    `<p class="subtitle">Lecture 03: Quaternions, as an explainer you can step through and check with numbers.</p>` +
+    `<h2 class="agenda-title">Agenda</h2><ol class="agenda">${agenda}</ol>` +
+    `<button type="button" class="present-button" data-action="present" hidden>Present (P)</button>` +
+    `</div></header>` +
+    `<div class="layout">${renderToc(parts, sections, tex)}<main id="app" tabindex="-1">${body}</main></div>` +
+    `<footer class="site-footer"><p>From the lecture “03: Quaternions” by Dr. Hamish Carr and Dr. Rafael Kuffner dos Anjos. ` +
+    `Where the slides have a mistake, this page shows the correct mathematics with a note.</p></footer>`
+  );
+}

@@ -1,0 +1,157 @@
+// Presenter mode: one section at a time, full screen, large type. P or the Present button turns it
+// on; PageDown/PageUp and the arrows step the section's derivations, then move between sections;
+// Esc leaves. The URL (?present#<place>) follows, so a reload keeps the place.
+import { presenterMove } from './presenter-state';
+import type { Stepper } from './stepper';
+
+/** The running presenter: main.ts asks it whether it owns the keys. */
+export interface Presenter {
+  active(): boolean;
+  enter(sectionId?: string): void;
+  leave(): void;
+  dispose(): void;
+}
+
+const FORWARD = new Set(['PageDown', 'ArrowRight', 'ArrowDown', ' ']);
+const BACKWARD = new Set(['PageUp', 'ArrowLeft', 'ArrowUp']);
+
+/** Sets up presenter mode over the page's sections and their steppers. */
+export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Stepper>): Presenter {
+  const sections = Array.from(doc.querySelectorAll<HTMLElement>('[data-section]'));
+  const abort = new AbortController();
+  const listen = { signal: abort.signal };
+  let current = -1;
+  let bar: HTMLElement | null = null;
+
+  const panelsOf = (section: HTMLElement): Stepper[] =>
+    Array.from(section.querySelectorAll<HTMLElement>('[data-derivation]'))
+      .map((p) => steppers.get(p.dataset.derivation ?? ''))
+      .filter((s): s is Stepper => s !== undefined);
+
+  function writeUrl(place: string): void {
+    const params = new URLSearchParams(doc.location.search);
+    params.delete('present');
+    const rest = params.toString();
+    history.replaceState(null, '', `${doc.location.pathname}?present${rest ? `&${rest}` : ''}#${place}`);
+  }
+
+  function placeOf(section: HTMLElement): string {
+    for (const s of panelsOf(section).reverse()) {
+      if (s.state().current > 0) return `${s.id}-${s.stepIds[s.state().current]}`;
+    }
+    return section.id;
+  }
+
+  function showSection(i: number): void {
+    current = Math.min(Math.max(0, i), sections.length - 1);
+    sections.forEach((s, j) => s.classList.toggle('presenting', j === current));
+    const section = sections[current];
+    if (!section) return;
+    section.scrollTop = 0;
+    doc.defaultView?.scrollTo(0, 0);
+    if (bar) {
+      const label = bar.querySelector('.presenter-position');
+      if (label) label.textContent = `${current + 1} / ${sections.length}`;
+    }
+    writeUrl(placeOf(section));
+  }
+
+  function move(dir: 1 | -1): void {
+    const section = sections[current];
+    if (!section) return;
+    const panels = panelsOf(section);
+    const m = presenterMove(
+      panels.map((p) => p.state().count),
+      panels.map((p) => p.state().current),
+      dir,
+    );
+    if (m.kind === 'step') {
+      const panel = panels[m.panel];
+      panel.show(m.index);
+      panel.element.querySelector('li.step.current')?.scrollIntoView({ block: 'nearest' });
+      writeUrl(placeOf(section));
+    } else if (current + m.delta >= 0 && current + m.delta < sections.length) {
+      showSection(current + m.delta);
+    }
+  }
+
+  function makeBar(): HTMLElement {
+    const el = doc.createElement('div');
+    el.className = 'presenter-bar';
+    el.setAttribute('role', 'toolbar');
+    el.setAttribute('aria-label', 'Presenter');
+    el.innerHTML =
+      '<button type="button" data-present="prev">Previous</button>' +
+      '<span class="presenter-position" aria-live="polite"></span>' +
+      '<button type="button" data-present="next">Next</button>' +
+      '<button type="button" data-present="leave">Leave (Esc)</button>';
+    el.addEventListener('click', (e) => {
+      const action = (e.target as HTMLElement).closest<HTMLElement>('[data-present]')?.dataset.present;
+      if (action === 'next') move(1);
+      else if (action === 'prev') move(-1);
+      else if (action === 'leave') presenter.leave();
+    });
+    return el;
+  }
+
+  const presenter: Presenter = {
+    active: () => current >= 0,
+    enter(sectionId) {
+      if (sections.length === 0) return;
+      const byId = sectionId ? sections.findIndex((s) => s.id === sectionId) : -1;
+      const visible = sections.findIndex((s) => s.getBoundingClientRect().bottom > 80);
+      doc.body.classList.add('presenter');
+      if (!bar) {
+        bar = makeBar();
+        doc.body.append(bar);
+      }
+      showSection(byId >= 0 ? byId : Math.max(0, visible));
+      if (!doc.fullscreenElement && doc.documentElement.requestFullscreen) {
+        doc.documentElement.requestFullscreen().catch(() => undefined);
+      }
+    },
+    leave() {
+      if (current < 0) return;
+      const section = sections[current];
+      current = -1;
+      doc.body.classList.remove('presenter');
+      sections.forEach((s) => s.classList.remove('presenting'));
+      bar?.remove();
+      bar = null;
+      const params = new URLSearchParams(doc.location.search);
+      params.delete('present');
+      const rest = params.toString();
+      history.replaceState(null, '', `${doc.location.pathname}${rest ? `?${rest}` : ''}${doc.location.hash}`);
+      if (doc.fullscreenElement) doc.exitFullscreen().catch(() => undefined);
+      section?.scrollIntoView();
+    },
+    dispose: () => abort.abort(),
+  };
+
+  doc.addEventListener(
+    'keydown',
+    (e) => {
+      if (e.altKey || e.ctrlKey || e.metaKey) return;
+      const target = e.target as HTMLElement;
+      if (target.closest?.('input, textarea, select')) return;
+      if (!presenter.active()) {
+        if (e.key === 'p' || e.key === 'P') presenter.enter();
+        return;
+      }
+      if (e.key === 'Escape') presenter.leave();
+      else if (FORWARD.has(e.key) && !(e.key === ' ' && target.closest?.('button, summary, a'))) move(1);
+      else if (BACKWARD.has(e.key)) move(-1);
+      else return;
+      e.preventDefault();
+    },
+    listen,
+  );
+  doc.addEventListener(
+    'fullscreenchange',
+    () => {
+      if (!doc.fullscreenElement && presenter.active()) presenter.leave();
+    },
+    listen,
+  );
+  return presenter;
+}

@@ -1,0 +1,195 @@
+// The derivation stepper: enhances one pre-rendered [data-derivation] panel with Next, Previous,
+// Show all, Reset, the keyboard (→, ← and space), the step number and live numeric checks.
+import { drawInputs, seededRandom } from '../derivations/random';
+import type { Derivation, Inputs } from '../derivations/types';
+import { checkStep } from './checks';
+import * as S from './stepper-state';
+
+/** A live panel, as main.ts, deep links and presenter mode drive it. */
+export interface Stepper {
+  readonly id: string;
+  readonly element: HTMLElement;
+  readonly stepIds: readonly string[];
+  state(): S.StepperState;
+  /** Shows step `index` (clamped); `fromUser` makes the URL follow. */
+  show(index: number, fromUser?: boolean): void;
+  dispose(): void;
+}
+
+/** What the panel needs from the page. */
+export interface StepperOptions {
+  /** Called after a step change the reader made (the URL follows it). */
+  onUserStep?: (stepper: Stepper, stepId: string) => void;
+  /** True while presenter mode owns the arrow keys. */
+  keysTakenElsewhere?: () => boolean;
+}
+
+/** A stable seed per derivation id, so the first values are the same on every load. */
+export function seedFor(id: string): number {
+  let h = 2166136261;
+  for (let i = 0; i < id.length; i++) h = Math.imul(h ^ id.charCodeAt(i), 16777619);
+  return h >>> 0;
+}
+
+function fieldText(x: number): string {
+  return String(Number(x.toFixed(4)));
+}
+
+/** Enhances `panel` (rendered by src/lecture/render-derivation.ts) for derivation `d`. */
+export function createStepper(panel: HTMLElement, d: Derivation, options: StepperOptions = {}): Stepper {
+  const steps = Array.from(panel.querySelectorAll<HTMLLIElement>('li.step'));
+  const controls = panel.querySelector<HTMLElement>('.stepper-controls');
+  const status = panel.querySelector<HTMLElement>('.step-status');
+  const fields = Array.from(panel.querySelectorAll<HTMLInputElement>('.inputs input'));
+  const slideVersion = new Set<number>();
+  let state = S.initialStepper(steps.length);
+  let values: Inputs = drawInputs(d, seededRandom(seedFor(d.id)));
+  const abort = new AbortController();
+  const listen = { signal: abort.signal };
+
+  const button = (action: string): HTMLButtonElement | null =>
+    panel.querySelector<HTMLButtonElement>(`.stepper-controls [data-action="${action}"]`);
+
+  function renderSteps(): void {
+    steps.forEach((li, i) => {
+      li.hidden = !S.isShown(state, i);
+      li.classList.toggle('current', i === state.current);
+      if (i === state.current) li.setAttribute('aria-current', 'step');
+      else li.removeAttribute('aria-current');
+    });
+    if (status) status.textContent = S.statusText(state);
+    button('prev')?.setAttribute('aria-disabled', String(S.atStart(state)));
+    button('next')?.setAttribute('aria-disabled', String(S.atEnd(state)));
+    button('all')?.setAttribute('aria-disabled', String(S.atEnd(state)));
+  }
+
+  function renderCheck(i: number): void {
+    const li = steps[i];
+    const out = li.querySelector<HTMLElement>('[data-check]');
+    const step = d.steps[i];
+    if (!out || !step) return;
+    const slide = slideVersion.has(i);
+    const result = checkStep(step, values, slide);
+    const who = slide ? 'The slide’s version' : 'This step';
+    out.className = `check check-${result.status}`;
+    if (result.status === 'assumption') {
+      const tex = li.querySelector('.assumption-tex')?.innerHTML ?? '';
+      out.innerHTML = `<span class="check-mark" aria-hidden="true">–</span> Not checked here: the step assumes ${tex}, which does not hold at these values.`;
+    } else if (result.status === 'error') {
+      out.textContent = `Cannot evaluate at these values: ${result.message}`;
+    } else {
+      const mod = step.compare === 'angle' ? ' (mod 2π)' : '';
+      const ok = result.status === 'equal';
+      out.innerHTML =
+        `<span class="check-mark" aria-hidden="true">${ok ? '✓' : '✗'}</span> ` +
+        `<span class="visually-hidden">${ok ? 'Check passes:' : 'Check fails:'} </span>` +
+        `left <output class="lhs">${result.lhs}</output> ${ok ? '=' : '≠'} right <output class="rhs">${result.rhs}</output>${mod}` +
+        (ok ? '' : ` — ${who.toLowerCase()} fails its check`);
+    }
+  }
+
+  function renderChecks(): void {
+    steps.forEach((_li, i) => renderCheck(i));
+  }
+
+  function writeFields(): void {
+    for (const f of fields) if (f.name in values) f.value = fieldText(values[f.name]);
+  }
+
+  function readFields(): Inputs | null {
+    const raw: Record<string, number> = { ...values };
+    for (const f of fields) {
+      const x = f.valueAsNumber;
+      if (!Number.isFinite(x)) return null;
+      raw[f.name] = x;
+    }
+    return d.normalizeInputs ? d.normalizeInputs(raw) : raw;
+  }
+
+  function setValues(next: Inputs, updateFields: boolean): void {
+    values = next;
+    if (updateFields) writeFields();
+    renderChecks();
+  }
+
+  const stepper: Stepper = {
+    id: d.id,
+    element: panel,
+    stepIds: d.steps.map((s) => s.id),
+    state: () => state,
+    show(index, fromUser = false) {
+      const before = state;
+      state = S.goTo(state, index);
+      renderSteps();
+      if (fromUser && state !== before) options.onUserStep?.(stepper, d.steps[state.current]?.id ?? '');
+    },
+    dispose: () => abort.abort(),
+  };
+
+  const act = (action: string | undefined, target: HTMLElement): void => {
+    if (action === 'next') stepper.show(state.current + 1, true);
+    else if (action === 'prev') stepper.show(state.current - 1, true);
+    else if (action === 'all') stepper.show(state.count - 1, true);
+    else if (action === 'reset') stepper.show(0, true);
+    else if (action === 'new-values') {
+      setValues(drawInputs(d, seededRandom((Math.random() * 2 ** 32) >>> 0)), true);
+    } else if (action === 'edge') {
+      const edge = d.edges[Number(target.dataset.edge)];
+      if (edge) setValues({ ...values, ...edge }, true);
+    } else if (action === 'slide-version') {
+      const li = target.closest<HTMLLIElement>('li.step');
+      const i = li ? steps.indexOf(li) : -1;
+      if (!li || i < 0) return;
+      const on = !slideVersion.has(i);
+      if (on) slideVersion.add(i);
+      else slideVersion.delete(i);
+      li.classList.toggle('showing-slide', on);
+      li.querySelector<HTMLElement>('[data-version="correct"]')?.toggleAttribute('hidden', on);
+      li.querySelector<HTMLElement>('[data-version="slide"]')?.toggleAttribute('hidden', !on);
+      target.setAttribute('aria-pressed', String(on));
+      target.textContent = on ? 'Show the correct version' : 'Show the slide’s version';
+      renderCheck(i);
+    }
+  };
+
+  panel.addEventListener(
+    'click',
+    (e) => {
+      const target = (e.target as HTMLElement).closest<HTMLElement>('[data-action]');
+      if (target && panel.contains(target)) act(target.dataset.action, target);
+    },
+    listen,
+  );
+  panel.addEventListener(
+    'keydown',
+    (e) => {
+      if (options.keysTakenElsewhere?.() || e.altKey || e.ctrlKey || e.metaKey) return;
+      const target = e.target as HTMLElement;
+      if (target.closest('input, textarea, select, [contenteditable="true"]')) return;
+      if (e.key === 'ArrowRight' || (e.key === ' ' && !target.closest('button, summary, a'))) {
+        e.preventDefault();
+        stepper.show(state.current + 1, true);
+      } else if (e.key === 'ArrowLeft') {
+        e.preventDefault();
+        stepper.show(state.current - 1, true);
+      }
+    },
+    listen,
+  );
+  panel.addEventListener('input', () => {
+    const next = readFields();
+    if (next) setValues(next, false);
+  }, listen);
+  panel.addEventListener('change', () => {
+    const next = readFields();
+    if (next) setValues(next, true);
+  }, listen);
+
+  panel.classList.add('enhanced');
+  panel.querySelector('ol.steps')?.setAttribute('tabindex', '0');
+  if (controls) controls.hidden = false;
+  writeFields();
+  renderSteps();
+  renderChecks();
+  return stepper;
+}
