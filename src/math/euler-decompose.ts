@@ -1,0 +1,51 @@
+// Reading three angles back out of a rotation matrix ("Cardan Angles": one orientation, many
+// representations). Used by euler.ts; kept apart so each file stays readable.
+//
+// For an intrinsic order with axis indices (i, j, k) and angles (α, β, γ), M = Ri(α) Rj(β) Rk(γ).
+// Let e = +1 when (i, j, k) is cyclic (XYZ, YZX, ZXY) and −1 otherwise. Then row i of M is
+//   M[i][i] = cos β cos γ,   M[i][j] = −e cos β sin γ,   M[i][k] = e sin β,
+// so β = atan2(e M[i][k], √(M[i][i]² + M[i][j]²)) and γ = atan2(−e M[i][j], M[i][i]).
+// With γ known, N = M Rk(γ)ᵀ = Ri(α) Rj(β), whose column j is Ri(α) e_j = (…, cos α, e sin α):
+//   α = atan2(e N[k][j], N[j][j]),  N[r][j] = M[r][j] cos γ + e M[r][i] sin γ.
+// Taking α from N (not from M's entries, which all shrink with cos β) keeps the round trip exact
+// to rounding even close to the lock: any error in γ is absorbed by α.
+import type { Mat3 } from './mat3';
+
+/** The three angles in intrinsic application order, and whether the middle one is at ±90°. */
+export interface IntrinsicAngles {
+  readonly first: number;
+  readonly middle: number;
+  readonly last: number;
+  readonly gimbalLock: boolean;
+}
+
+/**
+ * Angles (α, β, γ) with m = Ri(α) Rj(β) Rk(γ), for distinct axis indices i, j, k.
+ * At lock (cos β < lockEps) the angle named by `zeroAtLock` is set to 0 and the other carries the
+ * whole turn about the (now shared) first/last axis.
+ */
+export function decomposeIntrinsic(
+  m: Mat3,
+  i: number,
+  j: number,
+  k: number,
+  lockEps: number,
+  zeroAtLock: 'first' | 'last',
+): IntrinsicAngles {
+  const e = (j - i + 3) % 3 === 1 ? 1 : -1;
+  const at = (r: number, c: number): number => m[3 * r + c]!;
+  const cosBeta = Math.sqrt(at(i, i) * at(i, i) + at(i, j) * at(i, j));
+  const middle = Math.atan2(e * at(i, k), cosBeta);
+  const gimbalLock = cosBeta < lockEps;
+
+  if (gimbalLock && zeroAtLock === 'first') {
+    // α = 0, so M = Rj(β) Rk(γ); row j of M is row j of Rk(γ) = (e sin γ at i, cos γ at j).
+    return { first: 0, middle, last: Math.atan2(e * at(j, i), at(j, j)), gimbalLock };
+  }
+  const last = gimbalLock ? 0 : Math.atan2(-e * at(i, j), at(i, i));
+  const c = Math.cos(last);
+  const s = Math.sin(last);
+  const njj = at(j, j) * c + e * at(j, i) * s;
+  const nkj = at(k, j) * c + e * at(k, i) * s;
+  return { first: Math.atan2(e * nkj, njj), middle, last, gimbalLock };
+}
