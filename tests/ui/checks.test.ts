@@ -1,0 +1,64 @@
+// Live numeric checks: both sides evaluated, compared within tolerance, and shown equal when equal.
+import { describe, expect, it } from 'vitest';
+import type { Step } from '../../src/derivations/types';
+import { angleDifference, checkStep, formatNumber, formatValue, valuesAgree } from '../../src/ui/checks';
+import { fixtureDerivation } from '../lecture/fixtures';
+
+const [, expand, iSquared, ratio] = fixtureDerivation.steps;
+
+describe('checks', () => {
+  it('formats at four decimals with a true minus sign and no negative zero', () => {
+    expect(formatNumber(1.23456)).toBe('1.2346');
+    expect(formatNumber(-2)).toBe('−2.0000');
+    expect(formatNumber(-1e-9)).toBe('0.0000');
+    expect(formatValue([1, -0.5])).toBe('(1.0000, −0.5000)');
+    expect(formatNumber(Infinity)).toBe('∞');
+  });
+
+  it('compares tuples element by element and rejects mismatched shapes', () => {
+    expect(valuesAgree([1, 2], [1, 2 + 1e-12])).toBe(true);
+    expect(valuesAgree([1, 2], [1, 2.001])).toBe(false);
+    expect(valuesAgree([1, 2], [1, 2, 3])).toBe(false);
+    expect(valuesAgree(1, [1])).toBe(false);
+    expect(valuesAgree(NaN, NaN)).toBe(false);
+  });
+
+  it('compares angles modulo 2π', () => {
+    expect(valuesAgree(Math.PI - 0.1, -Math.PI - 0.1, 'angle')).toBe(true);
+    expect(valuesAgree(Math.PI - 0.1, -Math.PI - 0.1, 'value')).toBe(false);
+    expect(angleDifference(3 * Math.PI, 0)).toBeCloseTo(Math.PI, 12);
+  });
+
+  it('shows both sides of a correct step equal at the shown precision', () => {
+    const r = checkStep(expand, { a1: 0.7, b1: -1.3 });
+    expect(r.status).toBe('equal');
+    if (r.status !== 'equal') return;
+    expect(r.lhs).toBe(r.rhs);
+    expect(r.lhs).toBe('(−1.2000, −1.8200)');
+  });
+
+  it('the slide version of an erratum step fails its check, and reads different', () => {
+    const v = { a1: 0.7, b1: -1.3 };
+    expect(checkStep(iSquared, v).status).toBe('equal');
+    const r = checkStep(iSquared, v, true);
+    expect(r.status).toBe('differ');
+    if (r.status === 'differ') expect(r.lhs).not.toBe(r.rhs);
+  });
+
+  it('says the assumption fails instead of checking', () => {
+    expect(checkStep(ratio, { a1: 0, b1: 1 }).status).toBe('assumption');
+    expect(checkStep(ratio, { a1: 2, b1: 1 }).status).toBe('equal');
+  });
+
+  it('reports a throwing check as an error with its message', () => {
+    const step: Step = {
+      id: 'x',
+      tex: 'x',
+      why: 'x',
+      check: () => {
+        throw new Error('zero length');
+      },
+    };
+    expect(checkStep(step, {})).toEqual({ status: 'error', message: 'zero length' });
+  });
+});
