@@ -46,9 +46,11 @@ export const EULER_FRAMES: readonly EulerFrame[] = Object.freeze(['intrinsic', '
 
 /**
  * The lock threshold: when |cos(middle angle)| is below this, the first and last axes line up
- * ("Euler Angles": gimbal lock) and the split of the turn between them is no longer defined.
+ * ("Euler Angles": gimbal lock) and only the sum (or difference) of the first and last angles is
+ * defined. It is this small so that setting one of them to 0 moves the rotation by < 1e-12; a
+ * scene that wants to warn earlier passes its own eps to isGimbalLock.
  */
-export const GIMBAL_LOCK_EPSILON = 1e-9;
+export const GIMBAL_LOCK_EPSILON = 1e-12;
 
 /** The angles in the order they are applied, about the axes in that order. */
 type Axis = 'x' | 'y' | 'z';
