@@ -69,4 +69,9 @@ if (embedId === null) {
 }
 watchOverflow(document);
 
+// Scenes (three.js, and each scene's file) load only when the page has scene frames.
+if (document.querySelector('figure.scene-frame[data-scene]')) {
+  void import('./render/mount-scenes').then(({ mountScenes }) => mountScenes(document));
+}
+
 document.documentElement.dataset.ready = 'true';

@@ -1,0 +1,166 @@
+// The scene host's entry: finds the page's scene frames, loads each scene when its frame first comes
+// near the viewport, and runs them all on one frame loop and (for webgl scenes) one WebGLRenderer.
+// This file does not import three.js: the renderer and each scene are loaded only when needed.
+import { sceneCatalog } from '../scenes/index';
+import { disposeObjectTree } from './dispose';
+import { FrameScheduler } from './frame-scheduler';
+import type { GlFault, GlHost } from './gl-host';
+import { CONTEXT_LOST_MESSAGE, NO_WEBGL_MESSAGE, sceneFailedMessage } from './messages';
+import { SceneSlot, type SlotHost } from './scene-slot';
+import type { MountedScene, SceneCatalog } from './scene-types';
+import { createStats, type GpuCounts, type SceneState } from './stats';
+import './scenes.css';
+
+/** How far outside the viewport a scene counts as near (loaded, updated, drawn). */
+const NEAR_MARGIN = '50% 0px';
+
+/** Mounts every `figure.scene-frame[data-scene]` under root; dispose() tears all of it down. */
+export function mountScenes(root: ParentNode, catalog: SceneCatalog = sceneCatalog): { dispose(): void } {
+  const params = new URLSearchParams(window.location.search);
+  const { stats, record } = createStats(params.has('debug'));
+  const scheduler = new FrameScheduler(
+    (cb) => window.requestAnimationFrame(cb),
+    (h) => window.cancelAnimationFrame(h),
+  );
+  const reducedMotion = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
+  const slots: SceneSlot[] = [];
+  let gl: Promise<GlHost | GlFault> | undefined;
+  let disposed = false;
+
+  const slotHost: SlotHost = {
+    reducedMotion,
+    request: () => scheduler.request(),
+    drew: (slot) => {
+      stats.ticks = scheduler.ticks;
+      record(slot.id, slot.frame, { frames: slot.frames });
+    },
+  };
+
+  /** The shared renderer, created on first need; its faults reach every webgl scene. */
+  function getGl(): Promise<GlHost | GlFault> {
+    gl ??= import('./gl-host').then(({ createGlHost }) => {
+      const host = createGlHost();
+      if (typeof host === 'string') {
+        stats.webgl = 'unavailable';
+        return host;
+      }
+      stats.contexts++;
+      stats.webgl = 'ok';
+      host.onFault((fault) => {
+        stats.webgl = fault ?? 'ok';
+        for (const slot of slots) {
+          if (slot.isMounted && slot.usesWebGL) slot.setFault(fault ? CONTEXT_LOST_MESSAGE : undefined);
+        }
+        scheduler.request();
+      });
+      return host;
+    });
+    return gl;
+  }
+
+  const disposeGraph = (m: MountedScene) => {
+    if (m.scene) disposeObjectTree(m.scene);
+  };
+
+  async function start(slot: SceneSlot): Promise<void> {
+    const setState = (state: SceneState) => record(slot.id, slot.frame, { state });
+    const load = catalog[slot.id];
+    if (!load) return setState('unknown-scene'); // not written yet: the page's placeholder stays
+    setState('loading');
+    try {
+      const module = await load();
+      const host = (module.kind ?? 'webgl') === 'webgl' ? await getGl() : undefined;
+      if (disposed) return;
+      if (typeof host === 'string') {
+        slot.setFault(NO_WEBGL_MESSAGE);
+        return setState('no-webgl');
+      }
+      slot.mount(module, host);
+      if (host?.lost) slot.setFault(CONTEXT_LOST_MESSAGE);
+      setState('mounted');
+    } catch (error) {
+      console.error(`scene ${slot.id}:`, error);
+      slot.setFault(sceneFailedMessage(error instanceof Error ? error.message : String(error)));
+      setState('failed');
+    }
+  }
+
+  const started = new WeakSet<SceneSlot>();
+  const bySlotFrame = new Map<Element, SceneSlot>();
+  const visibility = new IntersectionObserver(
+    (entries) => {
+      for (const entry of entries) {
+        const slot = bySlotFrame.get(entry.target);
+        if (!slot) continue;
+        slot.near = entry.isIntersecting;
+        record(slot.id, slot.frame, { near: slot.near });
+        if (slot.near && !started.has(slot)) {
+          started.add(slot);
+          void start(slot);
+        }
+      }
+      scheduler.request();
+    },
+    { rootMargin: NEAR_MARGIN },
+  );
+  const resizes = new ResizeObserver((entries) => {
+    for (const entry of entries) bySlotFrame.get(entry.target)?.measure();
+  });
+
+  for (const frame of root.querySelectorAll<HTMLElement>('figure.scene-frame[data-scene]')) {
+    const id = frame.dataset.scene ?? '';
+    const slot = new SceneSlot(id, frame, slotHost);
+    slots.push(slot);
+    scheduler.add(slot);
+    bySlotFrame.set(frame, slot);
+    bySlotFrame.set(slot.viewport, slot);
+    record(id, frame, { frames: 0, state: 'waiting', near: false });
+    visibility.observe(frame);
+    resizes.observe(slot.viewport);
+  }
+
+  if (params.has('debug')) stats.cycle = (id, n) => cycle(id, n, catalog, getGl, disposeGraph);
+
+  return {
+    dispose() {
+      disposed = true;
+      visibility.disconnect();
+      resizes.disconnect();
+      scheduler.stop();
+      for (const slot of slots) {
+        scheduler.remove(slot);
+        slot.dispose(disposeGraph);
+      }
+      void gl?.then((host) => typeof host !== 'string' && host.dispose());
+    },
+  };
+}
+
+/** Mounts, draws and disposes scene `id` n times in a scratch frame; GPU counts before and after. */
+async function cycle(
+  id: string,
+  n: number,
+  catalog: SceneCatalog,
+  getGl: () => Promise<GlHost | GlFault>,
+  disposeGraph: (m: MountedScene) => void,
+): Promise<{ before: GpuCounts; after: GpuCounts }> {
+  const load = catalog[id];
+  if (!load) throw new Error(`no scene ${id}`);
+  const module = await load();
+  const host = await getGl();
+  if (typeof host === 'string') throw new Error(`no WebGL: ${host}`);
+  const before = host.memory();
+  const quiet: SlotHost = { reducedMotion: true, request: () => {}, drew: () => {} };
+  for (let i = 0; i < n; i++) {
+    const frame = document.createElement('figure');
+    frame.className = 'scene-frame scene-scratch';
+    document.body.append(frame);
+    const slot = new SceneSlot(id, frame, quiet);
+    slot.near = true;
+    slot.mount(module, (module.kind ?? 'webgl') === 'webgl' ? host : undefined);
+    slot.drawFrame(0);
+    slot.dispose(disposeGraph);
+    frame.remove();
+  }
+  return { before, after: host.memory() };
+}

@@ -1,0 +1,188 @@
+// One scene in its frame: builds the picture and controls elements, implements the SceneView the
+// scene sees, and gives the frame scheduler its wants (near the viewport, and dirty or animating).
+import type { AnimationTick, MountedScene, SceneKind, SceneModule, SceneView } from './scene-types';
+import type { FrameClient } from './frame-scheduler';
+import type { GlHost } from './gl-host';
+import type { Store } from '../state/store';
+
+/** What a slot needs from the page-wide host. */
+export interface SlotHost {
+  /** Asks the frame loop to run if anyone wants a frame. */
+  request(): void;
+  /** Called after each draw of this slot (the frame counter). */
+  drew(slot: SceneSlot): void;
+  readonly reducedMotion: boolean;
+}
+
+/** Device-pixel ratio used for the picture, capped so a 4K phone does not draw 16× the pixels. */
+const pixelRatio = (): number => Math.min(2, window.devicePixelRatio || 1);
+
+/** A frame's runtime: lifecycle state, the view given to its scene, and the frame counts. */
+export class SceneSlot implements FrameClient {
+  readonly viewport: HTMLElement;
+  readonly controls: HTMLElement;
+  readonly canvas: HTMLCanvasElement;
+  private readonly message: HTMLElement;
+  private mounted: MountedScene | undefined;
+  private kind: SceneKind = 'webgl';
+  private gl: GlHost | undefined;
+  private cleanups: (() => void)[] = [];
+  private readonly animations = new Set<AnimationTick>();
+  private dirty = false;
+  private width = 0;
+  private height = 0;
+  /** Near the viewport (IntersectionObserver); far scenes are neither updated nor drawn. */
+  near = false;
+  /** Frames drawn since mount. */
+  frames = 0;
+  /** Set while the picture cannot be drawn (no WebGL, context lost); the message is showing. */
+  fault: string | undefined;
+
+  constructor(
+    readonly id: string,
+    readonly frame: HTMLElement,
+    private readonly host: SlotHost,
+  ) {
+    const doc = frame.ownerDocument;
+    const body = doc.createElement('div');
+    body.className = 'scene-body';
+    this.viewport = doc.createElement('div');
+    this.viewport.className = 'scene-viewport';
+    this.canvas = doc.createElement('canvas');
+    this.canvas.className = 'scene-canvas';
+    this.canvas.setAttribute('aria-hidden', 'true');
+    this.message = doc.createElement('p');
+    this.message.className = 'scene-message';
+    this.message.setAttribute('role', 'status');
+    this.message.hidden = true;
+    this.viewport.append(this.canvas, this.message);
+    this.controls = doc.createElement('div');
+    this.controls.className = 'scene-controls';
+    body.append(this.viewport, this.controls);
+    frame.append(body);
+  }
+
+  /** True once a scene is mounted into the slot. */
+  get isMounted(): boolean {
+    return this.mounted !== undefined;
+  }
+
+  /** Mounts the scene module: `gl` is the shared host for a webgl scene (undefined for a dom one). */
+  mount(module: SceneModule, gl: GlHost | undefined): void {
+    this.kind = module.kind ?? 'webgl';
+    this.gl = this.kind === 'webgl' ? gl : undefined;
+    this.frame.querySelector('.scene-placeholder, [data-placeholder]')?.setAttribute('hidden', '');
+    this.frame.classList.add('scene-mounted');
+    this.frame.dataset.sceneKind = this.kind;
+    if (this.kind === 'webgl') {
+      this.viewport.tabIndex = 0;
+    } else {
+      this.canvas.remove();
+    }
+    this.mounted = module.mount(this.createView());
+    this.measure();
+    this.invalidate();
+  }
+
+  /** Shows `text` in the frame instead of the picture (undefined hides it and redraws). */
+  setFault(text: string | undefined): void {
+    this.fault = text;
+    this.message.textContent = text ?? '';
+    this.message.hidden = text === undefined;
+    this.frame.classList.toggle('scene-fault', text !== undefined);
+    this.canvas.hidden = text !== undefined;
+    if (text === undefined) this.invalidate();
+  }
+
+  /** True for a webgl scene (it depends on the shared context). */
+  get usesWebGL(): boolean {
+    return this.kind === 'webgl';
+  }
+
+  /** Reads the viewport's size; a change resizes the canvas and the camera, and asks for a draw. */
+  measure(): void {
+    const width = Math.round(this.viewport.clientWidth);
+    const height = Math.round(this.viewport.clientHeight);
+    if (width === this.width && height === this.height) return;
+    this.width = width;
+    this.height = height;
+    const ratio = pixelRatio();
+    this.canvas.width = Math.max(1, Math.round(width * ratio));
+    this.canvas.height = Math.max(1, Math.round(height * ratio));
+    if (this.mounted?.camera && this.gl) this.gl.fitCamera(this.mounted.camera, width, height);
+    this.mounted?.resize?.(width, height);
+    this.invalidate();
+  }
+
+  /** Marks the scene for a draw on the next frame. */
+  invalidate(): void {
+    this.dirty = true;
+    this.host.request();
+  }
+
+  wantsFrame(): boolean {
+    if (!this.mounted || !this.near || this.fault !== undefined) return false;
+    return this.dirty || this.animations.size > 0;
+  }
+
+  drawFrame(dtSeconds: number): void {
+    const mounted = this.mounted;
+    if (!mounted) return;
+    for (const tick of [...this.animations]) {
+      if (!tick(dtSeconds)) this.animations.delete(tick);
+    }
+    this.dirty = false;
+    mounted.update?.();
+    if (this.gl && mounted.scene && mounted.camera) this.gl.draw(mounted.scene, mounted.camera, this.canvas);
+    this.frames++;
+    this.host.drew(this);
+  }
+
+  /** Disposes the scene, everything registered through its view, and (for webgl) its whole graph. */
+  dispose(disposeGraph: (m: MountedScene) => void): void {
+    const mounted = this.mounted;
+    this.mounted = undefined;
+    this.animations.clear();
+    if (mounted) {
+      mounted.dispose();
+      disposeGraph(mounted);
+    }
+    const cleanups = this.cleanups;
+    this.cleanups = [];
+    for (const cleanup of cleanups.reverse()) cleanup();
+  }
+
+  /** The view the scene sees: its only way to ask for frames and to listen. */
+  private createView(): SceneView {
+    return {
+      id: this.id,
+      frame: this.frame,
+      viewport: this.viewport,
+      controls: this.controls,
+      reducedMotion: this.host.reducedMotion,
+      invalidate: () => this.invalidate(),
+      animate: (tick) => {
+        this.animations.add(tick);
+        this.host.request();
+        return () => {
+          this.animations.delete(tick);
+        };
+      },
+      listen: (target, type, handler, options) => {
+        const h = handler as EventListener;
+        target.addEventListener(type, h, options);
+        this.cleanups.push(() => target.removeEventListener(type, h, options));
+      },
+      watch: <T extends object>(store: Store<T>, listener?: (state: Readonly<T>) => void) => {
+        const off = store.subscribe((state) => {
+          listener?.(state);
+          this.invalidate();
+        });
+        this.cleanups.push(off);
+      },
+      onDispose: (cleanup) => {
+        this.cleanups.push(cleanup);
+      },
+    };
+  }
+}

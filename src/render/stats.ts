@@ -1,0 +1,63 @@
+// Frames drawn per scene, counted for tests (window.__sceneStats, data-frames) and shown with ?debug.
+
+/** Where a frame's scene is in its life. */
+export type SceneState = 'waiting' | 'loading' | 'mounted' | 'no-webgl' | 'failed' | 'unknown-scene';
+
+/** One scene's counts. */
+export interface SceneCounts {
+  frames: number;
+  state: SceneState;
+  near: boolean;
+}
+
+/** What tests read from window.__sceneStats. */
+export interface SceneStats {
+  /** WebGL contexts the host created (never more than 1). */
+  contexts: number;
+  /** 'pending' until a webgl scene needs the renderer. */
+  webgl: 'pending' | 'ok' | 'unavailable' | 'lost';
+  /** Frame callbacks run by the host's loop (0 while idle). */
+  ticks: number;
+  scenes: Record<string, SceneCounts>;
+  /** Only with ?debug: mounts, draws and disposes scene `id` n times; returns GPU counts before/after. */
+  cycle?: (id: string, n: number) => Promise<{ before: GpuCounts; after: GpuCounts }>;
+}
+
+/** The renderer's live GPU object counts. */
+export interface GpuCounts {
+  geometries: number;
+  textures: number;
+  programs: number;
+}
+
+declare global {
+  interface Window {
+    __sceneStats?: SceneStats;
+  }
+}
+
+/** Creates (or replaces) window.__sceneStats and keeps the frames' data attributes and overlays. */
+export function createStats(debug: boolean): {
+  stats: SceneStats;
+  record(id: string, frame: HTMLElement, counts: Partial<SceneCounts>): void;
+} {
+  const stats: SceneStats = { contexts: 0, webgl: 'pending', ticks: 0, scenes: {} };
+  window.__sceneStats = stats;
+  return {
+    stats,
+    record(id, frame, counts) {
+      const entry = (stats.scenes[id] ??= { frames: 0, state: 'waiting', near: false });
+      Object.assign(entry, counts);
+      frame.dataset.frames = String(entry.frames);
+      frame.dataset.sceneState = entry.state;
+      if (!debug) return;
+      let overlay = frame.querySelector<HTMLElement>(':scope > .scene-debug');
+      if (!overlay) {
+        overlay = frame.ownerDocument.createElement('output');
+        overlay.className = 'scene-debug';
+        frame.prepend(overlay);
+      }
+      overlay.textContent = `${id}: ${entry.frames} frames · ${entry.state}${entry.near ? ' · near' : ''} · contexts ${stats.contexts}`;
+    },
+  };
+}

@@ -1,0 +1,8 @@
+// The scene catalog: scene id (the frame's data-scene, and ?embed=<id>) → the lazy import of its file.
+// Each import is its own chunk, so three.js and a scene load only when its frame comes near.
+import type { SceneCatalog } from '../render/scene-types';
+
+/** Every scene that exists so far; a frame whose id is missing keeps the page's placeholder. */
+export const sceneCatalog: SceneCatalog = {
+  'gimbal-lock': () => import('./gimbal-lock'),
+};
