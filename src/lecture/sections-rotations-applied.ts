@@ -76,7 +76,10 @@ export const appliedSections: readonly Section[] = [
       tex`q = e^{\theta\vec v}, \qquad q^t = e^{t\theta\vec v} = (\cos t\theta,\ \vec v\sin t\theta), \qquad \theta = \operatorname{atan2}\bigl(\sqrt{x^2 + y^2 + z^2},\ w\bigr)`,
       tex`\operatorname{slerp}(q_0, q_1, t) = q_0\,(q_0^{-1}q_1)^t = \frac{\sin((1 - t)\Omega)\,q_0 + \sin(t\Omega)\,q_1}{\sin\Omega}, \qquad \cos\Omega = q_0 \cdot q_1 \ \ (\ge 0 \text{ after choosing the sign of } q_1)`,
     ],
-    scene: { id: 'interpolation', title: 'Slerp and n equal steps, against Euler-angle and matrix interpolation' },
+    scene: {
+      id: 'interpolation',
+      title: 'Slerp and n equal steps, against Euler-angle and matrix interpolation',
+    },
     derivations: ['exponential-solution', 'interpolation-hack'],
   },
   {
