@@ -16,35 +16,52 @@ export const complexMultiplication: Derivation = {
   title: 'Multiplying complex numbers',
   slide: 'Complex Operations',
   inputs: inputs(-3, 3, ['a1', 'a_1'], ['b1', 'b_1'], ['a2', 'a_2'], ['b2', 'b_2']),
-  steps: chain((v) => ct(C.multiply(p1(v), p2(v))), [
-    {
-      id: 'expand',
-      tex: '(a_1 + b_1i)(a_2 + b_2i) = \\hl{a_1a_2 + a_1b_2i + b_1a_2i + b_1b_2i^2}',
-      why: 'multiply out: each term of the first factor times each term of the second',
-      value: (v) => {
-        const { a1, b1, a2, b2 } = v;
-        return ct(csum(cterm(a1 * a2, C1), cterm(a1 * b2, CI), cterm(b1 * a2, CI), cterm(b1 * b2, iSquared())));
+  steps: chain(
+    (v) => ct(C.multiply(p1(v), p2(v))),
+    [
+      {
+        id: 'expand',
+        tex: '(a_1 + b_1i)(a_2 + b_2i) = \\hl{a_1a_2 + a_1b_2i + b_1a_2i + b_1b_2i^2}',
+        why: 'multiply out: each term of the first factor times each term of the second',
+        value: (v) => {
+          const { a1, b1, a2, b2 } = v;
+          return ct(
+            csum(
+              cterm(a1 * a2, C1),
+              cterm(a1 * b2, CI),
+              cterm(b1 * a2, CI),
+              cterm(b1 * b2, iSquared()),
+            ),
+          );
+        },
       },
-    },
-    {
-      id: 'i-squared',
-      tex: '= a_1a_2 + a_1b_2i + b_1a_2i + b_1b_2\\hl{(-1)}',
-      why: '$i^2 = -1$',
-      value: (v) => {
-        const { a1, b1, a2, b2 } = v;
-        return ct(csum(cterm(a1 * a2, C1), cterm(a1 * b2, CI), cterm(b1 * a2, CI), cterm(b1 * b2 * -1, C1)));
+      {
+        id: 'i-squared',
+        tex: '= a_1a_2 + a_1b_2i + b_1a_2i + b_1b_2\\hl{(-1)}',
+        why: '$i^2 = -1$',
+        value: (v) => {
+          const { a1, b1, a2, b2 } = v;
+          return ct(
+            csum(
+              cterm(a1 * a2, C1),
+              cterm(a1 * b2, CI),
+              cterm(b1 * a2, CI),
+              cterm(b1 * b2 * -1, C1),
+            ),
+          );
+        },
       },
-    },
-    {
-      id: 'collect',
-      tex: '= \\hl{(a_1a_2 - b_1b_2) + (a_1b_2 + b_1a_2)i}',
-      why: 'collect the real terms and the $i$ terms',
-      value: (v) => {
-        const { a1, b1, a2, b2 } = v;
-        return ct(csum(cterm(a1 * a2 - b1 * b2, C1), cterm(a1 * b2 + b1 * a2, CI)));
+      {
+        id: 'collect',
+        tex: '= \\hl{(a_1a_2 - b_1b_2) + (a_1b_2 + b_1a_2)i}',
+        why: 'collect the real terms and the $i$ terms',
+        value: (v) => {
+          const { a1, b1, a2, b2 } = v;
+          return ct(csum(cterm(a1 * a2 - b1 * b2, C1), cterm(a1 * b2 + b1 * a2, CI)));
+        },
       },
-    },
-  ]),
+    ],
+  ),
   edges: [
     edge(NAMES2, {}),
     edge(NAMES2, { a1: 1.5, a2: -2 }),
@@ -60,44 +77,49 @@ export const complexConjugation: Derivation = {
   title: 'The complex conjugate',
   slide: 'Complex Operations',
   inputs: inputs(-3, 3, ['a', 'a'], ['b', 'b']),
-  steps: chain((v) => ct(C.conjugate(C.complex(num(v, 'a'), num(v, 'b')))), [
-    {
-      id: 'definition',
-      tex: '(a + bi)^* = \\hl{a - bi}',
-      why: 'conjugation flips the sign of the imaginary part',
-      value: (v) => ct(csum(cterm(num(v, 'a'), C1), cterm(-num(v, 'b'), CI))),
-    },
-    {
-      id: 'product',
-      tex: '(a + bi)(a + bi)^* = (a + bi)\\hl{(a - bi)}',
-      why: 'substitute the conjugate',
-      from: (v) => {
-        const p = C.complex(num(v, 'a'), num(v, 'b'));
-        return ct(C.multiply(p, C.conjugate(p)));
+  steps: chain(
+    (v) => ct(C.conjugate(C.complex(num(v, 'a'), num(v, 'b')))),
+    [
+      {
+        id: 'definition',
+        tex: '(a + bi)^* = \\hl{a - bi}',
+        why: 'conjugation flips the sign of the imaginary part',
+        value: (v) => ct(csum(cterm(num(v, 'a'), C1), cterm(-num(v, 'b'), CI))),
       },
-      value: (v) => {
-        const { a, b } = v;
-        return ct(C.multiply(csum(cterm(a, C1), cterm(b, CI)), csum(cterm(a, C1), cterm(-b, CI))));
+      {
+        id: 'product',
+        tex: '(a + bi)(a + bi)^* = (a + bi)\\hl{(a - bi)}',
+        why: 'substitute the conjugate',
+        from: (v) => {
+          const p = C.complex(num(v, 'a'), num(v, 'b'));
+          return ct(C.multiply(p, C.conjugate(p)));
+        },
+        value: (v) => {
+          const { a, b } = v;
+          return ct(
+            C.multiply(csum(cterm(a, C1), cterm(b, CI)), csum(cterm(a, C1), cterm(-b, CI))),
+          );
+        },
       },
-    },
-    {
-      id: 'multiply',
-      tex: '= \\hl{(aa - b(-b)) + (ab + (-b)a)i}',
-      why: 'the multiplication rule with $a_1 = a,\\ b_1 = b,\\ a_2 = a,\\ b_2 = -b$',
-      value: (v) => {
-        const { a, b } = v;
-        return ct(csum(cterm(a * a - b * -b, C1), cterm(a * b + -b * a, CI)));
+      {
+        id: 'multiply',
+        tex: '= \\hl{(aa - b(-b)) + (ab + (-b)a)i}',
+        why: 'the multiplication rule with $a_1 = a,\\ b_1 = b,\\ a_2 = a,\\ b_2 = -b$',
+        value: (v) => {
+          const { a, b } = v;
+          return ct(csum(cterm(a * a - b * -b, C1), cterm(a * b + -b * a, CI)));
+        },
       },
-    },
-    {
-      id: 'simplify',
-      tex: '= \\hl{a^2 + b^2}',
-      why: '$ab - ba = 0$: the product is real, the squared distance from $0$',
-      value: (v) => {
-        const { a, b } = v;
-        return ct(cterm(a ** 2 + b ** 2, C1));
+      {
+        id: 'simplify',
+        tex: '= \\hl{a^2 + b^2}',
+        why: '$ab - ba = 0$: the product is real, the squared distance from $0$',
+        value: (v) => {
+          const { a, b } = v;
+          return ct(cterm(a ** 2 + b ** 2, C1));
+        },
       },
-    },
-  ]),
+    ],
+  ),
   edges: [edge(['a', 'b'], {}), edge(['a', 'b'], { a: 2 }), edge(['a', 'b'], { b: -1.5 })],
 };

@@ -29,99 +29,114 @@ export const polarMultiplication: Derivation = {
   slide: 'Polar Multiplication',
   inputs: inputSpecs,
   steps: [
-    ...chain((v) => ct(p3(v)), [
-      {
-        id: 'product',
-        tex: 'p_3 = p_1p_2 = (a_1 + b_1i)(a_2 + b_2i) = \\hl{(a_1a_2 - b_1b_2) + (a_1b_2 + b_1a_2)i}',
-        why: 'multiply (Complex Operations); so $a_3 = a_1a_2 - b_1b_2,\\ b_3 = a_1b_2 + b_1a_2$',
-        value: (v) => {
-          const { a1, b1, a2, b2 } = v;
-          return ct(csum(cterm(a1 * a2 - b1 * b2, C1), cterm(a1 * b2 + b1 * a2, CI)));
+    ...chain(
+      (v) => ct(p3(v)),
+      [
+        {
+          id: 'product',
+          tex: 'p_3 = p_1p_2 = (a_1 + b_1i)(a_2 + b_2i) = \\hl{(a_1a_2 - b_1b_2) + (a_1b_2 + b_1a_2)i}',
+          why: 'multiply (Complex Operations); so $a_3 = a_1a_2 - b_1b_2,\\ b_3 = a_1b_2 + b_1a_2$',
+          value: (v) => {
+            const { a1, b1, a2, b2 } = v;
+            return ct(csum(cterm(a1 * a2 - b1 * b2, C1), cterm(a1 * b2 + b1 * a2, CI)));
+          },
         },
-      },
-    ]),
-    ...chain((v) => C.modulus(p3(v)), [
-      {
-        id: 'r3',
-        tex: 'r_3 = \\hl{\\sqrt{a_3^2 + b_3^2}}',
-        why: 'the length of $p_3$ (Spatial Interpretation)',
-        value: (v) => {
-          const { re: a3, im: b3 } = p3(v);
-          return Math.sqrt(a3 ** 2 + b3 ** 2);
+      ],
+    ),
+    ...chain(
+      (v) => C.modulus(p3(v)),
+      [
+        {
+          id: 'r3',
+          tex: 'r_3 = \\hl{\\sqrt{a_3^2 + b_3^2}}',
+          why: 'the length of $p_3$ (Spatial Interpretation)',
+          value: (v) => {
+            const { re: a3, im: b3 } = p3(v);
+            return Math.sqrt(a3 ** 2 + b3 ** 2);
+          },
         },
-      },
-      {
-        id: 'substitute',
-        tex: '= \\sqrt{(\\hl{a_1a_2 - b_1b_2})^2 + (\\hl{a_1b_2 + b_1a_2})^2}',
-        why: 'substitute $a_3$ and $b_3$',
-        value: (v) => {
-          const { a1, b1, a2, b2 } = v;
-          return Math.sqrt((a1 * a2 - b1 * b2) ** 2 + (a1 * b2 + b1 * a2) ** 2);
+        {
+          id: 'substitute',
+          tex: '= \\sqrt{(\\hl{a_1a_2 - b_1b_2})^2 + (\\hl{a_1b_2 + b_1a_2})^2}',
+          why: 'substitute $a_3$ and $b_3$',
+          value: (v) => {
+            const { a1, b1, a2, b2 } = v;
+            return Math.sqrt((a1 * a2 - b1 * b2) ** 2 + (a1 * b2 + b1 * a2) ** 2);
+          },
         },
-      },
-      {
-        id: 'expand',
-        tex: '= \\sqrt{\\hl{a_1^2a_2^2 - 2a_1a_2b_1b_2 + b_1^2b_2^2 + a_1^2b_2^2 + 2a_1a_2b_1b_2 + a_2^2b_1^2}}',
-        why: 'expand both squares',
-        value: (v) => {
-          const { a1, b1, a2, b2 } = v;
-          return Math.sqrt(
-            a1 ** 2 * a2 ** 2 - 2 * a1 * a2 * b1 * b2 + b1 ** 2 * b2 ** 2 + a1 ** 2 * b2 ** 2 + 2 * a1 * a2 * b1 * b2 + a2 ** 2 * b1 ** 2,
-          );
+        {
+          id: 'expand',
+          tex: '= \\sqrt{\\hl{a_1^2a_2^2 - 2a_1a_2b_1b_2 + b_1^2b_2^2 + a_1^2b_2^2 + 2a_1a_2b_1b_2 + a_2^2b_1^2}}',
+          why: 'expand both squares',
+          value: (v) => {
+            const { a1, b1, a2, b2 } = v;
+            return Math.sqrt(
+              a1 ** 2 * a2 ** 2 -
+                2 * a1 * a2 * b1 * b2 +
+                b1 ** 2 * b2 ** 2 +
+                a1 ** 2 * b2 ** 2 +
+                2 * a1 * a2 * b1 * b2 +
+                a2 ** 2 * b1 ** 2,
+            );
+          },
         },
-      },
-      {
-        id: 'cancel',
-        tex: '= \\sqrt{a_1^2a_2^2 + b_1^2b_2^2 + a_1^2b_2^2 + a_2^2b_1^2}',
-        why: 'the $\\mp 2a_1a_2b_1b_2$ terms cancel',
-        value: (v) => {
-          const { a1, b1, a2, b2 } = v;
-          return Math.sqrt(a1 ** 2 * a2 ** 2 + b1 ** 2 * b2 ** 2 + a1 ** 2 * b2 ** 2 + a2 ** 2 * b1 ** 2);
+        {
+          id: 'cancel',
+          tex: '= \\sqrt{a_1^2a_2^2 + b_1^2b_2^2 + a_1^2b_2^2 + a_2^2b_1^2}',
+          why: 'the $\\mp 2a_1a_2b_1b_2$ terms cancel',
+          value: (v) => {
+            const { a1, b1, a2, b2 } = v;
+            return Math.sqrt(
+              a1 ** 2 * a2 ** 2 + b1 ** 2 * b2 ** 2 + a1 ** 2 * b2 ** 2 + a2 ** 2 * b1 ** 2,
+            );
+          },
         },
-      },
-      {
-        id: 'reorder',
-        tex: '= \\sqrt{a_1^2a_2^2 + \\hl{a_1^2b_2^2 + b_1^2a_2^2} + b_2^2b_1^2}',
-        why: 'reorder: the $a_1^2$ terms first, then the $b_1^2$ terms',
-        value: (v) => {
-          const { a1, b1, a2, b2 } = v;
-          return Math.sqrt(a1 ** 2 * a2 ** 2 + a1 ** 2 * b2 ** 2 + b1 ** 2 * a2 ** 2 + b2 ** 2 * b1 ** 2);
+        {
+          id: 'reorder',
+          tex: '= \\sqrt{a_1^2a_2^2 + \\hl{a_1^2b_2^2 + b_1^2a_2^2} + b_2^2b_1^2}',
+          why: 'reorder: the $a_1^2$ terms first, then the $b_1^2$ terms',
+          value: (v) => {
+            const { a1, b1, a2, b2 } = v;
+            return Math.sqrt(
+              a1 ** 2 * a2 ** 2 + a1 ** 2 * b2 ** 2 + b1 ** 2 * a2 ** 2 + b2 ** 2 * b1 ** 2,
+            );
+          },
         },
-      },
-      {
-        id: 'factor-each',
-        tex: '= \\sqrt{\\hl{a_1^2(a_2^2 + b_2^2) + b_1^2(a_2^2 + b_2^2)}}',
-        why: 'factor $a_1^2$ out of the first pair, $b_1^2$ out of the second',
-        value: (v) => {
-          const { a1, b1, a2, b2 } = v;
-          return Math.sqrt(a1 ** 2 * (a2 ** 2 + b2 ** 2) + b1 ** 2 * (a2 ** 2 + b2 ** 2));
+        {
+          id: 'factor-each',
+          tex: '= \\sqrt{\\hl{a_1^2(a_2^2 + b_2^2) + b_1^2(a_2^2 + b_2^2)}}',
+          why: 'factor $a_1^2$ out of the first pair, $b_1^2$ out of the second',
+          value: (v) => {
+            const { a1, b1, a2, b2 } = v;
+            return Math.sqrt(a1 ** 2 * (a2 ** 2 + b2 ** 2) + b1 ** 2 * (a2 ** 2 + b2 ** 2));
+          },
         },
-      },
-      {
-        id: 'factor',
-        tex: '= \\sqrt{\\hl{(a_1^2 + b_1^2)(a_2^2 + b_2^2)}}',
-        why: 'factor out the common $(a_2^2 + b_2^2)$',
-        value: (v) => {
-          const { a1, b1, a2, b2 } = v;
-          return Math.sqrt((a1 ** 2 + b1 ** 2) * (a2 ** 2 + b2 ** 2));
+        {
+          id: 'factor',
+          tex: '= \\sqrt{\\hl{(a_1^2 + b_1^2)(a_2^2 + b_2^2)}}',
+          why: 'factor out the common $(a_2^2 + b_2^2)$',
+          value: (v) => {
+            const { a1, b1, a2, b2 } = v;
+            return Math.sqrt((a1 ** 2 + b1 ** 2) * (a2 ** 2 + b2 ** 2));
+          },
         },
-      },
-      {
-        id: 'split-root',
-        tex: '= \\hl{\\sqrt{(a_1^2 + b_1^2)}\\sqrt{(a_2^2 + b_2^2)}}',
-        why: '$\\sqrt{xy} = \\sqrt{x}\\sqrt{y}$ for $x, y \\geq 0$',
-        value: (v) => {
-          const { a1, b1, a2, b2 } = v;
-          return Math.sqrt(a1 ** 2 + b1 ** 2) * Math.sqrt(a2 ** 2 + b2 ** 2);
+        {
+          id: 'split-root',
+          tex: '= \\hl{\\sqrt{(a_1^2 + b_1^2)}\\sqrt{(a_2^2 + b_2^2)}}',
+          why: '$\\sqrt{xy} = \\sqrt{x}\\sqrt{y}$ for $x, y \\geq 0$',
+          value: (v) => {
+            const { a1, b1, a2, b2 } = v;
+            return Math.sqrt(a1 ** 2 + b1 ** 2) * Math.sqrt(a2 ** 2 + b2 ** 2);
+          },
         },
-      },
-      {
-        id: 'r1r2',
-        tex: '= \\hl{r_1r_2}',
-        why: '$r = \\sqrt{a^2 + b^2}$ for $p_1$ and $p_2$',
-        value: (v) => C.modulus(p1(v)) * C.modulus(p2(v)),
-      },
-    ]),
+        {
+          id: 'r1r2',
+          tex: '= \\hl{r_1r_2}',
+          why: '$r = \\sqrt{a^2 + b^2}$ for $p_1$ and $p_2$',
+          value: (v) => C.modulus(p1(v)) * C.modulus(p2(v)),
+        },
+      ],
+    ),
   ],
   edges: [edge(NAMES, {}), ...edges],
 };
@@ -150,92 +165,95 @@ export const whatAboutTheta: Derivation = {
   title: 'Angles add: $\\theta_3 = \\theta_1 + \\theta_2$',
   slide: 'What about Theta?',
   inputs: inputSpecs,
-  steps: chain((v) => theta(p3(v)), [
-    {
-      id: 'start',
-      tex: '\\theta_3 = \\hl{\\arctan\\left(\\frac{b_3}{a_3}\\right)}',
-      why: 'the angle of $p_3$, as the slide writes it: right only for $a_3 > 0$',
-      compare: 'angle',
-      assumes: { tex: 'a_3 > 0', holds: (v) => p3(v).re > 0 },
-      value: (v) => atanFraction(p3(v).im, p3(v).re),
-      slide: {
-        number: 9,
-        slideTex: '\\theta = \\arctan\\left(\\frac{b}{a}\\right) \\text{ for } p_1,\\ p_2 \\text{ and } p_3',
-        note:
-          'The slide has $\\theta = \\arctan(b/a)$, which is off by $\\pi$ whenever $a < 0$ (and it divides by ' +
-          '$a_1a_2$, so needs $a_1a_2 \\neq 0$); correct is $\\theta = \\operatorname{atan2}(b, a)$, and then ' +
-          '$\\theta_3 = \\theta_1 + \\theta_2$ holds modulo $2\\pi$.',
-        // The slide's angles of p1, p2, p3 against the points' true angles: they differ by π where a < 0.
-        from: (v) => [p1(v), p2(v), p3(v)].map(theta),
-        value: (v) => [p1(v), p2(v), p3(v)].map((p) => atanFraction(p.im, p.re)),
+  steps: chain(
+    (v) => theta(p3(v)),
+    [
+      {
+        id: 'start',
+        tex: '\\theta_3 = \\hl{\\arctan\\left(\\frac{b_3}{a_3}\\right)}',
+        why: 'the angle of $p_3$, as the slide writes it: right only for $a_3 > 0$',
+        compare: 'angle',
+        assumes: { tex: 'a_3 > 0', holds: (v) => p3(v).re > 0 },
+        value: (v) => atanFraction(p3(v).im, p3(v).re),
+        slide: {
+          number: 9,
+          slideTex:
+            '\\theta = \\arctan\\left(\\frac{b}{a}\\right) \\text{ for } p_1,\\ p_2 \\text{ and } p_3',
+          note:
+            'The slide has $\\theta = \\arctan(b/a)$, which is off by $\\pi$ whenever $a < 0$ (and it divides by ' +
+            '$a_1a_2$, so needs $a_1a_2 \\neq 0$); correct is $\\theta = \\operatorname{atan2}(b, a)$, and then ' +
+            '$\\theta_3 = \\theta_1 + \\theta_2$ holds modulo $2\\pi$.',
+          // The slide's angles of p1, p2, p3 against the points' true angles: they differ by π where a < 0.
+          from: (v) => [p1(v), p2(v), p3(v)].map(theta),
+          value: (v) => [p1(v), p2(v), p3(v)].map((p) => atanFraction(p.im, p.re)),
+        },
       },
-    },
-    {
-      id: 'substitute',
-      tex: '= \\arctan\\left(\\frac{\\hl{a_1b_2 + a_2b_1}}{\\hl{a_1a_2 - b_1b_2}}\\right)',
-      why: 'substitute $a_3$ and $b_3$ (Polar Multiplication)',
-      assumes: a3NonZero,
-      value: (v) => {
-        const { a1, b1, a2, b2 } = v;
-        return atanFraction(a1 * b2 + a2 * b1, a1 * a2 - b1 * b2);
+      {
+        id: 'substitute',
+        tex: '= \\arctan\\left(\\frac{\\hl{a_1b_2 + a_2b_1}}{\\hl{a_1a_2 - b_1b_2}}\\right)',
+        why: 'substitute $a_3$ and $b_3$ (Polar Multiplication)',
+        assumes: a3NonZero,
+        value: (v) => {
+          const { a1, b1, a2, b2 } = v;
+          return atanFraction(a1 * b2 + a2 * b1, a1 * a2 - b1 * b2);
+        },
       },
-    },
-    {
-      id: 'divide',
-      tex:
-        '= \\arctan\\left(\\frac{\\hl{\\frac{a_1b_2}{a_1a_2}} + \\hl{\\frac{a_2b_1}{a_1a_2}}}' +
-        '{\\hl{\\frac{a_1a_2}{a_1a_2}} - \\hl{\\frac{b_1b_2}{a_1a_2}}}\\right)',
-      why: 'divide top and bottom by $a_1a_2$, which must not be $0$',
-      assumes: bothNonZero,
-      value: (v) => {
-        const { a1, b1, a2, b2 } = v;
-        const d = a1 * a2;
-        return atanFraction((a1 * b2) / d + (a2 * b1) / d, (a1 * a2) / d - (b1 * b2) / d);
+      {
+        id: 'divide',
+        tex:
+          '= \\arctan\\left(\\frac{\\hl{\\frac{a_1b_2}{a_1a_2}} + \\hl{\\frac{a_2b_1}{a_1a_2}}}' +
+          '{\\hl{\\frac{a_1a_2}{a_1a_2}} - \\hl{\\frac{b_1b_2}{a_1a_2}}}\\right)',
+        why: 'divide top and bottom by $a_1a_2$, which must not be $0$',
+        assumes: bothNonZero,
+        value: (v) => {
+          const { a1, b1, a2, b2 } = v;
+          const d = a1 * a2;
+          return atanFraction((a1 * b2) / d + (a2 * b1) / d, (a1 * a2) / d - (b1 * b2) / d);
+        },
       },
-    },
-    {
-      id: 'cancel',
-      tex:
-        '= \\arctan\\left(\\frac{\\hl{\\frac{b_2}{a_2}} + \\hl{\\frac{b_1}{a_1}}}' +
-        '{\\hl{1} - \\hl{\\frac{b_1}{a_1} \\frac{b_2}{a_2}}}\\right)',
-      why: 'cancel $a_1$ or $a_2$ in each fraction',
-      assumes: bothNonZero,
-      value: (v) => {
-        const { a1, b1, a2, b2 } = v;
-        return atanFraction(b2 / a2 + b1 / a1, 1 - (b1 / a1) * (b2 / a2));
+      {
+        id: 'cancel',
+        tex:
+          '= \\arctan\\left(\\frac{\\hl{\\frac{b_2}{a_2}} + \\hl{\\frac{b_1}{a_1}}}' +
+          '{\\hl{1} - \\hl{\\frac{b_1}{a_1} \\frac{b_2}{a_2}}}\\right)',
+        why: 'cancel $a_1$ or $a_2$ in each fraction',
+        assumes: bothNonZero,
+        value: (v) => {
+          const { a1, b1, a2, b2 } = v;
+          return atanFraction(b2 / a2 + b1 / a1, 1 - (b1 / a1) * (b2 / a2));
+        },
       },
-    },
-    {
-      id: 'tangents',
-      tex: '= \\arctan\\left(\\frac{\\hl{\\tan\\theta_1} + \\hl{\\tan\\theta_2}}{1 - \\hl{\\tan\\theta_1 \\tan\\theta_2}}\\right)',
-      why: '$\\tan\\theta = b/a$ for each point (true for every $a \\neq 0$, as $\\tan$ repeats every $\\pi$)',
-      assumes: bothNonZero,
-      value: (v) => {
-        const t1 = Math.tan(theta(p1(v)));
-        const t2 = Math.tan(theta(p2(v)));
-        return atanFraction(t1 + t2, 1 - t1 * t2);
+      {
+        id: 'tangents',
+        tex: '= \\arctan\\left(\\frac{\\hl{\\tan\\theta_1} + \\hl{\\tan\\theta_2}}{1 - \\hl{\\tan\\theta_1 \\tan\\theta_2}}\\right)',
+        why: '$\\tan\\theta = b/a$ for each point (true for every $a \\neq 0$, as $\\tan$ repeats every $\\pi$)',
+        assumes: bothNonZero,
+        value: (v) => {
+          const t1 = Math.tan(theta(p1(v)));
+          const t2 = Math.tan(theta(p2(v)));
+          return atanFraction(t1 + t2, 1 - t1 * t2);
+        },
       },
-    },
-    {
-      id: 'addition',
-      tex: '= \\arctan(\\hl{\\tan(\\theta_1 + \\theta_2)})',
-      why: 'the tangent addition formula',
-      assumes: bothNonZero,
-      value: (v) => Math.atan(Math.tan(theta(p1(v)) + theta(p2(v)))),
-    },
-    {
-      id: 'sum',
-      tex: '\\theta_3 = \\hl{\\theta_1 + \\theta_2} \\pmod{2\\pi}',
-      why:
-        '$\\arctan(\\tan x) = x$ only for $|x| < \\pi/2$; with $\\theta = \\operatorname{atan2}(b, a)$ the angles add modulo $2\\pi$',
-      compare: 'angle',
-      assumes: {
-        tex: 'p_1 \\neq 0,\\ p_2 \\neq 0',
-        holds: (v) => C.modulus(p1(v)) > 0 && C.modulus(p2(v)) > 0,
+      {
+        id: 'addition',
+        tex: '= \\arctan(\\hl{\\tan(\\theta_1 + \\theta_2)})',
+        why: 'the tangent addition formula',
+        assumes: bothNonZero,
+        value: (v) => Math.atan(Math.tan(theta(p1(v)) + theta(p2(v)))),
       },
-      from: (v) => theta(p3(v)),
-      value: (v) => theta(p1(v)) + theta(p2(v)),
-    },
-  ]),
+      {
+        id: 'sum',
+        tex: '\\theta_3 = \\hl{\\theta_1 + \\theta_2} \\pmod{2\\pi}',
+        why: '$\\arctan(\\tan x) = x$ only for $|x| < \\pi/2$; with $\\theta = \\operatorname{atan2}(b, a)$ the angles add modulo $2\\pi$',
+        compare: 'angle',
+        assumes: {
+          tex: 'p_1 \\neq 0,\\ p_2 \\neq 0',
+          holds: (v) => C.modulus(p1(v)) > 0 && C.modulus(p2(v)) > 0,
+        },
+        from: (v) => theta(p3(v)),
+        value: (v) => theta(p1(v)) + theta(p2(v)),
+      },
+    ],
+  ),
   edges,
 };

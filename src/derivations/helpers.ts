@@ -49,7 +49,12 @@ export function chain(start: LineValue, lines: readonly ChainLine[]): Step[] {
     if (line.assumes) step.assumes = line.assumes;
     if (line.slide) {
       const s = line.slide;
-      const erratum: Erratum = { number: s.number, slideTex: s.slideTex, note: s.note, check: (v) => [(s.from ?? left)(v), s.value(v)] };
+      const erratum: Erratum = {
+        number: s.number,
+        slideTex: s.slideTex,
+        note: s.note,
+        check: (v) => [(s.from ?? left)(v), s.value(v)],
+      };
       step.erratum = erratum;
     }
     return step;
@@ -57,7 +62,11 @@ export function chain(start: LineValue, lines: readonly ChainLine[]): Step[] {
 }
 
 /** Input specs, all in [min, max]: `inputs(-2, 2, ['a1', 'a_1'], …)`. */
-export function inputs(min: number, max: number, ...names: readonly (readonly [string, string])[]): InputSpec[] {
+export function inputs(
+  min: number,
+  max: number,
+  ...names: readonly (readonly [string, string])[]
+): InputSpec[] {
   return names.map(([name, tex]) => ({ name, tex, min, max }));
 }
 
@@ -65,7 +74,10 @@ export function inputs(min: number, max: number, ...names: readonly (readonly [s
 export const num = (v: Inputs, name: string): number => v[name] ?? 0;
 
 /** An edge value: every listed input set, the rest 0 (the panel and the tests see all of them). */
-export function edge(names: readonly string[], set: Readonly<Record<string, number>>): Record<string, number> {
+export function edge(
+  names: readonly string[],
+  set: Readonly<Record<string, number>>,
+): Record<string, number> {
   const e: Record<string, number> = {};
   for (const n of names) e[n] = set[n] ?? 0;
   return e;
@@ -86,7 +98,8 @@ export const ct = (p: C.Complex): number[] => [p.re, p.im];
 export const cterm = (coef: number, u: C.Complex): C.Complex => C.complex(coef * u.re, coef * u.im);
 
 /** The sum of complex terms, left to right. */
-export const csum = (...ps: C.Complex[]): C.Complex => ps.reduce((a, b) => C.add(a, b), C.complex(0, 0));
+export const csum = (...ps: C.Complex[]): C.Complex =>
+  ps.reduce((a, b) => C.add(a, b), C.complex(0, 0));
 
 // ---- quaternion values, as tuples [w, x, y, z] ----
 
@@ -97,7 +110,8 @@ export const qt = (q: Q.Quat): number[] => [q.w, q.x, q.y, q.z];
 export const qterm = (coef: number, u: Q.Quat): Q.Quat => Q.scale(u, coef);
 
 /** The sum of quaternion terms, left to right. */
-export const qsum = (...qs: Q.Quat[]): Q.Quat => qs.reduce((a, b) => Q.add(a, b), Q.quat(0, 0, 0, 0));
+export const qsum = (...qs: Q.Quat[]): Q.Quat =>
+  qs.reduce((a, b) => Q.add(a, b), Q.quat(0, 0, 0, 0));
 
 /** The product of units (or any quaternions), left to right: qmul(I, J) = ij. */
 export const qmul = (...qs: Q.Quat[]): Q.Quat => qs.reduce((a, b) => Q.multiply(a, b), Q.IDENTITY);

@@ -11,7 +11,9 @@ const parts = (q: Q.Quat): readonly number[] => [q.w, q.x, q.y, q.z];
 /** (a1 + b1i + c1j + d1k)(a2 + b2i + c2j + d2k) multiplied out term by term: Σ coef·coef·(unit·unit). */
 function termByTerm(p: Q.Quat, q: Q.Quat): Q.Quat {
   const terms: Q.Quat[] = [];
-  parts(p).forEach((s, m) => parts(q).forEach((t, n) => terms.push(qterm(s * t, qmul(UNITS[m]!, UNITS[n]!)))));
+  parts(p).forEach((s, m) =>
+    parts(q).forEach((t, n) => terms.push(qterm(s * t, qmul(UNITS[m]!, UNITS[n]!)))),
+  );
   return qsum(...terms);
 }
 
@@ -29,32 +31,37 @@ export const quaternionMultiplication: Derivation = {
   inputs: inputs(
     -2,
     2,
-    ...(['a', 'b', 'c', 'd'] as const).flatMap((x) => [1, 2].map((n) => [`${x}${n}`, `${x}_${n}`] as const)),
+    ...(['a', 'b', 'c', 'd'] as const).flatMap((x) =>
+      [1, 2].map((n) => [`${x}${n}`, `${x}_${n}`] as const),
+    ),
   ),
-  steps: chain((v) => qt(Q.multiply(q1(v), q2(v))), [
-    {
-      id: 'claim',
-      tex: 'q_1 q_2 = \\hl{(a_1 + b_1i + c_1j + d_1k)(a_2 + b_2i + c_2j + d_2k)}',
-      why: 'write each quaternion with its units, then multiply term by term',
-      value: (v) => qt(termByTerm(q1(v), q2(v))),
-    },
-    {
-      id: 'components',
-      tex:
-        '\\begin{aligned} &= \\hl{(a_1a_2 - b_1b_2 - c_1c_2 - d_1d_2)1} \\\\ &\\quad \\hl{+ (a_1b_2 + b_1a_2 + c_1d_2 - d_1c_2)i} \\\\ ' +
-        '&\\quad \\hl{+ (a_1c_2 - b_1d_2 + c_1a_2 + d_1b_2)j} \\\\ &\\quad \\hl{+ (a_1d_2 + b_1c_2 - c_1b_2 + d_1a_2)k} \\end{aligned}',
-      why: 'collect by unit, with $i^2 = j^2 = k^2 = -1$, $ij = k = -ji$, $jk = i = -kj$, $ki = j = -ik$',
-      value: (v) => {
-        const { a1, b1, c1, d1, a2, b2, c2, d2 } = v;
-        return [
-          a1 * a2 - b1 * b2 - c1 * c2 - d1 * d2,
-          a1 * b2 + b1 * a2 + c1 * d2 - d1 * c2,
-          a1 * c2 - b1 * d2 + c1 * a2 + d1 * b2,
-          a1 * d2 + b1 * c2 - c1 * b2 + d1 * a2,
-        ];
+  steps: chain(
+    (v) => qt(Q.multiply(q1(v), q2(v))),
+    [
+      {
+        id: 'claim',
+        tex: 'q_1 q_2 = \\hl{(a_1 + b_1i + c_1j + d_1k)(a_2 + b_2i + c_2j + d_2k)}',
+        why: 'write each quaternion with its units, then multiply term by term',
+        value: (v) => qt(termByTerm(q1(v), q2(v))),
       },
-    },
-  ]),
+      {
+        id: 'components',
+        tex:
+          '\\begin{aligned} &= \\hl{(a_1a_2 - b_1b_2 - c_1c_2 - d_1d_2)1} \\\\ &\\quad \\hl{+ (a_1b_2 + b_1a_2 + c_1d_2 - d_1c_2)i} \\\\ ' +
+          '&\\quad \\hl{+ (a_1c_2 - b_1d_2 + c_1a_2 + d_1b_2)j} \\\\ &\\quad \\hl{+ (a_1d_2 + b_1c_2 - c_1b_2 + d_1a_2)k} \\end{aligned}',
+        why: 'collect by unit, with $i^2 = j^2 = k^2 = -1$, $ij = k = -ji$, $jk = i = -kj$, $ki = j = -ik$',
+        value: (v) => {
+          const { a1, b1, c1, d1, a2, b2, c2, d2 } = v;
+          return [
+            a1 * a2 - b1 * b2 - c1 * c2 - d1 * d2,
+            a1 * b2 + b1 * a2 + c1 * d2 - d1 * c2,
+            a1 * c2 - b1 * d2 + c1 * a2 + d1 * b2,
+            a1 * d2 + b1 * c2 - c1 * b2 + d1 * a2,
+          ];
+        },
+      },
+    ],
+  ),
   edges: [
     edge(Q_NAMES, {}),
     edge(Q_NAMES, { a1: 1.5, a2: -0.5 }), // both real
@@ -79,69 +86,101 @@ export const vectorMultiplication: Derivation = {
   id: 'vector-multiplication',
   title: 'Multiplying two vectors: $(-\\vec v_1 \\cdot \\vec v_2, \\vec v_1 \\times \\vec v_2)$',
   slide: 'Vector Multiplication',
-  inputs: inputs(-2, 2, ['x1', 'x_1'], ['y1', 'y_1'], ['z1', 'z_1'], ['x2', 'x_2'], ['y2', 'y_2'], ['z2', 'z_2']),
-  steps: chain((v) => qt(Q.multiply(Q.fromVector(v1(v)), Q.fromVector(v2(v)))), [
-    {
-      id: 'claim',
-      tex: '\\vec v_1 \\vec v_2 = \\hl{(0 + x_1i + y_1j + z_1k)(0 + x_2i + y_2j + z_2k)}',
-      why: 'a vector is the quaternion $(0, \\vec v)$: multiply term by term',
-      value: (v) => qt(termByTerm(Q.fromVector(v1(v)), Q.fromVector(v2(v)))),
-    },
-    {
-      id: 'components',
-      tex:
-        '\\begin{aligned} &= \\hl{(0 - x_1x_2 - y_1y_2 - z_1z_2)} \\\\ &\\quad \\hl{+ (0 + 0 + y_1z_2 - z_1y_2)i} \\\\ ' +
-        '&\\quad \\hl{+ (0 - x_1z_2 + 0 + z_1x_2)j} \\\\ &\\quad \\hl{+ (0 + x_1y_2 - y_1x_2 + 0)k} \\end{aligned}',
-      why: 'the product by components with $a_1 = a_2 = 0$',
-      value: (v) => {
-        const { x1, y1, z1, x2, y2, z2 } = v;
-        return [0 - x1 * x2 - y1 * y2 - z1 * z2, 0 + 0 + y1 * z2 - z1 * y2, 0 - x1 * z2 + 0 + z1 * x2, 0 + x1 * y2 - y1 * x2 + 0];
+  inputs: inputs(
+    -2,
+    2,
+    ['x1', 'x_1'],
+    ['y1', 'y_1'],
+    ['z1', 'z_1'],
+    ['x2', 'x_2'],
+    ['y2', 'y_2'],
+    ['z2', 'z_2'],
+  ),
+  steps: chain(
+    (v) => qt(Q.multiply(Q.fromVector(v1(v)), Q.fromVector(v2(v)))),
+    [
+      {
+        id: 'claim',
+        tex: '\\vec v_1 \\vec v_2 = \\hl{(0 + x_1i + y_1j + z_1k)(0 + x_2i + y_2j + z_2k)}',
+        why: 'a vector is the quaternion $(0, \\vec v)$: multiply term by term',
+        value: (v) => qt(termByTerm(Q.fromVector(v1(v)), Q.fromVector(v2(v)))),
       },
-      slide: {
-        number: 1,
-        slideTex:
-          '\\begin{aligned} &= (0 - x_1x_2 - y_1y_2 - z_1z_2) \\\\ &\\quad (0 + 0 + y_1z_2 - z_1y_2)i \\\\ ' +
-          '&\\quad (0 - x_1z_2 - 0 - z_1x_2)j \\\\ &\\quad (0 - x_1y_2 - y_1x_2 - 0)k \\end{aligned}',
-        note: ERRATUM_1_NOTE,
+      {
+        id: 'components',
+        tex:
+          '\\begin{aligned} &= \\hl{(0 - x_1x_2 - y_1y_2 - z_1z_2)} \\\\ &\\quad \\hl{+ (0 + 0 + y_1z_2 - z_1y_2)i} \\\\ ' +
+          '&\\quad \\hl{+ (0 - x_1z_2 + 0 + z_1x_2)j} \\\\ &\\quad \\hl{+ (0 + x_1y_2 - y_1x_2 + 0)k} \\end{aligned}',
+        why: 'the product by components with $a_1 = a_2 = 0$',
         value: (v) => {
           const { x1, y1, z1, x2, y2, z2 } = v;
-          return [0 - x1 * x2 - y1 * y2 - z1 * z2, 0 + 0 + y1 * z2 - z1 * y2, 0 - x1 * z2 - 0 - z1 * x2, 0 - x1 * y2 - y1 * x2 - 0];
+          return [
+            0 - x1 * x2 - y1 * y2 - z1 * z2,
+            0 + 0 + y1 * z2 - z1 * y2,
+            0 - x1 * z2 + 0 + z1 * x2,
+            0 + x1 * y2 - y1 * x2 + 0,
+          ];
+        },
+        slide: {
+          number: 1,
+          slideTex:
+            '\\begin{aligned} &= (0 - x_1x_2 - y_1y_2 - z_1z_2) \\\\ &\\quad (0 + 0 + y_1z_2 - z_1y_2)i \\\\ ' +
+            '&\\quad (0 - x_1z_2 - 0 - z_1x_2)j \\\\ &\\quad (0 - x_1y_2 - y_1x_2 - 0)k \\end{aligned}',
+          note: ERRATUM_1_NOTE,
+          value: (v) => {
+            const { x1, y1, z1, x2, y2, z2 } = v;
+            return [
+              0 - x1 * x2 - y1 * y2 - z1 * z2,
+              0 + 0 + y1 * z2 - z1 * y2,
+              0 - x1 * z2 - 0 - z1 * x2,
+              0 - x1 * y2 - y1 * x2 - 0,
+            ];
+          },
         },
       },
-    },
-    {
-      id: 'simplify',
-      tex:
-        '\\begin{aligned} &= (\\hl{-x_1x_2 - y_1y_2 - z_1z_2}) \\\\ &\\quad + (\\hl{y_1z_2 - z_1y_2})i \\\\ ' +
-        '&\\quad + (\\hl{-x_1z_2 + z_1x_2})j \\\\ &\\quad + (\\hl{x_1y_2 - y_1x_2})k \\end{aligned}',
-      why: 'drop the zeros',
-      value: (v) => {
-        const { x1, y1, z1, x2, y2, z2 } = v;
-        return [-x1 * x2 - y1 * y2 - z1 * z2, y1 * z2 - z1 * y2, -x1 * z2 + z1 * x2, x1 * y2 - y1 * x2];
-      },
-      slide: {
-        number: 1,
-        slideTex:
-          '\\begin{aligned} &= (-x_1x_2 - y_2y_2 - z_1z_2) \\\\ &\\quad + (y_1z_2 - z_1y_2)i \\\\ ' +
-          '&\\quad + (-x_1z_2 + z_1x_2)j \\\\ &\\quad + (x_1y_2 - y_1x_2)k \\end{aligned}',
-        note: ERRATUM_1_NOTE,
-        // The slide's j- and k-terms are right here; its scalar has y2y2 for y1y2.
+      {
+        id: 'simplify',
+        tex:
+          '\\begin{aligned} &= (\\hl{-x_1x_2 - y_1y_2 - z_1z_2}) \\\\ &\\quad + (\\hl{y_1z_2 - z_1y_2})i \\\\ ' +
+          '&\\quad + (\\hl{-x_1z_2 + z_1x_2})j \\\\ &\\quad + (\\hl{x_1y_2 - y_1x_2})k \\end{aligned}',
+        why: 'drop the zeros',
         value: (v) => {
           const { x1, y1, z1, x2, y2, z2 } = v;
-          return [-x1 * x2 - y2 * y2 - z1 * z2, y1 * z2 - z1 * y2, -x1 * z2 + z1 * x2, x1 * y2 - y1 * x2];
+          return [
+            -x1 * x2 - y1 * y2 - z1 * z2,
+            y1 * z2 - z1 * y2,
+            -x1 * z2 + z1 * x2,
+            x1 * y2 - y1 * x2,
+          ];
+        },
+        slide: {
+          number: 1,
+          slideTex:
+            '\\begin{aligned} &= (-x_1x_2 - y_2y_2 - z_1z_2) \\\\ &\\quad + (y_1z_2 - z_1y_2)i \\\\ ' +
+            '&\\quad + (-x_1z_2 + z_1x_2)j \\\\ &\\quad + (x_1y_2 - y_1x_2)k \\end{aligned}',
+          note: ERRATUM_1_NOTE,
+          // The slide's j- and k-terms are right here; its scalar has y2y2 for y1y2.
+          value: (v) => {
+            const { x1, y1, z1, x2, y2, z2 } = v;
+            return [
+              -x1 * x2 - y2 * y2 - z1 * z2,
+              y1 * z2 - z1 * y2,
+              -x1 * z2 + z1 * x2,
+              x1 * y2 - y1 * x2,
+            ];
+          },
         },
       },
-    },
-    {
-      id: 'dot-cross',
-      tex: '= \\hl{(-\\vec v_1 \\cdot \\vec v_2, \\vec v_1 \\times \\vec v_2)}',
-      why: 'the scalar is minus the dot product, the vector part the cross product',
-      value: (v) => {
-        const c = V.cross(v1(v), v2(v));
-        return [-V.dot(v1(v), v2(v)), c.x, c.y, c.z];
+      {
+        id: 'dot-cross',
+        tex: '= \\hl{(-\\vec v_1 \\cdot \\vec v_2, \\vec v_1 \\times \\vec v_2)}',
+        why: 'the scalar is minus the dot product, the vector part the cross product',
+        value: (v) => {
+          const c = V.cross(v1(v), v2(v));
+          return [-V.dot(v1(v), v2(v)), c.x, c.y, c.z];
+        },
       },
-    },
-  ]),
+    ],
+  ),
   edges: [
     edge(V_NAMES, {}),
     edge(V_NAMES, { x1: 1, y2: 1 }), // perpendicular: v1 v2 = v1 × v2
@@ -170,68 +209,77 @@ export const moreMultiplication: Derivation = {
     ['w1', 'w_1'], ['x1', 'x_1'], ['y1', 'y_1'], ['z1', 'z_1'],
     ['w2', 'w_2'], ['x2', 'x_2'], ['y2', 'y_2'], ['z2', 'z_2'],
   ), // prettier-ignore
-  steps: chain((v) => qt(Q.multiply(Q.quat(w1(v), v1(v).x, v1(v).y, v1(v).z), pair(w2(v), v2(v)))), [
-    {
-      id: 'claim',
-      tex: 'q_1 q_2 = \\hl{(w_1, \\vec v_1)(w_2, \\vec v_2)}',
-      why: 'write each quaternion as (scalar, vector)',
-      value: (v) => qt(Q.multiply(pair(w1(v), v1(v)), pair(w2(v), v2(v)))),
-    },
-    {
-      id: 'split',
-      tex: '= \\left(\\hl{(w_1, \\vec 0) + (0, \\vec v_1)}\\right)\\left(\\hl{(w_2, \\vec 0) + (0, \\vec v_2)}\\right)',
-      why: 'a quaternion is its scalar plus its vector',
-      value: (v) =>
-        qt(
-          Q.multiply(
-            Q.add(Q.fromScalar(w1(v)), Q.fromVector(v1(v))),
-            Q.add(Q.fromScalar(w2(v)), Q.fromVector(v2(v))),
+  steps: chain(
+    (v) => qt(Q.multiply(Q.quat(w1(v), v1(v).x, v1(v).y, v1(v).z), pair(w2(v), v2(v)))),
+    [
+      {
+        id: 'claim',
+        tex: 'q_1 q_2 = \\hl{(w_1, \\vec v_1)(w_2, \\vec v_2)}',
+        why: 'write each quaternion as (scalar, vector)',
+        value: (v) => qt(Q.multiply(pair(w1(v), v1(v)), pair(w2(v), v2(v)))),
+      },
+      {
+        id: 'split',
+        tex: '= \\left(\\hl{(w_1, \\vec 0) + (0, \\vec v_1)}\\right)\\left(\\hl{(w_2, \\vec 0) + (0, \\vec v_2)}\\right)',
+        why: 'a quaternion is its scalar plus its vector',
+        value: (v) =>
+          qt(
+            Q.multiply(
+              Q.add(Q.fromScalar(w1(v)), Q.fromVector(v1(v))),
+              Q.add(Q.fromScalar(w2(v)), Q.fromVector(v2(v))),
+            ),
           ),
-        ),
-    },
-    {
-      id: 'distribute',
-      tex:
-        '= \\hl{(w_1, \\vec 0)(w_2, \\vec 0) + (w_1, \\vec 0)(0, \\vec v_2) + (0, \\vec v_1)(w_2, \\vec 0) + (0, \\vec v_1)(0, \\vec v_2)}',
-      why: 'distributivity (Properties)',
-      value: (v) => {
-        const s1 = Q.fromScalar(w1(v));
-        const s2 = Q.fromScalar(w2(v));
-        const u1 = Q.fromVector(v1(v));
-        const u2 = Q.fromVector(v2(v));
-        return qt(qsum(Q.multiply(s1, s2), Q.multiply(s1, u2), Q.multiply(u1, s2), Q.multiply(u1, u2)));
       },
-    },
-    {
-      id: 'each-product',
-      tex:
-        '= \\hl{(w_1 w_2, \\vec 0)} + \\left(\\hl{(0, w_1 \\vec v_2)} + \\hl{(0, w_2 \\vec v_1)} + ' +
-        '\\hl{(-\\vec v_1 \\cdot \\vec v_2, \\vec v_1 \\times \\vec v_2)}\\right)',
-      why: 'a scalar scales (Properties); two vectors multiply as in Vector Multiplication',
-      value: (v) => {
-        const a = v1(v);
-        const b = v2(v);
-        return qt(
-          qsum(
-            pair(w1(v) * w2(v), V.ZERO3),
-            pair(0, V.scale(b, w1(v))),
-            pair(0, V.scale(a, w2(v))),
-            pair(-V.dot(a, b), V.cross(a, b)),
-          ),
-        );
+      {
+        id: 'distribute',
+        tex: '= \\hl{(w_1, \\vec 0)(w_2, \\vec 0) + (w_1, \\vec 0)(0, \\vec v_2) + (0, \\vec v_1)(w_2, \\vec 0) + (0, \\vec v_1)(0, \\vec v_2)}',
+        why: 'distributivity (Properties)',
+        value: (v) => {
+          const s1 = Q.fromScalar(w1(v));
+          const s2 = Q.fromScalar(w2(v));
+          const u1 = Q.fromVector(v1(v));
+          const u2 = Q.fromVector(v2(v));
+          return qt(
+            qsum(Q.multiply(s1, s2), Q.multiply(s1, u2), Q.multiply(u1, s2), Q.multiply(u1, u2)),
+          );
+        },
       },
-    },
-    {
-      id: 'collect',
-      tex: '= \\hl{(w_1 w_2 - \\vec v_1 \\cdot \\vec v_2, \\vec v_1 \\times \\vec v_2 + w_1 \\vec v_2 + w_2 \\vec v_1)}',
-      why: 'add the scalar parts and the vector parts',
-      value: (v) => {
-        const a = v1(v);
-        const b = v2(v);
-        return qt(pair(w1(v) * w2(v) - V.dot(a, b), V.add(V.add(V.cross(a, b), V.scale(b, w1(v))), V.scale(a, w2(v)))));
+      {
+        id: 'each-product',
+        tex:
+          '= \\hl{(w_1 w_2, \\vec 0)} + \\left(\\hl{(0, w_1 \\vec v_2)} + \\hl{(0, w_2 \\vec v_1)} + ' +
+          '\\hl{(-\\vec v_1 \\cdot \\vec v_2, \\vec v_1 \\times \\vec v_2)}\\right)',
+        why: 'a scalar scales (Properties); two vectors multiply as in Vector Multiplication',
+        value: (v) => {
+          const a = v1(v);
+          const b = v2(v);
+          return qt(
+            qsum(
+              pair(w1(v) * w2(v), V.ZERO3),
+              pair(0, V.scale(b, w1(v))),
+              pair(0, V.scale(a, w2(v))),
+              pair(-V.dot(a, b), V.cross(a, b)),
+            ),
+          );
+        },
       },
-    },
-  ]),
+      {
+        id: 'collect',
+        tex: '= \\hl{(w_1 w_2 - \\vec v_1 \\cdot \\vec v_2, \\vec v_1 \\times \\vec v_2 + w_1 \\vec v_2 + w_2 \\vec v_1)}',
+        why: 'add the scalar parts and the vector parts',
+        value: (v) => {
+          const a = v1(v);
+          const b = v2(v);
+          return qt(
+            pair(
+              w1(v) * w2(v) - V.dot(a, b),
+              V.add(V.add(V.cross(a, b), V.scale(b, w1(v))), V.scale(a, w2(v))),
+            ),
+          );
+        },
+      },
+    ],
+  ),
   edges: [
     edge(M_NAMES, {}),
     edge(M_NAMES, { x1: 1, y1: -2, z1: 0.5, w2: 1.5, x2: 1, y2: 1, z2: -1 }), // w1 = 0: q1 is a vector

@@ -26,79 +26,82 @@ export const normAndInverse: Derivation = {
     ['w', 'w'], ['x', 'x'], ['y', 'y'], ['z', 'z'],
     ['pw', 'p_w'], ['px', 'p_x'], ['py', 'p_y'], ['pz', 'p_z'],
   ), // prettier-ignore
-  steps: chain((v) => qt(Q.fromScalar(Q.squaredNorm(q(v)))), [
-    {
-      id: 'definition',
-      tex: 'N(q) = \\hl{qq^*}',
-      why: 'the norm is $q$ times its conjugate, as for complex numbers',
-      value: (v) => qt(Q.multiply(q(v), Q.conjugate(q(v)))),
-    },
-    {
-      id: 'commute',
-      tex: '= \\hl{q^*q}',
-      why: '$q$ and $q^*$ commute: both products are $(w^2 + \\vec v \\cdot \\vec v, \\vec 0)$',
-      value: (v) => qt(Q.multiply(Q.conjugate(q(v)), q(v))),
-    },
-    {
-      id: 'components',
-      tex: '= \\hl{w^2 + x^2 + y^2 + z^2}',
-      why: 'the cross terms cancel (With Quaternions)',
-      value: (v) => qt(Q.fromScalar(normOf(v))),
-    },
-    {
-      id: 'dot',
-      tex: '= w^2 + \\hl{\\vec v \\cdot \\vec v}',
-      why: '$x^2 + y^2 + z^2 = \\vec v \\cdot \\vec v$',
-      value: (v) => {
-        const a = Q.vectorPart(q(v));
-        return qt(Q.fromScalar(num(v, 'w') ** 2 + V.dot(a, a)));
+  steps: chain(
+    (v) => qt(Q.fromScalar(Q.squaredNorm(q(v)))),
+    [
+      {
+        id: 'definition',
+        tex: 'N(q) = \\hl{qq^*}',
+        why: 'the norm is $q$ times its conjugate, as for complex numbers',
+        value: (v) => qt(Q.multiply(q(v), Q.conjugate(q(v)))),
       },
-    },
-    {
-      id: 'product',
-      tex: 'N(pq) = \\hl{N(p)N(q)}',
-      why: '$N(pq) = pq\\,q^*p^* = p\\,N(q)\\,p^* = N(p)N(q)$, as $(pq)^* = q^*p^*$ and $N(q)$ is a scalar',
-      from: (v) => Q.squaredNorm(Q.multiply(p(v), q(v))),
-      value: (v) => Q.squaredNorm(p(v)) * Q.squaredNorm(q(v)),
-    },
-    {
-      id: 'conjugate',
-      tex: 'N(q^*) = \\hl{N(q)}',
-      why: 'flipping the signs of $x, y, z$ leaves their squares',
-      from: (v) => Q.squaredNorm(Q.conjugate(q(v))),
-      value: (v) => Q.squaredNorm(q(v)),
-    },
-    {
-      id: 'inverse',
-      tex: 'q^{-1} = \\hl{q^*/N(q)}',
-      why: 'the inverse: the conjugate divided by the norm, which must not be $0$',
-      assumes: nonZero,
-      from: (v) => qt(Q.inverse(q(v))),
-      value: (v) => qt(Q.scale(Q.conjugate(q(v)), 1 / normOf(v))),
-    },
-    {
-      id: 'check',
-      tex: 'qq^{-1} = \\hl{qq^*/N(q)}',
-      why: 'substitute $q^{-1}$; $N(q)$ is a scalar, so it can move out',
-      assumes: nonZero,
-      from: (v) => qt(Q.multiply(q(v), Q.inverse(q(v)))),
-      value: (v) => qt(Q.scale(Q.multiply(q(v), Q.conjugate(q(v))), 1 / normOf(v))),
-    },
-    {
-      id: 'ratio',
-      tex: '= \\hl{N(q)}/N(q)',
-      why: '$qq^* = N(q)$',
-      assumes: nonZero,
-      value: (v) => qt(Q.fromScalar(Q.squaredNorm(q(v)) / normOf(v))),
-    },
-    {
-      id: 'one',
-      tex: '= \\hl{1}',
-      why: 'a non-zero number divided by itself',
-      assumes: nonZero,
-      value: () => qt(Q.IDENTITY),
-    },
-  ]),
+      {
+        id: 'commute',
+        tex: '= \\hl{q^*q}',
+        why: '$q$ and $q^*$ commute: both products are $(w^2 + \\vec v \\cdot \\vec v, \\vec 0)$',
+        value: (v) => qt(Q.multiply(Q.conjugate(q(v)), q(v))),
+      },
+      {
+        id: 'components',
+        tex: '= \\hl{w^2 + x^2 + y^2 + z^2}',
+        why: 'the cross terms cancel (With Quaternions)',
+        value: (v) => qt(Q.fromScalar(normOf(v))),
+      },
+      {
+        id: 'dot',
+        tex: '= w^2 + \\hl{\\vec v \\cdot \\vec v}',
+        why: '$x^2 + y^2 + z^2 = \\vec v \\cdot \\vec v$',
+        value: (v) => {
+          const a = Q.vectorPart(q(v));
+          return qt(Q.fromScalar(num(v, 'w') ** 2 + V.dot(a, a)));
+        },
+      },
+      {
+        id: 'product',
+        tex: 'N(pq) = \\hl{N(p)N(q)}',
+        why: '$N(pq) = pq\\,q^*p^* = p\\,N(q)\\,p^* = N(p)N(q)$, as $(pq)^* = q^*p^*$ and $N(q)$ is a scalar',
+        from: (v) => Q.squaredNorm(Q.multiply(p(v), q(v))),
+        value: (v) => Q.squaredNorm(p(v)) * Q.squaredNorm(q(v)),
+      },
+      {
+        id: 'conjugate',
+        tex: 'N(q^*) = \\hl{N(q)}',
+        why: 'flipping the signs of $x, y, z$ leaves their squares',
+        from: (v) => Q.squaredNorm(Q.conjugate(q(v))),
+        value: (v) => Q.squaredNorm(q(v)),
+      },
+      {
+        id: 'inverse',
+        tex: 'q^{-1} = \\hl{q^*/N(q)}',
+        why: 'the inverse: the conjugate divided by the norm, which must not be $0$',
+        assumes: nonZero,
+        from: (v) => qt(Q.inverse(q(v))),
+        value: (v) => qt(Q.scale(Q.conjugate(q(v)), 1 / normOf(v))),
+      },
+      {
+        id: 'check',
+        tex: 'qq^{-1} = \\hl{qq^*/N(q)}',
+        why: 'substitute $q^{-1}$; $N(q)$ is a scalar, so it can move out',
+        assumes: nonZero,
+        from: (v) => qt(Q.multiply(q(v), Q.inverse(q(v)))),
+        value: (v) => qt(Q.scale(Q.multiply(q(v), Q.conjugate(q(v))), 1 / normOf(v))),
+      },
+      {
+        id: 'ratio',
+        tex: '= \\hl{N(q)}/N(q)',
+        why: '$qq^* = N(q)$',
+        assumes: nonZero,
+        value: (v) => qt(Q.fromScalar(Q.squaredNorm(q(v)) / normOf(v))),
+      },
+      {
+        id: 'one',
+        tex: '= \\hl{1}',
+        why: 'a non-zero number divided by itself',
+        assumes: nonZero,
+        value: () => qt(Q.IDENTITY),
+      },
+    ],
+  ),
   edges: [
     edge(NAMES, { pw: 1, px: 2 }), // q = 0: no inverse
     edge(NAMES, { w: 1, pw: 0.5, py: -1 }), // q = 1

@@ -18,12 +18,17 @@ const WI = word(0, 1, 0);
 const WJ = word(0, 0, 1);
 const wscale = (x: Word, s: number): Word => word(x[0] * s, x[1] * s, x[2] * s, x[3] * s, x[4] * s);
 const wsum = (...xs: Word[]): Word =>
-  xs.reduce((a, b) => word(a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3], a[4] + b[4]), word(0, 0, 0));
+  xs.reduce(
+    (a, b) => word(a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3], a[4] + b[4]),
+    word(0, 0, 0),
+  );
 
 /** The product of two elements of degree ≤ 1 (no ij, ji part): i² = j² = −1, and ij, ji stay as they are. */
 function wmul(x: Word, y: Word): Word {
   if (x[3] !== 0 || x[4] !== 0 || y[3] !== 0 || y[4] !== 0) {
-    throw new RangeError('wmul multiplies only a + bi + cj: products of ij or ji are not defined here');
+    throw new RangeError(
+      'wmul multiplies only a + bi + cj: products of ij or ji are not defined here',
+    );
   }
   const [s1, i1, j1] = x;
   const [s2, i2, j2] = y;
@@ -45,68 +50,80 @@ export const extendingTo3d: Derivation = {
   title: 'Three coordinates are not enough',
   slide: 'Extending to 3-D',
   inputs: inputs(-2, 2, ['a', 'a'], ['b', 'b'], ['c', 'c']),
-  steps: chain((v) => wmul(three(v), wconj(three(v))), [
-    {
-      id: 'complex',
-      tex: '(a + bi)(a + bi)^* = (a^2 + b^2) = \\hl{r^2}',
-      why: 'the complex case works: the product with the conjugate is the squared length $r^2$',
-      from: (v) => {
-        const p = word(num(v, 'a'), num(v, 'b'), 0);
-        return wmul(p, wconj(p));
+  steps: chain(
+    (v) => wmul(three(v), wconj(three(v))),
+    [
+      {
+        id: 'complex',
+        tex: '(a + bi)(a + bi)^* = (a^2 + b^2) = \\hl{r^2}',
+        why: 'the complex case works: the product with the conjugate is the squared length $r^2$',
+        from: (v) => {
+          const p = word(num(v, 'a'), num(v, 'b'), 0);
+          return wmul(p, wconj(p));
+        },
+        value: (v) => wscale(W1, C.modulus(C.complex(num(v, 'a'), num(v, 'b'))) ** 2),
       },
-      value: (v) => wscale(W1, C.modulus(C.complex(num(v, 'a'), num(v, 'b'))) ** 2),
-    },
-    {
-      id: 'claim',
-      tex: '(a + bi + cj)(a + bi + cj)^* = (a + bi + cj)\\hl{(a - bi - cj)}',
-      why: 'does it work for three? Conjugate by flipping $i$ and $j$ (numbers: coefficients of $1, i, j, ij, ji$)',
-      from: (v) => wmul(three(v), wconj(three(v))),
-      value: (v) => {
-        const { a, b, c } = v;
-        return wmul(wsum(wscale(W1, a), wscale(WI, b), wscale(WJ, c)), wsum(wscale(W1, a), wscale(WI, -b), wscale(WJ, -c)));
+      {
+        id: 'claim',
+        tex: '(a + bi + cj)(a + bi + cj)^* = (a + bi + cj)\\hl{(a - bi - cj)}',
+        why: 'does it work for three? Conjugate by flipping $i$ and $j$ (numbers: coefficients of $1, i, j, ij, ji$)',
+        from: (v) => wmul(three(v), wconj(three(v))),
+        value: (v) => {
+          const { a, b, c } = v;
+          return wmul(
+            wsum(wscale(W1, a), wscale(WI, b), wscale(WJ, c)),
+            wsum(wscale(W1, a), wscale(WI, -b), wscale(WJ, -c)),
+          );
+        },
       },
-    },
-    {
-      id: 'expand',
-      tex: '= \\hl{a^2 - abi - acj + abi - b^2i^2 - bcij + acj - bcji - c^2j^2}',
-      why: 'multiply out, keeping the order of $i$ and $j$ in each product',
-      value: (v) => {
-        const { a, b, c } = v;
-        return wsum(
+      {
+        id: 'expand',
+        tex: '= \\hl{a^2 - abi - acj + abi - b^2i^2 - bcij + acj - bcji - c^2j^2}',
+        why: 'multiply out, keeping the order of $i$ and $j$ in each product',
+        value: (v) => {
+          const { a, b, c } = v;
+          return wsum(
           wscale(W1, a * a), wscale(WI, -a * b), wscale(WJ, -a * c),
           wscale(WI, a * b), wscale(ii, -b * b), wscale(ij, -b * c),
           wscale(WJ, a * c), wscale(ji, -b * c), wscale(jj, -c * c),
         ); // prettier-ignore
+        },
       },
-    },
-    {
-      id: 'collect',
-      tex: '= a^2 - b^2i^2 - c^2j^2 - bcij - bcji',
-      why: 'the $\\mp abi$ and $\\mp acj$ terms cancel',
-      value: (v) => {
-        const { a, b, c } = v;
-        return wsum(wscale(W1, a * a), wscale(ii, -b * b), wscale(jj, -c * c), wscale(ij, -b * c), wscale(ji, -b * c));
+      {
+        id: 'collect',
+        tex: '= a^2 - b^2i^2 - c^2j^2 - bcij - bcji',
+        why: 'the $\\mp abi$ and $\\mp acj$ terms cancel',
+        value: (v) => {
+          const { a, b, c } = v;
+          return wsum(
+            wscale(W1, a * a),
+            wscale(ii, -b * b),
+            wscale(jj, -c * c),
+            wscale(ij, -b * c),
+            wscale(ji, -b * c),
+          );
+        },
       },
-    },
-    {
-      id: 'squares',
-      tex: '= a^2 + \\hl{b^2 + c^2} - bcij - bcji',
-      why: '$i^2 = j^2 = -1$',
-      value: (v) => {
-        const { a, b, c } = v;
-        return wsum(wscale(W1, a * a + b * b + c * c), wscale(ij, -b * c), wscale(ji, -b * c));
+      {
+        id: 'squares',
+        tex: '= a^2 + \\hl{b^2 + c^2} - bcij - bcji',
+        why: '$i^2 = j^2 = -1$',
+        value: (v) => {
+          const { a, b, c } = v;
+          return wsum(wscale(W1, a * a + b * b + c * c), wscale(ij, -b * c), wscale(ji, -b * c));
+        },
       },
-    },
-    {
-      id: 'leftover',
-      tex: '= \\hl{r^2} - bcij - bcji',
-      why: 'not $r^2$ alone: $-bcij - bcji$ is left over, zero only if $bc = 0$ or $ji = -ij$',
-      value: (v) => {
-        const { a, b, c } = v;
-        return wsum(wscale(W1, Math.hypot(a, b, c) ** 2), wscale(ij, -b * c), wscale(ji, -b * c));
+      {
+        id: 'leftover',
+        tex: '= \\hl{r^2} - bcij - bcji',
+        why: 'not $r^2$ alone: $-bcij - bcji$ is left over, zero only if $bc = 0$ or $ji = -ij$',
+        value: (v) => {
+          const { a, b, c } = v;
+          return wsum(wscale(W1, Math.hypot(a, b, c) ** 2), wscale(ij, -b * c), wscale(ji, -b * c));
+        },
       },
-    },
-  ]),
+    ],
+  ),
   edges: [
     edge(ABC, {}),
     edge(ABC, { a: 1.5, c: -1 }), // b = 0: the leftover vanishes
@@ -142,24 +159,92 @@ export const fourthCoordinate: Derivation = {
     () => qt(qmul(I, J)),
     [
       ...row([
-        { id: 'ij', tex: 'ij = \\hl{k}', why: 'we need $bcij$ and $bcji$ to cancel: name the product $ij$ a new unit $k$', value: () => K },
-        { id: 'ji', tex: 'ij = k = \\hl{-ji}', why: 'and make $ji = -ij$, so that they cancel', value: () => qneg(qmul(J, I)) },
-        { id: 'jk', tex: 'jk = \\hl{j(-ji)}', why: 'substitute $k = -ji$', from: () => qmul(J, K), value: () => qmul(J, qneg(qmul(J, I))) },
-        { id: 'jk-square', tex: 'jk = j(-ji) = \\hl{-j^2i}', why: 'associativity: $j(ji) = (jj)i$', value: () => qneg(qmul(qmul(J, J), I)) },
-        { id: 'jk-minus-one', tex: 'jk = j(-ji) = -j^2i = \\hl{-(-1)i}', why: '$j^2 = -1$', value: () => qneg(qterm(-1, I)) },
-        { id: 'jk-i', tex: 'jk = j(-ji) = -j^2i = -(-1)i = \\hl{i}', why: '$-(-1) = 1$', value: () => I },
-        { id: 'kj', tex: 'jk = \\cdots = i = \\hl{-kj}', why: 'likewise $kj = (ij)j = ij^2 = -i$', value: () => qneg(qmul(K, J)) },
-        { id: 'ki', tex: 'ki = \\hl{(-ji)i}', why: 'substitute $k = -ji$', from: () => qmul(K, I), value: () => qmul(qneg(qmul(J, I)), I) },
-        { id: 'ki-square', tex: 'ki = (-ji)i = \\hl{-ji^2}', why: 'associativity: $(ji)i = j(ii)$', value: () => qneg(qmul(J, qmul(I, I))) },
-        { id: 'ki-minus-one', tex: 'ki = (-ji)i = -ji^2 = \\hl{-j(-1)}', why: '$i^2 = -1$', value: () => qneg(qterm(-1, J)) },
-        { id: 'ki-j', tex: 'ki = (-ji)i = -ji^2 = -j(-1) = \\hl{j}', why: '$-(-1) = 1$', value: () => J },
-        { id: 'ik', tex: 'ki = \\cdots = j = \\hl{-ik}', why: 'likewise $ik = i(ij) = i^2j = -j$', value: () => qneg(qmul(I, K)) },
+        {
+          id: 'ij',
+          tex: 'ij = \\hl{k}',
+          why: 'we need $bcij$ and $bcji$ to cancel: name the product $ij$ a new unit $k$',
+          value: () => K,
+        },
+        {
+          id: 'ji',
+          tex: 'ij = k = \\hl{-ji}',
+          why: 'and make $ji = -ij$, so that they cancel',
+          value: () => qneg(qmul(J, I)),
+        },
+        {
+          id: 'jk',
+          tex: 'jk = \\hl{j(-ji)}',
+          why: 'substitute $k = -ji$',
+          from: () => qmul(J, K),
+          value: () => qmul(J, qneg(qmul(J, I))),
+        },
+        {
+          id: 'jk-square',
+          tex: 'jk = j(-ji) = \\hl{-j^2i}',
+          why: 'associativity: $j(ji) = (jj)i$',
+          value: () => qneg(qmul(qmul(J, J), I)),
+        },
+        {
+          id: 'jk-minus-one',
+          tex: 'jk = j(-ji) = -j^2i = \\hl{-(-1)i}',
+          why: '$j^2 = -1$',
+          value: () => qneg(qterm(-1, I)),
+        },
+        {
+          id: 'jk-i',
+          tex: 'jk = j(-ji) = -j^2i = -(-1)i = \\hl{i}',
+          why: '$-(-1) = 1$',
+          value: () => I,
+        },
+        {
+          id: 'kj',
+          tex: 'jk = \\cdots = i = \\hl{-kj}',
+          why: 'likewise $kj = (ij)j = ij^2 = -i$',
+          value: () => qneg(qmul(K, J)),
+        },
+        {
+          id: 'ki',
+          tex: 'ki = \\hl{(-ji)i}',
+          why: 'substitute $k = -ji$',
+          from: () => qmul(K, I),
+          value: () => qmul(qneg(qmul(J, I)), I),
+        },
+        {
+          id: 'ki-square',
+          tex: 'ki = (-ji)i = \\hl{-ji^2}',
+          why: 'associativity: $(ji)i = j(ii)$',
+          value: () => qneg(qmul(J, qmul(I, I))),
+        },
+        {
+          id: 'ki-minus-one',
+          tex: 'ki = (-ji)i = -ji^2 = \\hl{-j(-1)}',
+          why: '$i^2 = -1$',
+          value: () => qneg(qterm(-1, J)),
+        },
+        {
+          id: 'ki-j',
+          tex: 'ki = (-ji)i = -ji^2 = -j(-1) = \\hl{j}',
+          why: '$-(-1) = 1$',
+          value: () => J,
+        },
+        {
+          id: 'ik',
+          tex: 'ki = \\cdots = j = \\hl{-ik}',
+          why: 'likewise $ik = i(ij) = i^2j = -j$',
+          value: () => qneg(qmul(I, K)),
+        },
       ]),
       {
         id: 'cancel',
         tex: '-bc\\,ij - bc\\,ji = -bc\\,k + bc\\,k = \\hl{0}',
         why: 'so the leftover of "Extending to 3-D" now cancels',
-        from: (v: Inputs) => qt(qsum(qterm(-num(v, 'b') * num(v, 'c'), qmul(I, J)), qterm(-num(v, 'b') * num(v, 'c'), qmul(J, I)))),
+        from: (v: Inputs) =>
+          qt(
+            qsum(
+              qterm(-num(v, 'b') * num(v, 'c'), qmul(I, J)),
+              qterm(-num(v, 'b') * num(v, 'c'), qmul(J, I)),
+            ),
+          ),
         value: () => qt(ZERO),
       },
     ],
@@ -184,55 +269,59 @@ export const withQuaternions: Derivation = {
   title: 'With four coordinates it works: $qq^* = a^2 + b^2 + c^2 + d^2$',
   slide: 'With Quaternions',
   inputs: inputs(-2, 2, ['a', 'a'], ['b', 'b'], ['c', 'c'], ['d', 'd']),
-  steps: chain((v) => qt(Q.multiply(q4(v), Q.conjugate(q4(v)))), [
-    {
-      id: 'claim',
-      tex: '(a + bi + cj + dk)(a + bi + cj + dk)^* = (a + bi + cj + dk)\\hl{(a - bi - cj - dk)}',
-      why: 'the conjugate flips the signs of $i$, $j$ and $k$',
-      value: (v) => qt(Q.multiply(q4(v), Q.quat(num(v, 'a'), -num(v, 'b'), -num(v, 'c'), -num(v, 'd')))),
-    },
-    {
-      id: 'expand',
-      tex:
-        '\\begin{aligned} &= \\hl{a^2 - abi - acj - adk} \\\\ &\\quad \\hl{+ abi - b^2i^2 - bcij - bdik} \\\\ ' +
-        '&\\quad \\hl{+ acj - bcji - c^2j^2 - cdjk} \\\\ &\\quad \\hl{+ adk - bdki - cdkj - d^2k^2} \\end{aligned}',
-      why: 'multiply out: each of the four terms times each of the four',
-      value: (v) => {
-        const { a, b, c, d } = v;
-        return qt(qsum(
+  steps: chain(
+    (v) => qt(Q.multiply(q4(v), Q.conjugate(q4(v)))),
+    [
+      {
+        id: 'claim',
+        tex: '(a + bi + cj + dk)(a + bi + cj + dk)^* = (a + bi + cj + dk)\\hl{(a - bi - cj - dk)}',
+        why: 'the conjugate flips the signs of $i$, $j$ and $k$',
+        value: (v) =>
+          qt(Q.multiply(q4(v), Q.quat(num(v, 'a'), -num(v, 'b'), -num(v, 'c'), -num(v, 'd')))),
+      },
+      {
+        id: 'expand',
+        tex:
+          '\\begin{aligned} &= \\hl{a^2 - abi - acj - adk} \\\\ &\\quad \\hl{+ abi - b^2i^2 - bcij - bdik} \\\\ ' +
+          '&\\quad \\hl{+ acj - bcji - c^2j^2 - cdjk} \\\\ &\\quad \\hl{+ adk - bdki - cdkj - d^2k^2} \\end{aligned}',
+        why: 'multiply out: each of the four terms times each of the four',
+        value: (v) => {
+          const { a, b, c, d } = v;
+          return qt(qsum(
           qterm(a * a, Q.IDENTITY), qterm(-a * b, I), qterm(-a * c, J), qterm(-a * d, K),
           qterm(a * b, I), qterm(-b * b, qmul(I, I)), qterm(-b * c, iij), qterm(-b * d, ik),
           qterm(a * c, J), qterm(-b * c, jji), qterm(-c * c, qmul(J, J)), qterm(-c * d, jk),
           qterm(a * d, K), qterm(-b * d, ki), qterm(-c * d, kj), qterm(-d * d, qmul(K, K)),
         )); // prettier-ignore
+        },
       },
-    },
-    {
-      id: 'group',
-      tex:
-        '\\begin{aligned} &= \\hl{a^2 + b^2 + c^2 + d^2} \\\\ &\\quad - abi + abi - cdjk - cdkj \\\\ ' +
-        '&\\quad - acj - bdik + acj - bdki \\\\ &\\quad - adk - bcij - bcji + adk \\end{aligned}',
-      why: '$i^2 = j^2 = k^2 = -1$; group the rest by the unit they give ($i$, $j$, $k$)',
-      value: (v) => {
-        const { a, b, c, d } = v;
-        return qt(qsum(
+      {
+        id: 'group',
+        tex:
+          '\\begin{aligned} &= \\hl{a^2 + b^2 + c^2 + d^2} \\\\ &\\quad - abi + abi - cdjk - cdkj \\\\ ' +
+          '&\\quad - acj - bdik + acj - bdki \\\\ &\\quad - adk - bcij - bcji + adk \\end{aligned}',
+        why: '$i^2 = j^2 = k^2 = -1$; group the rest by the unit they give ($i$, $j$, $k$)',
+        value: (v) => {
+          const { a, b, c, d } = v;
+          return qt(qsum(
           qterm(a * a + b * b + c * c + d * d, Q.IDENTITY),
           qterm(-a * b, I), qterm(a * b, I), qterm(-c * d, jk), qterm(-c * d, kj),
           qterm(-a * c, J), qterm(-b * d, ik), qterm(a * c, J), qterm(-b * d, ki),
           qterm(-a * d, K), qterm(-b * c, iij), qterm(-b * c, jji), qterm(a * d, K),
         )); // prettier-ignore
+        },
       },
-    },
-    {
-      id: 'cancel',
-      tex: '= \\hl{a^2 + b^2 + c^2 + d^2}',
-      why: 'every pair cancels, as $jk = -kj$, $ik = -ki$, $ij = -ji$',
-      value: (v) => {
-        const { a, b, c, d } = v;
-        return qt(Q.fromScalar(a * a + b * b + c * c + d * d));
+      {
+        id: 'cancel',
+        tex: '= \\hl{a^2 + b^2 + c^2 + d^2}',
+        why: 'every pair cancels, as $jk = -kj$, $ik = -ki$, $ij = -ji$',
+        value: (v) => {
+          const { a, b, c, d } = v;
+          return qt(Q.fromScalar(a * a + b * b + c * c + d * d));
+        },
       },
-    },
-  ]),
+    ],
+  ),
   edges: [
     edge(ABCD, {}),
     edge(ABCD, { a: 1.5 }), // real: just a²

@@ -1,0 +1,164 @@
+// Every step of every derivation in the index holds: at 200 seeded random inputs and at every edge
+// value, its two sides agree (unless its stated assumption fails there), and all its TeX renders.
+import { describe, expect, it } from 'vitest';
+import { derivations } from '../../src/derivations';
+import { splitInlineTex } from '../../src/lecture/html';
+import type { Derivation, Inputs, Step } from '../../src/derivations/types';
+import { RUNS, disagreement, hasNaN, randomInputs, renderTex } from './check-support';
+
+/** Share of random inputs at which every assumption must hold, so no step is checked vacuously. */
+const MIN_SHARE_HELD = 0.4;
+
+const show = (v: Inputs): string => JSON.stringify(v);
+
+/** Every way step can fail at inputs v: a throw, a NaN, or two sides that differ. */
+function failureAt(step: Step, v: Inputs): string | null {
+  let sides;
+  try {
+    sides = step.check(v);
+  } catch (error) {
+    return `throws ${String(error)} at ${show(v)}`;
+  }
+  const [lhs, rhs] = sides;
+  if (hasNaN(lhs) || hasNaN(rhs)) return `NaN at ${show(v)}: ${JSON.stringify(sides)}`;
+  const why = disagreement(lhs, rhs, step.compare);
+  return why === null ? null : `${why} at ${show(v)}`;
+}
+
+/** Renders the inline $…$ pieces of prose (a step's why, an erratum's note) as the page does. */
+function renderProse(text: string): void {
+  for (const piece of splitInlineTex(text)) if (piece.kind === 'tex') renderTex(piece.value, false);
+}
+
+describe('the derivation index', () => {
+  it('has unique derivation ids in lowercase-kebab', () => {
+    const ids = derivations.map((d) => d.id);
+    expect(new Set(ids).size).toBe(ids.length);
+    for (const id of ids) expect(id).toMatch(/^[a-z0-9]+(-[a-z0-9]+)*$/);
+  });
+
+  it('holds the part-2 derivations in lecture order', () => {
+    const part2 = [
+      'complex-multiplication',
+      'complex-conjugation',
+      'polar-multiplication',
+      'what-about-theta',
+      'extending-to-3d',
+      'fourth-coordinate',
+      'with-quaternions',
+      'quaternion-multiplication',
+      'vector-multiplication',
+      'more-multiplication',
+      'norm-and-inverse',
+    ];
+    const ids = derivations.map((d) => d.id);
+    expect(ids.filter((id) => part2.includes(id))).toEqual(part2);
+  });
+});
+
+describe.each(derivations.map((d) => [d.id, d] as const))('derivation %s', (_id, d: Derivation) => {
+  const random = randomInputs(d);
+  const names = d.inputs.map((i) => i.name);
+
+  it('is well formed: ≥ 2 steps, unique step ids, a reason for each step, sane inputs and edges', () => {
+    expect(d.title.trim()).not.toBe('');
+    expect(d.slide.trim()).not.toBe('');
+    expect(d.steps.length).toBeGreaterThanOrEqual(2);
+    const stepIds = d.steps.map((s) => s.id);
+    expect(new Set(stepIds).size, `duplicate step ids in ${stepIds.join(', ')}`).toBe(
+      stepIds.length,
+    );
+    for (const s of d.steps) {
+      expect(s.id).toMatch(/^[a-z0-9]+(-[a-z0-9]+)*$/);
+      expect(s.why.trim(), `step ${s.id} has no reason`).not.toBe('');
+      expect(s.tex.trim(), `step ${s.id} has no tex`).not.toBe('');
+    }
+    expect(new Set(names).size).toBe(names.length);
+    for (const i of d.inputs) expect(i.min, `range of ${i.name}`).toBeLessThan(i.max);
+    // An edge sets every input, so choosing it in the panel shows exactly that case.
+    for (const e of d.edges)
+      expect(Object.keys(e).sort(), `edge ${show(e)}`).toEqual([...names].sort());
+  });
+
+  it(`every step's two sides agree at ${RUNS} seeded random inputs`, () => {
+    const failures: string[] = [];
+    for (const step of d.steps) {
+      let held = 0;
+      for (const v of random) {
+        if (step.assumes && !step.assumes.holds(v)) continue;
+        held++;
+        const f = failureAt(step, v);
+        if (f) failures.push(`${step.id}: ${f}`);
+      }
+      // An assumption must not be vacuous: it holds at a large share of random inputs. (Most hold
+      // almost everywhere; "a3 > 0" of What about Theta? holds on half the plane, which is ERRATA #9.)
+      expect(
+        held,
+        `step ${step.id}: its assumption holds at only ${held} of ${RUNS} random inputs`,
+      ).toBeGreaterThanOrEqual(MIN_SHARE_HELD * RUNS);
+    }
+    expect(failures.slice(0, 5), `${failures.length} failures`).toEqual([]);
+  });
+
+  it('every step holds at every edge value where its assumption holds', () => {
+    const failures: string[] = [];
+    for (const v of d.edges) {
+      for (const step of d.steps) {
+        if (step.assumes && !step.assumes.holds(v)) continue;
+        const f = failureAt(step, v);
+        if (f) failures.push(`${step.id}: ${f}`);
+      }
+    }
+    expect(failures, `${failures.length} failures`).toEqual([]);
+  });
+
+  it('renders every TeX string with KaTeX (throwOnError)', () => {
+    for (const i of d.inputs) renderTex(i.tex, false);
+    renderProse(d.title);
+    for (const s of d.steps) {
+      expect(() => renderTex(s.tex), `step ${s.id}: ${s.tex}`).not.toThrow();
+      expect(() => renderProse(s.why), `why of ${s.id}: ${s.why}`).not.toThrow();
+      if (s.assumes)
+        expect(() => renderTex(s.assumes!.tex, false), `assumption of ${s.id}`).not.toThrow();
+      if (s.erratum) {
+        expect(() => renderTex(s.erratum!.slideTex), `slide version of ${s.id}`).not.toThrow();
+        expect(() => renderProse(s.erratum!.note), `erratum note of ${s.id}`).not.toThrow();
+      }
+    }
+  });
+});
+
+// The edges are where the slides assume things away; they must really be tested, not skipped.
+describe('edge values the slides assume away', () => {
+  const byId = new Map(derivations.map((d) => [d.id, d]));
+  const stepOf = (d: string, s: string): Step => byId.get(d)!.steps.find((x) => x.id === s)!;
+  const edgesOf = (d: string): readonly Inputs[] => byId.get(d)!.edges;
+
+  it('"What about Theta?" has edges with a1a2 = 0, a3 = 0, a < 0 and p = 0, and skips exactly the steps that need them', () => {
+    const edges = edgesOf('what-about-theta');
+    const divide = stepOf('what-about-theta', 'divide');
+    const start = stepOf('what-about-theta', 'start');
+    const sum = stepOf('what-about-theta', 'sum');
+    expect(edges.some((v) => v.a1! * v.a2! === 0 && !divide.assumes!.holds(v))).toBe(true);
+    expect(edges.some((v) => v.a1! * v.a2! - v.b1! * v.b2! === 0 && !start.assumes!.holds(v))).toBe(
+      true,
+    );
+    expect(edges.some((v) => v.a1! < 0 && divide.assumes!.holds(v))).toBe(true);
+    // The conclusion θ3 = θ1 + θ2 (mod 2π) holds at every edge with non-zero factors, a < 0 included.
+    const nonZero = edges.filter((v) => sum.assumes!.holds(v));
+    expect(nonZero.length).toBeGreaterThanOrEqual(edges.length - 1);
+    for (const v of nonZero) expect(failureAt(sum, v)).toBeNull();
+  });
+
+  it('"Extending to 3-D" leaves −bc·ij − bc·ji over, zero only at the edges b = 0 or c = 0', () => {
+    const leftover = stepOf('extending-to-3d', 'leftover');
+    const d = byId.get('extending-to-3d')!;
+    for (const v of randomInputs(d)) {
+      const [, value] = leftover.check(v) as [readonly number[], readonly number[]];
+      const bc = v.b! * v.c!;
+      expect(value.slice(3)).toEqual([-bc, -bc]); // the coefficients of ij and ji
+      expect(bc).not.toBe(0);
+    }
+    expect(d.edges.some((v) => v.b === 0 && v.c !== 0)).toBe(true);
+  });
+});
