@@ -1,0 +1,274 @@
+// Interpolating rotations: slerp and nlerp, the quaternion exponential and its relatives, the
+// lecture's n-step root, and the naive lerps (of Euler angles, of matrices) the app compares them to.
+// Slides "Spherical Interpolation", "Exponential Solution", "Interpolation Hack", "Keyframe Interpolation".
+import { assertFinite, ZeroLengthError } from './errors';
+import type { EulerAngles } from './euler';
+import type { Mat3 } from './mat3';
+import * as Q from './quaternion';
+import type { MutableQuat, Quat } from './quaternion';
+
+/**
+ * Which arc to take between q0 and q1. 'shortest' flips q1 to −q1 when q0·q1 < 0 (same rotation,
+ * shorter arc); 'as-given' keeps the sign, so the app can show the long way round ("Uniqueness").
+ */
+export type SlerpPath = 'shortest' | 'as-given';
+
+/** Writes the components into `out` if given, else returns a new quaternion. */
+function write(w: number, x: number, y: number, z: number, out?: MutableQuat): Quat {
+  if (!out) return { w, x, y, z };
+  out.w = w;
+  out.x = x;
+  out.y = y;
+  out.z = z;
+  return out;
+}
+
+/** Below this |q0 + q1|, q1 is taken as exactly −q0 and the arc's plane is chosen (see slerp). */
+const ANTIPODAL_EPS = 1e-8;
+
+/**
+ * Spherical linear interpolation ("Spherical Interpolation": quaternions rotate on great circles):
+ * q0 sin((1−t)Ω)/sin Ω + q1 sin(tΩ)/sin Ω for unit q0, q1 at 4-D angle Ω, so the object turns at
+ * constant angular speed. Exact at the ends: t = 0 returns q0's components, t = 1 returns q1's
+ * (or −q1's, when 'shortest' flipped it). Ω = 2 atan2(|q0 − q1|, |q0 + q1|), which keeps every digit
+ * when q0 ≈ q1. With 'as-given' and q1 = −q0 (to 1e-8) the arc continues about q0's own axis
+ * (the x axis if q0 = ±1): a full extra 360° turn. Allocation-free with `out`, which may alias q0 or q1.
+ */
+export function slerp(q0: Quat, q1: Quat, t: number, path: SlerpPath = 'shortest', out?: MutableQuat): Quat {
+  const aw = q0.w;
+  const ax = q0.x;
+  const ay = q0.y;
+  const az = q0.z;
+  let bw = q1.w;
+  let bx = q1.x;
+  let by = q1.y;
+  let bz = q1.z;
+  if (path === 'shortest' && aw * bw + ax * bx + ay * by + az * bz < 0) {
+    bw = -bw;
+    bx = -bx;
+    by = -by;
+    bz = -bz;
+  }
+  if (t === 0) return write(aw, ax, ay, az, out);
+  if (t === 1) return write(bw, bx, by, bz, out);
+
+  const dw = aw - bw;
+  const dx = ax - bx;
+  const dy = ay - by;
+  const dz = az - bz;
+  const sw = aw + bw;
+  const sx = ax + bx;
+  const sy = ay + by;
+  const sz = az + bz;
+  const m2 = dw * dw + dx * dx + dy * dy + dz * dz; // |q0 − q1|² = 4 sin²(Ω/2)
+  const p2 = sw * sw + sx * sx + sy * sy + sz * sz; // |q0 + q1|² = 4 cos²(Ω/2)
+  if (m2 === 0) return write(aw, ax, ay, az, out); // q0 = q1: every t gives q0
+  if (p2 < ANTIPODAL_EPS * ANTIPODAL_EPS) return slerpAntipodal(aw, ax, ay, az, t, out);
+
+  const m = Math.sqrt(m2);
+  const p = Math.sqrt(p2);
+  const omega = 2 * Math.atan2(m, p);
+  if (m > p) return slerpLongArc(aw, ax, ay, az, bw, bx, by, bz, t * omega, out);
+  const invSin = (m2 + p2) / (2 * m * p); // 1/sin Ω, from sin 2φ = 2 tan φ / (1 + tan² φ)
+  const k0 = Math.sin((1 - t) * omega) * invSin;
+  const k1 = Math.sin(t * omega) * invSin;
+  return write(aw * k0 + bw * k1, ax * k0 + bx * k1, ay * k0 + by * k1, az * k0 + bz * k1, out);
+}
+
+/**
+ * slerp by the angle `angle` from q0 towards q1 when Ω > 90° (only on the 'as-given' path): as
+ * q0 cos + e sin with e the unit direction of q1 − (q0·q1)q0, made exactly perpendicular to q0.
+ * Dividing by a small sin Ω, as the short-arc formula does, would cost digits near Ω = 180°.
+ */
+function slerpLongArc(
+  aw: number, ax: number, ay: number, az: number, // prettier-ignore
+  bw: number, bx: number, by: number, bz: number, // prettier-ignore
+  angle: number,
+  out?: MutableQuat,
+): Quat {
+  let d = aw * bw + ax * bx + ay * by + az * bz;
+  let ew = bw - d * aw;
+  let ex = bx - d * ax;
+  let ey = by - d * ay;
+  let ez = bz - d * az;
+  d = aw * ew + ax * ex + ay * ey + az * ez; // a second pass removes what rounding left along q0
+  ew -= d * aw;
+  ex -= d * ax;
+  ey -= d * ay;
+  ez -= d * az;
+  const inv = 1 / Math.sqrt(ew * ew + ex * ex + ey * ey + ez * ez);
+  const c = Math.cos(angle);
+  const s = Math.sin(angle) * inv;
+  return write(aw * c + ew * s, ax * c + ex * s, ay * c + ey * s, az * c + ez * s, out);
+}
+
+/** slerp from q0 to −q0: q0·exp(πt n), n = q0's axis (x if none). A full turn as t runs 0 → 1. */
+function slerpAntipodal(w: number, x: number, y: number, z: number, t: number, out?: MutableQuat): Quat {
+  const r = Math.sqrt(x * x + y * y + z * z);
+  // p = q0·(0, n) with n = v/|v| is (−|v|, w n): 4-D perpendicular to q0, on the circle through ±1.
+  // For q0 = (w, 0) there is no axis; n = x gives p = (0, w, 0, 0).
+  const pw = r > 0 ? -r : 0;
+  const px = r > 0 ? (w * x) / r : w;
+  const py = r > 0 ? (w * y) / r : 0;
+  const pz = r > 0 ? (w * z) / r : 0;
+  const c = Math.cos(Math.PI * t);
+  const s = Math.sin(Math.PI * t);
+  return write(w * c + pw * s, x * c + px * s, y * c + py * s, z * c + pz * s, out);
+}
+
+/**
+ * Normalized linear interpolation: (1−t)q0 + t q1, normalized. Cheaper than slerp, same path, but
+ * uneven speed (the scene's speed plot shows it). Same `path` rule and exact ends as slerp.
+ * Throws ZeroLengthError where the chord passes through 0 ('as-given', q1 = −q0, t = ½).
+ */
+export function nlerp(q0: Quat, q1: Quat, t: number, path: SlerpPath = 'shortest', out?: MutableQuat): Quat {
+  const s = path === 'shortest' && Q.dot(q0, q1) < 0 ? -1 : 1;
+  if (t === 0) return write(q0.w, q0.x, q0.y, q0.z, out);
+  if (t === 1) return write(s * q1.w, s * q1.x, s * q1.y, s * q1.z, out);
+  const u = 1 - t;
+  const v = s * t;
+  return Q.normalize(write(u * q0.w + v * q1.w, u * q0.x + v * q1.x, u * q0.y + v * q1.y, u * q0.z + v * q1.z, out), out);
+}
+
+/**
+ * The rotation angle (radians, in [0, π]) that takes orientation q0 to q1, sign-blind: the turn of
+ * q1 q0⁻¹. Used for the angular-speed plots ("Keyframe Interpolation"). Unit q0, q1.
+ */
+export function rotationAngleBetween(q0: Quat, q1: Quat): number {
+  const m = Math.hypot(q0.w - q1.w, q0.x - q1.x, q0.y - q1.y, q0.z - q1.z);
+  const p = Math.hypot(q0.w + q1.w, q0.x + q1.x, q0.y + q1.y, q0.z + q1.z);
+  return 4 * Math.atan2(Math.min(m, p), Math.max(m, p));
+}
+
+/**
+ * The quaternion exponential ("Exponential Solution"): exp(w, v) = e^w (cos|v|, v/|v| sin|v|), so
+ * exp(0, θv) = (cos θ, v sin θ) for unit v. Throws NonFiniteError for NaN input or overflow.
+ */
+export function exp(q: Quat, out?: MutableQuat): Quat {
+  Q.assertFiniteQuat('exp: q', q);
+  const r = Math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
+  const e = Math.exp(q.w);
+  const k = r === 0 ? 0 : (e * Math.sin(r)) / r;
+  assertFinite('exp(q)', e);
+  return write(e * Math.cos(r), k * q.x, k * q.y, k * q.z, out);
+}
+
+/**
+ * The principal logarithm ("Exponential Solution"): log q = (ln|q|, v/|v| · φ), φ = atan2(|v|, w) in
+ * [0, π]; for unit q = (cos θ, v sin θ) it is (0, θv). A negative real q has no preferred axis:
+ * the x axis is used, log(−s) = (ln s, π, 0, 0). Throws ZeroLengthError for q = 0.
+ */
+export function log(q: Quat, out?: MutableQuat): Quat {
+  Q.assertFiniteQuat('log: q', q);
+  const n = Q.length(q);
+  if (n === 0) throw new ZeroLengthError('log(0) is undefined: the zero quaternion has no logarithm');
+  const r = Math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
+  const ln = Math.log(n);
+  if (r === 0) return q.w > 0 ? write(ln, 0, 0, 0, out) : write(ln, Math.PI, 0, 0, out);
+  const k = Math.atan2(r, q.w) / r;
+  return write(ln, k * q.x, k * q.y, k * q.z, out);
+}
+
+/**
+ * q^t = exp(t log q), principal branch ("Exponential Solution"): for q = |q|(cos θ, v sin θ),
+ * q^t = |q|^t (cos tθ, v sin tθ). A negative real q uses the x axis, as log does.
+ * Throws ZeroLengthError for q = 0, NonFiniteError for NaN input or t.
+ */
+export function pow(q: Quat, t: number, out?: MutableQuat): Quat {
+  Q.assertFiniteQuat('pow: q', q);
+  assertFinite('pow: t', t);
+  const n = Q.length(q);
+  if (n === 0) throw new ZeroLengthError('pow(0, t) is not defined here: 0 has no logarithm');
+  const r = Math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
+  const nt = Math.pow(n, t);
+  if (r === 0 && q.w > 0) return write(nt, 0, 0, 0, out);
+  const phi = r === 0 ? Math.PI : Math.atan2(r, q.w);
+  const c = nt * Math.cos(t * phi);
+  const s = nt * Math.sin(t * phi);
+  if (r === 0) return write(c, s, 0, 0, out); // negative real: about the x axis
+  return write(c, (s * q.x) / r, (s * q.y) / r, (s * q.z) / r, out);
+}
+
+/**
+ * The principal square root, s² = q ("Computing a Quaternion": sqrt(−qv qu)). Without trigonometry:
+ * sqrt(q) = √|q| · (q + |q|)/|q + |q||, the half-way point between q and |q|. For unit q = (cos θ, v sin θ)
+ * it is (cos θ/2, v sin θ/2). A negative real q uses the x axis: sqrt(−s) = (0, √s, 0, 0).
+ * sqrt(0) = 0. Throws NonFiniteError for NaN or ±Infinity.
+ */
+export function sqrt(q: Quat, out?: MutableQuat): Quat {
+  Q.assertFiniteQuat('sqrt: q', q);
+  const n = Q.length(q);
+  if (n === 0) return write(0, 0, 0, 0, out);
+  const r2 = q.x * q.x + q.y * q.y + q.z * q.z;
+  // w + |q|, without cancellation when w ≈ −|q|: (w + n)(n − w) = n² − w² = r².
+  const s = q.w >= 0 ? q.w + n : r2 / (n - q.w);
+  const len = Math.sqrt(s * s + r2);
+  const root = Math.sqrt(n);
+  if (len === 0) return write(0, root, 0, 0, out); // q = −n: no preferred axis
+  const k = root / len;
+  return write(s * k, q.x * k, q.y * k, q.z * k, out);
+}
+
+/** Throws RangeError unless n is a positive integer (a number of steps, or a root's index). */
+function assertStepCount(what: string, n: number): void {
+  if (!Number.isInteger(n) || n < 1) throw new RangeError(`${what}: n must be a positive integer, got ${n}`);
+}
+
+/**
+ * The principal n-th root r with rⁿ = q ("Exponential Solution": r = ⁿ√q), r = q^(1/n).
+ * Throws RangeError unless n is a positive integer, ZeroLengthError for q = 0.
+ */
+export function nthRoot(q: Quat, n: number, out?: MutableQuat): Quat {
+  assertStepCount('nthRoot', n);
+  return n === 1 ? write(q.w, q.x, q.y, q.z, out) : pow(q, 1 / n, out);
+}
+
+/**
+ * The lecture's step ("Interpolation Hack"): for q = (cos θ, v sin θ), r = (cos θ/n, v sin θ/n), so
+ * applying r n times applies q. q is normalized first; θ = atan2(|v|, w) is in [0, π]. For q = −1
+ * (θ = π, any axis) the x axis is used. Throws RangeError unless n is a positive integer.
+ */
+export function nStep(q: Quat, n: number, out?: MutableQuat): Quat {
+  assertStepCount('nStep', n);
+  const u = Q.normalize(q);
+  const sinTheta = Math.sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
+  const theta = Math.atan2(sinTheta, u.w);
+  const c = Math.cos(theta / n);
+  const s = Math.sin(theta / n);
+  if (sinTheta === 0) return u.w > 0 ? write(1, 0, 0, 0, out) : write(c, s, 0, 0, out);
+  const k = s / sinTheta;
+  return write(c, u.x * k, u.y * k, u.z * k, out);
+}
+
+/**
+ * The n + 1 poses of the n-step path from q0 to q1 ("Interpolation Hack", the scene's ghost copies):
+ * rᵏ q0 for k = 0 … n, with r = nStep(q1 q0⁻¹, n) on the short arc. The last is q1 (or −q1) to rounding.
+ */
+export function nStepPoses(q0: Quat, q1: Quat, n: number): Quat[] {
+  assertStepCount('nStepPoses', n);
+  const a = Q.isUnit(q0) ? q0 : Q.normalize(q0);
+  let total = Q.multiply(Q.normalize(q1), Q.conjugate(a));
+  if (total.w < 0) total = Q.scale(total, -1);
+  const poses: Quat[] = [a];
+  for (let k = 1; k <= n; k++) poses.push(Q.multiply(pow(total, k / n), a));
+  return poses;
+}
+
+/**
+ * Component-by-component lerp of Euler angles, (1−t)a + t b ("Keyframe Interpolation": the
+ * intermediate (n, n, 0)). Exact at t = 0 and t = 1. Its path wanders; slerp's does not.
+ */
+export function lerpEuler(a: EulerAngles, b: EulerAngles, t: number): EulerAngles {
+  const u = 1 - t;
+  return { x: u * a.x + t * b.x, y: u * a.y + t * b.y, z: u * a.z + t * b.z };
+}
+
+/**
+ * Entry-by-entry lerp of two 3×3 matrices, (1−t)A + tB. Not a rotation in between: the object
+ * shears and shrinks (the interpolation scene shows why slerp is used instead). Exact at t = 0, 1.
+ */
+export function lerpMatrix(a: Mat3, b: Mat3, t: number): Mat3 {
+  const u = 1 - t;
+  const at = (i: number): number => u * a[i]! + t * b[i]!;
+  return [at(0), at(1), at(2), at(3), at(4), at(5), at(6), at(7), at(8)];
+}
