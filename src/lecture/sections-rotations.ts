@@ -92,7 +92,7 @@ export const actionSections: readonly Section[] = [
     errata: [
       {
         number: 4,
-        note: tex`The slide has "the only unit quaternion that gives the specified rotation"; correct is that $q$ and $-q$ give the same rotation, $(-q)p(-q)^{-1} = qpq^{-1}$, so the unit quaternions cover the rotations twice.`,
+        note: tex`The slide has "the *only* unit quaternion that gives the specified rotation"; correct is that $q$ and $-q$ give the same rotation, $(-q)p(-q)^{-1} = qpq^{-1}$, so the unit quaternions cover the rotations twice.`,
       },
     ],
     scene: { id: 'q-and-minus-q', title: 'q and −q: one rotation, two quaternions' },

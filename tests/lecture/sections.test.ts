@@ -290,4 +290,14 @@ describe('slide registry (src/lecture/sections.ts)', () => {
     }
     expect(count).toBeGreaterThan(200);
   });
+
+  it('puts each written derivation in the section of its slide', async () => {
+    // Imported here, so a derivation file in progress fails this test only.
+    const { derivations } = await import('../../src/derivations/index');
+    for (const d of derivations) {
+      expect(DERIVATION_IDS, d.id).toContain(d.id);
+      const home = sections.find((s) => s.derivations.includes(d.id));
+      expect(home?.slides, `${d.id} (slide "${d.slide}")`).toContain(d.slide);
+    }
+  });
 });
