@@ -82,9 +82,9 @@ describe('lockState', () => {
   it('the inner ring carries the whole rotation: q = q_yaw · q_pitch · q_roll', () => {
     const a = angles(30, 20, 15);
     const r = ringOrientations(a);
-    expectClose(r.rollRing, q(a), EPS);
+    expectClose({ ...r.rollRing }, { ...q(a) }, EPS);
     // The aeroplane's nose (−Z) at yaw 0, pitch +90: straight up.
-    expectClose(rotateVector(ringOrientations(angles(0, 90, 0)).rollRing, V.vec3(0, 0, -1)), V.vec3(0, 1, 0), 1e-15);
+    expectClose({ ...rotateVector(ringOrientations(angles(0, 90, 0)).rollRing, V.vec3(0, 0, -1)) }, { x: 0, y: 1, z: 0 }, 1e-15);
   });
 });
 
