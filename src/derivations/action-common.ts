@@ -19,16 +19,27 @@ export const quatIn = (v: Inputs, name: string): Q.Quat =>
   Q.quat(v[`${name}w`] ?? 0, v[`${name}x`] ?? 0, v[`${name}y`] ?? 0, v[`${name}z`] ?? 0);
 
 /** Reads the vector named `name` (inputs nameX, nameY, nameZ; e.g. ux, uy, uz). */
-export const vecIn = (v: Inputs, name: string): V.Vec3 => V.vec3(v[`${name}x`] ?? 0, v[`${name}y`] ?? 0, v[`${name}z`] ?? 0);
+export const vecIn = (v: Inputs, name: string): V.Vec3 =>
+  V.vec3(v[`${name}x`] ?? 0, v[`${name}y`] ?? 0, v[`${name}z`] ?? 0);
 
 /** Input specs for a quaternion: nameW … nameZ, each in [min, max]. */
 export function quatInputs(name: string, tex: string, min = -1, max = 1): InputSpec[] {
-  return (['w', 'x', 'y', 'z'] as const).map((c) => ({ name: `${name}${c}`, tex: `${tex}_${c}`, min, max }));
+  return (['w', 'x', 'y', 'z'] as const).map((c) => ({
+    name: `${name}${c}`,
+    tex: `${tex}_${c}`,
+    min,
+    max,
+  }));
 }
 
 /** Input specs for a vector: nameX … nameZ, each in [min, max]. */
 export function vecInputs(name: string, tex: string, min = -1, max = 1): InputSpec[] {
-  return (['x', 'y', 'z'] as const).map((c) => ({ name: `${name}${c}`, tex: `${tex}_${c}`, min, max }));
+  return (['x', 'y', 'z'] as const).map((c) => ({
+    name: `${name}${c}`,
+    tex: `${tex}_${c}`,
+    min,
+    max,
+  }));
 }
 
 /** Inputs with the quaternion `name` scaled to unit length (the slides' "unit quaternion"); 0 becomes 1. */
@@ -58,7 +69,13 @@ export function withUnitPerpendicular(v: Inputs, name: string, to: string): Reco
 }
 
 /** Inputs for a quaternion: an edge value such as q = 1 as { qw: 1, qx: 0, … }. */
-export const quatEdge = (name: string, w: number, x: number, y: number, z: number): Record<string, number> => ({
+export const quatEdge = (
+  name: string,
+  w: number,
+  x: number,
+  y: number,
+  z: number,
+): Record<string, number> => ({
   [`${name}w`]: w,
   [`${name}x`]: x,
   [`${name}y`]: y,

@@ -2,7 +2,15 @@
 // the vector part. Values are quaternions as tuples [w, x, y, z], norms as numbers.
 import * as Q from '../math/quaternion';
 import * as V from '../math/vec3';
-import { quatEdge, quatIn, quatInputs, vecEdge, vecIn, vecInputs, withUnitQuat } from './action-common';
+import {
+  quatEdge,
+  quatIn,
+  quatInputs,
+  vecEdge,
+  vecIn,
+  vecInputs,
+  withUnitQuat,
+} from './action-common';
 import { chain, qmul, qsum, qt } from './helpers';
 import type { Derivation, Inputs } from './types';
 
@@ -28,58 +36,72 @@ export const lemma4: Derivation = {
   slide: 'Lemma 4',
   inputs: [...quatInputs('q', 'q'), ...vecInputs('u', '\\vec{u}')],
   normalizeInputs: (v) => withUnitQuat(v, 'q'),
-  steps: chain((v) => [2 * pOfU(v).w, 0, 0, 0], [
-    {
-      id: 'conjugate-sum',
-      tex: '2p_w = p + p^*',
-      why: '$(w, \\vec v) + (w, \\vec v)^* = (2w, \\vec 0)$ ("Conjugation"), with $p = q\\vec u q^{-1}$',
-      value: (v) => qt(Q.add(pOfU(v), Q.conjugate(pOfU(v)))),
-    },
-    {
-      id: 'substitute',
-      tex: '= \\hl{q\\vec{u}q^{-1} + (q\\vec{u}q^{-1})^*}',
-      why: '$p = q\\vec u q^{-1}$',
-      value: (v) => {
-        const p = qmul(q(v), U(v), qInv(v));
-        return qt(Q.add(p, Q.conjugate(p)));
+  steps: chain(
+    (v) => [2 * pOfU(v).w, 0, 0, 0],
+    [
+      {
+        id: 'conjugate-sum',
+        tex: '2p_w = p + p^*',
+        why: '$(w, \\vec v) + (w, \\vec v)^* = (2w, \\vec 0)$ ("Conjugation"), with $p = q\\vec u q^{-1}$',
+        value: (v) => qt(Q.add(pOfU(v), Q.conjugate(pOfU(v)))),
       },
-    },
-    {
-      id: 'unit-inverse',
-      tex: '= q\\vec{u}\\hl{q^*} + (q\\vec{u}\\hl{q^*})^*',
-      why: '$q^{-1} = q^*/N(q) = q^*$ for a unit $q$',
-      value: (v) => {
-        const p = qmul(q(v), U(v), qStar(v));
-        return qt(Q.add(p, Q.conjugate(p)));
+      {
+        id: 'substitute',
+        tex: '= \\hl{q\\vec{u}q^{-1} + (q\\vec{u}q^{-1})^*}',
+        why: '$p = q\\vec u q^{-1}$',
+        value: (v) => {
+          const p = qmul(q(v), U(v), qInv(v));
+          return qt(Q.add(p, Q.conjugate(p)));
+        },
       },
-    },
-    {
-      id: 'conjugate-product',
-      tex: '= q\\vec{u}q^* + \\hl{q^{**}\\vec{u}^*q^*}',
-      why: '$(abc)^* = c^*b^*a^*$ ("Properties": $(pq)^* = q^*p^*$)',
-      value: (v) =>
-        qt(Q.add(qmul(q(v), U(v), qStar(v)), qmul(Q.conjugate(qStar(v)), Q.conjugate(U(v)), qStar(v)))),
-    },
-    {
-      id: 'double-conjugate',
-      tex: '= q\\vec{u}q^* + \\hl{q}\\vec{u}^*q^*',
-      why: '$q^{**} = q$',
-      value: (v) => qt(Q.add(qmul(q(v), U(v), qStar(v)), qmul(q(v), Q.conjugate(U(v)), qStar(v)))),
-    },
-    {
-      id: 'factor',
-      tex: '= q\\hl{(\\vec{u} + \\vec{u}^*)}q^*',
-      why: 'distributivity: $p(q + r) = pq + pr$',
-      value: (v) => qt(qmul(q(v), Q.add(U(v), Q.conjugate(U(v))), qStar(v))),
-    },
-    {
-      id: 'vector-conjugate',
-      tex: '= q\\hl{0}q^*',
-      why: '$\\vec u^* = (0, -\\vec u) = -\\vec u$ for a vector',
-      value: (v) => qt(qmul(q(v), Q.fromScalar(0), qStar(v))),
-    },
-    { id: 'zero', tex: '= \\hl{0}', why: 'anything times 0 is 0; so $p_w = 0$ and $p$ is a vector', value: () => [0, 0, 0, 0] },
-  ]),
+      {
+        id: 'unit-inverse',
+        tex: '= q\\vec{u}\\hl{q^*} + (q\\vec{u}\\hl{q^*})^*',
+        why: '$q^{-1} = q^*/N(q) = q^*$ for a unit $q$',
+        value: (v) => {
+          const p = qmul(q(v), U(v), qStar(v));
+          return qt(Q.add(p, Q.conjugate(p)));
+        },
+      },
+      {
+        id: 'conjugate-product',
+        tex: '= q\\vec{u}q^* + \\hl{q^{**}\\vec{u}^*q^*}',
+        why: '$(abc)^* = c^*b^*a^*$ ("Properties": $(pq)^* = q^*p^*$)',
+        value: (v) =>
+          qt(
+            Q.add(
+              qmul(q(v), U(v), qStar(v)),
+              qmul(Q.conjugate(qStar(v)), Q.conjugate(U(v)), qStar(v)),
+            ),
+          ),
+      },
+      {
+        id: 'double-conjugate',
+        tex: '= q\\vec{u}q^* + \\hl{q}\\vec{u}^*q^*',
+        why: '$q^{**} = q$',
+        value: (v) =>
+          qt(Q.add(qmul(q(v), U(v), qStar(v)), qmul(q(v), Q.conjugate(U(v)), qStar(v)))),
+      },
+      {
+        id: 'factor',
+        tex: '= q\\hl{(\\vec{u} + \\vec{u}^*)}q^*',
+        why: 'distributivity: $p(q + r) = pq + pr$',
+        value: (v) => qt(qmul(q(v), Q.add(U(v), Q.conjugate(U(v))), qStar(v))),
+      },
+      {
+        id: 'vector-conjugate',
+        tex: '= q\\hl{0}q^*',
+        why: '$\\vec u^* = (0, -\\vec u) = -\\vec u$ for a vector',
+        value: (v) => qt(qmul(q(v), Q.fromScalar(0), qStar(v))),
+      },
+      {
+        id: 'zero',
+        tex: '= \\hl{0}',
+        why: 'anything times 0 is 0; so $p_w = 0$ and $p$ is a vector',
+        value: () => [0, 0, 0, 0],
+      },
+    ],
+  ),
   edges: EDGES_4,
 };
 
@@ -93,61 +115,73 @@ export const lemma5: Derivation = {
   id: 'lemma-5',
   title: 'Lemma 5: the action keeps w and the length of the vector part',
   slide: 'Lemma 5',
-  inputs: [...quatInputs('q', 'q'), { name: 'pw', tex: 'w', min: -2, max: 2 }, ...vecInputs('u', '\\vec{u}')],
+  inputs: [
+    ...quatInputs('q', 'q'),
+    { name: 'pw', tex: 'w', min: -2, max: 2 },
+    ...vecInputs('u', '\\vec{u}'),
+  ],
   normalizeInputs: (v) => withUnitQuat(v, 'q'),
   steps: [
-    ...chain((v) => qt(Q.multiply(Q.multiply(q(v), P(v)), qInv(v))), [
-      {
-        id: 'action',
-        tex: "p' = qpq^{-1}",
-        why: "the action of $q$ on $p = (w, \\vec u)$",
-        value: (v) => qt(pPrime(v)),
-      },
-      {
-        id: 'split',
-        tex: '= q(\\hl{w + \\vec{u}})q^{-1}',
-        why: '$p = (w, \\vec u) = w + \\vec u$ ("Notation")',
-        value: (v) => qt(qmul(q(v), Q.add(Q.fromScalar(w(v)), U(v)), qInv(v))),
-      },
-      {
-        id: 'distribute',
-        tex: '= \\hl{qwq^{-1} + q\\vec{u}q^{-1}}',
-        why: 'distributivity',
-        value: (v) => qt(qsum(qmul(q(v), Q.fromScalar(w(v)), qInv(v)), qmul(q(v), U(v), qInv(v)))),
-      },
-      {
-        id: 'lemmas-3-4',
-        tex: '= \\hl{w + \\vec{v}}',
-        why: 'Lemma 3: $qwq^{-1} = w$; Lemma 4: $q\\vec u q^{-1}$ is a vector $\\vec v$',
-        value: (v) => [w(v), ...[pOfU(v).x, pOfU(v).y, pOfU(v).z]],
-      },
-    ]),
-    ...chain((v) => V.dot(Q.vectorPart(pPrime(v)), Q.vectorPart(pPrime(v))), [
-      {
-        id: 'norm-split',
-        tex: "N(\\vec{v}) = N(p') - w^2",
-        why: "$p' = (w, \\vec v)$, so $N(p') = w^2 + \\vec v \\cdot \\vec v$",
-        value: (v) => Q.squaredNorm(pPrime(v)) - w(v) ** 2,
-      },
-      {
-        id: 'norm-product',
-        tex: '= \\hl{N(q)N(p)N(q^{-1})} - w^2',
-        why: '$N(pq) = N(p)N(q)$',
-        value: (v) => Q.squaredNorm(q(v)) * Q.squaredNorm(P(v)) * Q.squaredNorm(qInv(v)) - w(v) ** 2,
-      },
-      {
-        id: 'unit-norm',
-        tex: '= \\hl{N(p)} - w^2',
-        why: '$N(q) = N(q^{-1}) = 1$ for a unit $q$',
-        value: (v) => Q.squaredNorm(P(v)) - w(v) ** 2,
-      },
-      {
-        id: 'norm-u',
-        tex: '= \\hl{N(\\vec{u})}',
-        why: '$N(p) = w^2 + \\vec u \\cdot \\vec u$',
-        value: (v) => V.dot(vecIn(v, 'u'), vecIn(v, 'u')),
-      },
-    ]),
+    ...chain(
+      (v) => qt(Q.multiply(Q.multiply(q(v), P(v)), qInv(v))),
+      [
+        {
+          id: 'action',
+          tex: "p' = qpq^{-1}",
+          why: 'the action of $q$ on $p = (w, \\vec u)$',
+          value: (v) => qt(pPrime(v)),
+        },
+        {
+          id: 'split',
+          tex: '= q(\\hl{w + \\vec{u}})q^{-1}',
+          why: '$p = (w, \\vec u) = w + \\vec u$ ("Notation")',
+          value: (v) => qt(qmul(q(v), Q.add(Q.fromScalar(w(v)), U(v)), qInv(v))),
+        },
+        {
+          id: 'distribute',
+          tex: '= \\hl{qwq^{-1} + q\\vec{u}q^{-1}}',
+          why: 'distributivity',
+          value: (v) =>
+            qt(qsum(qmul(q(v), Q.fromScalar(w(v)), qInv(v)), qmul(q(v), U(v), qInv(v)))),
+        },
+        {
+          id: 'lemmas-3-4',
+          tex: '= \\hl{w + \\vec{v}}',
+          why: 'Lemma 3: $qwq^{-1} = w$; Lemma 4: $q\\vec u q^{-1}$ is a vector $\\vec v$',
+          value: (v) => [w(v), ...[pOfU(v).x, pOfU(v).y, pOfU(v).z]],
+        },
+      ],
+    ),
+    ...chain(
+      (v) => V.dot(Q.vectorPart(pPrime(v)), Q.vectorPart(pPrime(v))),
+      [
+        {
+          id: 'norm-split',
+          tex: "N(\\vec{v}) = N(p') - w^2",
+          why: "$p' = (w, \\vec v)$, so $N(p') = w^2 + \\vec v \\cdot \\vec v$",
+          value: (v) => Q.squaredNorm(pPrime(v)) - w(v) ** 2,
+        },
+        {
+          id: 'norm-product',
+          tex: '= \\hl{N(q)N(p)N(q^{-1})} - w^2',
+          why: '$N(pq) = N(p)N(q)$',
+          value: (v) =>
+            Q.squaredNorm(q(v)) * Q.squaredNorm(P(v)) * Q.squaredNorm(qInv(v)) - w(v) ** 2,
+        },
+        {
+          id: 'unit-norm',
+          tex: '= \\hl{N(p)} - w^2',
+          why: '$N(q) = N(q^{-1}) = 1$ for a unit $q$',
+          value: (v) => Q.squaredNorm(P(v)) - w(v) ** 2,
+        },
+        {
+          id: 'norm-u',
+          tex: '= \\hl{N(\\vec{u})}',
+          why: '$N(p) = w^2 + \\vec u \\cdot \\vec u$',
+          value: (v) => V.dot(vecIn(v, 'u'), vecIn(v, 'u')),
+        },
+      ],
+    ),
   ],
   edges: EDGES_4.map((e, k) => ({ ...e, pw: [1, -2, 0, 0.5][k] ?? 0 })),
 };

@@ -63,44 +63,39 @@ export const lemma1: Derivation = {
       tex:
         '\\vec{v} = \\begin{cases} \\left(\\frac{x}{\\sin \\theta}, \\frac{y}{\\sin \\theta}, \\frac{z}{\\sin \\theta} \\right) & \\sin\\theta \\neq 0 \\\\ ' +
         '\\hl{\\text{any unit vector}} & \\hl{\\sin\\theta = 0 \\ (q = \\pm 1)} \\end{cases}',
-      why: '$\\sin^2\\theta = 1 - w^2 = x^2 + y^2 + z^2$, so $\\vec v$ is a unit vector and $\\vec v \\sin\\theta = (x, y, z)$',
+      why: '$\\sin^2\\theta = 1 - w^2 = x^2 + y^2 + z^2$, so $\\vec v$ is a unit vector; the slide always divides by $\\sin\\theta$, undefined at $q = \\pm 1$ (ERRATA #3)',
       check: (v) => {
         const a = axis(v);
-        return [[V.length(a), ...vt(V.scale(a, sinTheta(v)))], [1, ...vt(Q.vectorPart(q(v)))]];
-      },
-      erratum: {
-        number: 3,
-        slideTex:
-          '\\vec{v} = \\left(\\frac{x}{\\sin \\theta}, \\frac{y}{\\sin \\theta}, \\frac{z}{\\sin \\theta} \\right)',
-        note: 'the slide defines v = (x, y, z)/sin θ, which is undefined when sin θ = 0, at the identity q = ±1; correct is: there any unit vector will do, since v sin θ = 0 anyway.',
-        check: (v) => {
-          const a = slideAxis(v);
-          return [[V.length(a), ...vt(V.scale(a, sinTheta(v)))], [1, ...vt(Q.vectorPart(q(v)))]];
-        },
+        return [
+          [V.length(a), ...vt(V.scale(a, sinTheta(v)))],
+          [1, ...vt(Q.vectorPart(q(v)))],
+        ];
       },
     },
-    ...chain((v) => qt(pq(Math.cos(theta(v)), V.scale(axis(v), sinTheta(v)))), [
-      {
-        id: 'substitute',
-        tex:
-          '(\\cos \\theta, \\vec{v} \\sin \\theta) = \\left(\\cos \\theta, \\hl{\\frac{x}{\\sin \\theta} \\sin \\theta, \\frac{y}{\\sin \\theta} \\sin \\theta, \\frac{z}{\\sin \\theta} \\sin \\theta} \\right)',
-        why: 'substitute the definition of $\\vec v$ (this divides by $\\sin\\theta$)',
-        value: (v) => {
-          const { x, y, z } = q(v);
-          const s = sinTheta(v);
-          return [Math.cos(theta(v)), (x / s) * s, (y / s) * s, (z / s) * s];
+    ...chain(
+      (v) => qt(pq(Math.cos(theta(v)), V.scale(axis(v), sinTheta(v)))),
+      [
+        {
+          id: 'substitute',
+          tex: '(\\cos \\theta, \\vec{v} \\sin \\theta) = \\left(\\cos \\theta, \\hl{\\frac{x}{\\sin \\theta} \\sin \\theta, \\frac{y}{\\sin \\theta} \\sin \\theta, \\frac{z}{\\sin \\theta} \\sin \\theta} \\right)',
+          why: 'substitute the definition of $\\vec v$ (this divides by $\\sin\\theta$)',
+          value: (v) => {
+            const { x, y, z } = q(v);
+            const s = sinTheta(v);
+            return [Math.cos(theta(v)), (x / s) * s, (y / s) * s, (z / s) * s];
+          },
+          assumes: SIN_NONZERO,
         },
-        assumes: SIN_NONZERO,
-      },
-      {
-        id: 'cancel',
-        tex: '= (\\hl{w, x, y, z})',
-        why: '$\\cos\\theta = w$, and $\\sin\\theta$ cancels',
-        value: (v) => qt(q(v)),
-        assumes: SIN_NONZERO,
-      },
-      { id: 'q', tex: '= \\hl{q}', why: 'that is $q$', value: (v) => qt(q(v)) },
-    ]),
+        {
+          id: 'cancel',
+          tex: '= (\\hl{w, x, y, z})',
+          why: '$\\cos\\theta = w$, and $\\sin\\theta$ cancels',
+          value: (v) => qt(q(v)),
+          assumes: SIN_NONZERO,
+        },
+        { id: 'q', tex: '= \\hl{q}', why: 'that is $q$', value: (v) => qt(q(v)) },
+      ],
+    ),
   ],
   edges: Q_EDGES,
 };
@@ -114,7 +109,11 @@ export const lemma2: Derivation = {
   id: 'lemma-2',
   title: 'Lemma 2: q and sq have the same action',
   slide: 'Lemma 2',
-  inputs: [{ name: 's', tex: 's', min: -3, max: 3 }, ...quatInputs('q', 'q'), ...quatInputs('p', 'p', -2, 2)],
+  inputs: [
+    { name: 's', tex: 's', min: -3, max: 3 },
+    ...quatInputs('q', 'q'),
+    ...quatInputs('p', 'p', -2, 2),
+  ],
   steps: chain(
     (v) => {
       const sq = Q.scale(q(v), v['s'] ?? 0);
@@ -169,15 +168,18 @@ export const lemma3: Derivation = {
   slide: 'Lemma 3',
   inputs: [...quatInputs('q', 'q'), { name: 's', tex: 's', min: -3, max: 3 }],
   normalizeInputs: (v) => withUnitQuat(v, 'q'),
-  steps: chain((v) => qt(qmul(q(v), scalar(v), Q.inverse(q(v)))), [
-    {
-      id: 'commute',
-      tex: 'qsq^{-1} = \\hl{s}qq^{-1}',
-      why: 'a scalar commutes with every quaternion ($sq = qs$)',
-      value: (v) => qt(qmul(scalar(v), q(v), Q.inverse(q(v)))),
-    },
-    { id: 'cancel', tex: '= s', why: '$qq^{-1} = 1$', value: (v) => qt(scalar(v)) },
-  ]),
+  steps: chain(
+    (v) => qt(qmul(q(v), scalar(v), Q.inverse(q(v)))),
+    [
+      {
+        id: 'commute',
+        tex: 'qsq^{-1} = \\hl{s}qq^{-1}',
+        why: 'a scalar commutes with every quaternion ($sq = qs$)',
+        value: (v) => qt(qmul(scalar(v), q(v), Q.inverse(q(v)))),
+      },
+      { id: 'cancel', tex: '= s', why: '$qq^{-1} = 1$', value: (v) => qt(scalar(v)) },
+    ],
+  ),
   edges: [
     { ...quatEdge('q', 1, 0, 0, 0), s: 2 },
     { ...quatEdge('q', -1, 0, 0, 0), s: -1 },

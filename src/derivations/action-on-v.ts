@@ -17,7 +17,8 @@ const q = (v: Inputs): Q.Quat => pq(c(v), sv(v));
 /** The slide's right factor (cos θ, −sin θ v) = q* = q⁻¹. */
 const qStar = (v: Inputs): Q.Quat => pq(c(v), msv(v));
 /** (s, a) times (cos θ, −sin θ v), with the Hamilton product of src/math. */
-const timesQStar = (v: Inputs, s0: number, a: V.Vec3): number[] => qt(Q.multiply(pq(s0, a), qStar(v)));
+const timesQStar = (v: Inputs, s0: number, a: V.Vec3): number[] =>
+  qt(Q.multiply(pq(s0, a), qStar(v)));
 const thetaInput = { name: 'theta', tex: '\\theta', min: -Math.PI, max: Math.PI };
 
 /** q v q⁻¹ = (0, v): the axis is not moved ("Action on v"). */
@@ -27,79 +28,102 @@ export const actionOnV: Derivation = {
   slide: 'Action on \\vec{v}',
   inputs: [thetaInput, ...vecInputs('v', '\\vec{v}')],
   normalizeInputs: (v) => withUnitVec(v, 'v'),
-  steps: chain((v) => qt(qmul(q(v), Q.fromVector(axis(v)), Q.inverse(q(v)))), [
-    {
-      id: 'sandwich',
-      tex: 'q\\vec{v}q^{-1} = (\\cos\\theta, \\sin\\theta\\vec{v})(0, \\vec{v})(\\cos\\theta, -\\sin\\theta\\vec{v})',
-      why: '$q^{-1} = q^* = (\\cos\\theta, -\\sin\\theta\\vec v)$ for a unit $q$',
-      value: (v) => qt(qmul(q(v), Q.fromVector(axis(v)), qStar(v))),
-    },
-    {
-      id: 'first-product',
-      tex: '= \\hl{(0\\cos\\theta - (\\sin\\theta\\vec{v}) \\cdot \\vec{v}, (\\sin\\theta\\vec{v}) \\times \\vec{v} + \\cos\\theta\\vec{v} + 0(\\sin\\theta\\vec{v}))}(\\cos\\theta, -\\sin\\theta\\vec{v})',
-      why: '"More Multiplication": $(w_1w_2 - \\vec v_1 \\cdot \\vec v_2,\\ \\vec v_1 \\times \\vec v_2 + w_1\\vec v_2 + w_2\\vec v_1)$',
-      value: (v) => qt(Q.multiply(pairProduct(c(v), sv(v), 0, axis(v)), qStar(v))),
-    },
-    {
-      id: 'pull-out',
-      tex: '= (\\hl{0 - \\sin\\theta(\\vec{v} \\cdot \\vec{v})}, \\hl{\\sin\\theta(\\vec{v} \\times \\vec{v})} + \\cos\\theta\\vec{v} + \\hl{\\vec{0}})(\\cos\\theta, -\\sin\\theta\\vec{v})',
-      why: 'scalars come out of dot and cross products',
-      value: (v) => {
-        const a = axis(v);
-        return timesQStar(v, 0 - s(v) * V.dot(a, a), vsum(V.scale(V.cross(a, a), s(v)), V.scale(a, c(v)), V.ZERO3));
+  steps: chain(
+    (v) => qt(qmul(q(v), Q.fromVector(axis(v)), Q.inverse(q(v)))),
+    [
+      {
+        id: 'sandwich',
+        tex: 'q\\vec{v}q^{-1} = (\\cos\\theta, \\sin\\theta\\vec{v})(0, \\vec{v})(\\cos\\theta, -\\sin\\theta\\vec{v})',
+        why: '$q^{-1} = q^* = (\\cos\\theta, -\\sin\\theta\\vec v)$ for a unit $q$',
+        value: (v) => qt(qmul(q(v), Q.fromVector(axis(v)), qStar(v))),
       },
-    },
-    {
-      id: 'unit-axis',
-      tex: '= (-\\sin\\theta\\hl{(1)}, \\sin\\theta\\hl{(\\vec{0})} + \\cos\\theta\\vec{v})(\\cos\\theta, -\\sin\\theta\\vec{v})',
-      why: '$\\vec v \\cdot \\vec v = 1$, $\\vec v \\times \\vec v = \\vec 0$',
-      value: (v) => timesQStar(v, -s(v) * 1, V.add(V.scale(V.ZERO3, s(v)), V.scale(axis(v), c(v)))),
-    },
-    {
-      id: 'simplify',
-      tex: '= (\\hl{-\\sin\\theta}, \\hl{\\cos\\theta\\vec{v}})(\\cos\\theta, -\\sin\\theta\\vec{v})',
-      why: 'simplify',
-      value: (v) => timesQStar(v, -s(v), V.scale(axis(v), c(v))),
-    },
-    {
-      id: 'second-product',
-      tex: '= \\hl{(-\\sin\\theta\\cos\\theta - (\\cos\\theta\\vec{v}) \\cdot (-\\sin\\theta\\vec{v}), (\\cos\\theta\\vec{v}) \\times (-\\sin\\theta\\vec{v}) + (-\\sin\\theta)(-\\sin\\theta\\vec{v}) + \\cos\\theta(\\cos\\theta\\vec{v}))}',
-      why: '"More Multiplication" again',
-      value: (v) => qt(pairProduct(-s(v), V.scale(axis(v), c(v)), c(v), msv(v))),
-    },
-    {
-      id: 'pull-out-2',
-      tex: '= (-\\sin\\theta\\cos\\theta \\hl{+ \\sin\\theta\\cos\\theta(\\vec{v} \\cdot \\vec{v})}, (\\hl{-\\sin\\theta\\cos\\theta(\\vec{v} \\times \\vec{v}) + \\sin^2\\theta\\vec{v} + \\cos^2\\theta\\vec{v}}))',
-      why: 'scalars come out of dot and cross products',
-      value: (v) => {
-        const a = axis(v);
-        const sc = s(v) * c(v);
-        return qt(pq(-sc + sc * V.dot(a, a), vsum(V.scale(V.cross(a, a), -sc), V.scale(a, s(v) ** 2), V.scale(a, c(v) ** 2))));
+      {
+        id: 'first-product',
+        tex: '= \\hl{(0\\cos\\theta - (\\sin\\theta\\vec{v}) \\cdot \\vec{v}, (\\sin\\theta\\vec{v}) \\times \\vec{v} + \\cos\\theta\\vec{v} + 0(\\sin\\theta\\vec{v}))}(\\cos\\theta, -\\sin\\theta\\vec{v})',
+        why: '"More Multiplication": $(w_1w_2 - \\vec v_1 \\cdot \\vec v_2,\\ \\vec v_1 \\times \\vec v_2 + w_1\\vec v_2 + w_2\\vec v_1)$',
+        value: (v) => qt(Q.multiply(pairProduct(c(v), sv(v), 0, axis(v)), qStar(v))),
       },
-    },
-    {
-      id: 'unit-axis-2',
-      tex: '= (-\\sin\\theta\\cos\\theta + \\sin\\theta\\cos\\theta\\hl{(1)}, (-\\sin\\theta\\cos\\theta\\hl{(\\vec{0})} + \\sin^2\\theta\\vec{v} + \\cos^2\\theta\\vec{v}))',
-      why: '$\\vec v \\cdot \\vec v = 1$, $\\vec v \\times \\vec v = \\vec 0$',
-      value: (v) => {
-        const sc = s(v) * c(v);
-        return qt(pq(-sc + sc * 1, vsum(V.scale(V.ZERO3, -sc), V.scale(axis(v), s(v) ** 2), V.scale(axis(v), c(v) ** 2))));
+      {
+        id: 'pull-out',
+        tex: '= (\\hl{0 - \\sin\\theta(\\vec{v} \\cdot \\vec{v})}, \\hl{\\sin\\theta(\\vec{v} \\times \\vec{v})} + \\cos\\theta\\vec{v} + \\hl{\\vec{0}})(\\cos\\theta, -\\sin\\theta\\vec{v})',
+        why: 'scalars come out of dot and cross products',
+        value: (v) => {
+          const a = axis(v);
+          return timesQStar(
+            v,
+            0 - s(v) * V.dot(a, a),
+            vsum(V.scale(V.cross(a, a), s(v)), V.scale(a, c(v)), V.ZERO3),
+          );
+        },
       },
-    },
-    {
-      id: 'collect',
-      tex: '= (\\hl{0}, \\hl{(\\sin^2\\theta + \\cos^2\\theta)\\vec{v}})',
-      why: 'the scalar terms cancel; collect the $\\vec v$ terms',
-      value: (v) => qt(pq(0, V.scale(axis(v), s(v) ** 2 + c(v) ** 2))),
-    },
-    {
-      id: 'pythagoras',
-      tex: '= (0, \\hl{1}\\vec{v})',
-      why: '$\\sin^2\\theta + \\cos^2\\theta = 1$',
-      value: (v) => qt(pq(0, V.scale(axis(v), 1))),
-    },
-    { id: 'result', tex: '= (0, \\vec{v})', why: 'so $q$ leaves its axis where it is', value: (v) => qt(Q.fromVector(axis(v))) },
-  ]),
+      {
+        id: 'unit-axis',
+        tex: '= (-\\sin\\theta\\hl{(1)}, \\sin\\theta\\hl{(\\vec{0})} + \\cos\\theta\\vec{v})(\\cos\\theta, -\\sin\\theta\\vec{v})',
+        why: '$\\vec v \\cdot \\vec v = 1$, $\\vec v \\times \\vec v = \\vec 0$',
+        value: (v) =>
+          timesQStar(v, -s(v) * 1, V.add(V.scale(V.ZERO3, s(v)), V.scale(axis(v), c(v)))),
+      },
+      {
+        id: 'simplify',
+        tex: '= (\\hl{-\\sin\\theta}, \\hl{\\cos\\theta\\vec{v}})(\\cos\\theta, -\\sin\\theta\\vec{v})',
+        why: 'simplify',
+        value: (v) => timesQStar(v, -s(v), V.scale(axis(v), c(v))),
+      },
+      {
+        id: 'second-product',
+        tex: '= \\hl{(-\\sin\\theta\\cos\\theta - (\\cos\\theta\\vec{v}) \\cdot (-\\sin\\theta\\vec{v}), (\\cos\\theta\\vec{v}) \\times (-\\sin\\theta\\vec{v}) + (-\\sin\\theta)(-\\sin\\theta\\vec{v}) + \\cos\\theta(\\cos\\theta\\vec{v}))}',
+        why: '"More Multiplication" again',
+        value: (v) => qt(pairProduct(-s(v), V.scale(axis(v), c(v)), c(v), msv(v))),
+      },
+      {
+        id: 'pull-out-2',
+        tex: '= (-\\sin\\theta\\cos\\theta \\hl{+ \\sin\\theta\\cos\\theta(\\vec{v} \\cdot \\vec{v})}, (\\hl{-\\sin\\theta\\cos\\theta(\\vec{v} \\times \\vec{v}) + \\sin^2\\theta\\vec{v} + \\cos^2\\theta\\vec{v}}))',
+        why: 'scalars come out of dot and cross products',
+        value: (v) => {
+          const a = axis(v);
+          const sc = s(v) * c(v);
+          return qt(
+            pq(
+              -sc + sc * V.dot(a, a),
+              vsum(V.scale(V.cross(a, a), -sc), V.scale(a, s(v) ** 2), V.scale(a, c(v) ** 2)),
+            ),
+          );
+        },
+      },
+      {
+        id: 'unit-axis-2',
+        tex: '= (-\\sin\\theta\\cos\\theta + \\sin\\theta\\cos\\theta\\hl{(1)}, (-\\sin\\theta\\cos\\theta\\hl{(\\vec{0})} + \\sin^2\\theta\\vec{v} + \\cos^2\\theta\\vec{v}))',
+        why: '$\\vec v \\cdot \\vec v = 1$, $\\vec v \\times \\vec v = \\vec 0$',
+        value: (v) => {
+          const sc = s(v) * c(v);
+          return qt(
+            pq(
+              -sc + sc * 1,
+              vsum(V.scale(V.ZERO3, -sc), V.scale(axis(v), s(v) ** 2), V.scale(axis(v), c(v) ** 2)),
+            ),
+          );
+        },
+      },
+      {
+        id: 'collect',
+        tex: '= (\\hl{0}, \\hl{(\\sin^2\\theta + \\cos^2\\theta)\\vec{v}})',
+        why: 'the scalar terms cancel; collect the $\\vec v$ terms',
+        value: (v) => qt(pq(0, V.scale(axis(v), s(v) ** 2 + c(v) ** 2))),
+      },
+      {
+        id: 'pythagoras',
+        tex: '= (0, \\hl{1}\\vec{v})',
+        why: '$\\sin^2\\theta + \\cos^2\\theta = 1$',
+        value: (v) => qt(pq(0, V.scale(axis(v), 1))),
+      },
+      {
+        id: 'result',
+        tex: '= (0, \\vec{v})',
+        why: 'so $q$ leaves its axis where it is',
+        value: (v) => qt(Q.fromVector(axis(v))),
+      },
+    ],
+  ),
   edges: [
     { theta: 0, ...vecEdge('v', 0, 0, 1) },
     { theta: Math.PI / 2, ...vecEdge('v', 1, 0, 0) },

@@ -11,7 +11,8 @@ const theta = (v: Inputs): number => v['theta'] ?? 0;
 const axis = (v: Inputs): V.Vec3 => vecIn(v, 'v');
 const u = (v: Inputs): V.Vec3 => vecIn(v, 'u');
 /** The theorem's q = (k cos θ, k v sin θ). */
-const qk = (v: Inputs): Q.Quat => pq(k(v) * Math.cos(theta(v)), V.scale(axis(v), k(v) * Math.sin(theta(v))));
+const qk = (v: Inputs): Q.Quat =>
+  pq(k(v) * Math.cos(theta(v)), V.scale(axis(v), k(v) * Math.sin(theta(v))));
 /** The unit (cos θ, v sin θ). */
 const qUnit = (v: Inputs): Q.Quat => pq(Math.cos(theta(v)), V.scale(axis(v), Math.sin(theta(v))));
 const P = (v: Inputs): Q.Quat => Q.add(Q.fromScalar(v['pw'] ?? 0), Q.fromVector(u(v)));
@@ -42,8 +43,14 @@ export const theorem: Derivation = {
       check: (v) => {
         const q = qk(v);
         const f = toAxisAngle(q);
-        const back = Q.scale(pq(Math.cos(f.halfAngle), V.scale(f.axis, Math.sin(f.halfAngle))), Q.length(q));
-        return [[...qt(q), 1], [...qt(back), V.dot(f.axis, f.axis)]];
+        const back = Q.scale(
+          pq(Math.cos(f.halfAngle), V.scale(f.axis, Math.sin(f.halfAngle))),
+          Q.length(q),
+        );
+        return [
+          [...qt(q), 1],
+          [...qt(back), V.dot(f.axis, f.axis)],
+        ];
       },
       assumes: K_NONZERO,
     },
@@ -58,20 +65,29 @@ export const theorem: Derivation = {
       id: 'homogeneous',
       tex: 'q\\vec{u}q^{-1} = |\\vec{u}|\\; q \\hl{\\hat{u}} q^{-1}, \\quad \\hat{u} = \\frac{\\vec{u}}{|\\vec{u}|}',
       why: 'the action is linear, so (as for homogeneous $p$) assume $\\vec u$ is a unit vector',
-      check: (v) => [qt(act(qUnit(v), Q.fromVector(u(v)))), qt(Q.scale(act(qUnit(v), Q.fromVector(uHat(v))), V.length(u(v))))],
+      check: (v) => [
+        qt(act(qUnit(v), Q.fromVector(u(v)))),
+        qt(Q.scale(act(qUnit(v), Q.fromVector(uHat(v))), V.length(u(v)))),
+      ],
       assumes: U_NONZERO,
     },
     {
       id: 'lemma-5',
       tex: 'qpq^{-1} = \\hl{w + q\\vec{u}q^{-1}}',
       why: 'by Lemma 5: $w$ is unchanged, so ignore it and consider $\\vec u$',
-      check: (v) => [qt(act(qUnit(v), P(v))), qt(Q.add(Q.fromScalar(v['pw'] ?? 0), act(qUnit(v), Q.fromVector(u(v)))))],
+      check: (v) => [
+        qt(act(qUnit(v), P(v))),
+        qt(Q.add(Q.fromScalar(v['pw'] ?? 0), act(qUnit(v), Q.fromVector(u(v))))),
+      ],
     },
     {
       id: 'claim',
       tex: 'q\\hat{u}q^{-1} = \\hl{\\hat{u} \\text{ turned about } \\vec{v} \\text{ by } 2\\theta}',
       why: 'to prove (next slides); checked here against Rodrigues\u2019 rotation formula',
-      check: (v) => [vt(Q.vectorPart(act(qUnit(v), Q.fromVector(uHat(v))))), vt(rodrigues(uHat(v), axis(v), 2 * theta(v)))],
+      check: (v) => [
+        vt(Q.vectorPart(act(qUnit(v), Q.fromVector(uHat(v))))),
+        vt(rodrigues(uHat(v), axis(v), 2 * theta(v))),
+      ],
       assumes: U_NONZERO,
     },
   ],
@@ -101,7 +117,10 @@ export const findingABasis: Derivation = {
       id: 'perpendicular',
       tex: '\\vec{w} \\cdot \\vec{v} = \\vec{u} \\cdot \\vec{v} - (\\vec{u} \\cdot \\vec{v})(\\vec{v} \\cdot \\vec{v})',
       why: 'with $\\vec w = \\vec u - (\\vec u \\cdot \\vec v)\\vec v$, the dot product distributes',
-      check: (v) => [V.dot(w(v), axis(v)), V.dot(u(v), axis(v)) - V.dot(u(v), axis(v)) * V.dot(axis(v), axis(v))],
+      check: (v) => [
+        V.dot(w(v), axis(v)),
+        V.dot(u(v), axis(v)) - V.dot(u(v), axis(v)) * V.dot(axis(v), axis(v)),
+      ],
     },
     {
       id: 'unit-v',
@@ -126,7 +145,10 @@ export const findingABasis: Derivation = {
       id: 'n',
       tex: '\\vec{n} = \\vec{v} \\times \\hat{w}: \\quad \\vec{n} \\cdot \\vec{v} = \\vec{n} \\cdot \\hat{w} = 0, \\ \\vec{n} \\cdot \\vec{n} = 1',
       why: 'a cross product is perpendicular to both factors; $|\\vec n| = |\\vec v||\\hat w| \\sin 90^\\circ = 1$',
-      check: (v) => [[V.dot(n(v), axis(v)), V.dot(n(v), wHat(v)), V.dot(n(v), n(v))], [0, 0, 1]],
+      check: (v) => [
+        [V.dot(n(v), axis(v)), V.dot(n(v), wHat(v)), V.dot(n(v), n(v))],
+        [0, 0, 1],
+      ],
       assumes: W_NONZERO,
     },
     {
@@ -136,7 +158,10 @@ export const findingABasis: Derivation = {
       check: (v) => {
         const [a, b, c] = [axis(v), wHat(v), n(v)];
         const dots = [V.dot(a, a), V.dot(b, b), V.dot(c, c), V.dot(a, b), V.dot(a, c), V.dot(b, c)];
-        return [[...dots, ...vt(V.cross(a, b))], [1, 1, 1, 0, 0, 0, ...vt(c)]];
+        return [
+          [...dots, ...vt(V.cross(a, b))],
+          [1, 1, 1, 0, 0, 0, ...vt(c)],
+        ];
       },
       assumes: W_NONZERO,
     },

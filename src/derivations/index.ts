@@ -2,9 +2,20 @@
 // derivation file, so that each helper adds its own lines (part 2: deriv-1; part 3: deriv-2).
 import { complexConjugation, complexMultiplication } from './complex-operations';
 import { polarMultiplication, whatAboutTheta } from './complex-polar';
-import { moreMultiplication, quaternionMultiplication, vectorMultiplication } from './operations-multiplication';
+import {
+  moreMultiplication,
+  quaternionMultiplication,
+  vectorMultiplication,
+} from './operations-multiplication';
 import { normAndInverse } from './operations-norm';
 import { extendingTo3d, fourthCoordinate, withQuaternions } from './three-to-four';
+import { lemma1, lemma2, lemma3 } from './action-lemmas';
+import { lemma4, lemma5 } from './action-lemmas-4-5';
+import { findingABasis, theorem } from './action-theorem';
+import { actionOnV } from './action-on-v';
+import { actionOnW } from './action-on-w';
+import { interpretation } from './action-interpretation';
+import { leftMultiplication, rightMultiplication } from './matrix-multiplication';
 import type { Derivation } from './types';
 
 /** All derivations, in the order of the lecture's slides. */
@@ -24,7 +35,20 @@ export const derivations: readonly Derivation[] = [
   moreMultiplication,
   normAndInverse,
   // Part 3 (deriv-2): the action, matrices, interpolation, the arcball.
+  lemma1,
+  lemma2,
+  lemma3,
+  lemma4,
+  lemma5,
+  theorem,
+  findingABasis,
+  actionOnV,
+  actionOnW,
+  interpretation,
+  leftMultiplication,
+  rightMultiplication,
 ];
 
 /** The derivation with this id, or undefined. */
-export const derivationById = (id: string): Derivation | undefined => derivations.find((d) => d.id === id);
+export const derivationById = (id: string): Derivation | undefined =>
+  derivations.find((d) => d.id === id);

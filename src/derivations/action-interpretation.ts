@@ -1,0 +1,125 @@
+// "Interpretation": w' = q w q⁻¹ is perpendicular to v, at angle 2θ from w; so q u q⁻¹ keeps the v
+// part of u and turns the w part by 2θ about v. Values are numbers and vectors [x, y, z].
+import * as Q from '../math/quaternion';
+import * as V from '../math/vec3';
+import { pq, vecEdge, vecIn, vecInputs, vt, withUnitVec } from './action-common';
+import { chain, qmul } from './helpers';
+import type { Derivation, Inputs } from './types';
+
+const theta = (v: Inputs): number => v['theta'] ?? 0;
+const axis = (v: Inputs): V.Vec3 => vecIn(v, 'v');
+const u = (v: Inputs): V.Vec3 => vecIn(v, 'u');
+const q = (v: Inputs): Q.Quat => pq(Math.cos(theta(v)), V.scale(axis(v), Math.sin(theta(v))));
+const act = (v: Inputs, a: V.Vec3): V.Vec3 =>
+  Q.vectorPart(qmul(q(v), Q.fromVector(a), Q.inverse(q(v))));
+/** u − (u·v)v, the part of u perpendicular to v ("Finding a Basis"). */
+const wRaw = (v: Inputs): V.Vec3 => V.subtract(u(v), V.scale(axis(v), V.dot(u(v), axis(v))));
+/** The unit w; where u lies on the axis, any unit vector perpendicular to v (then |wRaw| = 0). */
+const w = (v: Inputs): V.Vec3 =>
+  V.length(wRaw(v)) > 1e-9 ? V.normalize(wRaw(v)) : V.anyPerpendicular(axis(v));
+const n = (v: Inputs): V.Vec3 => V.cross(axis(v), w(v));
+const c2 = (v: Inputs): number => Math.cos(2 * theta(v));
+const s2 = (v: Inputs): number => Math.sin(2 * theta(v));
+/** w' as "Action on w" found it: cos 2θ w + sin 2θ n. */
+const wPrimeFormula = (v: Inputs): V.Vec3 => V.add(V.scale(w(v), c2(v)), V.scale(n(v), s2(v)));
+/** w' = q w q⁻¹, computed with the Hamilton product. */
+const wPrime = (v: Inputs): V.Vec3 => act(v, w(v));
+
+/** w'·v = 0 and w'·w = cos 2θ: q turns w by 2θ about v and keeps v ("Interpretation"). */
+export const interpretation: Derivation = {
+  id: 'interpretation',
+  title: 'Interpretation: the w part turns by 2θ, the v part stays',
+  slide: 'Interpretation',
+  inputs: [
+    { name: 'theta', tex: '\\theta', min: -Math.PI, max: Math.PI },
+    ...vecInputs('v', '\\vec{v}'),
+    ...vecInputs('u', '\\vec{u}'),
+  ],
+  normalizeInputs: (v) => withUnitVec(v, 'v'),
+  steps: [
+    ...chain(
+      (v) => V.dot(wPrime(v), axis(v)),
+      [
+        {
+          id: 'perpendicular',
+          tex: "\\vec{w}' \\cdot \\vec{v} = (\\cos 2\\theta \\vec{w} + \\sin 2\\theta \\vec{n}) \\cdot \\vec{v}",
+          why: '$\\vec w\' = q\\vec w q^{-1}$, from "Action on $\\vec w$"',
+          value: (v) => V.dot(wPrimeFormula(v), axis(v)),
+        },
+        {
+          id: 'perpendicular-distribute',
+          tex: '= \\hl{\\cos 2\\theta (\\vec{w} \\cdot \\vec{v}) + \\sin 2\\theta (\\vec{n} \\cdot \\vec{v})}',
+          why: 'the dot product distributes',
+          value: (v) => c2(v) * V.dot(w(v), axis(v)) + s2(v) * V.dot(n(v), axis(v)),
+        },
+        {
+          id: 'perpendicular-basis',
+          tex: '= \\cos 2\\theta \\hl{(0)} + \\sin 2\\theta \\hl{(0)}',
+          why: '$(\\vec v, \\vec w, \\vec n)$ is ortho-normal',
+          value: (v) => c2(v) * 0 + s2(v) * 0,
+        },
+        {
+          id: 'perpendicular-zero',
+          tex: '= \\hl{0}',
+          why: "so $\\vec w'$ is perpendicular to $\\vec v$",
+          value: () => 0,
+        },
+      ],
+    ),
+    ...chain(
+      (v) => V.dot(wPrime(v), w(v)),
+      [
+        {
+          id: 'cosine',
+          tex: "\\vec{w}' \\cdot \\vec{w} = (\\cos 2\\theta \\vec{w} + \\sin 2\\theta \\vec{n}) \\cdot \\vec{w}",
+          why: '$\\vec w\' = q\\vec w q^{-1}$, from "Action on $\\vec w$"',
+          value: (v) => V.dot(wPrimeFormula(v), w(v)),
+        },
+        {
+          id: 'cosine-distribute',
+          tex: '= \\hl{\\cos 2\\theta (\\vec{w} \\cdot \\vec{w}) + \\sin 2\\theta (\\vec{n} \\cdot \\vec{w})}',
+          why: 'the dot product distributes',
+          value: (v) => c2(v) * V.dot(w(v), w(v)) + s2(v) * V.dot(n(v), w(v)),
+        },
+        {
+          id: 'cosine-basis',
+          tex: '= \\cos 2\\theta \\hl{(1)} + \\sin 2\\theta \\hl{(0)}',
+          why: '$\\vec w \\cdot \\vec w = 1$, $\\vec n \\cdot \\vec w = 0$',
+          value: (v) => c2(v) * 1 + s2(v) * 0,
+        },
+        {
+          id: 'cosine-result',
+          tex: '= \\hl{\\cos 2\\theta}',
+          why: 'both are unit vectors, so this is the cosine of the angle between them',
+          value: (v) => c2(v),
+        },
+      ],
+    ),
+    {
+      id: 'angle',
+      tex: "\\angle_{\\vec{v}}(\\vec{w}, \\vec{w}') = \\operatorname{atan2}\\big((\\vec{w} \\times \\vec{w}') \\cdot \\vec{v},\\ \\vec{w} \\cdot \\vec{w}'\\big) = 2\\theta",
+      why: "the angle from $\\vec w$ to $\\vec w'$, measured about $\\vec v$, is $2\\theta$ (modulo $2\\pi$): $(\\vec w \\times \\vec w') \\cdot \\vec v = \\sin 2\\theta$",
+      compare: 'angle',
+      check: (v) => [
+        Math.atan2(V.dot(V.cross(w(v), wPrime(v)), axis(v)), V.dot(w(v), wPrime(v))),
+        2 * theta(v),
+      ],
+    },
+    {
+      id: 'done',
+      tex: "q\\vec{u}q^{-1} = (\\vec{u} \\cdot \\vec{v})\\vec{v} + |\\vec{u} - (\\vec{u} \\cdot \\vec{v})\\vec{v}|\\,\\vec{w}'",
+      why: 'the $\\vec v$ part of $\\vec u$ is not changed and its $\\vec w$ part turns by $2\\theta$ about $\\vec v$: done',
+      check: (v) => [
+        vt(act(v, u(v))),
+        vt(V.add(V.scale(axis(v), V.dot(u(v), axis(v))), V.scale(wPrime(v), V.length(wRaw(v))))),
+      ],
+    },
+  ],
+  edges: [
+    { theta: 0, ...vecEdge('v', 0, 0, 1), ...vecEdge('u', 1, 0, 1) },
+    { theta: Math.PI / 2, ...vecEdge('v', 0, 0, 1), ...vecEdge('u', 1, 1, 0) },
+    { theta: 1, ...vecEdge('v', 0, 0, 1), ...vecEdge('u', 0, 0, 2) },
+    { theta: -2, ...vecEdge('v', 1, 0, 0), ...vecEdge('u', -1, 0, 0) },
+    { theta: Math.PI, ...vecEdge('v', 0, 1, 0), ...vecEdge('u', 0, 0, 0) },
+  ],
+};
