@@ -21,3 +21,11 @@ export function assertFinite(what: string, ...values: number[]): void {
     if (!Number.isFinite(v)) throw new NonFiniteError(`${what} must be finite, got ${v}`);
   }
 }
+
+/**
+ * Thrown when a formula is used where it divides by (nearly) zero, e.g. the slide's trace
+ * formula for a rotation near 180°, where w → 0 ("Rot. Matrix to Quaternion", ERRATA #6).
+ */
+export class IllConditionedError extends Error {
+  override readonly name = 'IllConditionedError';
+}

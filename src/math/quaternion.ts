@@ -1,6 +1,6 @@
 // Quaternions q = (w, x, y, z) = w + xi + yj + zk, scalar first as in the lecture.
 // Slides "Quaternion Operations" to "Norm & Inverse".
-import { assertFinite, ZeroLengthError } from './errors';
+import { assertFinite, NonFiniteError, ZeroLengthError } from './errors';
 import type { Vec3 } from './vec3';
 
 /** A quaternion (w, x, y, z): w is the scalar part, (x, y, z) the vector part ("Notation"). */
@@ -65,18 +65,33 @@ export const dot = (a: Quat, b: Quat): number => a.w * b.w + a.x * b.x + a.y * b
 /**
  * The Hamilton product a·b ("Quaternion Operations": multiplication). Not commutative.
  * In vector form ("More Multiplication"): (w1w2 − v1·v2, v1×v2 + w1v2 + w2v1).
- * `out` may be a or b itself.
+ * `out` may be a or b itself. Throws NonFiniteError if the result is not finite (NaN or
+ * ±Infinity in, or overflow), before anything is written to `out`.
  */
 export function multiply(a: Quat, b: Quat, out?: MutableQuat): Quat {
-  const { w: a1, x: b1, y: c1, z: d1 } = a;
-  const { w: a2, x: b2, y: c2, z: d2 } = b;
-  return write(
-    a1 * a2 - b1 * b2 - c1 * c2 - d1 * d2, // 1
-    a1 * b2 + b1 * a2 + c1 * d2 - d1 * c2, // i
-    a1 * c2 - b1 * d2 + c1 * a2 + d1 * b2, // j
-    a1 * d2 + b1 * c2 - c1 * b2 + d1 * a2, // k
-    out,
-  );
+  // The slide's names: q1 = a1 + b1 i + c1 j + d1 k, q2 = a2 + b2 i + c2 j + d2 k.
+  const a1 = a.w;
+  const b1 = a.x;
+  const c1 = a.y;
+  const d1 = a.z;
+  const a2 = b.w;
+  const b2 = b.x;
+  const c2 = b.y;
+  const d2 = b.z;
+  const w = a1 * a2 - b1 * b2 - c1 * c2 - d1 * d2; // 1
+  const x = a1 * b2 + b1 * a2 + c1 * d2 - d1 * c2; // i
+  const y = a1 * c2 - b1 * d2 + c1 * a2 + d1 * b2; // j
+  const z = a1 * d2 + b1 * c2 - c1 * b2 + d1 * a2; // k
+  // A NaN or ±Infinity anywhere in a or b reaches the sum; x·0 is 0 exactly when x is finite.
+  if ((w + x + y + z) * 0 !== 0) throwNonFinite('multiply', a, b);
+  return write(w, x, y, z, out);
+}
+
+/** Throws NonFiniteError naming which input of `op` was not finite (the cold path of hot functions). */
+function throwNonFinite(op: string, a: Quat, b: Quat): never {
+  assertFiniteQuat(`${op}: the first quaternion`, a);
+  assertFiniteQuat(`${op}: the second quaternion`, b);
+  throw new NonFiniteError(`${op}: the result overflowed (inputs too large to multiply)`);
 }
 
 /** q* = (w, −v) ("Conjugation"). */
@@ -94,12 +109,23 @@ export const length = (q: Quat): number => Math.hypot(q.w, q.x, q.y, q.z);
 /** Throws NonFiniteError unless all four components of q are finite. */
 export const assertFiniteQuat = (what: string, q: Quat): void => assertFinite(what, q.w, q.x, q.y, q.z);
 
-/** q/|q|; throws ZeroLengthError for the zero quaternion, NonFiniteError for NaN or ±Infinity. */
+/**
+ * q/|q|, the unit quaternion with the direction of q ("Lemma 2": same action). Throws
+ * ZeroLengthError for the zero quaternion, NonFiniteError for NaN or ±Infinity.
+ */
 export function normalize(q: Quat, out?: MutableQuat): Quat {
+  const n = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+  // Fast path: N(q) comfortably inside the double range, so √N(q) loses nothing.
+  if (n > 1e-290 && n < 1e290) {
+    const s = 1 / Math.sqrt(n);
+    return write(q.w * s, q.x * s, q.y * s, q.z * s, out);
+  }
+  // Cold path: NaN, ±Infinity, zero, or components so tiny or huge that their squares under- or
+  // overflow; hypot scales internally, so (1e-200, 0, 0, 0) still normalizes to (1, 0, 0, 0).
   assertFiniteQuat('normalize: q', q);
   const len = length(q);
   if (len === 0) throw new ZeroLengthError('cannot normalize the zero quaternion: it has no direction');
-  return scale(q, 1 / len, out);
+  return write(q.w / len, q.x / len, q.y / len, q.z / len, out);
 }
 
 /**
@@ -121,11 +147,15 @@ export const equals = (a: Quat, b: Quat, eps = 1e-12): boolean =>
   Math.abs(a.z - b.z) <= eps;
 
 /**
- * True when unit quaternions a and b give the same rotation: a = b or a = −b ("Uniqueness",
- * corrected: q and −q act alike, ERRATA #4).
+ * True when unit quaternions a and b give the same rotation: a = b or a = −b, componentwise
+ * within `eps` ("Uniqueness", corrected: q and −q act alike, ERRATA #4).
  */
 export const sameRotation = (a: Quat, b: Quat, eps = 1e-12): boolean =>
-  equals(a, b, eps) || equals(a, scale(b, -1), eps);
+  equals(a, b, eps) ||
+  (Math.abs(a.w + b.w) <= eps &&
+    Math.abs(a.x + b.x) <= eps &&
+    Math.abs(a.y + b.y) <= eps &&
+    Math.abs(a.z + b.z) <= eps);
 
 /** True when N(q) = 1 within `eps`. */
 export const isUnit = (q: Quat, eps = 1e-12): boolean => Math.abs(squaredNorm(q) - 1) <= eps;

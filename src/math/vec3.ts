@@ -1,5 +1,5 @@
 // 3-D vectors as plain read-only { x, y, z } values ("Notation": the vector part of a quaternion).
-import { ZeroLengthError } from './errors';
+import { assertFinite, ZeroLengthError } from './errors';
 
 /** A 3-D vector or point. */
 export interface Vec3 {
@@ -50,12 +50,14 @@ export const cross = (a: Vec3, b: Vec3, out?: MutableVec3): Vec3 =>
 /** |a|, the Euclidean length. */
 export const length = (a: Vec3): number => Math.hypot(a.x, a.y, a.z);
 
-/** a/|a|; throws ZeroLengthError for the zero vector (an axis must have a direction). */
+/**
+ * a/|a|, the unit vector along a. Throws ZeroLengthError for the zero vector (an axis must
+ * have a direction) and NonFiniteError for NaN or ±Infinity components.
+ */
 export function normalize(a: Vec3, out?: MutableVec3): Vec3 {
-  const len = length(a);
-  if (!(len > 0) || !Number.isFinite(len)) {
-    throw new ZeroLengthError(`cannot normalize a vector of length ${len}`);
-  }
+  assertFinite('normalize: vector', a.x, a.y, a.z);
+  const len = length(a); // hypot: no under- or overflow for tiny or huge components
+  if (len === 0) throw new ZeroLengthError('cannot normalize the zero vector: it has no direction');
   return write(a.x / len, a.y / len, a.z / len, out);
 }
 
