@@ -1,0 +1,160 @@
+// The action of a quaternion on a point, p ↦ q p q⁻¹, and the pieces of the lecture's proof.
+// Slides "Action of a Quaternion" to "Uniqueness". The lecture's θ is the HALF angle: the unit
+// quaternion q = (cos θ, v sin θ) turns points by 2θ about v. Names say which angle is meant.
+import { NonFiniteError, ZeroLengthError, assertFinite } from './errors';
+import * as Q from './quaternion';
+import type { MutableQuat, Quat } from './quaternion';
+import * as V from './vec3';
+import type { MutableVec3, Vec3 } from './vec3';
+
+/**
+ * q = (cos θ, v̂ sin θ) for the lecture's HALF angle θ: it turns by 2θ about the axis v
+ * ("Action of a Quaternion", "Lemma 1"). The axis need not be unit (it is normalized);
+ * throws ZeroLengthError for a zero axis and NonFiniteError for NaN or ±Infinity.
+ */
+export function fromAxisHalfAngle(axis: Vec3, halfAngle: number, out?: MutableQuat): Quat {
+  assertFinite('fromAxisHalfAngle: halfAngle', halfAngle);
+  const v = V.normalize(axis);
+  const s = Math.sin(halfAngle);
+  const w = Math.cos(halfAngle);
+  if (!out) return Q.quat(w, v.x * s, v.y * s, v.z * s);
+  out.w = w;
+  out.x = v.x * s;
+  out.y = v.y * s;
+  out.z = v.z * s;
+  return out;
+}
+
+/**
+ * The unit quaternion that turns by `rotationAngle` (the full angle, 2θ) about `axis`:
+ * (cos(angle/2), v̂ sin(angle/2)) ("Theorem"). Same errors as fromAxisHalfAngle.
+ */
+export function fromAxisRotationAngle(axis: Vec3, rotationAngle: number, out?: MutableQuat): Quat {
+  assertFinite('fromAxisRotationAngle: rotationAngle', rotationAngle);
+  return fromAxisHalfAngle(axis, rotationAngle / 2, out);
+}
+
+/**
+ * The action q p q⁻¹ on a homogeneous point p = (w, u), literally the sandwich of two Hamilton
+ * products ("Action of a Quaternion"). Any non-zero q works ("Lemma 2"); the scalar part of p is
+ * kept ("Lemma 3", "Lemma 5"). Throws ZeroLengthError for q = 0.
+ */
+export function act(q: Quat, p: Quat): Quat {
+  return Q.multiply(Q.multiply(q, p), Q.inverse(q));
+}
+
+/**
+ * The point p rotated by q: the vector part of q (0, p) q⁻¹ ("Action of a Quaternion",
+ * "Lemma 4": the result is again a vector). Any non-zero q; see rotateVector for the fast form.
+ */
+export function rotatePoint(q: Quat, p: Vec3): Vec3 {
+  return Q.vectorPart(act(q, Q.fromVector(p)));
+}
+
+/**
+ * q v q⁻¹ for a UNIT quaternion q by the fast formula (as in three.js's applyQuaternion):
+ * t = 2 q.xyz × v, then v + w t + q.xyz × t, 15 multiplications instead of the sandwich's 32.
+ * q is assumed to have unit length; `out` may be v itself. Throws NonFiniteError, before
+ * writing `out`, when q or v holds NaN or ±Infinity.
+ */
+export function rotateVector(q: Quat, v: Vec3, out?: MutableVec3): Vec3 {
+  const qx = q.x;
+  const qy = q.y;
+  const qz = q.z;
+  const qw = q.w;
+  const vx = v.x;
+  const vy = v.y;
+  const vz = v.z;
+  // t = 2 * cross(q.xyz, v)
+  const tx = 2 * (qy * vz - qz * vy);
+  const ty = 2 * (qz * vx - qx * vz);
+  const tz = 2 * (qx * vy - qy * vx);
+  // v + q.w * t + cross(q.xyz, t)
+  const rx = vx + qw * tx + qy * tz - qz * ty;
+  const ry = vy + qw * ty + qz * tx - qx * tz;
+  const rz = vz + qw * tz + qx * ty - qy * tx;
+  // NaN or ±Infinity in q or v always reaches the result; x·0 is 0 exactly when x is finite.
+  if ((rx + ry + rz) * 0 !== 0) throwNonFinite(q, v);
+  if (!out) return { x: rx, y: ry, z: rz };
+  out.x = rx;
+  out.y = ry;
+  out.z = rz;
+  return out;
+}
+
+/** Names the non-finite input of rotateVector (its cold path). */
+function throwNonFinite(q: Quat, v: Vec3): never {
+  Q.assertFiniteQuat('rotateVector: q', q);
+  assertFinite('rotateVector: v', v.x, v.y, v.z);
+  throw new NonFiniteError('rotateVector: the result overflowed (inputs too large)');
+}
+
+/** Axis and angles of a rotation quaternion (see toAxisAngle). */
+export interface AxisAngle {
+  /** The unit axis v̂. */
+  readonly axis: Vec3;
+  /** The lecture's θ, in [0, π]: q/|q| = (cos θ, v̂ sin θ). */
+  readonly halfAngle: number;
+  /** The turn 2θ, in [0, 2π]. */
+  readonly rotationAngle: number;
+}
+
+/**
+ * Axis v̂ and angle θ with q/|q| = (cos θ, v̂ sin θ) ("Lemma 1"), θ = atan2(|v|, w) in [0, π]
+ * (as accurate as arccos(w) is not near w = ±1). Where sin θ = 0, q = ±1 (ERRATA #3), the slide's
+ * v = (x, y, z)/sin θ is undefined: any axis will do, and this returns the x-axis with θ = 0
+ * (q = 1) or θ = π (q = −1; rotationAngle 2π, again no turn). Throws ZeroLengthError for q = 0.
+ */
+export function toAxisAngle(q: Quat): AxisAngle {
+  Q.assertFiniteQuat('toAxisAngle: q', q);
+  const s = Math.hypot(q.x, q.y, q.z); // |v| = |q| sin θ
+  if (s === 0 && q.w === 0) {
+    throw new ZeroLengthError(
+      'toAxisAngle: the zero quaternion is not a rotation (it has no axis)',
+    );
+  }
+  const halfAngle = Math.atan2(s, q.w);
+  const axis = s === 0 ? V.X_AXIS : V.vec3(q.x / s, q.y / s, q.z / s);
+  return { axis, halfAngle, rotationAngle: 2 * halfAngle };
+}
+
+/** A point split into its part along an axis and the part perpendicular to it. */
+export interface Decomposition {
+  /** (p·v̂) v̂, unchanged by the rotation about v̂ ("Interpretation"). */
+  readonly along: Vec3;
+  /** p − (p·v̂) v̂, the part that turns by 2θ. */
+  readonly perpendicular: Vec3;
+}
+
+/**
+ * The proof's split of p into (p·v̂)v̂ along the axis and the rest, perpendicular to it
+ * ("Finding a Basis", "Interpretation"). Throws ZeroLengthError for a zero axis.
+ */
+export function decompose(p: Vec3, axis: Vec3): Decomposition {
+  assertFinite('decompose: p', p.x, p.y, p.z);
+  const v = V.normalize(axis);
+  const along = V.scale(v, V.dot(p, v));
+  return { along, perpendicular: V.subtract(p, along) };
+}
+
+/** An orthonormal basis (v, w, n) with n = v × w ("Finding a Basis"). */
+export interface Basis {
+  readonly v: Vec3;
+  readonly w: Vec3;
+  readonly n: Vec3;
+}
+
+/**
+ * The slide's basis for a point u and an axis v: v̂, then w = u − (u·v̂)v̂ made unit (perpendicular
+ * to v̂, in the plane of u and v̂), then n = v̂ × w ("Finding a Basis"). When u lies on the axis
+ * (or u = 0) that w is zero; the documented fallback is then any unit w perpendicular to v̂.
+ * Throws ZeroLengthError for a zero axis.
+ */
+export function findBasis(u: Vec3, v: Vec3): Basis {
+  const vHat = V.normalize(v);
+  const perpendicular = decompose(u, vHat).perpendicular;
+  // Below this share of |u| the perpendicular part is rounding noise with no direction.
+  const degenerate = V.length(perpendicular) <= 1e-12 * V.length(u);
+  const w = degenerate ? V.anyPerpendicular(vHat) : V.normalize(perpendicular);
+  return { v: vHat, w, n: V.cross(vHat, w) };
+}
