@@ -7,7 +7,8 @@ export const EPS = 1e-12;
 /** The seed every property test uses, so failures reproduce. */
 export const SEED = 20261214;
 
-type Numeric = number | readonly number[] | Readonly<Record<string, number>>;
+/** A number, a tuple, or a record of numbers such as Quat or Vec3 (interfaces have no index signature). */
+type Numeric = number | readonly number[] | object;
 
 /** Flattens a number, tuple or {w,x,y,z}-style record into a list (records in key order). */
 export function flatten(v: Numeric): number[] {
