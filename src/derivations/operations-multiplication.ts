@@ -210,7 +210,10 @@ export const moreMultiplication: Derivation = {
     ['w2', 'w_2'], ['x2', 'x_2'], ['y2', 'y_2'], ['z2', 'z_2'],
   ), // prettier-ignore
   steps: chain(
-    (v) => qt(Q.multiply(Q.quat(w1(v), v1(v).x, v1(v).y, v1(v).z), pair(w2(v), v2(v)))),
+    (v) => {
+      const { w1, x1, y1, z1, w2, x2, y2, z2 } = v;
+      return qt(Q.multiply(Q.quat(w1, x1, y1, z1), Q.quat(w2, x2, y2, z2)));
+    },
     [
       {
         id: 'claim',

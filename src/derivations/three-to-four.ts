@@ -198,7 +198,7 @@ export const fourthCoordinate: Derivation = {
         },
         {
           id: 'kj',
-          tex: 'jk = \\cdots = i = \\hl{-kj}',
+          tex: 'jk = j(-ji) = -j^2i = -(-1)i = i = \\hl{-kj}',
           why: 'likewise $kj = (ij)j = ij^2 = -i$',
           value: () => qneg(qmul(K, J)),
         },
@@ -229,7 +229,7 @@ export const fourthCoordinate: Derivation = {
         },
         {
           id: 'ik',
-          tex: 'ki = \\cdots = j = \\hl{-ik}',
+          tex: 'ki = (-ji)i = -ji^2 = -j(-1) = j = \\hl{-ik}',
           why: 'likewise $ik = i(ij) = i^2j = -j$',
           value: () => qneg(qmul(I, K)),
         },
