@@ -22,10 +22,11 @@ export const appliedSections: readonly Section[] = [
       tex`For a unit quaternion the product is the familiar block: the $3 \times 3$ rotation matrix in the corner, its diagonal tidied with $w^2 + x^2 + y^2 + z^2 = 1$, and a $1$ that leaves $p_w$ alone. Change $q$ in the scene and compare the matrix with what it does.`,
     ],
     formulas: [
-      tex`qp = ${L}${P}`,
+      tex`qp = L(q)\,p = ${L}${P}`,
       tex`q^{-1} = q^* = -xi - yj - zk + w \quad (N(q) = 1)`,
-      tex`pq^{-1} = ${R}${P}`,
-      tex`qpq^{-1} = ${L}\left(${R}${P}\right) = ${ROTATION}${P}`,
+      tex`pq^{-1} = R(q^{-1})\,p = ${R}${P}`,
+      tex`qpq^{-1} = ${L}\left(${R}${P}\right)`,
+      tex`L(q)\,R(q^{-1}) = ${ROTATION} \quad (N(q) = 1)`,
     ],
     errata: [
       {
