@@ -51,13 +51,18 @@ function openHash(scroll: boolean): string | undefined {
           ? `part-${target.id}`
           : target.id;
   const element = document.getElementById(domId);
-  if (scroll) element?.scrollIntoView({ block: 'start' });
+  if (scroll) element?.scrollIntoView({ block: 'start', behavior: 'instant' });
   return element?.closest<HTMLElement>('[data-section]')?.id;
 }
 
 if (embedId === null) {
   presenter = createPresenter(document, steppers);
   const sectionOfHash = openHash(true);
+  // Fonts arriving late move things: land on the linked place again unless the reader has scrolled.
+  const scrolledTo = scrollY;
+  void document.fonts?.ready.then(() => {
+    if (scrollY === scrolledTo && location.hash) openHash(true);
+  });
   addEventListener('hashchange', () => openHash(true));
   const presentButton = document.querySelector<HTMLButtonElement>('[data-action="present"]');
   if (presentButton) {
@@ -71,7 +76,18 @@ watchOverflow(document);
 
 // Scenes (three.js, and each scene's file) load only when the page has scene frames.
 if (document.querySelector('figure.scene-frame[data-scene]')) {
-  void import('./render/mount-scenes').then(({ mountScenes }) => mountScenes(document));
+  import('./render/mount-scenes')
+    .then(({ mountScenes }) => mountScenes(document))
+    .catch((error: unknown) => {
+      for (const frame of document.querySelectorAll<HTMLElement>('figure.scene-frame[data-scene]')) {
+        const note = document.createElement('p');
+        note.className = 'scene-load-failed';
+        note.setAttribute('role', 'status');
+        note.textContent = 'The interactive scenes could not be loaded (reload the page to try again).';
+        frame.append(note);
+      }
+      console.warn('Scenes failed to load:', error);
+    });
 }
 
 document.documentElement.dataset.ready = 'true';

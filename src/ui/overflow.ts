@@ -1,31 +1,30 @@
 // Wide formulas scroll sideways on small screens; a scrolling formula gets a tab stop so keyboard
-// users can scroll it too (and loses it when it fits again).
+// users can scroll it too (and loses it when it fits again). Each formula is observed on its own,
+// so formulas laid out late (content-visibility) are handled when they appear.
 
 const SCROLLERS = '.formula, .step-tex';
+const LABEL = 'Formula (scrolls sideways)';
 
-function update(root: ParentNode): void {
-  for (const el of root.querySelectorAll<HTMLElement>(SCROLLERS)) {
-    const overflows = el.scrollWidth > el.clientWidth + 1;
-    if (overflows && !el.hasAttribute('tabindex')) {
-      el.tabIndex = 0;
-      el.setAttribute('role', 'group');
-      el.setAttribute('aria-label', 'Formula (scrolls sideways)');
-    } else if (!overflows && el.getAttribute('aria-label') === 'Formula (scrolls sideways)') {
-      el.removeAttribute('tabindex');
-      el.removeAttribute('role');
-      el.removeAttribute('aria-label');
-    }
+function apply(el: Element, overflows: boolean): void {
+  const marked = el.getAttribute('aria-label') === LABEL;
+  if (overflows && !marked && !el.hasAttribute('tabindex')) {
+    el.setAttribute('tabindex', '0');
+    el.setAttribute('role', 'group');
+    el.setAttribute('aria-label', LABEL);
+  } else if (!overflows && marked) {
+    el.removeAttribute('tabindex');
+    el.removeAttribute('role');
+    el.removeAttribute('aria-label');
   }
 }
 
-/** Keeps the formulas' tab stops in step with their overflow, now and on every resize. */
-export function watchOverflow(doc: Document): void {
-  let pending = 0;
-  const schedule = (): void => {
-    cancelAnimationFrame(pending);
-    pending = requestAnimationFrame(() => update(doc));
-  };
-  addEventListener('resize', schedule);
-  new ResizeObserver(schedule).observe(doc.body);
-  update(doc);
+/** Keeps the formulas' tab stops in step with their overflow, now and whenever their size changes. */
+export function watchOverflow(root: ParentNode): ResizeObserver {
+  const observer = new ResizeObserver((entries) => {
+    // Read every size first, then write, so the page is laid out once.
+    const results = entries.map((e) => [e.target, e.target.scrollWidth > e.target.clientWidth + 1] as const);
+    for (const [el, overflows] of results) apply(el, overflows);
+  });
+  for (const el of root.querySelectorAll(SCROLLERS)) observer.observe(el);
+  return observer;
 }

@@ -1,0 +1,167 @@
+// The lecture page in Chromium: every registry entry on the page, deep links to steps, keyboard
+// stepping, errata switches and presenter mode with a clicker's PageDown.
+import { afterEach, expect, it } from 'vitest';
+import { derivations } from '../../src/derivations/index';
+import { drawInputs, seededRandom } from '../../src/derivations/random';
+import type { Derivation, Inputs, Step } from '../../src/derivations/types';
+import { checkStep } from '../../src/ui/checks';
+import { SEED } from '../support/close';
+import { sections } from '../../src/lecture/sections';
+import { describeInBrowser, openApp, type AppPage } from './harness';
+
+const longest = [...derivations].sort((a, b) => b.steps.length - a.steps.length)[0];
+const erratumSteps = derivations.flatMap((d) => d.steps.filter((s) => s.erratum).map((step) => ({ d, step })));
+const withErratum = erratumSteps.find((e) => !e.step.assumes) ?? erratumSteps[0];
+
+/** Seeded inputs where the step's assumption holds and its slide version fails. */
+function inputsWhereSlideFails(d: Derivation, step: Step): Inputs {
+  for (let k = 0; k < 500; k++) {
+    const v = drawInputs(d, seededRandom(SEED + k));
+    if (checkStep(step, v).status === 'equal' && checkStep(step, v, true).status === 'differ') return v;
+  }
+  throw new Error(`no inputs found where the slide version of ${d.id}/${step.id} fails`);
+}
+
+/** The index of the current step of a panel, and how many steps are shown. */
+async function panelState(app: AppPage, id: string): Promise<{ current: number; shown: number; hash: string }> {
+  return app.page.evaluate((pid) => {
+    const panel = document.getElementById(pid)!;
+    const steps = Array.from(panel.querySelectorAll<HTMLElement>('li.step'));
+    return {
+      current: steps.findIndex((s) => s.classList.contains('current')),
+      shown: steps.filter((s) => !s.hidden).length,
+      hash: location.hash,
+    };
+  }, id);
+}
+
+describeInBrowser('lecture page', () => {
+  let app: AppPage | undefined;
+  afterEach(async () => {
+    expect(app?.errors ?? []).toEqual([]);
+    expect(app?.offOrigin ?? []).toEqual([]);
+    await app?.close();
+    app = undefined;
+  });
+
+  it('has a section for every registry entry, with its scene frame and derivation panels', async () => {
+    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
+    const present = await app.page.evaluate(() => ({
+      sections: Array.from(document.querySelectorAll<HTMLElement>('[data-section]'), (e) => e.dataset.section),
+      scenes: Array.from(document.querySelectorAll<HTMLElement>('[data-scene]'), (e) => e.dataset.scene),
+      panels: Array.from(document.querySelectorAll<HTMLElement>('[data-derivation].enhanced'), (e) => e.dataset.derivation),
+      toc: Array.from(document.querySelectorAll<HTMLAnchorElement>('.toc a'), (a) => a.getAttribute('href')),
+    }));
+    expect(present.sections).toEqual(sections.map((s) => s.id));
+    for (const s of sections) {
+      expect(present.toc).toContain(`#${s.id}`);
+      if (s.scene) expect(present.scenes).toContain(s.scene.id);
+      for (const d of s.derivations) if (derivations.some((x) => x.id === d)) expect(present.panels).toContain(d);
+    }
+    const captions = await app.page.locator('.scene-frame figcaption').allInnerTexts();
+    expect(captions.every((c) => c.startsWith('Scene: '))).toBe(true);
+  });
+
+  it('a deep link to a step opens its derivation at that step', async () => {
+    const step = longest.steps[2];
+    app = await openApp(`#${longest.id}-${step.id}`, { waitFor: 'html[data-ready="true"]' });
+    expect(await panelState(app, longest.id)).toEqual({ current: 2, shown: 3, hash: `#${longest.id}-${step.id}` });
+    const box = await app.page.locator(`[id="${longest.id}-${step.id}"]`).boundingBox();
+    expect(box && box.y >= -1 && box.y < 900).toBe(true);
+  });
+
+  it('steps with → ← and space, the URL following', async () => {
+    app = await openApp(`#${longest.id}`, { waitFor: 'html[data-ready="true"]' });
+    await app.page.focus(`[id="${longest.id}"] ol.steps`);
+    await app.page.keyboard.press('ArrowRight');
+    await app.page.keyboard.press('ArrowRight');
+    expect(await panelState(app, longest.id)).toEqual({ current: 2, shown: 3, hash: `#${longest.id}-${longest.steps[2].id}` });
+    await app.page.keyboard.press('ArrowLeft');
+    expect((await panelState(app, longest.id)).current).toBe(1);
+    await app.page.keyboard.press(' ');
+    expect((await panelState(app, longest.id)).current).toBe(2);
+    await app.page.click(`[id="${longest.id}"] [data-action="all"]`);
+    expect((await panelState(app, longest.id)).shown).toBe(longest.steps.length);
+    await app.page.click(`[id="${longest.id}"] [data-action="reset"]`);
+    expect(await panelState(app, longest.id)).toMatchObject({ current: 0, shown: 1 });
+  });
+
+  it('shows live checks passing, and the slide version of an erratum failing', async () => {
+    expect(withErratum).toBeDefined();
+    const { d, step } = withErratum!;
+    app = await openApp(`#${d.id}-${step.id}`, { waitFor: 'html[data-ready="true"]' });
+    const values = inputsWhereSlideFails(d, step);
+    for (const [name, x] of Object.entries(values)) {
+      const field = app.page.locator(`[id="${d.id}"] input[name="${name}"]`);
+      if ((await field.count()) > 0) await field.fill(String(x));
+    }
+    await app.page.locator(`[id="${d.id}"] input`).last().dispatchEvent('change');
+    const li = app.page.locator(`[id="${d.id}-${step.id}"]`);
+    expect(await li.locator('.check').getAttribute('class')).toContain('check-equal');
+    expect(await li.locator('.erratum').innerText()).toContain(`Erratum ${step.erratum!.number}`);
+    await li.locator('[data-action="slide-version"]').click();
+    expect(await li.locator('.check').getAttribute('class')).toContain('check-differ');
+    expect(await li.locator('.check').innerText()).toContain('fails its check');
+    expect(await li.locator('[data-version="slide"]').isVisible()).toBe(true);
+    expect(await li.locator('[data-version="correct"]').isVisible()).toBe(false);
+    const [lhs, rhs] = await li.locator('.check output').allInnerTexts();
+    expect(lhs).not.toBe(rhs);
+  });
+
+  it('every passing check shows both sides equal', async () => {
+    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
+    const checks = await app.page.evaluate(() =>
+      Array.from(document.querySelectorAll('.check-equal'), (c) => Array.from(c.querySelectorAll('output'), (o) => o.textContent)),
+    );
+    expect(checks.length).toBeGreaterThan(0);
+    for (const [l, r] of checks) expect(l).toBe(r);
+    expect(await app.page.locator('.check-differ').count()).toBe(0);
+  });
+
+  it('presenter mode: P, PageDown through steps and sections, reload keeps the place, Esc leaves', async () => {
+    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
+    const page = app.page;
+    await page.keyboard.press('p');
+    const shown = (): Promise<string[]> =>
+      page.evaluate(() =>
+        Array.from(document.querySelectorAll<HTMLElement>('[data-section]'))
+          .filter((s) => s.offsetParent !== null || getComputedStyle(s).display !== 'none')
+          .map((s) => s.id),
+      );
+    expect(await page.evaluate(() => document.body.classList.contains('presenter'))).toBe(true);
+    expect(await shown()).toEqual([sections[0].id]);
+    expect(page.url()).toContain('?present');
+    await page.keyboard.press('PageDown');
+    expect(await shown()).toEqual([sections[1].id]);
+    // Walk to the longest derivation's section and step through it with PageDown.
+    const target = sections.findIndex((s) => s.derivations.includes(longest.id));
+    while ((await shown())[0] !== sections[target].id) await page.keyboard.press('PageDown');
+    const panelsBefore = sections[target].derivations.indexOf(longest.id);
+    for (const id of sections[target].derivations.slice(0, panelsBefore)) {
+      const d = derivations.find((x) => x.id === id);
+      for (let k = 1; k < (d?.steps.length ?? 1); k++) await page.keyboard.press('PageDown');
+    }
+    await page.keyboard.press('PageDown');
+    expect((await panelState(app, longest.id)).current).toBe(1);
+    expect(page.url()).toContain(`#${longest.id}-${longest.steps[1].id}`);
+    await page.keyboard.press('PageUp');
+    expect((await panelState(app, longest.id)).current).toBe(0);
+    await page.keyboard.press('ArrowRight');
+    await page.reload({ waitUntil: 'load' });
+    await page.waitForSelector('html[data-ready="true"]');
+    expect(await shown()).toEqual([sections[target].id]);
+    expect((await panelState(app, longest.id)).current).toBe(1);
+    await page.keyboard.press('Escape');
+    expect(await page.evaluate(() => document.body.classList.contains('presenter'))).toBe(false);
+    expect(page.url()).not.toContain('present');
+    expect((await shown()).length).toBe(sections.length);
+  });
+
+  it('the Present button starts presenter mode too', async () => {
+    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
+    await app.page.click('[data-action="present"]');
+    expect(await app.page.evaluate(() => document.body.classList.contains('presenter'))).toBe(true);
+    await app.page.click('[data-present="leave"]');
+    expect(await app.page.evaluate(() => document.body.classList.contains('presenter'))).toBe(false);
+  });
+});
