@@ -100,6 +100,25 @@ describe.each(derivations.map((d) => [d.id, d] as const))('derivation %s', (_id,
     expect(failures.slice(0, 5), `${failures.length} failures`).toEqual([]);
   });
 
+  it('a line that continues the chain ("= …") starts from the previous line\'s value', () => {
+    const continues = /^\s*(\\begin\{aligned\}\s*)?&?\s*=/;
+    const failures: string[] = [];
+    d.steps.forEach((step, k) => {
+      if (k === 0 || !continues.test(step.tex)) return;
+      const before = d.steps[k - 1]!;
+      for (const v of random) {
+        if (
+          (step.assumes && !step.assumes.holds(v)) ||
+          (before.assumes && !before.assumes.holds(v))
+        )
+          continue;
+        const why = disagreement(before.check(v)[1], step.check(v)[0], step.compare);
+        if (why) failures.push(`${step.id}: ${why} at ${show(v)}`);
+      }
+    });
+    expect(failures.slice(0, 5), `${failures.length} failures`).toEqual([]);
+  });
+
   it('every step holds at every edge value where its assumption holds', () => {
     const failures: string[] = [];
     for (const v of d.edges) {
