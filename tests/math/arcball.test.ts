@@ -32,7 +32,7 @@ const ballPoint = fc
   .map(([px, py]) => screenToBall(px, py, W, H));
 /** Shoemake's drags along a path of ball points, composed: q_total = q_drag q_start. */
 const dragAlong = (points: readonly Vec3[], quat: (u: Vec3, v: Vec3) => Quat): Quat =>
-  points.slice(1).reduce((q, p, k) => composeDrag(quat(points[k]!, p), q), Q.IDENTITY);
+  points.slice(1).reduce<Quat>((q, p, k) => composeDrag(quat(points[k]!, p), q), Q.IDENTITY);
 
 describe('screenToBall ("2D to 3D", corrected per ERRATA #7)', () => {
   it('maps the canvas onto [−1, 1]², y up, and lifts onto the ball', () => {
