@@ -17,7 +17,7 @@ const NEAR_MARGIN = '50% 0px';
 /** Mounts every `figure.scene-frame[data-scene]` under root; dispose() tears all of it down. */
 export function mountScenes(root: ParentNode, catalog: SceneCatalog = sceneCatalog): { dispose(): void } {
   const params = new URLSearchParams(window.location.search);
-  const { stats, record } = createStats(params.has('debug'));
+  const { stats, record } = createStats(params.has('debug'), Object.keys(catalog));
   const scheduler = new FrameScheduler(
     (cb) => window.requestAnimationFrame(cb),
     (h) => window.cancelAnimationFrame(h),
@@ -143,13 +143,14 @@ async function cycle(
   catalog: SceneCatalog,
   getGl: () => Promise<GlHost | GlFault>,
   disposeGraph: (m: MountedScene) => void,
-): Promise<{ before: GpuCounts; after: GpuCounts }> {
+): Promise<{ before: GpuCounts; during: GpuCounts; after: GpuCounts }> {
   const load = catalog[id];
   if (!load) throw new Error(`no scene ${id}`);
   const module = await load();
   const host = await getGl();
   if (typeof host === 'string') throw new Error(`no WebGL: ${host}`);
   const before = host.memory();
+  let during = before;
   const quiet: SlotHost = { reducedMotion: true, request: () => {}, drew: () => {} };
   for (let i = 0; i < n; i++) {
     const frame = document.createElement('figure');
@@ -159,8 +160,9 @@ async function cycle(
     slot.near = true;
     slot.mount(module, (module.kind ?? 'webgl') === 'webgl' ? host : undefined);
     slot.drawFrame(0);
+    if (i === 0) during = host.memory();
     slot.dispose(disposeGraph);
     frame.remove();
   }
-  return { before, after: host.memory() };
+  return { before, during, after: host.memory() };
 }

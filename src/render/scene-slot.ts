@@ -71,22 +71,25 @@ export class SceneSlot implements FrameClient {
   mount(module: SceneModule, gl: GlHost | undefined): void {
     this.kind = module.kind ?? 'webgl';
     this.gl = this.kind === 'webgl' ? gl : undefined;
-    this.frame.querySelector('.scene-placeholder, [data-placeholder]')?.setAttribute('hidden', '');
+    this.hidePlaceholder();
     this.frame.classList.add('scene-mounted');
     this.frame.dataset.sceneKind = this.kind;
-    if (this.kind === 'webgl') {
-      this.viewport.tabIndex = 0;
-    } else {
-      this.canvas.remove();
-    }
+    this.viewport.tabIndex = 0; // the picture takes focus, so its arrow keys work
+    if (this.kind !== 'webgl') this.canvas.remove();
     this.mounted = module.mount(this.createView());
     this.measure();
     this.invalidate();
   }
 
+  /** Hides the page's "scene will live here" line: the scene or its message takes its place. */
+  private hidePlaceholder(): void {
+    this.frame.querySelector('.scene-placeholder')?.setAttribute('hidden', '');
+  }
+
   /** Shows `text` in the frame instead of the picture (undefined hides it and redraws). */
   setFault(text: string | undefined): void {
     this.fault = text;
+    this.hidePlaceholder();
     this.message.textContent = text ?? '';
     this.message.hidden = text === undefined;
     this.frame.classList.toggle('scene-fault', text !== undefined);

@@ -19,8 +19,10 @@ export interface SceneStats {
   /** Frame callbacks run by the host's loop (0 while idle). */
   ticks: number;
   scenes: Record<string, SceneCounts>;
-  /** Only with ?debug: mounts, draws and disposes scene `id` n times; returns GPU counts before/after. */
-  cycle?: (id: string, n: number) => Promise<{ before: GpuCounts; after: GpuCounts }>;
+  /** The ids the catalog can load. */
+  catalog: string[];
+  /** Only with ?debug: mounts, draws and disposes scene `id` n times; GPU counts before, while the first is mounted, after. */
+  cycle?: (id: string, n: number) => Promise<{ before: GpuCounts; during: GpuCounts; after: GpuCounts }>;
 }
 
 /** The renderer's live GPU object counts. */
@@ -37,11 +39,11 @@ declare global {
 }
 
 /** Creates (or replaces) window.__sceneStats and keeps the frames' data attributes and overlays. */
-export function createStats(debug: boolean): {
+export function createStats(debug: boolean, catalog: string[]): {
   stats: SceneStats;
   record(id: string, frame: HTMLElement, counts: Partial<SceneCounts>): void;
 } {
-  const stats: SceneStats = { contexts: 0, webgl: 'pending', ticks: 0, scenes: {} };
+  const stats: SceneStats = { contexts: 0, webgl: 'pending', ticks: 0, scenes: {}, catalog };
   window.__sceneStats = stats;
   return {
     stats,

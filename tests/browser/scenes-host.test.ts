@@ -1,0 +1,124 @@
+// The scene host in the real Chromium: one WebGL context for the whole page, no frames while idle,
+// a clear message without WebGL or after a lost context, a redraw on restore, and no leaks.
+import { afterEach, expect, it } from 'vitest';
+import { describeInBrowser, type AppPage } from './harness';
+import { canvasPixels, glContextCount, openInstrumented, saveScreenshot, sceneStats, settle, showScene } from './scenes-support';
+
+const NO_WEBGL = /needs WebGL/;
+
+describeInBrowser('scene host', () => {
+  let app: AppPage | undefined;
+  afterEach(async () => {
+    await app?.close();
+    app = undefined;
+  });
+
+  it('keeps one WebGL context while scrolling through every scene, with no context warning', async () => {
+    app = await openInstrumented('');
+    const { page } = app;
+    const height = await page.evaluate(() => document.documentElement.scrollHeight);
+    for (let y = 0; y <= height; y += 700) {
+      await page.evaluate((top) => window.scrollTo(0, top), y);
+      await page.waitForTimeout(120);
+      expect(await glContextCount(page)).toBeLessThanOrEqual(1);
+    }
+    const frameIds = await page.$$eval('figure.scene-frame[data-scene]', (fs) => fs.map((f) => f.getAttribute('data-scene')));
+    expect(frameIds.length).toBeGreaterThan(5);
+    const stats = await sceneStats(page);
+    expect(stats.contexts).toBe(1);
+    expect(await glContextCount(page)).toBe(1);
+    expect(stats.scenes['gimbal-lock']?.state).toBe('mounted');
+    expect(app.warnings.join('\n')).not.toMatch(/Too many active WebGL contexts/);
+    expect(app.errors).toEqual([]);
+  });
+
+  it('draws zero frames while the page is idle for 2 s', async () => {
+    app = await openInstrumented('');
+    const { page } = app;
+    await showScene(page, 'gimbal-lock');
+    const frames = await settle(page, 'gimbal-lock');
+    const ticks = (await sceneStats(page)).ticks;
+    await page.waitForTimeout(2000);
+    const after = await sceneStats(page);
+    expect(after.scenes['gimbal-lock']?.frames).toBe(frames);
+    expect(after.ticks).toBe(ticks); // not even an empty frame callback ran
+  });
+
+  it('does not load, update or draw scenes far from the viewport', async () => {
+    app = await openInstrumented('');
+    const stats = await sceneStats(app.page);
+    const far = Object.values(stats.scenes).filter((s) => !s.near);
+    expect(far.length).toBeGreaterThan(0);
+    for (const s of far) expect(s.frames).toBe(0);
+    // The gimbal frame is not near on first load of the full page: three.js has not been loaded.
+    if (!stats.scenes['gimbal-lock']?.near) expect(stats.contexts).toBe(0);
+  });
+
+  it('with WebGL disabled, the frame shows its message and the prose still works', async () => {
+    app = await openInstrumented('', { chromiumArgs: ['--disable-webgl', '--disable-webgl2'] });
+    const { page } = app;
+    await page.locator('#scene-gimbal-lock').scrollIntoViewIfNeeded();
+    await page.waitForFunction(() => window.__sceneStats?.scenes['gimbal-lock']?.state === 'no-webgl');
+    const message = page.locator('#scene-gimbal-lock .scene-message');
+    await expect.poll(() => message.isVisible()).toBe(true);
+    expect(await message.innerText()).toMatch(NO_WEBGL);
+    expect(await page.locator('body').innerText()).toContain('Quaternion');
+    expect((await sceneStats(page)).webgl).toBe('unavailable');
+    expect(await glContextCount(page)).toBe(0);
+    expect(app.errors).toEqual([]);
+    await saveScreenshot(page, '#scene-gimbal-lock', 'scenes-host-no-webgl');
+  });
+
+  it('a lost context shows the message in the frame; the restored context redraws the scene', async () => {
+    app = await openInstrumented('');
+    const { page } = app;
+    await showScene(page, 'gimbal-lock');
+    const frames = await settle(page, 'gimbal-lock');
+    await page.evaluate(() => {
+      const gl = (window as unknown as { __glContexts: WebGL2RenderingContext[] }).__glContexts[0]!;
+      (window as unknown as { __lose: WEBGL_lose_context }).__lose = gl.getExtension('WEBGL_lose_context')!;
+      (window as unknown as { __lose: WEBGL_lose_context }).__lose.loseContext();
+    });
+    await page.waitForFunction(() => window.__sceneStats?.webgl === 'lost');
+    const message = page.locator('#scene-gimbal-lock .scene-message');
+    expect(await message.isVisible()).toBe(true);
+    expect(await message.innerText()).toMatch(/context/);
+    await page.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
+    await page.waitForFunction(() => window.__sceneStats?.webgl === 'ok');
+    await page.waitForFunction((n) => (window.__sceneStats?.scenes['gimbal-lock']?.frames ?? 0) > n, frames);
+    expect(await message.isVisible()).toBe(false);
+    expect((await canvasPixels(page, 'gimbal-lock')).opaque).toBeGreaterThan(1000);
+    expect(await glContextCount(page)).toBe(1);
+  });
+
+  it('mounting and disposing every scene 50 times leaves GPU memory and global listeners where they were', async () => {
+    app = await openInstrumented('?debug');
+    const { page } = app;
+    await showScene(page, 'gimbal-lock');
+    await settle(page, 'gimbal-lock');
+    const ids = (await sceneStats(page)).catalog;
+    expect(ids).toContain('gimbal-lock');
+    for (const id of ids) {
+      const result = await page.evaluate(async (sceneId) => {
+        const listeners = (window as unknown as { __globalListeners: number }).__globalListeners;
+        const r = await window.__sceneStats!.cycle!(sceneId, 50);
+        return { ...r, listenersBefore: listeners, listenersAfter: (window as unknown as { __globalListeners: number }).__globalListeners };
+      }, id);
+      expect(result.after, id).toEqual(result.before);
+      // The check bites: while a scratch copy was mounted, its geometries were on the GPU.
+      if (id === 'gimbal-lock') expect(result.during.geometries).toBeGreaterThan(result.before.geometries);
+      expect(result.listenersAfter, id).toBe(result.listenersBefore);
+    }
+    expect(app.errors).toEqual([]);
+  });
+
+  it('?debug shows the frame counts on screen', async () => {
+    app = await openInstrumented('?debug');
+    const { page } = app;
+    await showScene(page, 'gimbal-lock');
+    const frames = await settle(page, 'gimbal-lock');
+    const text = await page.locator('#scene-gimbal-lock .scene-debug').innerText();
+    expect(text).toContain(`${frames} frames`);
+    expect(await page.getAttribute('#scene-gimbal-lock', 'data-frames')).toBe(String(frames));
+  });
+});

@@ -1,0 +1,96 @@
+// Helpers for the scene browser tests: count WebGL contexts, read the host's frame counts, read a
+// scene's pixels back from its canvas, and save screenshots for review.
+import { mkdir } from 'node:fs/promises';
+import type { Page } from 'playwright-core';
+import { openApp, type AppPage } from './harness';
+import type { SceneStats } from '../../src/render/stats';
+
+/**
+ * Runs before the page's scripts: counts every WebGL context created (window.__glContexts holds
+ * them, so a test can lose and restore one) and the listeners on window and document.
+ */
+const INSTRUMENT = `(() => {
+  const contexts = [];
+  window.__glContexts = contexts;
+  const original = HTMLCanvasElement.prototype.getContext;
+  HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+    const ctx = original.call(this, type, ...rest);
+    if (ctx && /webgl/.test(type) && !contexts.includes(ctx)) contexts.push(ctx);
+    return ctx;
+  };
+  window.__globalListeners = 0;
+  for (const target of [window, document]) {
+    const add = target.addEventListener.bind(target);
+    const remove = target.removeEventListener.bind(target);
+    target.addEventListener = (...a) => { window.__globalListeners++; return add(...a); };
+    target.removeEventListener = (...a) => { window.__globalListeners--; return remove(...a); };
+  }
+})();`;
+
+/** Opens the app with the instrumentation in place from the first script on. */
+export async function openInstrumented(
+  path: string,
+  options: Parameters<typeof openApp>[1] = {},
+): Promise<AppPage> {
+  const app = await openApp(path, options);
+  await app.page.addInitScript(INSTRUMENT);
+  await app.page.reload({ waitUntil: 'load' });
+  app.errors.length = 0;
+  app.warnings.length = 0;
+  return app;
+}
+
+/** The host's counters. */
+export const sceneStats = (page: Page): Promise<SceneStats> =>
+  page.evaluate(() => JSON.parse(JSON.stringify(window.__sceneStats)) as SceneStats);
+
+/** WebGL contexts the page created so far. */
+export const glContextCount = (page: Page): Promise<number> =>
+  page.evaluate(() => (window as unknown as { __glContexts: unknown[] }).__glContexts.length);
+
+/** Scrolls frame `#scene-<id>` into view and waits until its scene is mounted and has drawn. */
+export async function showScene(page: Page, id: string): Promise<void> {
+  await page.locator(`#scene-${id}`).scrollIntoViewIfNeeded();
+  await page.waitForFunction(
+    (sceneId) => {
+      const s = window.__sceneStats?.scenes[sceneId];
+      return s?.state === 'mounted' && s.frames > 0;
+    },
+    id,
+    { timeout: 30_000 },
+  );
+}
+
+/** Waits until scene `id` has drawn no frame for `quietMs`; returns its frame count. */
+export async function settle(page: Page, id: string, quietMs = 400): Promise<number> {
+  let last = -1;
+  for (;;) {
+    const frames = (await sceneStats(page)).scenes[id]?.frames ?? 0;
+    if (frames === last) return frames;
+    last = frames;
+    await page.waitForTimeout(quietMs);
+  }
+}
+
+/** The scene's canvas pixels: how many are not transparent, and a hash of all of them. */
+export function canvasPixels(page: Page, id: string): Promise<{ width: number; height: number; opaque: number; hash: number }> {
+  return page.evaluate((sceneId) => {
+    const canvas = document.querySelector<HTMLCanvasElement>(`#scene-${sceneId} .scene-canvas`);
+    if (!canvas) throw new Error('no canvas');
+    const { width, height } = canvas;
+    const data = canvas.getContext('2d')!.getImageData(0, 0, width, height).data;
+    let opaque = 0;
+    let hash = 2166136261;
+    for (let i = 0; i < data.length; i += 4) {
+      if (data[i + 3]! > 0) opaque++;
+      hash = Math.imul(hash ^ (data[i]! | (data[i + 1]! << 8) | (data[i + 2]! << 16) | (data[i + 3]! << 24)), 16777619);
+    }
+    return { width, height, opaque, hash: hash >>> 0 };
+  }, id);
+}
+
+/** Saves a screenshot of the frame into test-results/screenshots/<name>.png. */
+export async function saveScreenshot(page: Page, selector: string, name: string): Promise<void> {
+  await mkdir('test-results/screenshots', { recursive: true });
+  await page.locator(selector).screenshot({ path: `test-results/screenshots/${name}.png` });
+}
