@@ -155,6 +155,9 @@ export function findBasis(u: Vec3, v: Vec3): Basis {
   const perpendicular = decompose(u, vHat).perpendicular;
   // Below this share of |u| the perpendicular part is rounding noise with no direction.
   const degenerate = V.length(perpendicular) <= 1e-12 * V.length(u);
-  const w = degenerate ? V.anyPerpendicular(vHat) : V.normalize(perpendicular);
+  const w0 = degenerate ? V.anyPerpendicular(vHat) : V.normalize(perpendicular);
+  // Gram–Schmidt a second time: when u is nearly along v (or tiny), the first pass keeps a
+  // rounding error that is large relative to the small perpendicular part; now w0 is unit.
+  const w = V.normalize(V.subtract(w0, V.scale(vHat, V.dot(w0, vHat))));
   return { v: vHat, w, n: V.cross(vHat, w) };
 }
