@@ -16,6 +16,10 @@ import { actionOnV } from './action-on-v';
 import { actionOnW } from './action-on-w';
 import { interpretation } from './action-interpretation';
 import { leftMultiplication, rightMultiplication } from './matrix-multiplication';
+import { fullAction } from './matrix-full-action';
+import { matrixToQuaternion } from './matrix-to-quaternion';
+import { exponentialSolution, interpolationHack } from './interpolation';
+import { arcball2dTo3d, arcballComputingQuaternion, arcballVersion } from './arcball';
 import type { Derivation } from './types';
 
 /** All derivations, in the order of the lecture's slides. */
@@ -47,6 +51,13 @@ export const derivations: readonly Derivation[] = [
   interpretation,
   leftMultiplication,
   rightMultiplication,
+  fullAction,
+  matrixToQuaternion,
+  exponentialSolution,
+  interpolationHack,
+  arcball2dTo3d,
+  arcballComputingQuaternion,
+  arcballVersion,
 ];
 
 /** The derivation with this id, or undefined. */
