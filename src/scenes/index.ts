@@ -5,4 +5,5 @@ import type { SceneCatalog } from '../render/scene-types';
 /** Every scene that exists so far; a frame whose id is missing keeps the page's placeholder. */
 export const sceneCatalog: SceneCatalog = {
   'gimbal-lock': () => import('./gimbal-lock'),
+  'quaternion-calculator': () => import('./quaternion-calculator'),
 };
