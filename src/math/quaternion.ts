@@ -34,9 +34,12 @@ export const I: Quat = Object.freeze(quat(0, 1, 0, 0));
 export const J: Quat = Object.freeze(quat(0, 0, 1, 0));
 export const K: Quat = Object.freeze(quat(0, 0, 0, 1));
 
-/** Writes the components into `out` if given, else returns a new quaternion. */
+/**
+ * Writes the components into `out` if given, else returns a new quaternion. (`=== undefined`,
+ * not `!out`: V8 compiles `!out` on an object of unknown type to a generic truthiness test.)
+ */
 function write(w: number, x: number, y: number, z: number, out?: MutableQuat): Quat {
-  if (!out) return { w, x, y, z };
+  if (out === undefined) return { w, x, y, z };
   out.w = w;
   out.x = x;
   out.y = y;
@@ -68,7 +71,10 @@ export const dot = (a: Quat, b: Quat): number => a.w * b.w + a.x * b.x + a.y * b
  * `out` may be a or b itself. Throws NonFiniteError if the result is not finite (NaN or
  * ±Infinity in, or overflow), before anything is written to `out`.
  */
-export function multiply(a: Quat, b: Quat, out?: MutableQuat): Quat {
+export function multiply(a: Quat, b: Quat, out: MutableQuat = { w: 0, x: 0, y: 0, z: 0 }): Quat {
+  // Hot path: `out` is settled first (the default parameter), then read, compute, store. Making
+  // the new object after the arithmetic, as write() does, keeps the results alive across a call,
+  // and V8 then spills them to the stack on every call, also when `out` is given.
   // The slide's names: q1 = a1 + b1 i + c1 j + d1 k, q2 = a2 + b2 i + c2 j + d2 k.
   const a1 = a.w;
   const b1 = a.x;
@@ -84,7 +90,11 @@ export function multiply(a: Quat, b: Quat, out?: MutableQuat): Quat {
   const z = a1 * d2 + b1 * c2 - c1 * b2 + d1 * a2; // k
   // A NaN or ±Infinity anywhere in a or b reaches the sum; x·0 is 0 exactly when x is finite.
   if ((w + x + y + z) * 0 !== 0) throwNonFinite('multiply', a, b);
-  return write(w, x, y, z, out);
+  out.w = w;
+  out.x = x;
+  out.y = y;
+  out.z = z;
+  return out;
 }
 
 /** Throws NonFiniteError naming which input of `op` was not finite (the cold path of hot functions). */
@@ -107,24 +117,38 @@ export const squaredNorm = (q: Quat): number => q.w * q.w + q.x * q.x + q.y * q.
 export const length = (q: Quat): number => Math.hypot(q.w, q.x, q.y, q.z);
 
 /** Throws NonFiniteError unless all four components of q are finite. */
-export const assertFiniteQuat = (what: string, q: Quat): void => assertFinite(what, q.w, q.x, q.y, q.z);
+export const assertFiniteQuat = (what: string, q: Quat): void =>
+  assertFinite(what, q.w, q.x, q.y, q.z);
 
 /**
  * q/|q|, the unit quaternion with the direction of q ("Lemma 2": same action). Throws
  * ZeroLengthError for the zero quaternion, NonFiniteError for NaN or ±Infinity.
  */
-export function normalize(q: Quat, out?: MutableQuat): Quat {
-  const n = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+export function normalize(q: Quat, out: MutableQuat = { w: 0, x: 0, y: 0, z: 0 }): Quat {
+  const w = q.w;
+  const x = q.x;
+  const y = q.y;
+  const z = q.z;
+  const n = w * w + x * x + y * y + z * z;
   // Fast path: N(q) comfortably inside the double range, so √N(q) loses nothing.
-  if (n > 1e-290 && n < 1e290) {
-    const s = 1 / Math.sqrt(n);
-    return write(q.w * s, q.x * s, q.y * s, q.z * s, out);
-  }
-  // Cold path: NaN, ±Infinity, zero, or components so tiny or huge that their squares under- or
-  // overflow; hypot scales internally, so (1e-200, 0, 0, 0) still normalizes to (1, 0, 0, 0).
+  if (!(n > 1e-290 && n < 1e290)) return normalizeCarefully(q, out);
+  const s = 1 / Math.sqrt(n);
+  out.w = w * s; // all of q was read above, so out may be q itself
+  out.x = x * s;
+  out.y = y * s;
+  out.z = z * s;
+  return out;
+}
+
+/**
+ * The cold path of normalize: NaN, ±Infinity, zero, or components so tiny or huge that their
+ * squares under- or overflow; hypot scales internally, so (1e-200, 0, 0, 0) still gives (1, 0, 0, 0).
+ */
+function normalizeCarefully(q: Quat, out: MutableQuat): Quat {
   assertFiniteQuat('normalize: q', q);
   const len = length(q);
-  if (len === 0) throw new ZeroLengthError('cannot normalize the zero quaternion: it has no direction');
+  if (len === 0)
+    throw new ZeroLengthError('cannot normalize the zero quaternion: it has no direction');
   return write(q.w / len, q.x / len, q.y / len, q.z / len, out);
 }
 
@@ -135,7 +159,10 @@ export function normalize(q: Quat, out?: MutableQuat): Quat {
 export function inverse(q: Quat, out?: MutableQuat): Quat {
   assertFiniteQuat('inverse: q', q);
   const n = squaredNorm(q);
-  if (n === 0) throw new ZeroLengthError('the zero quaternion has no inverse: N(0) = 0, and q* / N(q) divides by it');
+  if (n === 0)
+    throw new ZeroLengthError(
+      'the zero quaternion has no inverse: N(0) = 0, and q* / N(q) divides by it',
+    );
   return write(q.w / n, -q.x / n, -q.y / n, -q.z / n, out);
 }
 

@@ -24,7 +24,7 @@ export const Z_AXIS: Vec3 = Object.freeze(vec3(0, 0, 1));
 
 /** Writes x, y, z into `out` if given, else returns a new vector. */
 function write(x: number, y: number, z: number, out?: MutableVec3): Vec3 {
-  if (!out) return { x, y, z };
+  if (out === undefined) return { x, y, z }; // not `!out`, which V8 compiles to a generic test
   out.x = x;
   out.y = y;
   out.z = z;
@@ -32,13 +32,16 @@ function write(x: number, y: number, z: number, out?: MutableVec3): Vec3 {
 }
 
 /** a + b. */
-export const add = (a: Vec3, b: Vec3, out?: MutableVec3): Vec3 => write(a.x + b.x, a.y + b.y, a.z + b.z, out);
+export const add = (a: Vec3, b: Vec3, out?: MutableVec3): Vec3 =>
+  write(a.x + b.x, a.y + b.y, a.z + b.z, out);
 
 /** a − b. */
-export const subtract = (a: Vec3, b: Vec3, out?: MutableVec3): Vec3 => write(a.x - b.x, a.y - b.y, a.z - b.z, out);
+export const subtract = (a: Vec3, b: Vec3, out?: MutableVec3): Vec3 =>
+  write(a.x - b.x, a.y - b.y, a.z - b.z, out);
 
 /** s·a. */
-export const scale = (a: Vec3, s: number, out?: MutableVec3): Vec3 => write(a.x * s, a.y * s, a.z * s, out);
+export const scale = (a: Vec3, s: number, out?: MutableVec3): Vec3 =>
+  write(a.x * s, a.y * s, a.z * s, out);
 
 /** a·b, the dot product ("Vector Multiplication": the scalar part is −v1·v2). */
 export const dot = (a: Vec3, b: Vec3): number => a.x * b.x + a.y * b.y + a.z * b.z;

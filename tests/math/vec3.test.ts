@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { NonFiniteError, ZeroLengthError } from '../../src/math/errors';
 import * as V from '../../src/math/vec3';
 import { expectClose } from '../support/close';
-import { RUNS, anyVec, axisVec, vecPair } from './quat-arbitraries';
+import { RUNS, axisVec, vecPair } from './quat-arbitraries';
 
 describe('vec3', () => {
   it('adds, subtracts, scales, dots and crosses as on paper', () => {
@@ -65,7 +65,7 @@ describe('vec3', () => {
 
   it('anyPerpendicular is a unit vector perpendicular to any non-zero vector', () => {
     fc.assert(
-      fc.property(axisVec, anyVec, (v) => {
+      fc.property(axisVec, (v) => {
         const p = V.anyPerpendicular(v);
         expectClose(V.length(p), 1);
         expect(Math.abs(V.dot(p, v))).toBeLessThan(1e-12 * V.length(v));
