@@ -2,6 +2,7 @@
 // side by side, with the ratio of ours to each peer, the bytes allocated per call, and the
 // goals of issue 2 §4 marked PASS/FAIL. Not part of `npm test`: timings are not tests.
 //   npm run bench -- --rounds 7 --time 300     (defaults: 5 rounds of 200 ms per task)
+//   npm run bench -- --only slerp              (the operations whose name contains "slerp")
 import { spawnSync } from 'node:child_process';
 import os from 'node:os';
 import { fileURLToPath } from 'node:url';
@@ -43,7 +44,10 @@ if (problems.length > 0) {
 
 // 2. Throughput: every task is one pass of N calls; rounds interleave the libraries, and the
 //    order rotates each round, so a busy moment on the machine hits all three alike.
-const ops = makeOperations(rawInputs());
+const onlyAt = process.argv.indexOf('--only');
+const only = onlyAt >= 0 ? (process.argv[onlyAt + 1] ?? '') : '';
+const ops = makeOperations(rawInputs()).filter((op) => op.name.includes(only));
+if (ops.length === 0) throw new Error(`--only ${only}: no operation has that in its name`);
 const hz = new Map<string, Record<Library, number[]>>(
   ops.map((op) => [op.name, { ours: [], 'gl-matrix': [], 'three.js': [] }]),
 );
