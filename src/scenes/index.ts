@@ -6,4 +6,6 @@ import type { SceneCatalog } from '../render/scene-types';
 export const sceneCatalog: SceneCatalog = {
   'gimbal-lock': () => import('./gimbal-lock'),
   'quaternion-calculator': () => import('./quaternion-calculator'),
+  'complex-plane': () => import('./complex-plane'),
+  arcball: () => import('./arcball'),
 };
