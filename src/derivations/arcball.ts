@@ -22,8 +22,11 @@ function onDisc(v: Inputs): [number, number] {
   const r = Math.hypot(x, y);
   return r > 1 ? [x / r, y / r] : [x, y];
 }
-/** The ball point (u'x, u'y, uz); 1 − r² is clamped at 0, which rounding can undercut on the rim. */
-function ball(v: Inputs): V.Vec3 {
+/**
+ * The ball point (u'x, u'y, uz) of the inputs, as the slide's lines compute it ("2D to 3D");
+ * 1 − r² is clamped at 0, which rounding can undercut on the rim.
+ */
+export function ballPoint(v: Inputs): V.Vec3 {
   const [x, y] = onDisc(v);
   return V.vec3(x, y, Math.sqrt(Math.max(0, 1 - (x * x + y * y))));
 }
@@ -108,7 +111,7 @@ export const arcball2dTo3d: Derivation = {
       id: 'z',
       tex: "u_z = \\sqrt{1 - (u'^2_x + u'^2_y)}",
       why: "so $(u'_x, u'_y, u_z)$ is a unit vector on the virtual trackball; likewise for $\\vec v$",
-      check: (v) => [V.length(ball(v)), 1],
+      check: (v) => [V.length(ballPoint(v)), 1],
     },
   ],
   edges: [

@@ -1,0 +1,56 @@
+// The part-3 derivations are in the index under the ids the page links to, in lecture order.
+import { describe, expect, it } from 'vitest';
+import { derivations } from '../../src/derivations';
+
+const PART3 = [
+  'lemma-1',
+  'lemma-2',
+  'lemma-3',
+  'lemma-4',
+  'lemma-5',
+  'theorem',
+  'finding-a-basis',
+  'action-on-v',
+  'action-on-w',
+  'interpretation',
+  'left-multiplication',
+  'right-multiplication',
+  'full-action',
+  'matrix-to-quaternion',
+  'exponential-solution',
+  'interpolation-hack',
+  'arcball-2d-to-3d',
+  'arcball-computing-quaternion',
+  'arcball-version',
+];
+
+describe('part-3 derivations', () => {
+  it('are all in the index, in lecture order, after part 2', () => {
+    const ids = derivations.map((d) => d.id);
+    expect(ids.filter((id) => PART3.includes(id))).toEqual(PART3);
+    expect(ids.slice(-PART3.length)).toEqual(PART3);
+  });
+
+  it('carry the errata of their slides: #5, #6, #7, #8', () => {
+    const numbers = (id: string) =>
+      derivations
+        .find((d) => d.id === id)!
+        .steps.flatMap((s) => (s.erratum ? [s.erratum.number] : []));
+    expect(numbers('right-multiplication')).toEqual([5, 5]);
+    expect(numbers('matrix-to-quaternion')).toEqual([6, 6, 6, 6, 6]);
+    expect(numbers('arcball-2d-to-3d')).toEqual([7, 7]);
+    expect(numbers('arcball-computing-quaternion')).toEqual([8, 8]);
+  });
+
+  it('name a slide title of the lecture for each derivation', async () => {
+    const { readFileSync } = await import('node:fs');
+    const { resolve } = await import('node:path');
+    const text = readFileSync(
+      resolve(__dirname, '../../../shared/lecture/lecture-03-quaternions.txt'),
+      'utf8',
+    );
+    const lines = new Set(text.split('\n').map((l) => l.trim()));
+    for (const d of derivations.filter((x) => PART3.includes(x.id)))
+      expect(lines.has(d.slide), d.slide).toBe(true);
+  });
+});
