@@ -34,7 +34,11 @@ export function onDrag(view: SceneView, handlers: DragHandlers, target: HTMLElem
     active = e.pointerId;
     lastX = e.clientX;
     lastY = e.clientY;
-    target.setPointerCapture?.(e.pointerId);
+    try {
+      target.setPointerCapture(e.pointerId);
+    } catch {
+      // a synthetic or already-released pointer cannot be captured; the drag still works inside
+    }
     target.focus({ preventScroll: true });
     e.preventDefault();
     handlers.start?.(point(e));

@@ -12,7 +12,11 @@
 import type { Camera, Scene } from 'three';
 import type { Store } from '../state/store';
 
-/** 'webgl' scenes are drawn by the one shared WebGLRenderer; 'dom' scenes draw themselves (SVG, 2D). */
+/**
+ * 'webgl' scenes are drawn by the one shared WebGLRenderer into a 4:3 picture with touch-action: none.
+ * 'dom' scenes draw themselves (SVG, 2D canvas, forms) in `update()`; their viewport sizes to its
+ * content and scrolls normally on touch, so a dom scene sets `touch-action: none` on what it drags.
+ */
 export type SceneKind = 'webgl' | 'dom';
 
 /** One animation step: advance by dtSeconds; return false when the animation is over. */

@@ -91,9 +91,8 @@ export function lockMessage(a: GimbalAngles): string {
     const sign = s.pitchSign > 0 ? '+90°' : '−90°';
     const same = s.rollPerYaw > 0 ? 'raising' : 'lowering';
     return (
-      `Gimbal lock: pitch is ${sign}, so the outer and middle rings lie in one plane and the roll axis ` +
-      `lies along the yaw axis. Yaw and roll now turn about the same axis: raising yaw by 10° does ` +
-      `exactly what ${same} roll by 10° does, and the rig has lost one way to turn.`
+      `Gimbal lock at pitch ${sign}: the outer and middle rings lie in one plane. Yaw and roll now ` +
+      `turn about the same axis: raising yaw by 10° does what ${same} roll by 10° does.`
     );
   }
   const gapDeg = Math.round((s.axisGap * 180) / Math.PI);

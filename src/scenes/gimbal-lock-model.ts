@@ -1,8 +1,6 @@
-// The gimbal-lock scene's objects: a simple aeroplane (nose, top fin, wings with red/green tips) in a
+// The gimbal-lock scene's objects: the shared aeroplane (src/scenes/aeroplane.ts) in a
 // three-ring gimbal on a stand. Only shapes live here; orientations are set from src/math by the scene.
 import {
-  BoxGeometry,
-  ConeGeometry,
   CylinderGeometry,
   DirectionalLight,
   Group,
@@ -10,10 +8,10 @@ import {
   Mesh,
   MeshLambertMaterial,
   Scene,
-  SphereGeometry,
   TorusGeometry,
   type BufferGeometry,
 } from 'three';
+import { buildAeroplane } from './aeroplane';
 
 /** Ring radii, outer to inner. */
 export const RING_RADIUS = { yaw: 2.05, pitch: 1.78, roll: 1.52 } as const;
@@ -72,30 +70,6 @@ function ring(r: number, normal: 'x' | 'y' | 'z', material: MeshLambertMaterial)
   return mesh(g, material);
 }
 
-/** The aeroplane, nose along −Z, top along +Y, right wing along +X. */
-function aeroplane(): Group {
-  const plane = new Group();
-  const body = new MeshLambertMaterial({ color: 0xeeeeee });
-  const nose = new MeshLambertMaterial({ color: 0xc62828 });
-  const top = new MeshLambertMaterial({ color: 0x1e3a8a });
-  const wing = new MeshLambertMaterial({ color: 0x55606e });
-  const left = new MeshLambertMaterial({ color: 0xd32f2f });
-  const right = new MeshLambertMaterial({ color: 0x2e7d32 });
-  const fuselage = new CylinderGeometry(0.14, 0.11, 1.9, 16);
-  fuselage.rotateX(Math.PI / 2);
-  plane.add(mesh(fuselage, body));
-  const cone = new ConeGeometry(0.14, 0.42, 16);
-  cone.rotateX(-Math.PI / 2); // tip toward −Z
-  plane.add(mesh(cone, nose, 0, 0, -1.16));
-  plane.add(mesh(new SphereGeometry(0.12, 12, 8), top, 0, 0.11, -0.45)); // cockpit, on top
-  plane.add(mesh(new BoxGeometry(2.4, 0.06, 0.52), wing, 0, 0, -0.1));
-  plane.add(mesh(new BoxGeometry(0.18, 0.08, 0.54), left, -1.2, 0, -0.1));
-  plane.add(mesh(new BoxGeometry(0.18, 0.08, 0.54), right, 1.2, 0, -0.1));
-  plane.add(mesh(new BoxGeometry(0.8, 0.04, 0.24), wing, 0, 0, 0.82)); // tailplane
-  plane.add(mesh(new BoxGeometry(0.05, 0.46, 0.3), top, 0, 0.25, 0.8)); // fin: marks the top
-  return plane;
-}
-
 /** Builds the whole scene: lights, stand, three rings with their axles, and the aeroplane. */
 export function buildGimbal(): GimbalModel {
   const scene = new Scene();
@@ -134,7 +108,7 @@ export function buildGimbal(): GimbalModel {
   const rollGroup = new Group();
   rollGroup.add(ring(RING_RADIUS.roll, 'x', rollRing));
   rollGroup.add(...pins('z', RING_RADIUS.roll, RING_RADIUS.pitch, metal));
-  rollGroup.add(aeroplane());
+  rollGroup.add(buildAeroplane());
   scene.add(yawGroup, pitchGroup, rollGroup);
 
   return { scene, yawGroup, pitchGroup, rollGroup, yawRing, pitchRing, rollAxle, yawAxle };

@@ -37,9 +37,9 @@ const wrapDeg = (deg: number) => deg - 360 * Math.ceil((deg - 180) / 360);
 export function mount(view: SceneView): MountedScene {
   const state = createStore<GimbalAngles>(START);
   const model = buildGimbal();
-  const camera = new PerspectiveCamera(33, 4 / 3, 0.1, 100);
-  camera.position.set(6.2, 5.6, -7.4); // front-right, above: the nose, the top and both wings show
-  camera.lookAt(0, -0.25, 0); // camera placement only; nothing shown is computed by three.js
+  const camera = new PerspectiveCamera(28, 4 / 3, 0.1, 100);
+  camera.position.set(5.4, 7.2, -7.6); // front-right, above: the nose, the top and both wings show
+  camera.lookAt(0, -0.1, 0); // camera placement only; nothing shown is computed by three.js
 
   // Controls: three angles, each a slider and a typed field, in degrees.
   const setDeg = (key: keyof GimbalAngles, deg: number) => state.set({ [key]: degToRad(deg) });
