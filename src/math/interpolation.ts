@@ -30,62 +30,67 @@ const ANTIPODAL_EPS = 1e-8;
  * Spherical linear interpolation ("Spherical Interpolation": quaternions rotate on great circles):
  * q0 sin((1−t)Ω)/sin Ω + q1 sin(tΩ)/sin Ω for unit q0, q1 at 4-D angle Ω, so the object turns at
  * constant angular speed. Exact at the ends: t = 0 returns q0's components, t = 1 returns q1's
- * (or −q1's, when 'shortest' flipped it). Ω = 2 atan2(|q0 − q1|, |q0 + q1|), which keeps every digit
- * when q0 ≈ q1. With 'as-given' and q1 = −q0 (to 1e-8) the arc continues about q0's own axis
- * (the x axis if q0 = ±1): a full extra 360° turn. Allocation-free with `out`, which may alias q0 or q1.
+ * (or −q1's, when 'shortest' flipped it). Ω = acos(q0·q1) while cos Ω < 0.9; nearer, from
+ * |q0 − q1| = 2 sin(Ω/2), which keeps every digit when q0 ≈ q1. With 'as-given' and q0·q1 < 0 the long
+ * arc is taken; for q1 = −q0 (to 1e-8) it continues about q0's own axis (x if q0 = ±1): a full
+ * extra 360° turn. Allocation-free with `out`, which may alias q0 or q1.
  */
-export function slerp(q0: Quat, q1: Quat, t: number, path: SlerpPath = 'shortest', out?: MutableQuat): Quat {
-  const aw = q0.w;
-  const ax = q0.x;
-  const ay = q0.y;
-  const az = q0.z;
-  let bw = q1.w;
-  let bx = q1.x;
-  let by = q1.y;
-  let bz = q1.z;
-  if (path === 'shortest' && aw * bw + ax * bx + ay * by + az * bz < 0) {
-    bw = -bw;
-    bx = -bx;
-    by = -by;
-    bz = -bz;
+export function slerp(q0: Quat, q1: Quat, t: number, path?: SlerpPath, out?: MutableQuat): Quat {
+  // Kept small, with small helpers, so V8 inlines it and calls with `out` allocate nothing.
+  // `path` undefined means 'shortest'.
+  const d = Q.dot(q0, q1);
+  if (d < 0 && path === 'as-given') return slerpLongArc(q0, q1, t, out);
+  const sign = d < 0 ? -1 : 1; // −q1 is the same rotation as q1, on the short arc
+  if (t === 0) return scaleInto(q0, 1, out);
+  if (t === 1) return scaleInto(q1, sign, out);
+  const cos = sign * d; // cos Ω, in [0, 1]
+  let omega: number;
+  let invSin: number;
+  if (cos < 0.9) {
+    omega = Math.acos(cos); // well-conditioned here: |acos′| < 2.3
+    invSin = 1 / Math.sqrt(1 - cos * cos);
+  } else {
+    // Near q0 = q1, 1 − cos Ω has lost its digits; |q0 − q1| = 2 sin(Ω/2) has not.
+    const m = chord(q0, q1, sign);
+    if (m === 0) return scaleInto(q0, 1, out); // q0 = q1: every t gives q0
+    omega = 2 * Math.asin(0.5 * m);
+    invSin = 1 / (m * Math.sqrt(1 - 0.25 * m * m)); // 1/sin Ω = 1/(2 sin(Ω/2) cos(Ω/2))
   }
-  if (t === 0) return write(aw, ax, ay, az, out);
-  if (t === 1) return write(bw, bx, by, bz, out);
+  return combine(q0, Math.sin((1 - t) * omega) * invSin, q1, sign * Math.sin(t * omega) * invSin, out);
+}
 
-  const dw = aw - bw;
-  const dx = ax - bx;
-  const dy = ay - by;
-  const dz = az - bz;
-  const sw = aw + bw;
-  const sx = ax + bx;
-  const sy = ay + by;
-  const sz = az + bz;
-  const m2 = dw * dw + dx * dx + dy * dy + dz * dz; // |q0 − q1|² = 4 sin²(Ω/2)
-  const p2 = sw * sw + sx * sx + sy * sy + sz * sz; // |q0 + q1|² = 4 cos²(Ω/2)
-  if (m2 === 0) return write(aw, ax, ay, az, out); // q0 = q1: every t gives q0
-  if (p2 < ANTIPODAL_EPS * ANTIPODAL_EPS) return slerpAntipodal(aw, ax, ay, az, t, out);
+/** |a − s·b|, the chord between a and s·b (s = ±1), from differences so no digit is lost. */
+function chord(a: Quat, b: Quat, s: number): number {
+  const dw = a.w - s * b.w;
+  const dx = a.x - s * b.x;
+  const dy = a.y - s * b.y;
+  const dz = a.z - s * b.z;
+  return Math.sqrt(dw * dw + dx * dx + dy * dy + dz * dz);
+}
 
-  const m = Math.sqrt(m2);
-  const p = Math.sqrt(p2);
-  const omega = 2 * Math.atan2(m, p);
-  if (m > p) return slerpLongArc(aw, ax, ay, az, bw, bx, by, bz, t * omega, out);
-  const invSin = (m2 + p2) / (2 * m * p); // 1/sin Ω, from sin 2φ = 2 tan φ / (1 + tan² φ)
-  const k0 = Math.sin((1 - t) * omega) * invSin;
-  const k1 = Math.sin(t * omega) * invSin;
-  return write(aw * k0 + bw * k1, ax * k0 + bx * k1, ay * k0 + by * k1, az * k0 + bz * k1, out);
+/** s·q into out (or a new quaternion), s = ±1: slerp's exact ends, signed zeros included. */
+function scaleInto(q: Quat, s: number, out?: MutableQuat): Quat {
+  return write(s * q.w, s * q.x, s * q.y, s * q.z, out);
+}
+
+/** ka·a + kb·b into out (or a new quaternion). */
+function combine(a: Quat, ka: number, b: Quat, kb: number, out?: MutableQuat): Quat {
+  return write(ka * a.w + kb * b.w, ka * a.x + kb * b.x, ka * a.y + kb * b.y, ka * a.z + kb * b.z, out);
 }
 
 /**
- * slerp by the angle `angle` from q0 towards q1 when Ω > 90° (only on the 'as-given' path): as
- * q0 cos + e sin with e the unit direction of q1 − (q0·q1)q0, made exactly perpendicular to q0.
+ * slerp the long way (as given, q0·q1 < 0, so Ω > 90°): q0 cos tΩ + e sin tΩ, with e the unit
+ * direction of q1 − (q0·q1)q0 made exactly perpendicular to q0, and Ω = 2 atan2(|q0 − q1|, |q0 + q1|).
  * Dividing by a small sin Ω, as the short-arc formula does, would cost digits near Ω = 180°.
  */
-function slerpLongArc(
-  aw: number, ax: number, ay: number, az: number, // prettier-ignore
-  bw: number, bx: number, by: number, bz: number, // prettier-ignore
-  angle: number,
-  out?: MutableQuat,
-): Quat {
+function slerpLongArc(q0: Quat, q1: Quat, t: number, out?: MutableQuat): Quat {
+  const { w: aw, x: ax, y: ay, z: az } = q0;
+  const { w: bw, x: bx, y: by, z: bz } = q1;
+  if (t === 0) return write(aw, ax, ay, az, out);
+  if (t === 1) return write(bw, bx, by, bz, out);
+  const p = Math.hypot(aw + bw, ax + bx, ay + by, az + bz); // 2 cos(Ω/2), small near q1 = −q0
+  if (p < ANTIPODAL_EPS) return slerpAntipodal(aw, ax, ay, az, t, out);
+  const angle = 2 * t * Math.atan2(Math.hypot(aw - bw, ax - bx, ay - by, az - bz), p);
   let d = aw * bw + ax * bx + ay * by + az * bz;
   let ew = bw - d * aw;
   let ex = bx - d * ax;
