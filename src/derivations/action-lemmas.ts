@@ -62,7 +62,7 @@ export const lemma1: Derivation = {
       id: 'axis',
       tex:
         '\\vec{v} = \\begin{cases} \\left(\\frac{x}{\\sin \\theta}, \\frac{y}{\\sin \\theta}, \\frac{z}{\\sin \\theta} \\right) & \\sin\\theta \\neq 0 \\\\ ' +
-        '\\hl{\\text{any unit vector}} & \\hl{\\sin\\theta = 0 \\ (q = \\pm 1)} \\end{cases}',
+        '\\text{any unit vector} & \\sin\\theta = 0 \\ (q = \\pm 1) \\end{cases}',
       why: '$\\sin^2\\theta = 1 - w^2 = x^2 + y^2 + z^2$, so $\\vec v$ is a unit vector; the slide always divides by $\\sin\\theta$, undefined at $q = \\pm 1$ (ERRATA #3)',
       check: (v) => {
         const a = axis(v);

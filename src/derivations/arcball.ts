@@ -47,7 +47,7 @@ export const arcball2dTo3d: Derivation = {
   steps: [
     {
       id: 'x',
-      tex: "u'_x = \\frac{u_x}{0.5w} \\hl{- 1}",
+      tex: "u'_x = \\frac{u_x}{0.5w} - 1",
       why: 'scale and translate $[0, w]$ onto $[-1, +1]$: $0 \\mapsto -1$, $w \\mapsto +1$',
       check: (v) => {
         const w = width(v);
@@ -71,7 +71,7 @@ export const arcball2dTo3d: Derivation = {
     },
     {
       id: 'y',
-      tex: "u'_y = \\hl{1 -} \\frac{u_y}{0.5h}",
+      tex: "u'_y = 1 - \\frac{u_y}{0.5h}",
       why: 'screen $y$ grows downward: the top $0 \\mapsto +1$, the bottom $h \\mapsto -1$',
       check: (v) => {
         const h = height(v);
@@ -129,8 +129,8 @@ const u = (v: Inputs): V.Vec3 => vecIn(v, 'u');
 const w = (v: Inputs): V.Vec3 => vecIn(v, 'v');
 const Qu = (v: Inputs): Q.Quat => Q.fromVector(u(v));
 const Qv = (v: Inputs): Q.Quat => Q.fromVector(w(v));
-/** φ, the angle between u and v. */
-const phi = (v: Inputs): number => Math.atan2(V.length(V.cross(u(v), w(v))), V.dot(u(v), w(v)));
+/** θ, the angle between u and v (the arcball slides' θ). */
+const angleUV = (v: Inputs): number => Math.atan2(V.length(V.cross(u(v), w(v))), V.dot(u(v), w(v)));
 /** n = (u × v)/|u × v|. */
 const n = (v: Inputs): V.Vec3 => V.normalize(V.cross(u(v), w(v)));
 /** u × v is not 0: u ≠ ±v, so the axis n is defined. */
@@ -175,19 +175,19 @@ export const arcballComputingQuaternion: Derivation = {
         },
         {
           id: 'polar',
-          tex: '= (\\hl{\\cos\\phi}, \\hl{\\vec{n}\\sin\\phi})',
-          why: 'for unit vectors at angle $\\phi$: $\\vec u \\cdot \\vec v = \\cos\\phi$, $\\vec u \\times \\vec v = \\vec n \\sin\\phi$',
-          value: (v) => qt(pq(Math.cos(phi(v)), V.scale(n(v), Math.sin(phi(v))))),
+          tex: '= (\\hl{\\cos\\theta}, \\hl{\\vec{n}\\sin\\theta})',
+          why: 'for unit vectors at angle $\\theta$: $\\vec u \\cdot \\vec v = \\cos\\theta$, $\\vec u \\times \\vec v = \\vec n \\sin\\theta$',
+          value: (v) => qt(pq(Math.cos(angleUV(v)), V.scale(n(v), Math.sin(angleUV(v))))),
           assumes: NOT_PARALLEL,
         },
       ],
     ),
     {
       id: 'square-root',
-      tex: 'q = \\sqrt{-q_v q_u} = \\left(\\cos\\frac{\\phi}{2}, \\vec{n}\\sin\\frac{\\phi}{2}\\right)',
-      why: 'halve the angle: then $q^2 = (\\cos\\phi, \\vec n \\sin\\phi) = -q_vq_u$',
+      tex: 'q = \\sqrt{-q_v q_u} = \\left(\\cos\\frac{\\theta}{2}, \\vec{n}\\sin\\frac{\\theta}{2}\\right)',
+      why: 'halve the angle: then $q^2 = (\\cos\\theta, \\vec n \\sin\\theta) = -q_vq_u$',
       check: (v) => {
-        const q = pq(Math.cos(phi(v) / 2), V.scale(n(v), Math.sin(phi(v) / 2)));
+        const q = pq(Math.cos(angleUV(v) / 2), V.scale(n(v), Math.sin(angleUV(v) / 2)));
         return [qt(minusQvQu(v)), qt(Q.multiply(q, q))];
       },
       assumes: NOT_PARALLEL,
@@ -210,7 +210,7 @@ export const arcballComputingQuaternion: Derivation = {
     {
       id: 'turns-u-onto-v',
       tex: 'q q_u q^{-1} = q_v',
-      why: 'q turns $\\vec u$ about $\\vec n$ by $\\phi$, onto $\\vec v$: the object follows the cursor',
+      why: 'q turns $\\vec u$ about $\\vec n$ by $\\theta$, onto $\\vec v$: the object follows the cursor',
       check: (v) => [qt(act(I.sqrt(minusQvQu(v)), Qu(v))), qt(Qv(v))],
       assumes: NOT_OPPOSITE,
       erratum: {
@@ -255,20 +255,20 @@ export const arcballVersion: Derivation = {
         },
         {
           id: 'polar',
-          tex: '= (\\hl{\\cos\\phi}, \\hl{\\vec{n}\\sin\\phi})',
-          why: '$-\\vec v \\times \\vec u = \\vec u \\times \\vec v = \\vec n\\sin\\phi$, with $\\phi$ the angle from $\\vec u$ to $\\vec v$',
-          value: (v) => qt(pq(Math.cos(phi(v)), V.scale(n(v), Math.sin(phi(v))))),
+          tex: '= (\\hl{\\cos\\theta}, \\hl{\\vec{n}\\sin\\theta})',
+          why: '$-\\vec v \\times \\vec u = \\vec u \\times \\vec v = \\vec n\\sin\\theta$, with $\\theta$ the angle from $\\vec u$ to $\\vec v$',
+          value: (v) => qt(pq(Math.cos(angleUV(v)), V.scale(n(v), Math.sin(angleUV(v))))),
           assumes: NOT_PARALLEL,
         },
       ],
     ),
     {
       id: 'twice',
-      tex: 'q\\vec{u}q^{-1} = \\vec{u} \\text{ turned about } \\vec{n} \\text{ by } \\hl{2\\phi}',
-      why: 'by the Theorem, $(\\cos\\phi, \\vec n\\sin\\phi)$ turns by $2\\phi$: twice as fast as the arcball',
+      tex: 'q\\vec{u}q^{-1} = \\vec{u} \\text{ turned about } \\vec{n} \\text{ by } \\hl{2\\theta}',
+      why: 'by the Theorem, $(\\cos\\theta, \\vec n\\sin\\theta)$ turns by $2\\theta$: twice as fast as the arcball',
       check: (v) => [
         vt(Q.vectorPart(act(qShoemake(v), Qu(v)))),
-        vt(rodrigues(u(v), n(v), 2 * phi(v))),
+        vt(rodrigues(u(v), n(v), 2 * angleUV(v))),
       ],
       assumes: NOT_PARALLEL,
     },
@@ -279,7 +279,7 @@ export const arcballVersion: Derivation = {
       compare: 'angle',
       check: (v) => {
         const image = Q.vectorPart(act(qShoemake(v), Qu(v)));
-        return [Math.atan2(V.dot(V.cross(u(v), image), n(v)), V.dot(u(v), image)), 2 * phi(v)];
+        return [Math.atan2(V.dot(V.cross(u(v), image), n(v)), V.dot(u(v), image)), 2 * angleUV(v)];
       },
       assumes: NOT_PARALLEL,
     },

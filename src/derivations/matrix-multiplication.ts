@@ -43,6 +43,11 @@ function joinSigned(terms: readonly string[]): string {
 /** Rows of a four-line expansion, as one aligned block. */
 const rows = (lines: readonly string[]): string =>
   `\\begin{aligned}[t] ${lines.map((l) => `&${l}`).join(' + \\\\ ')} \\end{aligned}`;
+/** The same block, all of it marked as changed. */
+const hlRows = (lines: readonly string[]): string => `\\hl{${rows(lines)}}`;
+/** A unit product marked as changed, or nothing for 1·1. */
+const hlProduct = (a: Unit, b: Unit): string =>
+  productTex(a, b) ? `\\hl{${productTex(a, b)}}` : '';
 const sumOf = (terms: readonly Term[], v: Inputs): Q.Quat =>
   qsum(...terms.map(([, c, u]) => Q.scale(UNITS[u], c(v))));
 const matrixTex = (m: readonly (readonly string[])[]): string =>
@@ -106,7 +111,7 @@ export const leftMultiplication: Derivation = {
         id: 'expand',
         tex:
           '= ' +
-          rows(
+          hlRows(
             Q_TERMS.map(([a, , ua]) =>
               P_TERMS.map(([b, , ub]) => `${a}${unitTex(ua)}${b}${unitTex(ub)}`).join(' + '),
             ),
@@ -129,7 +134,7 @@ export const leftMultiplication: Derivation = {
           '= ' +
           rows(
             Q_TERMS.map(([a, , ua]) =>
-              P_TERMS.map(([b, , ub]) => `${a}${b}${productTex(ua, ub)}`).join(' + '),
+              P_TERMS.map(([b, , ub]) => `${a}${b}${hlProduct(ua, ub)}`).join(' + '),
             ),
           ),
         why: 'the scalars $p_x, \\ldots$ commute with $i, j, k$',
@@ -165,7 +170,7 @@ export const leftMultiplication: Derivation = {
         id: 'collect',
         tex:
           '= ' +
-          rows([
+          hlRows([
             '(wp_x - zp_y + yp_z + xp_w)(i)',
             '(zp_x + wp_y - xp_z + yp_w)(j)',
             '(-yp_x + xp_y + wp_z + zp_w)(k)',
@@ -185,7 +190,7 @@ export const leftMultiplication: Derivation = {
       },
       {
         id: 'matrix',
-        tex: '= ' + matrixTex(L_MATRIX),
+        tex: '= \\hl{' + matrixTex(L_MATRIX) + '}',
         why: 'the same four sums, as a matrix $L(q)$ times the column $p$',
         value: (v) => [...M4.apply(entries(L_MATRIX, v), pVec(v))],
       },
@@ -242,7 +247,7 @@ export const rightMultiplication: Derivation = {
         id: 'expand',
         tex:
           '= ' +
-          rows(
+          hlRows(
             P_TERMS.map(([b, , ub]) =>
               joinSigned(
                 QINV_TERMS.map(([a, , ua]) =>
@@ -271,7 +276,7 @@ export const rightMultiplication: Derivation = {
             P_TERMS.map(([b, , ub]) =>
               joinSigned(
                 QINV_TERMS.map(([a, , ua]) =>
-                  rTerm(b, a, ` #${productTex(ub, ua) ? ' ' + productTex(ub, ua) : ''}`),
+                  rTerm(b, a, ` #${hlProduct(ub, ua) ? ' ' + hlProduct(ub, ua) : ''}`),
                 ),
               ),
             ),
@@ -309,10 +314,10 @@ export const rightMultiplication: Derivation = {
         id: 'collect',
         tex:
           '= ' +
-          rows([
+          hlRows([
             '(wp_x - zp_y + yp_z - xp_w)(i)',
             '(zp_x + wp_y - xp_z - yp_w)(j)',
-            '(-yp_x + xp_y + wp_z \\hl{- zp_w})(k)',
+            '(-yp_x + xp_y + wp_z - zp_w)(k)',
             '(xp_x + yp_y + zp_z + wp_w)(1)',
           ]),
         why: 'collect the $i$, $j$, $k$ and $1$ terms',
@@ -333,7 +338,7 @@ export const rightMultiplication: Derivation = {
       },
       {
         id: 'matrix',
-        tex: '= ' + matrixTex(R_MATRIX),
+        tex: '= \\hl{' + matrixTex(R_MATRIX) + '}',
         why: 'the same four sums, as a matrix $R(q^{-1})$ times the column $p$',
         value: (v) => [...M4.apply(entries(R_MATRIX, v), pVec(v))],
       },

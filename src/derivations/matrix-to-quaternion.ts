@@ -50,7 +50,7 @@ function component(
   const top = `a_{${r1}${c1}} - a_{${r2}${c2}}`;
   return {
     id,
-    tex: `${id} = \\frac{${top}}{\\hl{4w}}`,
+    tex: `${id} = \\frac{${top}}{4w}`,
     why: id === 'x' ? 'divide by $4w$' : `similarly, $${top} = 4w${id}$`,
     check: (v) => [q(v)[id], diff(v) / (4 * wOf(v))],
     assumes: W_NONZERO,
@@ -114,7 +114,7 @@ export const matrixToQuaternion: Derivation = {
       [
         {
           id: 'x-difference',
-          tex: 'a_{32} - a_{23} = \\hl{2}(yz + wx) - \\hl{2}(yz - wx)',
+          tex: 'a_{32} - a_{23} = 2(yz + wx) - 2(yz - wx)',
           why: 'read the entries of $R$',
           value: (v) => {
             const { w, x, y, z } = q(v);
