@@ -7,5 +7,7 @@ export const sceneCatalog: SceneCatalog = {
   'gimbal-lock': () => import('./gimbal-lock'),
   'quaternion-calculator': () => import('./quaternion-calculator'),
   'complex-plane': () => import('./complex-plane'),
+  'three-vs-four': () => import('./three-vs-four'),
+  'complex-plane': () => import('./complex-plane'),
   arcball: () => import('./arcball'),
 };
