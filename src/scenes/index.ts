@@ -8,6 +8,5 @@ export const sceneCatalog: SceneCatalog = {
   'quaternion-calculator': () => import('./quaternion-calculator'),
   'complex-plane': () => import('./complex-plane'),
   'three-vs-four': () => import('./three-vs-four'),
-  'complex-plane': () => import('./complex-plane'),
   arcball: () => import('./arcball'),
 };
