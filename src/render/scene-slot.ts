@@ -23,6 +23,7 @@ export class SceneSlot implements FrameClient {
   readonly controls: HTMLElement;
   readonly canvas: HTMLCanvasElement;
   private readonly message: HTMLElement;
+  private readonly body: HTMLElement;
   private mounted: MountedScene | undefined;
   private kind: SceneKind = 'webgl';
   private gl: GlHost | undefined;
@@ -44,7 +45,7 @@ export class SceneSlot implements FrameClient {
     private readonly host: SlotHost,
   ) {
     const doc = frame.ownerDocument;
-    const body = doc.createElement('div');
+    const body = (this.body = doc.createElement('div'));
     body.className = 'scene-body';
     this.viewport = doc.createElement('div');
     this.viewport.className = 'scene-viewport';
@@ -153,6 +154,10 @@ export class SceneSlot implements FrameClient {
     const cleanups = this.cleanups;
     this.cleanups = [];
     for (const cleanup of cleanups.reverse()) cleanup();
+    // The frame goes back to how the page wrote it.
+    this.body.remove();
+    this.frame.querySelector('.scene-placeholder')?.removeAttribute('hidden');
+    this.frame.classList.remove('scene-mounted', 'scene-fault');
   }
 
   /** The view the scene sees: its only way to ask for frames and to listen. */

@@ -7,6 +7,24 @@
 //   update()      before each draw: copy the state into the drawn objects (never changes state)
 //   dispose()     free what the host cannot see (the host then frees the whole `scene` graph and
 //                 every listener, subscription and animation registered through `view`)
+//
+// A whole scene file, registered in src/scenes/index.ts as `'spin': () => import('./spin')`:
+//   export const kind = 'webgl';
+//   export function mount(view: SceneView): MountedScene {
+//     const state = createStore({ angle: 0 });                       // src/state/store.ts
+//     const scene = new Scene();
+//     const box = new Mesh(new BoxGeometry(), new MeshLambertMaterial());
+//     scene.add(box, new HemisphereLight(0xffffff, 0x444444, 3));
+//     const camera = new PerspectiveCamera(40, 1, 0.1, 50);
+//     camera.position.z = 4;
+//     const angle = angleControl(view, view.controls, {             // src/render/controls.ts
+//       label: 'Angle', min: -180, max: 180, onInput: (d) => state.set({ angle: degToRad(d) }) });
+//     onArrowKeys(view, ({ dx }) => state.set((s) => ({ angle: s.angle + dx * 0.1 })));
+//     view.watch(state, (s) => angle.show(radToDeg(s.angle)));      // redraws on change
+//     const update = () => setOrientation(box, fromAxisRotationAngle(Y_AXIS, state.get().angle));
+//     return { scene, camera, update, dispose() {} };                // the host frees the graph
+//   }
+//
 // The host draws a scene only when it is near the viewport and something changed: view.invalidate(),
 // a store registered with view.watch() changed, the viewport resized, or view.animate() is playing.
 import type { Camera, Scene } from 'three';
