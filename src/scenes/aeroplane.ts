@@ -65,7 +65,12 @@ export function buildAeroplane(style: AeroplaneStyle = {}): Group {
   const material = (part: Part) => {
     let m = materials.get(part);
     if (!m) {
-      m = new MeshLambertMaterial({ color: AEROPLANE_COLORS[part], transparent, opacity, depthWrite: !transparent });
+      m = new MeshLambertMaterial({
+        color: AEROPLANE_COLORS[part],
+        transparent,
+        opacity,
+        depthWrite: !transparent,
+      });
       materials.set(part, m);
     }
     return m;
