@@ -107,6 +107,7 @@ export function constrainToAxis(p: Vec3, axis: Vec3): Vec3 {
  * (the scene's readouts: θ for followCursorQuat, 2θ for shoemakeQuat).
  */
 export function turnAngle(q: Quat): number {
+  Q.assertFiniteQuat('turnAngle: q', q);
   const r = Math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
   return 2 * Math.atan2(r, Math.abs(q.w));
 }

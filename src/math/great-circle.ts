@@ -1,5 +1,6 @@
 // The rotation that carries one unit vector onto another along their great circle.
 // Slide "Great Circle Rotation": n = u × v, w = v × n, rotate about n.
+import { assertFinite } from './errors';
 import * as Q from './quaternion';
 import type { MutableQuat, Quat } from './quaternion';
 import * as V from './vec3';
@@ -76,9 +77,10 @@ export function rotationBetween(u: Vec3, v: Vec3, out?: MutableQuat): Quat {
  * The point a fraction t of the way along the great-circle arc from u to v (unit u, v), as the
  * scene draws it ("Great Circle Rotation": u turning onto v). t = 0 gives u, t = 1 gives v.
  * For u = −v the arc goes through the same half turn as rotationBetween. Throws ZeroLengthError
- * for a zero vector.
+ * for a zero vector, NonFiniteError for a NaN t.
  */
 export function greatCirclePoint(u: Vec3, v: Vec3, t: number): Vec3 {
+  assertFinite('greatCirclePoint: t', t);
   const a = V.normalize(u);
   const b = V.normalize(v);
   if (t === 0) return a;

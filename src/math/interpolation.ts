@@ -1,7 +1,7 @@
 // Interpolating rotations: slerp and nlerp, the quaternion exponential and its relatives, the
 // lecture's n-step root, and the naive lerps (of Euler angles, of matrices) the app compares them to.
 // Slides "Spherical Interpolation", "Exponential Solution", "Interpolation Hack", "Keyframe Interpolation".
-import { assertFinite, ZeroLengthError } from './errors';
+import { assertFinite, NonFiniteError, ZeroLengthError } from './errors';
 import type { EulerAngles } from './euler';
 import type { Mat3 } from './mat3';
 import * as Q from './quaternion';
@@ -33,12 +33,14 @@ const ANTIPODAL_EPS = 1e-8;
  * (or −q1's, when 'shortest' flipped it). Ω = acos(q0·q1) while cos Ω < 0.9; nearer, from
  * |q0 − q1| = 2 sin(Ω/2), which keeps every digit when q0 ≈ q1. With 'as-given' and q0·q1 < 0 the long
  * arc is taken; for q1 = −q0 (to 1e-8) it continues about q0's own axis (x if q0 = ±1): a full
- * extra 360° turn. Allocation-free with `out`, which may alias q0 or q1.
+ * extra 360° turn. Allocation-free with `out`, which may alias q0 or q1. Throws NonFiniteError
+ * for NaN or ±Infinity in q0, q1 or t.
  */
 export function slerp(q0: Quat, q1: Quat, t: number, path?: SlerpPath, out?: MutableQuat): Quat {
   // Kept small, with small helpers, so V8 inlines it and calls with `out` allocate nothing.
   // `path` undefined means 'shortest'.
   const d = Q.dot(q0, q1);
+  if (!(d - d + (t - t) === 0)) throwNonFinite(q0, q1, t); // NaN or ±Infinity anywhere
   if (d < 0 && path === 'as-given') return slerpLongArc(q0, q1, t, out);
   const sign = d < 0 ? -1 : 1; // −q1 is the same rotation as q1, on the short arc
   if (t === 0) return scaleInto(q0, 1, out);
@@ -66,6 +68,14 @@ function chord(a: Quat, b: Quat, s: number): number {
   const dy = a.y - s * b.y;
   const dz = a.z - s * b.z;
   return Math.sqrt(dw * dw + dx * dx + dy * dy + dz * dz);
+}
+
+/** slerp's check, out of line: throws NonFiniteError naming the input that is not finite. */
+function throwNonFinite(q0: Quat, q1: Quat, t: number): never {
+  Q.assertFiniteQuat('slerp: q0', q0);
+  Q.assertFiniteQuat('slerp: q1', q1);
+  assertFinite('slerp: t', t);
+  throw new NonFiniteError('slerp: q0·q1 overflowed'); // finite inputs whose dot product is ±Infinity
 }
 
 /** s·q into out (or a new quaternion), s = ±1: slerp's exact ends, signed zeros included. */
@@ -140,6 +150,8 @@ export function nlerp(q0: Quat, q1: Quat, t: number, path: SlerpPath = 'shortest
  * q1 q0⁻¹. Used for the angular-speed plots ("Keyframe Interpolation"). Unit q0, q1.
  */
 export function rotationAngleBetween(q0: Quat, q1: Quat): number {
+  Q.assertFiniteQuat('rotationAngleBetween: q0', q0);
+  Q.assertFiniteQuat('rotationAngleBetween: q1', q1);
   const m = Math.hypot(q0.w - q1.w, q0.x - q1.x, q0.y - q1.y, q0.z - q1.z);
   const p = Math.hypot(q0.w + q1.w, q0.x + q1.x, q0.y + q1.y, q0.z + q1.z);
   return 4 * Math.atan2(Math.min(m, p), Math.max(m, p));
@@ -262,8 +274,10 @@ export function nStepPoses(q0: Quat, q1: Quat, n: number): Quat[] {
 /**
  * Component-by-component lerp of Euler angles, (1−t)a + t b ("Keyframe Interpolation": the
  * intermediate (n, n, 0)). Exact at t = 0 and t = 1. Its path wanders; slerp's does not.
+ * Throws NonFiniteError for NaN or ±Infinity.
  */
 export function lerpEuler(a: EulerAngles, b: EulerAngles, t: number): EulerAngles {
+  assertFinite('lerpEuler: the angles and t', a.x, a.y, a.z, b.x, b.y, b.z, t);
   const u = 1 - t;
   return { x: u * a.x + t * b.x, y: u * a.y + t * b.y, z: u * a.z + t * b.z };
 }
@@ -271,8 +285,10 @@ export function lerpEuler(a: EulerAngles, b: EulerAngles, t: number): EulerAngle
 /**
  * Entry-by-entry lerp of two 3×3 matrices, (1−t)A + tB. Not a rotation in between: the object
  * shears and shrinks (the interpolation scene shows why slerp is used instead). Exact at t = 0, 1.
+ * Throws NonFiniteError for NaN or ±Infinity.
  */
 export function lerpMatrix(a: Mat3, b: Mat3, t: number): Mat3 {
+  assertFinite('lerpMatrix: the entries and t', ...a, ...b, t);
   const u = 1 - t;
   const at = (i: number): number => u * a[i]! + t * b[i]!;
   return [at(0), at(1), at(2), at(3), at(4), at(5), at(6), at(7), at(8)];

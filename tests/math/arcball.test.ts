@@ -113,6 +113,8 @@ describe('the two drag quaternions', () => {
       expect(Q.sameRotation(shoemakeQuat(u, minus), Q.IDENTITY)).toBe(true); // a full 360°
     }
     expect(() => shoemakeQuat(V.ZERO3, V.X_AXIS)).toThrow(ZeroLengthError);
+    expect(() => composeDrag(Q.quat(NaN, 0, 0, 0), Q.IDENTITY)).toThrow(NonFiniteError);
+    expect(() => turnAngle(Q.quat(NaN, 0, 0, 0))).toThrow(NonFiniteError);
   });
 });
 

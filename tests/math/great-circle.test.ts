@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { rotateVector } from '../../src/math/action';
-import { ZeroLengthError } from '../../src/math/errors';
+import { NonFiniteError, ZeroLengthError } from '../../src/math/errors';
 import { greatCircleBasis, greatCirclePoint, rotationBetween } from '../../src/math/great-circle';
 import * as Q from '../../src/math/quaternion';
 import * as V from '../../src/math/vec3';
@@ -69,7 +69,10 @@ describe('rotationBetween ("Great Circle Rotation")', () => {
   });
 
   it('normalizes its inputs and refuses zero vectors by name', () => {
-    expectClose(rotationBetween(V.vec3(3, 0, 0), V.vec3(0, 0.5, 0)), Q.quat(Math.SQRT1_2, 0, 0, Math.SQRT1_2));
+    expectClose(
+      rotationBetween(V.vec3(3, 0, 0), V.vec3(0, 0.5, 0)),
+      Q.quat(Math.SQRT1_2, 0, 0, Math.SQRT1_2),
+    );
     expect(() => rotationBetween(V.ZERO3, X)).toThrow(ZeroLengthError);
   });
 
@@ -83,7 +86,7 @@ describe('rotationBetween ("Great Circle Rotation")', () => {
 });
 
 describe('greatCircleBasis: n = u × v, w = v × n', () => {
-  it('is orthonormal, with n ⟂ u, v and w in their plane on u\'s side', () => {
+  it("is orthonormal, with n ⟂ u, v and w in their plane on u's side", () => {
     fc.assert(
       fc.property(pair, ([u, v]) => {
         const { n, w, degenerate } = greatCircleBasis(u, v);
@@ -101,7 +104,7 @@ describe('greatCircleBasis: n = u × v, w = v × n', () => {
     );
   });
 
-  it('is the slide\'s basis for u = x, v = y', () => {
+  it("is the slide's basis for u = x, v = y", () => {
     expect(greatCircleBasis(X, Y)).toEqual({ n: Z, w: X, degenerate: false });
   });
 
@@ -124,6 +127,7 @@ describe('greatCirclePoint', () => {
       }),
       { numRuns: 1000, seed: SEED },
     );
+    expect(() => greatCirclePoint(X, Y, NaN)).toThrow(NonFiniteError);
     expect(greatCirclePoint(X, Y, 0)).toEqual(X);
     expect(greatCirclePoint(X, Y, 1)).toEqual(Y);
     expectClose(greatCirclePoint(X, Y, 0.5), V.vec3(Math.SQRT1_2, Math.SQRT1_2, 0));

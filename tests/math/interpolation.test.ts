@@ -26,7 +26,8 @@ import { unitInterval, unitQuat, unitVec } from './arbitraries-b';
 const RUNS = { numRuns: 1000, seed: SEED };
 const PI = Math.PI;
 /** The 4-D angle between unit quaternions, accurate near 0 and π. */
-const angle4 = (a: Quat, b: Quat): number => 2 * Math.atan2(Q.length(Q.subtract(a, b)), Q.length(Q.add(a, b)));
+const angle4 = (a: Quat, b: Quat): number =>
+  2 * Math.atan2(Q.length(Q.subtract(a, b)), Q.length(Q.add(a, b)));
 /** qⁿ by n Hamilton products (the lecture's rrr…r). */
 const power = (q: Quat, n: number): Quat => {
   let r = Q.IDENTITY;
@@ -35,8 +36,21 @@ const power = (q: Quat, n: number): Quat => {
 };
 /** Any non-zero quaternion, unit or not: scaled units, negative reals, tiny vector parts. */
 const anyQuat = fc.oneof(
-  { weight: 6, arbitrary: fc.tuple(unitQuat, fc.double({ min: 1e-3, max: 1e3, noNaN: true })).map(([q, s]) => Q.scale(q, s)) },
-  { weight: 1, arbitrary: fc.constantFrom(Q.quat(-1, 0, 0, 0), Q.quat(-4, 0, 0, 0), Q.quat(-1, 1e-12, 0, 0), Q.quat(2, 0, 0, 0)) },
+  {
+    weight: 6,
+    arbitrary: fc
+      .tuple(unitQuat, fc.double({ min: 1e-3, max: 1e3, noNaN: true }))
+      .map(([q, s]) => Q.scale(q, s)),
+  },
+  {
+    weight: 1,
+    arbitrary: fc.constantFrom(
+      Q.quat(-1, 0, 0, 0),
+      Q.quat(-4, 0, 0, 0),
+      Q.quat(-1, 1e-12, 0, 0),
+      Q.quat(2, 0, 0, 0),
+    ),
+  },
 );
 /** Pairs including equal, nearly equal, opposite and nearly opposite quaternions. */
 const quatPair = fc.oneof(
@@ -45,10 +59,9 @@ const quatPair = fc.oneof(
   { weight: 1, arbitrary: unitQuat.map((q) => [q, Q.scale(q, -1)] as const) },
   {
     weight: 2,
-    arbitrary: fc.tuple(unitQuat, unitVec, fc.constantFrom(1e-15, 1e-9, 1e-6, 1e-3)).map(([q, v, h]) => [
-      q,
-      Q.multiply(q, fromAxisHalfAngle(v, h)),
-    ] as const),
+    arbitrary: fc
+      .tuple(unitQuat, unitVec, fc.constantFrom(1e-15, 1e-9, 1e-6, 1e-3))
+      .map(([q, v, h]) => [q, Q.multiply(q, fromAxisHalfAngle(v, h))] as const),
   },
 );
 
@@ -67,17 +80,23 @@ describe('slerp ("Spherical Interpolation")', () => {
 
   it('stays on the unit sphere and moves at constant angular speed, both paths', () => {
     fc.assert(
-      fc.property(quatPair, unitInterval, unitInterval, fc.constantFrom('shortest', 'as-given'), ([a, b], s, t, path) => {
-        const b1 = path === 'shortest' && Q.dot(a, b) < 0 ? Q.scale(b, -1) : b;
-        const total = angle4(a, b1);
-        if (total > PI - 1e-6) return; // q1 = −q0: covered below, where the plane is chosen
-        const ps = slerp(a, b, s, path);
-        const pt = slerp(a, b, t, path);
-        expect(Math.abs(Q.length(pt) - 1)).toBeLessThanOrEqual(1e-15);
-        expect(Math.abs(angle4(a, pt) - t * total)).toBeLessThanOrEqual(EPS);
-        expect(Math.abs(angle4(ps, pt) - Math.abs(t - s) * total)).toBeLessThanOrEqual(EPS);
-        expect(Math.abs(angle4(pt, b1) - (1 - t) * total)).toBeLessThanOrEqual(EPS);
-      }),
+      fc.property(
+        quatPair,
+        unitInterval,
+        unitInterval,
+        fc.constantFrom('shortest', 'as-given'),
+        ([a, b], s, t, path) => {
+          const b1 = path === 'shortest' && Q.dot(a, b) < 0 ? Q.scale(b, -1) : b;
+          const total = angle4(a, b1);
+          if (total > PI - 1e-6) return; // q1 = −q0: covered below, where the plane is chosen
+          const ps = slerp(a, b, s, path);
+          const pt = slerp(a, b, t, path);
+          expect(Math.abs(Q.length(pt) - 1)).toBeLessThanOrEqual(1e-15);
+          expect(Math.abs(angle4(a, pt) - t * total)).toBeLessThanOrEqual(EPS);
+          expect(Math.abs(angle4(ps, pt) - Math.abs(t - s) * total)).toBeLessThanOrEqual(EPS);
+          expect(Math.abs(angle4(pt, b1) - (1 - t) * total)).toBeLessThanOrEqual(EPS);
+        },
+      ),
       RUNS,
     );
   });
@@ -90,10 +109,13 @@ describe('slerp ("Spherical Interpolation")', () => {
     expect(rotationAngleBetween(q0, slerp(q0, q1, 0.5, 'as-given'))).toBeCloseTo((2 * PI) / 3, 12);
   });
 
-  it('from q to −q as given is a full extra 360° about q\'s own axis, without NaN', () => {
+  it("from q to −q as given is a full extra 360° about q's own axis, without NaN", () => {
     const q = fromAxisHalfAngle({ x: 0, y: 1, z: 0 }, 0.4);
     for (const t of [0.25, 0.5, 0.75]) {
-      expectClose(slerp(q, Q.scale(q, -1), t, 'as-given'), fromAxisHalfAngle({ x: 0, y: 1, z: 0 }, 0.4 + PI * t));
+      expectClose(
+        slerp(q, Q.scale(q, -1), t, 'as-given'),
+        fromAxisHalfAngle({ x: 0, y: 1, z: 0 }, 0.4 + PI * t),
+      );
     }
     expectClose(slerp(Q.IDENTITY, Q.quat(-1, 0, 0, 0), 0.5, 'as-given'), Q.I);
     expect(slerp(q, Q.scale(q, -1), 1, 'as-given')).toEqual(Q.scale(q, -1));
@@ -106,6 +128,16 @@ describe('slerp ("Spherical Interpolation")', () => {
     expect(Math.abs(Q.length(mid) - 1)).toBeLessThanOrEqual(1e-15);
     expectClose(mid, Q.multiply(a, fromAxisHalfAngle({ x: 0, y: 0, z: 1 }, 5e-10)), 1e-15);
     expect(slerp(a, a, 0.3)).toEqual(a);
+  });
+
+  it('refuses NaN and ±Infinity by name instead of returning NaN', () => {
+    expect(() => slerp(Q.quat(NaN, 0, 0, 0), Q.IDENTITY, 0.5)).toThrow(NonFiniteError);
+    expect(() => slerp(Q.IDENTITY, Q.quat(0, Infinity, 0, 0), 0.5)).toThrow(NonFiniteError);
+    expect(() => slerp(Q.IDENTITY, Q.I, NaN)).toThrow(NonFiniteError);
+    expect(() => nlerp(Q.IDENTITY, Q.I, NaN)).toThrow(NonFiniteError);
+    expect(() => rotationAngleBetween(Q.IDENTITY, Q.quat(NaN, 0, 0, 0))).toThrow(NonFiniteError);
+    expect(() => lerpEuler({ x: 0, y: 0, z: 0 }, { x: 1, y: 1, z: 1 }, NaN)).toThrow(NonFiniteError);
+    expect(() => lerpMatrix(M3.IDENTITY3, M3.IDENTITY3, Infinity)).toThrow(NonFiniteError);
   });
 
   it('writes into out, which may be q0 or q1 itself', () => {
@@ -122,7 +154,7 @@ describe('slerp ("Spherical Interpolation")', () => {
 });
 
 describe('nlerp', () => {
-  it('has slerp\'s endpoints and path, but not its even speed', () => {
+  it("has slerp's endpoints and path, but not its even speed", () => {
     fc.assert(
       fc.property(fc.tuple(unitQuat, unitQuat), unitInterval, ([a, b], t) => {
         const n = nlerp(a, b, t);
@@ -148,10 +180,14 @@ describe('nlerp', () => {
 });
 
 describe('exp, log, pow, sqrt, nthRoot ("Exponential Solution")', () => {
-  it('exp(0, θv) is the lecture\'s (cos θ, v sin θ)', () => {
+  it("exp(0, θv) is the lecture's (cos θ, v sin θ)", () => {
     fc.assert(
       fc.property(unitVec, fc.double({ min: -10, max: 10, noNaN: true }), (v, theta) => {
-        expectClose(exp(Q.quat(0, theta * v.x, theta * v.y, theta * v.z)), fromAxisHalfAngle(v, theta), 1e-14);
+        expectClose(
+          exp(Q.quat(0, theta * v.x, theta * v.y, theta * v.z)),
+          fromAxisHalfAngle(v, theta),
+          1e-14,
+        );
       }),
       RUNS,
     );
@@ -199,7 +235,9 @@ describe('exp, log, pow, sqrt, nthRoot ("Exponential Solution")', () => {
 
   it('nthRoot(q, n)ⁿ = q', () => {
     fc.assert(
-      fc.property(anyQuat, fc.integer({ min: 1, max: 12 }), (q, n) => expectClose(power(nthRoot(q, n), n), q, 16 * EPS)),
+      fc.property(anyQuat, fc.integer({ min: 1, max: 12 }), (q, n) =>
+        expectClose(power(nthRoot(q, n), n), q, 16 * EPS),
+      ),
       RUNS,
     );
     expect(() => nthRoot(Q.I, 0)).toThrow(RangeError);
@@ -208,14 +246,19 @@ describe('exp, log, pow, sqrt, nthRoot ("Exponential Solution")', () => {
 });
 
 describe('the n-step r = (cos θ/n, v sin θ/n) ("Interpolation Hack")', () => {
-  it('is the lecture\'s formula, and rⁿ = q', () => {
+  it("is the lecture's formula, and rⁿ = q", () => {
     fc.assert(
-      fc.property(unitVec, fc.double({ min: 0, max: PI, noNaN: true }), fc.integer({ min: 1, max: 50 }), (v, theta, n) => {
-        const q = fromAxisHalfAngle(v, theta);
-        const r = nStep(q, n);
-        expectClose(r, fromAxisHalfAngle(v, theta / n), 4 * EPS);
-        expectClose(power(r, n), q, 64 * EPS);
-      }),
+      fc.property(
+        unitVec,
+        fc.double({ min: 0, max: PI, noNaN: true }),
+        fc.integer({ min: 1, max: 50 }),
+        (v, theta, n) => {
+          const q = fromAxisHalfAngle(v, theta);
+          const r = nStep(q, n);
+          expectClose(r, fromAxisHalfAngle(v, theta / n), 4 * EPS);
+          expectClose(power(r, n), q, 64 * EPS);
+        },
+      ),
       RUNS,
     );
   });
@@ -226,7 +269,7 @@ describe('the n-step r = (cos θ/n, v sin θ/n) ("Interpolation Hack")', () => {
     expect(() => nStep(Q.I, -3)).toThrow(RangeError);
   });
 
-  it('its poses lie on slerp\'s path, evenly, from q0 to q1', () => {
+  it("its poses lie on slerp's path, evenly, from q0 to q1", () => {
     const q0 = eulerToQuat({ x: 0.2, y: 0.1, z: 0 }, 'XYZ', 'intrinsic');
     const q1 = eulerToQuat({ x: PI, y: PI, z: 0 }, 'XYZ', 'intrinsic');
     const poses = nStepPoses(q0, q1, 8);
@@ -262,7 +305,11 @@ describe('the naive lerps the app compares slerp with', () => {
       }),
       RUNS,
     );
-    const half = lerpMatrix(M3.IDENTITY3, eulerToMatrix({ x: 0, y: 0, z: PI }, 'XYZ', 'intrinsic'), 0.5);
+    const half = lerpMatrix(
+      M3.IDENTITY3,
+      eulerToMatrix({ x: 0, y: 0, z: PI }, 'XYZ', 'intrinsic'),
+      0.5,
+    );
     expectClose(half, [0, 0, 0, 0, 0, 0, 0, 0, 1]);
     expect(M3.determinant(half)).toBeCloseTo(0, 15);
   });
