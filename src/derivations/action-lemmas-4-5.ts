@@ -3,6 +3,7 @@
 import * as Q from '../math/quaternion';
 import * as V from '../math/vec3';
 import {
+  pair,
   quatEdge,
   quatIn,
   quatInputs,
@@ -148,7 +149,7 @@ export const lemma5: Derivation = {
           id: 'lemmas-3-4',
           tex: '= \\hl{w + \\vec{v}}',
           why: 'Lemma 3: $qwq^{-1} = w$; Lemma 4: $q\\vec u q^{-1}$ is a vector $\\vec v$',
-          value: (v) => [w(v), ...[pOfU(v).x, pOfU(v).y, pOfU(v).z]],
+          value: (v) => pair(w(v), Q.vectorPart(pOfU(v))),
         },
       ],
     ),

@@ -210,7 +210,7 @@ export const arcballComputingQuaternion: Derivation = {
     {
       id: 'turns-u-onto-v',
       tex: 'q q_u q^{-1} = q_v',
-      why: 'q turns $\\vec u$ about $\\vec n$ by $\\theta$, onto $\\vec v$: the object follows the cursor',
+      why: '$q$ turns $\\vec u$ about $\\vec n$ by $\\theta$, onto $\\vec v$: the object follows the cursor',
       check: (v) => [qt(act(I.sqrt(minusQvQu(v)), Qu(v))), qt(Qv(v))],
       assumes: NOT_OPPOSITE,
       erratum: {
