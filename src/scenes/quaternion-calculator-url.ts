@@ -46,12 +46,23 @@ export function readUrlState(search: string, fallback: readonly [QuatInput, Quat
  * null), every other parameter kept in order. Commas stay readable. Returns '' or '?…'.
  */
 export function writeUrlState(search: string, inputs: readonly [QuatInput | null, QuatInput | null]): string {
-  const params = new URLSearchParams(search);
-  for (const key of URL_KEYS) params.delete(key);
-  const rest = params.toString();
-  const own = inputs
+  // The other parameters stay byte for byte as they were ("?present" stays "?present").
+  const own = new Set<string>(URL_KEYS);
+  const keyOf = (segment: string) => {
+    try {
+      return decodeURIComponent(segment.split('=')[0]!.replace(/\+/g, ' '));
+    } catch {
+      return segment;
+    }
+  };
+  const rest = search
+    .replace(/^\?/, '')
+    .split('&')
+    .filter((segment) => segment !== '' && !own.has(keyOf(segment)))
+    .join('&');
+  const mine = inputs
     .map((input, i) => (input ? `${URL_KEYS[i]}=${encodeURIComponent(encodeInput(input)).replace(/%2C/g, ',').replace(/%3A/g, ':')}` : ''))
     .filter((s) => s !== '');
-  const all = [rest, ...own].filter((s) => s !== '').join('&');
+  const all = [rest, ...mine].filter((s) => s !== '').join('&');
   return all === '' ? '' : `?${all}`;
 }
