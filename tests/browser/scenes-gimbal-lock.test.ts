@@ -2,7 +2,7 @@
 // sliders and typed fields set the angles, and at pitch 90° it shows the lock. Screenshots for review.
 import { afterEach, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { describeInBrowser, type AppPage } from './harness';
+import { describeInBrowser, runAxe, type AppPage } from './harness';
 import { canvasPixels, glContextCount, openInstrumented, saveScreenshot, sceneStats, settle, showScene } from './scenes-support';
 
 const FRAME = '#scene-gimbal-lock';
@@ -44,6 +44,8 @@ describeInBrowser('scene gimbal-lock', () => {
     expect(px.opaque / (px.width * px.height)).toBeLessThan(0.8);
     await saveScreenshot(page, FRAME, 'scenes-gimbal-lock');
     expect(app.errors).toEqual([]);
+    // Every control is labelled; axe finds nothing in the frame (WCAG 2.1 A and AA).
+    expect(await runAxe(page, { include: FRAME })).toEqual([]);
   });
 
   it('a drag on the picture turns yaw and pitch, redraws, and does not scroll the page', async () => {
