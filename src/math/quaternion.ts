@@ -71,10 +71,11 @@ export const dot = (a: Quat, b: Quat): number => a.w * b.w + a.x * b.x + a.y * b
  * `out` may be a or b itself. Throws NonFiniteError if the result is not finite (NaN or
  * ±Infinity in, or overflow), before anything is written to `out`.
  */
-export function multiply(a: Quat, b: Quat, out: MutableQuat = { w: 0, x: 0, y: 0, z: 0 }): Quat {
-  // Hot path: `out` is settled first (the default parameter), then read, compute, store. Making
-  // the new object after the arithmetic, as write() does, keeps the results alive across a call,
-  // and V8 then spills them to the stack on every call, also when `out` is given.
+export function multiply(a: Quat, b: Quat, out?: MutableQuat): Quat {
+  // Hot path. Without `out`, start again with a fresh one: making the new object after the
+  // arithmetic, as write() does, keeps the results alive across a call, and V8 then spills them
+  // to the stack on every call, also when `out` is given (see tests/bench).
+  if (out === undefined) return multiply(a, b, { w: 0, x: 0, y: 0, z: 0 });
   // The slide's names: q1 = a1 + b1 i + c1 j + d1 k, q2 = a2 + b2 i + c2 j + d2 k.
   const a1 = a.w;
   const b1 = a.x;
@@ -124,7 +125,8 @@ export const assertFiniteQuat = (what: string, q: Quat): void =>
  * q/|q|, the unit quaternion with the direction of q ("Lemma 2": same action). Throws
  * ZeroLengthError for the zero quaternion, NonFiniteError for NaN or ±Infinity.
  */
-export function normalize(q: Quat, out: MutableQuat = { w: 0, x: 0, y: 0, z: 0 }): Quat {
+export function normalize(q: Quat, out?: MutableQuat): Quat {
+  if (out === undefined) return normalize(q, { w: 0, x: 0, y: 0, z: 0 }); // as in multiply
   const w = q.w;
   const x = q.x;
   const y = q.y;
