@@ -3,94 +3,32 @@
 // value here is the homogeneous tuple [i, j, k, 1] = [x, y, z, w] of a quaternion.
 import * as M4 from '../math/mat4';
 import * as Q from '../math/quaternion';
-import { quatEdge, quatIn, quatInputs, withUnitQuat } from './action-common';
+import { quatEdge, quatInputs, withUnitQuat } from './action-common';
 import { chain, qmul, qsum } from './helpers';
-import type { Derivation, InputSpec, Inputs } from './types';
-
-type Unit = '1' | 'i' | 'j' | 'k';
-const UNITS: Readonly<Record<Unit, Q.Quat>> = { '1': Q.IDENTITY, i: Q.I, j: Q.J, k: Q.K };
-/** A quaternion as the homogeneous tuple [x, y, z, w] (coefficients of i, j, k, 1). */
-const h = (q: Q.Quat): number[] => [q.x, q.y, q.z, q.w];
-/** One factor's terms: [coefficient name as typeset, its value, its unit]. */
-type Term = readonly [string, (v: Inputs) => number, Unit];
-const num =
-  (name: string) =>
-  (v: Inputs): number =>
-    v[name] ?? 0;
-const unitTex = (u: Unit): string => (u === '1' ? '' : u);
-/** The slides' table of unit products, as written, e.g. "ik = −j". */
-const TABLE: Readonly<Record<string, string>> = {
-  ii: '-1', ij: 'k', ik: '-j', i1: 'i', ji: '-k', jj: '-1', jk: 'i', j1: 'j',
-  ki: 'j', kj: '-i', kk: '-1', k1: 'k', '1i': 'i', '1j': 'j', '1k': 'k', '11': '1',
-}; // prettier-ignore
-/** A signed unit as written in the table ("−j") as a quaternion. */
-function tableValue(entry: string): Q.Quat {
-  const negative = entry.startsWith('-');
-  const u = UNITS[(negative ? entry.slice(1) : entry) as Unit];
-  return negative ? Q.scale(u, -1) : u;
-}
-/** The unit product as the slides write it before the table: "i^2", "ij", "i", "". */
-function productTex(a: Unit, b: Unit): string {
-  if (a === b && a !== '1') return `${a}^2`;
-  return unitTex(a) + unitTex(b);
-}
-/** Joins signed terms "−a", "b" into "−a + b − c". */
-function joinSigned(terms: readonly string[]): string {
-  return terms
-    .map((t, k) => (k === 0 ? t : t.startsWith('-') ? ` - ${t.slice(1)}` : ` + ${t}`))
-    .join('');
-}
-/** Rows of a four-line expansion, as one aligned block. */
-const rows = (lines: readonly string[]): string =>
-  `\\begin{aligned}[t] ${lines.map((l) => `&${l}`).join(' + \\\\ ')} \\end{aligned}`;
-/** The same block, all of it marked as changed. */
-const hlRows = (lines: readonly string[]): string => `\\hl{${rows(lines)}}`;
-/** A unit product marked as changed, or nothing for 1·1. */
-const hlProduct = (a: Unit, b: Unit): string =>
-  productTex(a, b) ? `\\hl{${productTex(a, b)}}` : '';
-const sumOf = (terms: readonly Term[], v: Inputs): Q.Quat =>
-  qsum(...terms.map(([, c, u]) => Q.scale(UNITS[u], c(v))));
-const matrixTex = (m: readonly (readonly string[])[]): string =>
-  `\\begin{bmatrix} ${m.map((r) => r.join(' & ')).join(' \\\\ ')} \\end{bmatrix} \\begin{bmatrix} p_x \\\\ p_y \\\\ p_z \\\\ p_w \\end{bmatrix}`;
-
-const P_TERMS: readonly Term[] = [
-  ['p_x', num('px'), 'i'],
-  ['p_y', num('py'), 'j'],
-  ['p_z', num('pz'), 'k'],
-  ['p_w', num('pw'), '1'],
-];
-const P_INPUTS: InputSpec[] = ['x', 'y', 'z', 'w'].map((c) => ({
-  name: `p${c}`,
-  tex: `p_${c}`,
-  min: -2,
-  max: 2,
-}));
-const pOf = (v: Inputs): Q.Quat => Q.quat(num('pw')(v), num('px')(v), num('py')(v), num('pz')(v));
-const pVec = (v: Inputs): M4.Vec4 => [num('px')(v), num('py')(v), num('pz')(v), num('pw')(v)];
-const q = (v: Inputs): Q.Quat => quatIn(v, 'q');
-const qc =
-  (c: 'w' | 'x' | 'y' | 'z') =>
-  (v: Inputs): number =>
-    q(v)[c];
-
-const Q_TERMS: readonly Term[] = [
-  ['x', qc('x'), 'i'],
-  ['y', qc('y'), 'j'],
-  ['z', qc('z'), 'k'],
-  ['w', qc('w'), '1'],
-];
-/** The slide's L(q), entry by entry: [tex, value]. */
-const L_MATRIX = [
-  ['w', '-z', 'y', 'x'],
-  ['z', 'w', '-x', 'y'],
-  ['-y', 'x', 'w', 'z'],
-  ['-x', '-y', '-z', 'w'],
-];
-/** Evaluates a matrix of entries "w", "−z", … at q. */
-function entries(m: readonly (readonly string[])[], v: Inputs): M4.Mat4 {
-  const vals = m.flat().map((e) => (e.startsWith('-') ? -q(v)[e.slice(1) as 'w'] : q(v)[e as 'w']));
-  return vals as unknown as M4.Mat4;
-}
+import {
+  entries,
+  h,
+  hlProduct,
+  hlRows,
+  joinSigned,
+  L_MATRIX,
+  matrixTex,
+  P_INPUTS,
+  P_TERMS,
+  pOf,
+  pVec,
+  q,
+  qc,
+  Q_TERMS,
+  rows,
+  sumOf,
+  TABLE,
+  tableValue,
+  type Term,
+  unitTex,
+  UNITS,
+} from './matrix-terms';
+import type { Derivation, Inputs } from './types';
 
 /** q p = L(q) p, expanded term by term ("Left-Multiplication"). */
 export const leftMultiplication: Derivation = {
