@@ -1,6 +1,8 @@
 // The part-3 derivations are in the index under the ids the page links to, in lecture order.
 import { describe, expect, it } from 'vitest';
 import { derivations } from '../../src/derivations';
+import type { Value } from '../../src/derivations/types';
+import { randomInputs } from './check-support';
 
 const PART3 = [
   'lemma-1',
@@ -52,5 +54,42 @@ describe('part-3 derivations', () => {
     const lines = new Set(text.split('\n').map((l) => l.trim()));
     for (const d of derivations.filter((x) => PART3.includes(x.id)))
       expect(lines.has(d.slide), d.slide).toBe(true);
+  });
+
+  // A step whose sides do not depend on the inputs checks nothing; only the chains that are 0 (or 1)
+  // all the way, as the slide's claim says, may be constant.
+  it('have checks that depend on the inputs, except the chains the slides prove constant', () => {
+    const constant = new Set([
+      'lemma-1/unit',
+      ...[
+        'conjugate-sum',
+        'substitute',
+        'unit-inverse',
+        'conjugate-product',
+        'double-conjugate',
+        'factor',
+        'vector-conjugate',
+        'zero',
+      ].map((s) => `lemma-4/${s}`),
+      ...['perpendicular', 'unit-v', 'unit-w', 'n'].map((s) => `finding-a-basis/${s}`),
+      ...[
+        'perpendicular',
+        'perpendicular-distribute',
+        'perpendicular-basis',
+        'perpendicular-zero',
+      ].map((s) => `interpretation/${s}`),
+      'arcball-2d-to-3d/z',
+      'arcball-version/closed-loop',
+    ]);
+    const flat = (x: Value): readonly number[] => (typeof x === 'number' ? [x] : x);
+    for (const d of derivations.filter((x) => PART3.includes(x.id))) {
+      const inputs = randomInputs(d, 20);
+      for (const step of d.steps) {
+        const held = inputs.filter((v) => !step.assumes || step.assumes.holds(v));
+        const sides = held.map((v) => flat(step.check(v)[1]));
+        const varies = sides.some((s) => s.some((x, k) => Math.abs(x - sides[0]![k]!) > 1e-9));
+        expect(varies, `${d.id}/${step.id}`).toBe(!constant.has(`${d.id}/${step.id}`));
+      }
+    }
   });
 });
