@@ -10,7 +10,9 @@ import type { Vec3 } from './vec3';
 /** Throws ZeroLengthError unless the canvas has a positive, finite size. */
 function assertSize(width: number, height: number): void {
   if (!(width > 0 && height > 0 && Number.isFinite(width) && Number.isFinite(height))) {
-    throw new ZeroLengthError(`the arcball needs a canvas of positive size, got ${width} × ${height}`);
+    throw new ZeroLengthError(
+      `the arcball needs a canvas of positive size, got ${width} × ${height}`,
+    );
   }
 }
 
@@ -39,7 +41,13 @@ export function screenToBall(px: number, py: number, width: number, height: numb
  * The screen point (px, py) on a round ball of `radius` pixels centred at (cx, cy), screen y down
  * ("2D to 3D", for a ball drawn as a circle on a canvas of any shape). Outside → the rim.
  */
-export function screenToBallInCircle(px: number, py: number, cx: number, cy: number, radius: number): Vec3 {
+export function screenToBallInCircle(
+  px: number,
+  py: number,
+  cx: number,
+  cy: number,
+  radius: number,
+): Vec3 {
   assertFinite('screenToBallInCircle: the pointer position', px, py, cx, cy);
   assertSize(radius, radius);
   return lift((px - cx) / radius, (cy - py) / radius);

@@ -39,7 +39,14 @@ export interface EulerDecomposition {
 }
 
 /** Every order, for loops in the UI and the tests. */
-export const EULER_ORDERS: readonly EulerOrder[] = Object.freeze(['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX']);
+export const EULER_ORDERS: readonly EulerOrder[] = Object.freeze([
+  'XYZ',
+  'XZY',
+  'YXZ',
+  'YZX',
+  'ZXY',
+  'ZYX',
+]);
 
 /** Both frames, for loops in the UI and the tests. */
 export const EULER_FRAMES: readonly EulerFrame[] = Object.freeze(['intrinsic', 'extrinsic']);
@@ -52,19 +59,31 @@ export const EULER_FRAMES: readonly EulerFrame[] = Object.freeze(['intrinsic', '
  */
 export const GIMBAL_LOCK_EPSILON = 1e-12;
 
-/** The angles in the order they are applied, about the axes in that order. */
+/** An angle's name in EulerAngles, which is also its axis. */
 type Axis = 'x' | 'y' | 'z';
 const AXIS_OF = { X: 'x', Y: 'y', Z: 'z' } as const;
 const INDEX_OF = { X: 0, Y: 1, Z: 2 } as const;
 
+/** Throws RangeError for an order or frame that is not one of the 12 conventions (e.g. from a URL). */
+function assertConvention(order: EulerOrder, frame: EulerFrame): void {
+  if (!EULER_ORDERS.includes(order))
+    throw new RangeError(
+      `unknown Euler order ${String(order)}; use one of ${EULER_ORDERS.join(', ')}`,
+    );
+  if (!EULER_FRAMES.includes(frame))
+    throw new RangeError(`unknown Euler frame ${String(frame)}; use 'intrinsic' or 'extrinsic'`);
+}
+
 /** The three axes of `order` in application order of the INTRINSIC reading of (order, frame). */
 function intrinsicAxes(order: EulerOrder, frame: EulerFrame): readonly [Axis, Axis, Axis] {
+  assertConvention(order, frame);
   const o = frame === 'intrinsic' ? order : (`${order[2]}${order[1]}${order[0]}` as EulerOrder);
   return [AXIS_OF[o[0] as 'X'], AXIS_OF[o[1] as 'X'], AXIS_OF[o[2] as 'X']];
 }
 
 /** The axis indices (0 = x, 1 = y, 2 = z) of the intrinsic reading of (order, frame). */
 function intrinsicIndices(order: EulerOrder, frame: EulerFrame): readonly [number, number, number] {
+  assertConvention(order, frame);
   const o = frame === 'intrinsic' ? order : `${order[2]}${order[1]}${order[0]}`;
   return [INDEX_OF[o[0] as 'X'], INDEX_OF[o[1] as 'X'], INDEX_OF[o[2] as 'X']];
 }
@@ -96,7 +115,10 @@ function assertFiniteAngles(what: string, a: EulerAngles): void {
 export function eulerToQuat(angles: EulerAngles, order: EulerOrder, frame: EulerFrame): Quat {
   assertFiniteAngles('eulerToQuat: angles', angles);
   const [a, b, c] = intrinsicAxes(order, frame);
-  return Q.multiply(Q.multiply(axisQuat(a, angles[a]), axisQuat(b, angles[b])), axisQuat(c, angles[c]));
+  return Q.multiply(
+    Q.multiply(axisQuat(a, angles[a]), axisQuat(b, angles[b])),
+    axisQuat(c, angles[c]),
+  );
 }
 
 /**
@@ -106,20 +128,35 @@ export function eulerToQuat(angles: EulerAngles, order: EulerOrder, frame: Euler
 export function eulerToMatrix(angles: EulerAngles, order: EulerOrder, frame: EulerFrame): Mat3 {
   assertFiniteAngles('eulerToMatrix: angles', angles);
   const [a, b, c] = intrinsicAxes(order, frame);
-  return M3.multiply(M3.multiply(axisMatrix(a, angles[a]), axisMatrix(b, angles[b])), axisMatrix(c, angles[c]));
+  return M3.multiply(
+    M3.multiply(axisMatrix(a, angles[a]), axisMatrix(b, angles[b])),
+    axisMatrix(c, angles[c]),
+  );
 }
 
 /**
  * True when the angles are at gimbal lock ("Euler Angles"): the middle angle is ±90° to within
  * |cos| < eps, so the first and last axes coincide. The middle axis is the same in both frames.
  */
-export function isGimbalLock(angles: EulerAngles, order: EulerOrder, _frame: EulerFrame, eps = GIMBAL_LOCK_EPSILON): boolean {
+export function isGimbalLock(
+  angles: EulerAngles,
+  order: EulerOrder,
+  frame: EulerFrame,
+  eps = GIMBAL_LOCK_EPSILON,
+): boolean {
   assertFiniteAngles('isGimbalLock: angles', angles);
+  assertConvention(order, frame);
   return Math.abs(Math.cos(angles[AXIS_OF[order[1] as 'X']])) < eps;
 }
 
 /** Puts three angles (a about order's intrinsic first axis, …) back under their axis names. */
-function named(order: EulerOrder, frame: EulerFrame, first: number, middle: number, last: number): EulerAngles {
+function named(
+  order: EulerOrder,
+  frame: EulerFrame,
+  first: number,
+  middle: number,
+  last: number,
+): EulerAngles {
   const [a, b, c] = intrinsicAxes(order, frame);
   const out = { x: 0, y: 0, z: 0 };
   out[a] = first;
@@ -129,9 +166,20 @@ function named(order: EulerOrder, frame: EulerFrame, first: number, middle: numb
 }
 
 /** matrixToEuler without the rotation check, for a matrix known to be a rotation ("Cardan Angles"). */
-export function rotationMatrixToEuler(m: Mat3, order: EulerOrder, frame: EulerFrame): EulerDecomposition {
+export function rotationMatrixToEuler(
+  m: Mat3,
+  order: EulerOrder,
+  frame: EulerFrame,
+): EulerDecomposition {
   const [i, j, k] = intrinsicIndices(order, frame);
-  const d = decomposeIntrinsic(m, i, j, k, GIMBAL_LOCK_EPSILON, frame === 'intrinsic' ? 'last' : 'first');
+  const d = decomposeIntrinsic(
+    m,
+    i,
+    j,
+    k,
+    GIMBAL_LOCK_EPSILON,
+    frame === 'intrinsic' ? 'last' : 'first',
+  );
   return { angles: named(order, frame, d.first, d.middle, d.last), gimbalLock: d.gimbalLock };
 }
 

@@ -37,7 +37,8 @@ export function greatCircleBasis(u: Vec3, v: Vec3): GreatCircleBasis {
 }
 
 /** (w, x, y, z) scaled to unit length, into out (or a new quaternion). */
-const unit = (w: number, x: number, y: number, z: number, out?: MutableQuat): Quat => Q.normalize(Q.quat(w, x, y, z), out);
+const unit = (w: number, x: number, y: number, z: number, out?: MutableQuat): Quat =>
+  Q.normalize(Q.quat(w, x, y, z), out);
 
 /**
  * The unit quaternion turning u onto v about n = u × v by the angle between them ("Great Circle

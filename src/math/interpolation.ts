@@ -58,7 +58,13 @@ export function slerp(q0: Quat, q1: Quat, t: number, path?: SlerpPath, out?: Mut
     omega = 2 * Math.asin(0.5 * m);
     invSin = 1 / (m * Math.sqrt(1 - 0.25 * m * m)); // 1/sin Ω = 1/(2 sin(Ω/2) cos(Ω/2))
   }
-  return combine(q0, Math.sin((1 - t) * omega) * invSin, q1, sign * Math.sin(t * omega) * invSin, out);
+  return combine(
+    q0,
+    Math.sin((1 - t) * omega) * invSin,
+    q1,
+    sign * Math.sin(t * omega) * invSin,
+    out,
+  );
 }
 
 /** |a − s·b|, the chord between a and s·b (s = ±1), from differences so no digit is lost. */
@@ -85,7 +91,13 @@ function scaleInto(q: Quat, s: number, out?: MutableQuat): Quat {
 
 /** ka·a + kb·b into out (or a new quaternion). */
 function combine(a: Quat, ka: number, b: Quat, kb: number, out?: MutableQuat): Quat {
-  return write(ka * a.w + kb * b.w, ka * a.x + kb * b.x, ka * a.y + kb * b.y, ka * a.z + kb * b.z, out);
+  return write(
+    ka * a.w + kb * b.w,
+    ka * a.x + kb * b.x,
+    ka * a.y + kb * b.y,
+    ka * a.z + kb * b.z,
+    out,
+  );
 }
 
 /**
@@ -118,7 +130,14 @@ function slerpLongArc(q0: Quat, q1: Quat, t: number, out?: MutableQuat): Quat {
 }
 
 /** slerp from q0 to −q0: q0·exp(πt n), n = q0's axis (x if none). A full turn as t runs 0 → 1. */
-function slerpAntipodal(w: number, x: number, y: number, z: number, t: number, out?: MutableQuat): Quat {
+function slerpAntipodal(
+  w: number,
+  x: number,
+  y: number,
+  z: number,
+  t: number,
+  out?: MutableQuat,
+): Quat {
   const r = Math.sqrt(x * x + y * y + z * z);
   // p = q0·(0, n) with n = v/|v| is (−|v|, w n): 4-D perpendicular to q0, on the circle through ±1.
   // For q0 = (w, 0) there is no axis; n = x gives p = (0, w, 0, 0).
@@ -136,13 +155,22 @@ function slerpAntipodal(w: number, x: number, y: number, z: number, t: number, o
  * uneven speed (the scene's speed plot shows it). Same `path` rule and exact ends as slerp.
  * Throws ZeroLengthError where the chord passes through 0 ('as-given', q1 = −q0, t = ½).
  */
-export function nlerp(q0: Quat, q1: Quat, t: number, path: SlerpPath = 'shortest', out?: MutableQuat): Quat {
+export function nlerp(
+  q0: Quat,
+  q1: Quat,
+  t: number,
+  path: SlerpPath = 'shortest',
+  out?: MutableQuat,
+): Quat {
   const s = path === 'shortest' && Q.dot(q0, q1) < 0 ? -1 : 1;
   if (t === 0) return write(q0.w, q0.x, q0.y, q0.z, out);
   if (t === 1) return write(s * q1.w, s * q1.x, s * q1.y, s * q1.z, out);
   const u = 1 - t;
   const v = s * t;
-  return Q.normalize(write(u * q0.w + v * q1.w, u * q0.x + v * q1.x, u * q0.y + v * q1.y, u * q0.z + v * q1.z, out), out);
+  return Q.normalize(
+    write(u * q0.w + v * q1.w, u * q0.x + v * q1.x, u * q0.y + v * q1.y, u * q0.z + v * q1.z, out),
+    out,
+  );
 }
 
 /**
@@ -178,7 +206,8 @@ export function exp(q: Quat, out?: MutableQuat): Quat {
 export function log(q: Quat, out?: MutableQuat): Quat {
   Q.assertFiniteQuat('log: q', q);
   const n = Q.length(q);
-  if (n === 0) throw new ZeroLengthError('log(0) is undefined: the zero quaternion has no logarithm');
+  if (n === 0)
+    throw new ZeroLengthError('log(0) is undefined: the zero quaternion has no logarithm');
   const r = Math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
   const ln = Math.log(n);
   if (r === 0) return q.w > 0 ? write(ln, 0, 0, 0, out) : write(ln, Math.PI, 0, 0, out);
@@ -228,7 +257,8 @@ export function sqrt(q: Quat, out?: MutableQuat): Quat {
 
 /** Throws RangeError unless n is a positive integer (a number of steps, or a root's index). */
 function assertStepCount(what: string, n: number): void {
-  if (!Number.isInteger(n) || n < 1) throw new RangeError(`${what}: n must be a positive integer, got ${n}`);
+  if (!Number.isInteger(n) || n < 1)
+    throw new RangeError(`${what}: n must be a positive integer, got ${n}`);
 }
 
 /**

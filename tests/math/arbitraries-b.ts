@@ -4,6 +4,7 @@ import fc from 'fast-check';
 import * as Q from '../../src/math/quaternion';
 import type { Quat } from '../../src/math/quaternion';
 import type { Vec3 } from '../../src/math/vec3';
+import { EPS, flatten, relativeError } from '../support/close';
 
 const PI = Math.PI;
 
@@ -18,7 +19,15 @@ export const middleAngle = fc.oneof(
   { weight: 8, arbitrary: fc.double({ min: -PI / 2, max: PI / 2, noNaN: true }) },
   {
     weight: 2,
-    arbitrary: fc.constantFrom(0, PI / 2, -PI / 2, PI / 2 - 1e-7, -PI / 2 + 1e-10, PI / 2 - 1e-3, 1e-9),
+    arbitrary: fc.constantFrom(
+      0,
+      PI / 2,
+      -PI / 2,
+      PI / 2 - 1e-7,
+      -PI / 2 + 1e-10,
+      PI / 2 - 1e-3,
+      1e-9,
+    ),
   },
 );
 
@@ -82,4 +91,21 @@ export const unitVec: fc.Arbitrary<Vec3> = fc.oneof(
 );
 
 /** The absolute angular difference of two angles, taken modulo 2π (so π and −π agree). */
-export const angleGap = (a: number, b: number): number => Math.abs(Math.atan2(Math.sin(a - b), Math.cos(a - b)));
+export const angleGap = (a: number, b: number): number =>
+  Math.abs(Math.atan2(Math.sin(a - b), Math.cos(a - b)));
+
+/**
+ * expectClose's test without its message, for properties run thousands of times (building the
+ * message on every call is what makes them slow); fast-check reports the failing input.
+ */
+export const near = (actual: object | number, expected: object | number, eps = EPS): boolean =>
+  relativeError(actual, expected) <= eps;
+
+/** As near, but q and −q count as equal (expectCloseUpToSign's test). */
+export const nearUpToSign = (actual: object, expected: object, eps = EPS): boolean =>
+  near(actual, expected, eps) ||
+  near(
+    actual,
+    flatten(expected).map((v) => -v),
+    eps,
+  );

@@ -16,10 +16,12 @@ import * as M3 from '../../src/math/mat3';
 import * as Q from '../../src/math/quaternion';
 import { toRotationMatrix } from '../../src/math/rotation-matrix';
 import { EPS, SEED, expectClose, expectCloseUpToSign } from '../support/close';
-import { angle, angleGap, middleAngle } from './arbitraries-b';
+import { angle, angleGap, middleAngle, near, nearUpToSign } from './arbitraries-b';
 
 const PI = Math.PI;
-const CONVENTIONS: [EulerOrder, EulerFrame][] = EULER_ORDERS.flatMap((o) => EULER_FRAMES.map((f) => [o, f] as [EulerOrder, EulerFrame]));
+const CONVENTIONS: [EulerOrder, EulerFrame][] = EULER_ORDERS.flatMap((o) =>
+  EULER_FRAMES.map((f) => [o, f] as [EulerOrder, EulerFrame]),
+);
 const axisKey = (c: string): 'x' | 'y' | 'z' => c.toLowerCase() as 'x' | 'y' | 'z';
 const X = { x: 1, y: 0, z: 0 };
 const Y = { x: 0, y: 1, z: 0 };
@@ -37,12 +39,18 @@ const anglesFor = (order: EulerOrder): fc.Arbitrary<EulerAngles> =>
   });
 
 describe('the lecture\'s example ("Cardan Angles", "Keyframe Interpolation")', () => {
-  it.each(CONVENTIONS)('180° pitch + 180° yaw is the rotation of 180° roll (%s, %s)', (order, frame) => {
-    const pitchYaw = eulerToQuat({ x: PI, y: PI, z: 0 }, order, frame);
-    const roll = eulerToQuat({ x: 0, y: 0, z: PI }, order, frame);
-    expectCloseUpToSign(pitchYaw, roll);
-    expectClose(eulerToMatrix({ x: PI, y: PI, z: 0 }, order, frame), [-1, 0, 0, 0, -1, 0, 0, 0, 1]);
-  });
+  it.each(CONVENTIONS)(
+    '180° pitch + 180° yaw is the rotation of 180° roll (%s, %s)',
+    (order, frame) => {
+      const pitchYaw = eulerToQuat({ x: PI, y: PI, z: 0 }, order, frame);
+      const roll = eulerToQuat({ x: 0, y: 0, z: PI }, order, frame);
+      expectCloseUpToSign(pitchYaw, roll);
+      expectClose(
+        eulerToMatrix({ x: PI, y: PI, z: 0 }, order, frame),
+        [-1, 0, 0, 0, -1, 0, 0, 0, 1],
+      );
+    },
+  );
 });
 
 describe('eulerToQuat and eulerToMatrix', () => {
@@ -64,83 +72,112 @@ describe('eulerToQuat and eulerToMatrix', () => {
   });
 
   it('one nonzero angle is one turn about that axis, by the full angle', () => {
-    expectClose(eulerToQuat({ x: 0, y: 0.8, z: 0 }, 'ZXY', 'intrinsic'), Q.quat(Math.cos(0.4), 0, Math.sin(0.4), 0));
-    expectClose(eulerToMatrix({ x: PI / 2, y: 0, z: 0 }, 'YZX', 'extrinsic'), [1, 0, 0, 0, 0, -1, 0, 1, 0]);
+    expectClose(
+      eulerToQuat({ x: 0, y: 0.8, z: 0 }, 'ZXY', 'intrinsic'),
+      Q.quat(Math.cos(0.4), 0, Math.sin(0.4), 0),
+    );
+    expectClose(
+      eulerToMatrix({ x: PI / 2, y: 0, z: 0 }, 'YZX', 'extrinsic'),
+      [1, 0, 0, 0, 0, -1, 0, 1, 0],
+    );
   });
 
   it('the quaternion and the matrix agree, in all 12 conventions', () => {
     for (const [order, frame] of CONVENTIONS) {
       fc.assert(
         fc.property(anglesFor(order), (a) => {
-          expectClose(toRotationMatrix(eulerToQuat(a, order, frame)), eulerToMatrix(a, order, frame));
-          expect(Q.isUnit(eulerToQuat(a, order, frame))).toBe(true);
+          const q = eulerToQuat(a, order, frame);
+          return near(toRotationMatrix(q), eulerToMatrix(a, order, frame)) && Q.isUnit(q);
         }),
         { numRuns: 1000, seed: SEED },
       );
     }
   });
 
+  it('refuses an unknown order or frame (say, from a URL) by name', () => {
+    expect(() => eulerToQuat({ x: 0, y: 0, z: 0 }, 'xyz' as EulerOrder, 'intrinsic')).toThrow(
+      RangeError,
+    );
+    expect(() => quatToEuler(Q.IDENTITY, 'XYZ', 'global' as EulerFrame)).toThrow(RangeError);
+  });
+
   it('refuses NaN and infinite angles by name', () => {
     expect(() => eulerToQuat({ x: NaN, y: 0, z: 0 }, 'XYZ', 'intrinsic')).toThrow(NonFiniteError);
-    expect(() => eulerToMatrix({ x: 0, y: Infinity, z: 0 }, 'XYZ', 'extrinsic')).toThrow(NonFiniteError);
+    expect(() => eulerToMatrix({ x: 0, y: Infinity, z: 0 }, 'XYZ', 'extrinsic')).toThrow(
+      NonFiniteError,
+    );
   });
 });
 
 describe('quatToEuler and matrixToEuler', () => {
-  it.each(CONVENTIONS)('round trip returns the angles away from gimbal lock (%s, %s)', (order, frame) => {
-    fc.assert(
-      fc.property(anglesFor(order), (a) => {
-        const middle = a[axisKey(order[1]!)];
-        const fromQ = quatToEuler(eulerToQuat(a, order, frame), order, frame);
-        const fromM = matrixToEuler(eulerToMatrix(a, order, frame), order, frame);
-        // Everywhere, lock or not: the angles read back give the same rotation.
-        expectCloseUpToSign(eulerToQuat(fromQ.angles, order, frame), eulerToQuat(a, order, frame));
-        expectClose(eulerToMatrix(fromM.angles, order, frame), eulerToMatrix(a, order, frame));
-        // Away from lock, and off the ±π/2 edge of the middle angle, the angles themselves come back.
-        if (Math.abs(Math.cos(middle)) > 1e-3) {
-          for (const k of ['x', 'y', 'z'] as const) {
-            expect(angleGap(fromQ.angles[k], a[k])).toBeLessThanOrEqual(EPS);
-            expect(angleGap(fromM.angles[k], a[k])).toBeLessThanOrEqual(EPS);
-          }
-          expect(fromQ.gimbalLock).toBe(false);
-        }
-      }),
-      { numRuns: 1000, seed: SEED },
-    );
-  });
+  it.each(CONVENTIONS)(
+    'round trip returns the angles away from gimbal lock (%s, %s)',
+    (order, frame) => {
+      fc.assert(
+        fc.property(anglesFor(order), (a) => {
+          const middle = a[axisKey(order[1]!)];
+          const fromQ = quatToEuler(eulerToQuat(a, order, frame), order, frame);
+          const fromM = matrixToEuler(eulerToMatrix(a, order, frame), order, frame);
+          // Everywhere, lock or not: the angles read back give the same rotation.
+          const sameRotation =
+            nearUpToSign(eulerToQuat(fromQ.angles, order, frame), eulerToQuat(a, order, frame)) &&
+            near(eulerToMatrix(fromM.angles, order, frame), eulerToMatrix(a, order, frame));
+          // Away from lock, and off the ±π/2 edge of the middle angle, the angles themselves come back.
+          if (!(Math.abs(Math.cos(middle)) > 1e-3)) return sameRotation;
+          const gap = Math.max(
+            ...(['x', 'y', 'z'] as const).map((k) =>
+              Math.max(angleGap(fromQ.angles[k], a[k]), angleGap(fromM.angles[k], a[k])),
+            ),
+          );
+          return sameRotation && gap <= EPS && !fromQ.gimbalLock;
+        }),
+        { numRuns: 1000, seed: SEED },
+      );
+    },
+  );
 
   it('q and −q read back the same angles', () => {
     const q = eulerToQuat({ x: 0.4, y: -0.3, z: 2 }, 'ZYX', 'intrinsic');
-    expect(quatToEuler(Q.scale(q, -1), 'ZYX', 'intrinsic')).toEqual(quatToEuler(q, 'ZYX', 'intrinsic'));
+    expect(quatToEuler(Q.scale(q, -1), 'ZYX', 'intrinsic')).toEqual(
+      quatToEuler(q, 'ZYX', 'intrinsic'),
+    );
   });
 
-  it.each(CONVENTIONS)('at gimbal lock the last axis gets 0, the lock is flagged, the rotation kept (%s, %s)', (order, frame) => {
-    const last = axisKey(order[2]!);
-    for (const middle of [PI / 2, -PI / 2]) {
-      const a = { x: 0.6, y: -1.2, z: 0.9 };
-      a[axisKey(order[1]!)] = middle;
-      const back = quatToEuler(eulerToQuat(a, order, frame), order, frame);
-      expect(back.gimbalLock).toBe(true);
-      expect(back.angles[last]).toBe(0);
-      expectCloseUpToSign(eulerToQuat(back.angles, order, frame), eulerToQuat(a, order, frame));
-      expect(isGimbalLock(a, order, frame)).toBe(true);
-    }
-  });
+  it.each(CONVENTIONS)(
+    'at gimbal lock the last axis gets 0, the lock is flagged, the rotation kept (%s, %s)',
+    (order, frame) => {
+      const last = axisKey(order[2]!);
+      for (const middle of [PI / 2, -PI / 2]) {
+        const a = { x: 0.6, y: -1.2, z: 0.9 };
+        a[axisKey(order[1]!)] = middle;
+        const back = quatToEuler(eulerToQuat(a, order, frame), order, frame);
+        expect(back.gimbalLock).toBe(true);
+        expect(back.angles[last]).toBe(0);
+        expectCloseUpToSign(eulerToQuat(back.angles, order, frame), eulerToQuat(a, order, frame));
+        expect(isGimbalLock(a, order, frame)).toBe(true);
+      }
+    },
+  );
 
-  it.each(CONVENTIONS)('at gimbal lock the first and last sliders turn about one axis (%s, %s)', (order, frame) => {
-    const [first, mid, last] = [axisKey(order[0]!), axisKey(order[1]!), axisKey(order[2]!)];
-    const base = { x: 0.5, y: 0.5, z: 0.5, [mid]: PI / 2 } as EulerAngles;
-    const nudge = (k: 'x' | 'y' | 'z', d: number): EulerAngles => ({ ...base, [k]: base[k] + d });
-    const moveFirst = eulerToQuat(nudge(first, 0.3), order, frame);
-    const sameAsLast = [0.3, -0.3].some((d) => Q.sameRotation(moveFirst, eulerToQuat(nudge(last, d), order, frame), 1e-12));
-    expect(sameAsLast).toBe(true);
-    // Away from lock the two sliders do different things.
-    const free = { ...base, [mid]: 0.2 } as EulerAngles;
-    const q1 = eulerToQuat({ ...free, [first]: free[first] + 0.3 }, order, frame);
-    const q2 = eulerToQuat({ ...free, [last]: free[last] + 0.3 }, order, frame);
-    const q3 = eulerToQuat({ ...free, [last]: free[last] - 0.3 }, order, frame);
-    expect(Q.sameRotation(q1, q2, 1e-6) || Q.sameRotation(q1, q3, 1e-6)).toBe(false);
-  });
+  it.each(CONVENTIONS)(
+    'at gimbal lock the first and last sliders turn about one axis (%s, %s)',
+    (order, frame) => {
+      const [first, mid, last] = [axisKey(order[0]!), axisKey(order[1]!), axisKey(order[2]!)];
+      const base = { x: 0.5, y: 0.5, z: 0.5, [mid]: PI / 2 } as EulerAngles;
+      const nudge = (k: 'x' | 'y' | 'z', d: number): EulerAngles => ({ ...base, [k]: base[k] + d });
+      const moveFirst = eulerToQuat(nudge(first, 0.3), order, frame);
+      const sameAsLast = [0.3, -0.3].some((d) =>
+        Q.sameRotation(moveFirst, eulerToQuat(nudge(last, d), order, frame), 1e-12),
+      );
+      expect(sameAsLast).toBe(true);
+      // Away from lock the two sliders do different things.
+      const free = { ...base, [mid]: 0.2 } as EulerAngles;
+      const q1 = eulerToQuat({ ...free, [first]: free[first] + 0.3 }, order, frame);
+      const q2 = eulerToQuat({ ...free, [last]: free[last] + 0.3 }, order, frame);
+      const q3 = eulerToQuat({ ...free, [last]: free[last] - 0.3 }, order, frame);
+      expect(Q.sameRotation(q1, q2, 1e-6) || Q.sameRotation(q1, q3, 1e-6)).toBe(false);
+    },
+  );
 
   it('isGimbalLock looks only at the middle angle, with a tolerance', () => {
     expect(isGimbalLock({ x: 1, y: PI / 2, z: 2 }, 'XYZ', 'intrinsic')).toBe(true);
@@ -151,9 +188,15 @@ describe('quatToEuler and matrixToEuler', () => {
   });
 
   it('refuses what is not a rotation, by name', () => {
-    expect(() => matrixToEuler([1, 0, 0, 0, 1, 0, 0, 0, -1], 'XYZ', 'intrinsic')).toThrow(NotARotationError);
-    expect(() => matrixToEuler([2, 0, 0, 0, 1, 0, 0, 0, 1], 'XYZ', 'intrinsic')).toThrow(NotARotationError);
-    expect(() => matrixToEuler([NaN, 0, 0, 0, 1, 0, 0, 0, 1], 'XYZ', 'intrinsic')).toThrow(NotARotationError);
+    expect(() => matrixToEuler([1, 0, 0, 0, 1, 0, 0, 0, -1], 'XYZ', 'intrinsic')).toThrow(
+      NotARotationError,
+    );
+    expect(() => matrixToEuler([2, 0, 0, 0, 1, 0, 0, 0, 1], 'XYZ', 'intrinsic')).toThrow(
+      NotARotationError,
+    );
+    expect(() => matrixToEuler([NaN, 0, 0, 0, 1, 0, 0, 0, 1], 'XYZ', 'intrinsic')).toThrow(
+      NotARotationError,
+    );
     expect(() => quatToEuler(Q.quat(0, 0, 0, 0), 'XYZ', 'intrinsic')).toThrow(ZeroLengthError);
     expect(() => quatToEuler(Q.quat(NaN, 0, 0, 0), 'XYZ', 'intrinsic')).toThrow(NonFiniteError);
   });

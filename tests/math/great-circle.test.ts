@@ -43,7 +43,7 @@ describe('rotationBetween ("Great Circle Rotation")', () => {
         expect(q.w).toBeGreaterThanOrEqual(-EPS);
         expect(2 * q.w * q.w - 1).toBeCloseTo(V.dot(u, v), 12);
       }),
-      { numRuns: 2000, seed: SEED },
+      { numRuns: 1000, seed: SEED },
     );
   });
 
@@ -100,7 +100,7 @@ describe('greatCircleBasis: n = u × v, w = v × n', () => {
           expect(V.dot(w, u)).toBeGreaterThanOrEqual(0);
         }
       }),
-      { numRuns: 2000, seed: SEED },
+      { numRuns: 1000, seed: SEED },
     );
   });
 

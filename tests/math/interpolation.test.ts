@@ -136,7 +136,9 @@ describe('slerp ("Spherical Interpolation")', () => {
     expect(() => slerp(Q.IDENTITY, Q.I, NaN)).toThrow(NonFiniteError);
     expect(() => nlerp(Q.IDENTITY, Q.I, NaN)).toThrow(NonFiniteError);
     expect(() => rotationAngleBetween(Q.IDENTITY, Q.quat(NaN, 0, 0, 0))).toThrow(NonFiniteError);
-    expect(() => lerpEuler({ x: 0, y: 0, z: 0 }, { x: 1, y: 1, z: 1 }, NaN)).toThrow(NonFiniteError);
+    expect(() => lerpEuler({ x: 0, y: 0, z: 0 }, { x: 1, y: 1, z: 1 }, NaN)).toThrow(
+      NonFiniteError,
+    );
     expect(() => lerpMatrix(M3.IDENTITY3, M3.IDENTITY3, Infinity)).toThrow(NonFiniteError);
   });
 

@@ -22,7 +22,8 @@ const toThree = (q: Quat): Quaternion => new Quaternion(q.x, q.y, q.z, q.w);
 const fromThree = (t: Quaternion): Quat => Q.quat(t.w, t.x, t.y, t.z);
 const maxDiff = (a: Quat, b: Quat): number =>
   Math.max(Math.abs(a.w - b.w), Math.abs(a.x - b.x), Math.abs(a.y - b.y), Math.abs(a.z - b.z));
-const signBlindDiff = (a: Quat, b: Quat): number => Math.min(maxDiff(a, b), maxDiff(a, Q.scale(b, -1)));
+const signBlindDiff = (a: Quat, b: Quat): number =>
+  Math.min(maxDiff(a, b), maxDiff(a, Q.scale(b, -1)));
 
 /** Keeps the worst error seen and the case that caused it, for one readable assertion. */
 class Worst {
@@ -35,7 +36,10 @@ class Worst {
     }
   }
   expectAtMost(limit: number, what: string): void {
-    expect(this.error, `${what}: worst ${this.error} at ${JSON.stringify(this.input)}`).toBeLessThanOrEqual(limit);
+    expect(
+      this.error,
+      `${what}: worst ${this.error} at ${JSON.stringify(this.input)}`,
+    ).toBeLessThanOrEqual(limit);
   }
 }
 
@@ -43,7 +47,16 @@ describe('slerp against three.js slerpQuaternions', () => {
   it(`agrees to 1e-12 on ${CASES} seeded cases (shortest path)`, () => {
     const nearlyEqual = fc
       .tuple(unitQuat, unitVec, fc.constantFrom(1e-12, 1e-8, 1e-5, 1e-2))
-      .map(([q, v, h]) => [q, Q.multiply(q, Q.quat(Math.cos(h), v.x * Math.sin(h), v.y * Math.sin(h), v.z * Math.sin(h)))] as const);
+      .map(
+        ([q, v, h]) =>
+          [
+            q,
+            Q.multiply(
+              q,
+              Q.quat(Math.cos(h), v.x * Math.sin(h), v.y * Math.sin(h), v.z * Math.sin(h)),
+            ),
+          ] as const,
+      );
     const pairs = fc.oneof(
       { weight: 8, arbitrary: fc.tuple(unitQuat, unitQuat) },
       { weight: 1, arbitrary: nearlyEqual },
@@ -79,67 +92,105 @@ const anglesFor = (order: EulerOrder): fc.Arbitrary<EulerAngles> =>
   });
 const reversed = (order: EulerOrder): EulerOrder => [...order].reverse().join('') as EulerOrder;
 
-describe.each(EULER_ORDERS)('Euler order %s against three.js (whose orders are intrinsic)', (order) => {
-  const cases = fc.sample(anglesFor(order), { numRuns: CASES, seed: SEED });
+describe.each(EULER_ORDERS)(
+  'Euler order %s against three.js (whose orders are intrinsic)',
+  (order) => {
+    const cases = fc.sample(anglesFor(order), { numRuns: CASES, seed: SEED });
 
-  it(`angles → quaternion and matrix agree to 1e-12 on ${CASES} cases, intrinsic and extrinsic`, () => {
-    const quat = new Worst();
-    const extrinsic = new Worst();
-    const matrix = new Worst();
-    const q3 = new Quaternion();
-    const m4 = new Matrix4();
-    for (const a of cases) {
-      quat.see(signBlindDiff(eulerToQuat(a, order, 'intrinsic'), fromThree(q3.setFromEuler(new Euler(a.x, a.y, a.z, order)))), a);
-      const rev = new Euler(a.x, a.y, a.z, reversed(order));
-      extrinsic.see(signBlindDiff(eulerToQuat(a, order, 'extrinsic'), fromThree(q3.setFromEuler(rev))), a);
-      const m = eulerToMatrix(a, order, 'intrinsic');
-      const te = m4.makeRotationFromEuler(new Euler(a.x, a.y, a.z, order)).elements; // column-major
-      for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) matrix.see(Math.abs(m[3 * r + c]! - te[4 * c + r]!), a);
-    }
-    quat.expectAtMost(EPS, `eulerToQuat ${order} intrinsic`);
-    extrinsic.expectAtMost(EPS, `eulerToQuat ${order} extrinsic = three.js ${reversed(order)}`);
-    matrix.expectAtMost(EPS, `eulerToMatrix ${order}`);
-  });
-
-  it(`quaternion → angles agree with Euler.setFromQuaternion on ${CASES} cases`, () => {
-    const angles = new Worst();
-    const extrinsic = new Worst();
-    const nearLock = new Worst();
-    const oursNearLock = new Worst();
-    const e3 = new Euler();
-    for (const a of cases) {
-      const q = eulerToQuat(a, order, 'intrinsic');
-      const ours = quatToEuler(q, order, 'intrinsic').angles;
-      const theirs = e3.setFromQuaternion(toThree(q), order);
-      const middle = order[1]!.toLowerCase() as 'x' | 'y' | 'z';
-      // three.js reads the middle angle by asin and treats |sin| ≥ 0.9999999 (within 0.026° of
-      // ±90°) as gimbal lock, setting the last angle to 0. In that band it approximates: compare
-      // the rotations its angles give, with a bound of the band's size, and check ours exactly.
-      if (Math.abs(Math.sin(ours[middle])) >= 0.9999999) {
-        const theirsQ = eulerToQuat({ x: theirs.x, y: theirs.y, z: theirs.z }, order, 'intrinsic');
-        nearLock.see(signBlindDiff(theirsQ, q), a);
-        oursNearLock.see(signBlindDiff(eulerToQuat(ours, order, 'intrinsic'), q), a);
-        continue;
+    it(`angles → quaternion and matrix agree to 1e-12 on ${CASES} cases, intrinsic and extrinsic`, () => {
+      const quat = new Worst();
+      const extrinsic = new Worst();
+      const matrix = new Worst();
+      const q3 = new Quaternion();
+      const m4 = new Matrix4();
+      for (const a of cases) {
+        quat.see(
+          signBlindDiff(
+            eulerToQuat(a, order, 'intrinsic'),
+            fromThree(q3.setFromEuler(new Euler(a.x, a.y, a.z, order))),
+          ),
+          a,
+        );
+        const rev = new Euler(a.x, a.y, a.z, reversed(order));
+        extrinsic.see(
+          signBlindDiff(eulerToQuat(a, order, 'extrinsic'), fromThree(q3.setFromEuler(rev))),
+          a,
+        );
+        const m = eulerToMatrix(a, order, 'intrinsic');
+        const te = m4.makeRotationFromEuler(new Euler(a.x, a.y, a.z, order)).elements; // column-major
+        for (let r = 0; r < 3; r++)
+          for (let c = 0; c < 3; c++) matrix.see(Math.abs(m[3 * r + c]! - te[4 * c + r]!), a);
       }
-      const gap = Math.max(angleGap(ours.x, theirs.x), angleGap(ours.y, theirs.y), angleGap(ours.z, theirs.z));
-      angles.see(gap, a);
-      const oursExtrinsic = quatToEuler(eulerToQuat(a, order, 'extrinsic'), order, 'extrinsic').angles;
-      const rev = e3.setFromQuaternion(toThree(eulerToQuat(a, order, 'extrinsic')), reversed(order));
-      extrinsic.see(Math.max(angleGap(oursExtrinsic.x, rev.x), angleGap(oursExtrinsic.y, rev.y), angleGap(oursExtrinsic.z, rev.z)), a);
-    }
-    angles.expectAtMost(EPS, `quatToEuler ${order}`);
-    extrinsic.expectAtMost(EPS, `quatToEuler ${order} extrinsic`);
-    nearLock.expectAtMost(1e-3, `three.js near lock, ${order}`);
-    oursNearLock.expectAtMost(EPS, `ours near lock, ${order}`);
-    expect(nearLock.input, 'the edge values reach the lock band').not.toBeNull();
-  });
-});
+      quat.expectAtMost(EPS, `eulerToQuat ${order} intrinsic`);
+      extrinsic.expectAtMost(EPS, `eulerToQuat ${order} extrinsic = three.js ${reversed(order)}`);
+      matrix.expectAtMost(EPS, `eulerToMatrix ${order}`);
+    });
+
+    it(`quaternion → angles agree with Euler.setFromQuaternion on ${CASES} cases`, () => {
+      const angles = new Worst();
+      const extrinsic = new Worst();
+      const nearLock = new Worst();
+      const oursNearLock = new Worst();
+      const e3 = new Euler();
+      for (const a of cases) {
+        const q = eulerToQuat(a, order, 'intrinsic');
+        const ours = quatToEuler(q, order, 'intrinsic').angles;
+        const theirs = e3.setFromQuaternion(toThree(q), order);
+        const middle = order[1]!.toLowerCase() as 'x' | 'y' | 'z';
+        // three.js reads the middle angle by asin and treats |sin| ≥ 0.9999999 (within 0.026° of
+        // ±90°) as gimbal lock, setting the last angle to 0. In that band it approximates: compare
+        // the rotations its angles give, with a bound of the band's size, and check ours exactly.
+        if (Math.abs(Math.sin(ours[middle])) >= 0.9999999) {
+          const theirsQ = eulerToQuat(
+            { x: theirs.x, y: theirs.y, z: theirs.z },
+            order,
+            'intrinsic',
+          );
+          nearLock.see(signBlindDiff(theirsQ, q), a);
+          oursNearLock.see(signBlindDiff(eulerToQuat(ours, order, 'intrinsic'), q), a);
+          continue;
+        }
+        const gap = Math.max(
+          angleGap(ours.x, theirs.x),
+          angleGap(ours.y, theirs.y),
+          angleGap(ours.z, theirs.z),
+        );
+        angles.see(gap, a);
+        const oursExtrinsic = quatToEuler(
+          eulerToQuat(a, order, 'extrinsic'),
+          order,
+          'extrinsic',
+        ).angles;
+        const rev = e3.setFromQuaternion(
+          toThree(eulerToQuat(a, order, 'extrinsic')),
+          reversed(order),
+        );
+        extrinsic.see(
+          Math.max(
+            angleGap(oursExtrinsic.x, rev.x),
+            angleGap(oursExtrinsic.y, rev.y),
+            angleGap(oursExtrinsic.z, rev.z),
+          ),
+          a,
+        );
+      }
+      angles.expectAtMost(EPS, `quatToEuler ${order}`);
+      extrinsic.expectAtMost(EPS, `quatToEuler ${order} extrinsic`);
+      nearLock.expectAtMost(1e-3, `three.js near lock, ${order}`);
+      oursNearLock.expectAtMost(EPS, `ours near lock, ${order}`);
+      expect(nearLock.input, 'the edge values reach the lock band').not.toBeNull();
+    });
+  },
+);
 
 describe('rotationBetween against three.js setFromUnitVectors', () => {
   it(`agrees to 1e-12 on ${CASES} seeded cases, and does better near u = −v`, () => {
     const nearOpposite = fc
       .tuple(unitVec, fc.constantFrom(1e-2, 1e-4, 1e-6, 1e-9, 0))
-      .map(([u, h]) => [u, V.normalize(V.add(V.scale(u, -1), V.scale(V.anyPerpendicular(u), h)))] as const);
+      .map(
+        ([u, h]) =>
+          [u, V.normalize(V.add(V.scale(u, -1), V.scale(V.anyPerpendicular(u), h)))] as const,
+      );
     const pairs = fc.oneof(
       { weight: 8, arbitrary: fc.tuple(unitVec, unitVec) },
       { weight: 1, arbitrary: unitVec.map((u) => [u, u] as const) },
@@ -153,7 +204,9 @@ describe('rotationBetween against three.js setFromUnitVectors', () => {
     let nearCount = 0;
     for (const [u, v] of cases) {
       const ours = rotationBetween(u, v);
-      const theirs = fromThree(q3.setFromUnitVectors(new Vector3(u.x, u.y, u.z), new Vector3(v.x, v.y, v.z)));
+      const theirs = fromThree(
+        q3.setFromUnitVectors(new Vector3(u.x, u.y, u.z), new Vector3(v.x, v.y, v.z)),
+      );
       const lands = (q: Quat): number => V.length(V.subtract(rotateVector(q, u), v as Vec3));
       oursLands.see(lands(ours), { u, v });
       // three.js's 1 + u·v loses digits as u → −v (error ≈ 1e-16 / |u + v|), and below 1e-8 it
