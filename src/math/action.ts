@@ -58,6 +58,8 @@ export function rotatePoint(q: Quat, p: Vec3): Vec3 {
  * writing `out`, when q or v holds NaN or ±Infinity.
  */
 export function rotateVector(q: Quat, v: Vec3, out?: MutableVec3): Vec3 {
+  // Settle the destination first: one straight-line path below (measured faster in `npm run bench`).
+  if (out === undefined) return rotateVector(q, v, { x: 0, y: 0, z: 0 });
   const qx = q.x;
   const qy = q.y;
   const qz = q.z;
@@ -75,7 +77,6 @@ export function rotateVector(q: Quat, v: Vec3, out?: MutableVec3): Vec3 {
   const rz = vz + qw * tz + qx * ty - qy * tx;
   // NaN or ±Infinity in q or v always reaches the result; x·0 is 0 exactly when x is finite.
   if ((rx + ry + rz) * 0 !== 0) throwNonFinite(q, v);
-  if (!out) return { x: rx, y: ry, z: rz };
   out.x = rx;
   out.y = ry;
   out.z = rz;

@@ -64,6 +64,8 @@ export function toRotationMatrix4(q: Quat): Mat4 {
  * NonFiniteError for NaN or ±Infinity, before writing `out`.
  */
 export function toRotationMatrix(q: Quat, out?: MutableMat3 | number[]): Mat3 {
+  // Settle the destination first: the body stays small enough for V8 to inline (`npm run bench`).
+  if (out === undefined) return toRotationMatrix(q, [0, 0, 0, 0, 0, 0, 0, 0, 0]);
   const w = q.w;
   const x = q.x;
   const y = q.y;
@@ -84,14 +86,6 @@ export function toRotationMatrix(q: Quat, out?: MutableMat3 | number[]): Mat3 {
   const yy = y * ys;
   const yz = y * zs;
   const zz = z * zs;
-  // prettier-ignore
-  if (!out) {
-    return [
-      1 - (yy + zz), xy - wz, xz + wy,
-      xy + wz, 1 - (xx + zz), yz - wx,
-      xz - wy, yz + wx, 1 - (xx + yy),
-    ];
-  }
   out[0] = 1 - (yy + zz);
   out[1] = xy - wz;
   out[2] = xz + wy;
@@ -183,6 +177,17 @@ export function fromRotationMatrixTrace(m: Mat3, minW = TRACE_FORMULA_MIN_W): Qu
  */
 export function fromRotationMatrix(m: Mat3, out?: MutableQuat): Quat {
   if (!(squaredDefect(m) <= ROTATION_TOLERANCE * ROTATION_TOLERANCE)) assertRotation(m);
+  return fromRotationMatrixUnchecked(m, out);
+}
+
+/**
+ * Shepperd's method as in fromRotationMatrix, WITHOUT checking that m is a rotation
+ * ("Rot. Matrix to Quaternion"). m is assumed to be a rotation, as three.js's
+ * setFromRotationMatrix assumes: use it only for matrices built from rotations (hot paths);
+ * for anything a reader typed or a product that may have drifted, use fromRotationMatrix.
+ */
+export function fromRotationMatrixUnchecked(m: Mat3, out?: MutableQuat): Quat {
+  if (out === undefined) return fromRotationMatrixUnchecked(m, { w: 0, x: 0, y: 0, z: 0 });
   const a11 = m[0], a12 = m[1], a13 = m[2]; // prettier-ignore
   const a21 = m[3], a22 = m[4], a23 = m[5]; // prettier-ignore
   const a31 = m[6], a32 = m[7], a33 = m[8]; // prettier-ignore
@@ -226,7 +231,6 @@ export function fromRotationMatrix(m: Mat3, out?: MutableQuat): Quat {
     y = -y;
     z = -z;
   }
-  if (!out) return { w, x, y, z };
   out.w = w;
   out.x = x;
   out.y = y;

@@ -9,7 +9,11 @@ import { mat3 as glMat3, quat as glQuat, vec3 as glVec3 } from 'gl-matrix';
 import { multiply, normalize, quat, type MutableQuat } from '../../src/math/quaternion';
 import { vec3, type MutableVec3 } from '../../src/math/vec3';
 import { rotateVector } from '../../src/math/action';
-import { fromRotationMatrix, toRotationMatrix } from '../../src/math/rotation-matrix';
+import {
+  fromRotationMatrix,
+  fromRotationMatrixUnchecked,
+  toRotationMatrix,
+} from '../../src/math/rotation-matrix';
 import { slerp } from '../../src/math/interpolation';
 import type { Mat3 } from '../../src/math/mat3';
 import { N, glInputs, oursInputs, threeInputs, type RawInputs } from './inputs';
@@ -33,6 +37,8 @@ export interface Operation {
   readonly signFree: boolean;
   /** The goal on ours/gl-matrix, if any (the goals on ours/three.js are 0.9× for every op). */
   readonly glGoal?: number;
+  /** Set when our side does more than the peers (so no goal applies): why, for the printout. */
+  readonly extraWork?: string;
   readonly sides: Readonly<Record<Library, Side>>;
 }
 
@@ -192,14 +198,21 @@ export function makeOperations(raw: RawInputs): Operation[] {
     };
   };
 
-  const fromMatrixOp = (): Operation => {
+  /**
+   * three.js and gl-matrix assume m is a rotation; so does fromRotationMatrixUnchecked (like with
+   * like). The app's fromRotationMatrix also rejects non-rotations, which costs a check as large as
+   * the conversion: it is measured in its own row, with no goal.
+   */
+  const fromMatrixOp = (checked: boolean): Operation => {
     const ro = oursQ(),
       rg = glQ(),
       rh = threeQ();
+    const convert = checked ? fromRotationMatrix : fromRotationMatrixUnchecked;
     return {
-      name: 'from rotation matrix',
+      name: checked ? 'from matrix, checked' : 'from rotation matrix',
+      ...(checked ? { extraWork: 'also checks that m is a rotation (peers do not)' } : {}),
       calls: {
-        ours: 'fromRotationMatrix(m, out)',
+        ours: checked ? 'fromRotationMatrix(m, out)' : 'fromRotationMatrixUnchecked(m, out)',
         'gl-matrix': 'quat.fromMat3(out, m)',
         'three.js': 'out.setFromRotationMatrix(m4)',
       },
@@ -207,7 +220,7 @@ export function makeOperations(raw: RawInputs): Operation[] {
       sides: {
         ours: {
           kernel: () => {
-            for (let i = 0; i < N; i++) fromRotationMatrix(o.m[i] as unknown as Mat3, ro[i]);
+            for (let i = 0; i < N; i++) convert(o.m[i] as unknown as Mat3, ro[i]);
             fold(ro[k]!.x);
           },
           result: (i) => qOurs(ro[i]!),
@@ -308,5 +321,5 @@ export function makeOperations(raw: RawInputs): Operation[] {
     };
   };
 
-  return [multiplyOp(), rotateOp(), slerpOp(), fromMatrixOp(), toMatrixOp(), normalizeOp()];
+  return [multiplyOp(), rotateOp(), slerpOp(), fromMatrixOp(false), fromMatrixOp(true), toMatrixOp(), normalizeOp()];
 }

@@ -125,7 +125,9 @@ for (const op of ops) {
   const vsThree = ratio(h.ours, h['three.js']);
   const fmt = (x: { mid: number; lo: number; hi: number }) =>
     `${x.mid.toFixed(2)}× (${x.lo.toFixed(2)}–${x.hi.toFixed(2)})`;
-  const goals = [`≥ ${THREE_GOAL}× three.js ${verdict(vsThree.mid >= THREE_GOAL)}`];
+  const goals = op.extraWork
+    ? [`no goal: ${op.extraWork}`]
+    : [`≥ ${THREE_GOAL}× three.js ${verdict(vsThree.mid >= THREE_GOAL)}`];
   if (op.glGoal !== undefined)
     goals.push(`≥ ${op.glGoal}× gl-matrix ${verdict(vsGl.mid >= op.glGoal)}`);
   console.log(
