@@ -1,21 +1,12 @@
 // Vite builds the static app; vitest runs two projects: pure unit tests, and browser tests in Chromium.
 // The plugin `lecture-page` renders the lecture (registry + derivations, typeset with KaTeX) into
 // index.html at dev and build time, so the browser receives finished HTML and no KaTeX JavaScript.
-import { existsSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { runnerImport, type Plugin } from 'vite';
 import { defineConfig } from 'vitest/config';
-import type { DerivationsModule, RegistryModule } from './src/lecture/page-source';
 
 const PAGE_MARKER = '<!--lecture-page-->';
-const here = (path: string): string => fileURLToPath(new URL(path, import.meta.url));
-
-/** Imports a TypeScript module through Vite's module runner; null when the file does not exist (yet). */
-async function load<T>(path: string): Promise<T | null> {
-  if (!existsSync(path)) return null;
-  const { module } = await runnerImport<T>(path, { configFile: false, logLevel: 'error' });
-  return module;
-}
+const PAGE_SOURCE = fileURLToPath(new URL('./src/lecture/page-source.ts', import.meta.url));
 
 /** Fills index.html's page marker with the rendered lecture; reloads the page when its data changes. */
 function lecturePage(): Plugin {
@@ -23,16 +14,15 @@ function lecturePage(): Plugin {
     name: 'lecture-page',
     async transformIndexHtml(html) {
       if (!html.includes(PAGE_MARKER)) return html;
-      const [registry, derivations, page] = await Promise.all([
-        load<RegistryModule>(here('./src/lecture/sections.ts')),
-        load<DerivationsModule>(here('./src/derivations/index.ts')),
-        load<typeof import('./src/lecture/page-source')>(here('./src/lecture/page-source.ts')),
-      ]);
-      if (!page) throw new Error('lecture-page: src/lecture/page-source.ts is missing');
-      return html.replace(PAGE_MARKER, () => page.renderLecture(registry, derivations));
+      // Loaded afresh on every request in dev, so edits to the registry or a derivation show on reload.
+      const { module } = await runnerImport<typeof import('./src/lecture/page-source')>(PAGE_SOURCE, {
+        configFile: false,
+        logLevel: 'error',
+      });
+      return html.replace(PAGE_MARKER, () => module.renderLecture());
     },
     handleHotUpdate({ file, server }) {
-      if (/[/\\]src[/\\](lecture|derivations|ui[/\\]tex)/.test(file)) server.ws.send({ type: 'full-reload' });
+      if (/[/\\]src[/\\](lecture|derivations|math|ui[/\\]tex)/.test(file)) server.ws.send({ type: 'full-reload' });
     },
   };
 }

@@ -1,8 +1,6 @@
 /** Composition root: enhances the pre-rendered lecture (steppers, deep links, presenter, embed). */
-import 'katex/dist/katex.min.css';
-import './styles/main.css';
+import 'katex/dist/katex.min.css';import './styles/main.css';
 import './styles/print.css';
-import type { Derivation } from './derivations/types';
 import { enterEmbed, embedIdFrom } from './ui/embed';
 import { setUpEmbedSnippets } from './ui/embed-snippets';
 import { watchOverflow } from './ui/overflow';
@@ -10,12 +8,8 @@ import { readPageIndex, resolveHash } from './ui/page-index';
 import { createPresenter, type Presenter } from './ui/presenter';
 import { createStepper, type Stepper } from './ui/stepper';
 
-// The derivations' check functions (their TeX is already on the page). Globbed so the page still
-// builds while src/derivations/index.ts is being written.
-const derivationModules = import.meta.glob<{ derivations: readonly Derivation[] }>('./derivations/index.ts', {
-  eager: true,
-});
-const derivations: readonly Derivation[] = Object.values(derivationModules)[0]?.derivations ?? [];
+// The derivations' check functions (their TeX is already on the page, typeset at build time).
+import { derivations } from './derivations/index';
 
 const embedId = embedIdFrom(location.search);
 if (embedId !== null) enterEmbed(document, embedId);

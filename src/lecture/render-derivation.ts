@@ -25,13 +25,18 @@ function renderInputs(d: Derivation, tex: TexRenderer): string {
   const edges = d.edges
     .map(
       (_edge, i) =>
-        `<button type="button" class="button-quiet" data-action="edge" data-edge="${i}">Edge case ${i + 1}</button>`,
+        `<button type="button" class="button-quiet button-small" data-action="edge" data-edge="${i}" ` +
+        `aria-label="Edge case ${i + 1}">${i + 1}</button>`,
     )
     .join('');
+  const edgeGroup = edges
+    ? `<span class="edge-values" role="group" aria-labelledby="${escapeHtml(d.id)}--edges">` +
+      `<span id="${escapeHtml(d.id)}--edges">Edge cases the slide assumes away:</span> ${edges}</span>`
+    : '';
   return (
     `<fieldset class="inputs"><legend>Try it with numbers</legend>` +
     `<div class="input-fields">${fields}</div>` +
-    `<div class="input-actions"><button type="button" data-action="new-values">New values</button>${edges}</div>` +
+    `<div class="input-actions"><button type="button" data-action="new-values">New values</button>${edgeGroup}</div>` +
     `</fieldset>`
   );
 }

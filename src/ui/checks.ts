@@ -64,10 +64,15 @@ function displayed(lhs: Value, rhs: Value, compare: Comparison, agree: boolean):
   return [formatValue(lhs), formatValue(rhs)];
 }
 
-/** Checks step at inputs v: the slide's version when `slide` is true and the step has an erratum. */
+/**
+ * Checks step at inputs v: the slide's version when `slide` is true and the step has an erratum.
+ * The step's assumption guards the correct version only: the slide claims its line everywhere,
+ * so where the assumption fails is exactly where the reader can watch the slide's version fail.
+ */
 export function checkStep(step: Step, v: Inputs, slide = false): CheckResult {
-  if (step.assumes && !step.assumes.holds(v)) return { status: 'assumption' };
-  const check = slide && step.erratum ? step.erratum.check : step.check;
+  const useSlide = slide && step.erratum !== undefined;
+  if (!useSlide && step.assumes && !step.assumes.holds(v)) return { status: 'assumption' };
+  const check = useSlide && step.erratum ? step.erratum.check : step.check;
   const compare = step.compare ?? 'value';
   try {
     const [lhs, rhs] = check(v);

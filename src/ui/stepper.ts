@@ -52,7 +52,10 @@ export function createStepper(panel: HTMLElement, d: Derivation, options: Steppe
 
   function renderSteps(): void {
     steps.forEach((li, i) => {
-      li.hidden = !S.isShown(state, i);
+      const shown = S.isShown(state, i);
+      // Only a step the reader reveals fades in (never on load, never under reduced motion: see CSS).
+      li.classList.toggle('just-shown', shown && li.hidden && panel.classList.contains('enhanced'));
+      li.hidden = !shown;
       li.classList.toggle('current', i === state.current);
       if (i === state.current) li.setAttribute('aria-current', 'step');
       else li.removeAttribute('aria-current');

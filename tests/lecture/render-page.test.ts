@@ -86,7 +86,7 @@ describe('renderDerivation', () => {
   it('pre-renders assumptions, labelled inputs, edge buttons and the controls', () => {
     expect(html).toContain('<span class="assumption-tex" hidden><I>a_1 \\neq 0</I></span>');
     expect(html).toMatch(/<label for="complex-multiplication--input-a1"><I>a_1<\/I>/);
-    expect(html).toContain('data-action="edge" data-edge="0"');
+    expect(html).toContain(`data-action="edge" data-edge="0" aria-label="Edge case 1">1</button>`);
     for (const action of ['prev', 'next', 'all', 'reset', 'new-values']) expect(html).toContain(`data-action="${action}"`);
   });
 

@@ -50,6 +50,12 @@ describe('checks', () => {
     expect(checkStep(ratio, { a1: 2, b1: 1 }).status).toBe('equal');
   });
 
+  it('checks the slide version even where the correct step’s assumption fails', () => {
+    const guarded: Step = { ...iSquared, assumes: { tex: 'a_1 > 0', holds: (v) => v.a1 > 0 } };
+    expect(checkStep(guarded, { a1: -1, b1: 1 }).status).toBe('assumption');
+    expect(checkStep(guarded, { a1: -1, b1: 1 }, true).status).toBe('differ');
+  });
+
   it('reports a throwing check as an error with its message', () => {
     const step: Step = {
       id: 'x',
