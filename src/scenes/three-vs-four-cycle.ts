@@ -60,7 +60,7 @@ export function tableAndCycle(view: SceneView, parent: HTMLElement): void {
       const b = el('button', 'tvf-cell', entry.product);
       b.type = 'button';
       b.dataset.cell = `${u}${v}`;
-      b.setAttribute('aria-label', `${u} times ${v}`);
+      b.setAttribute('aria-label', `${u} times ${v} = ${entry.product}`);
       b.setAttribute('aria-pressed', 'false');
       view.listen(b, 'click', () => select(entry));
       cells.set(`${u}${v}`, b);
@@ -87,25 +87,35 @@ export function tableAndCycle(view: SceneView, parent: HTMLElement): void {
     marker.setAttribute(k, v);
   }
   svgEl('path', 'tvf-head', marker).setAttribute('d', 'M 0 0 L 10 5 L 0 10 z');
+  // The arrows x → y → z → x join the axis tips and turn with them.
   const arrows = new Map<string, SVGPathElement>();
+  const arrowLabels = new Map<string, SVGTextElement>();
   AXES.forEach((a, n) => {
     const b = AXES[(n + 1) % 3]!;
-    const from = project(V.scale(a.v, 1.15));
-    const to = project(V.scale(b.v, 1.15));
-    // A bow outward from the centre between two axis tips.
-    const mid = { x: (from.x + to.x) / 2, y: (from.y + to.y) / 2 };
-    const out = { x: mid.x - SIZE / 2, y: mid.y - SIZE / 2 };
-    const len = Math.hypot(out.x, out.y) || 1;
-    const ctrl = { x: mid.x + (out.x / len) * 45, y: mid.y + (out.y / len) * 45 };
     const path = svgEl('path', 'tvf-arrow', svg);
-    path.setAttribute('d', `M ${from.x} ${from.y} Q ${ctrl.x} ${ctrl.y} ${to.x} ${to.y}`);
     path.setAttribute('marker-end', `url(#${marker.id})`);
     arrows.set(`${a.unit}${b.unit}`, path);
     const t = svgEl('text', 'tvf-arrow-label', svg);
-    t.setAttribute('x', String(ctrl.x - 10));
-    t.setAttribute('y', String(ctrl.y + 4));
     t.textContent = `${a.unit}${b.unit}=${AXES[(n + 2) % 3]!.unit}`;
+    arrowLabels.set(`${a.unit}${b.unit}`, t);
   });
+  const drawArrows = (q: ReturnType<typeof A.fromAxisRotationAngle>) => {
+    AXES.forEach((a, n) => {
+      const b = AXES[(n + 1) % 3]!;
+      const from = project(V.scale(A.rotateVector(q, a.v), 1.15));
+      const to = project(V.scale(A.rotateVector(q, b.v), 1.15));
+      // A bow outward from the centre between two axis tips.
+      const mid = { x: (from.x + to.x) / 2, y: (from.y + to.y) / 2 };
+      const out = { x: mid.x - SIZE / 2, y: mid.y - SIZE / 2 };
+      const len = Math.hypot(out.x, out.y) || 1;
+      const ctrl = { x: mid.x + (out.x / len) * 45, y: mid.y + (out.y / len) * 45 };
+      const key = `${a.unit}${b.unit}`;
+      arrows.get(key)!.setAttribute('d', `M ${from.x.toFixed(1)} ${from.y.toFixed(1)} Q ${ctrl.x.toFixed(1)} ${ctrl.y.toFixed(1)} ${to.x.toFixed(1)} ${to.y.toFixed(1)}`);
+      const label = arrowLabels.get(key)!;
+      label.setAttribute('x', (ctrl.x - 14).toFixed(1));
+      label.setAttribute('y', (ctrl.y + 4).toFixed(1));
+    });
+  };
   const axisLines = AXES.map((a) => {
     const line = svgEl('line', `tvf-axis tvf-axis-${a.name}`, svg);
     const label = svgEl('text', `tvf-axis-label tvf-axis-${a.name}`, svg);
@@ -114,6 +124,7 @@ export function tableAndCycle(view: SceneView, parent: HTMLElement): void {
   });
   const drawAxes = (turn: number) => {
     const q = A.fromAxisRotationAngle(DIAGONAL, turn);
+    drawArrows(q);
     for (const a of axisLines) {
       const o = project(V.ZERO3);
       const tip = project(A.rotateVector(q, a.v));
@@ -131,7 +142,7 @@ export function tableAndCycle(view: SceneView, parent: HTMLElement): void {
     }
   };
   drawAxes(0);
-  const caption = el('p', 'tvf-cycle-caption', 'Looking down the diagonal (1, 1, 1): a 120° turn about it takes x to y, y to z and z to x, just as the rules take i to j to k.');
+  const caption = el('p', 'tvf-cycle-caption', 'Looking down the diagonal (1, 1, 1): a 120° turn about it takes x to y, y to z and z to x, the same cycle as ij = k, jk = i, ki = j.');
   const turnNote = el('p', 'tvf-turn-note');
   turnNote.setAttribute('aria-live', 'polite');
   const turnButton = el('button', 'scene-button', 'Turn 120° about the diagonal');

@@ -1,0 +1,237 @@
+// The part-2 scenes in Chromium: the complex plane (drag and keys, checked against src/math), the
+// three-vs-four expansion and table, and the quaternion calculator (bad input, zero inverse, URL
+// round trip). Each renders alone in embed mode, at 360 px, in both themes, with no console errors.
+import { expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import * as C from '../../src/math/complex';
+import * as Q from '../../src/math/quaternion';
+import { cartesianText } from '../../src/scenes/complex-plane-logic';
+import { formatQuatValue } from '../../src/scenes/quaternion-calculator-logic';
+import { describeInBrowser, openApp, runAxe, type AppPage } from './harness';
+import { saveScreenshot } from './scenes-support';
+
+const IDS = ['complex-plane', 'three-vs-four', 'quaternion-calculator'] as const;
+const BAD_TEXT = /NaN|Infinity|undefined/;
+
+/** Waits until scene `id` is mounted in its frame. */
+async function mounted(page: Page, id: string): Promise<void> {
+  await page.locator(`#scene-${id}`).scrollIntoViewIfNeeded();
+  await page.waitForSelector(`#scene-${id}.scene-mounted`, { timeout: 30_000 });
+}
+
+/** The complex-plane point the frame reports (data-p1 / data-p2). */
+async function pointOf(page: Page, name: 'p1' | 'p2'): Promise<C.Complex> {
+  const text = await page.locator('#scene-complex-plane').getAttribute(`data-${name}`);
+  const [re, im] = (text ?? '').split(',').map(Number);
+  return C.complex(re ?? NaN, im ?? NaN);
+}
+
+/**
+ * The page's visible text, without the fields' own error messages (which name what the reader
+ * typed, e.g. "NaN is “not a number”"): what is left must never show NaN, Infinity or undefined.
+ */
+const shownText = (page: Page): Promise<string> =>
+  page.evaluate(() => {
+    let text = document.body.innerText;
+    for (const e of document.querySelectorAll<HTMLElement>('.calc-error')) if (e.innerText) text = text.replace(e.innerText, '');
+    return text;
+  });
+
+const productReadout = (page: Page) => page.locator('#scene-complex-plane .cp-product').innerText();
+
+describeInBrowser('part-2 scenes', () => {
+  let app: AppPage | undefined;
+  const open = async (path: string, options: Parameters<typeof openApp>[1] = {}) => {
+    await app?.close();
+    app = await openApp(path, options);
+    return app.page;
+  };
+  const done = async () => {
+    const errors = app?.errors ?? [];
+    await app?.close();
+    app = undefined;
+    expect(errors).toEqual([]);
+  };
+
+  it('complex plane: dragging p1 updates the product readout, which matches src/math', async () => {
+    const page = await open('?embed=complex-plane');
+    await mounted(page, 'complex-plane');
+    const before = await productReadout(page);
+    const box = await page.locator('#scene-complex-plane .cp-handle-p1 .cp-knob').boundingBox();
+    if (!box) throw new Error('no p1 handle');
+    const x = box.x + box.width / 2;
+    const y = box.y + box.height / 2;
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    for (let i = 1; i <= 5; i++) await page.mouse.move(x - 12 * i, y - 8 * i);
+    await page.mouse.up();
+    const p1 = await pointOf(page, 'p1');
+    const p2 = await pointOf(page, 'p2');
+    expect(p1.re).toBeLessThan(1.2 - 0.5); // moved left
+    const after = await productReadout(page);
+    expect(after).not.toBe(before);
+    expect(after).toContain(`p₁p₂ = ${cartesianText(C.multiply(p1, p2))}`);
+    expect(await page.locator('#scene-complex-plane .cp-p1').innerText()).toContain(cartesianText(p1));
+    await saveScreenshot(page, '#scene-complex-plane', 'ops-complex-plane-dragged');
+
+    // Keyboard: focus p1, ArrowRight moves it 0.1; Shift+ArrowUp jumps to the next grid line.
+    await page.locator('#scene-complex-plane .cp-handle-p1').focus();
+    await page.keyboard.press('ArrowRight');
+    const stepped = await pointOf(page, 'p1');
+    expect(stepped.re).toBeCloseTo(Math.round((p1.re + 0.1) * 100) / 100, 9);
+    await page.keyboard.press('Shift+ArrowUp');
+    const snapped = await pointOf(page, 'p1');
+    expect(Number.isInteger(snapped.im / 0.5)).toBe(true);
+    expect(await productReadout(page)).toContain(cartesianText(C.multiply(snapped, p2)));
+
+    // Shift while dragging snaps to the grid; × i turns p1 by 90°; the conjugate shows p p* = r².
+    await page.locator('#scene-complex-plane [data-action="p1-times-i"]').click();
+    const turned = await pointOf(page, 'p1');
+    expect(turned.re).toBeCloseTo(-snapped.im, 12);
+    expect(turned.im).toBeCloseTo(snapped.re, 12);
+    await page.locator('#scene-complex-plane [data-toggle="conjugate"]').check();
+    expect(await page.locator('#scene-complex-plane .cp-conj').innerText()).toMatch(/p₁p₁\* = [0-9.]+ \+ 0\.000i = r²/);
+    expect(await page.locator('#scene-complex-plane .cp-slide-note').innerText()).toMatch(/arctan/); // p1 is now left of the axis
+    const handle = await page.locator('#scene-complex-plane .cp-handle-p2 .cp-knob').boundingBox();
+    if (!handle) throw new Error('no p2 handle');
+    await page.keyboard.down('Shift');
+    await page.mouse.move(handle.x + handle.width / 2, handle.y + handle.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(handle.x + 23, handle.y + 17, { steps: 4 });
+    await page.mouse.up();
+    await page.keyboard.up('Shift');
+    const p2Snapped = await pointOf(page, 'p2');
+    expect(Number.isInteger(p2Snapped.re / 0.5) && Number.isInteger(p2Snapped.im / 0.5)).toBe(true);
+    expect(await shownText(page)).not.toMatch(BAD_TEXT);
+    await saveScreenshot(page, '#scene-complex-plane', 'ops-complex-plane-conjugate');
+    await done();
+  });
+
+  it('three vs four: the leftover −bc·ij − bc·ji, then cancelling, then the table and the cycle', async () => {
+    const page = await open('?embed=three-vs-four');
+    await mounted(page, 'three-vs-four');
+    const frame = page.locator('#scene-three-vs-four');
+    expect(await frame.locator('.tvf-result').innerText()).toBe('= a² + b² + c² − bc·ij − bc·ji');
+    expect(await frame.locator('.tvf-leftover').count()).toBe(2);
+    await saveScreenshot(page, '#scene-three-vs-four', 'ops-three-vs-four-three');
+    await frame.getByLabel('a + bi + cj, and ij = k = −ji').check();
+    expect(await frame.locator('.tvf-result').innerText()).toBe('= a² + b² + c²');
+    expect(await frame.locator('.tvf-cross.tvf-cancels').count()).toBe(2);
+    await frame.getByLabel('a + bi + cj + dk (quaternions)').check();
+    expect(await frame.locator('.tvf-result').innerText()).toBe('= a² + b² + c² + d²');
+    expect(await frame.locator('.tvf-term').count()).toBe(16);
+    await frame.locator('[data-cell="jk"]').click();
+    expect(await frame.locator('[data-cell="jk"]').getAttribute('aria-pressed')).toBe('true');
+    expect(await frame.locator('.tvf-why').innerText()).toMatch(/^j·k = i\. jk = j\(−ji\)/);
+    await frame.locator('[data-cell="kj"]').click();
+    expect(await frame.locator('.tvf-why').innerText()).toMatch(/^k·j = −i/);
+    await frame.getByRole('button', { name: 'Turn 120° about the diagonal' }).click();
+    await expect.poll(() => frame.locator('.tvf-turn-note').innerText(), { timeout: 10_000 }).toMatch(/\(0, 1, 0\) = y/);
+    await saveScreenshot(page, '#scene-three-vs-four', 'ops-three-vs-four-four');
+    await done();
+  });
+
+  it('calculator: bad input gets its message, the last good results stay, no NaN anywhere', async () => {
+    const page = await open('?embed=quaternion-calculator');
+    await mounted(page, 'quaternion-calculator');
+    const frame = page.locator('#scene-quaternion-calculator');
+    const q1 = frame.locator('[data-quat="q1"]');
+    const product = () => frame.locator('[data-value="q1q2"]').getAttribute('aria-label');
+    expect(await product()).toBe(`q₁q₂ = ${formatQuatValue(Q.K)}`);
+    expect(await frame.locator('[data-value="q2q1"] .calc-differs').count()).toBe(1);
+    // A good edit first: q1 = 1 + 2i + 3j + 4k.
+    for (const [f, v] of [['w', '1'], ['x', '2'], ['y', '3'], ['z', '4']] as const) await q1.locator(`[data-field="${f}"]`).fill(v);
+    const good = Q.multiply(Q.quat(1, 2, 3, 4), Q.J);
+    expect(await product()).toBe(`q₁q₂ = ${formatQuatValue(good)}`);
+    const cases: [string, string, RegExp][] = [
+      ['w', '', /Empty/],
+      ['x', 'abc', /“abc” is not a number/],
+      ['y', '1e400', /1e400 is too large/],
+      ['z', 'NaN', /NaN/],
+    ];
+    for (const [f, text, message] of cases) {
+      const field = q1.locator(`[data-field="${f}"]`);
+      await field.fill(text);
+      await field.press('Enter');
+      expect(await field.getAttribute('aria-invalid')).toBe('true');
+      const error = q1.locator(`#${await field.getAttribute('id')}-error`);
+      expect(await error.innerText()).toMatch(message);
+      expect(await product()).toBe(`q₁q₂ = ${formatQuatValue(good)}`); // the last good result stays
+    }
+    expect(await frame.locator('.calc-status').innerText()).toMatch(/last good values/);
+    expect(await shownText(page)).not.toMatch(BAD_TEXT);
+    await saveScreenshot(page, '#scene-quaternion-calculator', 'ops-calculator-bad-input');
+
+    // Fixing the fields clears the messages; the zero quaternion's inverse says why it has none.
+    for (const f of ['w', 'x', 'y', 'z']) {
+      await q1.locator(`[data-field="${f}"]`).fill('0');
+      await q1.locator(`[data-field="${f}"]`).press('Enter');
+    }
+    expect(await q1.locator('.calc-error:not(:empty)').count()).toBe(0);
+    expect(await frame.locator('[data-result="single-q1"] .calc-reason').innerText()).toMatch(/no inverse: N\(0\) = 0/);
+    expect(await frame.locator('[data-value="inverse-q1"] .calc-value').innerText()).toBe('none');
+    expect(await shownText(page)).not.toMatch(BAD_TEXT);
+
+    // Presets and axis + angle.
+    await q1.getByRole('button', { name: 'Set q₁ to k' }).click();
+    expect(await product()).toBe(`q₁q₂ = ${formatQuatValue(Q.multiply(Q.K, Q.J))}`);
+    await frame.locator('[data-quat="q2"]').getByLabel('Axis + angle').check();
+    expect(await frame.locator('[data-quat="q2"] .calc-axis-result').innerText()).toMatch(/= \(0\.7071, 0, 0, 0\.7071\)/);
+    await saveScreenshot(page, '#scene-quaternion-calculator', 'ops-calculator-zero-and-axis');
+    await done();
+  });
+
+  it('calculator: the state survives a round trip through the URL, and the page’s hash is kept', async () => {
+    let page = await open('#quaternion-operations');
+    await mounted(page, 'quaternion-calculator');
+    const q1 = page.locator('#scene-quaternion-calculator [data-quat="q1"]');
+    for (const [f, v] of [['w', '0.5'], ['x', '−1'], ['y', '2'], ['z', '0']] as const) {
+      await q1.locator(`[data-field="${f}"]`).fill(v);
+      await q1.locator(`[data-field="${f}"]`).press('Enter');
+    }
+    const q2 = page.locator('#scene-quaternion-calculator [data-quat="q2"]');
+    await q2.getByLabel('Axis + angle').check();
+    await q2.locator('[data-field="angle"]').fill('60');
+    await q2.locator('[data-field="angle"]').press('Enter');
+    const url = new URL(page.url());
+    expect(url.hash).toBe('#quaternion-operations');
+    expect(url.searchParams.get('calc-q1')).toBe('0.5,-1,2,0');
+    expect(url.searchParams.get('calc-q2')).toBe('axis:0,0,1,60');
+    const results = await page.locator('#scene-quaternion-calculator .calc-results').innerText();
+
+    page = await open(url.href.replace(url.origin + url.pathname, '').replace(/^\//, ''));
+    await mounted(page, 'quaternion-calculator');
+    const again = page.locator('#scene-quaternion-calculator');
+    expect(await again.locator('[data-quat="q1"] [data-field="x"]').inputValue()).toBe('-1');
+    expect(await again.getByLabel('q₂ turn (°)').inputValue()).toBe('60');
+    expect(await again.locator('.calc-results').innerText()).toBe(results);
+    expect(new URL(page.url()).hash).toBe('#quaternion-operations');
+    await done();
+  }, 180_000);
+
+  for (const id of IDS) {
+    it(`${id} renders alone in embed mode, at 360 px and in the dark theme`, async () => {
+      const page = await open(`?embed=${id}`, { viewport: { width: 360, height: 800 }, colorScheme: 'dark' });
+      await mounted(page, id);
+      expect(await page.locator('figure.scene-frame').count()).toBe(1);
+      expect(await page.locator(`#scene-${id} .scene-placeholder`).isHidden()).toBe(true);
+      const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+      expect(overflow).toBeLessThanOrEqual(0);
+      expect(await shownText(page)).not.toMatch(BAD_TEXT);
+      await saveScreenshot(page, `#scene-${id}`, `ops-${id}-360-dark`);
+      await done();
+    });
+  }
+
+  it('axe finds no WCAG A/AA violations in the three scenes (light and dark)', async () => {
+    for (const colorScheme of ['light', 'dark'] as const) {
+      for (const id of IDS) {
+        const page = await open(`?embed=${id}`, { colorScheme });
+        await mounted(page, id);
+        const violations = await runAxe(page, { include: `#scene-${id}` });
+        expect(violations, `${id} (${colorScheme})`).toEqual([]);
+      }
+    }
+    await done();
+  }, 180_000);
+});
