@@ -65,6 +65,9 @@ if (embedId === null) {
   }
   if (new URLSearchParams(location.search).has('present')) presenter.enter(sectionOfHash);
   setUpEmbedSnippets(document);
+  // On a phone the contents start folded, so the lecture is the first thing on screen.
+  const toc = document.querySelector<HTMLDetailsElement>('.toc-details');
+  if (toc && matchMedia('(max-width: 1099px)').matches && !location.hash) toc.open = false;
 }
 watchOverflow(document);
 

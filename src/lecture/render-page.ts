@@ -29,7 +29,11 @@ function renderToc(parts: readonly Part[], sections: readonly Section[], tex: Te
       return `<li><a href="#part-${escapeHtml(part.id)}">${escapeHtml(part.title)}</a><ol>${links}</ol></li>`;
     })
     .join('');
-  return `<nav class="toc" id="contents" aria-labelledby="contents-title"><h2 id="contents-title">Contents</h2><ol>${items}</ol></nav>`;
+  // A <details>, open as built; main.ts folds it on narrow screens so the lecture comes first.
+  return (
+    `<nav class="toc" id="contents" aria-labelledby="contents-title"><details class="toc-details" open>` +
+    `<summary><h2 id="contents-title">Contents</h2></summary><ol>${items}</ol></details></nav>`
+  );
 }
 
 function renderSceneFrame(section: Section, seen: Set<string>): string {

@@ -58,8 +58,19 @@ describeInBrowser('lecture page', () => {
       if (s.scene) expect(present.scenes).toContain(s.scene.id);
       for (const d of s.derivations) if (derivations.some((x) => x.id === d)) expect(present.panels).toContain(d);
     }
-    const captions = await app.page.locator('.scene-frame figcaption').allInnerTexts();
-    expect(captions.every((c) => c.startsWith('Scene: '))).toBe(true);
+    // As built (before the scenes mount): each frame names its scene and says what will live there.
+    const built = await app.page.evaluate(async () => {
+      const doc = new DOMParser().parseFromString(await (await fetch(location.href)).text(), 'text/html');
+      return Array.from(doc.querySelectorAll('figure.scene-frame'), (f) => ({
+        caption: f.querySelector('figcaption')?.textContent ?? '',
+        placeholder: f.querySelector('.scene-placeholder')?.textContent ?? '',
+      }));
+    });
+    expect(built.length).toBe(sections.filter((s) => s.scene).length);
+    for (const frame of built) {
+      expect(frame.caption).toMatch(/^Scene: \S/);
+      expect(frame.placeholder).toMatch(/^The interactive scene “.+” \(.+\) will live here\.$/);
+    }
   });
 
   it('a deep link to a step opens its derivation at that step', async () => {
