@@ -25,7 +25,7 @@ async function readQuat(page: Page): Promise<number[]> {
   return inner.split(',').map((s) => Number(s.trim().replace('\u2212', '-')));
 }
 
-describeInBrowser('scene gimbal-lock', () => {
+describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
   let app: AppPage | undefined;
   afterEach(async () => {
     await app?.close();

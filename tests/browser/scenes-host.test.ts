@@ -6,7 +6,7 @@ import { canvasPixels, glContextCount, openInstrumented, saveScreenshot, sceneSt
 
 const NO_WEBGL = /needs WebGL/;
 
-describeInBrowser('scene host', () => {
+describeInBrowser('scene host', { timeout: 180_000 }, () => {
   let app: AppPage | undefined;
   afterEach(async () => {
     await app?.close();

@@ -2,7 +2,7 @@
 // scene's pixels back from its canvas, and save screenshots for review.
 import { mkdir } from 'node:fs/promises';
 import type { Page } from 'playwright-core';
-import { openApp, type AppPage } from './harness';
+import { baseUrl, openApp, type AppPage } from './harness';
 import type { SceneStats } from '../../src/render/stats';
 
 /**
@@ -32,11 +32,9 @@ export async function openInstrumented(
   path: string,
   options: Parameters<typeof openApp>[1] = {},
 ): Promise<AppPage> {
-  const app = await openApp(path, options);
+  const app = await openApp('about:blank', options); // a blank first page: the app loads once
   await app.page.addInitScript(INSTRUMENT);
-  await app.page.reload({ waitUntil: 'load' });
-  app.errors.length = 0;
-  app.warnings.length = 0;
+  await app.page.goto(new URL(path, baseUrl()).href, { waitUntil: 'load' });
   return app;
 }
 
