@@ -124,6 +124,9 @@ export function createStepper(panel: HTMLElement, d: Derivation, options: Steppe
       const before = state;
       state = S.goTo(state, index);
       renderSteps();
+      // Scenes follow the proof (e.g. 'action' highlights the part of its picture a step is about).
+      const detail = { derivation: d.id, step: state.current, stepId: d.steps[state.current]?.id };
+      panel.dispatchEvent(new CustomEvent('stepchange', { bubbles: true, detail }));
       if (fromUser && state !== before) options.onUserStep?.(stepper, d.steps[state.current]?.id ?? '');
     },
     dispose: () => abort.abort(),
