@@ -160,7 +160,7 @@ export interface Preset {
 /** The slide's example first: (pitch 180°, yaw 180°, roll 0) against (0, 0, 180°). */
 export const PRESETS: readonly Preset[] = [
   {
-    label: 'Slide: pitch 180°, yaw 180° against roll 180°',
+    label: 'Slide: (180°, 180°, 0) against (0, 0, 180°)',
     state: {
       a: { angles: tripleDeg(180, 180, 0), order: 'XYZ' },
       b: { angles: tripleDeg(0, 0, 180), order: 'XYZ' },
@@ -176,7 +176,7 @@ export const PRESETS: readonly Preset[] = [
     },
   },
   {
-    label: 'Two names for one pose: (α+180°, 180°−β, γ+180°)',
+    label: 'Two names for one pose',
     state: {
       a: { angles: tripleDeg(30, 40, 50), order: 'XYZ' },
       b: { angles: otherName(tripleDeg(30, 40, 50), 'XYZ'), order: 'XYZ' },

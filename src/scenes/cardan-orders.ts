@@ -34,11 +34,11 @@ import './part1.css';
 
 export const kind = 'webgl';
 
-/** The view: front-right, a little above (the reader turns it by dragging). */
+/** The view: from the nose's side, right and a little above (the reader turns it by dragging). */
 export const START_VIEW: OrbitPose = {
-  yaw: degToRad(35),
-  elevation: degToRad(22),
-  distance: 9,
+  yaw: degToRad(145),
+  elevation: degToRad(24),
+  distance: 6.4,
   target: { x: 0, y: 0, z: 0 },
   fov: degToRad(30),
 };
@@ -144,8 +144,12 @@ export function mount(view: SceneView): MountedScene {
     orderNotes.textContent = `${orderNote('A', s.a.angles, s.frame)} ${orderNote('B', s.b.angles, s.frame)}`;
     matrices.textContent = `${formatMatrix('M_A', c.ma)}\n${formatMatrix('M_B', c.mb)}`;
     const sign =
-      c.relation === 'equal' ? '  (q_B = q_A)' : c.relation === 'opposite' ? '  (q_B = −q_A)' : '';
-    quats.textContent = `q_A = ${formatQuat(c.qa, 4)}\nq_B = ${formatQuat(c.qb, 4)}${sign}`;
+      c.relation === 'equal'
+        ? 'q_B = q_A: equal'
+        : c.relation === 'opposite'
+          ? 'q_B = −q_A: equal up to sign'
+          : 'q_B ≠ ±q_A: different rotations';
+    quats.textContent = `q_A = ${formatQuat(c.qa, 3)}\nq_B = ${formatQuat(c.qb, 3)}\n${sign}`;
   };
   view.watch(state, showState);
   showState(state.get());

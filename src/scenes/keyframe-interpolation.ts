@@ -1,0 +1,377 @@
+// Scene "keyframe-interpolation" ("Keyframe Interpolation"): side by side, the Euler angles lerped
+// between two keyframes (left) and the quaternion slerp between the same orientations (right), on
+// one timeline. The nose and right-wingtip paths are traced on a sphere round each aeroplane; a
+// small plot shows the angular speed of both. Logic in -logic.ts, traces in sphere-trace.ts.
+import { PerspectiveCamera } from 'three';
+import { EULER_ORDERS, type EulerAngles, type EulerOrder } from '../math/euler';
+import * as V from '../math/vec3';
+import {
+  angleControl,
+  button,
+  describeViewport,
+  liveNote,
+  readout,
+  type AngleControl,
+} from '../render/controls';
+import { degToRad, formatDegrees, formatNumber, formatQuat, radToDeg } from '../render/format';
+import { onArrowKeys, onDrag } from '../render/input';
+import type { MountedScene, SceneView } from '../render/scene-types';
+import { setOrientation, setPosition } from '../render/three-adapter';
+import { createStore } from '../state/store';
+import { NOSE_TIP, RIGHT_WINGTIP } from './aeroplane';
+import {
+  DURATION_SECONDS,
+  PRESETS,
+  TRACE_SAMPLES,
+  advance,
+  lockTimes,
+  paths,
+  readingsAt,
+  speedData,
+  type Keyframes,
+  type Paths,
+} from './keyframe-interpolation-logic';
+import {
+  TRACE_RADIUS,
+  buildKeyframeScene,
+  setDoneCount,
+  setFullTrace,
+  type Half,
+  type TraceLines,
+} from './keyframe-interpolation-model';
+import { createSpeedPlot } from './keyframe-interpolation-plot';
+import { cameraAxes, placeCamera, type OrbitPose } from './orbit-camera';
+import { applyPose, group, selectControl } from './scene-widgets';
+import { isConstant } from './speed-plot';
+import { tracePath, tracePoint, travelled, type PosePath } from './sphere-trace';
+import './part1.css';
+
+export const kind = 'webgl';
+
+interface KeyframeState {
+  readonly keys: Keyframes;
+  /** Time along both paths, 0 to 1. */
+  readonly t: number;
+  readonly playing: boolean;
+  /** Play speed, × real time (the whole path takes DURATION_SECONDS at 1×). */
+  readonly speed: number;
+  /** What the plot shows. */
+  readonly plot: PlotMode;
+}
+type PlotMode = 'speed' | 'from-start';
+const PLOT_MODES = [
+  ['speed', 'angular speed'],
+  ['from-start', 'turn from the start pose'],
+] as const;
+
+/** The fixed view: from the front right, a little above, so the noses and the tops show. */
+export const VIEW: OrbitPose = {
+  yaw: degToRad(150),
+  elevation: degToRad(20),
+  distance: 11.2,
+  target: V.ZERO3,
+  fov: degToRad(28),
+};
+/** Half the distance between the two aeroplanes' centres. */
+const SPACING = 1.8;
+const KEY_STEP = 0.05;
+const FINE_STEP = 0.01;
+const SPEEDS = [
+  ['0.25', '0.25×'],
+  ['0.5', '0.5×'],
+  ['1', '1×'],
+  ['2', '2×'],
+] as const;
+const ORDERS = EULER_ORDERS.map(
+  (o) => [o, `${o[0]} then ${o[1]} then ${o[2]} (global axes)`] as const,
+);
+/** radians per unit of t → degrees per second at 1×. */
+const TO_DEG_PER_S = 180 / Math.PI / DURATION_SECONDS;
+const round1 = (r: number) => Math.round(radToDeg(r) * 10) / 10;
+const anglesText = (a: EulerAngles) =>
+  `(${formatDegrees(a.x)}, ${formatDegrees(a.y)}, ${formatDegrees(a.z)})`;
+
+/** Mounts the scene into the view (lifecycle: see src/render/scene-types.ts). */
+export function mount(view: SceneView): MountedScene {
+  const state = createStore<KeyframeState>({
+    keys: PRESETS[0]!.keys,
+    t: 0.5,
+    playing: false,
+    speed: 1,
+    plot: 'speed',
+  });
+  const model = buildKeyframeScene(TRACE_SAMPLES + 1);
+  const camera = new PerspectiveCamera(28, 4 / 3, 0.1, 100);
+  applyPose(camera, VIEW);
+  const right = cameraAxes(placeCamera(VIEW)).right;
+  setPosition(model.euler.root, V.scale(right, -SPACING)); // Euler on the left of the picture
+  setPosition(model.slerp.root, V.scale(right, SPACING));
+  const doc = view.frame.ownerDocument;
+
+  // Captions over the two halves of the picture (the readouts say the same for screen readers).
+  for (const [text, side] of [
+    ['Euler angles, lerped', 'left'],
+    ['Quaternion slerp', 'right'],
+  ] as const) {
+    const caption = doc.createElement('p');
+    caption.className = 'scene-caption';
+    caption.style[side] = '0.5rem';
+    caption.textContent = text;
+    caption.setAttribute('aria-hidden', 'true');
+    view.viewport.append(caption);
+  }
+  describeViewport(
+    view,
+    'Two aeroplanes on one timeline: left, Euler angles lerped; right, quaternion slerp; nose and wingtip paths traced on a sphere round each',
+    'Drag the picture left or right to scrub the timeline; or focus it and use ←/→ (Shift for small steps), ' +
+      'Home/End, and Space to play or pause. Red: the nose’s path; green: the right wingtip’s.',
+  );
+
+  // Presets.
+  const presets = doc.createElement('div');
+  presets.className = 'scene-buttons';
+  view.controls.append(presets);
+  let stopPlay: (() => void) | undefined;
+  const pause = () => {
+    stopPlay?.();
+    stopPlay = undefined;
+    state.set({ playing: false });
+  };
+  for (const p of PRESETS) {
+    button(view, presets, p.label, () => {
+      pause();
+      state.set({ keys: p.keys, t: 0.5 });
+    });
+  }
+
+  // The shared timeline: play/pause, scrub, speed.
+  const timeline = group(view, view.controls, 'Timeline (both aeroplanes)');
+  const buttons = doc.createElement('div');
+  buttons.className = 'scene-buttons';
+  timeline.append(buttons);
+  const play = () => {
+    if (stopPlay) return;
+    if (state.get().t >= 1) state.set({ t: 0 });
+    state.set({ playing: true });
+    stopPlay = view.animate((dt) => {
+      const s = state.get();
+      const t = advance(s.t, dt, s.speed);
+      state.set({ t, playing: t < 1 });
+      state.flush(); // this frame draws the new time
+      if (t >= 1) stopPlay = undefined;
+      return t < 1;
+    });
+  };
+  const playButton = button(view, buttons, 'Play', () => (stopPlay ? pause() : play()));
+  playButton.setAttribute('aria-pressed', 'false');
+  const scrubRow = doc.createElement('div');
+  scrubRow.className = 'scene-timeline';
+  const scrubLabel = doc.createElement('label');
+  scrubLabel.textContent = 'Time';
+  const scrub = doc.createElement('input');
+  scrub.type = 'range';
+  scrub.min = '0';
+  scrub.max = '1000';
+  scrub.step = '1';
+  scrub.id = `${view.id}-time`;
+  scrubLabel.htmlFor = scrub.id;
+  const timeText = doc.createElement('output');
+  timeText.htmlFor.add(scrub.id);
+  scrubRow.append(scrubLabel, scrub, timeText);
+  timeline.append(scrubRow);
+  view.listen(scrub, 'input', () => {
+    pause();
+    state.set({ t: Number(scrub.value) / 1000 });
+  });
+  const speedSelect = selectControl(view, timeline, 'Speed', SPEEDS, (v) =>
+    state.set({ speed: Number(v) }),
+  );
+
+  const plotSelect = selectControl(view, view.controls, 'Plot', PLOT_MODES, (plot: PlotMode) =>
+    state.set({ plot }),
+  );
+  const plot = createSpeedPlot(view.controls);
+  const eulerLine = readout(view, view.controls);
+  const slerpLine = readout(view, view.controls);
+  const totals = readout(view, view.controls, 'scene-hint');
+  const note = liveNote(view, view.controls);
+
+  // Keyframes: order, then start and end angles (sliders to drag, fields to type).
+  const orderSelect = selectControl(view, view.controls, 'Order', ORDERS, (order: EulerOrder) => {
+    pause();
+    state.set((s) => ({ keys: { ...s.keys, order } }));
+  });
+  type Which = 'start' | 'end';
+  const keyControls = (which: Which, legend: string) => {
+    const fs = group(view, view.controls, legend);
+    const set = (axis: keyof EulerAngles, d: number) => {
+      pause();
+      state.set((s) => ({
+        keys: { ...s.keys, [which]: { ...s.keys[which], [axis]: degToRad(d) } },
+      }));
+    };
+    const angle = (axis: keyof EulerAngles, label: string): AngleControl =>
+      angleControl(view, fs, {
+        label: `${label} ${which}`,
+        min: -360,
+        max: 360,
+        onInput: (d) => set(axis, d),
+      });
+    return { x: angle('x', 'Pitch'), y: angle('y', 'Yaw'), z: angle('z', 'Roll') };
+  };
+  const startControls = keyControls('start', 'Start keyframe (pitch x, yaw y, roll z)');
+  const endControls = keyControls('end', 'End keyframe');
+
+  // Input on the picture: drag scrubs, arrows step, Space plays, Home/End jump.
+  const scrubBy = (dt: number) => {
+    pause();
+    state.set((s) => ({ t: Math.min(1, Math.max(0, s.t + dt)) }));
+  };
+  onDrag(view, { move: (dx, _dy, p) => scrubBy(dx / Math.max(1, p.width)) });
+  onArrowKeys(view, ({ dx, shiftKey }) => {
+    if (dx !== 0) scrubBy(dx * (shiftKey ? FINE_STEP : KEY_STEP));
+  });
+  view.listen<KeyboardEvent>(view.viewport, 'keydown', (e) => {
+    if (e.key === ' ') {
+      e.preventDefault();
+      if (stopPlay) pause();
+      else play();
+    } else if (e.key === 'Home' || e.key === 'End') {
+      e.preventDefault();
+      pause();
+      state.set({ t: e.key === 'Home' ? 0 : 1 });
+    }
+  });
+
+  // Derived data, recomputed only when the keyframes change.
+  let cachedKeys: Keyframes | undefined;
+  let cache:
+    | {
+        p: Paths;
+        speeds: ReturnType<typeof speedData>;
+        traces: Record<'euler' | 'slerp', Record<'nose' | 'wing', ReturnType<typeof tracePath>>>;
+      }
+    | undefined;
+  const derived = (keys: Keyframes) => {
+    if (keys !== cachedKeys || !cache) {
+      const p = paths(keys);
+      const trace = (path: PosePath) => ({
+        nose: tracePath(path, NOSE_TIP, TRACE_RADIUS, TRACE_SAMPLES),
+        wing: tracePath(path, RIGHT_WINGTIP, TRACE_RADIUS, TRACE_SAMPLES),
+      });
+      cache = {
+        p,
+        speeds: speedData(keys),
+        traces: { euler: trace(p.euler), slerp: trace(p.slerp) },
+      };
+      cachedKeys = keys;
+      tracesDirty = true;
+    }
+    return cache;
+  };
+  let tracesDirty = true;
+  let plotted: { keys: Keyframes; mode: PlotMode } | undefined;
+  let lastNote = '';
+
+  const showState = (s: KeyframeState) => {
+    const { p, speeds } = derived(s.keys);
+    playButton.textContent = s.playing ? 'Pause' : 'Play';
+    playButton.setAttribute('aria-pressed', String(s.playing));
+    scrub.value = String(Math.round(s.t * 1000));
+    const seconds = (s.t * DURATION_SECONDS) / s.speed;
+    timeText.textContent = `t = ${formatNumber(s.t, 2)}`;
+    scrub.setAttribute(
+      'aria-valuetext',
+      `${formatNumber(s.t * 100, 0)}% of the way, ${formatNumber(seconds, 1)} s at ${s.speed}×`,
+    );
+    speedSelect.show(String(s.speed) as (typeof SPEEDS)[number][0]);
+    orderSelect.show(s.keys.order);
+    for (const [c, a] of [
+      [startControls, s.keys.start],
+      [endControls, s.keys.end],
+    ] as const) {
+      c.x.show(round1(a.x));
+      c.y.show(round1(a.y));
+      c.z.show(round1(a.z));
+    }
+    plotSelect.show(s.plot);
+    if (plotted?.keys !== s.keys || plotted.mode !== s.plot) {
+      if (s.plot === 'speed')
+        plot.draw(speeds.euler, speeds.slerp, TO_DEG_PER_S, '°/s at 1×', 'angular speed');
+      else
+        plot.draw(
+          speeds.eulerFromStart,
+          speeds.slerpFromStart,
+          180 / Math.PI,
+          '°',
+          'turn from the start pose',
+        );
+    }
+    if (plotted?.keys !== s.keys) {
+      const locks = lockTimes(s.keys);
+      const lockText = locks.length
+        ? ` The Euler path passes through gimbal lock at t = ${locks.map((t) => formatNumber(t, 2)).join(', ')} (the middle angle, ${s.keys.order[1]}, at ±90°).`
+        : '';
+      const steady =
+        isConstant(speeds.euler, 1e-4) && speeds.slerp.max > 1e-9
+          ? ` Here the Euler object also turns at a steady rate, ${formatNumber(speeds.euler.max / Math.max(speeds.slerp.max, 1e-300), 2)} times slerp's, but about an axis that keeps moving, so it drifts away from slerp's path (plot the turn from the start).`
+          : '';
+      const message = `Slerp turns ${formatDegrees(speeds.slerp.total)} in all, at a constant speed; the Euler path turns ${formatDegrees(speeds.euler.total)} in all to reach the same pose.${steady}${lockText}`;
+      if (message !== lastNote) note.textContent = lastNote = message;
+    }
+    plotted = { keys: s.keys, mode: s.plot };
+    plot.cursor(s.t);
+    const r = readingsAt(s.keys, s.t, p);
+    const at = Math.round(s.t * (speeds.euler.speed.length - 1));
+    const speedText = (x: number) => `${formatNumber(x * TO_DEG_PER_S, 1)}°/s`;
+    eulerLine.textContent =
+      `Euler (left): angles ${anglesText(r.eulerAngles)}, q = ${formatQuat(r.eulerQuat, 3)}; ` +
+      `${formatDegrees(r.eulerFromStart)} from the start, speed ${speedText(speeds.euler.speed[at]!)}`;
+    slerpLine.textContent =
+      `Slerp (right): q = ${formatQuat(r.slerpQuat, 3)}, as angles ${anglesText(r.slerpAngles)}; ` +
+      `${formatDegrees(r.slerpFromStart)} from the start, speed ${speedText(speeds.slerp.speed[at]!)}`;
+    totals.textContent = `Speeds are at 1×; the whole timeline takes ${formatNumber(DURATION_SECONDS / s.speed, 1)} s at ${s.speed}×.`;
+    view.frame.dataset.t = formatNumber(s.t, 3);
+    view.frame.dataset.playing = String(s.playing);
+  };
+  view.watch(state, showState);
+  showState(state.get());
+
+  const placeTrace = (
+    lines: TraceLines,
+    points: ReturnType<typeof tracePath>,
+    current: V.Vec3,
+    t: number,
+  ) => {
+    if (tracesDirty) setFullTrace(lines, points);
+    setDoneCount(lines, travelled(points, current, t, lines.donePositions));
+    setPosition(lines.dot, current);
+  };
+  const placeHalf = (
+    h: Half,
+    path: PosePath,
+    traces: { nose: V.Vec3[]; wing: V.Vec3[] },
+    t: number,
+  ) => {
+    setOrientation(h.plane, path(t));
+    placeTrace(h.nose, traces.nose, tracePoint(path, NOSE_TIP, TRACE_RADIUS, t), t);
+    placeTrace(h.wing, traces.wing, tracePoint(path, RIGHT_WINGTIP, TRACE_RADIUS, t), t);
+  };
+
+  return {
+    scene: model.scene,
+    camera,
+    update() {
+      const s = state.get();
+      const { p, traces } = derived(s.keys);
+      applyPose(camera, VIEW);
+      placeHalf(model.euler, p.euler, traces.euler, s.t);
+      placeHalf(model.slerp, p.slerp, traces.slerp, s.t);
+      tracesDirty = false;
+    },
+    dispose() {
+      stopPlay?.();
+      stopPlay = undefined;
+    },
+  };
+}
