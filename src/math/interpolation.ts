@@ -1,11 +1,15 @@
-// Interpolating rotations: slerp and nlerp, the quaternion exponential and its relatives, the
-// lecture's n-step root, and the naive lerps (of Euler angles, of matrices) the app compares them to.
+// Interpolating rotations: slerp and nlerp, the n-step poses, and the naive lerps (of Euler angles,
+// of matrices) the app compares them to. exp, log, pow, sqrt, nthRoot and nStep live in
+// exponential.ts and are re-exported here.
 // Slides "Spherical Interpolation", "Exponential Solution", "Interpolation Hack", "Keyframe Interpolation".
-import { assertFinite, NonFiniteError, ZeroLengthError } from './errors';
+import { assertFinite, NonFiniteError } from './errors';
 import type { EulerAngles } from './euler';
 import type { Mat3 } from './mat3';
 import * as Q from './quaternion';
 import type { MutableQuat, Quat } from './quaternion';
+import { assertStepCount, pow } from './exponential';
+
+export { exp, log, nStep, nthRoot, pow, sqrt } from './exponential';
 
 /**
  * Which arc to take between q0 and q1. 'shortest' flips q1 to −q1 when q0·q1 < 0 (same rotation,
@@ -183,108 +187,6 @@ export function rotationAngleBetween(q0: Quat, q1: Quat): number {
   const m = Math.hypot(q0.w - q1.w, q0.x - q1.x, q0.y - q1.y, q0.z - q1.z);
   const p = Math.hypot(q0.w + q1.w, q0.x + q1.x, q0.y + q1.y, q0.z + q1.z);
   return 4 * Math.atan2(Math.min(m, p), Math.max(m, p));
-}
-
-/**
- * The quaternion exponential ("Exponential Solution"): exp(w, v) = e^w (cos|v|, v/|v| sin|v|), so
- * exp(0, θv) = (cos θ, v sin θ) for unit v. Throws NonFiniteError for NaN input or overflow.
- */
-export function exp(q: Quat, out?: MutableQuat): Quat {
-  Q.assertFiniteQuat('exp: q', q);
-  const r = Math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
-  const e = Math.exp(q.w);
-  const k = r === 0 ? 0 : (e * Math.sin(r)) / r;
-  assertFinite('exp(q)', e);
-  return write(e * Math.cos(r), k * q.x, k * q.y, k * q.z, out);
-}
-
-/**
- * The principal logarithm ("Exponential Solution"): log q = (ln|q|, v/|v| · φ), φ = atan2(|v|, w) in
- * [0, π]; for unit q = (cos θ, v sin θ) it is (0, θv). A negative real q has no preferred axis:
- * the x axis is used, log(−s) = (ln s, π, 0, 0). Throws ZeroLengthError for q = 0.
- */
-export function log(q: Quat, out?: MutableQuat): Quat {
-  Q.assertFiniteQuat('log: q', q);
-  const n = Q.length(q);
-  if (n === 0)
-    throw new ZeroLengthError('log(0) is undefined: the zero quaternion has no logarithm');
-  const r = Math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
-  const ln = Math.log(n);
-  if (r === 0) return q.w > 0 ? write(ln, 0, 0, 0, out) : write(ln, Math.PI, 0, 0, out);
-  const k = Math.atan2(r, q.w) / r;
-  return write(ln, k * q.x, k * q.y, k * q.z, out);
-}
-
-/**
- * q^t = exp(t log q), principal branch ("Exponential Solution"): for q = |q|(cos θ, v sin θ),
- * q^t = |q|^t (cos tθ, v sin tθ). A negative real q uses the x axis, as log does.
- * Throws ZeroLengthError for q = 0, NonFiniteError for NaN input or t.
- */
-export function pow(q: Quat, t: number, out?: MutableQuat): Quat {
-  Q.assertFiniteQuat('pow: q', q);
-  assertFinite('pow: t', t);
-  const n = Q.length(q);
-  if (n === 0) throw new ZeroLengthError('pow(0, t) is not defined here: 0 has no logarithm');
-  const r = Math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
-  const nt = Math.pow(n, t);
-  if (r === 0 && q.w > 0) return write(nt, 0, 0, 0, out);
-  const phi = r === 0 ? Math.PI : Math.atan2(r, q.w);
-  const c = nt * Math.cos(t * phi);
-  const s = nt * Math.sin(t * phi);
-  if (r === 0) return write(c, s, 0, 0, out); // negative real: about the x axis
-  return write(c, (s * q.x) / r, (s * q.y) / r, (s * q.z) / r, out);
-}
-
-/**
- * The principal square root, s² = q ("Computing a Quaternion": sqrt(−qv qu)). Without trigonometry:
- * sqrt(q) = √|q| · (q + |q|)/|q + |q||, the half-way point between q and |q|. For unit q = (cos θ, v sin θ)
- * it is (cos θ/2, v sin θ/2). A negative real q uses the x axis: sqrt(−s) = (0, √s, 0, 0).
- * sqrt(0) = 0. Throws NonFiniteError for NaN or ±Infinity.
- */
-export function sqrt(q: Quat, out?: MutableQuat): Quat {
-  Q.assertFiniteQuat('sqrt: q', q);
-  const n = Q.length(q);
-  if (n === 0) return write(0, 0, 0, 0, out);
-  const r2 = q.x * q.x + q.y * q.y + q.z * q.z;
-  // w + |q|, without cancellation when w ≈ −|q|: (w + n)(n − w) = n² − w² = r².
-  const s = q.w >= 0 ? q.w + n : r2 / (n - q.w);
-  const len = Math.sqrt(s * s + r2);
-  const root = Math.sqrt(n);
-  if (len === 0) return write(0, root, 0, 0, out); // q = −n: no preferred axis
-  const k = root / len;
-  return write(s * k, q.x * k, q.y * k, q.z * k, out);
-}
-
-/** Throws RangeError unless n is a positive integer (a number of steps, or a root's index). */
-function assertStepCount(what: string, n: number): void {
-  if (!Number.isInteger(n) || n < 1)
-    throw new RangeError(`${what}: n must be a positive integer, got ${n}`);
-}
-
-/**
- * The principal n-th root r with rⁿ = q ("Exponential Solution": r = ⁿ√q), r = q^(1/n).
- * Throws RangeError unless n is a positive integer, ZeroLengthError for q = 0.
- */
-export function nthRoot(q: Quat, n: number, out?: MutableQuat): Quat {
-  assertStepCount('nthRoot', n);
-  return n === 1 ? write(q.w, q.x, q.y, q.z, out) : pow(q, 1 / n, out);
-}
-
-/**
- * The lecture's step ("Interpolation Hack"): for q = (cos θ, v sin θ), r = (cos θ/n, v sin θ/n), so
- * applying r n times applies q. q is normalized first; θ = atan2(|v|, w) is in [0, π]. For q = −1
- * (θ = π, any axis) the x axis is used. Throws RangeError unless n is a positive integer.
- */
-export function nStep(q: Quat, n: number, out?: MutableQuat): Quat {
-  assertStepCount('nStep', n);
-  const u = Q.normalize(q);
-  const sinTheta = Math.sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
-  const theta = Math.atan2(sinTheta, u.w);
-  const c = Math.cos(theta / n);
-  const s = Math.sin(theta / n);
-  if (sinTheta === 0) return u.w > 0 ? write(1, 0, 0, 0, out) : write(c, s, 0, 0, out);
-  const k = s / sinTheta;
-  return write(c, u.x * k, u.y * k, u.z * k, out);
 }
 
 /**
