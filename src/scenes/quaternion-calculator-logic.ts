@@ -133,6 +133,8 @@ export interface Results {
   readonly single: readonly [SingleResults, SingleResults];
   /** The vector parts multiplied as pure quaternions: (−v1·v2, v1×v2) ("Vector Multiplication"). */
   readonly vectors: { readonly v1: Vec3; readonly v2: Vec3; readonly product: Quat; readonly bothPure: boolean };
+  /** Values this small are rounding noise of the double arithmetic (shown as 0): 1e-14 × the inputs' scale. */
+  readonly noise: number;
 }
 
 /** Tolerance for "the same number" when comparing q1q2 with q2q1 (relative to their size). */
@@ -181,6 +183,7 @@ export function computeResults(q1: Quat, q2: Quat): Results {
     parts: { w1w2, dot, scalar: w1w2 - dot, cross, w1v2, w2v1, vector: V.add(V.add(cross, w1v2), w2v1) },
     single: [singleResults(q1), singleResults(q2)],
     vectors: { v1, v2, product: Q.multiply(Q.fromVector(v1), Q.fromVector(v2)), bothPure: q1.w === 0 && q2.w === 0 },
+    noise: 1e-14 * Math.max(1, Q.length(q1), Q.length(q2), Q.length(q1) * Q.length(q2)),
   };
 }
 
@@ -188,11 +191,12 @@ const MINUS = '\u2212';
 
 /**
  * A number for the results: up to 4 decimals with trailing zeros dropped, a true minus, never "−0";
- * very large or very small values in e-notation ("1.235e−7").
+ * very large or very small values in e-notation ("1.235e−7"); |x| ≤ `noise` (rounding noise) is 0.
  */
-export function formatValue(x: number): string {
+export function formatValue(x: number, noise = 0): string {
   if (!Number.isFinite(x)) return '—'; // never reached with checked input; never prints NaN
   const size = Math.abs(x);
+  if (size <= noise) return '0';
   if (size !== 0 && (size >= 1e7 || size < 5e-5)) {
     const [mantissa = '0', exponent = '0'] = x.toExponential(3).split('e');
     const m = mantissa.replace(/\.?0+$/, '').replace('-', MINUS);
@@ -202,11 +206,15 @@ export function formatValue(x: number): string {
   return fixed.includes('.') ? fixed.replace(/\.?0+$/, '') : fixed;
 }
 
-/** A quaternion for the results, scalar first: "(w, x, y, z)". */
-export const formatQuatValue = (q: Quat): string => `(${[q.w, q.x, q.y, q.z].map(formatValue).join(', ')})`;
+/** Components below 1e-13 × the largest one are rounding noise (e.g. q q⁻¹ = (1, 0, 0, −2.8e−17)). */
+export const relativeNoise = (...components: number[]): number => 1e-13 * Math.max(...components.map(Math.abs));
+
+/** A quaternion for the results, scalar first: "(w, x, y, z)"; rounding noise shows as 0. */
+export const formatQuatValue = (q: Quat, noise = relativeNoise(q.w, q.x, q.y, q.z)): string =>
+  `(${[q.w, q.x, q.y, q.z].map((c) => formatValue(c, noise)).join(', ')})`;
 
 /** A vector for the results: "(x, y, z)". */
-export const formatVecValue = (v: Vec3): string => `(${[v.x, v.y, v.z].map(formatValue).join(', ')})`;
+export const formatVecValue = (v: Vec3, noise = relativeNoise(v.x, v.y, v.z)): string => `(${[v.x, v.y, v.z].map((c) => formatValue(c, noise)).join(', ')})`;
 
 /** A number as plain, full-precision ASCII text that the fields read back exactly (for copying and URLs). */
 export function formatPlain(x: number): string {

@@ -3,7 +3,7 @@
 // the product of the vector parts. Every value has a Copy button.
 import type { Quat } from '../math/quaternion';
 import type { SceneView } from '../render/scene-types';
-import { copyText, formatQuatValue, formatValue, formatVecValue, type Results } from './quaternion-calculator-logic';
+import { copyText, formatQuatValue, formatValue, formatVecValue, relativeNoise, type Results } from './quaternion-calculator-logic';
 
 /** The results panel, as the scene drives it. */
 export interface ResultsPanel {
@@ -55,6 +55,7 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
       plain = copied;
     };
   };
+  let noise = 0;
   const quatLine = (parent: HTMLElement, label: string, key: string) => {
     const set = line(parent, label, key);
     return (q: Quat) => set(formatQuatValue(q), copyText(q));
@@ -87,9 +88,10 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
     return (q: Quat, differs: readonly boolean[]) => {
       plain = copyText(q);
       box.setAttribute('aria-label', `${label} = ${formatQuatValue(q)}`);
+      const floor = relativeNoise(q.w, q.x, q.y, q.z);
       COMPONENTS.forEach((c, i) => {
         const dd = cells[i]!;
-        dd.textContent = formatValue(q[c]);
+        dd.textContent = formatValue(q[c], floor);
         dd.classList.toggle('calc-differs', differs[i] === true);
       });
     };
@@ -142,31 +144,35 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
   return {
     element: root,
     show(r) {
+      noise = r.noise;
+      const fv = (x: number) => formatValue(x, noise);
+      const fq = (q: Quat) => formatQuatValue(q);
+      const fvec = (v: Parameters<typeof formatVecValue>[0]) => formatVecValue(v);
       sum(r.sum);
       q1q2(r.q1q2, r.differs);
       q2q1(r.q2q1, r.differs);
       const differ = r.differs.some(Boolean);
       verdict.classList.toggle('calc-verdict-differ', differ);
       verdict.textContent = differ
-        ? `They differ (marked): q₁q₂ − q₂q₁ = 2 (0, v₁×v₂) = ${formatQuatValue(r.commutator)}. Only the cross product cares about order.`
+        ? `They differ (marked): q₁q₂ − q₂q₁ = 2 (0, v₁×v₂) = ${fq(r.commutator)}. Only the cross product cares about order.`
         : 'Here q₁q₂ = q₂q₁: the vector parts are parallel (or one is zero), so v₁×v₂ = 0.';
       const p = r.parts;
-      setW1W2(formatValue(p.w1w2));
-      setDot(formatValue(p.dot));
-      setScalar(formatValue(p.scalar));
-      setCross(formatVecValue(p.cross));
-      setW1V2(formatVecValue(p.w1v2));
-      setW2V1(formatVecValue(p.w2v1));
-      setVector(formatVecValue(p.vector));
-      partsCheck.textContent = `So q₁q₂ = (${formatValue(p.scalar)}, ${formatVecValue(p.vector)}), the same as the 16-term product ${formatQuatValue(r.q1q2)}.`;
+      setW1W2(fv(p.w1w2));
+      setDot(fv(p.dot));
+      setScalar(fv(p.scalar));
+      setCross(fvec(p.cross));
+      setW1V2(fvec(p.w1v2));
+      setW2V1(fvec(p.w2v1));
+      setVector(fvec(p.vector));
+      partsCheck.textContent = `So q₁q₂ = (${fv(p.scalar)}, ${fvec(p.vector)}), the same as the 16-term product ${fq(r.q1q2)}.`;
       r.single.forEach((s, i) => {
         const view = singles[i]!;
         view.conj(s.conjugate);
-        view.norm(formatValue(s.norm), String(s.norm));
+        view.norm(fv(s.norm), String(s.norm));
         view.section.classList.toggle('calc-no-inverse', !s.inverse.ok);
         if (s.inverse.ok) {
-          view.inv(formatQuatValue(s.inverse.inverse), copyText(s.inverse.inverse));
-          view.check(`${formatQuatValue(s.inverse.check)} = 1`);
+          view.inv(fq(s.inverse.inverse), copyText(s.inverse.inverse));
+          view.check(`${fq(s.inverse.check)} = 1`);
           view.reason.textContent = '';
         } else {
           view.inv('none', '');
@@ -175,8 +181,8 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
         }
       });
       vecNote.textContent = r.vectors.bothPure
-        ? `Both are pure quaternions (w = 0): v₁ = ${formatVecValue(r.vectors.v1)}, v₂ = ${formatVecValue(r.vectors.v2)}.`
-        : `Using the vector parts v₁ = ${formatVecValue(r.vectors.v1)}, v₂ = ${formatVecValue(r.vectors.v2)} as pure quaternions (0, v); set w = 0 to make q₁q₂ this product.`;
+        ? `Both are pure quaternions (w = 0): v₁ = ${fvec(r.vectors.v1)}, v₂ = ${fvec(r.vectors.v2)}.`
+        : `Using the vector parts v₁ = ${fvec(r.vectors.v1)}, v₂ = ${fvec(r.vectors.v2)} as pure quaternions (0, v); set w = 0 to make q₁q₂ this product.`;
       setVec(r.vectors.product);
     },
   };

@@ -83,6 +83,7 @@ describeInBrowser('part-2 scenes', () => {
     const snapped = await pointOf(page, 'p1');
     expect(Number.isInteger(snapped.im / 0.5)).toBe(true);
     expect(await productReadout(page)).toContain(cartesianText(C.multiply(snapped, p2)));
+    await saveScreenshot(page, '#scene-complex-plane', 'ops-complex-plane-keyboard-focus');
 
     // Shift while dragging snaps to the grid; × i turns p1 by 90°; the conjugate shows p p* = r².
     await page.locator('#scene-complex-plane [data-action="p1-times-i"]').click();

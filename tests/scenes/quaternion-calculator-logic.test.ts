@@ -181,6 +181,14 @@ describe('formatting', () => {
     expect(formatQuatValue(Q.quat(1, -0, 0.5, 2))).toBe('(1, 0, 0.5, 2)');
   });
 
+  it('shows rounding noise as 0 (q q⁻¹ reads (1, 0, 0, 0)) but keeps small true values', () => {
+    expect(formatQuatValue(Q.quat(1, 0, 0, -2.776e-17))).toBe('(1, 0, 0, 0)');
+    const r = computeResults(Q.quat(1, 2, 3, 4), Q.quat(0.1, 0.2, 0.3, 0.7));
+    for (const s of r.single) if (s.inverse.ok) expect(formatQuatValue(s.inverse.check)).toBe('(1, 0, 0, 0)');
+    expect(formatQuatValue(Q.quat(1e-6, 0, 0, 0))).toBe('(1e\u22126, 0, 0, 0)');
+    expect(formatValue(3.5e-18, r.noise)).toBe('0');
+  });
+
   it('no result of accepted input prints NaN, Infinity or undefined', () => {
     const edge = fc.constantFrom(0, 1e6, -1e6, 1e-6, -1e-6);
     const component = fc.oneof(edge, fc.double({ min: -1e6, max: 1e6, noNaN: true }));
