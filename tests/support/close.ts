@@ -34,6 +34,7 @@ export function relativeError(actual: Numeric, expected: Numeric): number {
 /** Asserts actual ≈ expected within eps (relative to the size of expected, at least 1). */
 export function expectClose(actual: Numeric, expected: Numeric, eps = EPS): void {
   const err = relativeError(actual, expected);
+  if (err <= eps) return; // the message is built only for a failure: property tests call this a lot
   expect(err, `expected ${JSON.stringify(actual)} ≈ ${JSON.stringify(expected)} (error ${err})`).toBeLessThanOrEqual(eps);
 }
 
@@ -41,5 +42,6 @@ export function expectClose(actual: Numeric, expected: Numeric, eps = EPS): void
 export function expectCloseUpToSign(actual: Numeric, expected: Numeric, eps = EPS): void {
   const negated = flatten(expected).map((x) => -x);
   const err = Math.min(relativeError(actual, expected), relativeError(actual, negated));
+  if (err <= eps) return;
   expect(err, `expected ${JSON.stringify(actual)} ≈ ±${JSON.stringify(expected)} (error ${err})`).toBeLessThanOrEqual(eps);
 }
