@@ -1,0 +1,98 @@
+// The interpolation scene's objects: the aeroplane in the middle (drawn with any 3×3 matrix, so the
+// matrix lerp can shear it), a faint sphere with the nose's paths (slerp's great circle, and the
+// chosen method's), dots where the method is at t = k/n, and the ghost copies r^k q₀ as small outline
+// aeroplanes on a larger sphere, each where its nose points. Shapes only; every pose comes from src/math.
+import {
+  BufferAttribute,
+  BufferGeometry,
+  DirectionalLight,
+  Group,
+  HemisphereLight,
+  Line,
+  LineBasicMaterial,
+  Mesh,
+  MeshBasicMaterial,
+  MeshLambertMaterial,
+  Scene,
+  SphereGeometry,
+} from 'three';
+import type { Vec3 } from '../math/vec3';
+import { buildAeroplane, buildAeroplaneOutline } from './aeroplane';
+import { MAX_STEPS } from './interpolation-logic';
+
+/** Radius of the sphere the nose paths are drawn on. */
+export const TRACE_RADIUS = 1.55;
+/** Radius of the sphere the ghost copies sit on. */
+export const GHOST_RADIUS = 2.45;
+/** How big a ghost copy is, against the aeroplane in the middle. */
+export const GHOST_SCALE = 0.3;
+/** Points in a traced path. */
+export const TRACE_SAMPLES = 120;
+export const COLORS = { slerp: 0x1d4ed8, method: 0xb45309, start: 0x6b7280, end: 0x2e7d32 } as const;
+
+/** The built scene. */
+export interface InterpolationModel {
+  readonly scene: Scene;
+  readonly plane: Group;
+  readonly slerpTrace: Line;
+  readonly methodTrace: Line;
+  readonly dots: Mesh[];
+  readonly current: Mesh;
+  /** Blue ghosts for steps 1 … n − 1, then the green end ghost for step n; the grey start ghost. */
+  readonly ghosts: Group[];
+  readonly endGhost: Group;
+  readonly startGhost: Group;
+}
+
+function line(color: number, opacity: number): Line {
+  const g = new BufferGeometry();
+  g.setAttribute('position', new BufferAttribute(new Float32Array(3 * (TRACE_SAMPLES + 1)), 3));
+  const l = new Line(g, new LineBasicMaterial({ color, transparent: opacity < 1, opacity }));
+  l.frustumCulled = false;
+  return l;
+}
+
+function ghost(color: number): Group {
+  const g = buildAeroplaneOutline(color);
+  g.scale.setScalar(GHOST_SCALE);
+  return g;
+}
+
+/** Builds the scene. */
+export function buildInterpolationScene(): InterpolationModel {
+  const scene = new Scene();
+  scene.add(new HemisphereLight(0xffffff, 0x8090a0, 2.2));
+  const sun = new DirectionalLight(0xffffff, 1.5);
+  sun.position.set(-3, 6, 4);
+  scene.add(sun);
+  const plane = buildAeroplane();
+  const sphere = new Mesh(
+    new SphereGeometry(TRACE_RADIUS, 40, 24),
+    new MeshLambertMaterial({ color: 0x9aa8c0, transparent: true, opacity: 0.12, depthWrite: false }),
+  );
+  const slerpTrace = line(COLORS.slerp, 0.9);
+  const methodTrace = line(COLORS.method, 1);
+  const dotGeometry = new SphereGeometry(0.055, 10, 6);
+  const dotMaterial = new MeshBasicMaterial({ color: COLORS.method });
+  const dots = Array.from({ length: MAX_STEPS + 1 }, () => new Mesh(dotGeometry, dotMaterial));
+  const current = new Mesh(new SphereGeometry(0.08, 12, 8), new MeshBasicMaterial({ color: 0x111827 }));
+  const ghosts = Array.from({ length: MAX_STEPS }, () => ghost(COLORS.slerp));
+  const endGhost = ghost(COLORS.end);
+  const startGhost = ghost(COLORS.start);
+  scene.add(plane, sphere, slerpTrace, methodTrace, current, endGhost, startGhost, ...dots, ...ghosts);
+  return { scene, plane, slerpTrace, methodTrace, dots, current, ghosts, endGhost, startGhost };
+}
+
+/** Writes a traced path into a line. */
+export function setTrace(l: Line, points: readonly Vec3[]): void {
+  const attr = l.geometry.getAttribute('position') as BufferAttribute;
+  const arr = attr.array as Float32Array;
+  const n = Math.min(points.length, arr.length / 3);
+  for (let i = 0; i < n; i++) {
+    arr[3 * i] = points[i]!.x;
+    arr[3 * i + 1] = points[i]!.y;
+    arr[3 * i + 2] = points[i]!.z;
+  }
+  attr.needsUpdate = true;
+  l.geometry.setDrawRange(0, n);
+}
