@@ -11,4 +11,6 @@ export const sceneCatalog: SceneCatalog = {
   'complex-plane': () => import('./complex-plane'),
   'three-vs-four': () => import('./three-vs-four'),
   arcball: () => import('./arcball'),
+  interpolation: () => import('./interpolation'),
+  'why-quaternions': () => import('./why-quaternions'),
 };
