@@ -5,6 +5,7 @@ import type { SceneCatalog } from '../render/scene-types';
 /** Every scene that exists so far; a frame whose id is missing keeps the page's placeholder. */
 export const sceneCatalog: SceneCatalog = {
   'gimbal-lock': () => import('./gimbal-lock'),
+  'great-circle': () => import('./great-circle'),
   'keyframe-interpolation': () => import('./keyframe-interpolation'),
   'cardan-orders': () => import('./cardan-orders'),
   'quaternion-calculator': () => import('./quaternion-calculator'),
