@@ -185,9 +185,9 @@ export function buildPlane(doc: Document): PlanePicture {
         arc3.setAttribute('d', arcPath(frame, r + 0.26, 0, C.argument(product)));
         const t3 = C.argument(product);
         const mid = [
-          [r + 0.2, t1 / 2],
+          [r - 0.17, t1 / 2],
           [r + 0.3, t1 + t2 / 2],
-          [r + 0.45, t3 / 2],
+          [r + 0.5, t3 / 2 - 0.25],
         ] as const;
         mid.forEach(([radius, angle], i) => {
           const p = frame.toPx(C.fromPolar(radius, angle));
