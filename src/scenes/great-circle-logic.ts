@@ -13,6 +13,7 @@ import * as Q from '../math/quaternion';
 import type { Quat } from '../math/quaternion';
 import * as V from '../math/vec3';
 import type { Vec3 } from '../math/vec3';
+import type { OrbitPose } from './orbit-camera';
 
 /** The scene's state: the two directions, the roll about v (radians) and how far u has turned (0 to 1). */
 export interface CircleState {
@@ -138,4 +139,13 @@ export const START: CircleState = {
   v: V.normalize(V.vec3(-0.2, 0.75, 0.65)),
   roll: 0,
   t: 0.5,
+};
+
+/** The view: front right, above; the reader turns it by dragging off the handles (or Alt+arrows). */
+export const START_VIEW: OrbitPose = {
+  yaw: (30 * Math.PI) / 180,
+  elevation: (22 * Math.PI) / 180,
+  distance: 4.6,
+  target: V.ZERO3,
+  fov: (32 * Math.PI) / 180,
 };

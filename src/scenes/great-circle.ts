@@ -22,6 +22,7 @@ import { createStore } from '../state/store';
 import { NOSE_TIP } from './aeroplane';
 import {
   START,
+  START_VIEW,
   arcPoints,
   circleMessage,
   circlePoints,
@@ -45,14 +46,6 @@ import './part1.css';
 
 export const kind = 'webgl';
 
-/** The view: front right, above; the reader turns it by dragging off the handles (or Alt+arrows). */
-export const START_VIEW: OrbitPose = {
-  yaw: degToRad(30),
-  elevation: degToRad(22),
-  distance: 4.6,
-  target: V.ZERO3,
-  fov: degToRad(32),
-};
 const SAMPLES = 96;
 const KEY_STEP_DEG = 5;
 const VIEW_DEG_PER_PX = 0.4;
