@@ -84,17 +84,22 @@ export interface TimingEnv {
   cancelled?(): boolean;
 }
 
-/** Chunk size and the time spent per case, in ms of the env's clock. */
+/** The first chunk's size, the measured time per case, and the time one chunk should take (ms). */
 export interface TimingBudget {
   readonly chunk: number;
   readonly budgetMs: number;
+  /** A chunk faster than this doubles the next one (fewer pauses; a timer pause can cost 4 ms). */
+  readonly chunkMs: number;
 }
 
-export const DEFAULT_BUDGET: TimingBudget = { chunk: 20_000, budgetMs: 250 };
+export const DEFAULT_BUDGET: TimingBudget = { chunk: 2_000, budgetMs: 150, chunkMs: 8 };
+/** The largest chunk: one chunk never blocks the page for long. */
+export const MAX_CHUNK = 1 << 20;
 
 /**
- * Times each case: a warm-up chunk, then chunks of `chunk` runs until `budgetMs` of measured time,
- * pausing between chunks. Only the time inside the chunks counts. Returns [] if cancelled.
+ * Times each case: a warm-up chunk, then chunks of runs until `budgetMs` of measured time, pausing
+ * between chunks; a chunk shorter than `chunkMs` doubles the next (up to MAX_CHUNK). Only the time
+ * inside the chunks counts. Returns [] if cancelled.
  */
 export async function timeCases(cases: readonly TimedCase[], env: TimingEnv, budget = DEFAULT_BUDGET): Promise<Timing[]> {
   const results: Timing[] = [];
@@ -104,12 +109,15 @@ export async function timeCases(cases: readonly TimedCase[], env: TimingEnv, bud
     await env.pause();
     let elapsed = 0;
     let operations = 0;
+    let chunk = budget.chunk;
     while (elapsed < budget.budgetMs) {
       if (env.cancelled?.()) return [];
       const t0 = env.now();
-      sink += c.run(budget.chunk);
-      elapsed += env.now() - t0;
-      operations += budget.chunk;
+      sink += c.run(chunk);
+      const took = env.now() - t0;
+      elapsed += took;
+      operations += chunk;
+      if (took < budget.chunkMs) chunk = Math.min(MAX_CHUNK, 2 * chunk);
       await env.pause();
     }
     results.push({ id: c.id, label: c.label, operations, elapsedMs: elapsed, nsPerOp: (elapsed * 1e6) / operations });

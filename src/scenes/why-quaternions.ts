@@ -93,9 +93,9 @@ export function mount(view: SceneView): MountedScene {
   const matLine = make('path', { class: 'wq-matrix', d: '' });
   const cursorLine = make('line', { class: 'plot-cursor', y1: BOX.top, y2: bottom, x1: 0, x2: 0 });
   make('line', { class: 'wq-quat', x1: 50, x2: 70, y1: H - 6, y2: H - 6 });
-  make('text', { x: 74, y: H - 2 }, '| |q| − 1 |');
-  make('line', { class: 'wq-matrix', x1: 170, x2: 190, y1: H - 6, y2: H - 6 });
-  make('text', { x: 194, y: H - 2 }, 'max |MᵀM − I|');
+  make('text', { x: 74, y: H - 2 }, 'quaternion: |q| − 1');
+  make('line', { class: 'wq-matrix', x1: 190, x2: 210, y1: H - 6, y2: H - 6 });
+  make('text', { x: 214, y: H - 2 }, 'matrix: |MᵀM − I|');
   view.viewport.append(svg);
   view.viewport.classList.add('wq-viewport');
   view.viewport.style.touchAction = 'none';
