@@ -62,7 +62,7 @@ const TURNING = [
   ['end', 'end orientation q₁'],
   ['start', 'start orientation q₀'],
 ] as const;
-export const VIEW: OrbitPose = { yaw: degToRad(35), elevation: degToRad(22), distance: 11, target: V.ZERO3, fov: degToRad(30) };
+export const VIEW: OrbitPose = { yaw: degToRad(35), elevation: degToRad(22), distance: 10, target: V.ZERO3, fov: degToRad(30) };
 const KEY_STEP = degToRad(5);
 const FINE_STEP = degToRad(1);
 const DRAG_RADIANS_PER_PIXEL = degToRad(0.5);

@@ -78,53 +78,68 @@ export interface TimingEnv {
   now(): number;
   /** Gives the page a turn (e.g. a setTimeout(0) promise). */
   pause(): Promise<void>;
-  /** Called after each case with the results so far. */
-  progress?(done: readonly Timing[], total: number): void;
+  /** Called after each round with how far the run is, 0 to 1. */
+  progress?(fraction: number): void;
   /** Returns true to stop early (the scene was disposed). */
   cancelled?(): boolean;
 }
 
-/** The first chunk's size, the measured time per case, and the time one chunk should take (ms). */
+/** The first chunk's size, the warm-up and measured time per case, and the time one chunk should take (ms). */
 export interface TimingBudget {
   readonly chunk: number;
+  readonly warmupMs: number;
   readonly budgetMs: number;
-  /** A chunk faster than this doubles the next one (fewer pauses; a timer pause can cost 4 ms). */
+  /** A chunk faster than this doubles that case's next one (fewer pauses; a timer pause can cost 4 ms). */
   readonly chunkMs: number;
 }
 
-export const DEFAULT_BUDGET: TimingBudget = { chunk: 2_000, budgetMs: 150, chunkMs: 8 };
+export const DEFAULT_BUDGET: TimingBudget = { chunk: 2_000, warmupMs: 40, budgetMs: 150, chunkMs: 8 };
 /** The largest chunk: one chunk never blocks the page for long. */
 export const MAX_CHUNK = 1 << 20;
 
 /**
- * Times each case: a warm-up chunk, then chunks of runs until `budgetMs` of measured time, pausing
- * between chunks; a chunk shorter than `chunkMs` doubles the next (up to MAX_CHUNK). Only the time
- * inside the chunks counts. Returns [] if cancelled.
+ * Times the cases in rounds, one chunk of each per round with a pause after every chunk, so all
+ * cases meet the same conditions (JIT tier, other load). First every case runs `warmupMs` uncounted,
+ * then rounds go on until every case has `budgetMs` of measured time. A chunk shorter than `chunkMs`
+ * doubles that case's next chunk (up to MAX_CHUNK). Returns [] if cancelled.
  */
 export async function timeCases(cases: readonly TimedCase[], env: TimingEnv, budget = DEFAULT_BUDGET): Promise<Timing[]> {
-  const results: Timing[] = [];
+  const chunk = cases.map(() => budget.chunk);
+  const elapsed = cases.map(() => 0);
+  const operations = cases.map(() => 0);
+  const warm = cases.map(() => 0);
   let sink = 0;
-  for (const c of cases) {
-    sink += c.run(budget.chunk); // warm-up, not counted
-    await env.pause();
-    let elapsed = 0;
-    let operations = 0;
-    let chunk = budget.chunk;
-    while (elapsed < budget.budgetMs) {
+  const total = budget.warmupMs + budget.budgetMs;
+  for (;;) {
+    let busy = false;
+    for (let i = 0; i < cases.length; i++) {
+      const warming = warm[i]! < budget.warmupMs;
+      if (!warming && elapsed[i]! >= budget.budgetMs) continue;
+      busy = true;
       if (env.cancelled?.()) return [];
       const t0 = env.now();
-      sink += c.run(chunk);
+      sink += cases[i]!.run(chunk[i]!);
       const took = env.now() - t0;
-      elapsed += took;
-      operations += chunk;
-      if (took < budget.chunkMs) chunk = Math.min(MAX_CHUNK, 2 * chunk);
+      if (warming) warm[i]! += took;
+      else {
+        elapsed[i]! += took;
+        operations[i]! += chunk[i]!;
+      }
+      if (took < budget.chunkMs) chunk[i] = Math.min(MAX_CHUNK, 2 * chunk[i]!);
       await env.pause();
     }
-    results.push({ id: c.id, label: c.label, operations, elapsedMs: elapsed, nsPerOp: (elapsed * 1e6) / operations });
-    env.progress?.(results, cases.length);
+    if (!busy) break;
+    const done = cases.reduce((a, _, i) => a + Math.min(warm[i]!, budget.warmupMs) + Math.min(elapsed[i]!, budget.budgetMs), 0);
+    env.progress?.(Math.min(1, done / (total * cases.length)));
   }
-  if (sink === 0.123456789) results.push(...[]); // keeps `sink` observable
-  return results;
+  if (sink === 0.123456789) env.progress?.(1); // keeps `sink` observable, so no loop is optimized away
+  return cases.map((c, i) => ({
+    id: c.id,
+    label: c.label,
+    operations: operations[i]!,
+    elapsedMs: elapsed[i]!,
+    nsPerOp: (elapsed[i]! * 1e6) / operations[i]!,
+  }));
 }
 
 /** A time per operation in readable units: "12.3 ns", "1.20 µs". */

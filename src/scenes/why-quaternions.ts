@@ -23,6 +23,8 @@ interface LabState {
   readonly cursor: number;
   readonly timing: 'idle' | 'running' | 'done';
   readonly timings: readonly Timing[];
+  /** How far a timing run is, 0 to 1. */
+  readonly progress: number;
 }
 
 const STEP_COUNTS = [
@@ -60,6 +62,7 @@ export function mount(view: SceneView): MountedScene {
     cursor: 1,
     timing: 'idle',
     timings: [],
+    progress: 0,
   });
   describeViewport(
     view,
@@ -151,11 +154,11 @@ export function mount(view: SceneView): MountedScene {
   let disposed = false;
   const timeButton = button(view, cost, 'Time it', () => {
     if (state.get().timing === 'running') return;
-    state.set({ timing: 'running', timings: [] });
+    state.set({ timing: 'running', timings: [], progress: 0 });
     void timeCases(timedCases(), {
       now: () => performance.now(),
       pause: () => new Promise((r) => setTimeout(r, 0)),
-      progress: (done) => state.set({ timings: [...done] }),
+      progress: (f) => state.set({ progress: Math.round(f * 20) / 20 }),
       cancelled: () => disposed,
     }).then((timings) => {
       if (!disposed) state.set({ timing: 'done', timings });
@@ -224,14 +227,20 @@ export function mount(view: SceneView): MountedScene {
     }
     view.frame.dataset.timing = s.timing;
     const by = (id: string) => s.timings.find((r) => r.id === id);
-    const cq = by('compose-quat');
-    const cm = by('compose-matrix');
+    const compare = (what: string, quat?: Timing, mat?: Timing) => {
+      if (!quat || !mat) return '';
+      const r = mat.nsPerOp / quat.nsPerOp;
+      return r >= 1
+        ? `${what}, the quaternion was ${formatNumber(r, 1)}× as fast as the matrix. `
+        : `${what}, the matrix was ${formatNumber(1 / r, 1)}× as fast as the quaternion. `;
+    };
     timeNote.textContent =
       s.timing === 'running'
-        ? `Timing ${s.timings.length + 1} of 4, in short chunks so the page stays responsive…`
-        : s.timing === 'done' && cq && cm
-          ? `In this browser, composing with quaternions took ${formatNumber(cm.nsPerOp / cq.nsPerOp, 2)}× less time than with matrices ` +
-            `(about ${formatNumber(cq.operations, 0)} runs each; the time per run includes the loop). Numbers vary from run to run.`
+        ? `Timing… ${formatNumber(s.progress * 100, 0)}% (all four in turn, in short chunks, so the page stays responsive).`
+        : s.timing === 'done'
+          ? `In this browser: ${compare('Composing', by('compose-quat'), by('compose-matrix'))}` +
+            `${compare('Rotating a point', by('rotate-quat-fast'), by('rotate-matrix'))}` +
+            'Each time includes the call and the loop; run it again and the numbers move a little.'
           : 'Times are measured here, in this browser, when you press the button. On the plot, errors below 10⁻¹⁷ (and exact zeros) sit on the bottom line.';
   };
   view.watch(state, show);

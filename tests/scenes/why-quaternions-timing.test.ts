@@ -4,42 +4,50 @@ import { describe, expect, it } from 'vitest';
 import { formatTime, timeCases, timedCases, type TimedCase } from '../../src/scenes/why-quaternions-timing';
 
 describe('timeCases', () => {
-  it('runs chunks until the budget and reports ns per operation', async () => {
-    let clock = 0;
-    let pauses = 0;
-    const runs: number[] = [];
-    const c: TimedCase = {
-      id: 'compose-quat',
-      label: 'x',
-      run(n) {
-        runs.push(n);
-        clock += n * 1e-5; // 10 ns per op
-        return n;
-      },
-    };
-    const progress: number[] = [];
-    const out = await timeCases([c], { now: () => clock, pause: async () => void pauses++, progress: (d) => progress.push(d.length) }, { chunk: 1000, budgetMs: 0.05, chunkMs: 0.001 });
-    expect(out).toHaveLength(1);
-    expect(out[0]!.operations).toBe(5000); // 1000 ops = 0.01 ms; five chunks reach 0.05 ms
-    expect(out[0]!.nsPerOp).toBeCloseTo(10, 9);
-    expect(runs).toEqual([1000, 1000, 1000, 1000, 1000, 1000]); // a warm-up, then five
-    expect(pauses).toBe(6);
-    expect(progress).toEqual([1]);
+  const fake = (id: TimedCase['id'], nsPerOp: number, clock: { t: number }, runs: number[]): TimedCase => ({
+    id,
+    label: id,
+    run(n) {
+      runs.push(n);
+      clock.t += (n * nsPerOp) / 1e6;
+      return n;
+    },
   });
-  it('doubles a chunk that is too quick, so pauses stay few', async () => {
-    let clock = 0;
+  it('warms up, then measures until the budget, and reports ns per operation', async () => {
+    const clock = { t: 0 };
     const runs: number[] = [];
-    const c: TimedCase = { id: 'rotate-matrix', label: 'x', run: (n) => (runs.push(n), (clock += n * 1e-6), n) };
-    const out = await timeCases([c], { now: () => clock, pause: async () => {} }, { chunk: 1000, budgetMs: 0.02, chunkMs: 0.0035 });
-    // warm-up 1000; then 1000 (0.001 ms), 2000, then 4000s (0.004 ms: no more doubling) until 0.02 ms
-    expect(runs).toEqual([1000, 1000, 2000, 4000, 4000, 4000, 4000, 4000]);
-    expect(out[0]!.operations).toBe(23000);
+    let pauses = 0;
+    const progress: number[] = [];
+    const out = await timeCases(
+      [fake('compose-quat', 10, clock, runs)],
+      { now: () => clock.t, pause: async () => void pauses++, progress: (f) => progress.push(f) },
+      { chunk: 1000, warmupMs: 0.02, budgetMs: 0.05, chunkMs: 0.001 },
+    );
+    // 1000 ops take 0.01 ms: two warm-up chunks, then five measured ones
+    expect(runs).toEqual(Array(7).fill(1000));
+    expect(pauses).toBe(7);
+    expect(out).toHaveLength(1);
+    expect(out[0]!.operations).toBe(5000);
+    expect(out[0]!.nsPerOp).toBeCloseTo(10, 9);
+    expect(progress[progress.length - 1]).toBe(1);
+    expect(progress.every((f, i) => i === 0 || f >= progress[i - 1]!)).toBe(true);
+  });
+  it('interleaves the cases (one chunk each per round) and doubles a chunk that is too quick', async () => {
+    const clock = { t: 0 };
+    const order: string[] = [];
+    const a = fake('compose-quat', 1, clock, []);
+    const b = fake('compose-matrix', 2, clock, []);
+    const log = (c: TimedCase): TimedCase => ({ ...c, run: (n) => (order.push(`${c.id[8]}${n}`), c.run(n)) });
+    const out = await timeCases([log(a), log(b)], { now: () => clock.t, pause: async () => {} }, { chunk: 1000, warmupMs: 0, budgetMs: 0.006, chunkMs: 0.0035 });
+    // a: 1000 (0.001 ms) → 2000 (0.002) → 4000 (0.004, kept); b takes twice as long per op
+    expect(order).toEqual(['q1000', 'm1000', 'q2000', 'm2000', 'q4000']);
+    expect(out.map((r) => r.operations)).toEqual([7000, 3000]);
     expect(out[0]!.nsPerOp).toBeCloseTo(1, 9);
+    expect(out[1]!.nsPerOp).toBeCloseTo(2, 9);
   });
   it('returns nothing once cancelled', async () => {
-    let clock = 0;
-    const cases = timedCases().map((c) => ({ ...c, run: (n: number) => ((clock += 1), c.run(Math.min(n, 10))) }));
-    const out = await timeCases(cases, { now: () => clock, pause: async () => {}, cancelled: () => true }, { chunk: 10, budgetMs: 5, chunkMs: 0 });
+    const clock = { t: 0 };
+    const out = await timeCases([fake('rotate-matrix', 1, clock, [])], { now: () => clock.t, pause: async () => {}, cancelled: () => true });
     expect(out).toEqual([]);
   });
   it('the four cases run and return finite numbers', () => {
