@@ -12,6 +12,9 @@ export const sceneCatalog: SceneCatalog = {
   'complex-plane': () => import('./complex-plane'),
   'three-vs-four': () => import('./three-vs-four'),
   arcball: () => import('./arcball'),
+  action: () => import('./action'),
+  'q-and-minus-q': () => import('./q-and-minus-q'),
+  'quaternion-matrix': () => import('./quaternion-matrix'),
   interpolation: () => import('./interpolation'),
   'why-quaternions': () => import('./why-quaternions'),
 };
