@@ -10,7 +10,8 @@ import {
 } from '../math/euler';
 import { lerpEuler, rotationAngleBetween, slerp } from '../math/interpolation';
 import type { Quat } from '../math/quaternion';
-import { fromStartSeries, speedSeries, type SpeedSeries } from './speed-plot';
+import { formatDegrees, formatNumber, formatQuat } from '../render/format';
+import { fromStartSeries, isConstant, speedSeries, type SpeedSeries } from './speed-plot';
 import type { PosePath } from './sphere-trace';
 
 /** The lecture turns about the global axes ("rotate around global x, y, z"): the extrinsic reading. */
@@ -159,4 +160,48 @@ export const DURATION_SECONDS = 4;
 export function advance(t: number, dtSeconds: number, speed: number): number {
   const dt = Math.min(Math.max(dtSeconds, 0), 0.1);
   return Math.min(1, t + (dt * speed) / DURATION_SECONDS);
+}
+
+/** radians per unit of t → degrees per second at 1×. */
+export const TO_DEG_PER_S = 180 / Math.PI / DURATION_SECONDS;
+
+/** The note under the plot: the whole turn of each path, a steady Euler rate, and where it locks. */
+export function pathNote(k: Keyframes, d: PlotData): string {
+  const locks = lockTimes(k);
+  const lockText = locks.length
+    ? ` The Euler path passes through gimbal lock at t = ${locks.map((t) => formatNumber(t, 2)).join(', ')} ` +
+      `(the middle angle, ${k.order[1]}, at ±90°).`
+    : '';
+  const steady =
+    isConstant(d.euler, 1e-4) && d.slerp.max > 1e-9
+      ? ` Here the Euler object also turns at a steady rate, ${formatNumber(d.euler.max / d.slerp.max, 2)} times ` +
+        "slerp's, but about an axis that keeps moving, so it drifts away from slerp's path (plot the turn from the start)."
+      : '';
+  return (
+    `Slerp turns ${formatDegrees(d.slerp.total)} in all, at a constant speed; the Euler path turns ` +
+    `${formatDegrees(d.euler.total)} in all to reach the same pose.${steady}${lockText}`
+  );
+}
+
+const anglesText = (a: EulerAngles) =>
+  `(${formatDegrees(a.x)}, ${formatDegrees(a.y)}, ${formatDegrees(a.z)})`;
+
+/** The two live readout lines at time t: angles, quaternion, distance from the start, speed. */
+export function readoutLines(
+  k: Keyframes,
+  t: number,
+  p: Paths,
+  d: PlotData,
+): { euler: string; slerp: string } {
+  const r = readingsAt(k, t, p);
+  const at = Math.round(Math.min(1, Math.max(0, t)) * (d.euler.speed.length - 1));
+  const speed = (x: number) => `${formatNumber(x * TO_DEG_PER_S, 1)}°/s`;
+  return {
+    euler:
+      `Euler (left): angles ${anglesText(r.eulerAngles)}, q = ${formatQuat(r.eulerQuat, 3)}; ` +
+      `${formatDegrees(r.eulerFromStart)} from the start, speed ${speed(d.euler.speed[at]!)}`,
+    slerp:
+      `Slerp (right): q = ${formatQuat(r.slerpQuat, 3)}, as angles ${anglesText(r.slerpAngles)}; ` +
+      `${formatDegrees(r.slerpFromStart)} from the start, speed ${speed(d.slerp.speed[at]!)}`,
+  };
 }

@@ -16,7 +16,9 @@ import {
   SphereGeometry,
 } from 'three';
 import type { Vec3 } from '../math/vec3';
-import { buildAeroplane } from './aeroplane';
+import { setOrientation, setPosition } from '../render/three-adapter';
+import { NOSE_TIP, RIGHT_WINGTIP, buildAeroplane } from './aeroplane';
+import { tracePoint, travelled, type PosePath } from './sphere-trace';
 
 /** Radius of the sphere the paths are traced on (the aeroplane fits inside, radius 1.4). */
 export const TRACE_RADIUS = 1.55;
@@ -113,4 +115,30 @@ export function setDoneCount(lines: TraceLines, count: number): void {
   const attr = lines.done.geometry.getAttribute('position') as BufferAttribute;
   attr.needsUpdate = true;
   lines.done.geometry.setDrawRange(0, count);
+}
+
+/** One traced path at time t: the whole path (when `fresh`), the travelled part and the dot. */
+function placeTrace(
+  lines: TraceLines,
+  points: readonly Vec3[],
+  current: Vec3,
+  t: number,
+  fresh: boolean,
+): void {
+  if (fresh) setFullTrace(lines, points);
+  setDoneCount(lines, travelled(points, current, t, lines.donePositions));
+  setPosition(lines.dot, current);
+}
+
+/** One half at time t: the aeroplane's orientation and its two traces (points from src/math). */
+export function placeHalf(
+  h: Half,
+  path: PosePath,
+  traces: { readonly nose: readonly Vec3[]; readonly wing: readonly Vec3[] },
+  t: number,
+  fresh: boolean,
+): void {
+  setOrientation(h.plane, path(t));
+  placeTrace(h.nose, traces.nose, tracePoint(path, NOSE_TIP, TRACE_RADIUS, t), t, fresh);
+  placeTrace(h.wing, traces.wing, tracePoint(path, RIGHT_WINGTIP, TRACE_RADIUS, t), t, fresh);
 }

@@ -13,37 +13,30 @@ import {
   readout,
   type AngleControl,
 } from '../render/controls';
-import { degToRad, formatDegrees, formatNumber, formatQuat, radToDeg } from '../render/format';
+import { degToRad, formatNumber, radToDeg } from '../render/format';
 import { onArrowKeys, onDrag } from '../render/input';
 import type { MountedScene, SceneView } from '../render/scene-types';
-import { setOrientation, setPosition } from '../render/three-adapter';
+import { setPosition } from '../render/three-adapter';
 import { createStore } from '../state/store';
 import { NOSE_TIP, RIGHT_WINGTIP } from './aeroplane';
 import {
   DURATION_SECONDS,
   PRESETS,
+  TO_DEG_PER_S,
   TRACE_SAMPLES,
   advance,
-  lockTimes,
   paths,
-  readingsAt,
+  pathNote,
+  readoutLines,
   speedData,
   type Keyframes,
   type Paths,
 } from './keyframe-interpolation-logic';
-import {
-  TRACE_RADIUS,
-  buildKeyframeScene,
-  setDoneCount,
-  setFullTrace,
-  type Half,
-  type TraceLines,
-} from './keyframe-interpolation-model';
+import { TRACE_RADIUS, buildKeyframeScene, placeHalf } from './keyframe-interpolation-model';
 import { createSpeedPlot } from './keyframe-interpolation-plot';
 import { cameraAxes, placeCamera, type OrbitPose } from './orbit-camera';
-import { applyPose, group, selectControl } from './scene-widgets';
-import { isConstant } from './speed-plot';
-import { tracePath, tracePoint, travelled, type PosePath } from './sphere-trace';
+import { applyPose, caption, group, selectControl } from './scene-widgets';
+import { tracePath, type PosePath } from './sphere-trace';
 import './part1.css';
 
 export const kind = 'webgl';
@@ -85,11 +78,7 @@ const SPEEDS = [
 const ORDERS = EULER_ORDERS.map(
   (o) => [o, `${o[0]} then ${o[1]} then ${o[2]} (global axes)`] as const,
 );
-/** radians per unit of t → degrees per second at 1×. */
-const TO_DEG_PER_S = 180 / Math.PI / DURATION_SECONDS;
 const round1 = (r: number) => Math.round(radToDeg(r) * 10) / 10;
-const anglesText = (a: EulerAngles) =>
-  `(${formatDegrees(a.x)}, ${formatDegrees(a.y)}, ${formatDegrees(a.z)})`;
 
 /** Mounts the scene into the view (lifecycle: see src/render/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
@@ -108,18 +97,8 @@ export function mount(view: SceneView): MountedScene {
   setPosition(model.slerp.root, V.scale(right, SPACING));
   const doc = view.frame.ownerDocument;
 
-  // Captions over the two halves of the picture (the readouts say the same for screen readers).
-  for (const [text, side] of [
-    ['Euler angles, lerped', 'left'],
-    ['Quaternion slerp', 'right'],
-  ] as const) {
-    const caption = doc.createElement('p');
-    caption.className = 'scene-caption';
-    caption.style[side] = '0.5rem';
-    caption.textContent = text;
-    caption.setAttribute('aria-hidden', 'true');
-    view.viewport.append(caption);
-  }
+  caption(view, 'Euler angles, lerped', 'left');
+  caption(view, 'Quaternion slerp', 'right');
   describeViewport(
     view,
     'Two aeroplanes on one timeline: left, Euler angles lerped; right, quaternion slerp; nose and wingtip paths traced on a sphere round each',
@@ -308,55 +287,20 @@ export function mount(view: SceneView): MountedScene {
         );
     }
     if (plotted?.keys !== s.keys) {
-      const locks = lockTimes(s.keys);
-      const lockText = locks.length
-        ? ` The Euler path passes through gimbal lock at t = ${locks.map((t) => formatNumber(t, 2)).join(', ')} (the middle angle, ${s.keys.order[1]}, at ±90°).`
-        : '';
-      const steady =
-        isConstant(speeds.euler, 1e-4) && speeds.slerp.max > 1e-9
-          ? ` Here the Euler object also turns at a steady rate, ${formatNumber(speeds.euler.max / Math.max(speeds.slerp.max, 1e-300), 2)} times slerp's, but about an axis that keeps moving, so it drifts away from slerp's path (plot the turn from the start).`
-          : '';
-      const message = `Slerp turns ${formatDegrees(speeds.slerp.total)} in all, at a constant speed; the Euler path turns ${formatDegrees(speeds.euler.total)} in all to reach the same pose.${steady}${lockText}`;
+      const message = pathNote(s.keys, speeds);
       if (message !== lastNote) note.textContent = lastNote = message;
     }
     plotted = { keys: s.keys, mode: s.plot };
     plot.cursor(s.t);
-    const r = readingsAt(s.keys, s.t, p);
-    const at = Math.round(s.t * (speeds.euler.speed.length - 1));
-    const speedText = (x: number) => `${formatNumber(x * TO_DEG_PER_S, 1)}°/s`;
-    eulerLine.textContent =
-      `Euler (left): angles ${anglesText(r.eulerAngles)}, q = ${formatQuat(r.eulerQuat, 3)}; ` +
-      `${formatDegrees(r.eulerFromStart)} from the start, speed ${speedText(speeds.euler.speed[at]!)}`;
-    slerpLine.textContent =
-      `Slerp (right): q = ${formatQuat(r.slerpQuat, 3)}, as angles ${anglesText(r.slerpAngles)}; ` +
-      `${formatDegrees(r.slerpFromStart)} from the start, speed ${speedText(speeds.slerp.speed[at]!)}`;
+    const lines = readoutLines(s.keys, s.t, p, speeds);
+    eulerLine.textContent = lines.euler;
+    slerpLine.textContent = lines.slerp;
     totals.textContent = `Speeds are at 1×; the whole timeline takes ${formatNumber(DURATION_SECONDS / s.speed, 1)} s at ${s.speed}×.`;
     view.frame.dataset.t = formatNumber(s.t, 3);
     view.frame.dataset.playing = String(s.playing);
   };
   view.watch(state, showState);
   showState(state.get());
-
-  const placeTrace = (
-    lines: TraceLines,
-    points: ReturnType<typeof tracePath>,
-    current: V.Vec3,
-    t: number,
-  ) => {
-    if (tracesDirty) setFullTrace(lines, points);
-    setDoneCount(lines, travelled(points, current, t, lines.donePositions));
-    setPosition(lines.dot, current);
-  };
-  const placeHalf = (
-    h: Half,
-    path: PosePath,
-    traces: { nose: V.Vec3[]; wing: V.Vec3[] },
-    t: number,
-  ) => {
-    setOrientation(h.plane, path(t));
-    placeTrace(h.nose, traces.nose, tracePoint(path, NOSE_TIP, TRACE_RADIUS, t), t);
-    placeTrace(h.wing, traces.wing, tracePoint(path, RIGHT_WINGTIP, TRACE_RADIUS, t), t);
-  };
 
   return {
     scene: model.scene,
@@ -365,8 +309,8 @@ export function mount(view: SceneView): MountedScene {
       const s = state.get();
       const { p, traces } = derived(s.keys);
       applyPose(camera, VIEW);
-      placeHalf(model.euler, p.euler, traces.euler, s.t);
-      placeHalf(model.slerp, p.slerp, traces.slerp, s.t);
+      placeHalf(model.euler, p.euler, traces.euler, s.t, tracesDirty);
+      placeHalf(model.slerp, p.slerp, traces.slerp, s.t, tracesDirty);
       tracesDirty = false;
     },
     dispose() {

@@ -78,3 +78,14 @@ export function applyPose(camera: Camera, pose: OrbitPose): void {
   setOrientation(camera, p.orientation);
   setPosition(camera, p.position);
 }
+
+/** A caption over one side of the picture (decorative: the readouts say the same to screen readers). */
+export function caption(view: SceneView, text: string, side: 'left' | 'right'): HTMLElement {
+  const p = view.frame.ownerDocument.createElement('p');
+  p.className = 'scene-caption';
+  p.style[side] = '0.5rem';
+  p.textContent = text;
+  p.setAttribute('aria-hidden', 'true');
+  view.viewport.append(p);
+  return p;
+}
