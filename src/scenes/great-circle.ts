@@ -136,8 +136,8 @@ export function mount(view: SceneView): MountedScene {
     onInput: (d) => state.set({ roll: degToRad(d) }),
   });
   const note = liveNote(view, view.controls);
-  const vectors = readout(view, view.controls, 'scene-readout scene-matrix');
-  const quats = readout(view, view.controls, 'scene-readout scene-matrix');
+  const vectors = readout(view, view.controls, 'scene-readout scene-lines');
+  const quats = readout(view, view.controls, 'scene-readout scene-lines');
 
   // Input: drag a handle (or the view), arrow keys for v, u and the view.
   const axes = () => cameraAxes(placeCamera(camera.get().pose));
@@ -181,12 +181,12 @@ export function mount(view: SceneView): MountedScene {
     const message = circleMessage(s, f);
     if (message !== lastMessage) note.textContent = lastMessage = message;
     vectors.textContent =
-      `u = ${formatVec3(s.u)}   v = ${formatVec3(s.v)}\n` +
+      `u = ${formatVec3(s.u)}\nv = ${formatVec3(s.v)}\n` +
       `n = u×v/|u×v| = ${formatVec3(f.basis.n)}${f.basis.degenerate ? ' (u ∥ v: one choice)' : ''}\n` +
       `w = v×n = ${formatVec3(f.basis.w)}\nangle φ = ${formatDegrees(f.phi)}`;
     quats.textContent =
-      `q_arc = ${formatQuat(f.qArc)} (u → v about n)\n` +
-      `q = q_roll(v)·q_arc = ${formatQuat(f.q)}\n` +
+      `q_arc = ${formatQuat(f.qArc)}: u → v about n\n` +
+      `q = q_roll(v)·q_arc\n  = ${formatQuat(f.q)}\n` +
       `one turn of ${formatDegrees(f.single.rotationAngle)} about ${formatVec3(f.single.axis)}\n` +
       `|q u q⁻¹ − v| = ${formatNumber(f.landingError, 6)}: u lands on v`;
     view.frame.dataset.roll = formatNumber(radToDeg(s.roll), 1);

@@ -259,7 +259,7 @@ describeInBrowser('scene great-circle', () => {
   });
   /** The "u = (…)   v = (…)" readout line. */
   const vectors = async (page: Page) =>
-    (await frameText(page, ID)).match(/u = \([^)]*\) {3}v = \([^)]*\)/)?.[0] ?? '';
+    (await frameText(page, ID)).match(/u = \([^)]*\)\s+v = \([^)]*\)/)?.[0] ?? '';
 
   it('draws the sphere, the vectors and the circle, and idles', async () => {
     app = await openInstrumented('');
@@ -281,7 +281,9 @@ describeInBrowser('scene great-circle', () => {
     const start = await vectors(page);
     await drag(page, ID, 30, 25, at.x / box.width, at.y / box.height);
     await expect.poll(() => vectors(page)).not.toBe(start);
-    expect((await vectors(page)).startsWith(start.slice(0, start.indexOf('v =')))).toBe(true); // u did not move
+    expect((await vectors(page)).startsWith(start.slice(0, start.indexOf('v =')).trim())).toBe(
+      true,
+    ); // u did not move
     const moved = await vectors(page);
     const pixels = await canvasPixels(page, ID);
     await drag(page, ID, 50, 0, 0.05, 0.9); // a corner: no handle there
