@@ -5,9 +5,9 @@ import type { SceneCatalog } from '../render/scene-types';
 /** Every scene that exists so far; a frame whose id is missing keeps the page's placeholder. */
 export const sceneCatalog: SceneCatalog = {
   'gimbal-lock': () => import('./gimbal-lock'),
-  'great-circle': () => import('./great-circle'),
-  'keyframe-interpolation': () => import('./keyframe-interpolation'),
   'cardan-orders': () => import('./cardan-orders'),
+  'keyframe-interpolation': () => import('./keyframe-interpolation'),
+  'great-circle': () => import('./great-circle'),
   'quaternion-calculator': () => import('./quaternion-calculator'),
   'complex-plane': () => import('./complex-plane'),
   'three-vs-four': () => import('./three-vs-four'),
