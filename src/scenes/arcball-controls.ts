@@ -81,7 +81,7 @@ export function buildControls(view: SceneView, handlers: ControlHandlers, inerti
   constraintRow.append(constraintLabel, select);
 
   const inertiaLabel = doc.createElement('label');
-  inertiaLabel.className = 'arcball-row';
+  inertiaLabel.className = 'arcball-check';
   const inertia = doc.createElement('input');
   inertia.type = 'checkbox';
   inertia.disabled = !inertiaAllowed;

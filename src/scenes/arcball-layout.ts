@@ -12,6 +12,8 @@ export interface Pane {
   readonly cx: number;
   readonly cy: number;
   readonly r: number;
+  /** The width of the pane's box (room for its title). */
+  readonly w: number;
 }
 
 /** Room kept above each ball for its title, and around it (CSS pixels). */
@@ -40,6 +42,7 @@ export function layoutPanes(width: number, height: number, mode: ShowMode): Pane
     cx: column ? width / 2 : paneWidth * (i + 0.5),
     cy: (column ? paneHeight * i : 0) + TITLE_ROOM + MARGIN + (paneHeight - TITLE_ROOM - 2 * MARGIN) / 2,
     r,
+    w: paneWidth,
   }));
 }
 

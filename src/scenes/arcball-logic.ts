@@ -40,6 +40,12 @@ export type Orientations = Readonly<Record<ControllerId, Quat>>;
 /** Both objects at the identity. */
 export const IDENTITY_ORIENTATIONS: Orientations = { follow: Q.IDENTITY, shoemake: Q.IDENTITY };
 
+/** Where both objects start (and Reset returns): turned 30° about (1, −1, 0), so three faces show. */
+export const START_ORIENTATION: Quat = Q.normalize(Q.quat(Math.cos(Math.PI / 12), Math.sin(Math.PI / 12) * Math.SQRT1_2, -Math.sin(Math.PI / 12) * Math.SQRT1_2, 0));
+
+/** Both objects at the start pose. */
+export const START_ORIENTATIONS: Orientations = { follow: START_ORIENTATION, shoemake: START_ORIENTATION };
+
 /** The drag quaternion of a controller for ball points u → v (θ for follow, 2θ for Shoemake). */
 export function dragQuat(controller: ControllerId, u: Vec3, v: Vec3): Quat {
   return controller === 'follow' ? followCursorQuat(u, v) : shoemakeQuat(u, v);

@@ -91,7 +91,9 @@ export function createOverlay(parent: HTMLElement): Overlay {
         show(p.group, pane !== undefined);
         if (!pane) continue;
         const names = CONTROLLER_NAMES[c];
-        p.title.textContent = `${names.name} · ${names.formula} · turns ${names.turns}`;
+        const long = `${names.name} · ${names.formula} · turns ${names.turns}`;
+        // About 7 px per character at 13 px: the formula goes first when the pane is narrow.
+        p.title.textContent = long.length * 7.2 < pane.w - 8 ? long : `${names.name} · ${names.turns}`;
         setAttrs(p.title, { x: pane.cx, y: Math.max(16, pane.cy - pane.r - 10) });
         setAttrs(p.circle, { cx: pane.cx, cy: pane.cy, r: pane.r });
         const m = marks[c];

@@ -11,12 +11,12 @@ export const CONTROLLER_NAMES: Readonly<Record<ControllerId, { name: string; for
   shoemake: { name: 'Shoemake’s arcball', formula: 'q = q_v q_u⁻¹', turns: '2θ' },
 };
 
-/** The orientation as words: quaternion, scalar first, and the turn from the start (identity). */
+/** The orientation as words: quaternion, scalar first, and its turn angle and axis (from the model's rest pose). */
 export function describeOrientation(q: Quat): string {
   const { axis, rotationAngle } = toAxisAngle(q);
   const angle = formatDegrees(rotationAngle);
   const about = rotationAngle < 1e-9 ? '' : ` about ${formatVec3(axis, 2)}`;
-  return `q = ${formatQuat(q, 4)}, turned ${angle}${about} from the start`;
+  return `q = ${formatQuat(q, 4)}, a turn of ${angle}${about}`;
 }
 
 /** One line per shown controller: its name and its orientation. */

@@ -13,7 +13,7 @@ import { createStore } from '../state/store';
 import { buildControls } from './arcball-controls';
 import { layoutPanes, mappingOf, paneAt, type Pane } from './arcball-layout';
 import {
-  IDENTITY_ORIENTATIONS,
+  START_ORIENTATIONS,
   beginDrag,
   chooseConstraint,
   classifyDrag,
@@ -51,22 +51,25 @@ interface ArcballState {
 const SPIN_DECAY_SECONDS = 0.5;
 const SPIN_STOP = 0.05;
 
+const RESET_NOTE = 'Reset: both objects are back in the start pose.';
+
 const full = (q: Q.Quat) => [q.w, q.x, q.y, q.z].map(String).join(' ');
 
 /** Mounts the scene into the view (lifecycle: see src/render/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
   const state = createStore<ArcballState>({
-    orientations: IDENTITY_ORIENTATIONS,
+    orientations: START_ORIENTATIONS,
     mode: 'both',
     constraint: 'none',
     inertia: false,
     drag: undefined,
     cursor: undefined,
-    note: 'Press on a ball and drag. Both objects start at the identity, q = (1, 0, 0, 0).',
+    note: 'Press on a ball and drag. Both objects start in the same pose.',
   });
   const model = buildArcball();
   const overlay = createOverlay(view.viewport);
-  let size = { width: 0, height: 0 };
+  // Measured here too: the host's first resize() may not come if it measured before the mount.
+  let size = { width: view.viewport.clientWidth, height: view.viewport.clientHeight };
   let panes: Pane[] = [];
   const relayout = () => {
     panes = layoutPanes(size.width, size.height, state.get().mode);
@@ -93,8 +96,8 @@ export function mount(view: SceneView): MountedScene {
       },
       reset: () => {
         stop();
-        state.set({ orientations: IDENTITY_ORIENTATIONS, drag: undefined, cursor: undefined, inertia: false, note: 'Reset: both objects are back at the identity.' });
-        announce('Reset: both objects are back at the identity.');
+        state.set({ orientations: START_ORIENTATIONS, drag: undefined, cursor: undefined, inertia: false, note: RESET_NOTE });
+        announce(RESET_NOTE);
       },
     },
     !view.reducedMotion,
@@ -138,6 +141,13 @@ export function mount(view: SceneView): MountedScene {
     announce(note);
     if (!cancelled && s.inertia && !view.reducedMotion && lastStep && performance.now() - lastStep.time < 80) spin(lastStep.steps);
   };
+  // touch-action: none (scenes.css) keeps the page still; when the browser's copy of that region is
+  // stale (a busy main thread after a scroll), a cancelled touchstart still does.
+  const holdPage = (e: Event) => {
+    if (e.cancelable) e.preventDefault();
+  };
+  view.listen(view.viewport, 'touchstart', holdPage, { passive: false });
+  view.listen(view.viewport, 'touchmove', holdPage, { passive: false });
   onDrag(view, {
     start: press,
     move: (_dx, _dy, p) => move(p),
@@ -211,6 +221,7 @@ export function mount(view: SceneView): MountedScene {
     ui.note.textContent = s.note;
   };
   view.watch(state, showState);
+  relayout();
   showState(state.get());
 
   /** What each ball shows during a drag: u, v, θ, the constraint, and the cursor if it left the ball. */

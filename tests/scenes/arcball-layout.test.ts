@@ -38,7 +38,7 @@ describe('layoutPanes', () => {
 });
 
 describe('the mapping and the drawn curves', () => {
-  const pane = { controller: 'shoemake' as const, cx: 300, cy: 200, r: 100 };
+  const pane = { controller: 'shoemake' as const, cx: 300, cy: 200, r: 100, w: 400 };
 
   it('lifts the centre to (0, 0, 1), flips screen y, and pushes points outside onto the rim', () => {
     expectClose(mappingOf(pane, 300, 200).ball, V.Z_AXIS);
@@ -90,8 +90,8 @@ describe('readouts', () => {
   });
 
   it('read the orientation as a quaternion and an angle', () => {
-    expect(describeOrientation(Q.IDENTITY)).toBe('q = (1.0000, 0.0000, 0.0000, 0.0000), turned 0.0° from the start');
+    expect(describeOrientation(Q.IDENTITY)).toBe('q = (1.0000, 0.0000, 0.0000, 0.0000), a turn of 0.0°');
     const half = Q.quat(Math.SQRT1_2, 0, Math.SQRT1_2, 0);
-    expect(describeOrientation(half)).toBe('q = (0.7071, 0.0000, 0.7071, 0.0000), turned 90.0° about (0.00, 1.00, 0.00) from the start');
+    expect(describeOrientation(half)).toBe('q = (0.7071, 0.0000, 0.7071, 0.0000), a turn of 90.0° about (0.00, 1.00, 0.00)');
   });
 });
