@@ -47,12 +47,12 @@ export const shortcomingsSections: readonly Section[] = [
     prose: [
       tex`An animator sets two keyframes. Start: pitch, yaw and roll all $0$. End: pitch $180^\circ$, yaw $180^\circ$, roll $0$. The computer fills in the frames between by sliding each angle evenly, so an in-between frame sits at $(n, n, 0)$. What does the object do?`,
       tex`Look at the end pose first. By the previous slide it is simply a roll of $180^\circ$: one half-turn about the $z$ axis. The natural motion is a single steady turn about $z$, and that is exactly the path the quaternions give (a half-turn can go either way round; both ways are equally short).`,
-      tex`The Euler path does something else. Halfway, at $(90^\circ, 90^\circ, 0)$, the object is turned $120^\circ$ about the tilted axis $(1, 1, -1)/\sqrt{3}$, nowhere near the steady turn's $90^\circ$ about $z$; with yaw in the middle of the order it even passes right through gimbal lock. It does not turn at a steady rate either: about $42^\circ$ at $n = 30^\circ$, $83^\circ$ at $60^\circ$, $120^\circ$ at $90^\circ$. Play both paths in the scene and watch the Euler one wander off and come back.`,
+      tex`The Euler path does something else. Halfway, at $(90^\circ, 90^\circ, 0)$, the object is turned $120^\circ$ about the tilted axis $(1, 1, -1)/\sqrt{3}$, nowhere near the steady turn's $90^\circ$ about $z$; with yaw in the middle of the order it even passes right through gimbal lock. It does not move away from the start steadily either: $42^\circ$ from it at $n = 30^\circ$, $83^\circ$ at $60^\circ$, $120^\circ$ at $90^\circ$. Its angular speed is steady on this path, $\sqrt{2}$ times slerp's, but about an axis that keeps moving, so it turns $255^\circ$ in all where slerp turns $180^\circ$. Play both paths in the scene and watch the Euler one wander off and come back; the gimbal-lock preset shows a speed that really varies.`,
     ],
     formulas: [
       tex`(0, 0, 0) \;\longrightarrow\; (180^\circ, 180^\circ, 0) = (0, 0, 180^\circ)`,
       tex`\text{Euler angles: } (n, n, 0), \quad 0 \le n \le 180^\circ`,
-      tex`\text{quaternion: } q(t) = \bigl(\cos(90^\circ t),\ (0, 0, 1)\sin(90^\circ t)\bigr), \quad 0 \le t \le 1`,
+      tex`\text{quaternion: } q(t) = \bigl(\cos(90^\circ t),\ (0, 0, -1)\sin(90^\circ t)\bigr), \quad 0 \le t \le 1`,
     ],
     scene: {
       id: 'keyframe-interpolation',

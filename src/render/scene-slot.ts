@@ -78,6 +78,9 @@ export class SceneSlot implements FrameClient {
     this.viewport.tabIndex = 0; // the picture takes focus, so its arrow keys work
     if (this.kind !== 'webgl') this.canvas.remove();
     this.mounted = module.mount(this.createView());
+    // Forget any size read before the mount, so the new scene always gets its first resize().
+    this.width = 0;
+    this.height = 0;
     this.measure();
     this.invalidate();
   }
