@@ -87,7 +87,7 @@ export const operationsSections: readonly Section[] = [
     slides: ['Quaternion Operations', 'Geometric Interpretation'],
     prose: [
       tex`Quaternions add component by component, like vectors in four dimensions. They multiply by expanding all sixteen products of $a_1 + b_1i + c_1j + d_1k$ with $a_2 + b_2i + c_2j + d_2k$ and applying the rules for $i$, $j$ and $k$; four terms land in each component.`,
-      tex`The units $i$, $j$, $k$ are not like $1$: the rules cycle them, $i \to j \to k \to i$, just as a turn about the diagonal cycles the axes $x \to y \to z$. That is the first hint that quaternions know about rotations in 3-D. So we split $q = (w, x, y, z)$ into its scalar part $w$ and its vector part $(x, y, z)$.`,
+      tex`The units $i$, $j$, $k$ are not like $1$: the rules cycle them, $i \to j \to k \to i$, just as a turn about the diagonal cycles the axes $x \to y \to z$ (the $i$, $j$, $k$ scene above turns it for you). That is the first hint that quaternions know about rotations in 3-D. So we split $q = (w, x, y, z)$ into its scalar part $w$ and its vector part $(x, y, z)$.`,
       tex`Order matters: $ij = k$ but $ji = -k$. Type two quaternions into the calculator, multiply them both ways round, and compare.`,
     ],
     formulas: [
