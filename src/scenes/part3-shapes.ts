@@ -130,7 +130,11 @@ export function createLabels(parent: HTMLElement, className: string): Labels {
       if (!el) return;
       const s = projectToPicture(pose, p, width, height);
       el.hidden = !(s.depth > 0);
-      el.style.transform = `translate(${(s.x + dx).toFixed(1)}px, ${(s.y + dy).toFixed(1)}px) translate(-50%, -50%)`;
+      // Kept whole inside the picture (a label near the edge slides in rather than being cut off).
+      const half = el.offsetWidth / 2 + 2;
+      const x = Math.min(width - half, Math.max(half, s.x + dx));
+      const y = Math.min(height - 10, Math.max(10, s.y + dy));
+      el.style.transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px) translate(-50%, -50%)`;
     },
   };
 }

@@ -96,6 +96,7 @@ export function mount(view: SceneView): MountedScene {
   const shownLine = readout(view, view.controls);
   const matrixLine = readout(view, view.controls, 'scene-readout qpm-matrix');
   matrixLine.style.whiteSpace = 'pre';
+  const identicalLine = readout(view, view.controls);
   const turnLine = readout(view, view.controls);
   const note = readout(view, view.controls, 'scene-note qpm-note');
   note.textContent =
@@ -118,9 +119,8 @@ export function mount(view: SceneView): MountedScene {
     tSlider.show(s.t, formatNumber(s.t, 2));
     qLine.textContent = `q = ${formatQuat(q)}   −q = ${formatQuat(negate(q))}`;
     shownLine.textContent = `shown: ${s.sign === 1 ? '' : '−'}slerp(q, −q, ${formatNumber(s.t, 2)}) = ${formatQuat(shown)}`;
-    matrixLine.textContent =
-      `${formatMatrix('M(±q)', plus)}\n` +
-      (identical ? 'M(q) and M(−q): identical, entry for entry' : 'M(q) and M(−q) differ (should not happen)');
+    matrixLine.textContent = formatMatrix('M(±q)', plus);
+    identicalLine.textContent = identical ? 'M(q) and M(−q): identical, entry for entry' : 'M(q) and M(−q) differ (should not happen)';
     turnLine.textContent = `turned from q so far: ${formatDegrees(turnSoFar(q, s.t))} (= 360° × t along the long arc)`;
     view.frame.dataset.sign = String(s.sign);
     view.frame.dataset.turnDeg = String(radToDeg(turnSoFar(q, s.t)));

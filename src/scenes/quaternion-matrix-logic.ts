@@ -133,9 +133,9 @@ export function errorSeries(axis: Vec3, samples: number): ErrorSample[] {
   return out;
 }
 
-/** The plot's y range: log10 of the error from FLOOR (exact) to CEIL. */
+/** The plot's y range: log10 of the error from FLOOR (exact) to CEIL (the trace formula's error grows like 1e−16/w²). */
 export const LOG_FLOOR = -17;
-export const LOG_CEIL = -5;
+export const LOG_CEIL = -2;
 
 /** log10 of an error, clamped into the plot (0 → the floor). */
 export const plotLog = (err: number): number => Math.max(LOG_FLOOR, Math.min(LOG_CEIL, Math.log10(Math.max(err, 1e-300))));

@@ -119,12 +119,13 @@ export function buildPlot(parent: HTMLElement): { show(samples: readonly ErrorSa
   add('rect', { class: 'refused', x: xOf(REFUSE_K), y: BOX.top, width: xOf(K_MAX) - xOf(REFUSE_K), height: BOX.height });
   add('text', { x: xOf(REFUSE_K) + 4, y: BOX.top + 14 }, 'trace formula');
   add('text', { x: xOf(REFUSE_K) + 4, y: BOX.top + 27 }, 'refuses: w < 10⁻⁶');
-  for (const lg of [-16, -12, -8]) {
+  const sup = (n: number) => String(n).replace('-', '⁻').replace(/\d/g, (d) => '⁰¹²³⁴⁵⁶⁷⁸⁹'[Number(d)]!);
+  for (const lg of [-16, -12, -8, -4]) {
     add('line', { class: 'grid', x1: BOX.left, x2: BOX.left + BOX.width, y1: yOf(lg), y2: yOf(lg) });
-    add('text', { x: BOX.left - 4, y: yOf(lg) + 4, 'text-anchor': 'end' }, `10^${lg}`);
+    add('text', { x: BOX.left - 4, y: yOf(lg) + 4, 'text-anchor': 'end' }, `10${sup(lg)}`);
   }
   for (let k = 0; k <= K_MAX; k += 3) {
-    add('text', { x: xOf(k), y: BOX.top + BOX.height + 14, 'text-anchor': 'middle' }, k === 0 ? 'w = 1' : `10⁻${'⁰¹²³⁴⁵⁶⁷⁸⁹'[k]}`);
+    add('text', { x: xOf(k), y: BOX.top + BOX.height + 14, 'text-anchor': 'middle' }, k === 0 ? 'w = 1' : `10${sup(-k)}`);
   }
   add('text', { x: BOX.left + BOX.width / 2, y: 184, 'text-anchor': 'middle' }, 'w → 0 (rotation → 180°)');
   add('line', { class: 'axis-line', x1: BOX.left, x2: BOX.left, y1: BOX.top, y2: BOX.top + BOX.height });
@@ -133,8 +134,8 @@ export function buildPlot(parent: HTMLElement): { show(samples: readonly ErrorSa
   const trace = add('path', { class: 'trace' });
   const robust = add('path', { class: 'robust' });
   const marker = add('line', { class: 'marker', y1: BOX.top, y2: BOX.top + BOX.height });
-  add('text', { x: BOX.left + 6, y: yOf(-6.2), style: 'fill: #c2185b' }, '— trace formula');
-  add('text', { x: BOX.left + 6, y: yOf(-7.2), style: 'fill: #1f4fd1' }, '— robust');
+  add('text', { x: BOX.left + 6, y: yOf(-3), style: 'fill: #c2185b' }, '— trace formula');
+  add('text', { x: BOX.left + 6, y: yOf(-4.2), style: 'fill: #1f4fd1' }, '— robust');
   return {
     show(samples, k) {
       trace.setAttribute('d', errorPath(samples, 'trace', BOX));

@@ -39,7 +39,7 @@ import './part3a.css';
 export const kind = 'webgl';
 
 const START: Quat = fromAxisRotationAngle(V.normalize(V.vec3(1, 2, 2)), degToRad(60));
-const POSE: OrbitPose = { yaw: degToRad(30), elevation: degToRad(20), distance: 5.4, target: V.ZERO3, fov: degToRad(34) };
+const POSE: OrbitPose = { yaw: degToRad(30), elevation: degToRad(20), distance: 4.6, target: V.ZERO3, fov: degToRad(34) };
 const DRAG_RAD_PER_PX = degToRad(0.5);
 const KEY_STEP = degToRad(5);
 const PLOT_SAMPLES = 90;
@@ -118,7 +118,7 @@ export function mount(view: SceneView): MountedScene {
     const k = closenessOf(q);
     const short = shortOf180(q);
     toward.show(Math.round(k * 10) / 10, `k = ${formatNumber(k, 1)}`);
-    towardLine.textContent = `w = 10^−k = ${sci(Math.abs(q.w))}: the rotation is 180° − ${short < 0.01 ? sci(short) : formatNumber(short, 2)}°`;
+    towardLine.textContent = `w = 10⁻ᵏ = ${Math.abs(q.w) < 0.01 ? sci(Math.abs(q.w)) : formatNumber(Math.abs(q.w), 3)}: the rotation is 180° − ${short < 0.01 ? sci(short) : formatNumber(short, 2)}°`;
     qLine.textContent = `q = ${formatQuat(q, 4)}`;
     const ms = fullAction(q);
     matrices.show(ms);
