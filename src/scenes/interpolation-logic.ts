@@ -4,7 +4,13 @@
 // the sign of q₁ picks the short or the long arc. Pure: no DOM, no three.js.
 import { fromAxisRotationAngle, toAxisAngle } from '../math/action';
 import { ZeroLengthError } from '../math/errors';
-import { eulerToQuat, quatToEuler, type EulerAngles, type EulerFrame, type EulerOrder } from '../math/euler';
+import {
+  eulerToQuat,
+  quatToEuler,
+  type EulerAngles,
+  type EulerFrame,
+  type EulerOrder,
+} from '../math/euler';
 import { lerpEuler, lerpMatrix, nlerp, nStep, slerp } from '../math/interpolation';
 import * as M from '../math/mat3';
 import type { Mat3 } from '../math/mat3';
@@ -96,7 +102,12 @@ export interface Pose {
   readonly undefinedHere?: boolean;
 }
 
-const fromQuat = (q: Quat): Pose => ({ m: toRotationMatrix(q), q, determinant: 1, orthogonality: 0 });
+const fromQuat = (q: Quat): Pose => ({
+  m: toRotationMatrix(q),
+  q,
+  determinant: 1,
+  orthogonality: 0,
+});
 
 /** The quaternion path of slerp, nlerp or the Euler lerp (the matrix lerp has none). */
 export function quatPath(method: Exclude<Method, 'matrix'>, keys: Keys, arc: Arc): PosePath {
@@ -131,21 +142,42 @@ export function poseAt(method: Method, keys: Keys, arc: Arc, t: number): Pose {
     return { m, determinant: M.determinant(m), orthogonality: M.orthogonalityError(m) };
   }
   const pose = fromQuat(quatPath(method, keys, arc)(t));
-  return method === 'nlerp' && nlerpUndefined(keys, arc, t) ? { ...pose, undefinedHere: true } : pose;
+  return method === 'nlerp' && nlerpUndefined(keys, arc, t)
+    ? { ...pose, undefinedHere: true }
+    : pose;
 }
 
 /** Where the body direction `body` points, scaled to `radius`, at time t: radius · M(t) b̂ (off the sphere for the matrix lerp). */
-export function tracePointAt(method: Method, keys: Keys, arc: Arc, body: Vec3, radius: number, t: number): Vec3 {
+export function tracePointAt(
+  method: Method,
+  keys: Keys,
+  arc: Arc,
+  body: Vec3,
+  radius: number,
+  t: number,
+): Vec3 {
   return V.scale(M.apply(poseAt(method, keys, arc, t).m, V.normalize(body)), radius);
 }
 
 /** The traced points at t = 0, 1/samples, …, 1 (the equally timed dots use samples = n). */
-export function traceAt(method: Method, keys: Keys, arc: Arc, body: Vec3, radius: number, samples: number): Vec3[] {
+export function traceAt(
+  method: Method,
+  keys: Keys,
+  arc: Arc,
+  body: Vec3,
+  radius: number,
+  samples: number,
+): Vec3[] {
   return sampleTimes(samples).map((t) => tracePointAt(method, keys, arc, body, radius, t));
 }
 
 /** The turn between each pair of successive poses at t = k/n (radians): all equal for slerp and the n steps. */
-export function stepTurns(method: Exclude<Method, 'matrix'>, keys: Keys, arc: Arc, n: number): number[] {
+export function stepTurns(
+  method: Exclude<Method, 'matrix'>,
+  keys: Keys,
+  arc: Arc,
+  n: number,
+): number[] {
   const path = quatPath(method, keys, arc);
   const poses = sampleTimes(n).map(path);
   const out: number[] = [];
@@ -157,7 +189,11 @@ export function stepTurns(method: Exclude<Method, 'matrix'>, keys: Keys, arc: Ar
 }
 
 /** The angular speed of slerp, nlerp and the Euler lerp over t (the matrix lerp is not a rotation). */
-export function speeds(keys: Keys, arc: Arc, samples = 120): Record<Exclude<Method, 'matrix'>, SpeedSeries> {
+export function speeds(
+  keys: Keys,
+  arc: Arc,
+  samples = 120,
+): Record<Exclude<Method, 'matrix'>, SpeedSeries> {
   return {
     slerp: speedSeries(quatPath('slerp', keys, arc), samples),
     nlerp: speedSeries(quatPath('nlerp', keys, arc), samples),
@@ -179,11 +215,17 @@ const deg = (d: number) => (d * Math.PI) / 180;
 export const PRESETS: readonly Preset[] = [
   {
     label: '120° turn',
-    keys: { start: Q.IDENTITY, end: fromAxisRotationAngle(V.normalize(V.vec3(0, 1, 0.3)), deg(120)) },
+    keys: {
+      start: Q.IDENTITY,
+      end: fromAxisRotationAngle(V.normalize(V.vec3(0, 1, 0.3)), deg(120)),
+    },
   },
   {
     label: 'Nearly 180°',
-    keys: { start: fromAxisRotationAngle(V.X_AXIS, deg(-20)), end: fromAxisRotationAngle(V.normalize(V.vec3(1, 1, 0)), deg(170)) },
+    keys: {
+      start: fromAxisRotationAngle(V.X_AXIS, deg(-20)),
+      end: fromAxisRotationAngle(V.normalize(V.vec3(1, 1, 0)), deg(170)),
+    },
   },
   {
     label: 'Euler detour',

@@ -28,12 +28,19 @@ export const GHOST_RADIUS = 2.45;
 export const GHOST_SCALE = 0.3;
 /** Points in a traced path. */
 export const TRACE_SAMPLES = 120;
-export const COLORS = { slerp: 0x1d4ed8, method: 0xb45309, start: 0x6b7280, end: 0x2e7d32 } as const;
+export const COLORS = {
+  slerp: 0x1d4ed8,
+  method: 0xb45309,
+  start: 0x6b7280,
+  end: 0x2e7d32,
+} as const;
 
 /** The built scene. */
 export interface InterpolationModel {
   readonly scene: Scene;
   readonly plane: Group;
+  /** A see-through aeroplane at slerp's pose, shown beside another method so the two can race. */
+  readonly slerpPlane: Group;
   readonly slerpTrace: Line;
   readonly methodTrace: Line;
   readonly dots: Mesh[];
@@ -66,21 +73,52 @@ export function buildInterpolationScene(): InterpolationModel {
   sun.position.set(-3, 6, 4);
   scene.add(sun);
   const plane = buildAeroplane();
+  const slerpPlane = buildAeroplane({ opacity: 0.3 });
   const sphere = new Mesh(
     new SphereGeometry(TRACE_RADIUS, 40, 24),
-    new MeshLambertMaterial({ color: 0x9aa8c0, transparent: true, opacity: 0.12, depthWrite: false }),
+    new MeshLambertMaterial({
+      color: 0x9aa8c0,
+      transparent: true,
+      opacity: 0.12,
+      depthWrite: false,
+    }),
   );
   const slerpTrace = line(COLORS.slerp, 0.9);
   const methodTrace = line(COLORS.method, 1);
   const dotGeometry = new SphereGeometry(0.055, 10, 6);
   const dotMaterial = new MeshBasicMaterial({ color: COLORS.method });
   const dots = Array.from({ length: MAX_STEPS + 1 }, () => new Mesh(dotGeometry, dotMaterial));
-  const current = new Mesh(new SphereGeometry(0.08, 12, 8), new MeshBasicMaterial({ color: 0x111827 }));
+  const current = new Mesh(
+    new SphereGeometry(0.08, 12, 8),
+    new MeshBasicMaterial({ color: 0x111827 }),
+  );
   const ghosts = Array.from({ length: MAX_STEPS }, () => ghost(COLORS.slerp));
   const endGhost = ghost(COLORS.end);
   const startGhost = ghost(COLORS.start);
-  scene.add(plane, sphere, slerpTrace, methodTrace, current, endGhost, startGhost, ...dots, ...ghosts);
-  return { scene, plane, slerpTrace, methodTrace, dots, current, ghosts, endGhost, startGhost };
+  scene.add(
+    plane,
+    slerpPlane,
+    sphere,
+    slerpTrace,
+    methodTrace,
+    current,
+    endGhost,
+    startGhost,
+    ...dots,
+    ...ghosts,
+  );
+  return {
+    scene,
+    plane,
+    slerpPlane,
+    slerpTrace,
+    methodTrace,
+    dots,
+    current,
+    ghosts,
+    endGhost,
+    startGhost,
+  };
 }
 
 /** Writes a traced path into a line. */

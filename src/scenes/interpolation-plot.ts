@@ -28,7 +28,11 @@ export function createInterpolationPlot(parent: HTMLElement): InterpolationPlot 
   svg.setAttribute('class', 'scene-plot');
   svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
   svg.setAttribute('role', 'img');
-  const make = <K extends keyof SVGElementTagNameMap>(name: K, attrs: Record<string, string | number>, text?: string) => {
+  const make = <K extends keyof SVGElementTagNameMap>(
+    name: K,
+    attrs: Record<string, string | number>,
+    text?: string,
+  ) => {
     const e = doc.createElementNS(SVG_NS, name);
     for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, String(v));
     if (text !== undefined) e.textContent = text;
@@ -36,7 +40,10 @@ export function createInterpolationPlot(parent: HTMLElement): InterpolationPlot 
     return e;
   };
   const bottom = BOX.top + BOX.height;
-  make('path', { class: 'plot-axis', d: `M${BOX.left} ${BOX.top} V${bottom} H${BOX.left + BOX.width}` });
+  make('path', {
+    class: 'plot-axis',
+    d: `M${BOX.left} ${BOX.top} V${bottom} H${BOX.left + BOX.width}`,
+  });
   make('text', { x: 4, y: 11 }, 'angular speed, degrees per unit of t');
   const top = make('text', { x: BOX.left - 4, y: BOX.top + 4, 'text-anchor': 'end' }, '');
   make('text', { x: BOX.left - 4, y: bottom + 4, 'text-anchor': 'end' }, '0');
@@ -49,7 +56,13 @@ export function createInterpolationPlot(parent: HTMLElement): InterpolationPlot 
     make('line', { class: cls, x1: x, x2: x + 18, y1: H - 6, y2: H - 6 });
     make('text', { x: x + 22, y: H - 2 }, label);
   });
-  const cursor = make('line', { class: 'plot-cursor', x1: BOX.left, x2: BOX.left, y1: BOX.top, y2: bottom });
+  const cursor = make('line', {
+    class: 'plot-cursor',
+    x1: BOX.left,
+    x2: BOX.left,
+    y1: BOX.top,
+    y2: bottom,
+  });
   parent.append(svg);
   const toDeg = 180 / Math.PI;
 
@@ -58,7 +71,8 @@ export function createInterpolationPlot(parent: HTMLElement): InterpolationPlot 
     draw(series) {
       const yMax = niceCeiling(Math.max(...SERIES.map(([n]) => series[n].max)) * toDeg * 1.1, 10);
       top.textContent = formatNumber(yMax, 0);
-      for (const [name] of SERIES) lines.get(name)!.setAttribute('d', seriesPath(series[name], BOX, yMax, toDeg));
+      for (const [name] of SERIES)
+        lines.get(name)!.setAttribute('d', seriesPath(series[name], BOX, yMax, toDeg));
       const range = (x: SpeedSeries) =>
         x.max - x.min < 0.005 * Math.max(x.max, 1e-9)
           ? `constant at ${formatNumber(x.max * toDeg, 1)}`

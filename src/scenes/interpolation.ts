@@ -12,6 +12,7 @@ import type { MountedScene, SceneView } from '../render/scene-types';
 import { setLinearMap, setOrientation, setPosition } from '../render/three-adapter';
 import { createStore } from '../state/store';
 import { NOSE_TIP } from './aeroplane';
+import { methodNote, rangeControl } from './interpolation-controls';
 import { createInterpolationPlot } from './interpolation-plot';
 import {
   EULER_ORDER,
@@ -30,7 +31,13 @@ import {
   type Keys,
   type Method,
 } from './interpolation-logic';
-import { GHOST_RADIUS, TRACE_RADIUS, TRACE_SAMPLES, buildInterpolationScene, setTrace } from './interpolation-model';
+import {
+  GHOST_RADIUS,
+  TRACE_RADIUS,
+  TRACE_SAMPLES,
+  buildInterpolationScene,
+  setTrace,
+} from './interpolation-model';
 import { cameraAxes, placeCamera, type OrbitPose } from './orbit-camera';
 import { applyPose, group, selectControl } from './scene-widgets';
 import './part1.css';
@@ -62,7 +69,13 @@ const TURNING = [
   ['end', 'end orientation q₁'],
   ['start', 'start orientation q₀'],
 ] as const;
-export const VIEW: OrbitPose = { yaw: degToRad(35), elevation: degToRad(22), distance: 10, target: V.ZERO3, fov: degToRad(30) };
+export const VIEW: OrbitPose = {
+  yaw: degToRad(35),
+  elevation: degToRad(22),
+  distance: 10,
+  target: V.ZERO3,
+  fov: degToRad(30),
+};
 const KEY_STEP = degToRad(5);
 const FINE_STEP = degToRad(1);
 const DRAG_RADIANS_PER_PIXEL = degToRad(0.5);
@@ -72,7 +85,13 @@ const NOSE = V.normalize(NOSE_TIP);
 /** Mounts the scene into the view (lifecycle: see src/render/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
   const state = createStore<InterpolationState>({
-    keys: PRESETS[0]!.keys, n: 6, t: 0.5, method: 'slerp', arc: 'short', turning: 'end', playing: false, // prettier-ignore
+    keys: PRESETS[0]!.keys,
+    n: 6,
+    t: 0.5,
+    method: 'slerp',
+    arc: 'short',
+    turning: 'end',
+    playing: false, // prettier-ignore
   });
   const model = buildInterpolationScene();
   const camera = new PerspectiveCamera(30, 4 / 3, 0.1, 100);
@@ -88,7 +107,8 @@ export function mount(view: SceneView): MountedScene {
   const legend = readout(view, view.controls, 'ip-legend');
   legend.textContent =
     'Small aeroplanes: grey the start q₀, blue the steps r q₀, r² q₀, …, green the end rⁿ q₀ = q₁. ' +
-    'Blue line: the nose on slerp’s great circle; orange line and dots: the chosen method at t = 0, 1/n, …, 1.';
+    'Blue line: the nose on slerp’s great circle; orange line and dots: the chosen method at t = 0, 1/n, …, 1. ' +
+    'For any method but slerp, a see-through aeroplane flies slerp at the same t, so the two race.';
 
   // Presets and which keyframe the drag turns.
   const presets = doc.createElement('div');
@@ -100,29 +120,20 @@ export function mount(view: SceneView): MountedScene {
     stopPlay = undefined;
     state.set({ playing: false });
   };
-  for (const p of PRESETS) button(view, presets, p.label, () => (pause(), state.set({ keys: p.keys })));
-  const turning = selectControl(view, view.controls, 'Drag turns', TURNING, (turning) => state.set({ turning }));
+  for (const p of PRESETS)
+    button(view, presets, p.label, () => (pause(), state.set({ keys: p.keys })));
+  const turning = selectControl(view, view.controls, 'Drag turns', TURNING, (turning) =>
+    state.set({ turning }),
+  );
 
   // n and t: labelled ranges with their value beside them.
-  const range = (label: string, min: number, max: number, step: number, onInput: (v: number) => void) => {
-    const row = doc.createElement('div');
-    row.className = 'ip-range';
-    const l = doc.createElement('label');
-    const input = doc.createElement('input');
-    input.type = 'range';
-    input.min = String(min);
-    input.max = String(max);
-    input.step = String(step);
-    input.id = `${view.id}-${label.replace(/\W+/g, '-').toLowerCase()}`;
-    l.htmlFor = input.id;
-    l.textContent = label;
-    const out = doc.createElement('output');
-    out.htmlFor.add(input.id);
-    row.append(l, input, out);
-    view.controls.append(row);
-    view.listen(input, 'input', () => onInput(Number(input.value)));
-    return { input, out };
-  };
+  const range = (
+    label: string,
+    min: number,
+    max: number,
+    step: number,
+    onInput: (v: number) => void,
+  ) => rangeControl(view, label, min, max, step, onInput);
   const nRange = range('Steps n', 1, MAX_STEPS, 1, (n) => state.set({ n }));
   const tRange = range('Time t', 0, 1000, 1, (v) => (pause(), state.set({ t: v / 1000 })));
   const play = () => {
@@ -139,8 +150,12 @@ export function mount(view: SceneView): MountedScene {
     });
   };
   const playButton = button(view, view.controls, 'Play', () => (stopPlay ? pause() : play()));
-  const method = selectControl(view, view.controls, 'Method', METHODS, (m: Method) => state.set({ method: m }));
-  const arc = selectControl(view, view.controls, 'Way round', ARCS, (a: Arc) => state.set({ arc: a }));
+  const method = selectControl(view, view.controls, 'Method', METHODS, (m: Method) =>
+    state.set({ method: m }),
+  );
+  const arc = selectControl(view, view.controls, 'Way round', ARCS, (a: Arc) =>
+    state.set({ arc: a }),
+  );
 
   const keysOut = readout(view, view.controls);
   const stepOut = readout(view, view.controls);
@@ -158,7 +173,9 @@ export function mount(view: SceneView): MountedScene {
       if (dy !== 0) q = turnKey(q, axes.right, -dy);
       return { keys: { ...s.keys, [s.turning]: q } };
     });
-  onDrag(view, { move: (dx, dy) => turnBy(dx * DRAG_RADIANS_PER_PIXEL, dy * DRAG_RADIANS_PER_PIXEL) });
+  onDrag(view, {
+    move: (dx, dy) => turnBy(dx * DRAG_RADIANS_PER_PIXEL, dy * DRAG_RADIANS_PER_PIXEL),
+  });
   onArrowKeys(view, ({ dx, dy, shiftKey }) => {
     const k = shiftKey ? FINE_STEP : KEY_STEP;
     turnBy(dx * k, -dy * k);
@@ -208,28 +225,26 @@ export function mount(view: SceneView): MountedScene {
     const pose = poseAt(s.method, s.keys, s.arc, s.t);
     const label = METHODS.find(([m]) => m === s.method)![1].split(' (')[0];
     poseOut.textContent =
-      (pose.q ? `${label} at t = ${formatNumber(s.t, 2)}: q = ${formatQuat(pose.q)}; ` : `${label} at t = ${formatNumber(s.t, 2)}: `) +
+      (pose.q
+        ? `${label} at t = ${formatNumber(s.t, 2)}: q = ${formatQuat(pose.q)}; `
+        : `${label} at t = ${formatNumber(s.t, 2)}: `) +
       `det M = ${formatNumber(pose.determinant, 3)}, orthogonality error max|MᵀM − I| = ${formatNumber(pose.orthogonality, 3)}` +
-      (pose.undefinedHere ? ' (nlerp is undefined here: the chord from q₀ to −q₀ passes through 0; the start pose is shown)' : '');
+      (pose.undefinedHere
+        ? ' (nlerp is undefined here: the chord from q₀ to −q₀ passes through 0; the start pose is shown)'
+        : '');
     if (s.method !== 'matrix') {
       const turns = stepTurns(s.method, s.keys, s.arc, s.n);
       spacingOut.textContent = `${label} from t = k/n to (k+1)/n turns between ${formatDegrees(Math.min(...turns))} and ${formatDegrees(Math.max(...turns))}; the n steps r: all ${formatDegrees(st.stepRotation)}.`;
     } else {
-      spacingOut.textContent = 'The matrix lerp is not a rotation between the ends, so it has no turn per step: its dots fall inside the sphere.';
+      spacingOut.textContent =
+        'The matrix lerp is not a rotation between the ends, so it has no turn per step: its dots fall inside the sphere.';
     }
     if (plotted?.keys !== s.keys || plotted.arc !== s.arc) {
       plot.draw(speeds(s.keys, s.arc));
       plotted = { keys: s.keys, arc: s.arc };
     }
     plot.cursor(s.t);
-    const message =
-      s.method === 'slerp'
-        ? 'Slerp passes through every ghost copy: the n equal steps lie on its great circle.'
-        : s.method === 'nlerp'
-          ? 'nlerp stays on the great circle but its dots bunch at the ends: it moves faster in the middle (see the speed plot).'
-          : s.method === 'matrix'
-            ? `Halfway, the lerped matrix is not a rotation: det M = ${formatNumber(poseAt('matrix', s.keys, s.arc, 0.5).determinant, 3)} and the aeroplane shrinks and shears. It ignores the sign of q₁, so it has no long way.`
-            : 'The Euler-angle path wanders off the great circle (orange against blue), and it ignores the sign of q₁.';
+    const message = methodNote(s.method, s.keys, s.arc);
     if (message !== lastNote) note.textContent = lastNote = message;
     view.frame.dataset.ghosts = String(s.n);
     view.frame.dataset.method = s.method;
@@ -247,9 +262,23 @@ export function mount(view: SceneView): MountedScene {
       const s = state.get();
       applyPose(camera, VIEW);
       setLinearMap(model.plane, poseAt(s.method, s.keys, s.arc, s.t).m);
-      if (drawn?.keys !== s.keys || drawn.arc !== s.arc || drawn.n !== s.n || drawn.method !== s.method) {
-        setTrace(model.slerpTrace, traceAt('slerp', s.keys, s.arc, NOSE, TRACE_RADIUS, TRACE_SAMPLES));
-        setTrace(model.methodTrace, traceAt(s.method, s.keys, s.arc, NOSE, TRACE_RADIUS, TRACE_SAMPLES));
+      model.slerpPlane.visible = s.method !== 'slerp';
+      if (model.slerpPlane.visible)
+        setOrientation(model.slerpPlane, poseAt('slerp', s.keys, s.arc, s.t).q!);
+      if (
+        drawn?.keys !== s.keys ||
+        drawn.arc !== s.arc ||
+        drawn.n !== s.n ||
+        drawn.method !== s.method
+      ) {
+        setTrace(
+          model.slerpTrace,
+          traceAt('slerp', s.keys, s.arc, NOSE, TRACE_RADIUS, TRACE_SAMPLES),
+        );
+        setTrace(
+          model.methodTrace,
+          traceAt(s.method, s.keys, s.arc, NOSE, TRACE_RADIUS, TRACE_SAMPLES),
+        );
         model.methodTrace.visible = s.method !== 'slerp';
         ghosts = ghostPoses(s.keys, s.arc, s.n);
         dots = traceAt(s.method, s.keys, s.arc, NOSE, TRACE_RADIUS, s.n);

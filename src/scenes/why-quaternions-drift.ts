@@ -6,7 +6,14 @@ import { determinant, IDENTITY3, orthogonalityError, type Mat3 } from '../math/m
 import { IDENTITY, type Quat } from '../math/quaternion';
 import { toRotationMatrix } from '../math/rotation-matrix';
 import * as V from '../math/vec3';
-import { arithmetic, gramSchmidt, matMultiply, quatMultiply, quatNormalize, type Precision } from './why-quaternions-logic';
+import {
+  arithmetic,
+  gramSchmidt,
+  matMultiply,
+  quatMultiply,
+  quatNormalize,
+  type Precision,
+} from './why-quaternions-logic';
 
 /** What to run. */
 export interface DriftSettings {
@@ -44,7 +51,12 @@ export interface DriftRun {
 /** The quaternion's length in float64, minus 1 (its drift). */
 export const quatDrift = (q: Quat): number => Math.hypot(q.w, q.x, q.y, q.z) - 1;
 
-const roundQuat = (r: (a: number) => number, q: Quat): Quat => ({ w: r(q.w), x: r(q.x), y: r(q.y), z: r(q.z) });
+const roundQuat = (r: (a: number) => number, q: Quat): Quat => ({
+  w: r(q.w),
+  x: r(q.x),
+  y: r(q.y),
+  z: r(q.z),
+});
 const roundMat = (r: (a: number) => number, m: Mat3): Mat3 => m.map(r) as unknown as Mat3;
 
 /**
@@ -54,7 +66,8 @@ const roundMat = (r: (a: number) => number, m: Mat3): Mat3 => m.map(r) as unknow
  */
 export function runDrift(settings: DriftSettings, samples = 200): DriftRun {
   const { steps, precision, renormalize, stepAngle } = settings;
-  if (!Number.isInteger(steps) || steps < 0) throw new RangeError(`runDrift: steps must be a whole number ≥ 0, got ${steps}`);
+  if (!Number.isInteger(steps) || steps < 0)
+    throw new RangeError(`runDrift: steps must be a whole number ≥ 0, got ${steps}`);
   const A = arithmetic(precision);
   const s = roundQuat(A.round, fromAxisRotationAngle(DRIFT_AXIS, stepAngle));
   const S = roundMat(A.round, toRotationMatrix(fromAxisRotationAngle(DRIFT_AXIS, stepAngle)));
@@ -63,7 +76,12 @@ export function runDrift(settings: DriftSettings, samples = 200): DriftRun {
   const every = Math.max(1, Math.ceil(steps / Math.max(1, samples)));
   const out: DriftSample[] = [];
   const record = (step: number) =>
-    out.push({ step, quatError: quatDrift(q), matrixError: orthogonalityError(m), determinant: determinant(m) });
+    out.push({
+      step,
+      quatError: quatDrift(q),
+      matrixError: orthogonalityError(m),
+      determinant: determinant(m),
+    });
   record(0);
   for (let i = 1; i <= steps; i++) {
     q = quatMultiply(A, s, q);

@@ -49,13 +49,15 @@ export function quatMultiply(A: Arithmetic, a: Quat, b: Quat): Quat {
 /** The matrix product a·b (row-major 3×3) in the given arithmetic: 27 ×, 18 ±. */
 export function matMultiply(A: Arithmetic, a: Mat3, b: Mat3): Mat3 {
   const { mul, add } = A;
-  const e = (r: number, c: number) => add(add(mul(a[r]!, b[c]!), mul(a[r + 1]!, b[c + 3]!)), mul(a[r + 2]!, b[c + 6]!));
+  const e = (r: number, c: number) =>
+    add(add(mul(a[r]!, b[c]!), mul(a[r + 1]!, b[c + 3]!)), mul(a[r + 2]!, b[c + 6]!));
   return [e(0, 0), e(0, 1), e(0, 2), e(3, 0), e(3, 1), e(3, 2), e(6, 0), e(6, 1), e(6, 2)];
 }
 
 /** M p, a point rotated by a matrix: 9 ×, 6 ±. */
 export function matApply(A: Arithmetic, m: Mat3, p: Vec3): Vec3 {
-  const row = (r: number) => A.add(A.add(A.mul(m[3 * r]!, p.x), A.mul(m[3 * r + 1]!, p.y)), A.mul(m[3 * r + 2]!, p.z));
+  const row = (r: number) =>
+    A.add(A.add(A.mul(m[3 * r]!, p.x), A.mul(m[3 * r + 1]!, p.y)), A.mul(m[3 * r + 2]!, p.z));
   return { x: row(0), y: row(1), z: row(2) };
 }
 
@@ -86,13 +88,21 @@ export function quatRotateFast(A: Arithmetic, q: Quat, p: Vec3): Vec3 {
 
 /** The sandwich q p q* done as two Hamilton products, as the slide writes it (unit q): 32 ×, 24 ±. */
 export function quatRotateSandwich(A: Arithmetic, q: Quat, p: Vec3): Vec3 {
-  const r = quatMultiply(A, quatMultiply(A, q, { w: 0, ...p }), { w: q.w, x: -q.x, y: -q.y, z: -q.z });
+  const r = quatMultiply(A, quatMultiply(A, q, { w: 0, ...p }), {
+    w: q.w,
+    x: -q.x,
+    y: -q.y,
+    z: -q.z,
+  });
   return { x: r.x, y: r.y, z: r.z };
 }
 
 /** q / |q| in the given arithmetic (one square root: the quaternion's whole repair). */
 export function quatNormalize(A: Arithmetic, q: Quat): Quat {
-  const n2 = A.add(A.add(A.add(A.mul(q.w, q.w), A.mul(q.x, q.x)), A.mul(q.y, q.y)), A.mul(q.z, q.z));
+  const n2 = A.add(
+    A.add(A.add(A.mul(q.w, q.w), A.mul(q.x, q.x)), A.mul(q.y, q.y)),
+    A.mul(q.z, q.z),
+  );
   const inv = A.round(1 / Math.sqrt(n2));
   return { w: A.mul(q.w, inv), x: A.mul(q.x, inv), y: A.mul(q.y, inv), z: A.mul(q.z, inv) };
 }
@@ -136,7 +146,12 @@ export function countingArithmetic(): Arithmetic & { muls: number; adds: number 
 
 /** One row of the cost table: how many multiplies and adds (subtractions counted as adds). */
 export interface OperationCount {
-  readonly id: 'compose-quat' | 'compose-matrix' | 'rotate-matrix' | 'rotate-quat-fast' | 'rotate-quat-sandwich';
+  readonly id:
+    | 'compose-quat'
+    | 'compose-matrix'
+    | 'rotate-matrix'
+    | 'rotate-quat-fast'
+    | 'rotate-quat-sandwich';
   readonly label: string;
   readonly muls: number;
   readonly adds: number;
@@ -147,16 +162,26 @@ export function operationCounts(): OperationCount[] {
   const q: Quat = { w: 0.5, x: 0.5, y: 0.5, z: 0.5 };
   const m: Mat3 = [0, 0, 1, 1, 0, 0, 0, 1, 0];
   const p: Vec3 = { x: 1, y: 2, z: 3 };
-  const count = (id: OperationCount['id'], label: string, run: (A: Arithmetic) => unknown): OperationCount => {
+  const count = (
+    id: OperationCount['id'],
+    label: string,
+    run: (A: Arithmetic) => unknown,
+  ): OperationCount => {
     const c = countingArithmetic();
     run(c);
     return { id, label, muls: c.muls, adds: c.adds };
   };
   return [
     count('compose-quat', 'Compose two rotations: quaternions q₁q₂', (A) => quatMultiply(A, q, q)),
-    count('compose-matrix', 'Compose two rotations: 3×3 matrices M₁M₂', (A) => matMultiply(A, m, m)),
+    count('compose-matrix', 'Compose two rotations: 3×3 matrices M₁M₂', (A) =>
+      matMultiply(A, m, m),
+    ),
     count('rotate-matrix', 'Rotate a point: matrix M p', (A) => matApply(A, m, p)),
-    count('rotate-quat-fast', 'Rotate a point: quaternion, fast form', (A) => quatRotateFast(A, q, p)),
-    count('rotate-quat-sandwich', 'Rotate a point: quaternion, q p q* as two products', (A) => quatRotateSandwich(A, q, p)),
+    count('rotate-quat-fast', 'Rotate a point: quaternion, fast form', (A) =>
+      quatRotateFast(A, q, p),
+    ),
+    count('rotate-quat-sandwich', 'Rotate a point: quaternion, q p q* as two products', (A) =>
+      quatRotateSandwich(A, q, p),
+    ),
   ];
 }

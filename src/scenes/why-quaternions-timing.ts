@@ -93,7 +93,12 @@ export interface TimingBudget {
   readonly chunkMs: number;
 }
 
-export const DEFAULT_BUDGET: TimingBudget = { chunk: 2_000, warmupMs: 40, budgetMs: 150, chunkMs: 8 };
+export const DEFAULT_BUDGET: TimingBudget = {
+  chunk: 2_000,
+  warmupMs: 40,
+  budgetMs: 150,
+  chunkMs: 8,
+};
 /** The largest chunk: one chunk never blocks the page for long. */
 export const MAX_CHUNK = 1 << 20;
 
@@ -103,7 +108,11 @@ export const MAX_CHUNK = 1 << 20;
  * then rounds go on until every case has `budgetMs` of measured time. A chunk shorter than `chunkMs`
  * doubles that case's next chunk (up to MAX_CHUNK). Returns [] if cancelled.
  */
-export async function timeCases(cases: readonly TimedCase[], env: TimingEnv, budget = DEFAULT_BUDGET): Promise<Timing[]> {
+export async function timeCases(
+  cases: readonly TimedCase[],
+  env: TimingEnv,
+  budget = DEFAULT_BUDGET,
+): Promise<Timing[]> {
   const chunk = cases.map(() => budget.chunk);
   const elapsed = cases.map(() => 0);
   const operations = cases.map(() => 0);
@@ -129,7 +138,10 @@ export async function timeCases(cases: readonly TimedCase[], env: TimingEnv, bud
       await env.pause();
     }
     if (!busy) break;
-    const done = cases.reduce((a, _, i) => a + Math.min(warm[i]!, budget.warmupMs) + Math.min(elapsed[i]!, budget.budgetMs), 0);
+    const done = cases.reduce(
+      (a, _, i) => a + Math.min(warm[i]!, budget.warmupMs) + Math.min(elapsed[i]!, budget.budgetMs),
+      0,
+    );
     env.progress?.(Math.min(1, done / (total * cases.length)));
   }
   if (sink === 0.123456789) env.progress?.(1); // keeps `sink` observable, so no loop is optimized away

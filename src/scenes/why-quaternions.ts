@@ -9,7 +9,13 @@ import { onArrowKeys, onDrag } from '../render/input';
 import type { MountedScene, SceneView } from '../render/scene-types';
 import { createStore } from '../state/store';
 import { group, selectControl } from './scene-widgets';
-import { logSeriesPath, runDrift, sampleAt, type DriftRun, type DriftSettings } from './why-quaternions-drift';
+import {
+  logSeriesPath,
+  runDrift,
+  sampleAt,
+  type DriftRun,
+  type DriftSettings,
+} from './why-quaternions-drift';
 import { operationCounts, type Precision } from './why-quaternions-logic';
 import { formatTime, timeCases, timedCases, type Timing } from './why-quaternions-timing';
 import './part1.css';
@@ -50,7 +56,9 @@ function sci(x: number): string {
   if (x === 0) return '0 (exact)';
   const e = Math.floor(Math.log10(Math.abs(x)));
   const m = x / 10 ** e;
-  const sup = String(e).replace('-', '⁻').replace(/\d/g, (d) => '⁰¹²³⁴⁵⁶⁷⁸⁹'[Number(d)]!);
+  const sup = String(e)
+    .replace('-', '⁻')
+    .replace(/\d/g, (d) => '⁰¹²³⁴⁵⁶⁷⁸⁹'[Number(d)]!);
   return `${formatNumber(m, 2)} × 10${sup}`;
 }
 
@@ -75,7 +83,11 @@ export function mount(view: SceneView): MountedScene {
   svg.setAttribute('class', 'scene-plot wq-plot');
   svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
   svg.setAttribute('role', 'img');
-  const make = <K extends keyof SVGElementTagNameMap>(name: K, attrs: Record<string, string | number>, text?: string) => {
+  const make = <K extends keyof SVGElementTagNameMap>(
+    name: K,
+    attrs: Record<string, string | number>,
+    text?: string,
+  ) => {
     const e = doc.createElementNS(SVG_NS, name);
     for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, String(v));
     if (text !== undefined) e.textContent = text;
@@ -88,10 +100,21 @@ export function mount(view: SceneView): MountedScene {
     make('line', { class: 'wq-grid', x1: BOX.left, x2: BOX.left + BOX.width, y1: y, y2: y });
     make('text', { x: BOX.left - 4, y: y + 4, 'text-anchor': 'end' }, e === 0 ? '1' : `1e${e}`);
   }
-  make('path', { class: 'plot-axis', d: `M${BOX.left} ${BOX.top} V${bottom} H${BOX.left + BOX.width}` });
+  make('path', {
+    class: 'plot-axis',
+    d: `M${BOX.left} ${BOX.top} V${bottom} H${BOX.left + BOX.width}`,
+  });
   make('text', { x: BOX.left, y: bottom + 13 }, '0');
-  const maxLabel = make('text', { x: BOX.left + BOX.width, y: bottom + 13, 'text-anchor': 'end' }, '');
-  make('text', { x: BOX.left + BOX.width / 2, y: bottom + 13, 'text-anchor': 'middle' }, 'steps composed');
+  const maxLabel = make(
+    'text',
+    { x: BOX.left + BOX.width, y: bottom + 13, 'text-anchor': 'end' },
+    '',
+  );
+  make(
+    'text',
+    { x: BOX.left + BOX.width / 2, y: bottom + 13, 'text-anchor': 'middle' },
+    'steps composed',
+  );
   const quatLine = make('path', { class: 'wq-quat', d: '' });
   const matLine = make('path', { class: 'wq-matrix', d: '' });
   const cursorLine = make('line', { class: 'plot-cursor', y1: BOX.top, y2: bottom, x1: 0, x2: 0 });
@@ -117,7 +140,9 @@ export function mount(view: SceneView): MountedScene {
   renorm.type = 'checkbox';
   renormRow.append(renorm, ' Repair after every step (q ÷ |q|; Gram–Schmidt on M)');
   drift.append(renormRow);
-  view.listen(renorm, 'change', () => state.set((s) => ({ settings: { ...s.settings, renormalize: renorm.checked } })));
+  view.listen(renorm, 'change', () =>
+    state.set((s) => ({ settings: { ...s.settings, renormalize: renorm.checked } })),
+  );
   const atLine = readout(view, view.controls);
   const quatOut = readout(view, view.controls);
   const matOut = readout(view, view.controls);
@@ -127,7 +152,8 @@ export function mount(view: SceneView): MountedScene {
   const cost = group(view, view.controls, 'Cost of one operation');
   const table = doc.createElement('table');
   table.className = 'wq-table';
-  table.innerHTML = '<thead><tr><th scope="col">Operation</th><th scope="col">×</th><th scope="col">+/−</th><th scope="col">Time here</th></tr></thead>';
+  table.innerHTML =
+    '<thead><tr><th scope="col">Operation</th><th scope="col">×</th><th scope="col">+/−</th><th scope="col">Time here</th></tr></thead>';
   const body = doc.createElement('tbody');
   const timeCells = new Map<string, HTMLTableCellElement>();
   for (const c of operationCounts()) {
@@ -167,10 +193,13 @@ export function mount(view: SceneView): MountedScene {
   const timeNote = liveNote(view, cost);
 
   // Input on the plot: drag or arrows move the cursor.
-  const moveCursor = (d: number) => state.set((s) => ({ cursor: Math.min(1, Math.max(0, s.cursor + d)) }));
+  const moveCursor = (d: number) =>
+    state.set((s) => ({ cursor: Math.min(1, Math.max(0, s.cursor + d)) }));
   onDrag(view, {
-    start: (p) => state.set({ cursor: Math.min(1, Math.max(0, (p.x / p.width * W - BOX.left) / BOX.width)) }),
-    move: (_dx, _dy, p) => state.set({ cursor: Math.min(1, Math.max(0, (p.x / p.width * W - BOX.left) / BOX.width)) }),
+    start: (p) =>
+      state.set({ cursor: Math.min(1, Math.max(0, ((p.x / p.width) * W - BOX.left) / BOX.width)) }),
+    move: (_dx, _dy, p) =>
+      state.set({ cursor: Math.min(1, Math.max(0, ((p.x / p.width) * W - BOX.left) / BOX.width)) }),
   });
   onArrowKeys(view, ({ dx, shiftKey }) => moveCursor(dx * (shiftKey ? 0.1 : 0.01)));
   view.listen<KeyboardEvent>(view.viewport, 'keydown', (e) => {
@@ -195,7 +224,8 @@ export function mount(view: SceneView): MountedScene {
       matLine.setAttribute('d', logSeriesPath(ms, BOX, s.settings.steps, LO, HI));
       maxLabel.textContent = formatNumber(s.settings.steps, 0);
       const last = run.samples[run.samples.length - 1]!;
-      const ratio = Math.abs(last.quatError) > 0 ? last.matrixError / Math.abs(last.quatError) : Infinity;
+      const ratio =
+        Math.abs(last.quatError) > 0 ? last.matrixError / Math.abs(last.quatError) : Infinity;
       note.textContent =
         `After ${formatNumber(s.settings.steps, 0)} steps in ${s.settings.precision}` +
         `${s.settings.renormalize ? ', repaired each step' : ', never repaired'}: ` +
@@ -218,7 +248,8 @@ export function mount(view: SceneView): MountedScene {
     renorm.checked = s.settings.renormalize;
 
     timeButton.disabled = s.timing === 'running';
-    timeButton.textContent = s.timing === 'running' ? 'Timing…' : s.timing === 'done' ? 'Time it again' : 'Time it';
+    timeButton.textContent =
+      s.timing === 'running' ? 'Timing…' : s.timing === 'done' ? 'Time it again' : 'Time it';
     cost.setAttribute('aria-busy', String(s.timing === 'running'));
     for (const [id, cell] of timeCells) {
       if (id === 'rotate-quat-sandwich') continue;
@@ -231,14 +262,14 @@ export function mount(view: SceneView): MountedScene {
       if (!quat || !mat) return '';
       const r = mat.nsPerOp / quat.nsPerOp;
       return r >= 1
-        ? `${what}, the quaternion was ${formatNumber(r, 1)}× as fast as the matrix. `
-        : `${what}, the matrix was ${formatNumber(1 / r, 1)}× as fast as the quaternion. `;
+        ? `${what}: the quaternion was ${formatNumber(r, 1)}× as fast as the matrix. `
+        : `${what}: the matrix was ${formatNumber(1 / r, 1)}× as fast as the quaternion. `;
     };
     timeNote.textContent =
       s.timing === 'running'
         ? `Timing… ${formatNumber(s.progress * 100, 0)}% (all four in turn, in short chunks, so the page stays responsive).`
         : s.timing === 'done'
-          ? `In this browser: ${compare('Composing', by('compose-quat'), by('compose-matrix'))}` +
+          ? `Measured in this browser. ${compare('Composing', by('compose-quat'), by('compose-matrix'))}` +
             `${compare('Rotating a point', by('rotate-quat-fast'), by('rotate-matrix'))}` +
             'Each time includes the call and the loop; run it again and the numbers move a little.'
           : 'Times are measured here, in this browser, when you press the button. On the plot, errors below 10⁻¹⁷ (and exact zeros) sit on the bottom line.';

@@ -5,7 +5,14 @@
 import { afterEach, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { describeInBrowser, runAxe, type AppPage } from './harness';
-import { canvasPixels, openInstrumented, saveScreenshot, sceneStats, settle, showScene } from './scenes-support';
+import {
+  canvasPixels,
+  openInstrumented,
+  saveScreenshot,
+  sceneStats,
+  settle,
+  showScene,
+} from './scenes-support';
 
 const frameOf = (id: string) => `#scene-${id}`;
 const BAD_TEXT = /NaN|undefined|Infinity/;
@@ -21,7 +28,8 @@ async function idles(page: Page, id: string): Promise<void> {
   expect(after.ticks).toBe(ticks);
 }
 
-const noOverflow = (page: Page) => page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+const noOverflow = (page: Page) =>
+  page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
 
 describeInBrowser('scene interpolation', () => {
   const ID = 'interpolation';
@@ -41,11 +49,17 @@ describeInBrowser('scene interpolation', () => {
     expect(await page.getAttribute(frameOf(ID), 'data-ghosts')).toBe('6');
     expect(await text(page, ID)).toMatch(/each of the 6 steps turns by 2θ\/n = 20\.0°/);
     await saveScreenshot(page, frameOf(ID), 'part3b-interpolation');
+    await page.screenshot({ path: 'test-results/screenshots/part3b-interpolation-page.png' });
     for (const n of [1, 11, 24]) {
       await page.locator(frameOf(ID)).getByLabel('Steps n').fill(String(n));
       await expect.poll(() => page.getAttribute(frameOf(ID), 'data-ghosts')).toBe(String(n));
       expect(await text(page, ID)).toContain(`each of the ${n} steps turns`);
-      expect(await page.locator(`${frameOf(ID)} output`).first().innerText()).toBe(`n = ${n}`);
+      expect(
+        await page
+          .locator(`${frameOf(ID)} output`)
+          .first()
+          .innerText(),
+      ).toBe(`n = ${n}`);
     }
     await settle(page, ID);
     await saveScreenshot(page, frameOf(ID), 'part3b-interpolation-n24');
@@ -138,7 +152,8 @@ describeInBrowser('scene why-quaternions', () => {
     const { page } = app;
     await showScene(page, ID);
     await idles(page, ID);
-    const row = (op: string) => page.locator(`${frameOf(ID)} tr[data-op="${op}"] td`).allInnerTexts();
+    const row = (op: string) =>
+      page.locator(`${frameOf(ID)} tr[data-op="${op}"] td`).allInnerTexts();
     expect((await row('compose-quat')).slice(0, 2)).toEqual(['16', '12']);
     expect((await row('compose-matrix')).slice(0, 2)).toEqual(['27', '18']);
     expect((await row('rotate-matrix')).slice(0, 2)).toEqual(['9', '6']);
@@ -146,9 +161,16 @@ describeInBrowser('scene why-quaternions', () => {
     const q32 = Math.abs(Number(await page.getAttribute(frameOf(ID), 'data-quat-error')));
     expect(q32).toBeGreaterThan(1e-6);
     await page.locator(frameOf(ID)).getByLabel('Precision').selectOption('float64');
-    await expect.poll(async () => Math.abs(Number(await page.getAttribute(frameOf(ID), 'data-quat-error')))).toBeLessThan(1e-10);
-    await page.locator(frameOf(ID)).getByLabel(/Repair after every step/).check();
-    await expect.poll(async () => Number(await page.getAttribute(frameOf(ID), 'data-matrix-error'))).toBeLessThan(1e-14);
+    await expect
+      .poll(async () => Math.abs(Number(await page.getAttribute(frameOf(ID), 'data-quat-error'))))
+      .toBeLessThan(1e-10);
+    await page
+      .locator(frameOf(ID))
+      .getByLabel(/Repair after every step/)
+      .check();
+    await expect
+      .poll(async () => Number(await page.getAttribute(frameOf(ID), 'data-matrix-error')))
+      .toBeLessThan(1e-14);
     await saveScreenshot(page, frameOf(ID), 'part3b-why-quaternions');
     expect(await text(page, ID)).not.toMatch(BAD_TEXT);
     expect(app.errors).toEqual([]);
@@ -171,10 +193,16 @@ describeInBrowser('scene why-quaternions', () => {
     const t0 = Date.now();
     await page.evaluate(() => 1);
     expect(Date.now() - t0).toBeLessThan(1000);
-    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-timing'), { timeout: 30_000 }).toBe('done');
-    const cells = await page.locator(`${frameOf(ID)} tr[data-op="compose-quat"] td`).allInnerTexts();
+    await expect
+      .poll(() => page.getAttribute(frameOf(ID), 'data-timing'), { timeout: 30_000 })
+      .toBe('done');
+    const cells = await page
+      .locator(`${frameOf(ID)} tr[data-op="compose-quat"] td`)
+      .allInnerTexts();
     expect(cells[2]).toMatch(/^\d+(\.\d+)? (ns|µs) per op$/);
-    expect(await text(page, ID)).toMatch(/Composing, the (quaternion|matrix) was [\d.]+× as fast as the (matrix|quaternion)/);
+    expect(await text(page, ID)).toMatch(
+      /Composing: the (quaternion|matrix) was [\d.]+× as fast as the (matrix|quaternion)/,
+    );
     await settle(page, ID);
     await saveScreenshot(page, frameOf(ID), 'part3b-why-quaternions-timed');
     expect(await text(page, ID)).not.toMatch(BAD_TEXT);

@@ -37,7 +37,17 @@ describe('the n steps r = (cos θ/n, v sin θ/n)', () => {
   it('r is the formula on the slide, and rⁿ is the whole turn', () => {
     const s = steps(keys, 'short', 4);
     expect(s.halfAngle).toBeCloseTo(deg(60), 12);
-    expectClose(s.r, Q.quat(Math.cos(deg(15)), ...([s.axis.x, s.axis.y, s.axis.z].map((c) => c * Math.sin(deg(15))) as [number, number, number])));
+    expectClose(
+      s.r,
+      Q.quat(
+        Math.cos(deg(15)),
+        ...([s.axis.x, s.axis.y, s.axis.z].map((c) => c * Math.sin(deg(15))) as [
+          number,
+          number,
+          number,
+        ]),
+      ),
+    );
     expect(s.stepRotation).toBeCloseTo(deg(30), 12);
     let p = Q.IDENTITY;
     for (let k = 0; k < 4; k++) p = Q.multiply(s.r, p);
@@ -45,13 +55,20 @@ describe('the n steps r = (cos θ/n, v sin θ/n)', () => {
   });
   it('there are n ghosts, the last is q₁, and they lie on slerp at t = k/n (both arcs)', () => {
     fc.assert(
-      fc.property(distinct, stepCount, fc.constantFrom('short' as const, 'long' as const), (k, n, arc) => {
-        const g = ghostPoses(k, arc, n);
-        expect(g).toHaveLength(n);
-        expectCloseUpToSign(g[n - 1]!, k.end, 1e-9);
-        const q1 = signedEnd(k, arc);
-        g.forEach((q, i) => expectCloseUpToSign(q, slerp(k.start, q1, (i + 1) / n, 'as-given'), 1e-9));
-      }),
+      fc.property(
+        distinct,
+        stepCount,
+        fc.constantFrom('short' as const, 'long' as const),
+        (k, n, arc) => {
+          const g = ghostPoses(k, arc, n);
+          expect(g).toHaveLength(n);
+          expectCloseUpToSign(g[n - 1]!, k.end, 1e-9);
+          const q1 = signedEnd(k, arc);
+          g.forEach((q, i) =>
+            expectCloseUpToSign(q, slerp(k.start, q1, (i + 1) / n, 'as-given'), 1e-9),
+          );
+        },
+      ),
       RUNS,
     );
   });
@@ -124,7 +141,9 @@ describe('the alternatives', () => {
     const k = PRESETS[2]!.keys;
     const axis = steps(k, 'short', 1).axis;
     const h = V.dot(rotateVector(k.start, nose), axis);
-    const off = Math.max(...traceAt('euler', k, 'short', nose, 1, 40).map((p) => Math.abs(V.dot(p, axis) - h)));
+    const off = Math.max(
+      ...traceAt('euler', k, 'short', nose, 1, 40).map((p) => Math.abs(V.dot(p, axis) - h)),
+    );
     expect(off).toBeGreaterThan(0.05);
     expect(Q.sameRotation(poseAt('euler', k, 'short', 1).q!, k.end, 1e-9)).toBe(true);
   });
@@ -137,10 +156,17 @@ describe('the alternatives', () => {
   });
   it('every pose is finite for any keyframes, method, arc and t', () => {
     fc.assert(
-      fc.property(unitQuat, unitQuat, fc.constantFrom('slerp' as const, 'nlerp' as const, 'matrix' as const, 'euler' as const), fc.constantFrom('short' as const, 'long' as const), fc.double({ min: 0, max: 1, noNaN: true }), (start, end, m, arc, t) => {
-        const p = poseAt(m, { start, end }, arc, t);
-        expect([...p.m, p.determinant, p.orthogonality].every(Number.isFinite)).toBe(true);
-      }),
+      fc.property(
+        unitQuat,
+        unitQuat,
+        fc.constantFrom('slerp' as const, 'nlerp' as const, 'matrix' as const, 'euler' as const),
+        fc.constantFrom('short' as const, 'long' as const),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        (start, end, m, arc, t) => {
+          const p = poseAt(m, { start, end }, arc, t);
+          expect([...p.m, p.determinant, p.orthogonality].every(Number.isFinite)).toBe(true);
+        },
+      ),
       RUNS,
     );
   });

@@ -16,7 +16,12 @@ import {
 } from '../../src/scenes/why-quaternions-drift';
 import { expectClose } from '../support/close';
 
-const base: DriftSettings = { precision: 'float32', renormalize: false, steps: 5000, stepAngle: Math.PI / 180 };
+const base: DriftSettings = {
+  precision: 'float32',
+  renormalize: false,
+  steps: 5000,
+  stepAngle: Math.PI / 180,
+};
 const last = (s: DriftSettings) => {
   const r = runDrift(s);
   return r.samples[r.samples.length - 1]!;
@@ -62,7 +67,8 @@ describe('runDrift', () => {
     const r = runDrift({ ...base, steps: 0 });
     expect(r.samples).toHaveLength(1);
     expect(r.q).toEqual(Q.IDENTITY);
-    for (const s of runDrift(base).samples) for (const v of Object.values(s)) expect(Number.isFinite(v)).toBe(true);
+    for (const s of runDrift(base).samples)
+      for (const v of Object.values(s)) expect(Number.isFinite(v)).toBe(true);
     expect(() => runDrift({ ...base, steps: -1 })).toThrow(RangeError);
     expect(() => runDrift({ ...base, steps: 1.5 })).toThrow(RangeError);
   });

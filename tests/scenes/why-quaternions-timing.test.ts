@@ -1,10 +1,20 @@
 // Live timing, driven by a fake clock: chunks until the budget, pauses between chunks, results in
 // ns per operation with units, stops when cancelled. The cases do what their labels say.
 import { describe, expect, it } from 'vitest';
-import { formatTime, timeCases, timedCases, type TimedCase } from '../../src/scenes/why-quaternions-timing';
+import {
+  formatTime,
+  timeCases,
+  timedCases,
+  type TimedCase,
+} from '../../src/scenes/why-quaternions-timing';
 
 describe('timeCases', () => {
-  const fake = (id: TimedCase['id'], nsPerOp: number, clock: { t: number }, runs: number[]): TimedCase => ({
+  const fake = (
+    id: TimedCase['id'],
+    nsPerOp: number,
+    clock: { t: number },
+    runs: number[],
+  ): TimedCase => ({
     id,
     label: id,
     run(n) {
@@ -37,8 +47,15 @@ describe('timeCases', () => {
     const order: string[] = [];
     const a = fake('compose-quat', 1, clock, []);
     const b = fake('compose-matrix', 2, clock, []);
-    const log = (c: TimedCase): TimedCase => ({ ...c, run: (n) => (order.push(`${c.id[8]}${n}`), c.run(n)) });
-    const out = await timeCases([log(a), log(b)], { now: () => clock.t, pause: async () => {} }, { chunk: 1000, warmupMs: 0, budgetMs: 0.006, chunkMs: 0.0035 });
+    const log = (c: TimedCase): TimedCase => ({
+      ...c,
+      run: (n) => (order.push(`${c.id[8]}${n}`), c.run(n)),
+    });
+    const out = await timeCases(
+      [log(a), log(b)],
+      { now: () => clock.t, pause: async () => {} },
+      { chunk: 1000, warmupMs: 0, budgetMs: 0.006, chunkMs: 0.0035 },
+    );
     // a: 1000 (0.001 ms) → 2000 (0.002) → 4000 (0.004, kept); b takes twice as long per op
     expect(order).toEqual(['q1000', 'm1000', 'q2000', 'm2000', 'q4000']);
     expect(out.map((r) => r.operations)).toEqual([7000, 3000]);
@@ -47,12 +64,21 @@ describe('timeCases', () => {
   });
   it('returns nothing once cancelled', async () => {
     const clock = { t: 0 };
-    const out = await timeCases([fake('rotate-matrix', 1, clock, [])], { now: () => clock.t, pause: async () => {}, cancelled: () => true });
+    const out = await timeCases([fake('rotate-matrix', 1, clock, [])], {
+      now: () => clock.t,
+      pause: async () => {},
+      cancelled: () => true,
+    });
     expect(out).toEqual([]);
   });
   it('the four cases run and return finite numbers', () => {
     const cases = timedCases();
-    expect(cases.map((c) => c.id)).toEqual(['compose-quat', 'compose-matrix', 'rotate-quat-fast', 'rotate-matrix']);
+    expect(cases.map((c) => c.id)).toEqual([
+      'compose-quat',
+      'compose-matrix',
+      'rotate-quat-fast',
+      'rotate-matrix',
+    ]);
     for (const c of cases) expect(Number.isFinite(c.run(100))).toBe(true);
   });
 });
