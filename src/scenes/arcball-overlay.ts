@@ -120,12 +120,15 @@ export function createOverlay(parent: HTMLElement): Overlay {
         p.vLabel.textContent = 'v';
         setAttrs(p.uLabel, { x: u.x - 14, y: u.y - 9 });
         setAttrs(p.vLabel, { x: v.x + 9, y: v.y - 9 });
-        // θ sits just outside the arc's midpoint.
-        const mid = arcPoints(m.u, m.v, 2)[1]!;
-        const mx = pane.cx + pane.r * mid.x * 1.12;
-        const my = pane.cy - pane.r * mid.y * 1.12;
+        // θ sits beside the rubber band's midpoint, on the side away from the ball's centre.
+        const mid = ballToScreen(pane, arcPoints(m.u, m.v, 2)[1]!);
+        const len = Math.hypot(v.x - u.x, v.y - u.y);
+        let nx = len > 1 ? -(v.y - u.y) / len : 0;
+        let ny = len > 1 ? (v.x - u.x) / len : -1;
+        if (nx * (mid.x - pane.cx) + ny * (mid.y - pane.cy) < 0) [nx, ny] = [-nx, -ny];
         p.theta.textContent = `θ = ${formatDegrees(m.theta)}`;
-        setAttrs(p.theta, { x: mx, y: my + (Math.hypot(mid.x, mid.y) < 0.2 ? -16 : 0) });
+        // Anchored at its near end, so the text never lies across the band.
+        setAttrs(p.theta, { x: mid.x + 12 * nx, y: mid.y + 16 * ny + 5, 'text-anchor': Math.abs(nx) < 0.3 ? 'middle' : nx > 0 ? 'start' : 'end' });
         show(p.leash, m.cursorOff !== undefined);
         if (m.cursorOff) setAttrs(p.leash, { x1: m.cursorOff.x, y1: m.cursorOff.y, x2: v.x, y2: v.y });
       }
