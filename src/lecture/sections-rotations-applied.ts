@@ -113,14 +113,14 @@ export const appliedSections: readonly Section[] = [
     part: 'rotations',
     slides: ['Computing a Quaternion'],
     prose: [
-      tex`Make the two lifted points pure quaternions, $q_u = (0, \vec u)$ and $q_v = (0, \vec v)$. By the vector product rule, $-q_vq_u = (\vec u \cdot \vec v,\ \vec u \times \vec v) = (\cos\varphi,\ \vec n\sin\varphi)$, where $\varphi$ is the angle between $\vec u$ and $\vec v$ and $\vec n$ the unit normal of their plane. As a rotation, that turns by $2\varphi$ about $\vec n$: twice too far.`,
-      tex`Its square root halves the angle: $q = \sqrt{-q_vq_u} = (\cos\tfrac{\varphi}{2},\ \vec n\sin\tfrac{\varphi}{2})$ turns by exactly $\varphi$ and carries $\vec u$ onto $\vec v$, $qq_uq^{-1} = q_v$. The object follows the cursor. (When $\vec v = -\vec u$, any axis across $\vec u$ will do.)`,
+      tex`Make the two lifted points pure quaternions, $q_u = (0, \vec u)$ and $q_v = (0, \vec v)$. By the vector product rule, $-q_vq_u = (\vec u \cdot \vec v,\ \vec u \times \vec v) = (\cos\theta,\ \vec n\sin\theta)$, where $\theta$ is the angle between $\vec u$ and $\vec v$ and $\vec n$ the unit normal of their plane. As a rotation, that turns by $2\theta$ about $\vec n$: twice too far.`,
+      tex`Its square root halves the angle: $q = \sqrt{-q_vq_u} = (\cos\tfrac{\theta}{2},\ \vec n\sin\tfrac{\theta}{2})$ turns by exactly $\theta$ and carries $\vec u$ onto $\vec v$, $qq_uq^{-1} = q_v$. The object follows the cursor. (When $\vec v = -\vec u$, any axis across $\vec u$ will do.)`,
       tex`The slide's check slips twice (see the note): it splits the root as $\sqrt{-q_v}\sqrt{q_u}$, which is not allowed for quaternions that do not commute, and it writes $qq_uq$ for $qq_uq^{-1}$. The result is right all the same, as the derivation shows step by step. The slide's "Look at slide 46!" points back to an earlier slide; the square roots it needs are the ones from the interpolation slides (Exponential Solution).`,
     ],
     formulas: [
       tex`q_u = (0, \vec u), \quad q_v = (0, \vec v), \quad q_u^{-1} = q_u^* = -q_u`,
-      tex`-q_vq_u = (\vec u \cdot \vec v,\ \vec u \times \vec v) = (\cos\varphi,\ \vec n\sin\varphi)`,
-      tex`q = \sqrt{-q_vq_u} = \left(\cos\frac{\varphi}{2},\ \vec n\sin\frac{\varphi}{2}\right)`,
+      tex`-q_vq_u = (\vec u \cdot \vec v,\ \vec u \times \vec v) = (\cos\theta,\ \vec n\sin\theta)`,
+      tex`q = \sqrt{-q_vq_u} = \left(\cos\frac{\theta}{2},\ \vec n\sin\frac{\theta}{2}\right)`,
       tex`qq_uq^{-1} = q_v`,
     ],
     errata: [
@@ -137,12 +137,12 @@ export const appliedSections: readonly Section[] = [
     part: 'rotations',
     slides: ['Arcball Version'],
     prose: [
-      tex`Shoemake's shortcut skips the square root: $q = q_vq_u^{-1}$. Since $q_u^{-1} = -q_u$, this is exactly $-q_vq_u$, the thing under the root, so it turns by $2\varphi$: the object spins twice as fast as the point moves on the ball.`,
+      tex`Shoemake's shortcut skips the square root: $q = q_vq_u^{-1}$. Since $q_u^{-1} = -q_u$, this is exactly $-q_vq_u$, the thing under the root, so it turns by $2\theta$: the object spins twice as fast as the point moves on the ball.`,
       tex`Why is that useful? The slide leaves it as a question. First, drags become independent of the path. A drag from $\vec u$ to $\vec v$ followed by one from $\vec v$ to $\vec t$ gives $(q_tq_v^{-1})(q_vq_u^{-1}) = q_tq_u^{-1}$, the same as dragging straight from $\vec u$ to $\vec t$. Move the cursor round any closed loop and the object comes back exactly where it started. The follow-the-cursor version $\sqrt{-q_vq_u}$ has no such law: a loop leaves a net twist.`,
-      tex`Second, range: one drag across the whole ball, from the rim to the opposite rim, is $\varphi = 180^\circ$ and turns the object a full $360^\circ$. In the scene, draw a loop with each version and compare where the object ends up.`,
+      tex`Second, range: one drag across the whole ball, from the rim to the opposite rim, is $\theta = 180^\circ$ and turns the object a full $360^\circ$. In the scene, draw a loop with each version and compare where the object ends up.`,
     ],
     formulas: [
-      tex`q = q_vq_u^{-1} = -q_vq_u = (\cos\varphi,\ \vec n\sin\varphi) \quad (\text{turns by } 2\varphi)`,
+      tex`q = q_vq_u^{-1} = -q_vq_u = (\cos\theta,\ \vec n\sin\theta) \quad (\text{turns by } 2\theta)`,
       tex`(q_tq_v^{-1})(q_vq_u^{-1}) = q_tq_u^{-1}`,
     ],
     derivations: ['arcball-version'],
