@@ -118,9 +118,9 @@ export function mount(view: SceneView): MountedScene {
     toggle.show(s.sign === -1);
     tSlider.show(s.t, formatNumber(s.t, 2));
     qLine.textContent = `q = ${formatQuat(q)}   −q = ${formatQuat(negate(q))}`;
-    shownLine.textContent = `shown: ${s.sign === 1 ? '' : '−'}slerp(q, −q, ${formatNumber(s.t, 2)}) = ${formatQuat(shown)}`;
-    matrixLine.textContent = formatMatrix('M(±q)', plus);
-    identicalLine.textContent = identical ? 'M(q) and M(−q): identical, entry for entry' : 'M(q) and M(−q) differ (should not happen)';
+    shownLine.textContent = `shown: s = ${s.sign === 1 ? '' : '−'}slerp(q, −q, ${formatNumber(s.t, 2)}) = ${formatQuat(shown)}`;
+    matrixLine.textContent = formatMatrix('M(±s)', plus);
+    identicalLine.textContent = identical ? 'M(s) and M(−s): identical, entry for entry' : 'M(s) and M(−s) differ (should not happen)';
     turnLine.textContent = `turned from q so far: ${formatDegrees(turnSoFar(q, s.t))} (= 360° × t along the long arc)`;
     view.frame.dataset.sign = String(s.sign);
     view.frame.dataset.turnDeg = String(radToDeg(turnSoFar(q, s.t)));

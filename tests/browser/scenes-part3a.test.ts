@@ -8,7 +8,7 @@ import type { Page } from 'playwright-core';
 import * as M4 from '../../src/math/mat4';
 import * as Q from '../../src/math/quaternion';
 import { fromRotationMatrix, leftMatrix, rightInverseMatrix } from '../../src/math/rotation-matrix';
-import { describeInBrowser, type AppPage } from './harness';
+import { describeInBrowser, runAxe, type AppPage } from './harness';
 import { canvasPixels, glContextCount, openInstrumented, saveScreenshot, sceneStats, settle, showScene } from './scenes-support';
 
 const frameOf = (id: string) => `#scene-${id}`;
@@ -33,6 +33,7 @@ async function embedAlone(id: string, width = 1280): Promise<Page> {
   expect(after.scenes[id]!.frames).toBe(frames);
   expect(after.ticks).toBe(ticks);
   expect(await page.locator(frameOf(id)).innerText()).not.toMatch(/NaN|undefined|Infinity/);
+  expect(await runAxe(page, { include: frameOf(id) })).toEqual([]);
   return page;
 }
 
