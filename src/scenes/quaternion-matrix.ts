@@ -118,7 +118,7 @@ export function mount(view: SceneView): MountedScene {
     const k = closenessOf(q);
     const short = shortOf180(q);
     toward.show(Math.round(k * 10) / 10, `k = ${formatNumber(k, 1)}`);
-    towardLine.textContent = `w = 10⁻ᵏ = ${Math.abs(q.w) < 0.01 ? sci(Math.abs(q.w)) : formatNumber(Math.abs(q.w), 3)}: the rotation is 180° − ${short < 0.01 ? sci(short) : formatNumber(short, 2)}°`;
+    towardLine.textContent = `w = 10⁻ᵏ = ${Math.abs(q.w) < 0.01 ? sci(Math.abs(q.w)) : formatNumber(Math.abs(q.w), 3)}: rotation angle ${formatNumber(180 - short, 2)}° = 180° − ${short < 0.01 ? sci(short) : formatNumber(short, 2)}°`;
     qLine.textContent = `q = ${formatQuat(q, 4)}`;
     const ms = fullAction(q);
     matrices.show(ms);
