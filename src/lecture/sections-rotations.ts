@@ -106,7 +106,7 @@ export const actionSections: readonly Section[] = [
     prose: [
       tex`The Uniqueness slide ends with a claim: quaternions interpolate more easily than matrices, and are more efficient and numerically stable. The counting is simple. A quaternion is $4$ numbers instead of $9$, and composing two rotations costs $16$ multiplications instead of $27$.`,
       tex`Stability is about drift. Multiply thousands of small rotations in floating point and both representations pick up rounding error. A drifted quaternion is a rotation again once you divide by its length, one square root. A drifted matrix stops being orthogonal, so it starts to shear and stretch the object, and repairing it takes a Gram–Schmidt pass.`,
-      tex`It is not all one way: to rotate many points a matrix is cheaper ($9$ multiplications per point, against $15$ to $18$ for the best quaternion formula), so programs keep quaternions and convert to a matrix once per frame. That conversion comes next. The scene runs both side by side; in JavaScript the live times need not follow the operation counts, since call and memory costs matter as much.,
+      tex`It is not all one way: to rotate many points a matrix is cheaper ($9$ multiplications per point, against $15$ to $18$ for the best quaternion formula), so programs keep quaternions and convert to a matrix once per frame. That conversion comes next. The scene runs both side by side; in JavaScript the live times need not follow the operation counts, since call and memory costs matter as much.`,
     ],
     formulas: [
       tex`q_1q_2:\ 16 \text{ multiplications}, \qquad M_1M_2:\ 27 \text{ multiplications}`,
