@@ -145,7 +145,7 @@ export function assertRotation(m: Mat3, tolerance = ROTATION_TOLERANCE): void {
   throw new NotARotationError(`not a rotation: ${why}; tolerance ${tolerance}`);
 }
 
-/** The smallest w the trace formula accepts by default: below it, its error (≈ 1e-16/w) grows. */
+/** The smallest w the trace formula accepts by default: below it, its error grows like 1e-16/w² (w itself comes from √(4w²)), about 1e-4 at w = 1e-6. */
 export const TRACE_FORMULA_MIN_W = 1e-6;
 
 /**
