@@ -16,6 +16,8 @@ export interface ControlHandlers {
 /** The elements the scene writes its readouts into. */
 export interface ArcballControls {
   readonly mapping: HTMLElement;
+  /** The table's caption: live drag, last drag, or none yet. */
+  readonly caption: HTMLElement;
   readonly rows: Readonly<Record<ControllerId, { row: HTMLTableRowElement; ball: HTMLElement; turn: HTMLElement }>>;
   readonly speedUp: HTMLElement;
   readonly composition: HTMLElement;
@@ -104,6 +106,8 @@ export function buildControls(view: SceneView, handlers: ControlHandlers, inerti
   const table = doc.createElement('table');
   table.className = 'arcball-table';
   table.innerHTML = '<thead><tr><th scope="col">Controller</th><th scope="col">θ on the ball</th><th scope="col">Object turned</th></tr></thead>';
+  const caption = table.createCaption();
+  caption.className = 'arcball-caption';
   const body = doc.createElement('tbody');
   table.append(body);
   const rows = {} as Record<ControllerId, { row: HTMLTableRowElement; ball: HTMLElement; turn: HTMLElement }>;
@@ -138,5 +142,5 @@ export function buildControls(view: SceneView, handlers: ControlHandlers, inerti
 
   const live = liveNote(view, view.controls);
   live.classList.add('arcball-live');
-  return { mapping, rows, speedUp, composition, orientation, note, live };
+  return { mapping, caption, rows, speedUp, composition, orientation, note, live };
 }

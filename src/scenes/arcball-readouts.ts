@@ -51,3 +51,37 @@ export function announcement(note: string, o: Orientations, shown: readonly Cont
 
 /** The speed-up as the readout shows it ("2.00×"), or a dash while there is nothing to divide. */
 export const formatSpeedUp = (speedUp: number | undefined): string => (speedUp === undefined ? '—' : `${formatNumber(speedUp, 2)}×`);
+
+/** The θ / "Object turned" table and the speed-up line, as text: the drag in progress, else the last drag. */
+export interface DragTable {
+  /** The table's caption: which drag the figures are from. */
+  readonly caption: string;
+  readonly cells: Readonly<Record<ControllerId, { ball: string; turn: string }>>;
+  readonly speedUp: string;
+  /** The figures shown (full precision), or undefined when the table shows dashes. */
+  readonly readout: DragReadout | undefined;
+}
+
+/**
+ * What the table shows: the live drag while dragging; after release the last drag's figures stay,
+ * labelled "last drag", until the next press (which starts a new live drag) or Reset (which clears last).
+ */
+export function dragTable(live: DragReadout | undefined, last: DragReadout | undefined, shown: readonly ControllerId[]): DragTable {
+  const r = live ?? last;
+  const cell = (c: ControllerId) => ({ ball: r ? formatDegrees(r.ball[c]) : '—', turn: r ? formatDegrees(r.turn[c]) : '—' });
+  const caption = live ? 'This drag (live)' : last ? 'Last drag (until the next press or Reset)' : 'No drag yet: press on a ball and drag';
+  const ratio = shown.length === 2 && r ? formatSpeedUp(r.speedUp) : '—';
+  return {
+    caption,
+    cells: { follow: cell('follow'), shoemake: cell('shoemake') },
+    speedUp: `2θ speed-up, Shoemake ÷ follow${!live && last ? ' (last drag)' : ''}: ${ratio}`,
+    readout: r,
+  };
+}
+
+/** The note while a drag is in progress: θ on the ball and what each shown object has turned so far. */
+export function draggingNote(r: DragReadout, shown: readonly ControllerId[]): string {
+  const ball = shown.includes('shoemake') ? r.ball.shoemake : r.ball.follow;
+  const turned = shown.map((c) => `${c === 'follow' ? 'follow-the-cursor' : 'Shoemake’s'} ${formatDegrees(r.turn[c])}`);
+  return `Dragging: θ = ${formatDegrees(ball)} on the ball; turned so far: ${turned.join(', ')}. Release to see the result.`;
+}

@@ -5,7 +5,7 @@
 import { toAxisAngle, fromAxisRotationAngle } from '../math/action';
 import { composeDrag } from '../math/arcball';
 import * as Q from '../math/quaternion';
-import { formatDegrees, formatNumber, formatQuat, formatVec3 } from '../render/format';
+import { formatNumber, formatQuat, formatVec3 } from '../render/format';
 import { onArrowKeys, onDrag, type DragPoint } from '../render/input';
 import type { MountedScene, SceneView } from '../render/scene-types';
 import { setOrientation } from '../render/three-adapter';
@@ -24,13 +24,14 @@ import {
   shownControllers,
   type ConstraintSetting,
   type ControllerId,
+  type DragReadout,
   type DragSession,
   type Orientations,
   type ShowMode,
 } from './arcball-logic';
 import { buildArcball, placeObjects } from './arcball-model';
 import { createOverlay, type BallMarks } from './arcball-overlay';
-import { CONTROLLER_NAMES, announcement, dragNote, formatSpeedUp, orientationLines } from './arcball-readouts';
+import { CONTROLLER_NAMES, announcement, dragNote, dragTable, draggingNote, orientationLines } from './arcball-readouts';
 import './arcball.css';
 
 export const kind = 'webgl';
@@ -44,6 +45,8 @@ interface ArcballState {
   drag: DragSession | undefined;
   /** The pane the drag started in and the cursor (picture pixels), while dragging. */
   cursor: { pane: Pane; x: number; y: number } | undefined;
+  /** The last finished drag's figures: kept in the table after release, cleared by a press or Reset. */
+  lastDrag: DragReadout | undefined;
   note: string;
 }
 
@@ -64,6 +67,7 @@ export function mount(view: SceneView): MountedScene {
     inertia: false,
     drag: undefined,
     cursor: undefined,
+    lastDrag: undefined,
     note: 'Press on a ball and drag. Both objects start in the same pose.',
   });
   const model = buildArcball();
@@ -96,7 +100,7 @@ export function mount(view: SceneView): MountedScene {
       },
       reset: () => {
         stop();
-        state.set({ orientations: START_ORIENTATIONS, drag: undefined, cursor: undefined, inertia: false, note: RESET_NOTE });
+        state.set({ orientations: START_ORIENTATIONS, drag: undefined, cursor: undefined, lastDrag: undefined, inertia: false, note: RESET_NOTE });
         announce(RESET_NOTE);
       },
     },
@@ -118,7 +122,7 @@ export function mount(view: SceneView): MountedScene {
     const ball = mappingOf(pane, p.x, p.y).ball;
     const axisKey = chooseConstraint(s.constraint, p.shiftKey, ball, s.orientations[pane.controller]);
     lastStep = undefined;
-    state.set({ drag: beginDrag(ball, s.orientations, axisKey), cursor: { pane, x: p.x, y: p.y } });
+    state.set({ drag: beginDrag(ball, s.orientations, axisKey), cursor: { pane, x: p.x, y: p.y }, lastDrag: undefined });
   };
   const move = (p: DragPoint) => {
     const s = state.get();
@@ -133,11 +137,12 @@ export function mount(view: SceneView): MountedScene {
   const release = (cancelled: boolean) => {
     const s = state.get();
     if (!s.drag) return;
-    const kindOfDrag = classifyDrag(s.drag, dragReadout(s.drag));
+    const lastDrag = dragReadout(s.drag);
+    const kindOfDrag = classifyDrag(s.drag, lastDrag);
     const note = cancelled
       ? 'The drag was interrupted (pointer cancelled); the objects stay where the drag left them.'
-      : dragNote(kindOfDrag, dragReadout(s.drag), shownControllers(s.mode));
-    state.set({ drag: undefined, cursor: undefined, note, orientations: sessionOrientations(s.drag) });
+      : dragNote(kindOfDrag, lastDrag, shownControllers(s.mode));
+    state.set({ drag: undefined, cursor: undefined, lastDrag, note, orientations: sessionOrientations(s.drag) });
     announce(note);
     if (!cancelled && s.inertia && !view.reducedMotion && lastStep && performance.now() - lastStep.time < 80) spin(lastStep.steps);
   };
@@ -193,15 +198,18 @@ export function mount(view: SceneView): MountedScene {
     view.frame.dataset.qFollow = full(s.orientations.follow);
     view.frame.dataset.qShoemake = full(s.orientations.shoemake);
     view.frame.dataset.dragging = String(s.drag !== undefined);
-    const r = s.drag ? dragReadout(s.drag) : undefined;
+    const live = s.drag ? dragReadout(s.drag) : undefined;
+    const table = dragTable(live, s.lastDrag, shown);
+    const r = table.readout;
+    ui.caption.textContent = table.caption;
     for (const c of ['follow', 'shoemake'] as const) {
       const row = ui.rows[c];
       row.row.hidden = !shown.includes(c);
-      row.ball.textContent = r ? formatDegrees(r.ball[c]) : '—';
-      row.turn.textContent = r ? formatDegrees(r.turn[c]) : '—';
+      row.ball.textContent = table.cells[c].ball;
+      row.turn.textContent = table.cells[c].turn;
       view.frame.dataset[`turn${c === 'follow' ? 'Follow' : 'Shoemake'}`] = r ? String(r.turn[c]) : '';
     }
-    ui.speedUp.textContent = `2θ speed-up, Shoemake ÷ follow: ${s.mode === 'both' && r ? formatSpeedUp(r.speedUp) : '—'}`;
+    ui.speedUp.textContent = table.speedUp;
     if (s.cursor && s.drag) {
       const m = mappingOf(s.cursor.pane, s.cursor.x, s.cursor.y);
       const at = `cursor (${formatNumber(s.cursor.x - (s.cursor.pane.cx - s.cursor.pane.r), 0)}, ${formatNumber(s.cursor.y - (s.cursor.pane.cy - s.cursor.pane.r), 0)}) px`;
@@ -218,7 +226,7 @@ export function mount(view: SceneView): MountedScene {
       ui.composition.textContent = 'Each drag composes: q_total = q_drag q_start.';
     }
     ui.orientation.textContent = orientationLines(s.orientations, shown).join('\n');
-    ui.note.textContent = s.note;
+    ui.note.textContent = live ? draggingNote(live, shown) : s.note;
   };
   view.watch(state, showState);
   relayout();

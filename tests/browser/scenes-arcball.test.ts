@@ -113,6 +113,10 @@ describeInBrowser('arcball scene', () => {
     await page.mouse.up();
     const after = await readScene(page);
     expect(after.dragging).toBe('false');
+    expect(mid.text).toMatch(/Dragging: θ = .+° on the ball;.*release to see the result/i);
+    expect(after.turnShoemake).toBe(mid.turnShoemake); // the last drag stays in the table after release
+    expect(after.text).toMatch(/Last drag/);
+    expect(after.text).toMatch(/speed-up, Shoemake ÷ follow \(last drag\): 2\.00×/);
     expect(after.live).toMatch(/Shoemake’s arcball: q = \(.+\), a turn of .+°/);
   });
 
