@@ -160,3 +160,34 @@ export function formatTime(ns: number): string {
   if (ns < 1000) return `${ns.toFixed(ns < 10 ? 2 : 1)} ns`;
   return `${(ns / 1000).toFixed(2)} µs`;
 }
+
+/** One side of a timing comparison: its measured time and its counted operations (× plus ±). */
+export interface Timed {
+  readonly nsPerOp: number;
+  readonly arithmetic: number;
+}
+
+/**
+ * The sentence comparing a quaternion and a matrix timing, naming the faster one as "X took r× as
+ * long as Y" (r ≥ 1, never "0.49× less"); a ratio that rounds to 1.0 is a tie. When the measured
+ * winner needs more operations than the loser, it says so: the count does not decide it here.
+ */
+export function compareTimings(what: string, quat: Timed, mat: Timed): string {
+  const { nsPerOp: q, arithmetic: qOps } = quat;
+  const { nsPerOp: m, arithmetic: mOps } = mat;
+  if (!(q > 0) || !(m > 0) || !Number.isFinite(q) || !Number.isFinite(m)) return '';
+  const fewer = qOps < mOps ? 'quaternions' : qOps > mOps ? 'matrices' : undefined;
+  const r = Math.max(q, m) / Math.min(q, m);
+  const ratio = r.toFixed(1);
+  if (ratio === '1.0') {
+    return `${what}: quaternions and matrices took about the same time here${
+      fewer ? `, though ${fewer} need fewer operations` : ''
+    }. `;
+  }
+  const [slow, fast] = q > m ? ['quaternions', 'matrices'] : ['matrices', 'quaternions'];
+  const against =
+    fewer === slow
+      ? `, although ${slow} need fewer operations: in JavaScript, call and memory costs can outweigh the operation count`
+      : '';
+  return `${what}: here ${slow} took ${ratio}× as long as ${fast}${against}. `;
+}

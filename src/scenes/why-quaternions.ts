@@ -17,7 +17,13 @@ import {
   type DriftSettings,
 } from './why-quaternions-drift';
 import { operationCounts, type Precision } from './why-quaternions-logic';
-import { formatTime, timeCases, timedCases, type Timing } from './why-quaternions-timing';
+import {
+  compareTimings,
+  formatTime,
+  timeCases,
+  timedCases,
+  type Timing,
+} from './why-quaternions-timing';
 import './part1.css';
 import './why-quaternions.css';
 
@@ -39,8 +45,8 @@ const STEP_COUNTS = [
   ['20000', '20 000'],
 ] as const;
 const PRECISIONS = [
-  ['float32', 'float32 (single, as on a GPU)'],
-  ['float64', 'float64 (double, JavaScript numbers)'],
+  ['float32', 'float32 (as on a GPU)'],
+  ['float64', 'float64 (JS numbers)'],
 ] as const;
 const STEP_ANGLE = degToRad(1);
 /** The log axis: from 10^LO to 10^HI. */
@@ -153,10 +159,12 @@ export function mount(view: SceneView): MountedScene {
   const table = doc.createElement('table');
   table.className = 'wq-table';
   table.innerHTML =
-    '<thead><tr><th scope="col">Operation</th><th scope="col">×</th><th scope="col">+/−</th><th scope="col">Time here</th></tr></thead>';
+    '<thead><tr><th scope="col">Operation</th><th scope="col">×</th><th scope="col">+/−</th><th scope="col">Time here, per op</th></tr></thead>';
   const body = doc.createElement('tbody');
   const timeCells = new Map<string, HTMLTableCellElement>();
-  for (const c of operationCounts()) {
+  const counts = operationCounts();
+  const ops = new Map<string, number>(counts.map((c) => [c.id, c.muls + c.adds]));
+  for (const c of counts) {
     const tr = doc.createElement('tr');
     tr.dataset.op = c.id;
     const th = doc.createElement('th');
@@ -254,17 +262,18 @@ export function mount(view: SceneView): MountedScene {
     for (const [id, cell] of timeCells) {
       if (id === 'rotate-quat-sandwich') continue;
       const t = s.timings.find((r) => r.id === id);
-      cell.textContent = t ? `${formatTime(t.nsPerOp)} per op` : s.timing === 'running' ? '…' : '—';
+      cell.textContent = t ? formatTime(t.nsPerOp) : s.timing === 'running' ? '…' : '—';
     }
     view.frame.dataset.timing = s.timing;
     const by = (id: string) => s.timings.find((r) => r.id === id);
-    const compare = (what: string, quat?: Timing, mat?: Timing) => {
-      if (!quat || !mat) return '';
-      const r = mat.nsPerOp / quat.nsPerOp;
-      return r >= 1
-        ? `${what}: the quaternion was ${formatNumber(r, 1)}× as fast as the matrix. `
-        : `${what}: the matrix was ${formatNumber(1 / r, 1)}× as fast as the quaternion. `;
-    };
+    const compare = (what: string, quat?: Timing, mat?: Timing) =>
+      quat && mat
+        ? compareTimings(
+            what,
+            { nsPerOp: quat.nsPerOp, arithmetic: ops.get(quat.id)! },
+            { nsPerOp: mat.nsPerOp, arithmetic: ops.get(mat.id)! },
+          )
+        : '';
     timeNote.textContent =
       s.timing === 'running'
         ? `Timing… ${formatNumber(s.progress * 100, 0)}% (all four in turn, in short chunks, so the page stays responsive).`

@@ -121,6 +121,17 @@ describeInBrowser('scene interpolation', () => {
     expect((shortTurn + longTurn) * 6).toBeCloseTo(2 * Math.PI, 6); // 120° + 240° in six steps
     await settle(page, ID);
     await saveScreenshot(page, frameOf(ID), 'part3b-interpolation-long');
+    // A preset names a short turn: it sets the way round back to short (120°, not 240°).
+    await frame.getByRole('button', { name: '120° turn' }).click();
+    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-arc')).toBe('short');
+    expect(await text(page, ID)).toMatch(/turns by 2θ = 120\.0°/);
+    // The speed plot's text shows at 11 px or more.
+    const smallest = await page.evaluate((f) => {
+      const svg = document.querySelector<SVGSVGElement>(`${f} .scene-plot`)!;
+      const scale = svg.getBoundingClientRect().width / svg.viewBox.baseVal.width;
+      return Math.min(...[...svg.querySelectorAll('text')].map((t) => parseFloat(getComputedStyle(t).fontSize) * scale));
+    }, frameOf(ID));
+    expect(smallest).toBeGreaterThanOrEqual(11);
     expect(await text(page, ID)).not.toMatch(BAD_TEXT);
     expect(app.errors).toEqual([]);
   });
@@ -199,9 +210,15 @@ describeInBrowser('scene why-quaternions', () => {
     const cells = await page
       .locator(`${frameOf(ID)} tr[data-op="compose-quat"] td`)
       .allInnerTexts();
-    expect(cells[2]).toMatch(/^\d+(\.\d+)? (ns|µs) per op$/);
+    expect(cells[2]).toMatch(/^\d+(\.\d+)? (ns|µs)$/);
+    // the cost table fits its column: no cell cut off
+    expect(
+      await page
+        .locator(`${frameOf(ID)} .wq-table-scroll`)
+        .evaluate((e) => e.scrollWidth - e.clientWidth),
+    ).toBeLessThanOrEqual(0);
     expect(await text(page, ID)).toMatch(
-      /Composing: the (quaternion|matrix) was [\d.]+× as fast as the (matrix|quaternion)/,
+      /Composing: (here (quaternions|matrices) took \d+\.\d× as long as (matrices|quaternions)|quaternions and matrices took about the same time)/,
     );
     await settle(page, ID);
     await saveScreenshot(page, frameOf(ID), 'part3b-why-quaternions-timed');

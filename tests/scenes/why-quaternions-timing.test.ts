@@ -2,6 +2,7 @@
 // ns per operation with units, stops when cancelled. The cases do what their labels say.
 import { describe, expect, it } from 'vitest';
 import {
+  compareTimings,
   formatTime,
   timeCases,
   timedCases,
@@ -89,5 +90,44 @@ describe('formatTime', () => {
     expect(formatTime(12.34)).toBe('12.3 ns');
     expect(formatTime(2500)).toBe('2.50 µs');
     expect(formatTime(Number.NaN)).toBe('—');
+  });
+});
+
+describe('compareTimings', () => {
+  // composing: quaternion 16 × + 12 ± = 28, matrix 27 × + 18 ± = 45
+  const quat = (ns: number) => ({ nsPerOp: ns, arithmetic: 28 });
+  const mat = (ns: number) => ({ nsPerOp: ns, arithmetic: 45 });
+  it('names the slower one as taking r× as long, r ≥ 1, and says when it goes against the count', () => {
+    const s = compareTimings('Composing', quat(58), mat(28.2));
+    expect(s).toMatch(/^Composing: here quaternions took 2\.1× as long as matrices/);
+    expect(s).toMatch(/although quaternions need fewer operations/);
+    expect(s).toMatch(/call and memory costs can outweigh the operation count/);
+    expect(s).not.toMatch(/less|0\.\d×/);
+  });
+  it('when the one with fewer operations wins, no caveat', () => {
+    const s = compareTimings('Composing', quat(10), mat(16));
+    expect(s).toBe('Composing: here matrices took 1.6× as long as quaternions. ');
+  });
+  it('a ratio that rounds to 1.0 is a tie', () => {
+    expect(compareTimings('Composing', quat(20), mat(20.5))).toBe(
+      'Composing: quaternions and matrices took about the same time here, though quaternions need fewer operations. ',
+    );
+    expect(compareTimings('X', { nsPerOp: 5, arithmetic: 9 }, { nsPerOp: 5, arithmetic: 9 })).toBe(
+      'X: quaternions and matrices took about the same time here. ',
+    );
+  });
+  it('rotating a point: the matrix needs fewer operations, so a slower matrix gets the caveat', () => {
+    const s = compareTimings(
+      'Rotating a point',
+      { nsPerOp: 4, arithmetic: 30 },
+      { nsPerOp: 8, arithmetic: 15 },
+    );
+    expect(s).toMatch(
+      /^Rotating a point: here matrices took 2\.0× as long as quaternions, although matrices need fewer/,
+    );
+  });
+  it('says nothing for missing or broken times', () => {
+    expect(compareTimings('X', quat(Number.NaN), mat(1))).toBe('');
+    expect(compareTimings('X', quat(0), mat(1))).toBe('');
   });
 });
