@@ -40,6 +40,17 @@ export const EULER_FRAME: EulerFrame = 'intrinsic';
 /** Largest number of steps the slider offers. */
 export const MAX_STEPS = 24;
 
+/**
+ * How far the camera must stand so a ball of `radius` about the target fits the picture, with
+ * `margin` to spare: the ball's half-angle asin(radius / d) must fit the smaller half-field of view
+ * (vertical fovY / 2, or the horizontal one on a tall picture).
+ */
+export function framingDistance(radius: number, fovY: number, aspect: number, margin = 1.08): number {
+  const halfY = fovY / 2;
+  const halfX = Math.atan(Math.tan(halfY) * (aspect > 0 ? aspect : 1));
+  return (radius * margin) / Math.sin(Math.min(halfY, halfX));
+}
+
 /** q₁ with the sign that takes the chosen arc: q₀·q₁ ≥ 0 for the short one, < 0 for the long one. */
 export function signedEnd(keys: Keys, arc: Arc): Quat {
   const d = Q.dot(keys.start, keys.end);

@@ -4,13 +4,14 @@ import { formatNumber } from '../render/format';
 import { niceCeiling, seriesPath, type PlotBox, type SpeedSeries } from './speed-plot';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
-const W = 320;
-const H = 140;
-const BOX: PlotBox = { left: 38, top: 16, width: 270, height: 90 };
+// A small viewBox drawn at about its own size, so its 13-unit text shows at 11 px or more (see interpolation.css).
+const W = 240;
+const H = 150;
+const BOX: PlotBox = { left: 34, top: 24, width: 196, height: 86 };
 const SERIES = [
   ['slerp', 'slerp', 'plot-slerp'],
   ['nlerp', 'nlerp', 'plot-nlerp'],
-  ['euler', 'Euler lerp', 'plot-euler'],
+  ['euler', 'Euler', 'plot-euler'],
 ] as const;
 type Name = (typeof SERIES)[number][0];
 
@@ -44,17 +45,17 @@ export function createInterpolationPlot(parent: HTMLElement): InterpolationPlot 
     class: 'plot-axis',
     d: `M${BOX.left} ${BOX.top} V${bottom} H${BOX.left + BOX.width}`,
   });
-  make('text', { x: 4, y: 11 }, 'angular speed, degrees per unit of t');
+  make('text', { x: 4, y: 13 }, 'speed, ° per unit of t');
   const top = make('text', { x: BOX.left - 4, y: BOX.top + 4, 'text-anchor': 'end' }, '');
   make('text', { x: BOX.left - 4, y: bottom + 4, 'text-anchor': 'end' }, '0');
-  make('text', { x: BOX.left, y: bottom + 14 }, 't = 0');
-  make('text', { x: BOX.left + BOX.width, y: bottom + 14, 'text-anchor': 'end' }, '1');
+  make('text', { x: BOX.left, y: bottom + 16 }, 't = 0');
+  make('text', { x: BOX.left + BOX.width, y: bottom + 16, 'text-anchor': 'end' }, '1');
   const lines = new Map<Name, SVGPathElement>();
   SERIES.forEach(([name, label, cls], i) => {
     lines.set(name, make('path', { class: cls, d: '' }));
-    const x = 40 + i * 95;
-    make('line', { class: cls, x1: x, x2: x + 18, y1: H - 6, y2: H - 6 });
-    make('text', { x: x + 22, y: H - 2 }, label);
+    const x = 6 + i * 78;
+    make('line', { class: cls, x1: x, x2: x + 14, y1: H - 8, y2: H - 8 });
+    make('text', { x: x + 18, y: H - 4 }, label);
   });
   const cursor = make('line', {
     class: 'plot-cursor',

@@ -11,13 +11,14 @@ import { onArrowKeys, onDrag } from '../render/input';
 import type { MountedScene, SceneView } from '../render/scene-types';
 import { setLinearMap, setOrientation, setPosition } from '../render/three-adapter';
 import { createStore } from '../state/store';
-import { NOSE_TIP } from './aeroplane';
+import { AEROPLANE_RADIUS, NOSE_TIP } from './aeroplane';
 import { methodNote, rangeControl } from './interpolation-controls';
 import { createInterpolationPlot } from './interpolation-plot';
 import {
   EULER_ORDER,
   MAX_STEPS,
   PRESETS,
+  framingDistance,
   ghostPoses,
   poseAt,
   signedEnd,
@@ -33,6 +34,7 @@ import {
 } from './interpolation-logic';
 import {
   GHOST_RADIUS,
+  GHOST_SCALE,
   TRACE_RADIUS,
   TRACE_SAMPLES,
   buildInterpolationScene,
@@ -81,6 +83,8 @@ const FINE_STEP = degToRad(1);
 const DRAG_RADIANS_PER_PIXEL = degToRad(0.5);
 const PLAY_SECONDS = 4;
 const NOSE = V.normalize(NOSE_TIP);
+/** A ball that holds every ghost copy, whatever n and the way round: the camera frames it. */
+const GHOST_BOUND = GHOST_RADIUS + GHOST_SCALE * AEROPLANE_RADIUS;
 
 /** Mounts the scene into the view (lifecycle: see src/render/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
@@ -121,7 +125,7 @@ export function mount(view: SceneView): MountedScene {
     state.set({ playing: false });
   };
   for (const p of PRESETS)
-    button(view, presets, p.label, () => (pause(), state.set({ keys: p.keys })));
+    button(view, presets, p.label, () => (pause(), state.set({ keys: p.keys, arc: 'short' }))); // a preset's angle is the short way
   const turning = selectControl(view, view.controls, 'Drag turns', TURNING, (turning) =>
     state.set({ turning }),
   );
@@ -260,7 +264,7 @@ export function mount(view: SceneView): MountedScene {
     camera,
     update() {
       const s = state.get();
-      applyPose(camera, VIEW);
+      applyPose(camera, { ...VIEW, distance: framingDistance(GHOST_BOUND, VIEW.fov, camera.aspect) });
       setLinearMap(model.plane, poseAt(s.method, s.keys, s.arc, s.t).m);
       model.slerpPlane.visible = s.method !== 'slerp';
       if (model.slerpPlane.visible)

@@ -184,3 +184,16 @@ describe('turning a keyframe', () => {
     );
   });
 });
+
+describe('framingDistance: the camera frames the ball of ghosts', () => {
+  it('puts a ball of the given radius inside both half-fields of view, wide or tall', async () => {
+    const { framingDistance } = await import('../../src/scenes/interpolation-logic');
+    const fov = (30 * Math.PI) / 180;
+    for (const aspect of [4 / 3, 1, 0.6, 2.5]) {
+      const d = framingDistance(2.87, fov, aspect);
+      const half = Math.min(fov / 2, Math.atan(Math.tan(fov / 2) * aspect));
+      expect(Math.asin(2.87 / d)).toBeLessThan(half);
+    }
+    expect(framingDistance(2.87, fov, 4 / 3)).toBeGreaterThan(10); // the old distance 10 cut ghosts off
+  });
+});
