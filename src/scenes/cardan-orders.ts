@@ -113,7 +113,7 @@ export function mount(view: SceneView): MountedScene {
   const note = liveNote(view, view.controls);
   const orderNotes = readout(view, view.controls, 'scene-hint');
   const matrices = readout(view, view.controls, 'scene-readout scene-matrix');
-  const quats = readout(view, view.controls, 'scene-readout scene-matrix');
+  const quats = readout(view, view.controls, 'scene-readout scene-lines');
 
   const nudgeView = (dYawDeg: number, dElevDeg: number) =>
     camera.set((c) => ({ pose: orbitBy(c.pose, degToRad(dYawDeg), degToRad(dElevDeg)) }));
