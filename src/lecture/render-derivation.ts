@@ -9,33 +9,60 @@ export function stepDomId(derivationId: string, stepId: string): string {
   return `${derivationId}-${stepId}`;
 }
 
+/** A number for an edge case's label: at most 4 decimals, π multiples by name, a real minus sign. */
+function edgeNumber(x: number): string {
+  const pis: Record<string, number> = { 'π': Math.PI, 'π/2': Math.PI / 2, 'π/4': Math.PI / 4, '2π': 2 * Math.PI };
+  for (const [name, value] of Object.entries(pis)) {
+    if (Math.abs(Math.abs(x) - value) < 1e-12) return `${x < 0 ? '−' : ''}${name}`;
+  }
+  const r = Number(x.toFixed(4));
+  const s = String(r === 0 ? 0 : r);
+  return s.startsWith('-') ? `−${s.slice(1)}` : s;
+}
+
+/** "Edge case 2: a1 = 0, a2 = −1", naming the values the button sets. */
+export function edgeLabel(d: Derivation, index: number): string {
+  const edge = d.edges[index] ?? {};
+  const values = d.inputs
+    .filter((input) => input.name in edge)
+    .map((input) => `${input.name} = ${edgeNumber(edge[input.name])}`)
+    .join(', ');
+  return `Edge case ${index + 1}${values ? `: ${values}` : ''}`;
+}
+
 function renderInputs(d: Derivation, tex: TexRenderer): string {
   if (d.inputs.length === 0) return '';
   const fields = d.inputs
     .map((input) => {
       const id = `${d.id}--input-${input.name}`;
+      const messageId = `${id}-message`;
       return (
         `<span class="input-field"><label for="${escapeHtml(id)}">${tex(input.tex, false)}` +
         `<span class="visually-hidden"> (${escapeHtml(input.name)})</span></label>` +
-        `<input type="number" step="any" id="${escapeHtml(id)}" name="${escapeHtml(input.name)}"` +
-        ` data-min="${input.min}" data-max="${input.max}" inputmode="decimal"></span>`
+        `<input type="text" id="${escapeHtml(id)}" name="${escapeHtml(input.name)}"` +
+        ` data-min="${input.min}" data-max="${input.max}" inputmode="decimal" autocomplete="off" spellcheck="false"` +
+        ` aria-describedby="${escapeHtml(messageId)}">` +
+        `<span class="input-message" id="${escapeHtml(messageId)}" aria-live="polite"></span></span>`
       );
     })
     .join('');
   const edges = d.edges
-    .map(
-      (_edge, i) =>
+    .map((_edge, i) => {
+      const label = escapeHtml(edgeLabel(d, i));
+      return (
         `<button type="button" class="button-quiet button-small" data-action="edge" data-edge="${i}" ` +
-        `aria-label="Edge case ${i + 1}">${i + 1}</button>`,
-    )
+        `aria-label="${label}" title="${label}">${i + 1}</button>`
+      );
+    })
     .join('');
   const edgeGroup = edges
     ? `<span class="edge-values" role="group" aria-labelledby="${escapeHtml(d.id)}--edges">` +
-      `<span id="${escapeHtml(d.id)}--edges">Edge cases the slide assumes away:</span> ${edges}</span>`
+      `<span id="${escapeHtml(d.id)}--edges" title="Values the slide assumes away">Edge cases:</span> ${edges}</span>`
     : '';
   return (
     `<fieldset class="inputs"><legend>Try it with numbers</legend>` +
     `<div class="input-fields">${fields}</div>` +
+    `<p class="inputs-note" aria-live="polite" hidden></p>` +
     `<div class="input-actions"><button type="button" data-action="new-values">New values</button>${edgeGroup}</div>` +
     `</fieldset>`
   );

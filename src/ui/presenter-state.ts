@@ -19,3 +19,19 @@ export function presenterMove(counts: readonly number[], currents: readonly numb
   }
   return { kind: 'section', delta: dir };
 }
+
+/**
+ * The presenter bar's label: "Section 6/23", and "· step 3/9" for the derivation being stepped
+ * (the last panel of the section that has left its first step, else the first one with steps).
+ */
+export function presenterPositionText(
+  section: number,
+  sectionCount: number,
+  panels: readonly { readonly count: number; readonly current: number }[],
+): string {
+  const head = `Section ${section + 1}/${sectionCount}`;
+  let panel: { count: number; current: number } | undefined;
+  for (const p of panels) if (p.count > 1 && p.current > 0) panel = p;
+  panel ??= panels.find((p) => p.count > 1);
+  return panel ? `${head} · step ${panel.current + 1}/${panel.count}` : head;
+}

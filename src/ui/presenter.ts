@@ -1,7 +1,7 @@
 // Presenter mode: one section at a time, full screen, large type. P or the Present button turns it
 // on; PageDown/PageUp and the arrows step the section's derivations, then move between sections;
 // Esc leaves. The URL (?present#<place>) follows, so a reload keeps the place.
-import { presenterMove } from './presenter-state';
+import { presenterMove, presenterPositionText } from './presenter-state';
 import type { Stepper } from './stepper';
 
 /** The running presenter: main.ts asks it whether it owns the keys. */
@@ -42,17 +42,34 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
     return section.id;
   }
 
+  /** The bar's label: "Section 6/23", with "· step 3/9" while a derivation is being stepped. */
+  function updatePosition(): void {
+    const label = bar?.querySelector('.presenter-position');
+    const section = sections[current];
+    if (!label || !section) return;
+    const text = presenterPositionText(
+      current,
+      sections.length,
+      panelsOf(section).map((p) => p.state()),
+    );
+    label.textContent = text;
+  }
+
+  /** Keeps the section's bottom padding equal to the bar's height, so the bar covers nothing. */
+  function reserveBarSpace(): void {
+    const height = bar?.getBoundingClientRect().height ?? 0;
+    doc.documentElement.style.setProperty('--presenter-bar-height', `${Math.ceil(height)}px`);
+  }
+
   function showSection(i: number): void {
     current = Math.min(Math.max(0, i), sections.length - 1);
     sections.forEach((s, j) => s.classList.toggle('presenting', j === current));
     const section = sections[current];
     if (!section) return;
     section.scrollTop = 0;
-    doc.defaultView?.scrollTo(0, 0);
-    if (bar) {
-      const label = bar.querySelector('.presenter-position');
-      if (label) label.textContent = `${current + 1} / ${sections.length}`;
-    }
+    doc.defaultView?.scrollTo({ top: 0, behavior: 'instant' });
+    updatePosition();
+    reserveBarSpace();
     writeUrl(placeOf(section));
   }
 
@@ -69,6 +86,7 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       const panel = panels[m.panel];
       panel.show(m.index);
       panel.element.querySelector('li.step.current')?.scrollIntoView({ block: 'nearest' });
+      updatePosition();
       writeUrl(placeOf(section));
     } else if (current + m.delta >= 0 && current + m.delta < sections.length) {
       showSection(current + m.delta);
@@ -82,7 +100,7 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
     el.setAttribute('aria-label', 'Presenter');
     el.innerHTML =
       '<button type="button" data-present="prev">Previous</button>' +
-      '<span class="presenter-position" aria-live="polite"></span>' +
+      '<span class="presenter-position" role="status"></span>' +
       '<button type="button" data-present="next">Next</button>' +
       '<button type="button" data-present="leave">Leave (Esc)</button>';
     el.addEventListener('click', (e) => {
@@ -118,12 +136,21 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       sections.forEach((s) => s.classList.remove('presenting'));
       bar?.remove();
       bar = null;
+      doc.documentElement.style.removeProperty('--presenter-bar-height');
       const params = new URLSearchParams(doc.location.search);
       params.delete('present');
       const rest = params.toString();
       history.replaceState(null, '', `${doc.location.pathname}${rest ? `?${rest}` : ''}${doc.location.hash}`);
-      if (doc.fullscreenElement) doc.exitFullscreen().catch(() => undefined);
-      section?.scrollIntoView();
+      // Back on the page at once: an instant jump (the page scrolls smoothly otherwise, which left the
+      // screen blank while it travelled), and again once the window has left full screen and resized.
+      const land = (): void => section?.scrollIntoView({ block: 'start', behavior: 'instant' });
+      land();
+      if (doc.fullscreenElement) {
+        doc
+          .exitFullscreen()
+          .then(() => doc.defaultView?.requestAnimationFrame(land))
+          .catch(() => undefined);
+      }
     },
     dispose: () => abort.abort(),
   };

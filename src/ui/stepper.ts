@@ -3,6 +3,7 @@
 import { drawInputs, seededRandom } from '../derivations/random';
 import type { Derivation, Inputs } from '../derivations/types';
 import { checkStep } from './checks';
+import { describeNormalization, parseInput } from './input-parse';
 import * as S from './stepper-state';
 
 /** A live panel, as main.ts, deep links and presenter mode drive it. */
@@ -99,14 +100,57 @@ export function createStepper(panel: HTMLElement, d: Derivation, options: Steppe
     for (const f of fields) if (f.name in values) f.value = fieldText(values[f.name]);
   }
 
+  const note = panel.querySelector<HTMLElement>('.inputs-note');
+  const messageOf = (f: HTMLInputElement): HTMLElement | null =>
+    panel.querySelector<HTMLElement>(`#${CSS.escape(`${f.id}-message`)}`);
+
+  /** Shows (or clears) the panel's line under the inputs. */
+  function setNote(text: string): void {
+    if (!note) return;
+    note.textContent = text;
+    note.hidden = text === '';
+  }
+
+  /**
+   * Reads every box. A box that holds no usable number gets its message and keeps its text; the
+   * checks then keep the last good values, and the panel says so. When the derivation's
+   * normalization changes the reader's values, the panel says how.
+   */
   function readFields(): Inputs | null {
     const raw: Record<string, number> = { ...values };
+    let bad = 0;
     for (const f of fields) {
-      const x = f.valueAsNumber;
-      if (!Number.isFinite(x)) return null;
-      raw[f.name] = x;
+      const parsed = parseInput(f.value);
+      const message = messageOf(f);
+      if (parsed.ok) {
+        raw[f.name] = parsed.value;
+        f.removeAttribute('aria-invalid');
+        if (message) message.textContent = '';
+      } else {
+        bad++;
+        f.setAttribute('aria-invalid', 'true');
+        if (message) message.textContent = parsed.message;
+      }
     }
-    return d.normalizeInputs ? d.normalizeInputs(raw) : raw;
+    if (bad > 0) {
+      setNote(
+        `The checks below still use the last good values (${bad === 1 ? 'one box needs' : `${bad} boxes need`} a number).`,
+      );
+      return null;
+    }
+    const used = d.normalizeInputs ? d.normalizeInputs(raw) : raw;
+    setNote(describeNormalization(raw, used, fields.map((f) => f.name)));
+    return used;
+  }
+
+  /** After New values or an edge case: every box holds a good value again. */
+  function clearMessages(): void {
+    for (const f of fields) {
+      f.removeAttribute('aria-invalid');
+      const message = messageOf(f);
+      if (message) message.textContent = '';
+    }
+    setNote('');
   }
 
   function setValues(next: Inputs, updateFields: boolean): void {
@@ -138,10 +182,14 @@ export function createStepper(panel: HTMLElement, d: Derivation, options: Steppe
     else if (action === 'all') stepper.show(state.count - 1, true);
     else if (action === 'reset') stepper.show(0, true);
     else if (action === 'new-values') {
+      clearMessages();
       setValues(drawInputs(d, seededRandom((Math.random() * 2 ** 32) >>> 0)), true);
     } else if (action === 'edge') {
       const edge = d.edges[Number(target.dataset.edge)];
-      if (edge) setValues({ ...values, ...edge }, true);
+      if (edge) {
+        clearMessages();
+        setValues({ ...values, ...edge }, true);
+      }
     } else if (action === 'slide-version') {
       const li = target.closest<HTMLLIElement>('li.step');
       const i = li ? steps.indexOf(li) : -1;
@@ -186,10 +234,8 @@ export function createStepper(panel: HTMLElement, d: Derivation, options: Steppe
     const next = readFields();
     if (next) setValues(next, false);
   }, listen);
-  panel.addEventListener('change', () => {
-    const next = readFields();
-    if (next) setValues(next, true);
-  }, listen);
+  // The boxes keep what the reader typed (never rewritten behind their back): when the derivation
+  // normalizes the values, the note under the boxes says what the checks use instead.
 
   panel.classList.add('enhanced');
   panel.querySelector('ol.steps')?.setAttribute('tabindex', '0');

@@ -86,7 +86,9 @@ describe('renderDerivation', () => {
   it('pre-renders assumptions, labelled inputs, edge buttons and the controls', () => {
     expect(html).toContain('<span class="assumption-tex" hidden><I>a_1 \\neq 0</I></span>');
     expect(html).toMatch(/<label for="complex-multiplication--input-a1"><I>a_1<\/I>/);
-    expect(html).toContain(`data-action="edge" data-edge="0" aria-label="Edge case 1">1</button>`);
+    expect(html).toMatch(/data-action="edge" data-edge="0" aria-label="Edge case 1[^"]*" title="Edge case 1[^"]*">1<\/button>/);
+    expect(html).toContain('>Edge cases:</span>');
+    expect(html).toMatch(/<input type="text" id="complex-multiplication--input-a1"[^>]*inputmode="decimal"[^>]*aria-describedby="complex-multiplication--input-a1-message">/);
     for (const action of ['prev', 'next', 'all', 'reset', 'new-values']) expect(html).toContain(`data-action="${action}"`);
   });
 

@@ -1,0 +1,133 @@
+// The lecture page in Chromium, after a student's report: bad input values are named and the checks
+// keep the last good ones; normalizations are said; deep links land on their target at desktop and
+// phone widths; wide formulas scroll with a tab stop; the presenter bar reserves its space, shows
+// the step, and leaving lands back on the section at once.
+import { afterEach, expect, it } from 'vitest';
+import { describeInBrowser, openApp, type AppPage } from './harness';
+
+const READY = 'html[data-ready="true"]';
+
+/** Waits until the page's height has stopped changing (scenes and fonts settle). */
+async function settle(app: AppPage): Promise<void> {
+  let last = -1;
+  for (let k = 0; k < 40; k++) {
+    const h = await app.page.evaluate(() => document.documentElement.scrollHeight);
+    if (h === last) return;
+    last = h;
+    await app.page.waitForTimeout(150);
+  }
+}
+
+describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () => {
+  let app: AppPage | undefined;
+  afterEach(async () => {
+    expect(app?.errors ?? []).toEqual([]);
+    expect(app?.offOrigin ?? []).toEqual([]);
+    await app?.close();
+    app = undefined;
+  });
+
+  it('typing 1e400 names the problem on the field and the checks keep the last good values', async () => {
+    app = await openApp('#polar-multiplication', { waitFor: READY });
+    const page = app.page;
+    const field = page.locator('[id="polar-multiplication--input-a2"]');
+    const check = page.locator('[id="polar-multiplication"] li.step [data-check]').first();
+    const before = await check.textContent();
+    await field.fill('1e400');
+    expect(await field.inputValue()).toBe('1e400');
+    expect(await field.getAttribute('aria-invalid')).toBe('true');
+    const message = page.locator('[id="polar-multiplication--input-a2-message"]');
+    expect(await message.textContent()).toBe('1e400 is too large: it overflows to Infinity');
+    expect(await message.isVisible()).toBe(true);
+    const note = page.locator('[id="polar-multiplication"] .inputs-note');
+    expect(await note.isVisible()).toBe(true);
+    expect(await note.textContent()).toContain('last good values');
+    expect(await check.textContent()).toBe(before);
+    await field.fill('');
+    expect(await message.textContent()).toBe('Type a number');
+    await field.fill('0.5');
+    expect(await field.getAttribute('aria-invalid')).toBeNull();
+    expect(await message.textContent()).toBe('');
+    expect(await note.isVisible()).toBe(false);
+  });
+
+  it('lemma 1 says why the zero quaternion becomes another one', async () => {
+    app = await openApp('#lemma-1', { waitFor: READY });
+    for (const c of ['w', 'x', 'y', 'z']) await app.page.locator(`[id="lemma-1--input-q${c}"]`).fill('0');
+    await app.page.locator('[id="lemma-1--input-qz"]').press('Tab');
+    const note = app.page.locator('[id="lemma-1"] .inputs-note');
+    expect(await note.isVisible()).toBe(true);
+    expect(await note.textContent()).toMatch(/a unit quaternion is needed: \(0, 0, 0, 0\) has no direction/i);
+    // The reader's zeros stay in the boxes; the note says what the checks use.
+    expect(await app.page.locator('[id="lemma-1--input-qw"]').inputValue()).toBe('0');
+  });
+
+  it('the edge-case buttons have a visible label and name their case', async () => {
+    app = await openApp('#polar-multiplication', { waitFor: READY });
+    const group = app.page.locator('[id="polar-multiplication"] .edge-values');
+    expect(await group.textContent()).toMatch(/^Edge cases:/);
+    const first = group.locator('button').first();
+    expect(await first.getAttribute('aria-label')).toMatch(/^Edge case 1: a1 = /);
+    expect(await first.getAttribute('title')).toBe(await first.getAttribute('aria-label'));
+  });
+
+  for (const viewport of [
+    { width: 1280, height: 900 },
+    { width: 375, height: 740 },
+  ]) {
+    for (const target of ['part-operations', 'part-rotations']) {
+      it(`a deep link to #${target} lands on it at ${viewport.width} px`, async () => {
+        app = await openApp(`#${target}`, { waitFor: READY, viewport });
+        await settle(app);
+        const tops = await app.page.evaluate((id) => {
+          const el = document.getElementById(id)!;
+          return { section: el.getBoundingClientRect().top, heading: el.querySelector('h2')!.getBoundingClientRect().top };
+        }, target);
+        expect(Math.abs(tops.section)).toBeLessThanOrEqual(4);
+        expect(tops.heading).toBeGreaterThanOrEqual(-4);
+        expect(tops.heading).toBeLessThanOrEqual(48);
+      });
+    }
+  }
+
+  it('on a phone a wide formula scrolls sideways, with a tab stop and a label', async () => {
+    app = await openApp('#polar-multiplication', { waitFor: READY, viewport: { width: 375, height: 740 } });
+    await settle(app);
+    const info = await app.page.evaluate(() => {
+      const el = document.querySelector<HTMLElement>('[id="polar-multiplication"] li.step .step-tex')!;
+      return {
+        overflows: el.scrollWidth > el.clientWidth,
+        overflowX: getComputedStyle(el).overflowX,
+        tabindex: el.getAttribute('tabindex'),
+        label: el.getAttribute('aria-label'),
+      };
+    });
+    expect(info.overflowX).toBe('auto');
+    if (info.overflows) {
+      expect(info.tabindex).toBe('0');
+      expect(info.label).toMatch(/scrolls sideways/);
+    }
+  });
+
+  it('presenter: the bar reserves its space, shows the step, and Esc lands back on the section at once', async () => {
+    app = await openApp('?present#polar-multiplication', { waitFor: READY });
+    const page = app.page;
+    const position = page.locator('.presenter-position');
+    const start = await position.textContent();
+    expect(start).toMatch(/^Section \d+\/\d+ · step 1\/\d+$/);
+    await page.keyboard.press('PageDown');
+    expect(await position.textContent()).toMatch(/ · step 2\/\d+$/);
+    const space = await page.evaluate(() => {
+      const section = document.querySelector<HTMLElement>('.lecture-section.presenting')!;
+      const bar = document.querySelector<HTMLElement>('.presenter-bar')!;
+      return { padding: parseFloat(getComputedStyle(section).paddingBottom), bar: bar.getBoundingClientRect().height };
+    });
+    expect(space.padding).toBeGreaterThanOrEqual(space.bar);
+    const sectionId = await page.evaluate(() => document.querySelector<HTMLElement>('.lecture-section.presenting')!.id);
+    await page.keyboard.press('Escape');
+    // At once: no smooth scroll travelling over the page.
+    const top = await page.evaluate((id) => document.getElementById(id)!.getBoundingClientRect().top, sectionId);
+    expect(Math.abs(top)).toBeLessThanOrEqual(20);
+    expect(await page.evaluate(() => document.body.classList.contains('presenter'))).toBe(false);
+  });
+});
