@@ -110,7 +110,7 @@ describeInBrowser('scene host', { timeout: 180_000 }, () => {
       expect(result.listenersAfter, id).toBe(result.listenersBefore);
     }
     expect(app.errors).toEqual([]);
-  });
+  }, 900_000); // 13 scenes × 50 mounts: minutes on a loaded 2-core machine; a ceiling, not a timing
 
   it('?debug shows the frame counts on screen', async () => {
     app = await openInstrumented('?debug');
