@@ -168,3 +168,23 @@ export function errorPath(samples: readonly ErrorSample[], key: 'trace' | 'robus
 
 /** The k at which the trace formula starts refusing (w = TRACE_FORMULA_MIN_W = 10⁻⁶). */
 export const REFUSE_K = -Math.log10(TRACE_FORMULA_MIN_W);
+
+/** |w| for reading: two decimals from 0.01 up ("0.87"), else a power of ten ("1e−6", "5e−5"). */
+export function formatW(w: number): string {
+  const a = Math.abs(w);
+  if (a >= 0.01) return a.toFixed(2);
+  if (a === 0) return '0';
+  return a.toExponential(0).replace('e-', 'e−');
+}
+
+/**
+ * The closeness readout: "rotation angle 60.00° (w = 0.87)"; within 0.01° of 180° it says how far
+ * from 180°, to two significant figures: "180° − 0.00011° (w = 1e−6)".
+ */
+export function closenessText(q: Quat): string {
+  const short = (2 * Math.atan2(Math.abs(q.w), Math.hypot(q.x, q.y, q.z)) * 180) / Math.PI;
+  const w = `w = ${formatW(q.w / Q.length(q))}`;
+  if (short >= 0.01) return `rotation angle ${(180 - short).toFixed(2)}° (${w})`;
+  const gap = Number(short.toPrecision(2)).toString().replace('e-', 'e−');
+  return `rotation angle 180° − ${gap}° (${w})`;
+}

@@ -32,6 +32,14 @@ export function buildMatrices(view: SceneView, parent: HTMLElement, current: () 
   formula.setAttribute('aria-live', 'polite');
   formula.textContent = 'Hover over or focus (Tab) an entry to see its formula.';
   const cells = new Map<MatrixName, HTMLTableCellElement[]>();
+  /** The entry whose formula is shown; the line is rewritten whenever q changes. */
+  let explained: { name: MatrixName; i: number } | undefined;
+  const writeFormula = () => {
+    if (!explained) return;
+    const { name, i } = explained;
+    const value = evaluateEntry(name, i, current());
+    formula.textContent = `${TITLES[name]}, row ${Math.floor(i / 4) + 1}, column ${(i % 4) + 1}: ${ENTRY_FORMULAS[name][i]!} = ${formatNumber(value, 6)}`;
+  };
   for (const name of ['L', 'R', 'LR'] as const) {
     const table = doc.createElement('table');
     table.className = 'qm-matrix';
@@ -57,10 +65,8 @@ export function buildMatrices(view: SceneView, parent: HTMLElement, current: () 
     const explain = (e: Event) => {
       const td = (e.target as HTMLElement).closest<HTMLTableCellElement>('td');
       if (!td || !table.contains(td)) return;
-      const i = Number(td.dataset.index);
-      const text = ENTRY_FORMULAS[name][i]!;
-      const value = evaluateEntry(name, i, current());
-      formula.textContent = `${TITLES[name]}, row ${Math.floor(i / 4) + 1}, column ${(i % 4) + 1}: ${text} = ${formatNumber(value, 6)}`;
+      explained = { name, i: Number(td.dataset.index) };
+      writeFormula();
     };
     view.listen(table, 'pointerover', explain);
     view.listen(table, 'focusin', explain);
@@ -76,6 +82,7 @@ export function buildMatrices(view: SceneView, parent: HTMLElement, current: () 
           td.dataset.value = String(m[i]);
         });
       }
+      writeFormula();
     },
   };
 }

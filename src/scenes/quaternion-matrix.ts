@@ -9,7 +9,7 @@ import * as Q from '../math/quaternion';
 import type { Quat } from '../math/quaternion';
 import * as V from '../math/vec3';
 import { button, describeViewport, readout } from '../render/controls';
-import { degToRad, formatNumber, formatQuat, radToDeg } from '../render/format';
+import { degToRad, formatQuat, radToDeg } from '../render/format';
 import { onArrowKeys, onDrag } from '../render/input';
 import type { MountedScene, SceneView } from '../render/scene-types';
 import { setOrientation } from '../render/three-adapter';
@@ -22,6 +22,8 @@ import {
   K_MAX,
   axisOf,
   closenessOf,
+  closenessText,
+  formatW,
   cornerOf,
   errorSeries,
   errorUpToSign,
@@ -45,8 +47,6 @@ const KEY_STEP = degToRad(5);
 const PLOT_SAMPLES = 90;
 
 /** 180° − the rotation angle of ±q, in degrees, accurate near 180° (2·atan2(|w|, |v|)). */
-const shortOf180 = (q: Quat) => radToDeg(2 * Math.atan2(Math.abs(q.w), Math.hypot(q.x, q.y, q.z)));
-
 /** A small or large number in scientific notation with a true minus sign ("5.6e−17"). */
 const sci = (x: number) => x.toExponential(1).replace(/-/g, '−');
 
@@ -116,9 +116,8 @@ export function mount(view: SceneView): MountedScene {
   let plotted: { axis: V.Vec3; samples: ErrorSample[] } | undefined;
   const show = ({ q }: { q: Quat }) => {
     const k = closenessOf(q);
-    const short = shortOf180(q);
-    toward.show(Math.round(k * 10) / 10, `k = ${formatNumber(k, 1)}`);
-    towardLine.textContent = `w = 10⁻ᵏ = ${Math.abs(q.w) < 0.01 ? sci(Math.abs(q.w)) : formatNumber(Math.abs(q.w), 3)}: rotation angle ${formatNumber(180 - short, 2)}° = 180° − ${short < 0.01 ? sci(short) : formatNumber(short, 2)}°`;
+    toward.show(Math.round(k * 10) / 10, `w = ${formatW(q.w)}`);
+    towardLine.textContent = closenessText(q);
     qLine.textContent = `q = ${formatQuat(q, 4)}`;
     const ms = fullAction(q);
     matrices.show(ms);

@@ -37,6 +37,17 @@ async function embedAlone(id: string, width = 1280): Promise<Page> {
   return page;
 }
 
+/** Elements inside the frame whose right edge passes the frame's right edge (more than 0.5 px). */
+async function overflowingRight(page: Page, id: string): Promise<string[]> {
+  return page.evaluate((sel) => {
+    const frame = document.querySelector<HTMLElement>(sel)!;
+    const right = frame.getBoundingClientRect().right;
+    return Array.from(frame.querySelectorAll<HTMLElement>('*'))
+      .filter((e) => e.getClientRects().length > 0 && e.getBoundingClientRect().right > right + 0.5)
+      .map((e) => `${e.tagName.toLowerCase()}.${e.className} right=${e.getBoundingClientRect().right.toFixed(0)} > ${right.toFixed(0)}`);
+  }, frameOf(id));
+}
+
 /** Types into the textbox with this accessible name and presses Enter. */
 async function typeInto(page: Page, name: string, value: string): Promise<void> {
   const field = page.getByRole('textbox', { name, exact: true });
@@ -144,6 +155,26 @@ describeInBrowser('scene q-and-minus-q', () => {
     expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(360);
     await saveScreenshot(page, 'body', 'scenes-q-and-minus-q-360');
   });
+
+  it('no control reaches past the frame’s right edge, at 1280 and 375 px, in the page and alone, also mid-slerp as −q', async () => {
+    for (const [path, width] of [['', 1280], ['', 375], [`?embed=${ID}`, 375]] as const) {
+      app = await openInstrumented(path, { viewport: { width, height: 900 } });
+      const { page } = app;
+      await showScene(page, ID);
+      await settle(page, ID);
+      expect(await overflowingRight(page, ID)).toEqual([]);
+      // the controls column holds its content: nothing wider than the column
+      expect(await page.locator(`${frameOf(ID)} .scene-controls`).evaluate((e) => e.scrollWidth - e.clientWidth)).toBeLessThanOrEqual(0);
+      await page.getByRole('button', { name: 'Use −q instead of q' }).click();
+      await page.getByRole('slider', { name: 'slerp t' }).fill('0.37');
+      await settle(page, ID);
+      expect(await overflowingRight(page, ID)).toEqual([]);
+      await saveScreenshot(page, frameOf(ID), `scenes-q-and-minus-q-fit-${path ? 'alone' : 'page'}-${width}`);
+      expect(app!.errors).toEqual([]);
+      await app!.close();
+      app = undefined;
+    }
+  }, 180_000);
 });
 
 describeInBrowser('scene quaternion-matrix', () => {
@@ -201,7 +232,12 @@ describeInBrowser('scene quaternion-matrix', () => {
   it('toward 180° the trace formula refuses with a message (never NaN); the robust method still recovers q', async () => {
     const page = await embedAlone(ID);
     const slider = page.getByRole('slider', { name: 'Toward 180°' });
+    await page.locator(`${frameOf(ID)} table[data-matrix="L"] td`).first().focus();
+    await expect.poll(() => page.locator(`${frameOf(ID)} .qm-formula`).innerText()).toMatch(/L\(q\), row 1, column 1: w = /);
     await slider.fill('4');
+    // the formula line follows the state: w = 10⁻⁴ now, as the entry shows
+    await expect.poll(() => page.locator(`${frameOf(ID)} .qm-formula`).innerText()).toMatch(/row 1, column 1: w = 0\.000100$/);
+    expect(await page.locator(frameOf(ID)).innerText()).toMatch(/rotation angle 179\.99° \(w = 1e−4\)/);
     await settle(page, ID);
     expect(await page.locator(`${frameOf(ID)} [data-method="trace"]`).innerText()).toMatch(/error vs q/);
     await slider.fill('8');

@@ -8,6 +8,8 @@ import * as Q from '../../src/math/quaternion';
 import { leftMatrix, rightInverseMatrix, toRotationMatrix, toRotationMatrix4 } from '../../src/math/rotation-matrix';
 import * as V from '../../src/math/vec3';
 import {
+  closenessText,
+  formatW,
   ENTRY_FORMULAS,
   K_MAX,
   REFUSE_K,
@@ -120,5 +122,18 @@ describe('toward 180° and the error plot', () => {
     const path = errorPath(s, 'trace', { left: 0, top: 0, width: 90, height: 100 });
     expect(path).not.toMatch(/NaN/);
     expect(path.startsWith('M')).toBe(true);
+  });
+});
+
+describe('closenessText', () => {
+  it('says the rotation angle with w to two decimals, away from 180°', () => {
+    expect(closenessText(quatNear180({ x: 0, y: 0, z: 1 }, -Math.log10(Math.cos(Math.PI / 6))))).toBe(
+      'rotation angle 60.00° (w = 0.87)',
+    );
+  });
+  it('near 180° says how far from 180°, with w as a power of ten', () => {
+    expect(closenessText(quatNear180({ x: 0, y: 0, z: 1 }, 6))).toBe('rotation angle 180° − 0.00011° (w = 1e−6)');
+    expect(formatW(0.5)).toBe('0.50');
+    expect(formatW(-1e-9)).toBe('1e−9');
   });
 });
