@@ -145,6 +145,11 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       // screen blank while it travelled), and again once the window has left full screen and resized.
       const land = (): void => section?.scrollIntoView({ block: 'start', behavior: 'instant' });
       land();
+      // Scenes above it come back into view and mount, which moves the section: land again once
+      // that layout has settled.
+      const win = doc.defaultView;
+      win?.requestAnimationFrame(() => win.requestAnimationFrame(land));
+      win?.setTimeout(land, 300);
       if (doc.fullscreenElement) {
         doc
           .exitFullscreen()
