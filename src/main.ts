@@ -52,11 +52,21 @@ function openHash(scroll: boolean): string | undefined {
 if (embedId === null) {
   presenter = createPresenter(document, steppers);
   const sectionOfHash = openHash(true);
-  // Fonts arriving late move things: land on the linked place again unless the reader has scrolled.
-  const scrolledTo = scrollY;
-  void document.fonts?.ready.then(() => {
-    if (scrollY === scrolledTo && location.hash) openHash(true);
-  });
+  // Late fonts, and scenes mounting above the target, move things: for a few seconds, land on the
+  // linked place again whenever the page's height changes, until the reader scrolls or types.
+  if (location.hash) {
+    const stop = new AbortController();
+    const relander = new ResizeObserver(() => openHash(true));
+    const end = () => {
+      relander.disconnect();
+      stop.abort();
+    };
+    relander.observe(document.body);
+    for (const type of ['wheel', 'touchstart', 'keydown', 'pointerdown']) {
+      addEventListener(type, end, { once: true, passive: true, signal: stop.signal });
+    }
+    setTimeout(end, 4000);
+  }
   addEventListener('hashchange', () => openHash(true));
   const presentButton = document.querySelector<HTMLButtonElement>('[data-action="present"]');
   if (presentButton) {
