@@ -2,23 +2,21 @@
 // circle and the arc u → v, the path u would take as one single turn, the moving point, and a small
 // aeroplane whose nose is u. Shapes only; every direction and point is set from src/math.
 import {
-  BufferAttribute,
-  BufferGeometry,
   ConeGeometry,
   CylinderGeometry,
-  DirectionalLight,
   Group,
-  HemisphereLight,
   Line,
-  LineBasicMaterial,
   Mesh,
   MeshBasicMaterial,
   MeshLambertMaterial,
   Scene,
   SphereGeometry,
 } from 'three';
-import type { Vec3 } from '../math/vec3';
 import { buildAeroplane } from './aeroplane';
+import { faintSphere, litScene, pathLine } from './scene-lines';
+
+/** Writes points into a line and draws that many ("Great Circle Rotation"). */
+export { setLinePoints as setLine } from './scene-lines';
 
 export const CIRCLE_COLORS = {
   u: 0x1f5fd6,
@@ -56,30 +54,10 @@ function arrow(color: number, radius = 0.018): Group {
   return g;
 }
 
-function line(color: number, capacity: number, opacity = 1): Line {
-  const geometry = new BufferGeometry();
-  geometry.setAttribute('position', new BufferAttribute(new Float32Array(3 * capacity), 3));
-  const l = new Line(geometry, new LineBasicMaterial({ color, transparent: opacity < 1, opacity }));
-  l.frustumCulled = false;
-  return l;
-}
-
 /** Builds the scene with room for lines of `capacity` points. */
 export function buildCircleScene(capacity: number): CircleModel {
-  const scene = new Scene();
-  scene.add(new HemisphereLight(0xffffff, 0x8090a0, 2.2));
-  const sun = new DirectionalLight(0xffffff, 1.4);
-  sun.position.set(3, 5, 4);
-  scene.add(sun);
-  const sphere = new Mesh(
-    new SphereGeometry(1, 48, 32),
-    new MeshLambertMaterial({
-      color: 0xb8c4d8,
-      transparent: true,
-      opacity: 0.18,
-      depthWrite: false,
-    }),
-  );
+  const scene = litScene({ x: 3, y: 5, z: 4 }, 1.4);
+  const sphere = faintSphere(1, 0xb8c4d8, 0.18, [48, 32]);
   sphere.renderOrder = 1; // after the opaque parts, so they show through it
   const arrows = {
     u: arrow(CIRCLE_COLORS.u),
@@ -94,9 +72,9 @@ export function buildCircleScene(capacity: number): CircleModel {
     new SphereGeometry(0.045, 14, 10),
     new MeshBasicMaterial({ color: CIRCLE_COLORS.arc }),
   );
-  const circle = line(CIRCLE_COLORS.circle, capacity, 0.7);
-  const arc = line(CIRCLE_COLORS.arc, capacity);
-  const single = line(CIRCLE_COLORS.single, capacity);
+  const circle = pathLine(CIRCLE_COLORS.circle, capacity, 0.7);
+  const arc = pathLine(CIRCLE_COLORS.arc, capacity);
+  const single = pathLine(CIRCLE_COLORS.single, capacity);
   const plane = new Group();
   const aeroplane = buildAeroplane();
   aeroplane.scale.setScalar(0.36); // the nose reaches half-way out along u
@@ -116,18 +94,4 @@ export function buildCircleScene(capacity: number): CircleModel {
     plane,
   );
   return { scene, arrows, handles, point, circle, arc, single, plane };
-}
-
-/** Writes points into a line and draws that many. */
-export function setLine(l: Line, points: readonly Vec3[]): void {
-  const attr = l.geometry.getAttribute('position') as BufferAttribute;
-  const arr = attr.array as Float32Array;
-  const n = Math.min(points.length, arr.length / 3);
-  for (let i = 0; i < n; i++) {
-    arr[3 * i] = points[i]!.x;
-    arr[3 * i + 1] = points[i]!.y;
-    arr[3 * i + 2] = points[i]!.z;
-  }
-  attr.needsUpdate = true;
-  l.geometry.setDrawRange(0, n);
 }

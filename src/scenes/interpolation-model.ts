@@ -2,23 +2,10 @@
 // matrix lerp can shear it), a faint sphere with the nose's paths (slerp's great circle, and the
 // chosen method's), dots where the method is at t = k/n, and the ghost copies r^k q₀ as small outline
 // aeroplanes on a larger sphere, each where its nose points. Shapes only; every pose comes from src/math.
-import {
-  BufferAttribute,
-  BufferGeometry,
-  DirectionalLight,
-  Group,
-  HemisphereLight,
-  Line,
-  LineBasicMaterial,
-  Mesh,
-  MeshBasicMaterial,
-  MeshLambertMaterial,
-  Scene,
-  SphereGeometry,
-} from 'three';
-import type { Vec3 } from '../math/vec3';
+import { Group, Line, Mesh, MeshBasicMaterial, Scene, SphereGeometry } from 'three';
 import { buildAeroplane, buildAeroplaneOutline } from './aeroplane';
 import { MAX_STEPS } from './interpolation-logic';
+import { faintSphere, litScene, pathLine } from './scene-lines';
 
 /** Radius of the sphere the nose paths are drawn on. */
 export const TRACE_RADIUS = 1.55;
@@ -51,14 +38,6 @@ export interface InterpolationModel {
   readonly startGhost: Group;
 }
 
-function line(color: number, opacity: number): Line {
-  const g = new BufferGeometry();
-  g.setAttribute('position', new BufferAttribute(new Float32Array(3 * (TRACE_SAMPLES + 1)), 3));
-  const l = new Line(g, new LineBasicMaterial({ color, transparent: opacity < 1, opacity }));
-  l.frustumCulled = false;
-  return l;
-}
-
 function ghost(color: number): Group {
   const g = buildAeroplaneOutline(color);
   g.scale.setScalar(GHOST_SCALE);
@@ -67,24 +46,12 @@ function ghost(color: number): Group {
 
 /** Builds the scene. */
 export function buildInterpolationScene(): InterpolationModel {
-  const scene = new Scene();
-  scene.add(new HemisphereLight(0xffffff, 0x8090a0, 2.2));
-  const sun = new DirectionalLight(0xffffff, 1.5);
-  sun.position.set(-3, 6, 4);
-  scene.add(sun);
+  const scene = litScene({ x: -3, y: 6, z: 4 }, 1.5);
   const plane = buildAeroplane();
   const slerpPlane = buildAeroplane({ opacity: 0.3 });
-  const sphere = new Mesh(
-    new SphereGeometry(TRACE_RADIUS, 40, 24),
-    new MeshLambertMaterial({
-      color: 0x9aa8c0,
-      transparent: true,
-      opacity: 0.12,
-      depthWrite: false,
-    }),
-  );
-  const slerpTrace = line(COLORS.slerp, 0.9);
-  const methodTrace = line(COLORS.method, 1);
+  const sphere = faintSphere(TRACE_RADIUS, 0x9aa8c0, 0.12);
+  const slerpTrace = pathLine(COLORS.slerp, TRACE_SAMPLES + 1, 0.9);
+  const methodTrace = pathLine(COLORS.method, TRACE_SAMPLES + 1);
   const dotGeometry = new SphereGeometry(0.055, 10, 6);
   const dotMaterial = new MeshBasicMaterial({ color: COLORS.method });
   const dots = Array.from({ length: MAX_STEPS + 1 }, () => new Mesh(dotGeometry, dotMaterial));
@@ -119,18 +86,4 @@ export function buildInterpolationScene(): InterpolationModel {
     endGhost,
     startGhost,
   };
-}
-
-/** Writes a traced path into a line. */
-export function setTrace(l: Line, points: readonly Vec3[]): void {
-  const attr = l.geometry.getAttribute('position') as BufferAttribute;
-  const arr = attr.array as Float32Array;
-  const n = Math.min(points.length, arr.length / 3);
-  for (let i = 0; i < n; i++) {
-    arr[3 * i] = points[i]!.x;
-    arr[3 * i + 1] = points[i]!.y;
-    arr[3 * i + 2] = points[i]!.z;
-  }
-  attr.needsUpdate = true;
-  l.geometry.setDrawRange(0, n);
 }

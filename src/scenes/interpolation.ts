@@ -38,9 +38,9 @@ import {
   TRACE_RADIUS,
   TRACE_SAMPLES,
   buildInterpolationScene,
-  setTrace,
 } from './interpolation-model';
 import { cameraAxes, placeCamera, type OrbitPose } from './orbit-camera';
+import { setLinePoints } from './scene-lines';
 import { applyPose, group, selectControl } from './scene-widgets';
 import './part1.css';
 import './interpolation.css';
@@ -275,11 +275,11 @@ export function mount(view: SceneView): MountedScene {
         drawn.n !== s.n ||
         drawn.method !== s.method
       ) {
-        setTrace(
+        setLinePoints(
           model.slerpTrace,
           traceAt('slerp', s.keys, s.arc, NOSE, TRACE_RADIUS, TRACE_SAMPLES),
         );
-        setTrace(
+        setLinePoints(
           model.methodTrace,
           traceAt(s.method, s.keys, s.arc, NOSE, TRACE_RADIUS, TRACE_SAMPLES),
         );

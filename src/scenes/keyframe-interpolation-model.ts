@@ -1,23 +1,18 @@
 // The keyframe-interpolation scene's objects: two aeroplanes side by side, each in a faint sphere on
 // which the nose (red) and right wingtip (green) paths are traced: the whole path faint, the part
 // travelled so far bright, a dot at the current point. Shapes only; positions come from src/math.
-import {
-  BufferAttribute,
-  BufferGeometry,
-  DirectionalLight,
-  Group,
-  HemisphereLight,
-  Line,
-  LineBasicMaterial,
-  Mesh,
-  MeshBasicMaterial,
-  MeshLambertMaterial,
-  Scene,
-  SphereGeometry,
-} from 'three';
+import { Group, Line, Mesh, MeshBasicMaterial, Scene, SphereGeometry } from 'three';
 import type { Vec3 } from '../math/vec3';
 import { setOrientation, setPosition } from '../render/three-adapter';
 import { NOSE_TIP, RIGHT_WINGTIP, buildAeroplane } from './aeroplane';
+import {
+  faintSphere,
+  linePositions,
+  litScene,
+  pathLine,
+  setDrawnCount,
+  setLinePoints,
+} from './scene-lines';
 import { tracePoint, travelled, type PosePath } from './sphere-trace';
 
 /** Radius of the sphere the paths are traced on (the aeroplane fits inside, radius 1.4). */
@@ -49,33 +44,15 @@ export interface KeyframeModel {
 }
 
 function traceLines(color: number, capacity: number): TraceLines {
-  const fullGeometry = new BufferGeometry();
-  fullGeometry.setAttribute('position', new BufferAttribute(new Float32Array(3 * capacity), 3));
-  const full = new Line(
-    fullGeometry,
-    new LineBasicMaterial({ color, transparent: true, opacity: 0.35, depthWrite: false }),
-  );
-  const donePositions = new Float32Array(3 * (capacity + 1));
-  const doneGeometry = new BufferGeometry();
-  doneGeometry.setAttribute('position', new BufferAttribute(donePositions, 3));
-  const done = new Line(doneGeometry, new LineBasicMaterial({ color }));
+  const full = pathLine(color, capacity, 0.35, false);
+  const done = pathLine(color, capacity + 1);
   const dot = new Mesh(new SphereGeometry(0.06, 12, 8), new MeshBasicMaterial({ color }));
-  full.frustumCulled = false; // the bounding sphere would have to follow every change
-  done.frustumCulled = false;
-  return { full, done, dot, donePositions };
+  return { full, done, dot, donePositions: linePositions(done) };
 }
 
 function half(capacity: number): Half {
   const root = new Group();
-  const sphere = new Mesh(
-    new SphereGeometry(TRACE_RADIUS, 40, 24),
-    new MeshLambertMaterial({
-      color: 0x9aa8c0,
-      transparent: true,
-      opacity: 0.14,
-      depthWrite: false,
-    }),
-  );
+  const sphere = faintSphere(TRACE_RADIUS, 0x9aa8c0, 0.14);
   const plane = buildAeroplane();
   const nose = traceLines(TRACE_COLORS.nose, capacity);
   const wing = traceLines(TRACE_COLORS.wing, capacity);
@@ -85,36 +62,11 @@ function half(capacity: number): Half {
 
 /** Builds the scene with room for traces of `capacity` points. */
 export function buildKeyframeScene(capacity: number): KeyframeModel {
-  const scene = new Scene();
-  scene.add(new HemisphereLight(0xffffff, 0x8090a0, 2.2));
-  const sun = new DirectionalLight(0xffffff, 1.5);
-  sun.position.set(-3, 6, -4);
-  scene.add(sun);
+  const scene = litScene({ x: -3, y: 6, z: -4 }, 1.5);
   const euler = half(capacity);
   const slerp = half(capacity);
   scene.add(euler.root, slerp.root);
   return { scene, euler, slerp };
-}
-
-/** Writes a whole traced path into its faint line. */
-export function setFullTrace(lines: TraceLines, points: readonly Vec3[]): void {
-  const attr = lines.full.geometry.getAttribute('position') as BufferAttribute;
-  const arr = attr.array as Float32Array;
-  const n = Math.min(points.length, arr.length / 3);
-  for (let i = 0; i < n; i++) {
-    arr[3 * i] = points[i]!.x;
-    arr[3 * i + 1] = points[i]!.y;
-    arr[3 * i + 2] = points[i]!.z;
-  }
-  attr.needsUpdate = true;
-  lines.full.geometry.setDrawRange(0, n);
-}
-
-/** Marks the travelled line's first `count` points as changed and drawn. */
-export function setDoneCount(lines: TraceLines, count: number): void {
-  const attr = lines.done.geometry.getAttribute('position') as BufferAttribute;
-  attr.needsUpdate = true;
-  lines.done.geometry.setDrawRange(0, count);
 }
 
 /** One traced path at time t: the whole path (when `fresh`), the travelled part and the dot. */
@@ -125,8 +77,8 @@ function placeTrace(
   t: number,
   fresh: boolean,
 ): void {
-  if (fresh) setFullTrace(lines, points);
-  setDoneCount(lines, travelled(points, current, t, lines.donePositions));
+  if (fresh) setLinePoints(lines.full, points);
+  setDrawnCount(lines.done, travelled(points, current, t, lines.donePositions));
   setPosition(lines.dot, current);
 }
 
