@@ -25,7 +25,11 @@ export interface PlanePicture {
 
 /** Builds the SVG picture in `doc`. */
 export function buildPlane(doc: Document): PlanePicture {
-  const make = <K extends keyof SVGElementTagNameMap>(tag: K, className: string, parent: Element): SVGElementTagNameMap[K] => {
+  const make = <K extends keyof SVGElementTagNameMap>(
+    tag: K,
+    className: string,
+    parent: Element,
+  ): SVGElementTagNameMap[K] => {
     const e = doc.createElementNS(SVG, tag);
     e.setAttribute('class', className);
     parent.append(e);
@@ -134,15 +138,17 @@ export function buildPlane(doc: Document): PlanePicture {
     const o = frame.toPx(C.complex(0, 0));
     axes.setAttribute('d', `M 0 ${o.y} H ${frame.width} M ${o.x} 0 V ${frame.height}`);
     ticks.replaceChildren();
-    const tick = (text: string, c: Complex, dx: number, dy: number) => {
-      const t = make('text', 'cp-tick', ticks);
+    const tick = (text: string, c: Complex, dx: number, dy: number, cls = 'cp-tick') => {
+      const t = make('text', cls, ticks);
       const p = frame.toPx(c);
       setXY(t, p.x + dx, p.y + dy);
       t.textContent = text;
     };
     for (const v of [-3, -2, -1, 1, 2, 3]) {
       if (Math.abs(v) <= maxRe) tick(v < 0 ? `−${-v}` : String(v), C.complex(v, 0), -4, 14);
-      if (Math.abs(v) <= maxIm) tick(v < 0 ? `−${-v}i` : `${v}i`, C.complex(0, v), 5, 4);
+      // Left of the axis: the first quadrant, where p1, p2 and the angle arcs start, stays clear.
+      if (Math.abs(v) <= maxIm)
+        tick(v < 0 ? `−${-v}i` : `${v}i`, C.complex(0, v), -5, 4, 'cp-tick cp-tick-im');
     }
     tick('Re', C.complex(corner.re === 0 ? 0 : -corner.re, 0), -22, -6);
     tick('Im', C.complex(0, corner.im), 6, 14);
@@ -166,9 +172,20 @@ export function buildPlane(doc: Document): PlanePicture {
       const sum = C.add(s.p1, s.p2);
       if (s.sum) {
         const pts = [zero, s.p1, sum, s.p2].map((c) => frame.toPx(c));
-        parallelogram.setAttribute('points', pts.map((p) => `${p.x.toFixed(2)},${p.y.toFixed(2)}`).join(' '));
-        const [, a, b, c] = pts as [unknown, { x: number; y: number }, { x: number; y: number }, { x: number; y: number }];
-        sumEdges.setAttribute('d', `M ${a.x} ${a.y} L ${b.x} ${b.y} M ${c.x} ${c.y} L ${b.x} ${b.y}`);
+        parallelogram.setAttribute(
+          'points',
+          pts.map((p) => `${p.x.toFixed(2)},${p.y.toFixed(2)}`).join(' '),
+        );
+        const [, a, b, c] = pts as [
+          unknown,
+          { x: number; y: number },
+          { x: number; y: number },
+          { x: number; y: number },
+        ];
+        sumEdges.setAttribute(
+          'd',
+          `M ${a.x} ${a.y} L ${b.x} ${b.y} M ${c.x} ${c.y} L ${b.x} ${b.y}`,
+        );
         line(sumArrow, zero, sum, frame);
         dot(sumDot, sum, frame);
         label(sumLabel, sum, frame);
@@ -179,15 +196,18 @@ export function buildPlane(doc: Document): PlanePicture {
         const product = C.multiply(s.p1, s.p2);
         const t1 = C.argument(s.p1);
         const t2 = C.argument(s.p2);
-        const r = 0.45;
-        arc1.setAttribute('d', arcPath(frame, r, 0, t1));
-        arc2.setAttribute('d', arcPath(frame, r + 0.12, t1, t1 + t2));
-        arc3.setAttribute('d', arcPath(frame, r + 0.26, 0, C.argument(product)));
+        // Radii in CSS pixels (so the arcs and their labels keep apart at any picture size); each
+        // label sits between its own arc and the next one out.
+        const [r1, r2, r3] = [24, 46, 68].map((px) => px / frame.unit) as [number, number, number];
+        const gap = 11 / frame.unit;
+        arc1.setAttribute('d', arcPath(frame, r1, 0, t1));
+        arc2.setAttribute('d', arcPath(frame, r2, t1, t1 + t2));
+        arc3.setAttribute('d', arcPath(frame, r3, 0, C.argument(product)));
         const t3 = C.argument(product);
         const mid = [
-          [r - 0.17, t1 / 2],
-          [r + 0.3, t1 + t2 / 2],
-          [r + 0.5, t3 / 2 - 0.25],
+          [r1 + gap, t1 / 2],
+          [r2 + gap, t1 + t2 / 2],
+          [r3 + gap, t3 / 2],
         ] as const;
         mid.forEach(([radius, angle], i) => {
           const p = frame.toPx(C.fromPolar(radius, angle));

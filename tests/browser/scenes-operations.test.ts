@@ -33,7 +33,8 @@ async function pointOf(page: Page, name: 'p1' | 'p2'): Promise<C.Complex> {
 const shownText = (page: Page): Promise<string> =>
   page.evaluate(() => {
     let text = document.body.innerText;
-    for (const e of document.querySelectorAll<HTMLElement>('.calc-error')) if (e.innerText) text = text.replace(e.innerText, '');
+    for (const e of document.querySelectorAll<HTMLElement>('.calc-error'))
+      if (e.innerText) text = text.replace(e.innerText, '');
     return text;
   });
 
@@ -53,6 +54,38 @@ describeInBrowser('part-2 scenes', () => {
     expect(errors).toEqual([]);
   };
 
+  it('complex plane: the θ₁, θ₂, θ₃ labels and the axis numbers do not overlap, at 1280 and 375 px', async () => {
+    for (const width of [1280, 375]) {
+      const page = await open('?embed=complex-plane', { viewport: { width, height: 900 } });
+      await mounted(page, 'complex-plane');
+      const boxes = await page.evaluate(() =>
+        [
+          ...document.querySelectorAll<SVGGraphicsElement>(
+            '#scene-complex-plane .cp-arc-label, #scene-complex-plane .cp-tick',
+          ),
+        ].map((e) => {
+          const r = e.getBoundingClientRect();
+          return {
+            text: e.textContent ?? '',
+            left: r.left,
+            right: r.right,
+            top: r.top,
+            bottom: r.bottom,
+          };
+        }),
+      );
+      const labels = boxes.filter((b) => b.text.startsWith('θ'));
+      expect(labels.map((b) => b.text)).toEqual(['θ₁', 'θ₂', 'θ₃']);
+      const overlap = (a: (typeof boxes)[number], b: (typeof boxes)[number]) =>
+        a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+      const clashes = labels.flatMap((a) =>
+        boxes.filter((b) => b !== a && overlap(a, b)).map((b) => `${a.text}/${b.text}`),
+      );
+      expect(clashes, `at ${width} px`).toEqual([]);
+      await done();
+    }
+  });
+
   it('complex plane: dragging p1 updates the product readout, which matches src/math', async () => {
     const page = await open('?embed=complex-plane');
     await mounted(page, 'complex-plane');
@@ -71,7 +104,9 @@ describeInBrowser('part-2 scenes', () => {
     const after = await productReadout(page);
     expect(after).not.toBe(before);
     expect(after).toContain(`p₁p₂ = ${cartesianText(C.multiply(p1, p2))}`);
-    expect(await page.locator('#scene-complex-plane .cp-p1').innerText()).toContain(cartesianText(p1));
+    expect(await page.locator('#scene-complex-plane .cp-p1').innerText()).toContain(
+      cartesianText(p1),
+    );
     await saveScreenshot(page, '#scene-complex-plane', 'ops-complex-plane-dragged');
 
     // Keyboard: focus p1, ArrowRight moves it 0.1; Shift+ArrowUp jumps to the next grid line.
@@ -91,7 +126,9 @@ describeInBrowser('part-2 scenes', () => {
     expect(turned.re).toBeCloseTo(-snapped.im, 12);
     expect(turned.im).toBeCloseTo(snapped.re, 12);
     await page.locator('#scene-complex-plane [data-toggle="conjugate"]').check();
-    expect(await page.locator('#scene-complex-plane .cp-conj').innerText()).toMatch(/p₁p₁\* = [0-9.]+ \+ 0\.000i = r²/);
+    expect(await page.locator('#scene-complex-plane .cp-conj').innerText()).toMatch(
+      /p₁p₁\* = [0-9.]+ \+ 0\.000i = r²/,
+    );
     expect(await page.locator('#scene-complex-plane .cp-slide-note').innerText()).toMatch(/arctan/); // p1 is now left of the axis
     const handle = await page.locator('#scene-complex-plane .cp-handle-p2 .cp-knob').boundingBox();
     if (!handle) throw new Error('no p2 handle');
@@ -127,7 +164,9 @@ describeInBrowser('part-2 scenes', () => {
     await frame.locator('[data-cell="kj"]').click();
     expect(await frame.locator('.tvf-why').innerText()).toMatch(/^k·j = −i/);
     await frame.getByRole('button', { name: 'Turn 120° about the diagonal' }).click();
-    await expect.poll(() => frame.locator('.tvf-turn-note').innerText(), { timeout: 10_000 }).toMatch(/\(0, 1, 0\) = y/);
+    await expect
+      .poll(() => frame.locator('.tvf-turn-note').innerText(), { timeout: 10_000 })
+      .toMatch(/\(0, 1, 0\) = y/);
     await saveScreenshot(page, '#scene-three-vs-four', 'ops-three-vs-four-four');
     await done();
   });
@@ -141,7 +180,13 @@ describeInBrowser('part-2 scenes', () => {
     expect(await product()).toBe(`q₁q₂ = ${formatQuatValue(Q.K)}`);
     expect(await frame.locator('[data-value="q2q1"] .calc-differs').count()).toBe(1);
     // A good edit first: q1 = 1 + 2i + 3j + 4k.
-    for (const [f, v] of [['w', '1'], ['x', '2'], ['y', '3'], ['z', '4']] as const) await q1.locator(`[data-field="${f}"]`).fill(v);
+    for (const [f, v] of [
+      ['w', '1'],
+      ['x', '2'],
+      ['y', '3'],
+      ['z', '4'],
+    ] as const)
+      await q1.locator(`[data-field="${f}"]`).fill(v);
     const good = Q.multiply(Q.quat(1, 2, 3, 4), Q.J);
     expect(await product()).toBe(`q₁q₂ = ${formatQuatValue(good)}`);
     const cases: [string, string, RegExp][] = [
@@ -169,7 +214,9 @@ describeInBrowser('part-2 scenes', () => {
       await q1.locator(`[data-field="${f}"]`).press('Enter');
     }
     expect(await q1.locator('.calc-error:not(:empty)').count()).toBe(0);
-    expect(await frame.locator('[data-result="single-q1"] .calc-reason').innerText()).toMatch(/no inverse: N\(0\) = 0/);
+    expect(await frame.locator('[data-result="single-q1"] .calc-reason').innerText()).toMatch(
+      /no inverse: N\(0\) = 0/,
+    );
     expect(await frame.locator('[data-value="inverse-q1"] .calc-value').innerText()).toBe('none');
     expect(await shownText(page)).not.toMatch(BAD_TEXT);
 
@@ -177,7 +224,9 @@ describeInBrowser('part-2 scenes', () => {
     await q1.getByRole('button', { name: 'Set q₁ to k' }).click();
     expect(await product()).toBe(`q₁q₂ = ${formatQuatValue(Q.multiply(Q.K, Q.J))}`);
     await frame.locator('[data-quat="q2"]').getByLabel('Axis + angle').check();
-    expect(await frame.locator('[data-quat="q2"] .calc-axis-result').innerText()).toMatch(/= \(0\.7071, 0, 0, 0\.7071\)/);
+    expect(await frame.locator('[data-quat="q2"] .calc-axis-result').innerText()).toMatch(
+      /= \(0\.7071, 0, 0, 0\.7071\)/,
+    );
     await saveScreenshot(page, '#scene-quaternion-calculator', 'ops-calculator-zero-and-axis');
     await done();
   });
@@ -186,7 +235,12 @@ describeInBrowser('part-2 scenes', () => {
     let page = await open('#quaternion-operations');
     await mounted(page, 'quaternion-calculator');
     const q1 = page.locator('#scene-quaternion-calculator [data-quat="q1"]');
-    for (const [f, v] of [['w', '0.5'], ['x', '−1'], ['y', '2'], ['z', '0']] as const) {
+    for (const [f, v] of [
+      ['w', '0.5'],
+      ['x', '−1'],
+      ['y', '2'],
+      ['z', '0'],
+    ] as const) {
       await q1.locator(`[data-field="${f}"]`).fill(v);
       await q1.locator(`[data-field="${f}"]`).press('Enter');
     }
@@ -212,11 +266,16 @@ describeInBrowser('part-2 scenes', () => {
 
   for (const id of IDS) {
     it(`${id} renders alone in embed mode, at 360 px and in the dark theme`, async () => {
-      const page = await open(`?embed=${id}`, { viewport: { width: 360, height: 800 }, colorScheme: 'dark' });
+      const page = await open(`?embed=${id}`, {
+        viewport: { width: 360, height: 800 },
+        colorScheme: 'dark',
+      });
       await mounted(page, id);
       expect(await page.locator('figure.scene-frame').count()).toBe(1);
       expect(await page.locator(`#scene-${id} .scene-placeholder`).isHidden()).toBe(true);
-      const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+      const overflow = await page.evaluate(
+        () => document.documentElement.scrollWidth - document.documentElement.clientWidth,
+      );
       expect(overflow).toBeLessThanOrEqual(0);
       expect(await shownText(page)).not.toMatch(BAD_TEXT);
       await saveScreenshot(page, `#scene-${id}`, `ops-${id}-360-dark`);
