@@ -166,7 +166,7 @@ export function mount(view: SceneView): MountedScene {
   const poseOut = readout(view, view.controls);
   const spacingOut = readout(view, view.controls);
   const plotGroup = group(view, view.controls, 'Speed along the way');
-  const plot = createInterpolationPlot(plotGroup);
+  const plot = createInterpolationPlot(view, plotGroup);
   const note = liveNote(view, view.controls);
 
   // Input on the picture.

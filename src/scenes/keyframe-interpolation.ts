@@ -169,7 +169,7 @@ export function mount(view: SceneView): MountedScene {
   const plotSelect = selectControl(view, view.controls, 'Plot', PLOT_MODES, (plot: PlotMode) =>
     state.set({ plot }),
   );
-  const plot = createSpeedPlot(view.controls);
+  const plot = createSpeedPlot(view, view.controls);
   const eulerLine = readout(view, view.controls);
   const slerpLine = readout(view, view.controls);
   const totals = readout(view, view.controls, 'scene-hint');

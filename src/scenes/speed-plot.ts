@@ -1,6 +1,7 @@
 // The data of the small angular-speed plot ("Keyframe Interpolation": Euler's speed varies, slerp's
 // is constant), and the SVG path text that draws it. Pure: no DOM.
 import { rotationAngleBetween } from '../math/interpolation';
+import { formatNumber } from '../render/format';
 import { sampleTimes, type PosePath } from './sphere-trace';
 
 /** Step of the central difference, in units of t (error ~ h² of the speed). */
@@ -67,6 +68,16 @@ export function seriesPath(s: SpeedSeries, box: PlotBox, yMax: number, scale = 1
   }
   return parts.join(' ');
 }
+
+/**
+ * A series in words for a plot's accessible name, in the plot's units (`toUnits` per radian):
+ * "constant at 45.0" or "from 30.0 to 63.6" (the speed plots of "Keyframe Interpolation" and
+ * "Spherical Interpolation"). Within 0.5 % of its largest value counts as constant.
+ */
+export const seriesRangeText = (s: SpeedSeries, toUnits: number): string =>
+  s.max - s.min < 0.005 * Math.max(s.max, 1e-9)
+    ? `constant at ${formatNumber(s.max * toUnits, 1)}`
+    : `from ${formatNumber(s.min * toUnits, 1)} to ${formatNumber(s.max * toUnits, 1)}`;
 
 /**
  * How far the pose at each sample time is from the start pose (radians of turn, sign-blind), in the

@@ -5,17 +5,12 @@
 // formulas), and a "Time it" button that times both in this browser, in chunks.
 import { button, describeViewport, liveNote, readout } from '../render/controls';
 import { degToRad, formatNumber } from '../render/format';
-import { onArrowKeys, onDrag } from '../render/input';
+import { onArrowKeys, onDrag, type DragPoint } from '../render/input';
 import type { MountedScene, SceneView } from '../render/scene-types';
 import { createStore } from '../state/store';
 import { group, selectControl } from './scene-widgets';
-import {
-  logSeriesPath,
-  runDrift,
-  sampleAt,
-  type DriftRun,
-  type DriftSettings,
-} from './why-quaternions-drift';
+import { runDrift, sampleAt, type DriftRun, type DriftSettings } from './why-quaternions-drift';
+import { createDriftPlot } from './why-quaternions-plot';
 import { operationCounts, type Precision } from './why-quaternions-logic';
 import {
   compareTimings,
@@ -49,13 +44,6 @@ const PRECISIONS = [
   ['float64', 'float64 (JS numbers)'],
 ] as const;
 const STEP_ANGLE = degToRad(1);
-/** The log axis: from 10^LO to 10^HI. */
-const LO = -17;
-const HI = 0;
-const SVG_NS = 'http://www.w3.org/2000/svg';
-const W = 340;
-const H = 190;
-const BOX = { left: 44, top: 14, width: 282, height: 140 };
 
 /** "1.2 × 10⁻⁷" style, for errors; exact zeros say so. */
 function sci(x: number): string {
@@ -85,50 +73,8 @@ export function mount(view: SceneView): MountedScene {
   );
 
   // The plot, in the viewport.
-  const svg = doc.createElementNS(SVG_NS, 'svg');
-  svg.setAttribute('class', 'scene-plot wq-plot');
-  svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
-  svg.setAttribute('role', 'img');
-  const make = <K extends keyof SVGElementTagNameMap>(
-    name: K,
-    attrs: Record<string, string | number>,
-    text?: string,
-  ) => {
-    const e = doc.createElementNS(SVG_NS, name);
-    for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, String(v));
-    if (text !== undefined) e.textContent = text;
-    svg.append(e);
-    return e;
-  };
-  const bottom = BOX.top + BOX.height;
-  for (const e of [0, -4, -8, -12, -16]) {
-    const y = BOX.top + BOX.height * (1 - (e - LO) / (HI - LO));
-    make('line', { class: 'wq-grid', x1: BOX.left, x2: BOX.left + BOX.width, y1: y, y2: y });
-    make('text', { x: BOX.left - 4, y: y + 4, 'text-anchor': 'end' }, e === 0 ? '1' : `1e${e}`);
-  }
-  make('path', {
-    class: 'plot-axis',
-    d: `M${BOX.left} ${BOX.top} V${bottom} H${BOX.left + BOX.width}`,
-  });
-  make('text', { x: BOX.left, y: bottom + 13 }, '0');
-  const maxLabel = make(
-    'text',
-    { x: BOX.left + BOX.width, y: bottom + 13, 'text-anchor': 'end' },
-    '',
-  );
-  make(
-    'text',
-    { x: BOX.left + BOX.width / 2, y: bottom + 13, 'text-anchor': 'middle' },
-    'steps composed',
-  );
-  const quatLine = make('path', { class: 'wq-quat', d: '' });
-  const matLine = make('path', { class: 'wq-matrix', d: '' });
-  const cursorLine = make('line', { class: 'plot-cursor', y1: BOX.top, y2: bottom, x1: 0, x2: 0 });
-  make('line', { class: 'wq-quat', x1: 50, x2: 70, y1: H - 6, y2: H - 6 });
-  make('text', { x: 74, y: H - 2 }, 'quaternion: |q| − 1');
-  make('line', { class: 'wq-matrix', x1: 190, x2: 210, y1: H - 6, y2: H - 6 });
-  make('text', { x: 214, y: H - 2 }, 'matrix: |MᵀM − I|');
-  view.viewport.append(svg);
+  const plot = createDriftPlot(view, view.viewport);
+  const svg = plot.element;
   view.viewport.classList.add('wq-viewport');
   view.viewport.style.touchAction = 'none';
 
@@ -203,12 +149,8 @@ export function mount(view: SceneView): MountedScene {
   // Input on the plot: drag or arrows move the cursor.
   const moveCursor = (d: number) =>
     state.set((s) => ({ cursor: Math.min(1, Math.max(0, s.cursor + d)) }));
-  onDrag(view, {
-    start: (p) =>
-      state.set({ cursor: Math.min(1, Math.max(0, ((p.x / p.width) * W - BOX.left) / BOX.width)) }),
-    move: (_dx, _dy, p) =>
-      state.set({ cursor: Math.min(1, Math.max(0, ((p.x / p.width) * W - BOX.left) / BOX.width)) }),
-  });
+  const cursorAt = (p: DragPoint) => state.set({ cursor: plot.fractionAt(p.x / p.width) });
+  onDrag(view, { start: cursorAt, move: (_dx, _dy, p) => cursorAt(p) });
   onArrowKeys(view, ({ dx, shiftKey }) => moveCursor(dx * (shiftKey ? 0.1 : 0.01)));
   view.listen<KeyboardEvent>(view.viewport, 'keydown', (e) => {
     if (e.key === 'Home' || e.key === 'End') {
@@ -228,9 +170,7 @@ export function mount(view: SceneView): MountedScene {
       runs.set(key, run);
       const qs = run.samples.map((x) => ({ step: x.step, value: x.quatError }));
       const ms = run.samples.map((x) => ({ step: x.step, value: x.matrixError }));
-      quatLine.setAttribute('d', logSeriesPath(qs, BOX, s.settings.steps, LO, HI));
-      matLine.setAttribute('d', logSeriesPath(ms, BOX, s.settings.steps, LO, HI));
-      maxLabel.textContent = formatNumber(s.settings.steps, 0);
+      plot.draw(qs, ms, s.settings.steps);
       const last = run.samples[run.samples.length - 1]!;
       const ratio =
         Math.abs(last.quatError) > 0 ? last.matrixError / Math.abs(last.quatError) : Infinity;
@@ -243,9 +183,7 @@ export function mount(view: SceneView): MountedScene {
     }
     const step = Math.round(s.cursor * s.settings.steps);
     const at = sampleAt(run, step);
-    const x = BOX.left + (s.settings.steps > 0 ? at.step / s.settings.steps : 0) * BOX.width;
-    cursorLine.setAttribute('x1', x.toFixed(1));
-    cursorLine.setAttribute('x2', x.toFixed(1));
+    plot.cursor(s.settings.steps > 0 ? at.step / s.settings.steps : 0);
     atLine.textContent = `After ${formatNumber(at.step, 0)} steps (${formatNumber(at.step, 0)}° of turn in all):`;
     quatOut.textContent = `quaternion: |q| − 1 = ${sci(at.quatError)}`;
     matOut.textContent = `matrix: max |MᵀM − I| = ${sci(at.matrixError)}, det M − 1 = ${sci(at.determinant - 1)}`;

@@ -8,6 +8,7 @@ import {
   isConstant,
   niceCeiling,
   seriesPath,
+  seriesRangeText,
   speedSeries,
 } from '../../src/scenes/speed-plot';
 import { expectClose } from '../support/close';
@@ -47,5 +48,11 @@ describe('plot drawing', () => {
     const d = seriesPath(s, { left: 10, top: 0, width: 100, height: 50 }, 10);
     expect(d).toBe('M10.0 50.0 L60.0 25.0 L110.0 0.0');
     expect(seriesPath(s, { left: 0, top: 0, width: 1, height: 1 }, 0)).not.toMatch(/NaN/);
+  });
+
+  it('seriesRangeText says constant within 0.5 %, else the range, in the plot units', () => {
+    const s = (min: number, max: number) => ({ t: [], speed: [], min, max, total: 0 });
+    expect(seriesRangeText(s(0.996, 1), 10)).toBe('constant at 10.0');
+    expect(seriesRangeText(s(0.5, 1), 10)).toBe('from 5.0 to 10.0');
   });
 });
