@@ -60,6 +60,23 @@ export function rotatePoint(q: Quat, p: Vec3): Vec3 {
 export function rotateVector(q: Quat, v: Vec3, out?: MutableVec3): Vec3 {
   // Settle the destination first: one straight-line path below (measured faster in `npm run bench`).
   if (out === undefined) return rotateVector(q, v, { x: 0, y: 0, z: 0 });
+  return fastRotation(q, v, out, true);
+}
+
+/**
+ * q v q⁻¹ as in rotateVector, WITHOUT its finite check ("Action of a Quaternion"): NaN or
+ * ±Infinity in q or v comes out as NaN or ±Infinity, as with three.js's applyQuaternion. For
+ * hot loops over values known to be finite; anywhere else use rotateVector. `out` is required
+ * (nothing is allocated) and may be v itself.
+ */
+export const rotateVectorUnchecked = (q: Quat, v: Vec3, out: MutableVec3): Vec3 =>
+  fastRotation(q, v, out, false);
+
+/**
+ * The one implementation of the fast formula, behind rotateVector and rotateVectorUnchecked.
+ * `check` is a constant at each call site, so once V8 inlines them each keeps only its own path.
+ */
+function fastRotation(q: Quat, v: Vec3, out: MutableVec3, check: boolean): Vec3 {
   const qx = q.x;
   const qy = q.y;
   const qz = q.z;
@@ -76,7 +93,7 @@ export function rotateVector(q: Quat, v: Vec3, out?: MutableVec3): Vec3 {
   const ry = vy + qw * ty + qz * tx - qx * tz;
   const rz = vz + qw * tz + qx * ty - qy * tx;
   // NaN or ±Infinity in q or v always reaches the result; x·0 is 0 exactly when x is finite.
-  if ((rx + ry + rz) * 0 !== 0) throwNonFinite(q, v);
+  if (check && (rx + ry + rz) * 0 !== 0) throwNonFinite(q, v);
   out.x = rx;
   out.y = ry;
   out.z = rz;

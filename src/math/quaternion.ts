@@ -72,10 +72,26 @@ export const dot = (a: Quat, b: Quat): number => a.w * b.w + a.x * b.x + a.y * b
  * ±Infinity in, or overflow), before anything is written to `out`.
  */
 export function multiply(a: Quat, b: Quat, out?: MutableQuat): Quat {
-  // Hot path. Without `out`, start again with a fresh one: making the new object after the
-  // arithmetic, as write() does, keeps the results alive across a call, and V8 then spills them
-  // to the stack on every call, also when `out` is given (see tests/bench).
+  // Without `out`, start again with a fresh one: making the new object after the arithmetic
+  // keeps the results alive across a call, which V8 then spills (measured in `npm run bench`).
   if (out === undefined) return multiply(a, b, { w: 0, x: 0, y: 0, z: 0 });
+  return hamiltonProduct(a, b, out, true);
+}
+
+/**
+ * The Hamilton product as in multiply, WITHOUT its finite check ("Quaternion Operations"):
+ * NaN or ±Infinity in a or b comes out as NaN or ±Infinity, as with three.js's
+ * multiplyQuaternions. For hot loops over values known to be finite; anywhere else use
+ * multiply. `out` is required (nothing is allocated) and may be a or b itself.
+ */
+export const multiplyUnchecked = (a: Quat, b: Quat, out: MutableQuat): Quat =>
+  hamiltonProduct(a, b, out, false);
+
+/**
+ * The one implementation of the product, behind multiply and multiplyUnchecked. `check` is a
+ * constant at each of the two call sites, so once V8 inlines them, each keeps only its own path.
+ */
+function hamiltonProduct(a: Quat, b: Quat, out: MutableQuat, check: boolean): Quat {
   // The slide's names: q1 = a1 + b1 i + c1 j + d1 k, q2 = a2 + b2 i + c2 j + d2 k.
   const a1 = a.w;
   const b1 = a.x;
@@ -90,7 +106,7 @@ export function multiply(a: Quat, b: Quat, out?: MutableQuat): Quat {
   const y = a1 * c2 - b1 * d2 + c1 * a2 + d1 * b2; // j
   const z = a1 * d2 + b1 * c2 - c1 * b2 + d1 * a2; // k
   // A NaN or ±Infinity anywhere in a or b reaches the sum; x·0 is 0 exactly when x is finite.
-  if ((w + x + y + z) * 0 !== 0) throwNonFinite('multiply', a, b);
+  if (check && (w + x + y + z) * 0 !== 0) throwNonFinite('multiply', a, b);
   out.w = w;
   out.x = x;
   out.y = y;

@@ -6,9 +6,15 @@
 // in place (out = the input), so they also touch the same memory; each gets its own copy.
 import { Matrix4, Quaternion } from 'three';
 import { mat3 as glMat3, quat as glQuat, vec3 as glVec3 } from 'gl-matrix';
-import { multiply, normalize, quat, type MutableQuat } from '../../src/math/quaternion';
+import {
+  multiply,
+  multiplyUnchecked,
+  normalize,
+  quat,
+  type MutableQuat,
+} from '../../src/math/quaternion';
 import { vec3, type MutableVec3 } from '../../src/math/vec3';
-import { rotateVector } from '../../src/math/action';
+import { rotateVector, rotateVectorUnchecked } from '../../src/math/action';
 import {
   fromRotationMatrix,
   fromRotationMatrixUnchecked,
@@ -41,6 +47,9 @@ export interface Operation {
   readonly extraWork?: string;
   readonly sides: Readonly<Record<Library, Side>>;
 }
+
+/** Why the checked rows have no goal against the peers. */
+const NON_FINITE_CHECK = 'also rejects NaN and ±Infinity (peers do not)';
 
 /** Every result is folded into this once per pass, so the compiler must keep the work. */
 export const sink = new Float64Array(1);
@@ -78,23 +87,26 @@ export function makeOperations(raw: RawInputs): Operation[] {
     k = (k + 1) & mask;
   };
 
-  const multiplyOp = (): Operation => {
+  /** `checked`: our multiply, which also rejects NaN and ±Infinity; else multiplyUnchecked, like with like. */
+  const multiplyOp = (checked: boolean): Operation => {
     const ro = oursQ(),
       rg = glQ(),
       rh = threeQ();
+    const product = checked ? multiply : multiplyUnchecked;
     return {
-      name: 'multiply',
+      name: checked ? 'multiply, checked' : 'multiply',
+      ...(checked ? { extraWork: NON_FINITE_CHECK } : {}),
       calls: {
-        ours: 'multiply(a, b, out)',
+        ours: checked ? 'multiply(a, b, out)' : 'multiplyUnchecked(a, b, out)',
         'gl-matrix': 'quat.multiply(out, a, b)',
         'three.js': 'out.multiplyQuaternions(a, b)',
       },
       signFree: false,
-      glGoal: 1.3,
+      ...(checked ? {} : { glGoal: 1.3 }),
       sides: {
         ours: {
           kernel: () => {
-            for (let i = 0; i < N; i++) multiply(o.a[i]!, o.b[i]!, ro[i]);
+            for (let i = 0; i < N; i++) product(o.a[i]!, o.b[i]!, ro[i]!);
             fold(ro[k]!.x);
           },
           result: (i) => qOurs(ro[i]!),
@@ -117,24 +129,27 @@ export function makeOperations(raw: RawInputs): Operation[] {
     };
   };
 
-  const rotateOp = (): Operation => {
+  /** `checked`: our rotateVector, which also rejects NaN and ±Infinity; else the unchecked form. */
+  const rotateOp = (checked: boolean): Operation => {
     // In place for all three (three.js has no other form). A unit vector stays a unit vector.
     const ro = o.v.map((v) => vec3(v.x, v.y, v.z) as MutableVec3),
       rg = g.v.map((v) => glVec3.clone(v));
     const vh = h.v.map((v) => v.clone());
+    const rotate = checked ? rotateVector : rotateVectorUnchecked;
     return {
-      name: 'rotate a vector',
+      name: checked ? 'rotate, checked' : 'rotate a vector',
+      ...(checked ? { extraWork: NON_FINITE_CHECK } : {}),
       calls: {
-        ours: 'rotateVector(q, v, v)',
+        ours: checked ? 'rotateVector(q, v, v)' : 'rotateVectorUnchecked(q, v, v)',
         'gl-matrix': 'vec3.transformQuat(v, v, q)',
         'three.js': 'v.applyQuaternion(q)',
       },
       signFree: false,
-      glGoal: 1.3,
+      ...(checked ? {} : { glGoal: 1.3 }),
       sides: {
         ours: {
           kernel: () => {
-            for (let i = 0; i < N; i++) rotateVector(o.a[i]!, ro[i]!, ro[i]);
+            for (let i = 0; i < N; i++) rotate(o.a[i]!, ro[i]!, ro[i]!);
             fold(ro[k]!.x);
           },
           result: (i) => {
@@ -321,5 +336,15 @@ export function makeOperations(raw: RawInputs): Operation[] {
     };
   };
 
-  return [multiplyOp(), rotateOp(), slerpOp(), fromMatrixOp(false), fromMatrixOp(true), toMatrixOp(), normalizeOp()];
+  return [
+    multiplyOp(false),
+    multiplyOp(true),
+    rotateOp(false),
+    rotateOp(true),
+    slerpOp(),
+    fromMatrixOp(false),
+    fromMatrixOp(true),
+    toMatrixOp(),
+    normalizeOp(),
+  ];
 }

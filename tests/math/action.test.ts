@@ -150,6 +150,20 @@ describe('the action q p q⁻¹ (the Theorem)', () => {
     }
     expect(() => A.rotatePoint(Q.quat(0, 0, 0, 0), X_AXIS)).toThrow(ZeroLengthError);
   });
+
+  it('rotateVectorUnchecked gives exactly what rotateVector gives, and passes NaN through as documented', () => {
+    fc.assert(
+      fc.property(unitQuat, anyVec, (q, v) => {
+        const out = { x: 0, y: 0, z: 0 };
+        expect(A.rotateVectorUnchecked(q, v, out)).toBe(out);
+        expect(out).toEqual(A.rotateVector(q, v));
+      }),
+      RUNS,
+    );
+    const out = { x: 0, y: 0, z: 0 };
+    A.rotateVectorUnchecked(Q.IDENTITY, V.vec3(NaN, 0, 0), out);
+    expect(Number.isNaN(out.x)).toBe(true);
+  });
 });
 
 describe('toAxisAngle (Lemma 1)', () => {

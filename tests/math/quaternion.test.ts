@@ -156,6 +156,23 @@ describe('multiplication', () => {
     expect(out).toEqual({ w: 7, x: 7, y: 7, z: 7 });
     expect(() => Q.multiply(Q.quat(1e200, 0, 0, 0), Q.quat(1e200, 0, 0, 0))).toThrow(/overflow/);
   });
+
+  it('multiplyUnchecked gives exactly what multiply gives, and passes NaN through as documented', () => {
+    fc.assert(
+      fc.property(anyQuat, anyQuat, (a, b) => {
+        const out = { w: 0, x: 0, y: 0, z: 0 };
+        expect(Q.multiplyUnchecked(a, b, out)).toBe(out);
+        expect(out).toEqual(Q.multiply(a, b));
+        const alias = { ...a };
+        Q.multiplyUnchecked(alias, b, alias);
+        expect(alias).toEqual(out);
+      }),
+      RUNS,
+    );
+    const out = { w: 0, x: 0, y: 0, z: 0 };
+    Q.multiplyUnchecked(Q.quat(NaN, 0, 0, 0), ONE, out);
+    expect(Number.isNaN(out.w)).toBe(true);
+  });
 });
 
 describe('conjugate, N(q) and inverse ("Conjugation", "Norm & Inverse")', () => {
