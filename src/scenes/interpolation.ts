@@ -6,7 +6,7 @@ import { PerspectiveCamera } from 'three';
 import { rotateVector } from '../math/action';
 import * as V from '../math/vec3';
 import { button, describeViewport, liveNote, readout } from '../render/controls';
-import { degToRad, formatDegrees, formatNumber, formatQuat } from '../render/format';
+import { degToRad, formatNumber } from '../render/format';
 import { onArrowKeys, onDrag } from '../render/input';
 import type { MountedScene, SceneView } from '../render/scene-types';
 import { setLinearMap, setOrientation, setPosition } from '../render/three-adapter';
@@ -14,6 +14,7 @@ import { createStore } from '../state/store';
 import { AEROPLANE_RADIUS, NOSE_TIP } from './aeroplane';
 import { methodNote, rangeControl } from './interpolation-controls';
 import { createInterpolationPlot } from './interpolation-plot';
+import { interpolationReadouts } from './interpolation-readouts';
 import {
   EULER_ORDER,
   MAX_STEPS,
@@ -21,9 +22,7 @@ import {
   framingDistance,
   ghostPoses,
   poseAt,
-  signedEnd,
   speeds,
-  stepTurns,
   steps,
   traceAt,
   tracePointAt,
@@ -41,6 +40,7 @@ import {
 } from './interpolation-model';
 import { cameraAxes, placeCamera, type OrbitPose } from './orbit-camera';
 import { setLinePoints } from './scene-lines';
+import { timelinePlayback } from './timeline-playback';
 import { applyPose, group, selectControl } from './scene-widgets';
 import './part1.css';
 import './interpolation.css';
@@ -118,12 +118,13 @@ export function mount(view: SceneView): MountedScene {
   const presets = doc.createElement('div');
   presets.className = 'scene-buttons';
   view.controls.append(presets);
-  let stopPlay: (() => void) | undefined;
-  const pause = () => {
-    stopPlay?.();
-    stopPlay = undefined;
-    state.set({ playing: false });
-  };
+  const playback = timelinePlayback(
+    view,
+    state,
+    (t, dt) => Math.min(1, t + dt / PLAY_SECONDS),
+    true,
+  );
+  const pause = playback.pause;
   for (const p of PRESETS)
     button(view, presets, p.label, () => (pause(), state.set({ keys: p.keys, arc: 'short' }))); // a preset's angle is the short way
   const turning = selectControl(view, view.controls, 'Drag turns', TURNING, (turning) =>
@@ -140,20 +141,7 @@ export function mount(view: SceneView): MountedScene {
   ) => rangeControl(view, label, min, max, step, onInput);
   const nRange = range('Steps n', 1, MAX_STEPS, 1, (n) => state.set({ n }));
   const tRange = range('Time t', 0, 1000, 1, (v) => (pause(), state.set({ t: v / 1000 })));
-  const play = () => {
-    if (stopPlay) return;
-    if (view.reducedMotion) return void state.set({ t: state.get().t >= 1 ? 0 : 1 });
-    if (state.get().t >= 1) state.set({ t: 0 });
-    state.set({ playing: true });
-    stopPlay = view.animate((dt) => {
-      const t = Math.min(1, state.get().t + dt / PLAY_SECONDS);
-      state.set({ t, playing: t < 1 });
-      state.flush();
-      if (t >= 1) stopPlay = undefined;
-      return t < 1;
-    });
-  };
-  const playButton = button(view, view.controls, 'Play', () => (stopPlay ? pause() : play()));
+  const playButton = button(view, view.controls, 'Play', playback.toggle);
   const method = selectControl(view, view.controls, 'Method', METHODS, (m: Method) =>
     state.set({ method: m }),
   );
@@ -195,10 +183,8 @@ export function mount(view: SceneView): MountedScene {
     } else if (e.key === 'Home' || e.key === 'End') {
       pause();
       state.set({ t: e.key === 'Home' ? 0 : 1 });
-    } else if (e.key === ' ') {
-      if (stopPlay) pause();
-      else play();
-    } else handled = false;
+    } else if (e.key === ' ') playback.toggle();
+    else handled = false;
     if (handled) e.preventDefault();
   });
 
@@ -210,8 +196,6 @@ export function mount(view: SceneView): MountedScene {
   let lastNote = '';
 
   const show = (s: InterpolationState) => {
-    const st = steps(s.keys, s.arc, s.n);
-    const q1 = signedEnd(s.keys, s.arc);
     nRange.input.value = String(s.n);
     nRange.out.textContent = `n = ${s.n}`;
     tRange.input.value = String(Math.round(s.t * 1000));
@@ -221,28 +205,12 @@ export function mount(view: SceneView): MountedScene {
     method.show(s.method);
     arc.show(s.arc);
     turning.show(s.turning);
-    keysOut.textContent = `q₀ = ${formatQuat(s.keys.start)}, q₁ = ${formatQuat(q1)} (q₀·q₁ = ${formatNumber(
-      s.keys.start.w * q1.w + s.keys.start.x * q1.x + s.keys.start.y * q1.y + s.keys.start.z * q1.z,
-      3,
-    )}); the whole turn q₁q₀⁻¹ has θ = ${formatDegrees(st.halfAngle)}, so it turns by 2θ = ${formatDegrees(2 * st.halfAngle)}.`;
-    stepOut.textContent = `r = (cos θ/n, v sin θ/n) = ${formatQuat(st.r)}: each of the ${s.n} steps turns by 2θ/n = ${formatDegrees(st.stepRotation)}.`;
-    const pose = poseAt(s.method, s.keys, s.arc, s.t);
-    const label = METHODS.find(([m]) => m === s.method)![1].split(' (')[0];
-    poseOut.textContent =
-      (pose.q
-        ? `${label} at t = ${formatNumber(s.t, 2)}: q = ${formatQuat(pose.q)}; `
-        : `${label} at t = ${formatNumber(s.t, 2)}: `) +
-      `det M = ${formatNumber(pose.determinant, 3)}, orthogonality error max|MᵀM − I| = ${formatNumber(pose.orthogonality, 3)}` +
-      (pose.undefinedHere
-        ? ' (nlerp is undefined here: the chord from q₀ to −q₀ passes through 0; the start pose is shown)'
-        : '');
-    if (s.method !== 'matrix') {
-      const turns = stepTurns(s.method, s.keys, s.arc, s.n);
-      spacingOut.textContent = `${label} from t = k/n to (k+1)/n turns between ${formatDegrees(Math.min(...turns))} and ${formatDegrees(Math.max(...turns))}; the n steps r: all ${formatDegrees(st.stepRotation)}.`;
-    } else {
-      spacingOut.textContent =
-        'The matrix lerp is not a rotation between the ends, so it has no turn per step: its dots fall inside the sphere.';
-    }
+    const label = METHODS.find(([m]) => m === s.method)![1].split(' (')[0]!;
+    const words = interpolationReadouts(s.keys, s.arc, s.n, s.t, s.method, label);
+    keysOut.textContent = words.keys;
+    stepOut.textContent = words.step;
+    poseOut.textContent = words.pose;
+    spacingOut.textContent = words.spacing;
     if (plotted?.keys !== s.keys || plotted.arc !== s.arc) {
       plot.draw(speeds(s.keys, s.arc));
       plotted = { keys: s.keys, arc: s.arc };
@@ -253,8 +221,8 @@ export function mount(view: SceneView): MountedScene {
     view.frame.dataset.ghosts = String(s.n);
     view.frame.dataset.method = s.method;
     view.frame.dataset.arc = s.arc;
-    view.frame.dataset.stepRotation = String(st.stepRotation);
-    view.frame.dataset.determinant = String(pose.determinant);
+    view.frame.dataset.stepRotation = String(steps(s.keys, s.arc, s.n).stepRotation);
+    view.frame.dataset.determinant = String(poseAt(s.method, s.keys, s.arc, s.t).determinant);
   };
   view.watch(state, show);
   show(state.get());
@@ -305,9 +273,6 @@ export function mount(view: SceneView): MountedScene {
       });
       setPosition(model.current, tracePointAt(s.method, s.keys, s.arc, NOSE, TRACE_RADIUS, s.t));
     },
-    dispose() {
-      stopPlay?.();
-      stopPlay = undefined;
-    },
+    dispose() {},
   };
 }

@@ -3,17 +3,10 @@
 // one timeline. The nose and right-wingtip paths are traced on a sphere round each aeroplane; a
 // small plot shows the angular speed of both. Logic in -logic.ts, traces in sphere-trace.ts.
 import { PerspectiveCamera } from 'three';
-import { EULER_ORDERS, type EulerAngles, type EulerOrder } from '../math/euler';
+import { EULER_ORDERS, type EulerOrder } from '../math/euler';
 import * as V from '../math/vec3';
-import {
-  angleControl,
-  button,
-  describeViewport,
-  liveNote,
-  readout,
-  type AngleControl,
-} from '../render/controls';
-import { degToRad, formatNumber, radToDeg } from '../render/format';
+import { button, describeViewport, liveNote, readout } from '../render/controls';
+import { degToRad, formatNumber } from '../render/format';
 import { onArrowKeys, onDrag } from '../render/input';
 import type { MountedScene, SceneView } from '../render/scene-types';
 import { setPosition } from '../render/three-adapter';
@@ -32,11 +25,13 @@ import {
   type Keyframes,
   type Paths,
 } from './keyframe-interpolation-logic';
+import { keyframeControls, showKeyframe, timeScrub } from './keyframe-interpolation-controls';
 import { TRACE_RADIUS, buildKeyframeScene, placeHalf } from './keyframe-interpolation-model';
 import { createSpeedPlot } from './keyframe-interpolation-plot';
 import { cameraAxes, placeCamera, type OrbitPose } from './orbit-camera';
 import { applyPose, caption, group, selectControl } from './scene-widgets';
 import { tracePath, type PosePath } from './sphere-trace';
+import { timelinePlayback } from './timeline-playback';
 import './part1.css';
 
 export const kind = 'webgl';
@@ -78,7 +73,6 @@ const SPEEDS = [
 const ORDERS = EULER_ORDERS.map(
   (o) => [o, `${o[0]} then ${o[1]} then ${o[2]} (global axes)`] as const,
 );
-const round1 = (r: number) => Math.round(radToDeg(r) * 10) / 10;
 
 /** Mounts the scene into the view (lifecycle: see src/render/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
@@ -110,12 +104,8 @@ export function mount(view: SceneView): MountedScene {
   const presets = doc.createElement('div');
   presets.className = 'scene-buttons';
   view.controls.append(presets);
-  let stopPlay: (() => void) | undefined;
-  const pause = () => {
-    stopPlay?.();
-    stopPlay = undefined;
-    state.set({ playing: false });
-  };
+  const playback = timelinePlayback(view, state, (t, dt) => advance(t, dt, state.get().speed));
+  const pause = playback.pause;
   for (const p of PRESETS) {
     button(view, presets, p.label, () => {
       pause();
@@ -128,39 +118,11 @@ export function mount(view: SceneView): MountedScene {
   const buttons = doc.createElement('div');
   buttons.className = 'scene-buttons';
   timeline.append(buttons);
-  const play = () => {
-    if (stopPlay) return;
-    if (state.get().t >= 1) state.set({ t: 0 });
-    state.set({ playing: true });
-    stopPlay = view.animate((dt) => {
-      const s = state.get();
-      const t = advance(s.t, dt, s.speed);
-      state.set({ t, playing: t < 1 });
-      state.flush(); // this frame draws the new time
-      if (t >= 1) stopPlay = undefined;
-      return t < 1;
-    });
-  };
-  const playButton = button(view, buttons, 'Play', () => (stopPlay ? pause() : play()));
+  const playButton = button(view, buttons, 'Play', playback.toggle);
   playButton.setAttribute('aria-pressed', 'false');
-  const scrubRow = doc.createElement('div');
-  scrubRow.className = 'scene-timeline';
-  const scrubLabel = doc.createElement('label');
-  scrubLabel.textContent = 'Time';
-  const scrub = doc.createElement('input');
-  scrub.type = 'range';
-  scrub.min = '0';
-  scrub.max = '1000';
-  scrub.step = '1';
-  scrub.id = `${view.id}-time`;
-  scrubLabel.htmlFor = scrub.id;
-  const timeText = doc.createElement('output');
-  timeText.htmlFor.add(scrub.id);
-  scrubRow.append(scrubLabel, scrub, timeText);
-  timeline.append(scrubRow);
-  view.listen(scrub, 'input', () => {
+  const { input: scrub, out: timeText } = timeScrub(view, timeline, (t) => {
     pause();
-    state.set({ t: Number(scrub.value) / 1000 });
+    state.set({ t });
   });
   const speedSelect = selectControl(view, timeline, 'Speed', SPEEDS, (v) =>
     state.set({ speed: Number(v) }),
@@ -180,24 +142,13 @@ export function mount(view: SceneView): MountedScene {
     pause();
     state.set((s) => ({ keys: { ...s.keys, order } }));
   });
-  type Which = 'start' | 'end';
-  const keyControls = (which: Which, legend: string) => {
-    const fs = group(view, view.controls, legend);
-    const set = (axis: keyof EulerAngles, d: number) => {
+  const keyControls = (which: 'start' | 'end', legend: string) =>
+    keyframeControls(view, which, legend, (axis, d) => {
       pause();
       state.set((s) => ({
         keys: { ...s.keys, [which]: { ...s.keys[which], [axis]: degToRad(d) } },
       }));
-    };
-    const angle = (axis: keyof EulerAngles, label: string): AngleControl =>
-      angleControl(view, fs, {
-        label: `${label} ${which}`,
-        min: -360,
-        max: 360,
-        onInput: (d) => set(axis, d),
-      });
-    return { x: angle('x', 'Pitch'), y: angle('y', 'Yaw'), z: angle('z', 'Roll') };
-  };
+    });
   const startControls = keyControls('start', 'Start keyframe (pitch x, yaw y, roll z)');
   const endControls = keyControls('end', 'End keyframe');
 
@@ -213,8 +164,7 @@ export function mount(view: SceneView): MountedScene {
   view.listen<KeyboardEvent>(view.viewport, 'keydown', (e) => {
     if (e.key === ' ') {
       e.preventDefault();
-      if (stopPlay) pause();
-      else play();
+      playback.toggle();
     } else if (e.key === 'Home' || e.key === 'End') {
       e.preventDefault();
       pause();
@@ -265,14 +215,8 @@ export function mount(view: SceneView): MountedScene {
     );
     speedSelect.show(String(s.speed) as (typeof SPEEDS)[number][0]);
     orderSelect.show(s.keys.order);
-    for (const [c, a] of [
-      [startControls, s.keys.start],
-      [endControls, s.keys.end],
-    ] as const) {
-      c.x.show(round1(a.x));
-      c.y.show(round1(a.y));
-      c.z.show(round1(a.z));
-    }
+    showKeyframe(startControls, s.keys.start);
+    showKeyframe(endControls, s.keys.end);
     plotSelect.show(s.plot);
     if (plotted?.keys !== s.keys || plotted.mode !== s.plot) {
       if (s.plot === 'speed')
@@ -313,9 +257,6 @@ export function mount(view: SceneView): MountedScene {
       placeHalf(model.slerp, p.slerp, traces.slerp, s.t, tracesDirty);
       tracesDirty = false;
     },
-    dispose() {
-      stopPlay?.();
-      stopPlay = undefined;
-    },
+    dispose() {},
   };
 }

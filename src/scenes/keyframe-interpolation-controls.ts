@@ -1,0 +1,60 @@
+// Pieces of the keyframe scene's panel: the timeline's scrub row (a range of t with its value
+// beside it) and a keyframe's three angle controls. Listeners go through view.listen.
+import type { EulerAngles } from '../math/euler';
+import { angleControl, type AngleControl } from '../render/controls';
+import { radToDeg } from '../render/format';
+import type { SceneView } from '../render/scene-types';
+import { group } from './scene-widgets';
+
+/** The scrub row of "Keyframe Interpolation": a range of t in thousandths and the <output> showing it. */
+export function timeScrub(
+  view: SceneView,
+  parent: HTMLElement,
+  onInput: (t: number) => void,
+): { readonly input: HTMLInputElement; readonly out: HTMLOutputElement } {
+  const doc = view.frame.ownerDocument;
+  const row = doc.createElement('div');
+  row.className = 'scene-timeline';
+  const label = doc.createElement('label');
+  label.textContent = 'Time';
+  const input = doc.createElement('input');
+  input.type = 'range';
+  input.min = '0';
+  input.max = '1000';
+  input.step = '1';
+  input.id = `${view.id}-time`;
+  label.htmlFor = input.id;
+  const out = doc.createElement('output');
+  out.htmlFor.add(input.id);
+  row.append(label, input, out);
+  parent.append(row);
+  view.listen(input, 'input', () => onInput(Number(input.value) / 1000));
+  return { input, out };
+}
+
+/** A keyframe's pitch, yaw and roll controls ("Keyframe Interpolation"). */
+export type KeyframeControls = Record<keyof EulerAngles, AngleControl>;
+
+/** Builds a keyframe's three angle controls in a group; `onAngle` gets the axis and degrees. */
+export function keyframeControls(
+  view: SceneView,
+  which: 'start' | 'end',
+  legend: string,
+  onAngle: (axis: keyof EulerAngles, degrees: number) => void,
+): KeyframeControls {
+  const fs = group(view, view.controls, legend);
+  const angle = (axis: keyof EulerAngles, label: string): AngleControl =>
+    angleControl(view, fs, {
+      label: `${label} ${which}`,
+      min: -360,
+      max: 360,
+      onInput: (d) => onAngle(axis, d),
+    });
+  return { x: angle('x', 'Pitch'), y: angle('y', 'Yaw'), z: angle('z', 'Roll') };
+}
+
+/** Shows a keyframe's angles (radians) in its controls, in degrees to one decimal. */
+export function showKeyframe(controls: KeyframeControls, angles: EulerAngles): void {
+  for (const axis of ['x', 'y', 'z'] as const)
+    controls[axis].show(Math.round(radToDeg(angles[axis]) * 10) / 10);
+}
