@@ -28,7 +28,7 @@ interface ActionState {
 
 /** The point that turns (fixed): off the axis for the start pose, so every part shows. */
 export const P = V.vec3(1.05, 0.25, 0.55);
-const START: ActionState = { axis: { lon: degToRad(20), lat: degToRad(55) }, halfAngle: degToRad(45), highlight: undefined, source: '' };
+const START: ActionState = { axis: { lon: degToRad(-60), lat: degToRad(55) }, halfAngle: degToRad(45), highlight: undefined, source: '' };
 const POSE: OrbitPose = { yaw: degToRad(28), elevation: degToRad(18), distance: 4.7, target: V.vec3(0, 0.1, 0), fov: degToRad(34) };
 const DRAG_RAD_PER_PX = degToRad(0.5);
 const KEY_STEP = degToRad(5);
@@ -124,7 +124,7 @@ export function mount(view: SceneView): MountedScene {
       put('p', 'p', P, `lbl-p ${hl('points')}`, 12, -12);
       put('p2', 'p′', pic.image, `lbl-image ${hl('points')}`, 12, -12);
       put('w', 'w', V.add(pic.along, V.scale(pic.perpendicular, 0.55)), `lbl-w ${hl('perpendicular')}`, 0, -12);
-      put('wn', 'ŵ, n̂', V.add(pic.along, V.scale(V.add(pic.basis.w, pic.basis.n), 0.42)), `lbl-basis ${hl('basis')}`);
+      put('wn', 'ŵ, n̂', V.add(pic.along, V.scale(V.add(pic.basis.w, pic.basis.n), 0.3)), `lbl-basis ${hl('basis')}`, -14, 0);
       put('along', '(p·v)v', V.scale(pic.along, 0.5), `lbl-along ${hl('along')}`, -30, 0);
       const mid = turnArc(pic, pic.measuredTurn / 2, r * 1.22, 1)[1]!;
       put('turn', `2θ = ${formatDegrees(pic.measuredTurn)}`, mid, `lbl-turn ${hl('turn')}`);

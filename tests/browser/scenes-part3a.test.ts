@@ -9,7 +9,15 @@ import * as M4 from '../../src/math/mat4';
 import * as Q from '../../src/math/quaternion';
 import { fromRotationMatrix, leftMatrix, rightInverseMatrix } from '../../src/math/rotation-matrix';
 import { describeInBrowser, runAxe, type AppPage } from './harness';
-import { canvasPixels, glContextCount, openInstrumented, saveScreenshot, sceneStats, settle, showScene } from './scenes-support';
+import {
+  canvasPixels,
+  glContextCount,
+  openInstrumented,
+  saveScreenshot,
+  sceneStats,
+  settle,
+  showScene,
+} from './scenes-support';
 
 const frameOf = (id: string) => `#scene-${id}`;
 let app: AppPage | undefined;
@@ -44,7 +52,10 @@ async function overflowingRight(page: Page, id: string): Promise<string[]> {
     const right = frame.getBoundingClientRect().right;
     return Array.from(frame.querySelectorAll<HTMLElement>('*'))
       .filter((e) => e.getClientRects().length > 0 && e.getBoundingClientRect().right > right + 0.5)
-      .map((e) => `${e.tagName.toLowerCase()}.${e.className} right=${e.getBoundingClientRect().right.toFixed(0)} > ${right.toFixed(0)}`);
+      .map(
+        (e) =>
+          `${e.tagName.toLowerCase()}.${e.className} right=${e.getBoundingClientRect().right.toFixed(0)} > ${right.toFixed(0)}`,
+      );
   }, frameOf(id));
 }
 
@@ -68,7 +79,9 @@ describeInBrowser('scene action', () => {
       const text = await page.locator(`${frameOf(ID)} .action-turn`).innerText();
       expect(text).toContain(`θ = ${theta.toFixed(1)}°`);
       expect(text).toContain(`2θ = ${(2 * theta).toFixed(1)}°`);
-      expect(await page.locator(`${frameOf(ID)} [data-label="turn"]`).innerText()).toBe(`2θ = ${(2 * theta).toFixed(1)}°`);
+      expect(await page.locator(`${frameOf(ID)} [data-label="turn"]`).innerText()).toBe(
+        `2θ = ${(2 * theta).toFixed(1)}°`,
+      );
     }
     await saveScreenshot(page, frameOf(ID), 'scenes-action-170');
     // The keyboard moves the axis (the drag's alternative): the picture changes.
@@ -85,7 +98,8 @@ describeInBrowser('scene action', () => {
     app = await openInstrumented('');
     const { page } = app;
     await showScene(page, ID);
-    const next = (panel: string) => page.locator(`[data-derivation="${panel}"] [data-action="next"]`).click();
+    const next = (panel: string) =>
+      page.locator(`[data-derivation="${panel}"] [data-action="next"]`).click();
     await next('action-on-v');
     await expect.poll(() => page.getAttribute(frameOf(ID), 'data-highlight')).toBe('along');
     await next('action-on-w');
@@ -98,16 +112,51 @@ describeInBrowser('scene action', () => {
     await expect.poll(() => page.getAttribute(frameOf(ID), 'data-highlight')).toBe('basis');
     await showScene(page, ID);
     await settle(page, ID);
-    expect(await page.locator(`${frameOf(ID)} .action-caption`).innerText()).toMatch(/finding-a-basis, step 5\): the basis/);
+    expect(await page.locator(`${frameOf(ID)} .action-caption`).innerText()).toMatch(
+      /finding-a-basis, step 5\): the basis/,
+    );
     await saveScreenshot(page, frameOf(ID), 'scenes-action-highlight-basis');
     expect(app.errors).toEqual([]);
   });
 
   it('renders alone at 360 px without overflowing', async () => {
     const page = await embedAlone(ID, 360);
-    expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(360);
+    expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(
+      360,
+    );
     await saveScreenshot(page, 'body', 'scenes-action-360');
     expect(app!.errors).toEqual([]);
+  });
+
+  it('at the start pose no two labels of the picture overlap, at 1280 and 375 px', async () => {
+    for (const width of [1280, 375]) {
+      const page = await embedAlone(ID, width);
+      const boxes = await page
+        .locator(`${frameOf(ID)} .part3-label:not([hidden])`)
+        .evaluateAll((els) =>
+          els.map((e) => {
+            const r = e.getBoundingClientRect();
+            return {
+              text: e.textContent ?? '',
+              left: r.left,
+              right: r.right,
+              top: r.top,
+              bottom: r.bottom,
+            };
+          }),
+        );
+      expect(boxes.length).toBeGreaterThanOrEqual(6);
+      const clashes = boxes.flatMap((a, i) =>
+        boxes
+          .slice(i + 1)
+          .filter(
+            (b) => a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom,
+          )
+          .map((b) => `${a.text} / ${b.text}`),
+      );
+      expect(clashes, `at ${width} px`).toEqual([]);
+      expect(app!.errors).toEqual([]);
+    }
   });
 });
 
@@ -140,11 +189,15 @@ describeInBrowser('scene q-and-minus-q', () => {
   it('slerp from q to −q turns the aeroplane a full 360°', async () => {
     const page = await embedAlone(ID);
     await page.getByRole('slider', { name: 'slerp t' }).fill('0.5');
-    await expect.poll(async () => Number(await page.getAttribute(frameOf(ID), 'data-turn-deg'))).toBeCloseTo(180, 6);
+    await expect
+      .poll(async () => Number(await page.getAttribute(frameOf(ID), 'data-turn-deg')))
+      .toBeCloseTo(180, 6);
     await settle(page, ID);
     await saveScreenshot(page, frameOf(ID), 'scenes-q-and-minus-q-half');
     await page.getByRole('slider', { name: 'slerp t' }).fill('1');
-    await expect.poll(async () => Number(await page.getAttribute(frameOf(ID), 'data-turn-deg'))).toBeCloseTo(360, 6);
+    await expect
+      .poll(async () => Number(await page.getAttribute(frameOf(ID), 'data-turn-deg')))
+      .toBeCloseTo(360, 6);
     expect(await page.locator(frameOf(ID)).innerText()).toMatch(/turned from q so far: 360\.0°/);
     expect(await page.locator(frameOf(ID)).innerText()).toMatch(/ERRATA #4/);
     expect(app!.errors).toEqual([]);
@@ -152,24 +205,38 @@ describeInBrowser('scene q-and-minus-q', () => {
 
   it('renders alone at 360 px without overflowing', async () => {
     const page = await embedAlone(ID, 360);
-    expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(360);
+    expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(
+      360,
+    );
     await saveScreenshot(page, 'body', 'scenes-q-and-minus-q-360');
   });
 
   it('no control reaches past the frame’s right edge, at 1280 and 375 px, in the page and alone, also mid-slerp as −q', async () => {
-    for (const [path, width] of [['', 1280], ['', 375], [`?embed=${ID}`, 375]] as const) {
+    for (const [path, width] of [
+      ['', 1280],
+      ['', 375],
+      [`?embed=${ID}`, 375],
+    ] as const) {
       app = await openInstrumented(path, { viewport: { width, height: 900 } });
       const { page } = app;
       await showScene(page, ID);
       await settle(page, ID);
       expect(await overflowingRight(page, ID)).toEqual([]);
       // the controls column holds its content: nothing wider than the column
-      expect(await page.locator(`${frameOf(ID)} .scene-controls`).evaluate((e) => e.scrollWidth - e.clientWidth)).toBeLessThanOrEqual(0);
+      expect(
+        await page
+          .locator(`${frameOf(ID)} .scene-controls`)
+          .evaluate((e) => e.scrollWidth - e.clientWidth),
+      ).toBeLessThanOrEqual(0);
       await page.getByRole('button', { name: 'Use −q instead of q' }).click();
       await page.getByRole('slider', { name: 'slerp t' }).fill('0.37');
       await settle(page, ID);
       expect(await overflowingRight(page, ID)).toEqual([]);
-      await saveScreenshot(page, frameOf(ID), `scenes-q-and-minus-q-fit-${path ? 'alone' : 'page'}-${width}`);
+      await saveScreenshot(
+        page,
+        frameOf(ID),
+        `scenes-q-and-minus-q-fit-${path ? 'alone' : 'page'}-${width}`,
+      );
       expect(app!.errors).toEqual([]);
       await app!.close();
       app = undefined;
@@ -188,7 +255,9 @@ describeInBrowser('scene quaternion-matrix', () => {
         Object.fromEntries(
           ['L', 'R', 'LR'].map((n) => [
             n,
-            Array.from(document.querySelectorAll<HTMLElement>(`${sel} table[data-matrix="${n}"] td`)).map((td) => Number(td.dataset.value)),
+            Array.from(
+              document.querySelectorAll<HTMLElement>(`${sel} table[data-matrix="${n}"] td`),
+            ).map((td) => Number(td.dataset.value)),
           ]),
         ),
       frameOf(ID),
@@ -216,15 +285,27 @@ describeInBrowser('scene quaternion-matrix', () => {
     expect(Q.equals(q0, q1)).toBe(false);
     // The robust recovery shown equals src/math's for the matrix shown.
     const { cells } = await readouts(page);
-    const m = [0, 1, 2, 4, 5, 6, 8, 9, 10].map((i) => cells.LR![i]!) as unknown as Parameters<typeof fromRotationMatrix>[0];
+    const m = [0, 1, 2, 4, 5, 6, 8, 9, 10].map((i) => cells.LR![i]!) as unknown as Parameters<
+      typeof fromRotationMatrix
+    >[0];
     const r = fromRotationMatrix(m);
     expect(await page.locator(`${frameOf(ID)} [data-method="robust"]`).innerText()).toContain(
       [r.w, r.x, r.y, r.z].map((c) => (c < 0 ? '−' : '') + Math.abs(c).toFixed(6)).join(', '),
     );
-    await page.locator(`${frameOf(ID)} table[data-matrix="LR"] td`).nth(1).hover();
-    await expect.poll(() => page.locator(`${frameOf(ID)} .qm-formula`).innerText()).toMatch(/row 1, column 2: 2\(xy − wz\) = /);
-    await page.locator(`${frameOf(ID)} table[data-matrix="L"] td`).nth(3).focus();
-    await expect.poll(() => page.locator(`${frameOf(ID)} .qm-formula`).innerText()).toMatch(/L\(q\), row 1, column 4: x = /);
+    await page
+      .locator(`${frameOf(ID)} table[data-matrix="LR"] td`)
+      .nth(1)
+      .hover();
+    await expect
+      .poll(() => page.locator(`${frameOf(ID)} .qm-formula`).innerText())
+      .toMatch(/row 1, column 2: 2\(xy − wz\) = /);
+    await page
+      .locator(`${frameOf(ID)} table[data-matrix="L"] td`)
+      .nth(3)
+      .focus();
+    await expect
+      .poll(() => page.locator(`${frameOf(ID)} .qm-formula`).innerText())
+      .toMatch(/L\(q\), row 1, column 4: x = /);
     await saveScreenshot(page, frameOf(ID), 'scenes-quaternion-matrix');
     expect(app!.errors).toEqual([]);
   });
@@ -232,19 +313,34 @@ describeInBrowser('scene quaternion-matrix', () => {
   it('toward 180° the trace formula refuses with a message (never NaN); the robust method still recovers q', async () => {
     const page = await embedAlone(ID);
     const slider = page.getByRole('slider', { name: 'Toward 180°' });
-    await page.locator(`${frameOf(ID)} table[data-matrix="L"] td`).first().focus();
-    await expect.poll(() => page.locator(`${frameOf(ID)} .qm-formula`).innerText()).toMatch(/L\(q\), row 1, column 1: w = /);
+    await page
+      .locator(`${frameOf(ID)} table[data-matrix="L"] td`)
+      .first()
+      .focus();
+    await expect
+      .poll(() => page.locator(`${frameOf(ID)} .qm-formula`).innerText())
+      .toMatch(/L\(q\), row 1, column 1: w = /);
     await slider.fill('4');
     // the formula line follows the state: w = 10⁻⁴ now, as the entry shows
-    await expect.poll(() => page.locator(`${frameOf(ID)} .qm-formula`).innerText()).toMatch(/row 1, column 1: w = 0\.000100$/);
-    expect(await page.locator(frameOf(ID)).innerText()).toMatch(/rotation angle 179\.99° \(w = 1e−4\)/);
+    await expect
+      .poll(() => page.locator(`${frameOf(ID)} .qm-formula`).innerText())
+      .toMatch(/row 1, column 1: w = 0\.000100$/);
+    expect(await page.locator(frameOf(ID)).innerText()).toMatch(
+      /rotation angle 179\.99° \(w = 1e−4\)/,
+    );
     await settle(page, ID);
-    expect(await page.locator(`${frameOf(ID)} [data-method="trace"]`).innerText()).toMatch(/error vs q/);
+    expect(await page.locator(`${frameOf(ID)} [data-method="trace"]`).innerText()).toMatch(
+      /error vs q/,
+    );
     await slider.fill('8');
     await settle(page, ID);
     await expectMatchesMath(page);
-    expect(await page.locator(`${frameOf(ID)} [data-method="trace"]`).innerText()).toMatch(/refused: w < 10⁻⁶/);
-    expect(await page.locator(`${frameOf(ID)} [data-method="robust"]`).innerText()).toMatch(/error vs q \(up to sign\): \d/);
+    expect(await page.locator(`${frameOf(ID)} [data-method="trace"]`).innerText()).toMatch(
+      /refused: w < 10⁻⁶/,
+    );
+    expect(await page.locator(`${frameOf(ID)} [data-method="robust"]`).innerText()).toMatch(
+      /error vs q \(up to sign\): \d/,
+    );
     const d = await page.locator(`${frameOf(ID)} .qm-plot path.trace`).getAttribute('d');
     expect(d).toMatch(/^M/);
     expect(d).not.toMatch(/NaN/);
@@ -255,8 +351,12 @@ describeInBrowser('scene quaternion-matrix', () => {
 
   it('renders alone at 360 px without overflowing', async () => {
     const page = await embedAlone(ID, 360);
-    expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(360);
+    expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(
+      360,
+    );
     await saveScreenshot(page, 'body', 'scenes-quaternion-matrix-360');
-    expect((await readFile('test-results/screenshots/scenes-quaternion-matrix-360.png')).length).toBeGreaterThan(1000);
+    expect(
+      (await readFile('test-results/screenshots/scenes-quaternion-matrix-360.png')).length,
+    ).toBeGreaterThan(1000);
   });
 });
