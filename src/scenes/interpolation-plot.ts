@@ -1,15 +1,8 @@
 // The interpolation scene's speed plot: angular speed over t for slerp (constant), nlerp (faster in
 // the middle) and the Euler lerp, with a cursor at the current t. Its accessible name states the numbers.
-import { formatNumber } from '../render/format';
 import type { SceneView } from '../render/scene-types';
-import { createPlotAxes } from './plot-axes';
-import {
-  niceCeiling,
-  seriesPath,
-  seriesRangeText,
-  type PlotBox,
-  type SpeedSeries,
-} from './speed-plot';
+import { createPlotAxes, speedCurves } from './plot-axes';
+import { seriesRangeText, type SpeedSeries } from './speed-plot';
 
 const SERIES = [
   ['slerp', 'slerp', 'plot-slerp'],
@@ -44,22 +37,15 @@ export function createInterpolationPlot(view: SceneView, parent: HTMLElement): I
     series: SERIES.map(([, , cls]) => cls),
     legend: SERIES.map(([, label, cls]) => [cls, label] as const),
   });
-  let drawn: { series: Record<Name, SpeedSeries>; yMax: number } | undefined;
-  const paint = (box: PlotBox) => {
-    if (!drawn) return;
-    SERIES.forEach(([name], i) =>
-      axes.series[i]!.setAttribute('d', seriesPath(drawn!.series[name], box, drawn!.yMax, TO_DEG)),
-    );
-  };
-  axes.onLayout(paint);
+  const curves = speedCurves(axes, 10);
 
   return {
     element: axes.element,
     draw(series) {
-      const yMax = niceCeiling(Math.max(...SERIES.map(([n]) => series[n].max)) * TO_DEG * 1.1, 10);
-      axes.yLabels[0]!.textContent = formatNumber(yMax, 0);
-      drawn = { series, yMax };
-      paint(axes.layout().box);
+      curves(
+        SERIES.map(([name]) => series[name]),
+        TO_DEG,
+      );
       const range = (x: SpeedSeries) => seriesRangeText(x, TO_DEG);
       axes.element.setAttribute(
         'aria-label',

@@ -1,15 +1,8 @@
 // The keyframe scene's small SVG plot: angular speed over time for the Euler path (solid) and the
 // slerp (dashed), a cursor at the current time. Its accessible name states the numbers.
-import { formatNumber } from '../render/format';
 import type { SceneView } from '../render/scene-types';
-import { createPlotAxes } from './plot-axes';
-import {
-  niceCeiling,
-  seriesPath,
-  seriesRangeText,
-  type PlotBox,
-  type SpeedSeries,
-} from './speed-plot';
+import { createPlotAxes, speedCurves } from './plot-axes';
+import { seriesRangeText, type SpeedSeries } from './speed-plot';
 
 /** The plot: `draw` redraws the curves (when the keyframes change), `cursor` moves the time line. */
 export interface SpeedPlot {
@@ -38,23 +31,13 @@ export function createSpeedPlot(view: SceneView, parent: HTMLElement): SpeedPlot
       ['plot-slerp', 'slerp'],
     ],
   });
-  const [euler, slerp] = axes.series;
-  let drawn: { e: SpeedSeries; s: SpeedSeries; yMax: number; toUnits: number } | undefined;
-  const paint = (box: PlotBox) => {
-    if (!drawn) return;
-    euler!.setAttribute('d', seriesPath(drawn.e, box, drawn.yMax, drawn.toUnits));
-    slerp!.setAttribute('d', seriesPath(drawn.s, box, drawn.yMax, drawn.toUnits));
-  };
-  axes.onLayout(paint);
+  const curves = speedCurves(axes, 1);
 
   return {
     element: axes.element,
     draw(e, s, toUnits, unit, what) {
       axes.title.textContent = `${what}, ${unit}`;
-      const yMax = niceCeiling(Math.max(e.max, s.max) * toUnits * 1.1, 1);
-      axes.yLabels[0]!.textContent = formatNumber(yMax, 0);
-      drawn = { e, s, yMax, toUnits };
-      paint(axes.layout().box);
+      curves([e, s], toUnits);
       axes.element.setAttribute(
         'aria-label',
         `${what} in ${unit}: Euler lerp ${seriesRangeText(e, toUnits)}; slerp ${seriesRangeText(s, toUnits)}.`,

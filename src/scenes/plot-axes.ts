@@ -3,6 +3,7 @@
 // the x labels, the series paths, a cursor and the legend, and lays them out again when the width
 // changes. The speed plots of "Keyframe Interpolation" and "Spherical Interpolation" and the drift
 // plot of "Uniqueness" are built on it; each fills in its own curves and numbers.
+import { formatNumber } from '../render/format';
 import type { SceneView } from '../render/scene-types';
 import {
   PLOT_FONT_PX,
@@ -11,7 +12,7 @@ import {
   type PlotFrameSpec,
   type PlotLayout,
 } from './plot-layout';
-import type { PlotBox } from './speed-plot';
+import { niceCeiling, seriesPath, type PlotBox, type SpeedSeries } from './speed-plot';
 import './plot.css';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
@@ -83,14 +84,14 @@ export function createPlotAxes(view: SceneView, parent: HTMLElement, spec: PlotS
   xLabels[2]!.setAttribute('text-anchor', 'end');
   const series = spec.series.map((cls) => {
     const p = make('path');
-    set(p, { class: cls, d: '' });
+    set(p, { class: `plot-series ${cls}`, d: '' });
     return p;
   });
   const cursorLine = make('line');
   cursorLine.setAttribute('class', 'plot-cursor');
   const legend = spec.legend.map(([cls, label]) => {
     const swatch = make('line');
-    swatch.setAttribute('class', cls);
+    swatch.setAttribute('class', `plot-series ${cls}`);
     return { swatch, text: make('text', label), label };
   });
   parent.append(svg);
@@ -155,5 +156,28 @@ export function createPlotAxes(view: SceneView, parent: HTMLElement, spec: PlotS
       redraws.push(redraw);
       redraw(current!.box);
     },
+  };
+}
+
+/**
+ * Draws speed series into a plot's series paths, in order, `toUnits` per radian, the y axis from 0
+ * to a nice top of at least `floor` (its label is the first y tick), again at every width (the speed
+ * plots of "Keyframe Interpolation" and "Spherical Interpolation").
+ */
+export function speedCurves(
+  axes: PlotAxes,
+  floor: number,
+): (series: readonly SpeedSeries[], toUnits: number) => void {
+  let drawn: { series: readonly SpeedSeries[]; yMax: number; toUnits: number } | undefined;
+  const paint = (box: PlotBox) =>
+    drawn?.series.forEach((s, i) =>
+      axes.series[i]!.setAttribute('d', seriesPath(s, box, drawn!.yMax, drawn!.toUnits)),
+    );
+  axes.onLayout(paint);
+  return (series, toUnits) => {
+    const yMax = niceCeiling(Math.max(...series.map((s) => s.max)) * toUnits * 1.1, floor);
+    axes.yLabels[0]!.textContent = formatNumber(yMax, 0);
+    drawn = { series, yMax, toUnits };
+    paint(axes.layout().box);
   };
 }
