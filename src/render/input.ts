@@ -16,7 +16,7 @@ export interface DragPoint {
 export interface DragHandlers {
   start?(p: DragPoint): void;
   move(dx: number, dy: number, p: DragPoint): void;
-  /** `cancelled` is true for pointercancel (the browser took the pointer away). */
+  /** After the last move (a release away from it arrives as one more move); `cancelled` is true for pointercancel. */
   end?(p: DragPoint | undefined, cancelled: boolean): void;
 }
 
@@ -55,6 +55,11 @@ export function onDrag(view: SceneView, handlers: DragHandlers, target: HTMLElem
     if (e.pointerId !== active) return;
     active = undefined;
     if (target.hasPointerCapture?.(e.pointerId)) target.releasePointerCapture(e.pointerId);
+    // A release away from the last move is one more move; a release where the last move was is
+    // not (re-mapping the same spot could only add the noise of a layout change in between).
+    const dx = e.clientX - lastX;
+    const dy = e.clientY - lastY;
+    if (!cancelled && (dx !== 0 || dy !== 0)) handlers.move(dx, dy, point(e));
     handlers.end?.(cancelled ? undefined : point(e), cancelled);
   };
   view.listen<PointerEvent>(target, 'pointerup', (e) => finish(e, false));

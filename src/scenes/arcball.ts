@@ -156,10 +156,7 @@ export function mount(view: SceneView): MountedScene {
   onDrag(view, {
     start: press,
     move: (_dx, _dy, p) => move(p),
-    end: (p, cancelled) => {
-      if (p && !cancelled) move(p);
-      release(cancelled);
-    },
+    end: (_p, cancelled) => release(cancelled), // onDrag has already delivered the last move
   });
   onArrowKeys(view, ({ dx, dy, shiftKey }) => {
     stop();

@@ -3,9 +3,19 @@
 // the page does not scroll during a drag, embed mode shows the scene alone, and nothing logs errors.
 import type { CDPSession, Page } from 'playwright-core';
 import { afterEach, expect, it } from 'vitest';
-import { followCursorQuat, screenToBallInCircle, shoemakeQuat, turnAngle } from '../../src/math/arcball';
+import {
+  followCursorQuat,
+  screenToBallInCircle,
+  shoemakeQuat,
+  turnAngle,
+} from '../../src/math/arcball';
 import type { Pane } from '../../src/scenes/arcball-layout';
-import { describeInBrowser, openApp, saveScreenshot as saveWindowScreenshot, type AppPage } from './harness';
+import {
+  describeInBrowser,
+  openApp,
+  saveScreenshot as saveWindowScreenshot,
+  type AppPage,
+} from './harness';
 import { saveScreenshot, showScene } from './scenes-support';
 
 const FRAME = '#scene-arcball';
@@ -17,7 +27,9 @@ async function panes(page: Page): Promise<Record<string, Pane>> {
     const f = document.querySelector<HTMLElement>(frame)!;
     const r = f.querySelector('.scene-viewport')!.getBoundingClientRect();
     const list = JSON.parse(f.dataset.panes ?? '[]') as Pane[];
-    return Object.fromEntries(list.map((p) => [p.controller, { ...p, cx: p.cx + r.left, cy: p.cy + r.top }]));
+    return Object.fromEntries(
+      list.map((p) => [p.controller, { ...p, cx: p.cx + r.left, cy: p.cy + r.top }]),
+    );
   }, FRAME);
 }
 
@@ -26,7 +38,8 @@ async function readScene(page: Page) {
   return page.evaluate((frame) => {
     const f = document.querySelector<HTMLElement>(frame)!;
     const q = (s: string | undefined) => (s ?? '').split(' ').map(Number);
-    const cell = (c: string, i: number) => f.querySelector(`tr[data-controller="${c}"] td:nth-of-type(${i})`)?.textContent ?? '';
+    const cell = (c: string, i: number) =>
+      f.querySelector(`tr[data-controller="${c}"] td:nth-of-type(${i})`)?.textContent ?? '';
     return {
       follow: q(f.dataset.qFollow),
       shoemake: q(f.dataset.qShoemake),
@@ -45,13 +58,25 @@ function fromPose(q: number[], p: number[]): number {
   const [w, x, y, z] = q as [number, number, number, number];
   const [pw, px, py, pz] = p as [number, number, number, number];
   // q p* for unit p, scalar first
-  const r = [w * pw + x * px + y * py + z * pz, -w * px + x * pw - y * pz + z * py, -w * py + y * pw - z * px + x * pz, -w * pz + z * pw - x * py + y * px];
-  return Math.min(...[1, -1].map((s) => Math.max(Math.abs(r[0]! - s), ...r.slice(1).map(Math.abs))));
+  const r = [
+    w * pw + x * px + y * py + z * pz,
+    -w * px + x * pw - y * pz + z * py,
+    -w * py + y * pw - z * px + x * pz,
+    -w * pz + z * pw - x * py + y * px,
+  ];
+  return Math.min(
+    ...[1, -1].map((s) => Math.max(Math.abs(r[0]! - s), ...r.slice(1).map(Math.abs))),
+  );
 }
 /** The angle (degrees) that turns pose p into pose q. */
-const turnBetween = (q: number[], p: number[]) => deg(2 * Math.acos(Math.min(1, Math.abs(q.reduce((sum, c, i) => sum + c * p[i]!, 0)))));
+const turnBetween = (q: number[], p: number[]) =>
+  deg(2 * Math.acos(Math.min(1, Math.abs(q.reduce((sum, c, i) => sum + c * p[i]!, 0)))));
 /** Where the picture is on the screen (moves if the page scrolls; not if content above it changes size). */
-const pictureTop = (page: Page) => page.evaluate((frame) => document.querySelector(`${frame} .scene-viewport`)!.getBoundingClientRect().top, FRAME);
+const pictureTop = (page: Page) =>
+  page.evaluate(
+    (frame) => document.querySelector(`${frame} .scene-viewport`)!.getBoundingClientRect().top,
+    FRAME,
+  );
 /** Waits until the picture stays put for 400 ms (a smooth scroll or late layout above it has ended). */
 async function stillPicture(page: Page): Promise<number> {
   let last = NaN;
@@ -65,7 +90,10 @@ async function stillPicture(page: Page): Promise<number> {
 }
 const readDegrees = (text: string) => Number(text.replace('°', '').replace('\u2212', '-'));
 
-async function openArcball(path = '?embed=arcball', options: Parameters<typeof openApp>[1] = {}): Promise<AppPage> {
+async function openArcball(
+  path = '?embed=arcball',
+  options: Parameters<typeof openApp>[1] = {},
+): Promise<AppPage> {
   const app = await openApp(path, options);
   await showScene(app.page, 'arcball');
   return app;
@@ -82,7 +110,9 @@ describeInBrowser('arcball scene', () => {
   it('embed mode shows the arcball alone, two balls drawn over the objects', async () => {
     app = await openArcball();
     const { page } = app;
-    const ids = await page.$$eval('.embed-root > *', (els) => els.map((e) => (e as HTMLElement).dataset.scene));
+    const ids = await page.$$eval('.embed-root > *', (els) =>
+      els.map((e) => (e as HTMLElement).dataset.scene),
+    );
     expect(ids).toEqual(['arcball']);
     expect(Object.keys(await panes(page))).toEqual(['follow', 'shoemake']);
     expect(await page.locator(`${FRAME} .arcball-circle`).count()).toBe(2);
@@ -93,7 +123,12 @@ describeInBrowser('arcball scene', () => {
     app = await openArcball();
     const { page } = app;
     const p = (await panes(page)).follow!;
-    const [x0, y0, x1, y1] = [p.cx - 0.3 * p.r, p.cy + 0.1 * p.r, p.cx + 0.55 * p.r, p.cy - 0.35 * p.r];
+    const [x0, y0, x1, y1] = [
+      p.cx - 0.3 * p.r,
+      p.cy + 0.1 * p.r,
+      p.cx + 0.55 * p.r,
+      p.cy - 0.35 * p.r,
+    ];
     await page.mouse.move(x0, y0);
     await page.mouse.down();
     await page.mouse.move(x1, y1, { steps: 1 }); // one move: a single drag u → v, no path in between
@@ -103,11 +138,17 @@ describeInBrowser('arcball scene', () => {
     const mid = await readScene(page);
     expect(mid.dragging).toBe('true');
     expect(Math.abs(readDegrees(mid.ball) - theta)).toBeLessThanOrEqual(0.1);
-    expect(Math.abs(readDegrees(mid.turnFollow) - deg(turnAngle(followCursorQuat(u, v))))).toBeLessThanOrEqual(0.1);
-    expect(Math.abs(readDegrees(mid.turnShoemake) - deg(turnAngle(shoemakeQuat(u, v))))).toBeLessThanOrEqual(0.1);
+    expect(
+      Math.abs(readDegrees(mid.turnFollow) - deg(turnAngle(followCursorQuat(u, v)))),
+    ).toBeLessThanOrEqual(0.1);
+    expect(
+      Math.abs(readDegrees(mid.turnShoemake) - deg(turnAngle(shoemakeQuat(u, v)))),
+    ).toBeLessThanOrEqual(0.1);
     expect(Math.abs(readDegrees(mid.turnShoemake) - 2 * theta)).toBeLessThanOrEqual(0.1);
     expect(mid.text).toMatch(/speed-up, Shoemake ÷ follow: 2\.00×/);
-    expect(mid.text).toMatch(/\(x′, y′\) = \(0\.550, 0\.350\) → on the ball \(0\.550, 0\.350, 0\.758\)/);
+    expect(mid.text).toMatch(
+      /\(x′, y′\) = \(0\.550, 0\.350\) → on the ball \(0\.550, 0\.350, 0\.758\)/,
+    );
     await page.waitForTimeout(150);
     await saveScreenshot(page, FRAME, 'arcball-mid-drag');
     await page.mouse.up();
@@ -130,14 +171,19 @@ describeInBrowser('arcball scene', () => {
     await page.mouse.down();
     for (let i = 1; i <= 60; i++) {
       const t = (2 * Math.PI * i) / 60;
-      await page.mouse.move(p.cx + 0.2 * p.r + 0.5 * p.r * (Math.cos(t) - 1), p.cy + 0.5 * p.r * Math.sin(t));
+      await page.mouse.move(
+        p.cx + 0.2 * p.r + 0.5 * p.r * (Math.cos(t) - 1),
+        p.cy + 0.5 * p.r * Math.sin(t),
+      );
     }
     await page.mouse.move(start.x, start.y);
     await page.mouse.up();
     const s = await readScene(page);
     expect(fromPose(s.shoemake, before.shoemake)).toBeLessThan(1e-9); // q_drag = q_total q_start⁻¹ = ±1
     expect(turnBetween(s.follow, before.follow)).toBeGreaterThan(5);
-    expect(s.text).toMatch(/Closed loop: Shoemake’s object is back where it started .*; the follow-the-cursor object is left turned by \d+\.\d°/);
+    expect(s.text).toMatch(
+      /Closed loop: Shoemake’s object is back where it started .*; the follow-the-cursor object is left turned by \d+\.\d°/,
+    );
     await page.waitForTimeout(150);
     await saveScreenshot(page, FRAME, 'arcball-after-loop');
   });
@@ -183,18 +229,29 @@ describeInBrowser('arcball scene', () => {
   });
 
   it('a touch drag on a 360 px phone turns the objects, and the page does not scroll', async () => {
-    app = await openArcball('', { viewport: { width: 360, height: 740 }, hasTouch: true, isMobile: true, deviceScaleFactor: 2 });
+    app = await openArcball('', {
+      viewport: { width: 360, height: 740 },
+      hasTouch: true,
+      isMobile: true,
+      deviceScaleFactor: 2,
+    });
     const { page } = app;
-    await page.locator(FRAME).evaluate((f) => f.querySelector('.scene-viewport')!.scrollIntoView({ block: 'center' }));
+    await page
+      .locator(FRAME)
+      .evaluate((f) => f.querySelector('.scene-viewport')!.scrollIntoView({ block: 'center' }));
     const topBefore = await stillPicture(page);
     const p = (await panes(page)).shoemake!;
     expect(p.cx + p.r).toBeLessThanOrEqual(360);
     const before = await readScene(page);
     const cdp: CDPSession = await page.context().newCDPSession(page);
     const touch = (type: 'touchStart' | 'touchMove' | 'touchEnd', x: number, y: number) =>
-      cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1 }] });
+      cdp.send('Input.dispatchTouchEvent', {
+        type,
+        touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1 }],
+      });
     await touch('touchStart', p.cx, p.cy + 0.6 * p.r);
-    for (let i = 1; i <= 12; i++) await touch('touchMove', p.cx, p.cy + 0.6 * p.r - (1.1 * p.r * i) / 12);
+    for (let i = 1; i <= 12; i++)
+      await touch('touchMove', p.cx, p.cy + 0.6 * p.r - (1.1 * p.r * i) / 12);
     const mid = await readScene(page);
     expect(mid.dragging).toBe('true');
     expect(readDegrees(mid.turnShoemake)).toBeGreaterThan(30);
@@ -212,6 +269,73 @@ describeInBrowser('arcball scene', () => {
     expect(cancelled.shoemake.every(Number.isFinite)).toBe(true);
     expect(cancelled.text).not.toMatch(/NaN|undefined/);
     expect(Math.abs((await pictureTop(page)) - topBefore)).toBeLessThan(1);
+  });
+
+  it('with inertia on, a flick keeps the objects turning after release, slowing until the spin stops; a press stops it', async () => {
+    app = await openArcball();
+    const { page } = app;
+    await page.locator(FRAME).getByLabel('Keep spinning after release (inertia)').check();
+    // The flick runs inside the page, so its last move and the release come within one frame (a
+    // release later than 80 ms after the last move is a stop, not a flick), however busy the machine.
+    const flick = async () => {
+      const p = (await panes(page)).shoemake!;
+      await page.evaluate(
+        async ({ frame, x, y, step }) => {
+          const target = document.querySelector<HTMLElement>(`${frame} .scene-viewport`)!;
+          const fire = (type: string, dx: number) =>
+            target.dispatchEvent(
+              new PointerEvent(type, {
+                pointerId: 7,
+                pointerType: 'mouse',
+                button: 0,
+                buttons: 1,
+                bubbles: true,
+                cancelable: true,
+                clientX: x + dx,
+                clientY: y,
+              }),
+            );
+          fire('pointerdown', 0);
+          for (let i = 1; i <= 6; i++) {
+            await new Promise(requestAnimationFrame);
+            fire('pointermove', step * i);
+          }
+          fire('pointerup', step * 6);
+        },
+        { frame: FRAME, x: p.cx - 0.3 * p.r, y: p.cy, step: 0.08 * p.r },
+      );
+    };
+    await flick();
+    const atRelease = (await readScene(page)).shoemake;
+    await page.waitForTimeout(150);
+    const soon = (await readScene(page)).shoemake;
+    expect(turnBetween(soon, atRelease)).toBeGreaterThan(0.5); // still turning after the release
+    await expect
+      .poll(async () => (await readScene(page)).live, { timeout: 20_000 })
+      .toContain('The spin has stopped.');
+    const stopped = (await readScene(page)).shoemake;
+    await page.waitForTimeout(300);
+    expect(fromPose((await readScene(page)).shoemake, stopped)).toBeLessThan(1e-12); // and it stays stopped
+    expect(stopped.every(Number.isFinite)).toBe(true);
+
+    // A new press ends a spin at once.
+    await flick();
+    const p = (await panes(page)).shoemake!;
+    await page.mouse.move(p.cx, p.cy + 0.4 * p.r);
+    await page.mouse.down();
+    const held = (await readScene(page)).shoemake;
+    await page.waitForTimeout(250);
+    expect(fromPose((await readScene(page)).shoemake, held)).toBeLessThan(1e-12);
+    await page.mouse.up();
+  });
+
+  it('inertia is off and cannot be switched on when the system asks for reduced motion', async () => {
+    app = await openArcball('?embed=arcball', { reducedMotion: 'reduce' });
+    const box = app.page.locator(FRAME).getByRole('checkbox');
+    await expect.poll(() => box.isDisabled()).toBe(true);
+    expect(await app.page.locator(FRAME).innerText()).toContain(
+      'Inertia is off: your system asks for reduced motion',
+    );
   });
 
   it('a mouse drag on the full page does not scroll it; single mode shows one object', async () => {
