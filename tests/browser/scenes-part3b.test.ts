@@ -12,10 +12,13 @@ import {
   sceneStats,
   settle,
   showScene,
+  smallestPlotText,
 } from './scenes-support';
 
 const frameOf = (id: string) => `#scene-${id}`;
 const BAD_TEXT = /NaN|undefined|Infinity/;
+/** Plot text is 12 px; the viewBox follows the plot's width in whole pixels, so it may draw a hair smaller. */
+const PLOT_TEXT_PX = 11.9;
 const text = (page: Page, id: string) => page.locator(frameOf(id)).innerText();
 
 /** No frame and no host tick for 1.5 s once the scene settled. */
@@ -125,13 +128,7 @@ describeInBrowser('scene interpolation', () => {
     await frame.getByRole('button', { name: '120° turn' }).click();
     await expect.poll(() => page.getAttribute(frameOf(ID), 'data-arc')).toBe('short');
     expect(await text(page, ID)).toMatch(/turns by 2θ = 120\.0°/);
-    // The speed plot's text shows at 11 px or more.
-    const smallest = await page.evaluate((f) => {
-      const svg = document.querySelector<SVGSVGElement>(`${f} .scene-plot`)!;
-      const scale = svg.getBoundingClientRect().width / svg.viewBox.baseVal.width;
-      return Math.min(...[...svg.querySelectorAll('text')].map((t) => parseFloat(getComputedStyle(t).fontSize) * scale));
-    }, frameOf(ID));
-    expect(smallest).toBeGreaterThanOrEqual(11);
+    expect(await smallestPlotText(page, ID)).toBeGreaterThanOrEqual(PLOT_TEXT_PX); // the speed plot's text
     expect(await text(page, ID)).not.toMatch(BAD_TEXT);
     expect(app.errors).toEqual([]);
   });
@@ -235,5 +232,28 @@ describeInBrowser('scene why-quaternions', () => {
     await saveScreenshot(page, 'body', 'part3b-why-quaternions-embed-360');
     expect(await runAxe(page, { include: frameOf(ID) })).toEqual([]);
     expect(app.errors).toEqual([]);
+  });
+});
+
+describeInBrowser('plot text', () => {
+  let app: AppPage | undefined;
+  afterEach(async () => {
+    await app?.close();
+    app = undefined;
+  });
+
+  it('the keyframe, interpolation and drift plots draw their text at 12 px or more, at 1280 and 375 px', async () => {
+    for (const width of [1280, 375]) {
+      app = await openInstrumented('', { viewport: { width, height: 900 } });
+      for (const id of ['keyframe-interpolation', 'interpolation', 'why-quaternions']) {
+        await showScene(app.page, id);
+        expect(await smallestPlotText(app.page, id), `${id} at ${width} px`).toBeGreaterThanOrEqual(
+          PLOT_TEXT_PX,
+        );
+      }
+      expect(app.errors).toEqual([]);
+      await app.close();
+      app = undefined;
+    }
   });
 });

@@ -71,7 +71,10 @@ export async function settle(page: Page, id: string, quietMs = 400): Promise<num
 }
 
 /** The scene's canvas pixels: how many are not transparent, and a hash of all of them. */
-export function canvasPixels(page: Page, id: string): Promise<{ width: number; height: number; opaque: number; hash: number }> {
+export function canvasPixels(
+  page: Page,
+  id: string,
+): Promise<{ width: number; height: number; opaque: number; hash: number }> {
   return page.evaluate((sceneId) => {
     const canvas = document.querySelector<HTMLCanvasElement>(`#scene-${sceneId} .scene-canvas`);
     if (!canvas) throw new Error('no canvas');
@@ -81,7 +84,10 @@ export function canvasPixels(page: Page, id: string): Promise<{ width: number; h
     let hash = 2166136261;
     for (let i = 0; i < data.length; i += 4) {
       if (data[i + 3]! > 0) opaque++;
-      hash = Math.imul(hash ^ (data[i]! | (data[i + 1]! << 8) | (data[i + 2]! << 16) | (data[i + 3]! << 24)), 16777619);
+      hash = Math.imul(
+        hash ^ (data[i]! | (data[i + 1]! << 8) | (data[i + 2]! << 16) | (data[i + 3]! << 24)),
+        16777619,
+      );
     }
     return { width, height, opaque, hash: hash >>> 0 };
   }, id);
@@ -91,4 +97,20 @@ export function canvasPixels(page: Page, id: string): Promise<{ width: number; h
 export async function saveScreenshot(page: Page, selector: string, name: string): Promise<void> {
   await mkdir('test-results/screenshots', { recursive: true });
   await page.locator(selector).screenshot({ path: `test-results/screenshots/${name}.png` });
+}
+
+/** The smallest text in the scene's plots, in CSS pixels as drawn (font size × the SVG's scale). */
+export function smallestPlotText(page: Page, id: string): Promise<number> {
+  return page.evaluate((frame) => {
+    const sizes = [...document.querySelectorAll<SVGSVGElement>(`${frame} svg.scene-plot`)].flatMap(
+      (svg) => {
+        const box = svg.viewBox.baseVal;
+        const scale = box && box.width > 0 ? svg.getBoundingClientRect().width / box.width : 1;
+        return [...svg.querySelectorAll('text')].map(
+          (t) => parseFloat(getComputedStyle(t).fontSize) * scale,
+        );
+      },
+    );
+    return sizes.length > 0 ? Math.min(...sizes) : NaN;
+  }, `#scene-${id}`);
 }
