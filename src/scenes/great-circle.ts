@@ -41,7 +41,7 @@ import {
   projectToPicture,
   type OrbitPose,
 } from './orbit-camera';
-import { applyPose, group } from './scene-widgets';
+import { applyPose, group, scrubRow } from './scene-widgets';
 import './part1.css';
 
 export const kind = 'webgl';
@@ -109,24 +109,17 @@ export function mount(view: SceneView): MountedScene {
     camera.set({ pose: START_VIEW });
   });
 
-  const turnRow = doc.createElement('div');
-  turnRow.className = 'scene-timeline';
-  const turnLabel = doc.createElement('label');
-  turnLabel.textContent = 'Turned';
-  const turn = doc.createElement('input');
-  turn.type = 'range';
-  turn.min = '0';
-  turn.max = '100';
-  turn.id = `${view.id}-turn`;
-  turnLabel.htmlFor = turn.id;
-  const turnText = doc.createElement('output');
-  turnText.htmlFor.add(turn.id);
-  turnRow.append(turnLabel, turn, turnText);
-  view.controls.append(turnRow);
-  view.listen(turn, 'input', () => {
-    stop();
-    state.set({ t: Number(turn.value) / 100 });
-  });
+  const { input: turn, out: turnText } = scrubRow(
+    view,
+    view.controls,
+    'Turned',
+    'turn',
+    100,
+    (t) => {
+      stop();
+      state.set({ t });
+    },
+  );
 
   const rollGroup = group(view, view.controls, 'What if we want to roll at the same time?');
   const roll = angleControl(view, rollGroup, {

@@ -4,33 +4,11 @@ import type { EulerAngles } from '../math/euler';
 import { angleControl, type AngleControl } from '../render/controls';
 import { radToDeg } from '../render/format';
 import type { SceneView } from '../render/scene-types';
-import { group } from './scene-widgets';
+import { group, scrubRow } from './scene-widgets';
 
-/** The scrub row of "Keyframe Interpolation": a range of t in thousandths and the <output> showing it. */
-export function timeScrub(
-  view: SceneView,
-  parent: HTMLElement,
-  onInput: (t: number) => void,
-): { readonly input: HTMLInputElement; readonly out: HTMLOutputElement } {
-  const doc = view.frame.ownerDocument;
-  const row = doc.createElement('div');
-  row.className = 'scene-timeline';
-  const label = doc.createElement('label');
-  label.textContent = 'Time';
-  const input = doc.createElement('input');
-  input.type = 'range';
-  input.min = '0';
-  input.max = '1000';
-  input.step = '1';
-  input.id = `${view.id}-time`;
-  label.htmlFor = input.id;
-  const out = doc.createElement('output');
-  out.htmlFor.add(input.id);
-  row.append(label, input, out);
-  parent.append(row);
-  view.listen(input, 'input', () => onInput(Number(input.value) / 1000));
-  return { input, out };
-}
+/** The scrub row of "Keyframe Interpolation": t in thousandths, with the <output> showing it. */
+export const timeScrub = (view: SceneView, parent: HTMLElement, onInput: (t: number) => void) =>
+  scrubRow(view, parent, 'Time', 'time', 1000, onInput);
 
 /** A keyframe's pitch, yaw and roll controls ("Keyframe Interpolation"). */
 export type KeyframeControls = Record<keyof EulerAngles, AngleControl>;

@@ -89,3 +89,35 @@ export function caption(view: SceneView, text: string, side: 'left' | 'right'): 
   view.viewport.append(p);
   return p;
 }
+
+/**
+ * A scrub row: a range over t in [0, 1] in `steps` steps, labelled, with an <output> beside it for
+ * the caller to fill (the timelines of "Keyframe Interpolation" and "Great Circle Rotation").
+ */
+export function scrubRow(
+  view: SceneView,
+  parent: HTMLElement,
+  text: string,
+  key: string,
+  steps: number,
+  onInput: (t: number) => void,
+): { readonly input: HTMLInputElement; readonly out: HTMLOutputElement } {
+  const doc = view.frame.ownerDocument;
+  const row = doc.createElement('div');
+  row.className = 'scene-timeline';
+  const label = doc.createElement('label');
+  label.textContent = text;
+  const input = doc.createElement('input');
+  input.type = 'range';
+  input.min = '0';
+  input.max = String(steps);
+  input.step = '1';
+  input.id = `${view.id}-${key}`;
+  label.htmlFor = input.id;
+  const out = doc.createElement('output');
+  out.htmlFor.add(input.id);
+  row.append(label, input, out);
+  parent.append(row);
+  view.listen(input, 'input', () => onInput(Number(input.value) / steps));
+  return { input, out };
+}

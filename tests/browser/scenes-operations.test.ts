@@ -8,7 +8,7 @@ import * as Q from '../../src/math/quaternion';
 import { cartesianText } from '../../src/scenes/complex-plane-logic';
 import { formatQuatValue } from '../../src/scenes/quaternion-calculator-logic';
 import { describeInBrowser, openApp, runAxe, type AppPage } from './harness';
-import { saveScreenshot } from './scenes-support';
+import { overlappingPairs, saveScreenshot } from './scenes-support';
 
 const IDS = ['complex-plane', 'three-vs-four', 'quaternion-calculator'] as const;
 const BAD_TEXT = /NaN|Infinity|undefined/;
@@ -58,30 +58,21 @@ describeInBrowser('part-2 scenes', () => {
     for (const width of [1280, 375]) {
       const page = await open('?embed=complex-plane', { viewport: { width, height: 900 } });
       await mounted(page, 'complex-plane');
-      const boxes = await page.evaluate(() =>
-        [
-          ...document.querySelectorAll<SVGGraphicsElement>(
-            '#scene-complex-plane .cp-arc-label, #scene-complex-plane .cp-tick',
-          ),
-        ].map((e) => {
-          const r = e.getBoundingClientRect();
-          return {
-            text: e.textContent ?? '',
-            left: r.left,
-            right: r.right,
-            top: r.top,
-            bottom: r.bottom,
-          };
-        }),
+      // Every pair among the θ labels and the axis numbers that involves a θ label.
+      const { count, pairs } = await overlappingPairs(
+        page,
+        '#scene-complex-plane :is(.cp-arc-label, .cp-tick)',
       );
-      const labels = boxes.filter((b) => b.text.startsWith('θ'));
-      expect(labels.map((b) => b.text)).toEqual(['θ₁', 'θ₂', 'θ₃']);
-      const overlap = (a: (typeof boxes)[number], b: (typeof boxes)[number]) =>
-        a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
-      const clashes = labels.flatMap((a) =>
-        boxes.filter((b) => b !== a && overlap(a, b)).map((b) => `${a.text}/${b.text}`),
-      );
-      expect(clashes, `at ${width} px`).toEqual([]);
+      expect(count).toBeGreaterThan(3);
+      expect(
+        pairs.filter((p) => p.includes('θ')),
+        `at ${width} px`,
+      ).toEqual([]);
+      expect(await page.locator('#scene-complex-plane .cp-arc-label').allTextContents()).toEqual([
+        'θ₁',
+        'θ₂',
+        'θ₃',
+      ]);
       await done();
     }
   });

@@ -13,6 +13,7 @@ import {
   canvasPixels,
   glContextCount,
   openInstrumented,
+  overlappingPairs,
   saveScreenshot,
   sceneStats,
   settle,
@@ -131,30 +132,12 @@ describeInBrowser('scene action', () => {
   it('at the start pose no two labels of the picture overlap, at 1280 and 375 px', async () => {
     for (const width of [1280, 375]) {
       const page = await embedAlone(ID, width);
-      const boxes = await page
-        .locator(`${frameOf(ID)} .part3-label:not([hidden])`)
-        .evaluateAll((els) =>
-          els.map((e) => {
-            const r = e.getBoundingClientRect();
-            return {
-              text: e.textContent ?? '',
-              left: r.left,
-              right: r.right,
-              top: r.top,
-              bottom: r.bottom,
-            };
-          }),
-        );
-      expect(boxes.length).toBeGreaterThanOrEqual(6);
-      const clashes = boxes.flatMap((a, i) =>
-        boxes
-          .slice(i + 1)
-          .filter(
-            (b) => a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom,
-          )
-          .map((b) => `${a.text} / ${b.text}`),
+      const { count, pairs } = await overlappingPairs(
+        page,
+        `${frameOf(ID)} .part3-label:not([hidden])`,
       );
-      expect(clashes, `at ${width} px`).toEqual([]);
+      expect(count).toBeGreaterThanOrEqual(6);
+      expect(pairs, `at ${width} px`).toEqual([]);
       expect(app!.errors).toEqual([]);
     }
   });

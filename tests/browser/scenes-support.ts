@@ -114,3 +114,29 @@ export function smallestPlotText(page: Page, id: string): Promise<number> {
     return sizes.length > 0 ? Math.min(...sizes) : NaN;
   }, `#scene-${id}`);
 }
+
+/** The pairs of elements matching `selector` whose boxes overlap, each as "text / text" (none: []). */
+export async function overlappingPairs(
+  page: Page,
+  selector: string,
+): Promise<{ count: number; pairs: string[] }> {
+  const boxes = await page.locator(selector).evaluateAll((els) =>
+    els.map((e) => {
+      const r = e.getBoundingClientRect();
+      return {
+        text: e.textContent ?? '',
+        left: r.left,
+        right: r.right,
+        top: r.top,
+        bottom: r.bottom,
+      };
+    }),
+  );
+  const pairs = boxes.flatMap((a, i) =>
+    boxes
+      .slice(i + 1)
+      .filter((b) => a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom)
+      .map((b) => `${a.text} / ${b.text}`),
+  );
+  return { count: boxes.length, pairs };
+}
