@@ -4,6 +4,9 @@
 // out-style calls, and three.js's in-place methods; none of them allocates by design. Where
 // three.js only has an in-place method (rotate a vector, normalize), all three libraries work
 // in place (out = the input), so they also touch the same memory; each gets its own copy.
+// A checked and an unchecked row each have their OWN kernel literal: V8 shares the call feedback of
+// closures made from one literal, so one loop calling either function would be polymorphic, not
+// inlined, and slow for both (measured: rotate fell from 0.94× to 0.59× three.js that way).
 import { Matrix4, Quaternion } from 'three';
 import { mat3 as glMat3, quat as glQuat, vec3 as glVec3 } from 'gl-matrix';
 import {
@@ -92,7 +95,6 @@ export function makeOperations(raw: RawInputs): Operation[] {
     const ro = oursQ(),
       rg = glQ(),
       rh = threeQ();
-    const product = checked ? multiply : multiplyUnchecked;
     return {
       name: checked ? 'multiply, checked' : 'multiply',
       ...(checked ? { extraWork: NON_FINITE_CHECK } : {}),
@@ -105,10 +107,15 @@ export function makeOperations(raw: RawInputs): Operation[] {
       ...(checked ? {} : { glGoal: 1.3 }),
       sides: {
         ours: {
-          kernel: () => {
-            for (let i = 0; i < N; i++) product(o.a[i]!, o.b[i]!, ro[i]!);
-            fold(ro[k]!.x);
-          },
+          kernel: checked
+            ? () => {
+                for (let i = 0; i < N; i++) multiply(o.a[i]!, o.b[i]!, ro[i]!);
+                fold(ro[k]!.x);
+              }
+            : () => {
+                for (let i = 0; i < N; i++) multiplyUnchecked(o.a[i]!, o.b[i]!, ro[i]!);
+                fold(ro[k]!.x);
+              },
           result: (i) => qOurs(ro[i]!),
         },
         'gl-matrix': {
@@ -135,7 +142,6 @@ export function makeOperations(raw: RawInputs): Operation[] {
     const ro = o.v.map((v) => vec3(v.x, v.y, v.z) as MutableVec3),
       rg = g.v.map((v) => glVec3.clone(v));
     const vh = h.v.map((v) => v.clone());
-    const rotate = checked ? rotateVector : rotateVectorUnchecked;
     return {
       name: checked ? 'rotate, checked' : 'rotate a vector',
       ...(checked ? { extraWork: NON_FINITE_CHECK } : {}),
@@ -148,10 +154,15 @@ export function makeOperations(raw: RawInputs): Operation[] {
       ...(checked ? {} : { glGoal: 1.3 }),
       sides: {
         ours: {
-          kernel: () => {
-            for (let i = 0; i < N; i++) rotate(o.a[i]!, ro[i]!, ro[i]!);
-            fold(ro[k]!.x);
-          },
+          kernel: checked
+            ? () => {
+                for (let i = 0; i < N; i++) rotateVector(o.a[i]!, ro[i]!, ro[i]!);
+                fold(ro[k]!.x);
+              }
+            : () => {
+                for (let i = 0; i < N; i++) rotateVectorUnchecked(o.a[i]!, ro[i]!, ro[i]!);
+                fold(ro[k]!.x);
+              },
           result: (i) => {
             const r = ro[i]!;
             return [r.x, r.y, r.z];
@@ -222,7 +233,6 @@ export function makeOperations(raw: RawInputs): Operation[] {
     const ro = oursQ(),
       rg = glQ(),
       rh = threeQ();
-    const convert = checked ? fromRotationMatrix : fromRotationMatrixUnchecked;
     return {
       name: checked ? 'from matrix, checked' : 'from rotation matrix',
       ...(checked ? { extraWork: 'also checks that m is a rotation (peers do not)' } : {}),
@@ -234,10 +244,16 @@ export function makeOperations(raw: RawInputs): Operation[] {
       signFree: true,
       sides: {
         ours: {
-          kernel: () => {
-            for (let i = 0; i < N; i++) convert(o.m[i] as unknown as Mat3, ro[i]);
-            fold(ro[k]!.x);
-          },
+          kernel: checked
+            ? () => {
+                for (let i = 0; i < N; i++) fromRotationMatrix(o.m[i] as unknown as Mat3, ro[i]);
+                fold(ro[k]!.x);
+              }
+            : () => {
+                for (let i = 0; i < N; i++)
+                  fromRotationMatrixUnchecked(o.m[i] as unknown as Mat3, ro[i]);
+                fold(ro[k]!.x);
+              },
           result: (i) => qOurs(ro[i]!),
         },
         'gl-matrix': {
