@@ -75,6 +75,7 @@ export class SceneSlot implements FrameClient {
     this.hidePlaceholder();
     this.frame.classList.add('scene-mounted');
     this.frame.dataset.sceneKind = this.kind;
+    this.frame.dataset.sceneLayout = module.layout ?? 'beside';
     this.viewport.tabIndex = 0; // the picture takes focus, so its arrow keys work
     if (this.kind !== 'webgl') this.canvas.remove();
     this.mounted = module.mount(this.createView());

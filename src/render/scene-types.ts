@@ -83,10 +83,18 @@ export interface MountedScene {
   dispose(): void;
 }
 
+/** How a scene's picture and controls are laid out (see SceneModule.layout). */
+export type SceneLayout = 'beside' | 'below';
+
 /** A scene file: `export const kind = 'webgl'; export function mount(view) { … }`. */
 export interface SceneModule {
   /** Defaults to 'webgl'. */
   readonly kind?: SceneKind;
+  /**
+   * Where the controls go: 'beside' the picture when the frame is wide enough (the default; the
+   * picture then stays in view while the controls scroll), or always 'below' a full-width picture.
+   */
+  readonly layout?: SceneLayout;
   /** Builds the scene into the view. */
   mount(view: SceneView): MountedScene;
 }

@@ -35,6 +35,8 @@ import { CONTROLLER_NAMES, announcement, dragNote, dragTable, draggingNote, orie
 import './arcball.css';
 
 export const kind = 'webgl';
+/** A full-width picture with the controls below it (see SceneModule.layout). */
+export const layout = 'below';
 
 /** The scene's state: orientations, settings, and the drag in progress (if any). */
 interface ArcballState {

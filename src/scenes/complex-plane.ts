@@ -25,6 +25,8 @@ import {
 import './complex-plane.css';
 
 export const kind = 'dom';
+/** A full-width picture with the controls below it (see SceneModule.layout). */
+export const layout = 'below';
 
 /** The two points the scene starts with: p1 = 1.2 + 0.5i, p2 = 0.6 + 1.1i. */
 export const START = { p1: C.complex(1.2, 0.5), p2: C.complex(0.6, 1.1) } as const;

@@ -14,6 +14,8 @@ import * as Q from '../math/quaternion';
 import './quaternion-calculator.css';
 
 export const kind = 'dom';
+/** A full-width picture with the controls below it (see SceneModule.layout). */
+export const layout = 'below';
 
 /** The start: q₁ = i and q₂ = j, so the products show ij = k and ji = −k ("Quaternion Operations"). */
 export const START: readonly [QuatInput, QuatInput] = [inputOf(Q.I), inputOf(Q.J)];

@@ -9,6 +9,8 @@ import { expand, verdict, type Expansion, type Mode, type Term } from './three-v
 import './three-vs-four.css';
 
 export const kind = 'dom';
+/** A full-width picture with the controls below it (see SceneModule.layout). */
+export const layout = 'below';
 
 const MODES: readonly { mode: Mode; label: string }[] = [
   { mode: 'three', label: 'a + bi + cj, only i² = j² = −1' },

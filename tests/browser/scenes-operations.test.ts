@@ -77,6 +77,43 @@ describeInBrowser('part-2 scenes', () => {
     }
   });
 
+  it('while the page scrolls through any scene at 1280 px, its picture part never covers its controls', async () => {
+    const page = await open('');
+    const ids = await page.$$eval('figure.scene-frame', (fs) =>
+      fs.map((f) => f.id.replace(/^scene-/, '')),
+    );
+    expect(ids.length).toBeGreaterThanOrEqual(13);
+    for (const id of ids) {
+      await mounted(page, id);
+      const covered = await page.evaluate(async (frame) => {
+        const f = document.querySelector<HTMLElement>(frame)!;
+        const picture = f.querySelector<HTMLElement>('.scene-viewport')!;
+        const parts = [...f.querySelectorAll<HTMLElement>('.scene-controls > *')];
+        const hits: string[] = [];
+        const top = f.getBoundingClientRect().top + window.scrollY;
+        for (let y = top - 100; y < top + f.offsetHeight - 200; y += 150) {
+          window.scrollTo({ top: y, behavior: 'instant' });
+          await new Promise(requestAnimationFrame);
+          const p = picture.getBoundingClientRect();
+          for (const c of parts) {
+            const r = c.getBoundingClientRect();
+            if (
+              r.height > 0 &&
+              p.left < r.right &&
+              r.left < p.right &&
+              p.top < r.bottom &&
+              r.top < p.bottom
+            )
+              hits.push(`${c.className || c.tagName} at scroll ${Math.round(y)}`);
+          }
+        }
+        return hits;
+      }, `#scene-${id}`);
+      expect(covered, id).toEqual([]);
+    }
+    await done();
+  });
+
   it('complex plane: dragging p1 updates the product readout, which matches src/math', async () => {
     const page = await open('?embed=complex-plane');
     await mounted(page, 'complex-plane');
