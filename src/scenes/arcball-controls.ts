@@ -27,7 +27,7 @@ export interface ArcballControls {
 }
 
 const MODES: readonly [ShowMode, string][] = [
-  ['both', 'Both, side by side'],
+  ['both', 'Both'],
   ['shoemake', 'Shoemake’s only'],
   ['follow', 'Follows the cursor only'],
 ];

@@ -23,7 +23,8 @@ export const CONTROLLERS: readonly ControllerId[] = ['follow', 'shoemake'];
 export type ShowMode = 'both' | ControllerId;
 
 /** The controllers a mode shows. */
-export const shownControllers = (mode: ShowMode): readonly ControllerId[] => (mode === 'both' ? CONTROLLERS : [mode]);
+export const shownControllers = (mode: ShowMode): readonly ControllerId[] =>
+  mode === 'both' ? CONTROLLERS : [mode];
 
 /** A constraint axis: the object's own x, y or z axis, or the view axis (towards the reader). */
 export type AxisKey = 'x' | 'y' | 'z' | 'view';
@@ -41,10 +42,20 @@ export type Orientations = Readonly<Record<ControllerId, Quat>>;
 export const IDENTITY_ORIENTATIONS: Orientations = { follow: Q.IDENTITY, shoemake: Q.IDENTITY };
 
 /** Where both objects start (and Reset returns): turned 30° about (1, −1, 0), so three faces show. */
-export const START_ORIENTATION: Quat = Q.normalize(Q.quat(Math.cos(Math.PI / 12), Math.sin(Math.PI / 12) * Math.SQRT1_2, -Math.sin(Math.PI / 12) * Math.SQRT1_2, 0));
+export const START_ORIENTATION: Quat = Q.normalize(
+  Q.quat(
+    Math.cos(Math.PI / 12),
+    Math.sin(Math.PI / 12) * Math.SQRT1_2,
+    -Math.sin(Math.PI / 12) * Math.SQRT1_2,
+    0,
+  ),
+);
 
 /** Both objects at the start pose. */
-export const START_ORIENTATIONS: Orientations = { follow: START_ORIENTATION, shoemake: START_ORIENTATION };
+export const START_ORIENTATIONS: Orientations = {
+  follow: START_ORIENTATION,
+  shoemake: START_ORIENTATION,
+};
 
 /** The drag quaternion of a controller for ball points u → v (θ for follow, 2θ for Shoemake). */
 export function dragQuat(controller: ControllerId, u: Vec3, v: Vec3): Quat {
@@ -78,7 +89,12 @@ export function nearestAxis(p: Vec3, q: Quat): AxisKey {
 }
 
 /** The axis a drag is constrained to, from the setting and Shift at press time (undefined: free). */
-export function chooseConstraint(setting: ConstraintSetting, shiftKey: boolean, p: Vec3, q: Quat): AxisKey | undefined {
+export function chooseConstraint(
+  setting: ConstraintSetting,
+  shiftKey: boolean,
+  p: Vec3,
+  q: Quat,
+): AxisKey | undefined {
   if (setting === 'nearest' || (setting === 'none' && shiftKey)) return nearestAxis(p, q);
   return setting === 'none' ? undefined : setting;
 }
@@ -114,7 +130,11 @@ function constrained(p: Vec3, axis: Vec3 | undefined): Vec3 {
 }
 
 /** Starts a drag at ball point p from the given orientations, constrained to `axisKey` if given. */
-export function beginDrag(p: Vec3, orientations: Orientations, axisKey: AxisKey | undefined): DragSession {
+export function beginDrag(
+  p: Vec3,
+  orientations: Orientations,
+  axisKey: AxisKey | undefined,
+): DragSession {
   const raw = V.normalize(p);
   const one = (c: ControllerId): ControllerDrag => {
     const start = orientations[c];
@@ -122,7 +142,13 @@ export function beginDrag(p: Vec3, orientations: Orientations, axisKey: AxisKey 
     const u = constrained(raw, axis);
     return { axis, start, u, v: u, current: start };
   };
-  return { rawU: raw, rawV: raw, axisKey, controllers: { follow: one('follow'), shoemake: one('shoemake') }, pathLength: 0 };
+  return {
+    rawU: raw,
+    rawV: raw,
+    axisKey,
+    controllers: { follow: one('follow'), shoemake: one('shoemake') },
+    pathLength: 0,
+  };
 }
 
 /**
@@ -182,6 +208,19 @@ export function dragReadout(s: DragSession): DragReadout {
   };
 }
 
+/** The readout of a whole drag from orientations `before` to `after` by a ball angle θ (a key step). */
+export function stepReadout(before: Orientations, after: Orientations, theta: number): DragReadout {
+  const t = {
+    follow: turnSince(before.follow, after.follow),
+    shoemake: turnSince(before.shoemake, after.shoemake),
+  };
+  return {
+    ball: { follow: theta, shoemake: theta },
+    turn: t,
+    speedUp: t.follow > RATIO_MIN && t.shoemake > RATIO_MIN ? t.shoemake / t.follow : undefined,
+  };
+}
+
 /** What a finished drag was: a closed loop, a (nearly) full turn, or an ordinary drag. */
 export type DragKind = 'loop' | 'full-turn' | 'drag' | 'tap';
 
@@ -207,7 +246,12 @@ export const FINE_BALL_STEP = (0.5 * Math.PI) / 180;
  * The ball points of one arrow-key step, θ apart: free, from the ball's centre towards the arrow
  * (right and up are +1); under a constraint axis, along its circle (right/up: positive about the axis).
  */
-export function keyStepPoints(dx: number, dy: number, theta: number, axis?: Vec3): { u: Vec3; v: Vec3 } {
+export function keyStepPoints(
+  dx: number,
+  dy: number,
+  theta: number,
+  axis?: Vec3,
+): { u: Vec3; v: Vec3 } {
   if (!axis) {
     const len = Math.hypot(dx, dy) || 1;
     const s = Math.sin(theta) / len;
@@ -222,7 +266,13 @@ export function keyStepPoints(dx: number, dy: number, theta: number, axis?: Vec3
 }
 
 /** Applies one keyboard step to every controller: a whole drag u → v, the same math as the pointer. */
-export function keyStep(orientations: Orientations, dx: number, dy: number, fine: boolean, axisKey?: AxisKey): Orientations {
+export function keyStep(
+  orientations: Orientations,
+  dx: number,
+  dy: number,
+  fine: boolean,
+  axisKey?: AxisKey,
+): Orientations {
   const theta = fine ? FINE_BALL_STEP : KEY_BALL_STEP;
   const one = (c: ControllerId) => {
     const axis = axisKey ? constraintAxis(axisKey, orientations[c]) : undefined;

@@ -18,10 +18,13 @@ import {
   chooseConstraint,
   classifyDrag,
   dragReadout,
+  FINE_BALL_STEP,
+  KEY_BALL_STEP,
   keyStep,
   moveDrag,
   sessionOrientations,
   shownControllers,
+  stepReadout,
   type ConstraintSetting,
   type ControllerId,
   type DragReadout,
@@ -31,7 +34,14 @@ import {
 } from './arcball-logic';
 import { buildArcball, placeObjects } from './arcball-model';
 import { createOverlay, type BallMarks } from './arcball-overlay';
-import { CONTROLLER_NAMES, announcement, dragNote, dragTable, draggingNote, orientationLines } from './arcball-readouts';
+import {
+  CONTROLLER_NAMES,
+  announcement,
+  dragNote,
+  dragTable,
+  draggingNote,
+  orientationLines,
+} from './arcball-readouts';
 import './arcball.css';
 
 export const kind = 'webgl';
@@ -102,7 +112,14 @@ export function mount(view: SceneView): MountedScene {
       },
       reset: () => {
         stop();
-        state.set({ orientations: START_ORIENTATIONS, drag: undefined, cursor: undefined, lastDrag: undefined, inertia: false, note: RESET_NOTE });
+        state.set({
+          orientations: START_ORIENTATIONS,
+          drag: undefined,
+          cursor: undefined,
+          lastDrag: undefined,
+          inertia: false,
+          note: RESET_NOTE,
+        });
         announce(RESET_NOTE);
       },
     },
@@ -122,9 +139,18 @@ export function mount(view: SceneView): MountedScene {
     if (!pane) return;
     const s = state.get();
     const ball = mappingOf(pane, p.x, p.y).ball;
-    const axisKey = chooseConstraint(s.constraint, p.shiftKey, ball, s.orientations[pane.controller]);
+    const axisKey = chooseConstraint(
+      s.constraint,
+      p.shiftKey,
+      ball,
+      s.orientations[pane.controller],
+    );
     lastStep = undefined;
-    state.set({ drag: beginDrag(ball, s.orientations, axisKey), cursor: { pane, x: p.x, y: p.y }, lastDrag: undefined });
+    state.set({
+      drag: beginDrag(ball, s.orientations, axisKey),
+      cursor: { pane, x: p.x, y: p.y },
+      lastDrag: undefined,
+    });
   };
   const move = (p: DragPoint) => {
     const s = state.get();
@@ -133,7 +159,10 @@ export function mount(view: SceneView): MountedScene {
     const drag = moveDrag(s.drag, mappingOf(s.cursor.pane, p.x, p.y).ball);
     const after = sessionOrientations(drag);
     const step = (c: ControllerId) => Q.multiply(after[c], Q.conjugate(before[c]));
-    lastStep = { time: performance.now(), steps: { follow: step('follow'), shoemake: step('shoemake') } };
+    lastStep = {
+      time: performance.now(),
+      steps: { follow: step('follow'), shoemake: step('shoemake') },
+    };
     state.set({ drag, orientations: after, cursor: { ...s.cursor, x: p.x, y: p.y } });
   };
   const release = (cancelled: boolean) => {
@@ -144,9 +173,22 @@ export function mount(view: SceneView): MountedScene {
     const note = cancelled
       ? 'The drag was interrupted (pointer cancelled); the objects stay where the drag left them.'
       : dragNote(kindOfDrag, lastDrag, shownControllers(s.mode));
-    state.set({ drag: undefined, cursor: undefined, lastDrag, note, orientations: sessionOrientations(s.drag) });
+    state.set({
+      drag: undefined,
+      cursor: undefined,
+      lastDrag,
+      note,
+      orientations: sessionOrientations(s.drag),
+    });
     announce(note);
-    if (!cancelled && s.inertia && !view.reducedMotion && lastStep && performance.now() - lastStep.time < 80) spin(lastStep.steps);
+    if (
+      !cancelled &&
+      s.inertia &&
+      !view.reducedMotion &&
+      lastStep &&
+      performance.now() - lastStep.time < 80
+    )
+      spin(lastStep.steps);
   };
   // touch-action: none (scenes.css) keeps the page still; when the browser's copy of that region is
   // stale (a busy main thread after a scroll), a cancelled touchstart still does.
@@ -163,9 +205,19 @@ export function mount(view: SceneView): MountedScene {
   onArrowKeys(view, ({ dx, dy, shiftKey }) => {
     stop();
     const s = state.get();
-    const axisKey = s.constraint === 'none' || s.constraint === 'nearest' ? undefined : s.constraint;
+    const axisKey =
+      s.constraint === 'none' || s.constraint === 'nearest' ? undefined : s.constraint;
     const orientations = keyStep(s.orientations, dx, dy, shiftKey, axisKey);
-    state.set({ orientations, note: `Arrow key: a drag of θ = ${shiftKey ? '0.5' : '7.5'}° on the ball.` });
+    const lastDrag = stepReadout(
+      s.orientations,
+      orientations,
+      shiftKey ? FINE_BALL_STEP : KEY_BALL_STEP,
+    );
+    state.set({
+      orientations,
+      lastDrag,
+      note: `Arrow key: a drag of θ = ${shiftKey ? '0.5' : '7.5'}° on the ball.`,
+    });
     announce(state.get().note);
   });
 
@@ -206,7 +258,9 @@ export function mount(view: SceneView): MountedScene {
       row.row.hidden = !shown.includes(c);
       row.ball.textContent = table.cells[c].ball;
       row.turn.textContent = table.cells[c].turn;
-      view.frame.dataset[`turn${c === 'follow' ? 'Follow' : 'Shoemake'}`] = r ? String(r.turn[c]) : '';
+      view.frame.dataset[`turn${c === 'follow' ? 'Follow' : 'Shoemake'}`] = r
+        ? String(r.turn[c])
+        : '';
     }
     ui.speedUp.textContent = table.speedUp;
     if (s.cursor && s.drag) {
@@ -214,7 +268,8 @@ export function mount(view: SceneView): MountedScene {
       const at = `cursor (${formatNumber(s.cursor.x - (s.cursor.pane.cx - s.cursor.pane.r), 0)}, ${formatNumber(s.cursor.y - (s.cursor.pane.cy - s.cursor.pane.r), 0)}) px`;
       ui.mapping.textContent = `${at} → (x′, y′) = (${formatNumber(m.xPrime)}, ${formatNumber(m.yPrime)})${m.outside ? ', outside: pushed onto the rim' : ''} → on the ball ${formatVec3(m.ball)}`;
     } else {
-      ui.mapping.textContent = 'Mapping: press on a ball to see the cursor lifted onto it, (x′, y′, z).';
+      ui.mapping.textContent =
+        'Mapping: press on a ball to see the cursor lifted onto it, (x′, y′, z).';
     }
     const c = shown.includes('shoemake') ? 'shoemake' : 'follow';
     if (s.drag) {
@@ -240,8 +295,16 @@ export function mount(view: SceneView): MountedScene {
     const marks: Partial<Record<ControllerId, BallMarks>> = {};
     for (const p of panes) {
       const d = s.drag.controllers[p.controller];
-      const cursorOff = off ? { x: p.cx + ((x - pane.cx) * p.r) / pane.r, y: p.cy + ((y - pane.cy) * p.r) / pane.r } : undefined;
-      marks[p.controller] = { u: d.u, v: d.v, theta: r.ball[p.controller], axis: d.axis, cursorOff };
+      const cursorOff = off
+        ? { x: p.cx + ((x - pane.cx) * p.r) / pane.r, y: p.cy + ((y - pane.cy) * p.r) / pane.r }
+        : undefined;
+      marks[p.controller] = {
+        u: d.u,
+        v: d.v,
+        theta: r.ball[p.controller],
+        axis: d.axis,
+        cursorOff,
+      };
     }
     return marks;
   };

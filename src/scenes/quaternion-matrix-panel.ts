@@ -21,7 +21,11 @@ const SVG_NS = 'http://www.w3.org/2000/svg';
 const TITLES: Record<MatrixName, string> = { L: 'L(q)', R: 'R(q⁻¹)', LR: 'L(q) R(q⁻¹)' };
 
 /** The matrix tables: `show` writes every entry; hovering or focusing one writes its formula. */
-export function buildMatrices(view: SceneView, parent: HTMLElement, current: () => Quat): {
+export function buildMatrices(
+  view: SceneView,
+  parent: HTMLElement,
+  current: () => Quat,
+): {
   show(ms: Readonly<Record<MatrixName, Mat4>>): void;
 } {
   const doc = view.frame.ownerDocument;
@@ -54,7 +58,10 @@ export function buildMatrices(view: SceneView, parent: HTMLElement, current: () 
         const td = doc.createElement('td');
         td.tabIndex = 0;
         td.dataset.index = String(4 * r + c);
-        td.setAttribute('aria-label', `${TITLES[name]} row ${r + 1} column ${c + 1}: ${ENTRY_FORMULAS[name][4 * r + c]}`);
+        td.setAttribute(
+          'aria-label',
+          `${TITLES[name]} row ${r + 1} column ${c + 1}: ${ENTRY_FORMULAS[name][4 * r + c]}`,
+        );
         tr.append(td);
         list.push(td);
       }
@@ -88,7 +95,11 @@ export function buildMatrices(view: SceneView, parent: HTMLElement, current: () 
 }
 
 /** One recovery box: a title and its lines. */
-export function recoveryBox(parent: HTMLElement, title: string, method: string): { lines: HTMLElement } {
+export function recoveryBox(
+  parent: HTMLElement,
+  title: string,
+  method: string,
+): { lines: HTMLElement } {
   const doc = parent.ownerDocument;
   const section = doc.createElement('section');
   section.dataset.method = method;
@@ -103,7 +114,9 @@ export function recoveryBox(parent: HTMLElement, title: string, method: string):
 const BOX: Box = { left: 44, top: 10, width: 300, height: 130 };
 
 /** The error plot: log10 error of both methods against k (w = 10^−k); the refused zone is shaded. */
-export function buildPlot(parent: HTMLElement): { show(samples: readonly ErrorSample[], k: number): void } {
+export function buildPlot(parent: HTMLElement): {
+  show(samples: readonly ErrorSample[], k: number): void;
+} {
   const doc = parent.ownerDocument;
   const svg = doc.createElementNS(SVG_NS, 'svg');
   svg.setAttribute('class', 'qm-plot');
@@ -123,26 +136,63 @@ export function buildPlot(parent: HTMLElement): { show(samples: readonly ErrorSa
   };
   const xOf = (k: number) => BOX.left + (k / K_MAX) * BOX.width;
   const yOf = (lg: number) => BOX.top + ((LOG_CEIL - lg) / (LOG_CEIL - LOG_FLOOR)) * BOX.height;
-  add('rect', { class: 'refused', x: xOf(REFUSE_K), y: BOX.top, width: xOf(K_MAX) - xOf(REFUSE_K), height: BOX.height });
-  add('text', { x: xOf(REFUSE_K) + 4, y: BOX.top + 14 }, 'trace formula');
-  add('text', { x: xOf(REFUSE_K) + 4, y: BOX.top + 27 }, 'refuses: w < 10⁻⁶');
-  const sup = (n: number) => String(n).replace('-', '⁻').replace(/\d/g, (d) => '⁰¹²³⁴⁵⁶⁷⁸⁹'[Number(d)]!);
+  add('rect', {
+    class: 'refused',
+    x: xOf(REFUSE_K),
+    y: BOX.top,
+    width: xOf(K_MAX) - xOf(REFUSE_K),
+    height: BOX.height,
+  });
+  // Three short lines, centred in the shaded zone, so they fit it at the plot's text size.
+  const zoneMiddle = (xOf(REFUSE_K) + xOf(K_MAX)) / 2;
+  ['trace formula', 'refuses:', 'w < 10⁻⁶'].forEach((line, i) =>
+    add('text', { x: zoneMiddle, y: BOX.top + 16 + 15 * i, 'text-anchor': 'middle' }, line),
+  );
+  const sup = (n: number) =>
+    String(n)
+      .replace('-', '⁻')
+      .replace(/\d/g, (d) => '⁰¹²³⁴⁵⁶⁷⁸⁹'[Number(d)]!);
   for (const lg of [-16, -12, -8, -4]) {
-    add('line', { class: 'grid', x1: BOX.left, x2: BOX.left + BOX.width, y1: yOf(lg), y2: yOf(lg) });
+    add('line', {
+      class: 'grid',
+      x1: BOX.left,
+      x2: BOX.left + BOX.width,
+      y1: yOf(lg),
+      y2: yOf(lg),
+    });
     add('text', { x: BOX.left - 4, y: yOf(lg) + 4, 'text-anchor': 'end' }, `10${sup(lg)}`);
   }
   for (let k = 0; k <= K_MAX; k += 3) {
-    add('text', { x: xOf(k), y: BOX.top + BOX.height + 14, 'text-anchor': 'middle' }, k === 0 ? 'w = 1' : `10${sup(-k)}`);
+    // The last label ends at the plot's right edge rather than running past it.
+    const anchor =
+      k + 3 > K_MAX ? { x: 355, 'text-anchor': 'end' } : { x: xOf(k), 'text-anchor': 'middle' };
+    add('text', { ...anchor, y: BOX.top + BOX.height + 14 }, k === 0 ? 'w = 1' : `10${sup(-k)}`);
   }
-  add('text', { x: BOX.left + BOX.width / 2, y: 184, 'text-anchor': 'middle' }, 'w → 0 (rotation → 180°)');
-  add('line', { class: 'axis-line', x1: BOX.left, x2: BOX.left, y1: BOX.top, y2: BOX.top + BOX.height });
-  add('line', { class: 'axis-line', x1: BOX.left, x2: BOX.left + BOX.width, y1: BOX.top + BOX.height, y2: BOX.top + BOX.height });
+  add(
+    'text',
+    { x: BOX.left + BOX.width / 2, y: 184, 'text-anchor': 'middle' },
+    'w → 0 (rotation → 180°)',
+  );
+  add('line', {
+    class: 'axis-line',
+    x1: BOX.left,
+    x2: BOX.left,
+    y1: BOX.top,
+    y2: BOX.top + BOX.height,
+  });
+  add('line', {
+    class: 'axis-line',
+    x1: BOX.left,
+    x2: BOX.left + BOX.width,
+    y1: BOX.top + BOX.height,
+    y2: BOX.top + BOX.height,
+  });
   parent.append(svg);
   const trace = add('path', { class: 'trace' });
   const robust = add('path', { class: 'robust' });
   const marker = add('line', { class: 'marker', y1: BOX.top, y2: BOX.top + BOX.height });
-  add('text', { x: BOX.left + 6, y: yOf(-3), style: 'fill: #c2185b' }, '— trace formula');
-  add('text', { x: BOX.left + 6, y: yOf(-4.2), style: 'fill: #1f4fd1' }, '— robust');
+  add('text', { x: BOX.left + 6, y: yOf(-3), class: 'trace-label' }, '— trace formula');
+  add('text', { x: BOX.left + 6, y: yOf(-4.6), class: 'robust-label' }, '— robust');
   return {
     show(samples, k) {
       trace.setAttribute('d', errorPath(samples, 'trace', BOX));

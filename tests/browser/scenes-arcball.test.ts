@@ -158,7 +158,9 @@ describeInBrowser('arcball scene', () => {
     expect(after.turnShoemake).toBe(mid.turnShoemake); // the last drag stays in the table after release
     expect(after.text).toMatch(/Last drag/);
     expect(after.text).toMatch(/speed-up, Shoemake ÷ follow \(last drag\): 2\.00×/);
-    expect(after.live).toMatch(/Shoemake’s arcball: q = \(.+\), a turn of .+°/);
+    expect(after.live).toMatch(
+      /Shoemake’s arcball: q_total = \(.+\), turned .+° from the rest pose/,
+    );
   });
 
   it('a closed loop: Shoemake’s drag is the identity (1e-9), the other object is left turned', async () => {
@@ -222,7 +224,11 @@ describeInBrowser('arcball scene', () => {
     let s = await readScene(page);
     expect(turnBetween(s.shoemake, start.shoemake)).toBeCloseTo(30, 6); // 2 × 2θ, θ = 7.5°
     expect(turnBetween(s.follow, start.follow)).toBeCloseTo(15, 6);
-    expect(s.live).toMatch(/Shoemake’s arcball: q = \(.+\), a turn of \d+\.\d°/);
+    expect(s.live).toMatch(
+      /Shoemake’s arcball: q_total = \(.+\), turned \d+\.\d° from the rest pose/,
+    );
+    // The table reads the last key step as a drag: θ = 7.5° on the ball, 7.5° and 15.0° turned.
+    expect([s.ball, s.turnFollow, s.turnShoemake]).toEqual(['7.5°', '7.5°', '15.0°']);
     await page.keyboard.press('Shift+ArrowLeft');
     s = await readScene(page);
     expect(turnBetween(s.shoemake, start.shoemake)).toBeCloseTo(29, 6);

@@ -242,10 +242,15 @@ describeInBrowser('plot text', () => {
     app = undefined;
   });
 
-  it('the keyframe, interpolation and drift plots draw their text at 12 px or more, at 1280 and 375 px', async () => {
+  it('the keyframe, interpolation, drift and matrix-error plots draw their text at 12 px or more, at 1280 and 375 px', async () => {
     for (const width of [1280, 375]) {
       app = await openInstrumented('', { viewport: { width, height: 900 } });
-      for (const id of ['keyframe-interpolation', 'interpolation', 'why-quaternions']) {
+      for (const id of [
+        'keyframe-interpolation',
+        'interpolation',
+        'why-quaternions',
+        'quaternion-matrix',
+      ]) {
         await showScene(app.page, id);
         expect(await smallestPlotText(app.page, id), `${id} at ${width} px`).toBeGreaterThanOrEqual(
           PLOT_TEXT_PX,

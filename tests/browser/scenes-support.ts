@@ -102,15 +102,15 @@ export async function saveScreenshot(page: Page, selector: string, name: string)
 /** The smallest text in the scene's plots, in CSS pixels as drawn (font size × the SVG's scale). */
 export function smallestPlotText(page: Page, id: string): Promise<number> {
   return page.evaluate((frame) => {
-    const sizes = [...document.querySelectorAll<SVGSVGElement>(`${frame} svg.scene-plot`)].flatMap(
-      (svg) => {
-        const box = svg.viewBox.baseVal;
-        const scale = box && box.width > 0 ? svg.getBoundingClientRect().width / box.width : 1;
-        return [...svg.querySelectorAll('text')].map(
-          (t) => parseFloat(getComputedStyle(t).fontSize) * scale,
-        );
-      },
-    );
+    const sizes = [
+      ...document.querySelectorAll<SVGSVGElement>(`${frame} :is(svg.scene-plot, svg.qm-plot)`),
+    ].flatMap((svg) => {
+      const box = svg.viewBox.baseVal;
+      const scale = box && box.width > 0 ? svg.getBoundingClientRect().width / box.width : 1;
+      return [...svg.querySelectorAll('text')].map(
+        (t) => parseFloat(getComputedStyle(t).fontSize) * scale,
+      );
+    });
     return sizes.length > 0 ? Math.min(...sizes) : NaN;
   }, `#scene-${id}`);
 }

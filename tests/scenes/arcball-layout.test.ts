@@ -90,8 +90,8 @@ describe('readouts', () => {
   });
 
   it('read the orientation as a quaternion and an angle', () => {
-    expect(describeOrientation(Q.IDENTITY)).toBe('q = (1.0000, 0.0000, 0.0000, 0.0000), a turn of 0.0°');
+    expect(describeOrientation(Q.IDENTITY)).toBe('q_total = (1.0000, 0.0000, 0.0000, 0.0000), turned 0.0° from the rest pose');
     const half = Q.quat(Math.SQRT1_2, 0, Math.SQRT1_2, 0);
-    expect(describeOrientation(half)).toBe('q = (0.7071, 0.0000, 0.7071, 0.0000), a turn of 90.0° about (0.00, 1.00, 0.00)');
+    expect(describeOrientation(half)).toBe('q_total = (0.7071, 0.0000, 0.7071, 0.0000), turned 90.0° from the rest pose about (0.00, 1.00, 0.00)');
   });
 });
