@@ -59,6 +59,14 @@ export function angleControl(view: SceneView, parent: HTMLElement, options: Angl
     if (parsed.ok) options.onInput(parsed.value);
   };
   view.listen(field, 'change', readField);
+  // While the field shows an error, the message follows what is typed (never one about an older
+  // value); a field without an error is judged when the reader commits it (Enter or leaving it).
+  view.listen(field, 'input', () => {
+    if (field.getAttribute('aria-invalid') !== 'true') return;
+    const parsed = parseDegrees(field.value, options.min, options.max);
+    error.textContent = parsed.ok ? '' : parsed.message;
+    if (parsed.ok) field.removeAttribute('aria-invalid');
+  });
   view.listen<KeyboardEvent>(field, 'keydown', (e) => {
     if (e.key === 'Enter') readField();
   });

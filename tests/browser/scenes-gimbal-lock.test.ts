@@ -172,6 +172,19 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
       expect(await slider(page, 'Pitch')).toBe(20);
     }
     expect(await page.locator('body').innerText()).not.toContain('NaN');
+    // While it shows an error, the message follows the typing: never one about an older value.
+    const message = page.locator(`${FRAME} .scene-angle`, { hasText: 'Pitch' }).locator('.scene-field-error');
+    await field.fill('1,5');
+    await field.press('Enter');
+    expect(await message.innerText()).toContain('1,5');
+    await field.fill('abc');
+    expect(await message.innerText()).toContain('abc');
+    await field.fill('30');
+    expect(await message.innerText()).toBe('');
+    expect(await field.getAttribute('aria-invalid')).toBeNull();
+    expect(await slider(page, 'Pitch')).toBe(20); // applied only on Enter
+    await field.press('Enter');
+    expect(await slider(page, 'Pitch')).toBe(30);
   });
 
   it('renders alone in embed mode, on the same one-context host', async () => {
