@@ -39,7 +39,11 @@ export function mount(view: SceneView): MountedScene {
     const r = readQuat(input);
     return r.ok ? r.q : Q.IDENTITY; // inputs here are START or checked by decodeInput
   };
-  const state = createStore<CalcState>({ inputs, good: [read(inputs[0]), read(inputs[1])], bad: [false, false] });
+  const state = createStore<CalcState>({
+    inputs,
+    good: [read(inputs[0]), read(inputs[1])],
+    bad: [false, false],
+  });
 
   view.viewport.classList.add('calc-inputs');
   view.viewport.setAttribute('role', 'group');
@@ -64,7 +68,10 @@ export function mount(view: SceneView): MountedScene {
       return { inputs: nextInputs, good, bad };
     });
   };
-  const cards = [inputCard(view, 1, inputs[0], onChange(0)), inputCard(view, 2, inputs[1], onChange(1))] as const;
+  const cards = [
+    inputCard(view, 1, inputs[0], onChange(0)),
+    inputCard(view, 2, inputs[1], onChange(1)),
+  ] as const;
   inputs.forEach((input, i) => {
     const r = readQuat(input);
     cards[i as 0 | 1].showAxisResult(input.mode === 'axis-angle' && r.ok ? r.q : null);
@@ -80,7 +87,8 @@ export function mount(view: SceneView): MountedScene {
       return;
     }
     const done = () => (copyNote.textContent = `Copied ${what}: ${text}`);
-    const failed = () => (copyNote.textContent = `Could not reach the clipboard; select and copy this: ${text}`);
+    const failed = () =>
+      (copyNote.textContent = `Could not reach the clipboard; select and copy this: ${text}`);
     const clipboard = win?.navigator.clipboard;
     if (clipboard) clipboard.writeText(text).then(done, failed);
     else failed();
@@ -91,7 +99,12 @@ export function mount(view: SceneView): MountedScene {
   linkButton.type = 'button';
   linkButton.className = 'calc-copy';
   linkButton.textContent = 'Copy link to these values';
-  view.listen(linkButton, 'click', () => copy(win?.location.href ?? '', 'the link'));
+  // The values are in the query; the hash names this calculator, so the link opens the page here.
+  const linkHere = () =>
+    win
+      ? `${win.location.origin}${win.location.pathname}${win.location.search}#${view.frame.id}`
+      : '';
+  view.listen(linkButton, 'click', () => copy(linkHere(), 'the link'));
   share.append(linkButton, copyNote);
   view.viewport.append(cards[0].element, cards[1].element, share);
 
@@ -104,11 +117,16 @@ export function mount(view: SceneView): MountedScene {
     // A bad input keeps its last good value in the URL; the start values are left out of it.
     const current = readUrlState(win.location.search, START);
     const same = (a: QuatInput, b: QuatInput) => JSON.stringify(a) === JSON.stringify(b);
-    const entry = (i: 0 | 1): QuatInput | null => (s.bad[i] ? current[i] : same(s.inputs[i], START[i]) ? null : s.inputs[i]);
+    const entry = (i: 0 | 1): QuatInput | null =>
+      s.bad[i] ? current[i] : same(s.inputs[i], START[i]) ? null : s.inputs[i];
     const written: [QuatInput | null, QuatInput | null] = [entry(0), entry(1)];
     const search = writeUrlState(win.location.search, written);
     if (search !== win.location.search) {
-      win.history.replaceState(win.history.state, '', `${win.location.pathname}${search}${win.location.hash}`);
+      win.history.replaceState(
+        win.history.state,
+        '',
+        `${win.location.pathname}${search}${win.location.hash}`,
+      );
     }
   };
 
@@ -116,7 +134,9 @@ export function mount(view: SceneView): MountedScene {
     panel.show(computeResults(s.good[0], s.good[1]));
     const bad = s.bad[0] || s.bad[1];
     view.frame.dataset.calcBad = String(bad);
-    status.textContent = bad ? 'A field holds no usable number (see its message): the results below are for the last good values.' : '';
+    status.textContent = bad
+      ? 'A field holds no usable number (see its message): the results below are for the last good values.'
+      : '';
     status.hidden = !bad;
     writeUrl(s);
   };

@@ -281,6 +281,13 @@ describeInBrowser('part-2 scenes', () => {
     expect(url.searchParams.get('calc-q1')).toBe('0.5,-1,2,0');
     expect(url.searchParams.get('calc-q2')).toBe('axis:0,0,1,60');
     const results = await page.locator('#scene-quaternion-calculator .calc-results').innerText();
+    // The copied link carries the values and lands on the calculator, not at the top of the page.
+    await page.getByRole('button', { name: 'Copy link to these values' }).click();
+    const note = page.locator('#scene-quaternion-calculator .calc-copy-note');
+    await expect
+      .poll(() => note.innerText())
+      .toMatch(/calc-q1=0\.5%2C-1%2C2%2C0|calc-q1=0\.5,-1,2,0/);
+    expect(await note.innerText()).toMatch(/#scene-quaternion-calculator$/);
 
     page = await open(url.href.replace(url.origin + url.pathname, '').replace(/^\//, ''));
     await mounted(page, 'quaternion-calculator');
