@@ -3,6 +3,7 @@
 // is u). The slide's question, "what if we want to roll at the same time?", is a roll slider: u still
 // lands on v, so two vectors cannot fix the roll. Logic in great-circle-logic.ts.
 import { PerspectiveCamera } from 'three';
+import { toAxisAngle } from '../math/action';
 import { rotationBetween } from '../math/great-circle';
 import * as Q from '../math/quaternion';
 import * as V from '../math/vec3';
@@ -181,7 +182,9 @@ export function mount(view: SceneView): MountedScene {
       `q_arc = ${formatQuat(f.qArc)}: u → v about n\n` +
       `q = q_roll(v)·q_arc\n  = ${formatQuat(f.q)}\n` +
       `one turn of ${formatDegrees(f.single.rotationAngle)} about ${formatVec3(f.single.axis)}\n` +
-      `|q u q⁻¹ − v| = ${formatNumber(f.landingError, 6)}: u lands on v`;
+      `|q u q⁻¹ − v| = ${formatNumber(f.landingError, 6)}: at 100%, u lands on v\n` +
+      `now, at ${formatNumber(s.t * 100, 0)}%: q_t = ${formatQuat(f.qAt)}, turned ` +
+      `${formatDegrees(toAxisAngle(f.qAt).rotationAngle)} of ${formatDegrees(f.single.rotationAngle)}`;
     view.frame.dataset.roll = formatNumber(radToDeg(s.roll), 1);
   };
   view.watch(state, showState);

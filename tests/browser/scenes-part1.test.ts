@@ -302,11 +302,17 @@ describeInBrowser('scene great-circle', () => {
     app = await openInstrumented('');
     const { page } = app;
     await showScene(page, ID);
+    // Halfway along (the start), without roll: the readout says the turn so far, half of the whole.
+    const [, sofar, whole] =
+      /now, at 50%: q_t = \(.+\), turned (\d+\.\d)° of (\d+\.\d)°/.exec(
+        await frameText(page, ID),
+      ) ?? [];
+    expect(Number(sofar)).toBeCloseTo(Number(whole) / 2, 0);
     await typeInto(page, 'Roll about v in degrees', '90');
     await expect.poll(() => page.getAttribute(frameOf(ID), 'data-roll')).toBe('90.0');
     const text = await frameText(page, ID);
     expect(text).toMatch(/roll about v is free: many rotations take u to v/);
-    expect(text).toMatch(/\|q u q⁻¹ − v\| = 0\.000000: u lands on v/);
+    expect(text).toMatch(/\|q u q⁻¹ − v\| = 0\.000000: at 100%, u lands on v/);
     await page.getByRole('button', { name: 'Turn u onto v' }).click();
     await settle(page, ID);
     await saveScreenshot(page, frameOf(ID), 'scenes-great-circle-roll');
@@ -363,7 +369,8 @@ describeInBrowser('part-1 scene layout', () => {
         const [a, b] = await app.page
           .locator(`${frameOf('keyframe-interpolation')} .scene-caption`)
           .evaluateAll((els) => els.map((e) => e.getBoundingClientRect().toJSON() as DOMRect));
-        const apart = a!.right <= b!.left || b!.right <= a!.left || a!.bottom <= b!.top || b!.bottom <= a!.top;
+        const apart =
+          a!.right <= b!.left || b!.right <= a!.left || a!.bottom <= b!.top || b!.bottom <= a!.top;
         expect(apart).toBe(true);
       }
     });
