@@ -223,6 +223,13 @@ describeInBrowser('part-2 scenes', () => {
       ['y', '1e400', /1e400 is too large/],
       ['z', 'NaN', /NaN/],
     ];
+    const inputHeights = () =>
+      q1
+        .locator('.calc-field input')
+        .evaluateAll((els) =>
+          els.map((e) => Math.round(e.getBoundingClientRect().height)).filter((h) => h > 0),
+        );
+    const heightBefore = (await inputHeights())[0]!;
     for (const [f, text, message] of cases) {
       const field = q1.locator(`[data-field="${f}"]`);
       await field.fill(text);
@@ -231,6 +238,9 @@ describeInBrowser('part-2 scenes', () => {
       const error = q1.locator(`#${await field.getAttribute('id')}-error`);
       expect(await error.innerText()).toMatch(message);
       expect(await product()).toBe(`q₁q₂ = ${formatQuatValue(good)}`); // the last good result stays
+      // A message under one box leaves every box its height (the invalid one has a 2 px border).
+      for (const h of await inputHeights())
+        expect(Math.abs(h - heightBefore)).toBeLessThanOrEqual(2);
     }
     expect(await frame.locator('.calc-status').innerText()).toMatch(/last good values/);
     expect(await shownText(page)).not.toMatch(BAD_TEXT);
