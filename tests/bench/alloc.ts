@@ -15,10 +15,8 @@ declare const gc: (() => void) | undefined;
 /** What the parent reads: bytes per call by operation and library. */
 export type AllocReport = Record<string, Record<Library, number | null>>;
 
-if (typeof gc !== 'function') {
-  console.error('alloc.ts needs node --expose-gc (run it through `npm run bench`)');
-  process.exit(2);
-}
+if (typeof gc !== 'function')
+  throw new Error('alloc.ts needs node --expose-gc (run it through `npm run bench`)');
 const collect = gc;
 
 const gcTimes: number[] = [];

@@ -37,9 +37,10 @@ const lpad = (s: string, n: number) => s.padStart(n);
 // 1. The three libraries must compute the same thing on the same inputs.
 const problems = crossCheck(rawInputs());
 if (problems.length > 0) {
-  console.error('The libraries disagree, so the timings would not compare like with like:');
-  for (const p of problems) console.error('  ' + p);
-  process.exit(1);
+  const lines = problems.map((p) => '  ' + p).join('\n');
+  throw new Error(
+    `The libraries disagree, so the timings would not compare like with like:\n${lines}`,
+  );
 }
 
 // 2. Throughput: every task is one pass of N calls; rounds interleave the libraries, and the
