@@ -12,7 +12,7 @@ import {
   vecInputs,
   withUnitQuat,
 } from './action-common';
-import { chain, qmul, qsum, qt } from './helpers';
+import { chain, qmul, qsum, qt, WXYZ } from './helpers';
 import type { Derivation, Inputs } from './types';
 
 const q = (v: Inputs): Q.Quat => quatIn(v, 'q');
@@ -35,6 +35,7 @@ export const lemma4: Derivation = {
   id: 'lemma-4',
   title: 'Lemma 4: the action on a vector is a vector',
   slide: 'Lemma 4',
+  components: WXYZ,
   inputs: [...quatInputs('q', 'q'), ...vecInputs('u', '\\vec{u}')],
   normalizeInputs: (v) => withUnitQuat(v, 'q'),
   steps: chain(
@@ -116,6 +117,7 @@ export const lemma5: Derivation = {
   id: 'lemma-5',
   title: 'Lemma 5: the action keeps w and the length of the vector part',
   slide: 'Lemma 5',
+  components: WXYZ,
   inputs: [
     ...quatInputs('q', 'q'),
     { name: 'pw', tex: 'w', min: -2, max: 2 },

@@ -3,7 +3,7 @@
 import * as Q from '../math/quaternion';
 import * as V from '../math/vec3';
 import { assume, pq, quatEdge, quatIn, quatInputs, vt, withUnitQuat } from './action-common';
-import { chain, qmul, qt } from './helpers';
+import { chain, qmul, qt, WXYZ } from './helpers';
 import type { Derivation, Inputs } from './types';
 
 const q = (v: Inputs): Q.Quat => quatIn(v, 'q');
@@ -34,6 +34,7 @@ export const lemma1: Derivation = {
   id: 'lemma-1',
   title: 'Lemma 1: every unit quaternion is (cos θ, v sin θ)',
   slide: 'Lemma 1',
+  components: WXYZ,
   inputs: quatInputs('q', 'q'),
   normalizeInputs: (v) => withUnitQuat(v, 'q'),
   steps: [
@@ -63,7 +64,9 @@ export const lemma1: Derivation = {
       tex:
         '\\vec{v} = \\begin{cases} \\left(\\frac{x}{\\sin \\theta}, \\frac{y}{\\sin \\theta}, \\frac{z}{\\sin \\theta} \\right) & \\sin\\theta \\neq 0 \\\\ ' +
         '\\text{any unit vector} & \\sin\\theta = 0 \\ (q = \\pm 1) \\end{cases}',
-      why: '$\\sin^2\\theta = 1 - w^2 = x^2 + y^2 + z^2$, so $\\vec v$ is a unit vector; the slide always divides by $\\sin\\theta$, undefined at $q = \\pm 1$ (ERRATA #3)',
+      why: '$\\sin^2\\theta = 1 - w^2 = x^2 + y^2 + z^2$, so $\\vec v$ is a unit vector; the slide always divides by $\\sin\\theta$, undefined at $q = \\pm 1$ (Erratum 3)',
+      // Not a quaternion: the length of v, then v sin θ against q's vector part (x, y, z).
+      components: ['|v⃗|', 'x', 'y', 'z'],
       check: (v) => {
         const a = axis(v);
         return [
@@ -109,6 +112,7 @@ export const lemma2: Derivation = {
   id: 'lemma-2',
   title: 'Lemma 2: q and sq have the same action',
   slide: 'Lemma 2',
+  components: WXYZ,
   inputs: [
     { name: 's', tex: 's', min: -3, max: 3 },
     ...quatInputs('q', 'q'),
@@ -166,6 +170,7 @@ export const lemma3: Derivation = {
   id: 'lemma-3',
   title: 'Lemma 3: the action on a scalar',
   slide: 'Lemma 3',
+  components: WXYZ,
   inputs: [...quatInputs('q', 'q'), { name: 's', tex: 's', min: -3, max: 3 }],
   normalizeInputs: (v) => withUnitQuat(v, 'q'),
   steps: chain(

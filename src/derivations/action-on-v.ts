@@ -3,7 +3,7 @@
 import * as Q from '../math/quaternion';
 import * as V from '../math/vec3';
 import { pairProduct, pq, vecEdge, vecIn, vecInputs, vsum, withUnitVec } from './action-common';
-import { chain, qmul, qt } from './helpers';
+import { chain, qmul, qt, WXYZ } from './helpers';
 import type { Derivation, Inputs } from './types';
 
 const theta = (v: Inputs): number => v['theta'] ?? 0;
@@ -26,6 +26,7 @@ export const actionOnV: Derivation = {
   id: 'action-on-v',
   title: 'The action on the axis v',
   slide: 'Action on \\vec{v}',
+  components: WXYZ,
   inputs: [thetaInput, ...vecInputs('v', '\\vec{v}')],
   normalizeInputs: (v) => withUnitVec(v, 'v'),
   steps: chain(
@@ -71,7 +72,10 @@ export const actionOnV: Derivation = {
       },
       {
         id: 'second-product',
-        tex: '= \\hl{(-\\sin\\theta\\cos\\theta - (\\cos\\theta\\vec{v}) \\cdot (-\\sin\\theta\\vec{v}), (\\cos\\theta\\vec{v}) \\times (-\\sin\\theta\\vec{v}) + (-\\sin\\theta)(-\\sin\\theta\\vec{v}) + \\cos\\theta(\\cos\\theta\\vec{v}))}',
+        // Two lines (scalar, then vector part), so that it fits the column at desktop widths.
+        tex:
+          '\\begin{aligned} &= \\hl{(-\\sin\\theta\\cos\\theta - (\\cos\\theta\\vec{v}) \\cdot (-\\sin\\theta\\vec{v}),} \\\\ ' +
+          '&\\qquad \\hl{(\\cos\\theta\\vec{v}) \\times (-\\sin\\theta\\vec{v}) + (-\\sin\\theta)(-\\sin\\theta\\vec{v}) + \\cos\\theta(\\cos\\theta\\vec{v}))} \\end{aligned}',
         why: '"More Multiplication" again',
         value: (v) => qt(pairProduct(-s(v), V.scale(axis(v), c(v)), c(v), msv(v))),
       },

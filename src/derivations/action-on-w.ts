@@ -13,7 +13,7 @@ import {
   withUnitPerpendicular,
   withUnitVec,
 } from './action-common';
-import { chain, qmul, qt } from './helpers';
+import { chain, qmul, qt, WXYZ } from './helpers';
 import type { Derivation, Inputs } from './types';
 
 const theta = (v: Inputs): number => v['theta'] ?? 0;
@@ -35,6 +35,7 @@ export const actionOnW: Derivation = {
   id: 'action-on-w',
   title: 'The action on w, perpendicular to the axis',
   slide: 'Action on \\vec{w}',
+  components: WXYZ,
   inputs: [
     { name: 'theta', tex: '\\theta', min: -Math.PI, max: Math.PI },
     ...vecInputs('v', '\\vec{v}'),

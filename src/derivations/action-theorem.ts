@@ -3,7 +3,7 @@ import { toAxisAngle } from '../math/action';
 import * as Q from '../math/quaternion';
 import * as V from '../math/vec3';
 import { assume, pq, rodrigues, vecEdge, vecIn, vecInputs, vt, withUnitVec } from './action-common';
-import { qmul, qt } from './helpers';
+import { qmul, qt, WXYZ } from './helpers';
 import type { Derivation, Inputs } from './types';
 
 const k = (v: Inputs): number => v['k'] ?? 0;
@@ -27,6 +27,7 @@ export const theorem: Derivation = {
   id: 'theorem',
   title: 'Theorem: q p q⁻¹ rotates p about v by 2θ',
   slide: 'Theorem',
+  components: WXYZ,
   inputs: [
     { name: 'k', tex: 'k', min: -3, max: 3 },
     { name: 'theta', tex: '\\theta', min: -Math.PI, max: Math.PI },
@@ -40,6 +41,7 @@ export const theorem: Derivation = {
       id: 'lemma-1',
       tex: "q = |q| \\left(\\cos\\theta', \\vec{v}' \\sin\\theta'\\right), \\quad \\vec{v}' \\cdot \\vec{v}' = 1",
       why: "by Lemma 1 applied to the unit $q/|q|$: its axis $\\vec v'$ is a unit vector",
+      components: ['w', 'x', 'y', 'z', "v⃗′·v⃗′"],
       check: (v) => {
         const q = qk(v);
         const f = toAxisAngle(q);

@@ -4,7 +4,7 @@ import * as I from '../math/interpolation';
 import * as Q from '../math/quaternion';
 import * as V from '../math/vec3';
 import { assume, pq, rodrigues, vecEdge, vecIn, vecInputs, vt, withUnitVec } from './action-common';
-import { chain, qmul, qt } from './helpers';
+import { chain, qmul, qt, WXYZ } from './helpers';
 import type { Derivation, Inputs } from './types';
 
 // ---- 2D to 3D ----
@@ -155,6 +155,7 @@ export const arcballComputingQuaternion: Derivation = {
   id: 'arcball-computing-quaternion',
   title: 'The drag quaternion q = √(−q_v q_u)',
   slide: 'Computing a Quaternion',
+  components: WXYZ,
   inputs: UV_INPUTS,
   normalizeInputs: unitUV,
   steps: [
@@ -235,6 +236,7 @@ export const arcballVersion: Derivation = {
   id: 'arcball-version',
   title: 'Shoemake’s arcball: q = q_v q_u⁻¹ turns by 2θ',
   slide: 'Arcball Version',
+  components: WXYZ,
   inputs: [...UV_INPUTS, ...vecInputs('t', '\\vec{t}')],
   normalizeInputs: (v) => withUnitVec(unitUV(v), 't'),
   steps: [

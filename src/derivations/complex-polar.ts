@@ -1,5 +1,5 @@
 // "Polar Multiplication" (r3 = r1 r2) and "What about Theta?" (θ3 = θ1 + θ2, with the atan2
-// caveat of ERRATA #9). p1 = a1 + b1 i, p2 = a2 + b2 i, p3 = p1 p2 = a3 + b3 i.
+// caveat of Erratum 9). p1 = a1 + b1 i, p2 = a2 + b2 i, p3 = p1 p2 = a3 + b3 i.
 import * as C from '../math/complex';
 import { C1, CI, chain, csum, ct, cterm, edge, inputs, num } from './helpers';
 import type { Assumption, Derivation, Inputs } from './types';
@@ -142,24 +142,25 @@ export const polarMultiplication: Derivation = {
 };
 
 // ---- "What about Theta?" ----
+// The slide writes θ = arctan(b/a) on every line and ends with arctan(tan(θ1 + θ2)) = θ1 + θ2. The
+// correct version takes θ = atan2(b, a), works with tangents (tan θ = b/a holds in every quadrant),
+// and lets the signs of a3 and b3 settle the multiple of π that equal tangents leave open.
 
-const a1a2NonZero: Assumption = {
-  tex: 'a_1a_2 \\neq 0',
-  holds: (v) => num(v, 'a1') * num(v, 'a2') !== 0,
-};
 const a3NonZero: Assumption = {
   tex: 'a_3 = a_1a_2 - b_1b_2 \\neq 0',
   holds: (v) => p3(v).re !== 0,
 };
 const bothNonZero: Assumption = {
   tex: 'a_1a_2 \\neq 0,\\ a_3 \\neq 0',
-  holds: (v) => a1a2NonZero.holds(v) && a3NonZero.holds(v),
+  holds: (v) => num(v, 'a1') * num(v, 'a2') !== 0 && a3NonZero.holds(v),
 };
-/** θ = atan2(b, a): the angle of a point, right in every quadrant (ERRATA #9). */
+/** θ = atan2(b, a): the angle of a point, right in every quadrant (Erratum 9). */
 const theta = (p: C.Complex): number => C.argument(p);
-const atanFraction = (num: number, den: number): number => Math.atan(num / den);
+/** The slide's angle of a point, arctan(b/a): off by π where a < 0. */
+const slideTheta = (p: C.Complex): number => Math.atan(p.im / p.re);
+const thetaSum = (v: Inputs): number => theta(p1(v)) + theta(p2(v));
 
-/** θ3 = θ1 + θ2 (mod 2π): the angles add ("What about Theta?", with ERRATA #9). */
+/** θ3 = θ1 + θ2 (mod 2π): the angles add ("What about Theta?", with Erratum 9). */
 export const whatAboutTheta: Derivation = {
   id: 'what-about-theta',
   title: 'Angles add: $\\theta_3 = \\theta_1 + \\theta_2$',
@@ -170,88 +171,111 @@ export const whatAboutTheta: Derivation = {
     [
       {
         id: 'start',
-        tex: '\\theta_3 = \\hl{\\arctan\\left(\\frac{b_3}{a_3}\\right)}',
-        why: 'the angle of $p_3$, as the slide writes it: right only for $a_3 > 0$',
+        tex: '\\theta_3 = \\hl{\\operatorname{atan2}(b_3, a_3)}',
+        why: 'the angle of $p_3$; $\\operatorname{atan2}$ reads the quadrant from the signs of $a_3$ and $b_3$, where $\\arctan(b_3/a_3)$ sees only $b_3/a_3$',
         compare: 'angle',
-        assumes: { tex: 'a_3 > 0', holds: (v) => p3(v).re > 0 },
-        value: (v) => atanFraction(p3(v).im, p3(v).re),
+        value: (v) => Math.atan2(p3(v).im, p3(v).re),
         slide: {
           number: 9,
           slideTex:
-            '\\theta = \\arctan\\left(\\frac{b}{a}\\right) \\text{ for } p_1,\\ p_2 \\text{ and } p_3',
+            '\\theta = \\hl{\\arctan\\left(\\frac{b}{a}\\right)} \\text{ for } p_1,\\ p_2 \\text{ and } p_3',
+          why: 'the angle of each point, as the slide writes it: right only for $a > 0$',
           note:
             'The slide has $\\theta = \\arctan(b/a)$, which is off by $\\pi$ whenever $a < 0$ (and it divides by ' +
             '$a_1a_2$, so needs $a_1a_2 \\neq 0$); correct is $\\theta = \\operatorname{atan2}(b, a)$, and then ' +
             '$\\theta_3 = \\theta_1 + \\theta_2$ holds modulo $2\\pi$.',
           // The slide's angles of p1, p2, p3 against the points' true angles: they differ by π where a < 0.
           from: (v) => [p1(v), p2(v), p3(v)].map(theta),
-          value: (v) => [p1(v), p2(v), p3(v)].map((p) => atanFraction(p.im, p.re)),
+          value: (v) => [p1(v), p2(v), p3(v)].map(slideTheta),
         },
       },
       {
-        id: 'substitute',
-        tex: '= \\arctan\\left(\\frac{\\hl{a_1b_2 + a_2b_1}}{\\hl{a_1a_2 - b_1b_2}}\\right)',
-        why: 'substitute $a_3$ and $b_3$ (Polar Multiplication)',
+        id: 'tangent',
+        tex: '\\tan\\theta_3 = \\hl{\\frac{b_3}{a_3}} = \\frac{\\hl{a_1b_2 + a_2b_1}}{\\hl{a_1a_2 - b_1b_2}}',
+        why: '$\\tan\\theta = b/a$ in every quadrant ($\\tan$ repeats every $\\pi$); substitute $a_3$ and $b_3$ (Polar Multiplication)',
+        from: (v) => Math.tan(theta(p3(v))),
         assumes: a3NonZero,
         value: (v) => {
           const { a1, b1, a2, b2 } = v;
-          return atanFraction(a1 * b2 + a2 * b1, a1 * a2 - b1 * b2);
+          return (a1 * b2 + a2 * b1) / (a1 * a2 - b1 * b2);
         },
       },
       {
         id: 'divide',
         tex:
-          '= \\arctan\\left(\\frac{\\hl{\\frac{a_1b_2}{a_1a_2}} + \\hl{\\frac{a_2b_1}{a_1a_2}}}' +
-          '{\\hl{\\frac{a_1a_2}{a_1a_2}} - \\hl{\\frac{b_1b_2}{a_1a_2}}}\\right)',
+          '= \\frac{\\hl{\\frac{a_1b_2}{a_1a_2}} + \\hl{\\frac{a_2b_1}{a_1a_2}}}' +
+          '{\\hl{\\frac{a_1a_2}{a_1a_2}} - \\hl{\\frac{b_1b_2}{a_1a_2}}}',
         why: 'divide top and bottom by $a_1a_2$, which must not be $0$',
         assumes: bothNonZero,
         value: (v) => {
           const { a1, b1, a2, b2 } = v;
           const d = a1 * a2;
-          return atanFraction((a1 * b2) / d + (a2 * b1) / d, (a1 * a2) / d - (b1 * b2) / d);
+          return ((a1 * b2) / d + (a2 * b1) / d) / ((a1 * a2) / d - (b1 * b2) / d);
         },
       },
       {
         id: 'cancel',
-        tex:
-          '= \\arctan\\left(\\frac{\\hl{\\frac{b_2}{a_2}} + \\hl{\\frac{b_1}{a_1}}}' +
-          '{\\hl{1} - \\hl{\\frac{b_1}{a_1} \\frac{b_2}{a_2}}}\\right)',
+        tex: '= \\frac{\\hl{\\frac{b_2}{a_2}} + \\hl{\\frac{b_1}{a_1}}}{\\hl{1} - \\hl{\\frac{b_1}{a_1} \\frac{b_2}{a_2}}}',
         why: 'cancel $a_1$ or $a_2$ in each fraction',
         assumes: bothNonZero,
         value: (v) => {
           const { a1, b1, a2, b2 } = v;
-          return atanFraction(b2 / a2 + b1 / a1, 1 - (b1 / a1) * (b2 / a2));
+          return (b2 / a2 + b1 / a1) / (1 - (b1 / a1) * (b2 / a2));
         },
       },
       {
         id: 'tangents',
-        tex: '= \\arctan\\left(\\frac{\\hl{\\tan\\theta_1} + \\hl{\\tan\\theta_2}}{1 - \\hl{\\tan\\theta_1 \\tan\\theta_2}}\\right)',
-        why: '$\\tan\\theta = b/a$ for each point (true for every $a \\neq 0$, as $\\tan$ repeats every $\\pi$)',
+        tex: '= \\frac{\\hl{\\tan\\theta_1} + \\hl{\\tan\\theta_2}}{1 - \\hl{\\tan\\theta_1 \\tan\\theta_2}}',
+        why: '$\\tan\\theta = b/a$ for $p_1$ and $p_2$ too',
         assumes: bothNonZero,
         value: (v) => {
           const t1 = Math.tan(theta(p1(v)));
           const t2 = Math.tan(theta(p2(v)));
-          return atanFraction(t1 + t2, 1 - t1 * t2);
+          return (t1 + t2) / (1 - t1 * t2);
         },
       },
       {
         id: 'addition',
-        tex: '= \\arctan(\\hl{\\tan(\\theta_1 + \\theta_2)})',
-        why: 'the tangent addition formula',
+        tex: '= \\hl{\\tan(\\theta_1 + \\theta_2)}',
+        why: 'the tangent addition formula; equal tangents still leave $\\theta_3 = \\theta_1 + \\theta_2 + k\\pi$ open',
         assumes: bothNonZero,
-        value: (v) => Math.atan(Math.tan(theta(p1(v)) + theta(p2(v)))),
+        value: (v) => Math.tan(thetaSum(v)),
+      },
+      {
+        id: 'polar',
+        tex: 'p_3 = \\hl{r_1r_2\\bigl(\\cos(\\theta_1 + \\theta_2) + i\\sin(\\theta_1 + \\theta_2)\\bigr)}',
+        why:
+          'with $a = r\\cos\\theta,\\ b = r\\sin\\theta$: $a_3 = a_1a_2 - b_1b_2 = r_1r_2\\cos(\\theta_1 + \\theta_2)$ and ' +
+          '$b_3 = r_1r_2\\sin(\\theta_1 + \\theta_2)$ (cosine and sine addition formulas)',
+        from: (v) => ct(p3(v)),
+        value: (v) => {
+          const r = C.modulus(p1(v)) * C.modulus(p2(v));
+          return [r * Math.cos(thetaSum(v)), r * Math.sin(thetaSum(v))];
+        },
       },
       {
         id: 'sum',
-        tex: '\\theta_3 = \\hl{\\theta_1 + \\theta_2} \\pmod{2\\pi}',
-        why: '$\\arctan(\\tan x) = x$ only for $|x| < \\pi/2$; with $\\theta = \\operatorname{atan2}(b, a)$ the angles add modulo $2\\pi$',
+        tex: '\\theta_3 = \\operatorname{atan2}(b_3, a_3) = \\hl{\\theta_1 + \\theta_2} \\pmod{2\\pi}',
+        why: '$r_1r_2 > 0$, so $a_3$ and $b_3$ have the signs of $\\cos$ and $\\sin$ of $\\theta_1 + \\theta_2$: that settles $k$, up to whole turns',
         compare: 'angle',
         assumes: {
           tex: 'p_1 \\neq 0,\\ p_2 \\neq 0',
           holds: (v) => C.modulus(p1(v)) > 0 && C.modulus(p2(v)) > 0,
         },
         from: (v) => theta(p3(v)),
-        value: (v) => theta(p1(v)) + theta(p2(v)),
+        value: thetaSum,
+        slide: {
+          number: 9,
+          slideTex: '\\theta_3 = \\arctan(\\tan(\\theta_1 + \\theta_2)) = \\hl{\\theta_1 + \\theta_2}',
+          why: 'the slide takes $\\arctan(\\tan x) = x$, true only for $|x| < \\pi/2$',
+          note:
+            'The slide ends with $\\arctan(\\tan(\\theta_1 + \\theta_2)) = \\theta_1 + \\theta_2$, but $\\arctan$ only ' +
+            'returns angles in $(-\\pi/2, \\pi/2)$, so this loses $\\pi$ whenever $a_3 < 0$; correct is that the signs ' +
+            'of $a_3$ and $b_3$ fix the angle: $\\operatorname{atan2}(b_3, a_3) = \\theta_1 + \\theta_2$ modulo $2\\pi$.',
+          // The slide's last equality, arctan(tan(θ1 + θ2)) = θ1 + θ2: it fails exactly where a3 < 0.
+          from: (v) => Math.atan(Math.tan(thetaSum(v))),
+          value: thetaSum,
+        },
       },
     ],
   ),

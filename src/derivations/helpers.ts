@@ -16,6 +16,8 @@ export interface SlideLine {
   readonly value: LineValue;
   /** The left side to compare with, when it is not the step's own (e.g. a tuple of several angles). */
   readonly from?: LineValue;
+  /** The reason as the slide's line has it, where the line's own `why` does not fit it. */
+  readonly why?: string;
 }
 
 /** One line of a chain: the step it becomes checks `from` (default: the previous line) against `value`. */
@@ -29,6 +31,7 @@ export interface ChainLine {
   readonly compare?: Comparison;
   readonly assumes?: Assumption;
   readonly slide?: SlideLine;
+  readonly components?: readonly string[];
 }
 
 /**
@@ -47,14 +50,16 @@ export function chain(start: LineValue, lines: readonly ChainLine[]): Step[] {
     };
     if (line.compare) step.compare = line.compare;
     if (line.assumes) step.assumes = line.assumes;
+    if (line.components) step.components = line.components;
     if (line.slide) {
       const s = line.slide;
-      const erratum: Erratum = {
+      const erratum: { -readonly [K in keyof Erratum]: Erratum[K] } = {
         number: s.number,
         slideTex: s.slideTex,
         note: s.note,
         check: (v) => [(s.from ?? left)(v), s.value(v)],
       };
+      if (s.why) erratum.why = s.why;
       step.erratum = erratum;
     }
     return step;
@@ -102,6 +107,12 @@ export const csum = (...ps: C.Complex[]): C.Complex =>
   ps.reduce((a, b) => C.add(a, b), C.complex(0, 0));
 
 // ---- quaternion values, as tuples [w, x, y, z] ----
+
+/** How a quaternion tuple's components are named on screen: (w, x, y, z), scalar first as in the lecture. */
+export const WXYZ: readonly string[] = ['w', 'x', 'y', 'z'];
+
+/** The same tuple read as the coefficients of 1, i, j, k (the slides' a + bi + cj + dk). */
+export const UNIT_COEFFICIENTS: readonly string[] = ['1', 'i', 'j', 'k'];
 
 /** A quaternion as the value tuple [w, x, y, z]. */
 export const qt = (q: Q.Quat): number[] => [q.w, q.x, q.y, q.z];

@@ -4,7 +4,7 @@ import * as I from '../math/interpolation';
 import * as Q from '../math/quaternion';
 import * as V from '../math/vec3';
 import { pq, vecEdge, vecIn, vecInputs, withUnitVec } from './action-common';
-import { chain, qmul, qt } from './helpers';
+import { chain, qmul, qt, WXYZ } from './helpers';
 import type { Derivation, InputSpec, Inputs } from './types';
 
 const theta = (v: Inputs): number => v['theta'] ?? 0;
@@ -61,6 +61,7 @@ export const exponentialSolution: Derivation = {
   id: 'exponential-solution',
   title: 'The exponential solution: r = ⁿ√q',
   slide: 'Exponential Solution',
+  components: WXYZ,
   inputs: INPUTS,
   normalizeInputs,
   steps: [
@@ -106,6 +107,7 @@ export const interpolationHack: Derivation = {
   id: 'interpolation-hack',
   title: 'The interpolation hack: r = (cos θ/n, v sin θ/n)',
   slide: 'Interpolation Hack',
+  components: WXYZ,
   inputs: INPUTS,
   normalizeInputs,
   steps: [
@@ -113,6 +115,7 @@ export const interpolationHack: Derivation = {
       id: 'r',
       tex: 'r = \\left(\\cos \\frac{\\theta}{n}, \\vec{v} \\sin \\frac{\\theta}{n} \\right)',
       why: 'a unit quaternion with the same axis and $1/n$ of the angle; it needs $\\theta$, from trig. functions or tables',
+      components: ['w', 'x', 'y', 'z', '|r|²'],
       check: (v) => [
         [...qt(hackR(v)), Q.squaredNorm(hackR(v))],
         [...qt(I.nStep(q(v), n(v))), 1],

@@ -4,6 +4,7 @@ import * as M4 from '../math/mat4';
 import * as Q from '../math/quaternion';
 import { quatEdge, quatIn, quatInputs, withUnitQuat } from './action-common';
 import { chain, qmul } from './helpers';
+import { XYZW } from './matrix-terms';
 import type { Derivation, InputSpec, Inputs } from './types';
 
 const q = (v: Inputs): Q.Quat => quatIn(v, 'q');
@@ -82,6 +83,7 @@ export const fullAction: Derivation = {
   id: 'full-action',
   title: 'The full action q p q⁻¹ as one matrix',
   slide: 'Full Action',
+  components: XYZW,
   inputs: [...quatInputs('q', 'q'), ...P_INPUTS],
   normalizeInputs: (v) => withUnitQuat(v, 'q'),
   steps: chain(

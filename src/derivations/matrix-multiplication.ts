@@ -27,6 +27,7 @@ import {
   type Term,
   unitTex,
   UNITS,
+  XYZW,
 } from './matrix-terms';
 import type { Derivation, Inputs } from './types';
 
@@ -35,6 +36,7 @@ export const leftMultiplication: Derivation = {
   id: 'left-multiplication',
   title: 'Left-multiplication as a matrix L(q)',
   slide: 'Left-Multiplication',
+  components: XYZW,
   inputs: [...quatInputs('q', 'q'), ...P_INPUTS],
   steps: chain(
     (v) => h(Q.multiply(q(v), pOf(v))),
@@ -164,6 +166,7 @@ export const rightMultiplication: Derivation = {
   id: 'right-multiplication',
   title: 'Right-multiplication by q⁻¹ as a matrix R(q⁻¹)',
   slide: 'Right-Multiplication',
+  components: XYZW,
   inputs: [...quatInputs('q', 'q'), ...P_INPUTS],
   normalizeInputs: (v) => withUnitQuat(v, 'q'),
   steps: chain(

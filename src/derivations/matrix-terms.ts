@@ -11,6 +11,8 @@ import type { InputSpec, Inputs } from './types';
 export type Unit = '1' | 'i' | 'j' | 'k';
 /** Each unit as a quaternion. */
 export const UNITS: Readonly<Record<Unit, Q.Quat>> = { '1': Q.IDENTITY, i: Q.I, j: Q.J, k: Q.K };
+/** How the tuples of h are named on screen: (x, y, z, w), the slides' p = (px, py, pz, pw). */
+export const XYZW: readonly string[] = ['x', 'y', 'z', 'w'];
 /** A quaternion as the homogeneous tuple [x, y, z, w] (coefficients of i, j, k, 1). */
 export const h = (q: Q.Quat): number[] => [q.x, q.y, q.z, q.w];
 /** One factor's terms: [coefficient name as typeset, its value, its unit]. */

@@ -5,7 +5,7 @@ import * as M4 from '../math/mat4';
 import * as Q from '../math/quaternion';
 import { fromRotationMatrix, TRACE_FORMULA_MIN_W } from '../math/rotation-matrix';
 import { assume, quatEdge, quatIn, quatInputs, withUnitQuat } from './action-common';
-import { chain, qt } from './helpers';
+import { chain, qt, WXYZ } from './helpers';
 import { slideLeftMatrix, slideRightInverseMatrix, unitForm } from './matrix-full-action';
 import type { Derivation, Inputs } from './types';
 
@@ -41,33 +41,38 @@ const Q_TEX = matrixTex([
   ['0', '0', '0', '1'],
 ]);
 
-/** One of x, y, z from an off-diagonal difference over 4w (ERRATA #6: the slide has 2w). */
+/** One of x, y, z from an off-diagonal difference over 4w (Erratum 6: the slide has 2w). */
 function component(
   id: 'x' | 'y' | 'z',
   [r1, c1, r2, c2]: readonly [number, number, number, number],
 ): Derivation['steps'][number] {
   const diff = (v: Inputs): number => a(v, r1, c1) - a(v, r2, c2);
   const top = `a_{${r1}${c1}} - a_{${r2}${c2}}`;
+  // The caption says what the line does, in each version: the slide's line divides by 2w.
+  const why = (k: 2 | 4): string =>
+    id === 'x' ? `divide by $${k}w$` : `similarly, $${top} = ${k}w${id}$, so divide by $${k}w$`;
   return {
     id,
     tex: `${id} = \\frac{${top}}{4w}`,
-    why: id === 'x' ? 'divide by $4w$' : `similarly, $${top} = 4w${id}$`,
+    why: why(4),
     check: (v) => [q(v)[id], diff(v) / (4 * wOf(v))],
     assumes: W_NONZERO,
     erratum: {
       number: 6,
       slideTex: `${id} = \\frac{${top}}{\\hl{2w}}`,
-      note: `the slide divides by 2w; correct is ${id} = (${top.replace(/[{}_]/g, '')})/(4w), since the entries are 2(yz ± wx) and so on.`,
+      why: `${why(2)}, as the slide does`,
+      note: `the slide divides by $2w$; correct is $${id} = (${top})/(4w)$, since the entries are $2(yz \\pm wx)$ and so on.`,
       check: (v) => [q(v)[id], diff(v) / (2 * wOf(v))],
     },
   };
 }
 
-/** The entries of R give back q: 4w² from the trace, then x, y, z ("Rot. Matrix to Quaternion", ERRATA #6). */
+/** The entries of R give back q: 4w² from the trace, then x, y, z ("Rot. Matrix to Quaternion", Erratum 6). */
 export const matrixToQuaternion: Derivation = {
   id: 'matrix-to-quaternion',
   title: 'From a rotation matrix back to the quaternion',
   slide: 'Rot. Matrix to Quaternion',
+  components: WXYZ,
   inputs: quatInputs('q', 'q'),
   normalizeInputs: normalize,
   steps: [
@@ -123,7 +128,7 @@ export const matrixToQuaternion: Derivation = {
           slide: {
             number: 6,
             slideTex: 'a_{32} - a_{23} = (yz + wx) - (yz - wx)',
-            note: 'the slide drops the factor 2 of the entries 2(yz + wx) and 2(yz − wx); correct is a32 − a23 = 2(yz + wx) − 2(yz − wx).',
+            note: 'the slide drops the factor $2$ of the entries $2(yz + wx)$ and $2(yz - wx)$; correct is $a_{32} - a_{23} = 2(yz + wx) - 2(yz - wx)$.',
             value: (v) => {
               const { w, x, y, z } = q(v);
               return y * z + w * x - (y * z - w * x);
@@ -138,7 +143,7 @@ export const matrixToQuaternion: Derivation = {
           slide: {
             number: 6,
             slideTex: '= 2wx',
-            note: 'the slide has a32 − a23 = 2wx; correct is 4wx.',
+            note: 'the slide has $a_{32} - a_{23} = 2wx$; correct is $4wx$.',
             value: (v) => 2 * q(v).w * q(v).x,
           },
         },
@@ -150,9 +155,10 @@ export const matrixToQuaternion: Derivation = {
     {
       id: 'robust',
       tex:
-        '\\text{near } w = 0: \\text{ start from the largest of } 4w^2 = 1 + a_{11} + a_{22} + a_{33},\\ ' +
-        '4x^2 = 1 + a_{11} - a_{22} - a_{33},\\ 4y^2 = 1 - a_{11} + a_{22} - a_{33},\\ 4z^2 = 1 - a_{11} - a_{22} + a_{33}',
-      why: 'dividing by $4w$ fails for rotations near $180^\\circ$ (ERRATA #6); Shepperd\u2019s method recovers $\\pm q$ always',
+        '\\begin{aligned} &\\text{near } w = 0 \\text{, start from the largest of:} \\\\ ' +
+        '&4w^2 = 1 + a_{11} + a_{22} + a_{33}, \\quad 4x^2 = 1 + a_{11} - a_{22} - a_{33}, \\\\ ' +
+        '&4y^2 = 1 - a_{11} + a_{22} - a_{33}, \\quad 4z^2 = 1 - a_{11} - a_{22} + a_{33} \\end{aligned}',
+      why: 'dividing by $4w$ fails for rotations near $180^\\circ$ (Erratum 6); Shepperd\u2019s method recovers $\\pm q$ always',
       check: (v) => {
         const m = R(v);
         const r = fromRotationMatrix(

@@ -2,7 +2,7 @@
 // "More Multiplication" (the product in scalar–vector form). Values are quaternions [w, x, y, z].
 import * as Q from '../math/quaternion';
 import * as V from '../math/vec3';
-import { chain, edge, inputs, num, qmul, qsum, qt, qterm } from './helpers';
+import { chain, edge, inputs, num, qmul, qsum, qt, qterm, UNIT_COEFFICIENTS, WXYZ } from './helpers';
 import type { Derivation, Inputs } from './types';
 
 const UNITS = [Q.IDENTITY, Q.I, Q.J, Q.K] as const;
@@ -28,6 +28,7 @@ export const quaternionMultiplication: Derivation = {
   id: 'quaternion-multiplication',
   title: 'Multiplying quaternions, component by component',
   slide: 'Quaternion Operations',
+  components: UNIT_COEFFICIENTS,
   inputs: inputs(
     -2,
     2,
@@ -86,6 +87,7 @@ export const vectorMultiplication: Derivation = {
   id: 'vector-multiplication',
   title: 'Multiplying two vectors: $(-\\vec v_1 \\cdot \\vec v_2, \\vec v_1 \\times \\vec v_2)$',
   slide: 'Vector Multiplication',
+  components: WXYZ,
   inputs: inputs(
     -2,
     2,
@@ -203,6 +205,7 @@ export const moreMultiplication: Derivation = {
   id: 'more-multiplication',
   title: 'The product in scalar–vector form',
   slide: 'More Multiplication',
+  components: WXYZ,
   inputs: inputs(
     -2,
     2,

@@ -2,7 +2,7 @@
 // q⁻¹ = q*/N(q) and qq⁻¹ = 1. Values are quaternions [w, x, y, z] (a scalar s is (s, 0, 0, 0)).
 import * as Q from '../math/quaternion';
 import * as V from '../math/vec3';
-import { chain, edge, inputs, num, qt } from './helpers';
+import { chain, edge, inputs, num, qt, WXYZ } from './helpers';
 import type { Assumption, Derivation, Inputs } from './types';
 
 const NAMES = ['w', 'x', 'y', 'z', 'pw', 'px', 'py', 'pz'] as const;
@@ -20,6 +20,7 @@ export const normAndInverse: Derivation = {
   id: 'norm-and-inverse',
   title: 'The norm $N(q)$ and the inverse $q^{-1}$',
   slide: 'Norm & Inverse',
+  components: WXYZ,
   inputs: inputs(
     -2,
     2,

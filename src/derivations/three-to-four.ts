@@ -2,7 +2,7 @@
 // "The Fourth Coordinate" (ij = k = −ji, …) and "With Quaternions" (q q* = a² + b² + c² + d²).
 import * as C from '../math/complex';
 import * as Q from '../math/quaternion';
-import { chain, edge, inputs, num, qmul, qneg, qsum, qt, qterm } from './helpers';
+import { chain, edge, inputs, num, qmul, qneg, qsum, qt, qterm, UNIT_COEFFICIENTS } from './helpers';
 import type { Derivation, Inputs } from './types';
 
 // ---- "Extending to 3-D" ----
@@ -49,6 +49,7 @@ export const extendingTo3d: Derivation = {
   id: 'extending-to-3d',
   title: 'Three coordinates are not enough',
   slide: 'Extending to 3-D',
+  components: ['1', 'i', 'j', 'ij', 'ji'],
   inputs: inputs(-2, 2, ['a', 'a'], ['b', 'b'], ['c', 'c']),
   steps: chain(
     (v) => wmul(three(v), wconj(three(v))),
@@ -154,6 +155,7 @@ export const fourthCoordinate: Derivation = {
   id: 'fourth-coordinate',
   title: 'A fourth coordinate: $ij = k$',
   slide: 'The Fourth Coordinate',
+  components: UNIT_COEFFICIENTS,
   inputs: inputs(-2, 2, ['b', 'b'], ['c', 'c']),
   steps: chain(
     () => qt(qmul(I, J)),
@@ -268,6 +270,7 @@ export const withQuaternions: Derivation = {
   id: 'with-quaternions',
   title: 'With four coordinates it works: $qq^* = a^2 + b^2 + c^2 + d^2$',
   slide: 'With Quaternions',
+  components: UNIT_COEFFICIENTS,
   inputs: inputs(-2, 2, ['a', 'a'], ['b', 'b'], ['c', 'c'], ['d', 'd']),
   steps: chain(
     (v) => qt(Q.multiply(q4(v), Q.conjugate(q4(v)))),

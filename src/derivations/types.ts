@@ -35,8 +35,10 @@ export interface Erratum {
   readonly slideTex: string;
   /** One sentence: "the slide has …; correct is …". */
   readonly note: string;
-  /** Both sides of the slide's version; these differ for most inputs. */
+  /** Both sides of the slide's version; these differ where the slide is wrong. */
   readonly check: (v: Inputs) => readonly [Value, Value];
+  /** The step's reason as the slide's line has it ("divide by 2w"), where the step's own `why` would not fit it. */
+  readonly why?: string;
 }
 
 /** One line of a derivation. */
@@ -52,6 +54,8 @@ export interface Step {
   readonly compare?: Comparison;
   readonly assumes?: Assumption;
   readonly erratum?: Erratum;
+  /** Names of a tuple value's components in order, e.g. ['x', 'y', 'z', 'w']; overrides the derivation's. */
+  readonly components?: readonly string[];
 }
 
 /** A derivation from one slide (or a run of slides), step by step. */
@@ -67,4 +71,10 @@ export interface Derivation {
   readonly steps: readonly Step[];
   /** Edge values the slide assumes away, checked by the tests and offered in the panel. */
   readonly edges: readonly Inputs[];
+  /**
+   * Names of the components of its tuple values of this length, in order: ['w', 'x', 'y', 'z'] for
+   * quaternions as the lecture writes them, ['x', 'y', 'z', 'w'] for the matrix slides'
+   * p = (px, py, pz, pw). The checks print them, so the order of the numbers is never a guess.
+   */
+  readonly components?: readonly string[];
 }

@@ -2,7 +2,7 @@
 // where ERRATA.md lists a mistake, in the slide's form; the stepper (src/ui/stepper.ts) only toggles.
 import type { Derivation, Step } from '../derivations/types';
 import type { TexRenderer } from '../ui/tex';
-import { escapeHtml, renderInline } from './html';
+import { escapeHtml, proseToText, renderInline, texToText } from './html';
 
 /** DOM id (and deep link) of a derivation step: `<derivation id>-<step id>`. */
 export function stepDomId(derivationId: string, stepId: string): string {
@@ -68,19 +68,30 @@ function renderInputs(d: Derivation, tex: TexRenderer): string {
   );
 }
 
+/** The step's reason; where the slide reasons differently, its reason too, shown with the slide's line. */
+function renderWhy(step: Step, tex: TexRenderer): string {
+  const why = `<span class="why"${step.erratum?.why ? ' data-version="correct"' : ''}>${renderInline(step.why, tex)}</span>`;
+  const slideWhy = step.erratum?.why;
+  return slideWhy ? `${why}<span class="why" data-version="slide" hidden>${renderInline(slideWhy, tex)}</span>` : why;
+}
+
+/** How an erratum is named on screen, everywhere: "Erratum 4" (its row in ERRATA.md). */
+export function erratumName(n: number): string {
+  return `Erratum ${n}`;
+}
+
 function renderStep(d: Derivation, step: Step, index: number, tex: TexRenderer): string {
   const id = stepDomId(d.id, step.id);
   const parts = [
     `<li class="step" id="${escapeHtml(id)}" data-step="${escapeHtml(step.id)}" data-index="${index}">`,
-    `<div class="step-head"><span class="step-number">Step ${index + 1}</span>` +
-      `<span class="why">${renderInline(step.why, tex)}</span></div>`,
+    `<div class="step-head"><span class="step-number">Step ${index + 1}</span>${renderWhy(step, tex)}</div>`,
     `<div class="step-tex" data-version="correct">${tex(step.tex, true)}</div>`,
   ];
   if (step.erratum) {
     const e = step.erratum;
     parts.push(
       `<div class="step-tex step-tex-slide" data-version="slide" hidden>${tex(e.slideTex, true)}</div>`,
-      `<aside class="erratum" aria-label="Erratum ${e.number}"><p><strong>Erratum ${e.number}.</strong> ` +
+      `<aside class="erratum" aria-label="${erratumName(e.number)}"><p><strong>${erratumName(e.number)}.</strong> ` +
         `${renderInline(e.note, tex)}</p>` +
         `<button type="button" class="button-quiet" data-action="slide-version" aria-pressed="false">` +
         `Show the slide’s version</button></aside>`,
@@ -101,10 +112,10 @@ export function renderDerivation(d: Derivation, tex: TexRenderer): string {
     `<section class="derivation" id="${escapeHtml(d.id)}" data-derivation="${escapeHtml(d.id)}" ` +
     `aria-labelledby="${escapeHtml(titleId)}">` +
     `<header class="derivation-head"><h4 id="${escapeHtml(titleId)}">${renderInline(d.title, tex)}</h4>` +
-    `<p class="from-slide">From the slide “${escapeHtml(d.slide)}”</p></header>` +
+    `<p class="from-slide">From the slide “${escapeHtml(texToText(d.slide))}”</p></header>` +
     renderInputs(d, tex) +
-    `<ol class="steps" aria-label="Steps of ${escapeHtml(stripTex(d.title))}">${steps}</ol>` +
-    `<div class="stepper-controls" role="group" aria-label="Step through ${escapeHtml(stripTex(d.title))}" hidden>` +
+    `<ol class="steps" aria-label="Steps of ${escapeHtml(proseToText(d.title))}">${steps}</ol>` +
+    `<div class="stepper-controls" role="group" aria-label="Step through ${escapeHtml(proseToText(d.title))}" hidden>` +
     `<button type="button" data-action="prev">Previous</button>` +
     `<button type="button" data-action="next">Next</button>` +
     `<button type="button" data-action="all">Show all</button>` +
@@ -112,9 +123,4 @@ export function renderDerivation(d: Derivation, tex: TexRenderer): string {
     `<span class="step-status" aria-live="polite"></span></div>` +
     `</section>`
   );
-}
-
-/** Plain text of a title with $…$ pieces kept as their TeX source (for aria labels). */
-function stripTex(text: string): string {
-  return text.replace(/\$/g, '');
 }

@@ -3,8 +3,8 @@
 import type { Derivation } from '../derivations/types';
 import type { TexRenderer } from '../ui/tex';
 import type { Part, Section } from './types';
-import { escapeHtml, renderDisplay, renderInline } from './html';
-import { renderDerivation } from './render-derivation';
+import { escapeHtml, renderDisplay, renderInline, texToText } from './html';
+import { erratumName, renderDerivation } from './render-derivation';
 
 /** Everything the page is made of. */
 export interface PageInput {
@@ -91,7 +91,7 @@ function renderSection(
   const errata = (section.errata ?? [])
     .map(
       (e) =>
-        `<aside class="erratum" aria-label="Erratum ${e.number}"><p><strong>Erratum ${e.number}.</strong> ` +
+        `<aside class="erratum" aria-label="${erratumName(e.number)}"><p><strong>${erratumName(e.number)}.</strong> ` +
         `${renderInline(e.note, tex)}</p></aside>`,
     )
     .join('');
@@ -103,7 +103,8 @@ function renderSection(
         : `<p class="missing-derivation">The derivation “${escapeHtml(dId)}” is not written yet.</p>`;
     })
     .join('');
-  const slides = section.slides.map((s) => `“${escapeHtml(s)}”`).join(', ');
+  // Slide titles are kept exactly as in the lecture text ("Action on \vec{v}"); shown as plain text.
+  const slides = section.slides.map((s) => `“${escapeHtml(texToText(s))}”`).join(', ');
   return (
     `<section class="lecture-section" id="${id}" data-section="${id}" aria-labelledby="${id}--title">` +
     `<header class="section-head"><h3 id="${id}--title">${renderInline(section.title, tex)}</h3>` +

@@ -75,7 +75,8 @@ export const appliedSections: readonly Section[] = [
       tex`\underbrace{rr\cdots r}_{n}\;p\;\underbrace{r^{-1}r^{-1}\cdots r^{-1}}_{n} = r^n p\,(r^n)^{-1} = qpq^{-1} \quad\text{when } r^n = q, \text{ i.e. } r = \sqrt[n]{q}`,
       tex`r = \left(\cos\frac{\theta}{n},\ \vec v\sin\frac{\theta}{n}\right) \quad\Longrightarrow\quad r^n = (\cos\theta,\ \vec v\sin\theta) = q`,
       tex`q = e^{\theta\vec v}, \qquad q^t = e^{t\theta\vec v} = (\cos t\theta,\ \vec v\sin t\theta), \qquad \theta = \operatorname{atan2}\bigl(\sqrt{x^2 + y^2 + z^2},\ w\bigr)`,
-      tex`\operatorname{slerp}(q_0, q_1, t) = q_0\,(q_0^{-1}q_1)^t = \frac{\sin((1 - t)\Omega)\,q_0 + \sin(t\Omega)\,q_1}{\sin\Omega}, \qquad \cos\Omega = q_0 \cdot q_1 \ \ (\ge 0 \text{ after choosing the sign of } q_1)`,
+      tex`\operatorname{slerp}(q_0, q_1, t) = q_0\,(q_0^{-1}q_1)^t = \frac{\sin((1 - t)\Omega)\,q_0 + \sin(t\Omega)\,q_1}{\sin\Omega}`,
+      tex`\cos\Omega = q_0 \cdot q_1 \ \ (\ge 0 \text{ after choosing the sign of } q_1)`,
     ],
     scene: {
       id: 'interpolation',

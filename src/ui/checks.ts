@@ -10,7 +10,13 @@ export const TOLERANCE = 1e-8;
 
 /** The outcome of one step's check at one set of inputs. */
 export type CheckResult =
-  | { readonly status: 'equal' | 'differ'; readonly lhs: string; readonly rhs: string }
+  | {
+      readonly status: 'equal' | 'differ';
+      readonly lhs: string;
+      readonly rhs: string;
+      /** The order of a tuple's components, e.g. "(x, y, z, w)", or '' when not a named tuple. */
+      readonly order: string;
+    }
   | { readonly status: 'assumption' }
   | { readonly status: 'error'; readonly message: string };
 
@@ -64,12 +70,18 @@ function displayed(lhs: Value, rhs: Value, compare: Comparison, agree: boolean):
   return [formatValue(lhs), formatValue(rhs)];
 }
 
+/** "(x, y, z, w)" when `names` names every component of the tuple `v`, else ''. */
+export function tupleOrder(v: Value, names: readonly string[] | undefined): string {
+  return typeof v !== 'number' && names && names.length === v.length ? `(${names.join(', ')})` : '';
+}
+
 /**
  * Checks step at inputs v: the slide's version when `slide` is true and the step has an erratum.
  * The step's assumption guards the correct version only: the slide claims its line everywhere,
  * so where the assumption fails is exactly where the reader can watch the slide's version fail.
+ * A tuple's components are named by the step's `components`, else by `components` (the derivation's).
  */
-export function checkStep(step: Step, v: Inputs, slide = false): CheckResult {
+export function checkStep(step: Step, v: Inputs, slide = false, components?: readonly string[]): CheckResult {
   const useSlide = slide && step.erratum !== undefined;
   if (!useSlide && step.assumes && !step.assumes.holds(v)) return { status: 'assumption' };
   const check = useSlide && step.erratum ? step.erratum.check : step.check;
@@ -78,7 +90,8 @@ export function checkStep(step: Step, v: Inputs, slide = false): CheckResult {
     const [lhs, rhs] = check(v);
     const agree = valuesAgree(lhs, rhs, compare);
     const [l, r] = displayed(lhs, rhs, compare, agree);
-    return { status: agree ? 'equal' : 'differ', lhs: l, rhs: r };
+    const order = tupleOrder(lhs, step.components ?? components);
+    return { status: agree ? 'equal' : 'differ', lhs: l, rhs: r, order };
   } catch (error) {
     return { status: 'error', message: error instanceof Error ? error.message : String(error) };
   }

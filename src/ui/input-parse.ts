@@ -7,15 +7,35 @@ export const INPUT_LIMIT = 1e6;
 /** A typed value: a number the checks can use, or why not. */
 export type ParsedInput = { readonly ok: true; readonly value: number } | { readonly ok: false; readonly message: string };
 
-/** Parses one input box's text ("1.5", "−2", "1e-3"); empty, non-numeric, non-finite and huge values fail. */
+/** Non-decimal forms that Number() would read ("0x10" as 16): named, then refused. */
+const NON_DECIMAL: readonly (readonly [RegExp, string])[] = [
+  [/^[+-]?0x[\da-f]+$/i, 'hexadecimal'],
+  [/^[+-]?0b[01]+$/i, 'binary'],
+  [/^[+-]?0o[0-7]+$/i, 'octal'],
+];
+
+/** A number as people write it, for messages: "1,000,000", "−0.5". */
+export function readableNumber(x: number): string {
+  const text = Math.abs(x).toLocaleString('en-US', { maximumFractionDigits: 6 });
+  return x < 0 ? `−${text}` : text;
+}
+
+/**
+ * Parses one input box's text: decimal numbers only ("1.5", "−2" with a true minus, "+3", ".25",
+ * "1e-3"). Empty, non-numeric, non-decimal ("0x10"), non-finite and huge values fail, each with a
+ * message in plain words.
+ */
 export function parseInput(text: string, limit = INPUT_LIMIT): ParsedInput {
-  const t = text.trim().replace(/\u2212/g, '-');
+  const shown = text.trim();
+  const t = shown.replace(/\u2212/g, '-');
   if (t === '') return { ok: false, message: 'Type a number' };
-  if (!/^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t)) return { ok: false, message: `Type a number (“${text.trim()}” is not one)` };
+  const base = NON_DECIMAL.find(([pattern]) => pattern.test(t));
+  if (base) return { ok: false, message: `Type a decimal number (“${shown}” is written in ${base[1]})` };
+  if (!/^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t)) return { ok: false, message: `Type a number (“${shown}” is not one)` };
   const x = Number(t);
-  if (!Number.isFinite(x)) return { ok: false, message: `${text.trim()} is too large: it overflows to Infinity` };
+  if (!Number.isFinite(x)) return { ok: false, message: `${shown} is too large: it overflows to Infinity` };
   if (Math.abs(x) > limit) {
-    return { ok: false, message: `${text.trim()} is too large: keep it between −${limit.toExponential(0)} and ${limit.toExponential(0)}` };
+    return { ok: false, message: `${shown} is too large: keep it between ${readableNumber(-limit)} and ${readableNumber(limit)}` };
   }
   return { ok: true, value: x === 0 ? 0 : x };
 }
@@ -52,14 +72,16 @@ export function describeNormalization(
     if (prefix && group.length >= 3) {
       group.forEach((m) => done.add(m));
       const kind = group.length === 4 ? 'quaternion' : 'vector';
+      // The components in the boxes' order, named (w, x, y, z or x, y, z, w), so no order is a guess.
+      const order = `(${group.map((m) => m.slice(prefix.length)).join(', ')})`;
       const before = `(${group.map((m) => short(raw[m] ?? 0)).join(', ')})`;
       const after = `(${group.map((m) => short(used[m] ?? 0)).join(', ')})`;
       const zero = group.every((m) => (raw[m] ?? 0) === 0);
       const nonFinite = group.some((m) => !Number.isFinite(raw[m] ?? 0));
       notes.push(
         zero || nonFinite
-          ? `a unit ${kind} is needed: ${before} has no direction, so the checks use ${prefix} = ${after}`
-          : `a unit ${kind} is needed: ${prefix} = ${before} is scaled to length 1, so the checks use ${after}`,
+          ? `a unit ${kind} is needed: ${prefix} = ${order} = ${before} has no direction, so the checks use ${after}`
+          : `a unit ${kind} is needed: ${prefix} = ${order} = ${before} is scaled to length 1, so the checks use ${after}`,
       );
     } else {
       done.add(n);

@@ -73,7 +73,7 @@ export function createStepper(panel: HTMLElement, d: Derivation, options: Steppe
     const step = d.steps[i];
     if (!out || !step) return;
     const slide = slideVersion.has(i);
-    const result = checkStep(step, values, slide);
+    const result = checkStep(step, values, slide, d.components);
     const who = slide ? 'The slide’s version' : 'This step';
     out.className = `check check-${result.status}`;
     if (result.status === 'assumption') {
@@ -87,7 +87,8 @@ export function createStepper(panel: HTMLElement, d: Derivation, options: Steppe
       out.innerHTML =
         `<span class="check-mark" aria-hidden="true">${ok ? '✓' : '✗'}</span> ` +
         `<span class="visually-hidden">${ok ? 'Check passes:' : 'Check fails:'} </span>` +
-        `left <output class="lhs">${result.lhs}</output> ${ok ? '=' : '≠'} right <output class="rhs">${result.rhs}</output>${mod}` +
+        `left${result.order ? ` <span class="check-order">${result.order}</span> =` : ''} ` +
+        `<output class="lhs">${result.lhs}</output> ${ok ? '=' : '≠'} right <output class="rhs">${result.rhs}</output>${mod}` +
         (ok ? '' : ` — ${who.toLowerCase()} fails its check`);
     }
   }
@@ -198,8 +199,9 @@ export function createStepper(panel: HTMLElement, d: Derivation, options: Steppe
       if (on) slideVersion.add(i);
       else slideVersion.delete(i);
       li.classList.toggle('showing-slide', on);
-      li.querySelector<HTMLElement>('[data-version="correct"]')?.toggleAttribute('hidden', on);
-      li.querySelector<HTMLElement>('[data-version="slide"]')?.toggleAttribute('hidden', !on);
+      // The formula and, where the slide reasons differently, the caption: both versions switch together.
+      for (const el of li.querySelectorAll<HTMLElement>('[data-version="correct"]')) el.toggleAttribute('hidden', on);
+      for (const el of li.querySelectorAll<HTMLElement>('[data-version="slide"]')) el.toggleAttribute('hidden', !on);
       target.setAttribute('aria-pressed', String(on));
       target.textContent = on ? 'Show the correct version' : 'Show the slide’s version';
       renderCheck(i);

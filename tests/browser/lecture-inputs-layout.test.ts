@@ -51,13 +51,27 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
     expect(await note.isVisible()).toBe(false);
   });
 
+  it('a hexadecimal value is refused with its name, and the range is written for people', async () => {
+    app = await openApp('#polar-multiplication', { waitFor: READY });
+    const field = app.page.locator('[id="polar-multiplication--input-a1"]');
+    const message = app.page.locator('[id="polar-multiplication--input-a1-message"]');
+    await field.fill('0x10');
+    expect(await field.getAttribute('aria-invalid')).toBe('true');
+    expect(await message.textContent()).toBe('Type a decimal number (“0x10” is written in hexadecimal)');
+    await field.fill('2e6');
+    expect(await message.textContent()).toBe('2e6 is too large: keep it between −1,000,000 and 1,000,000');
+    await field.fill('\u22121e-3');
+    expect(await field.getAttribute('aria-invalid')).toBeNull();
+    expect(await message.textContent()).toBe('');
+  });
+
   it('lemma 1 says why the zero quaternion becomes another one', async () => {
     app = await openApp('#lemma-1', { waitFor: READY });
     for (const c of ['w', 'x', 'y', 'z']) await app.page.locator(`[id="lemma-1--input-q${c}"]`).fill('0');
     await app.page.locator('[id="lemma-1--input-qz"]').press('Tab');
     const note = app.page.locator('[id="lemma-1"] .inputs-note');
     expect(await note.isVisible()).toBe(true);
-    expect(await note.textContent()).toMatch(/a unit quaternion is needed: \(0, 0, 0, 0\) has no direction/i);
+    expect(await note.textContent()).toMatch(/a unit quaternion is needed: q = \(w, x, y, z\) = \(0, 0, 0, 0\) has no direction/i);
     // The reader's zeros stay in the boxes; the note says what the checks use.
     expect(await app.page.locator('[id="lemma-1--input-qw"]').inputValue()).toBe('0');
   });

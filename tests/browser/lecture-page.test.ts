@@ -113,8 +113,8 @@ describeInBrowser('lecture page', () => {
     await li.locator('[data-action="slide-version"]').click();
     expect(await li.locator('.check').getAttribute('class')).toContain('check-differ');
     expect(await li.locator('.check').innerText()).toContain('fails its check');
-    expect(await li.locator('[data-version="slide"]').isVisible()).toBe(true);
-    expect(await li.locator('[data-version="correct"]').isVisible()).toBe(false);
+    expect(await li.locator('.step-tex[data-version="slide"]').isVisible()).toBe(true);
+    expect(await li.locator('.step-tex[data-version="correct"]').isVisible()).toBe(false);
     const [lhs, rhs] = await li.locator('.check output').allInnerTexts();
     expect(lhs).not.toBe(rhs);
   });
@@ -127,6 +127,110 @@ describeInBrowser('lecture page', () => {
     expect(checks.length).toBeGreaterThan(0);
     for (const [l, r] of checks) expect(l).toBe(r);
     expect(await app.page.locator('.check-differ').count()).toBe(0);
+  });
+
+  it('no page text or label holds a TeX command outside KaTeX output (slide titles read as text)', async () => {
+    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
+    const found = await app.page.evaluate(() => {
+      const command = /\\[A-Za-z]+/;
+      const hits: string[] = [];
+      const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+      for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+        const parent = n.parentElement;
+        if (!parent || parent.closest('.katex, script, style')) continue;
+        if (command.test(n.textContent ?? '')) hits.push(`${parent.tagName}: ${n.textContent}`);
+      }
+      for (const el of document.querySelectorAll('[aria-label], [title]')) {
+        if (el.closest('.katex')) continue;
+        for (const name of ['aria-label', 'title']) {
+          const value = el.getAttribute(name) ?? '';
+          if (command.test(value)) hits.push(`${el.tagName}[${name}]: ${value}`);
+        }
+      }
+      return {
+        hits,
+        slides: document.querySelector('#proof-in-a-basis .slides')?.textContent ?? '',
+        from: document.querySelector('[id="action-on-v"] .from-slide')?.textContent ?? '',
+      };
+    });
+    expect(found.hits).toEqual([]);
+    expect(found.slides).toContain('“Action on v⃗”, “Action on w⃗”');
+    expect(found.from).toBe('From the slide “Action on v⃗”');
+  });
+
+  it('"What about Theta?": atan2 is the correct version, and the checks agree with the mathematics', async () => {
+    app = await openApp('#what-about-theta', { waitFor: 'html[data-ready="true"]' });
+    const page = app.page;
+    const panel = page.locator('[id="what-about-theta"]');
+    await panel.locator('[data-action="all"]').click();
+    const statusOf = async (step: string) =>
+      ((await page.locator(`[id="what-about-theta-${step}"] [data-check]`).getAttribute('class')) ?? '').replace('check ', '');
+    const toggle = (step: string) => page.locator(`[id="what-about-theta-${step}"] [data-action="slide-version"]`).click();
+    // The first values have a1 < 0 and a3 < 0: every correct step passes (none is skipped for a3 > 0).
+    expect(Number(await page.locator('[id="what-about-theta--input-a1"]').inputValue())).toBeLessThan(0);
+    const ids = derivations.find((d) => d.id === 'what-about-theta')!.steps.map((st) => st.id);
+    for (const id of ids) expect(await statusOf(id), id).toBe('check-equal');
+    expect(await page.locator('[id="what-about-theta-start"] .step-tex[data-version="correct"]').innerText()).toContain('atan2');
+    // The slide's arctan fails at the first line and at the last, where it loses π.
+    await toggle('start');
+    await toggle('sum');
+    expect(await statusOf('start')).toBe('check-differ');
+    expect(await statusOf('sum')).toBe('check-differ');
+    expect(await page.locator('[id="what-about-theta-sum"] .why:not([hidden])').innerText()).toContain('arctan');
+    const [lhs, rhs] = (await page.locator('[id="what-about-theta-sum"] .check output').allInnerTexts()).map((t) => Number(t.replace('−', '-')));
+    expect(Math.abs(Math.abs(lhs! - rhs!) - Math.PI)).toBeLessThan(1e-3);
+    // Where every a > 0, the slide is right, and its version passes.
+    for (const [name, x] of Object.entries({ a1: 1, b1: 0.5, a2: 1, b2: 0.25 })) await page.locator(`[id="what-about-theta--input-${name}"]`).fill(String(x));
+    expect(await statusOf('start')).toBe('check-equal');
+    expect(await statusOf('sum')).toBe('check-equal');
+  });
+
+  it('matrix to quaternion: each caption matches its own version, and every formula fits at 1280 px', async () => {
+    app = await openApp('#matrix-to-quaternion', { waitFor: 'html[data-ready="true"]' });
+    const page = app.page;
+    const caption = (id: string) => page.locator(`[id="matrix-to-quaternion-${id}"] .why:not([hidden])`).innerText();
+    await page.locator('[id="matrix-to-quaternion"] [data-action="all"]').click();
+    expect(await caption('x')).toContain('4w');
+    for (const id of ['x', 'y', 'z']) {
+      await page.locator(`[id="matrix-to-quaternion-${id}"] [data-action="slide-version"]`).click();
+      const text = await caption(id);
+      expect(text, id).toContain('2w');
+      expect(text, id).not.toContain('4w');
+      expect(await page.locator(`[id="matrix-to-quaternion-${id}"] [data-version="slide"].step-tex`).innerText()).toContain('2w');
+    }
+    await page.locator('[id="matrix-to-quaternion-x"] [data-action="slide-version"]').click();
+    expect(await caption('x')).toContain('4w');
+    // Every formula on the page, every step and both versions shown: it fits, or shows the scroll cue.
+    await page.evaluate(() => {
+      document.querySelectorAll<HTMLButtonElement>('[data-action="all"]').forEach((b) => b.click());
+      document.querySelectorAll('.step-tex[data-version]').forEach((e) => e.removeAttribute('hidden'));
+    });
+    await page.waitForTimeout(300);
+    const wide = await page.evaluate(() =>
+      Array.from(document.querySelectorAll<HTMLElement>('.formula, .step-tex'))
+        .filter((e) => e.scrollWidth > e.clientWidth + 1)
+        .map((e) => ({ id: e.closest('[id]')?.id ?? '', cue: /scrolls sideways/.test(e.getAttribute('aria-label') ?? '') })),
+    );
+    for (const w of wide) expect(w.cue, w.id).toBe(true);
+    expect(wide.map((w) => w.id)).not.toContain('matrix-to-quaternion-robust');
+  });
+
+  it('every 4-tuple a check prints names its order: (x, y, z, w) for L(q) and R(q⁻¹), (w, x, y, z) for the lemmas', async () => {
+    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
+    const page = app.page;
+    expect(await page.locator('[id="left-multiplication-sums"] [data-check]').innerText()).toMatch(/left \(x, y, z, w\) = \(/);
+    expect(await page.locator('[id="full-action"] li.step [data-check]').first().innerText()).toMatch(/left \(x, y, z, w\) = \(/);
+    expect(await page.locator('[id="lemma-2"] li.step [data-check]').first().innerText()).toMatch(/left \(w, x, y, z\) = \(/);
+    await page.evaluate(() => document.querySelectorAll<HTMLButtonElement>('[data-action="all"]').forEach((b) => b.click()));
+    const unnamed = await page.evaluate(() =>
+      Array.from(document.querySelectorAll<HTMLElement>('.check'))
+        .filter((c) => {
+          const out = c.querySelector('output.lhs')?.textContent ?? '';
+          return /^\([^,()]+(, [^,()]+){3}\)$/.test(out) && !c.querySelector('.check-order');
+        })
+        .map((c) => c.closest('li.step')?.id ?? ''),
+    );
+    expect(unnamed).toEqual([]);
   });
 
   it('presenter mode: P, PageDown through steps and sections, reload keeps the place, Esc leaves', async () => {

@@ -2,8 +2,10 @@
 // value, its two sides agree (unless its stated assumption fails there), and all its TeX renders.
 import { describe, expect, it } from 'vitest';
 import { derivations } from '../../src/derivations';
+import * as Q from '../../src/math/quaternion';
 import { splitInlineTex } from '../../src/lecture/html';
 import type { Derivation, Inputs, Step } from '../../src/derivations/types';
+import { checkStep } from '../../src/ui/checks';
 import { RUNS, disagreement, hasNaN, randomInputs, renderTex } from './check-support';
 
 /** Share of random inputs at which every assumption must hold, so no step is checked vacuously. */
@@ -90,8 +92,8 @@ describe.each(derivations.map((d) => [d.id, d] as const))('derivation %s', (_id,
         const f = failureAt(step, v);
         if (f) failures.push(`${step.id}: ${f}`);
       }
-      // An assumption must not be vacuous: it holds at a large share of random inputs. (Most hold
-      // almost everywhere; "a3 > 0" of What about Theta? holds on half the plane, which is ERRATA #9.)
+      // An assumption must not be vacuous: it holds at a large share of random inputs (most hold
+      // almost everywhere).
       expect(
         held,
         `step ${step.id}: its assumption holds at only ${held} of ${RUNS} random inputs`,
@@ -131,6 +133,36 @@ describe.each(derivations.map((d) => [d.id, d] as const))('derivation %s', (_id,
     expect(failures, `${failures.length} failures`).toEqual([]);
   });
 
+  it("each version's caption names the divisor its own formula has (the slide's line gets the slide's reason)", () => {
+    // A caption such as "divide by 4w" must not sit above a formula over 2w, in either version.
+    const factors = (text: string): string[] => [...text.matchAll(/\b(\d+)w(?:[xyz])?\b/g)].map((m) => m[1]!);
+    for (const s of d.steps) {
+      if (!s.erratum) continue;
+      const versions: [string, string, string][] = [
+        ['correct', s.why, s.tex],
+        ['slide', s.erratum.why ?? s.why, s.erratum.slideTex],
+      ];
+      for (const [name, why, tex] of versions) {
+        const inTex = new Set(factors(tex));
+        for (const f of factors(why.replace(/\$/g, '')))
+          expect(inTex.has(f), `${s.id} (${name}): "${why}" above ${tex}`).toBe(true);
+      }
+    }
+  });
+
+  it('names the order of every 4-tuple its checks print, (w, x, y, z) or (x, y, z, w)', () => {
+    const v = random[0]!;
+    for (const s of d.steps) {
+      const checks = [s.check, ...(s.erratum ? [s.erratum.check] : [])];
+      for (const check of checks) {
+        const [lhs] = check(v);
+        if (typeof lhs === 'number' || lhs.length !== 4) continue;
+        const r = checkStep(s, v, check !== s.check, d.components);
+        expect(r.status === 'equal' || r.status === 'differ' ? r.order : 'named', `${d.id}/${s.id}`).toMatch(/^\(.+, .+, .+, .+\)$/);
+      }
+    }
+  });
+
   it('renders every TeX string with KaTeX (throwOnError)', () => {
     for (const i of d.inputs) renderTex(i.tex, false);
     renderProse(d.title);
@@ -156,10 +188,10 @@ describe('edge values the slides assume away', () => {
   it('"What about Theta?" has edges with a1a2 = 0, a3 = 0, a < 0 and p = 0, and skips exactly the steps that need them', () => {
     const edges = edgesOf('what-about-theta');
     const divide = stepOf('what-about-theta', 'divide');
-    const start = stepOf('what-about-theta', 'start');
+    const tangent = stepOf('what-about-theta', 'tangent');
     const sum = stepOf('what-about-theta', 'sum');
     expect(edges.some((v) => v.a1! * v.a2! === 0 && !divide.assumes!.holds(v))).toBe(true);
-    expect(edges.some((v) => v.a1! * v.a2! - v.b1! * v.b2! === 0 && !start.assumes!.holds(v))).toBe(
+    expect(edges.some((v) => v.a1! * v.a2! - v.b1! * v.b2! === 0 && !tangent.assumes!.holds(v))).toBe(
       true,
     );
     expect(edges.some((v) => v.a1! < 0 && divide.assumes!.holds(v))).toBe(true);
@@ -167,6 +199,26 @@ describe('edge values the slides assume away', () => {
     const nonZero = edges.filter((v) => sum.assumes!.holds(v));
     expect(nonZero.length).toBeGreaterThanOrEqual(edges.length - 1);
     for (const v of nonZero) expect(failureAt(sum, v)).toBeNull();
+  });
+
+  it('the matrix slides print p as (x, y, z, w), everything else quaternions as (w, x, y, z)', () => {
+    const xyzw = ['left-multiplication', 'right-multiplication', 'full-action'];
+    for (const d of derivations) {
+      if (xyzw.includes(d.id)) expect(d.components, d.id).toEqual(['x', 'y', 'z', 'w']);
+      else if (d.components?.length === 4 && d.components[0] !== '1') expect(d.components, d.id).toEqual(['w', 'x', 'y', 'z']);
+    }
+    // Left-multiplication's first left side is q p laid out as the label says: x first, w last.
+    const left = byId.get('left-multiplication')!;
+    const v = randomInputs(left)[0]!;
+    const qp = Q.multiply(Q.quat(v.qw!, v.qx!, v.qy!, v.qz!), Q.quat(v.pw!, v.px!, v.py!, v.pz!));
+    expect(left.steps[0]!.check(v)[0]).toEqual([qp.x, qp.y, qp.z, qp.w]);
+    // Lemma 2's left side is the quaternion (sq)p(sq)⁻¹ laid out scalar first, (w, x, y, z).
+    const lemma2 = byId.get('lemma-2')!;
+    const u = randomInputs(lemma2)[0]!;
+    const sq = Q.scale(Q.quat(u.qw!, u.qx!, u.qy!, u.qz!), u.s!);
+    const image = Q.multiply(Q.multiply(sq, Q.quat(u.pw!, u.px!, u.py!, u.pz!)), Q.inverse(sq));
+    expect(lemma2.steps[0]!.check(u)[0]).toEqual([image.w, image.x, image.y, image.z]);
+    expect(lemma2.components).toEqual(['w', 'x', 'y', 'z']);
   });
 
   it('"Extending to 3-D" leaves −bc·ij − bc·ji over, zero only at the edges b = 0 or c = 0', () => {

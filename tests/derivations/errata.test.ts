@@ -4,7 +4,10 @@ import { existsSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { derivations } from '../../src/derivations';
-import type { Derivation, Step } from '../../src/derivations/types';
+import { drawInputs, seededRandom } from '../../src/derivations/random';
+import type { Derivation, Inputs, Step } from '../../src/derivations/types';
+import { checkStep } from '../../src/ui/checks';
+import { seedFor } from '../../src/ui/stepper';
 import { RUNS, disagreement, randomInputs } from './check-support';
 
 /** ERRATA.md lives beside the lecture, outside the repository (`../shared/lecture`). */
@@ -29,13 +32,14 @@ describe('errata', () => {
     for (let n = 1; n <= 9; n++) expect(numbers.has(n), `row ${n}`).toBe(true);
   });
 
-  it('the part-2 derivations carry ERRATA #1 (Vector Multiplication) and #9 (What about Theta?)', () => {
+  it('the part-2 derivations carry Erratum 1 (Vector Multiplication) and Erratum 9 (What about Theta?)', () => {
     const found = (id: string) =>
       derivations
         .find((d) => d.id === id)!
         .steps.flatMap((s) => (s.erratum ? [s.erratum.number] : []));
     expect(found('vector-multiplication')).toEqual([1, 1]);
-    expect(found('what-about-theta')).toEqual([9]);
+    // Erratum 9 twice: the slide's θ = arctan(b/a) (first line) and arctan(tan(θ1 + θ2)) = θ1 + θ2 (last).
+    expect(found('what-about-theta')).toEqual([9, 9]);
   });
 
   it.each(withErrata)(
@@ -72,7 +76,7 @@ describe('errata', () => {
   );
 
   // The errata's specific claims, at hand-picked inputs.
-  it('ERRATA #9: the slide\u2019s arctan(b/a) is off by π for a < 0, and right for a > 0', () => {
+  it('Erratum 9: the slide\u2019s arctan(b/a) is off by π for a < 0, and right for a > 0', () => {
     const d = derivations.find((x) => x.id === 'what-about-theta')!;
     const start = d.steps.find((s) => s.id === 'start')!;
     const wrongAngles = (a1: number, b1: number, a2: number, b2: number) => {
@@ -89,7 +93,33 @@ describe('errata', () => {
     expect(disagreement(truth, slide, 'angle')).toBeNull();
   });
 
-  it('ERRATA #1: the slide\u2019s middle lines are wrong in the j- and k-terms, its next line in the scalar only', () => {
+  it('Erratum 9: at random values and at the panel\u2019s first values, each check\u2019s verdict is the mathematics\u2019', () => {
+    const d = derivations.find((x) => x.id === 'what-about-theta')!;
+    const step = (id: string) => d.steps.find((s) => s.id === id)!;
+    const a3 = (v: Inputs) => v.a1! * v.a2! - v.b1! * v.b2!;
+    const first = drawInputs(d, seededRandom(seedFor(d.id)));
+    // The values the student saw: a1 < 0 and a3 < 0, where the slide's arctan loses π.
+    expect(first.a1).toBeLessThan(0);
+    expect(a3(first)).toBeLessThan(0);
+    for (const v of [first, ...randomInputs(d)]) {
+      const where = JSON.stringify(v);
+      // The correct version: every step passes wherever its assumption holds (a3 < 0 included).
+      for (const s of d.steps) {
+        const r = checkStep(s, v);
+        expect(r.status === 'equal' || r.status === 'assumption', `${s.id} at ${where}`).toBe(true);
+      }
+      // The slide's first line, θ = arctan(b/a) for p1, p2, p3: wrong exactly where some a < 0.
+      const anyNegative = v.a1! < 0 || v.a2! < 0 || a3(v) < 0;
+      expect(checkStep(step('start'), v, true).status, `start at ${where}`).toBe(anyNegative ? 'differ' : 'equal');
+      // Its last line, arctan(tan(θ1 + θ2)) = θ1 + θ2: wrong exactly where a3 = r1r2 cos(θ1 + θ2) < 0.
+      expect(checkStep(step('sum'), v, true).status, `sum at ${where}`).toBe(a3(v) < 0 ? 'differ' : 'equal');
+    }
+    // The correct first line names atan2; the slide's names arctan.
+    expect(step('start').tex).toContain('\\operatorname{atan2}');
+    expect(step('start').erratum!.slideTex).toContain('\\arctan');
+  });
+
+  it('Erratum 1: the slide\u2019s middle lines are wrong in the j- and k-terms, its next line in the scalar only', () => {
     const d = derivations.find((x) => x.id === 'vector-multiplication')!;
     const v = { x1: 1, y1: 2, z1: 3, x2: -1, y2: 0.5, z2: 2 };
     const [truth, middle] = d.steps.find((s) => s.id === 'components')!.erratum!.check(v) as [

@@ -2,6 +2,9 @@
 import { describe, expect, it } from 'vitest';
 import { renderDerivation, stepDomId } from '../../src/lecture/render-derivation';
 import { embedSnippet, renderPage } from '../../src/lecture/render-page';
+import { derivations } from '../../src/derivations';
+import { proseToText, texToText } from '../../src/lecture/html';
+import { parts, sections } from '../../src/lecture/sections';
 import { renderTex } from '../../src/ui/tex';
 import { fixtureDerivation, fixtureParts, fixtureSections } from './fixtures';
 
@@ -83,6 +86,16 @@ describe('renderDerivation', () => {
     expect(html).toContain('data-action="slide-version" aria-pressed="false"');
   });
 
+  it('gives the slide version its own caption when the slide reasons differently, switched with it', () => {
+    const withWhy = {
+      ...fixtureDerivation,
+      steps: fixtureDerivation.steps.map((st) => (st.erratum ? { ...st, erratum: { ...st.erratum, why: 'the slide adds' } } : st)),
+    };
+    const out = renderDerivation(withWhy, fakeTex);
+    expect(out).toContain('<span class="why" data-version="correct"><I>i^2 = -1</I></span>');
+    expect(out).toContain('<span class="why" data-version="slide" hidden>the slide adds</span>');
+  });
+
   it('pre-renders assumptions, labelled inputs, edge buttons and the controls', () => {
     expect(html).toContain('<span class="assumption-tex" hidden><I>a_1 \\neq 0</I></span>');
     expect(html).toMatch(/<label for="complex-multiplication--input-a1"><I>a_1<\/I>/);
@@ -104,5 +117,36 @@ describe('embedSnippet', () => {
     const s = embedSnippet('https://example.org/?embed=x', 'x', 'Say "hi"');
     expect(s).toContain('<iframe src="https://example.org/?embed=x" title="Say &quot;hi&quot;"');
     expect(s).toContain("m.type!=='quaternions:height'");
+  });
+});
+
+describe('the real page, as text', () => {
+  // Everything a fake TeX renderer wraps is TeX output; what is left is what the reader sees as text.
+  const html = renderPage({ parts, sections, derivations, tex: fakeTex });
+  const outsideTex = html.replace(/<D>[\s\S]*?<\/D>|<I>[\s\S]*?<\/I>/g, ' ');
+  const texts = outsideTex.replace(/<[^>]*>/g, ' ');
+  const attributes = [...outsideTex.matchAll(/\s(?:aria-label|title|alt|placeholder)="([^"]*)"/g)].map((m) => m[1]!);
+
+  it('has no TeX command outside TeX output, in text or in labels (e.g. a slide title "Action on \\vec{v}")', () => {
+    expect(texts.match(/\\[A-Za-z]+/g) ?? []).toEqual([]);
+    expect(attributes.filter((a) => /\\[A-Za-z]+/.test(a))).toEqual([]);
+    expect(texts).toContain('“Action on v⃗”');
+    expect(texts).toContain('From the slide “Action on w⃗”');
+  });
+
+  it('names errata one way on screen: "Erratum 4", never "ERRATA #4"', () => {
+    expect(texts).not.toMatch(/errat\w*\s*#/i);
+    // Inside TeX-free prose the same: every mention is "Erratum <n>".
+    for (const m of texts.matchAll(/errat\w*\s*\S*/gi)) expect(m[0]).toMatch(/^Erratum \d/);
+  });
+});
+
+describe('texToText', () => {
+  it('reads TeX as plain text, with no backslash left', () => {
+    expect(texToText('Action on \\vec{v}')).toBe('Action on v⃗');
+    expect(texToText('(-\\vec v_1 \\cdot \\vec v_2, \\vec v_1 \\times \\vec v_2)')).toBe('(−v⃗₁ · v⃗₂, v⃗₁ × v⃗₂)');
+    expect(texToText('q^{-1}')).toBe('q⁻¹');
+    expect(texToText('\\operatorname{atan2}(b, a)')).toBe('atan2(b, a)');
+    expect(proseToText('Angles add: $\\theta_3 = \\theta_1 + \\theta_2$')).toBe('Angles add: θ₃ = θ₁ + θ₂');
   });
 });

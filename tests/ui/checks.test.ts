@@ -1,7 +1,7 @@
 // Live numeric checks: both sides evaluated, compared within tolerance, and shown equal when equal.
 import { describe, expect, it } from 'vitest';
 import type { Step } from '../../src/derivations/types';
-import { angleDifference, checkStep, formatNumber, formatValue, valuesAgree } from '../../src/ui/checks';
+import { angleDifference, checkStep, formatNumber, formatValue, tupleOrder, valuesAgree } from '../../src/ui/checks';
 import { fixtureDerivation } from '../lecture/fixtures';
 
 const [, expand, iSquared, ratio] = fixtureDerivation.steps;
@@ -54,6 +54,18 @@ describe('checks', () => {
     const guarded: Step = { ...iSquared, assumes: { tex: 'a_1 > 0', holds: (v) => v.a1 > 0 } };
     expect(checkStep(guarded, { a1: -1, b1: 1 }).status).toBe('assumption');
     expect(checkStep(guarded, { a1: -1, b1: 1 }, true).status).toBe('differ');
+  });
+
+  it('names the order of a tuple’s components, from the step or else the derivation', () => {
+    const quad: Step = { id: 'p', tex: 'p', why: 'p', check: () => [[1, 2, 3, 4], [1, 2, 3, 4]] };
+    expect(checkStep(quad, {})).toMatchObject({ status: 'equal', order: '' });
+    expect(checkStep(quad, {}, false, ['x', 'y', 'z', 'w'])).toMatchObject({ order: '(x, y, z, w)' });
+    expect(checkStep({ ...quad, components: ['w', 'x', 'y', 'z'] }, {}, false, ['x', 'y', 'z', 'w'])).toMatchObject({
+      order: '(w, x, y, z)',
+    });
+    // Names that do not fit the tuple (or a plain number) name nothing.
+    expect(tupleOrder([1, 2, 3], ['w', 'x', 'y', 'z'])).toBe('');
+    expect(tupleOrder(1, ['w'])).toBe('');
   });
 
   it('reports a throwing check as an error with its message', () => {
