@@ -100,7 +100,7 @@ export function mount(view: SceneView): MountedScene {
   const turnLine = readout(view, view.controls);
   const note = readout(view, view.controls, 'scene-note qpm-note');
   note.textContent =
-    'The slide calls q “the only” unit quaternion for its rotation. Not so (ERRATA #4): −q gives the same ' +
+    'The slide calls q “the only” unit quaternion for its rotation. Not so (Erratum 4): −q gives the same ' +
     'rotation, since (−q) p (−q)⁻¹ = q p q⁻¹. Each rotation has exactly two unit quaternions, q and −q.';
 
   const nudgeT = (dt: number) => {

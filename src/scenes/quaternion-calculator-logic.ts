@@ -53,7 +53,7 @@ export function parseNumber(text: string): Parsed {
     return { ok: false, message: `${cleaned} is too large for a double: it overflows to Infinity.` };
   }
   const size = Math.abs(value);
-  if (size > MAX_MAGNITUDE) return { ok: false, message: 'Too large: use a number between −1000000 and 1000000.' };
+  if (size > MAX_MAGNITUDE) return { ok: false, message: 'Too large: use a number between −1,000,000 and 1,000,000.' };
   if (size !== 0 && size < MIN_MAGNITUDE) return { ok: false, message: 'Too small: use 0 or a size of at least 0.000001.' };
   return { ok: true, value: value === 0 ? 0 : value }; // "-0" reads as 0
 }

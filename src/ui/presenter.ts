@@ -1,6 +1,7 @@
 // Presenter mode: one section at a time, full screen, large type. P or the Present button turns it
 // on; PageDown/PageUp and the arrows step the section's derivations, then move between sections;
-// Esc leaves. The URL (?present#<place>) follows, so a reload keeps the place.
+// Home/End jump to the first/last section; Esc leaves. The URL (?present#<place>) follows, so a
+// reload keeps the place.
 import { presenterMove, presenterPositionText } from './presenter-state';
 import type { Stepper } from './stepper';
 
@@ -173,6 +174,8 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       if (e.key === 'Escape') presenter.leave();
       else if (FORWARD.has(e.key) && !(e.key === ' ' && target.closest?.('button, summary, a'))) move(1);
       else if (BACKWARD.has(e.key)) move(-1);
+      else if (e.key === 'Home') showSection(0);
+      else if (e.key === 'End') showSection(sections.length - 1);
       else return;
       e.preventDefault();
     },

@@ -279,4 +279,19 @@ describeInBrowser('lecture page', () => {
     await app.page.click('[data-present="leave"]');
     expect(await app.page.evaluate(() => document.body.classList.contains('presenter'))).toBe(false);
   });
+
+  it('presenter mode: End jumps to the last section, Home back to the first', async () => {
+    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
+    const page = app.page;
+    const presenting = () =>
+      page.evaluate(() => document.querySelector<HTMLElement>('.lecture-section.presenting')?.id);
+    await page.keyboard.press('p');
+    expect(await presenting()).toBe(sections[0].id);
+    await page.keyboard.press('End');
+    expect(await presenting()).toBe(sections[sections.length - 1].id);
+    expect(await page.locator('.presenter-position').innerText()).toContain(`${sections.length}`);
+    await page.keyboard.press('Home');
+    expect(await presenting()).toBe(sections[0].id);
+    await page.keyboard.press('Escape');
+  });
 });
