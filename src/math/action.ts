@@ -58,25 +58,28 @@ export function rotatePoint(q: Quat, p: Vec3): Vec3 {
  * writing `out`, when q or v holds NaN or ±Infinity.
  */
 export function rotateVector(q: Quat, v: Vec3, out?: MutableVec3): Vec3 {
-  // Settle the destination first: one straight-line path below (measured faster in `npm run bench`).
-  if (out === undefined) return rotateVector(q, v, { x: 0, y: 0, z: 0 });
-  return fastRotation(q, v, out, true);
+  // The result goes to a scratch vector first, so `out` (which may be v) is written only with a
+  // finite result, and the inputs are still there to name in the error.
+  const r = rotateVectorUnchecked(q, v, scratch);
+  // NaN or ±Infinity in q or v always reaches the result; x·0 is 0 exactly when x is finite.
+  if ((r.x + r.y + r.z) * 0 !== 0) throwNonFinite(q, v);
+  if (out === undefined) return V.vec3(r.x, r.y, r.z);
+  out.x = r.x;
+  out.y = r.y;
+  out.z = r.z;
+  return out;
 }
 
-/**
- * q v q⁻¹ as in rotateVector, WITHOUT its finite check ("Action of a Quaternion"): NaN or
- * ±Infinity in q or v comes out as NaN or ±Infinity, as with three.js's applyQuaternion. For
- * hot loops over values known to be finite; anywhere else use rotateVector. `out` is required
- * (nothing is allocated) and may be v itself.
- */
-export const rotateVectorUnchecked = (q: Quat, v: Vec3, out: MutableVec3): Vec3 =>
-  fastRotation(q, v, out, false);
+/** rotateVector's scratch: where the result waits for its check (not shared with any other function). */
+const scratch: MutableVec3 = { x: 0, y: 0, z: 0 };
 
 /**
- * The one implementation of the fast formula, behind rotateVector and rotateVectorUnchecked.
- * `check` is a constant at each call site, so once V8 inlines them each keeps only its own path.
+ * q v q⁻¹ as in rotateVector, WITHOUT its finite check ("Action of a Quaternion"): the one
+ * implementation of the fast formula, which rotateVector checks. NaN or ±Infinity in q or v comes
+ * out as NaN or ±Infinity, as with three.js's applyQuaternion: for hot loops over values known to
+ * be finite; anywhere else use rotateVector. `out` is required (nothing is allocated) and may be v.
  */
-function fastRotation(q: Quat, v: Vec3, out: MutableVec3, check: boolean): Vec3 {
+export function rotateVectorUnchecked(q: Quat, v: Vec3, out: MutableVec3): Vec3 {
   const qx = q.x;
   const qy = q.y;
   const qz = q.z;
@@ -89,14 +92,9 @@ function fastRotation(q: Quat, v: Vec3, out: MutableVec3, check: boolean): Vec3 
   const ty = 2 * (qz * vx - qx * vz);
   const tz = 2 * (qx * vy - qy * vx);
   // v + q.w * t + cross(q.xyz, t)
-  const rx = vx + qw * tx + qy * tz - qz * ty;
-  const ry = vy + qw * ty + qz * tx - qx * tz;
-  const rz = vz + qw * tz + qx * ty - qy * tx;
-  // NaN or ±Infinity in q or v always reaches the result; x·0 is 0 exactly when x is finite.
-  if (check && (rx + ry + rz) * 0 !== 0) throwNonFinite(q, v);
-  out.x = rx;
-  out.y = ry;
-  out.z = rz;
+  out.x = vx + qw * tx + qy * tz - qz * ty;
+  out.y = vy + qw * ty + qz * tx - qx * tz;
+  out.z = vz + qw * tz + qx * ty - qy * tx;
   return out;
 }
 

@@ -72,26 +72,25 @@ export const dot = (a: Quat, b: Quat): number => a.w * b.w + a.x * b.x + a.y * b
  * ±Infinity in, or overflow), before anything is written to `out`.
  */
 export function multiply(a: Quat, b: Quat, out?: MutableQuat): Quat {
-  // Without `out`, start again with a fresh one: making the new object after the arithmetic
-  // keeps the results alive across a call, which V8 then spills (measured in `npm run bench`).
-  if (out === undefined) return multiply(a, b, { w: 0, x: 0, y: 0, z: 0 });
-  return hamiltonProduct(a, b, out, true);
+  // The product goes to a scratch quaternion first, so `out` (which may be a or b) is written only
+  // with a finite result, and the inputs are still there to name in the error.
+  const r = multiplyUnchecked(a, b, scratch);
+  // A NaN or ±Infinity anywhere in a or b reaches the sum; x·0 is 0 exactly when x is finite.
+  if ((r.w + r.x + r.y + r.z) * 0 !== 0) throwNonFinite('multiply', a, b);
+  return write(r.w, r.x, r.y, r.z, out);
 }
 
-/**
- * The Hamilton product as in multiply, WITHOUT its finite check ("Quaternion Operations"):
- * NaN or ±Infinity in a or b comes out as NaN or ±Infinity, as with three.js's
- * multiplyQuaternions. For hot loops over values known to be finite; anywhere else use
- * multiply. `out` is required (nothing is allocated) and may be a or b itself.
- */
-export const multiplyUnchecked = (a: Quat, b: Quat, out: MutableQuat): Quat =>
-  hamiltonProduct(a, b, out, false);
+/** multiply's scratch: where the product waits for its check (not shared with any other function). */
+const scratch: MutableQuat = { w: 0, x: 0, y: 0, z: 0 };
 
 /**
- * The one implementation of the product, behind multiply and multiplyUnchecked. `check` is a
- * constant at each of the two call sites, so once V8 inlines them, each keeps only its own path.
+ * The Hamilton product as in multiply, WITHOUT its finite check ("Quaternion Operations"): the
+ * one implementation of the product, which multiply checks. NaN or ±Infinity in a or b comes
+ * out as NaN or ±Infinity, as with three.js's multiplyQuaternions: for hot loops over values
+ * known to be finite; anywhere else use multiply. `out` is required (nothing is allocated) and
+ * may be a or b itself.
  */
-function hamiltonProduct(a: Quat, b: Quat, out: MutableQuat, check: boolean): Quat {
+export function multiplyUnchecked(a: Quat, b: Quat, out: MutableQuat): Quat {
   // The slide's names: q1 = a1 + b1 i + c1 j + d1 k, q2 = a2 + b2 i + c2 j + d2 k.
   const a1 = a.w;
   const b1 = a.x;
@@ -101,16 +100,10 @@ function hamiltonProduct(a: Quat, b: Quat, out: MutableQuat, check: boolean): Qu
   const b2 = b.x;
   const c2 = b.y;
   const d2 = b.z;
-  const w = a1 * a2 - b1 * b2 - c1 * c2 - d1 * d2; // 1
-  const x = a1 * b2 + b1 * a2 + c1 * d2 - d1 * c2; // i
-  const y = a1 * c2 - b1 * d2 + c1 * a2 + d1 * b2; // j
-  const z = a1 * d2 + b1 * c2 - c1 * b2 + d1 * a2; // k
-  // A NaN or ±Infinity anywhere in a or b reaches the sum; x·0 is 0 exactly when x is finite.
-  if (check && (w + x + y + z) * 0 !== 0) throwNonFinite('multiply', a, b);
-  out.w = w;
-  out.x = x;
-  out.y = y;
-  out.z = z;
+  out.w = a1 * a2 - b1 * b2 - c1 * c2 - d1 * d2; // 1
+  out.x = a1 * b2 + b1 * a2 + c1 * d2 - d1 * c2; // i
+  out.y = a1 * c2 - b1 * d2 + c1 * a2 + d1 * b2; // j
+  out.z = a1 * d2 + b1 * c2 - c1 * b2 + d1 * a2; // k
   return out;
 }
 

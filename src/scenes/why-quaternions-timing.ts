@@ -1,7 +1,8 @@
 // Live timing for the why-quaternions lab: each case runs in short chunks with a pause between them,
 // so the page stays responsive; the clock and the pause are passed in, so tests can drive it.
-// The cases use the app's own src/math hot paths (with `out`, no allocation).
-import { fromAxisRotationAngle, rotateVector } from '../math/action';
+// The cases use the app's own src/math hot paths (with `out`, no allocation); the quaternion cases
+// use the unchecked forms, which check no more than the matrix products they are compared with.
+import { fromAxisRotationAngle, rotateVectorUnchecked } from '../math/action';
 import * as M from '../math/mat3';
 import * as Q from '../math/quaternion';
 import { toRotationMatrix } from '../math/rotation-matrix';
@@ -27,7 +28,7 @@ export function timedCases(): TimedCase[] {
       id: 'compose-quat',
       label: 'compose: quaternion product',
       run(n) {
-        for (let i = 0; i < n; i++) Q.multiply(q, qa, qa);
+        for (let i = 0; i < n; i++) Q.multiplyUnchecked(q, qa, qa);
         const r = qa.w;
         Object.assign(qa, q);
         return r;
@@ -48,7 +49,7 @@ export function timedCases(): TimedCase[] {
       label: 'rotate a point: quaternion (fast form)',
       run(n) {
         let acc = 0;
-        for (let i = 0; i < n; i++) acc += rotateVector(q, p, out).x;
+        for (let i = 0; i < n; i++) acc += rotateVectorUnchecked(q, p, out).x;
         return acc;
       },
     },
