@@ -182,7 +182,7 @@ describeInBrowser('scene q-and-minus-q', () => {
       .poll(async () => Number(await page.getAttribute(frameOf(ID), 'data-turn-deg')))
       .toBeCloseTo(360, 6);
     expect(await page.locator(frameOf(ID)).innerText()).toMatch(/turned from q so far: 360\.0°/);
-    expect(await page.locator(frameOf(ID)).innerText()).toMatch(/ERRATA #4/);
+    expect(await page.locator(frameOf(ID)).innerText()).toMatch(/Erratum 4/);
     expect(app!.errors).toEqual([]);
   });
 
