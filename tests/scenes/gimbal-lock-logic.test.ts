@@ -95,6 +95,7 @@ describe('lockMessage', () => {
     expect(lockMessage(angles(0, -90, 0))).toContain('raising roll');
     expect(lockMessage(angles(0, 80, 0))).toMatch(/Close to lock: the roll axis is 10° from the yaw axis/);
     expect(lockMessage(angles(0, 10, 0))).toMatch(/independent/);
+    expect(lockMessage(angles(0, 10, 0))).toMatch(/middle angle at ±90° that locks/); // as the keyframe scene says for its order
   });
 });
 
