@@ -200,25 +200,29 @@ const RATIO_MIN = 1e-3;
 export function dragReadout(s: DragSession): DragReadout {
   const ball = (c: ControllerId) => ballAngle(s.controllers[c].u, s.controllers[c].v);
   const turn = (c: ControllerId) => turnSince(s.controllers[c].start, s.controllers[c].current);
-  const t = { follow: turn('follow'), shoemake: turn('shoemake') };
-  return {
-    ball: { follow: ball('follow'), shoemake: ball('shoemake') },
-    turn: t,
-    speedUp: t.follow > RATIO_MIN && t.shoemake > RATIO_MIN ? t.shoemake / t.follow : undefined,
-  };
+  return readout(
+    { follow: ball('follow'), shoemake: ball('shoemake') },
+    { follow: turn('follow'), shoemake: turn('shoemake') },
+  );
+}
+
+/** A readout from ball angles and turns; the speed-up only where both turns are big enough to divide. */
+function readout(
+  ball: Record<ControllerId, number>,
+  turn: Record<ControllerId, number>,
+): DragReadout {
+  const speedUp =
+    turn.follow > RATIO_MIN && turn.shoemake > RATIO_MIN ? turn.shoemake / turn.follow : undefined;
+  return { ball, turn, speedUp };
 }
 
 /** The readout of a whole drag from orientations `before` to `after` by a ball angle θ (a key step). */
 export function stepReadout(before: Orientations, after: Orientations, theta: number): DragReadout {
-  const t = {
+  const turn = {
     follow: turnSince(before.follow, after.follow),
     shoemake: turnSince(before.shoemake, after.shoemake),
   };
-  return {
-    ball: { follow: theta, shoemake: theta },
-    turn: t,
-    speedUp: t.follow > RATIO_MIN && t.shoemake > RATIO_MIN ? t.shoemake / t.follow : undefined,
-  };
+  return readout({ follow: theta, shoemake: theta }, turn);
 }
 
 /** What a finished drag was: a closed loop, a (nearly) full turn, or an ordinary drag. */
