@@ -24,7 +24,7 @@ export default tseslint.config(
           patterns: [
             { group: ['three', 'three/*'], message: 'src/math stays pure: three.js only draws.' },
             { group: ['katex', 'katex/*'], message: 'src/math stays pure: no KaTeX here.' },
-            { group: ['**/ui/**', '**/render/**', '**/scenes/**'], message: 'Pure modules import only pure modules.' },
+            { group: ['**/ui/**', '**/host/**', '**/widgets/**', '**/scenes/**'], message: 'Pure modules import only pure modules.' },
           ],
         },
       ],

@@ -83,7 +83,7 @@ watchOverflow(document);
 
 // Scenes (three.js, and each scene's file) load only when the page has scene frames.
 if (document.querySelector('figure.scene-frame[data-scene]')) {
-  import('./render/mount-scenes')
+  import('./host/mount-scenes')
     .then(({ mountScenes }) => mountScenes(document))
     .catch((error: unknown) => {
       for (const frame of document.querySelectorAll<HTMLElement>('figure.scene-frame[data-scene]')) {

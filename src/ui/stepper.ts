@@ -3,7 +3,7 @@
 import { drawInputs, seededRandom } from '../derivations/random';
 import type { Derivation, Inputs } from '../derivations/types';
 import { checkStep } from './checks';
-import { describeNormalization, parseInput } from './input-parse';
+import { describeNormalization, parseInput } from '../widgets/number-input';
 import * as S from './stepper-state';
 
 /** A live panel, as main.ts, deep links and presenter mode drive it. */

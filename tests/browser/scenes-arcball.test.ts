@@ -9,7 +9,7 @@ import {
   shoemakeQuat,
   turnAngle,
 } from '../../src/math/arcball';
-import type { Pane } from '../../src/scenes/arcball-layout';
+import type { Pane } from '../../src/scenes/arcball/layout';
 import {
   describeInBrowser,
   openApp,

@@ -5,8 +5,8 @@ import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import * as C from '../../src/math/complex';
 import * as Q from '../../src/math/quaternion';
-import { cartesianText } from '../../src/scenes/complex-plane-logic';
-import { formatQuatValue } from '../../src/scenes/quaternion-calculator-logic';
+import { cartesianText } from '../../src/scenes/complex-plane/logic';
+import { formatQuatValue } from '../../src/scenes/quaternion-calculator/logic';
 import { describeInBrowser, openApp, runAxe, type AppPage } from './harness';
 import { overlappingPairs, saveScreenshot } from './scenes-support';
 

@@ -3,7 +3,7 @@
 import { mkdir } from 'node:fs/promises';
 import type { Page } from 'playwright-core';
 import { baseUrl, openApp, type AppPage } from './harness';
-import type { SceneStats } from '../../src/render/stats';
+import type { SceneStats } from '../../src/host/stats';
 
 /**
  * Runs before the page's scripts: counts every WebGL context created (window.__glContexts holds

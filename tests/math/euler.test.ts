@@ -16,7 +16,7 @@ import * as M3 from '../../src/math/mat3';
 import * as Q from '../../src/math/quaternion';
 import { toRotationMatrix } from '../../src/math/rotation-matrix';
 import { EPS, SEED, expectClose, expectCloseUpToSign } from '../support/close';
-import { angle, angleGap, middleAngle, near, nearUpToSign } from './arbitraries-b';
+import { angle, angleGap, middleAngle, near, nearUpToSign } from './rotation-arbitraries';
 
 const PI = Math.PI;
 const CONVENTIONS: [EulerOrder, EulerFrame][] = EULER_ORDERS.flatMap((o) =>

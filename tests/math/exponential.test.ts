@@ -6,7 +6,7 @@ import { exp, log, nStep, nthRoot, pow, sqrt } from '../../src/math/exponential'
 import * as Q from '../../src/math/quaternion';
 import type { Quat } from '../../src/math/quaternion';
 import { EPS, SEED, expectClose } from '../support/close';
-import { unitInterval, unitQuat, unitVec } from './arbitraries-b';
+import { unitInterval, unitQuat, unitVec } from './rotation-arbitraries';
 
 const RUNS = { numRuns: 1000, seed: SEED };
 const PI = Math.PI;

@@ -1,0 +1,115 @@
+// The gimbal-lock scene's objects: the shared aeroplane (src/scenes/shared/aeroplane.ts) in a
+// three-ring gimbal on a stand. Only shapes live here; orientations are set from src/math by the scene.
+import {
+  CylinderGeometry,
+  DirectionalLight,
+  Group,
+  HemisphereLight,
+  Mesh,
+  MeshLambertMaterial,
+  Scene,
+  TorusGeometry,
+  type BufferGeometry,
+} from 'three';
+import { buildAeroplane } from '../shared/aeroplane';
+
+/** Ring radii, outer to inner. */
+export const RING_RADIUS = { yaw: 2.05, pitch: 1.78, roll: 1.52 } as const;
+const TUBE = 0.055;
+
+/** Colours: each ring its own, and one highlight for the two rings that share a plane at lock. */
+export const COLORS = {
+  yaw: 0x2f6fd6,
+  pitch: 0x2e9e5b,
+  roll: 0xd9822b,
+  locked: 0xffc400,
+  lockedEmissive: 0x6b4a00,
+} as const;
+
+/** The built scene and the parts the scene file turns and recolours. */
+export interface GimbalModel {
+  scene: Scene;
+  yawGroup: Group;
+  pitchGroup: Group;
+  rollGroup: Group;
+  yawRing: MeshLambertMaterial;
+  pitchRing: MeshLambertMaterial;
+  rollAxle: MeshLambertMaterial;
+  yawAxle: MeshLambertMaterial;
+}
+
+const mesh = (geometry: BufferGeometry, material: MeshLambertMaterial, x = 0, y = 0, z = 0): Mesh => {
+  const m = new Mesh(geometry, material);
+  m.position.set(x, y, z);
+  return m;
+};
+
+/** A thin rod from −half to +half along X, Y or Z. */
+function rod(axis: 'x' | 'y' | 'z', half: number, radius: number, material: MeshLambertMaterial): Mesh {
+  const g = new CylinderGeometry(radius, radius, 2 * half, 10); // along Y
+  if (axis === 'x') g.rotateZ(Math.PI / 2);
+  if (axis === 'z') g.rotateX(Math.PI / 2);
+  return mesh(g, material);
+}
+
+/** Two short pivot pins on the ±axis, from radius `from` to radius `to`. */
+function pins(axis: 'x' | 'y' | 'z', from: number, to: number, material: MeshLambertMaterial): Mesh[] {
+  const mid = (from + to) / 2;
+  return [1, -1].map((sign) => {
+    const pin = rod(axis, (to - from) / 2 + TUBE, 0.035, material);
+    pin.position[axis] = sign * mid;
+    return pin;
+  });
+}
+
+/** A ring of radius r whose plane has the given rest normal (the torus is built normal to Z). */
+function ring(r: number, normal: 'x' | 'y' | 'z', material: MeshLambertMaterial): Mesh {
+  const g = new TorusGeometry(r, TUBE, 12, 96);
+  if (normal === 'y') g.rotateX(Math.PI / 2);
+  if (normal === 'x') g.rotateY(Math.PI / 2);
+  return mesh(g, material);
+}
+
+/** Builds the whole scene: lights, stand, three rings with their axles, and the aeroplane. */
+export function buildGimbal(): GimbalModel {
+  const scene = new Scene();
+  scene.add(new HemisphereLight(0xffffff, 0x8090a0, 2.2));
+  const sun = new DirectionalLight(0xffffff, 1.6);
+  sun.position.set(3, 6, 4);
+  scene.add(sun);
+
+  const metal = new MeshLambertMaterial({ color: 0x6b7280 });
+  const yawRing = new MeshLambertMaterial({ color: COLORS.yaw });
+  const pitchRing = new MeshLambertMaterial({ color: COLORS.pitch });
+  const rollRing = new MeshLambertMaterial({ color: COLORS.roll });
+  const yawAxle = new MeshLambertMaterial({ color: COLORS.yaw });
+  const rollAxle = new MeshLambertMaterial({ color: COLORS.roll });
+
+  // The stand and the vertical yaw axle (fixed: yaw turns about it).
+  const stand = rod('y', 0.35, 0.05, metal);
+  stand.position.y = -RING_RADIUS.yaw - 0.35;
+  const topPin = rod('y', 0.2, 0.04, metal);
+  topPin.position.y = RING_RADIUS.yaw + 0.15;
+  scene.add(topPin);
+  const base = new CylinderGeometry(0.7, 0.8, 0.12, 32);
+  scene.add(stand, mesh(base, metal, 0, -RING_RADIUS.yaw - 0.72, 0));
+  const yawLine = rod('y', RING_RADIUS.yaw + 0.5, 0.012, yawAxle);
+  scene.add(yawLine);
+
+  // Outer ring: turns about Y; its plane holds Y and the pitch pivots on X.
+  const yawGroup = new Group();
+  yawGroup.add(ring(RING_RADIUS.yaw, 'z', yawRing));
+  // Middle ring: turns about X; its plane holds X and the roll pivots on Z.
+  const pitchGroup = new Group();
+  pitchGroup.add(ring(RING_RADIUS.pitch, 'y', pitchRing));
+  pitchGroup.add(...pins('x', RING_RADIUS.pitch, RING_RADIUS.yaw, metal));
+  pitchGroup.add(rod('z', RING_RADIUS.pitch + 0.5, 0.012, rollAxle)); // the roll axle line
+  // Inner ring: turns about Z (the nose line) and carries the aeroplane.
+  const rollGroup = new Group();
+  rollGroup.add(ring(RING_RADIUS.roll, 'x', rollRing));
+  rollGroup.add(...pins('z', RING_RADIUS.roll, RING_RADIUS.pitch, metal));
+  rollGroup.add(buildAeroplane());
+  scene.add(yawGroup, pitchGroup, rollGroup);
+
+  return { scene, yawGroup, pitchGroup, rollGroup, yawRing, pitchRing, rollAxle, yawAxle };
+}

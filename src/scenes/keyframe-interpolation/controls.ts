@@ -1,0 +1,38 @@
+// Pieces of the keyframe scene's panel: the timeline's scrub row (a range of t with its value
+// beside it) and a keyframe's three angle controls. Listeners go through view.listen.
+import type { EulerAngles } from '../../math/euler';
+import { angleControl, type AngleControl } from '../../widgets/controls';
+import { radToDeg } from '../../widgets/numbers';
+import type { SceneView } from '../../host/scene-types';
+import { group, scrubRow } from '../../widgets/scene-widgets';
+
+/** The scrub row of "Keyframe Interpolation": t in thousandths, with the <output> showing it. */
+export const timeScrub = (view: SceneView, parent: HTMLElement, onInput: (t: number) => void) =>
+  scrubRow(view, parent, 'Time', 'time', 1000, onInput);
+
+/** A keyframe's pitch, yaw and roll controls ("Keyframe Interpolation"). */
+export type KeyframeControls = Record<keyof EulerAngles, AngleControl>;
+
+/** Builds a keyframe's three angle controls in a group; `onAngle` gets the axis and degrees. */
+export function keyframeControls(
+  view: SceneView,
+  which: 'start' | 'end',
+  legend: string,
+  onAngle: (axis: keyof EulerAngles, degrees: number) => void,
+): KeyframeControls {
+  const fs = group(view, view.controls, legend);
+  const angle = (axis: keyof EulerAngles, label: string): AngleControl =>
+    angleControl(view, fs, {
+      label: `${label} ${which}`,
+      min: -360,
+      max: 360,
+      onInput: (d) => onAngle(axis, d),
+    });
+  return { x: angle('x', 'Pitch'), y: angle('y', 'Yaw'), z: angle('z', 'Roll') };
+}
+
+/** Shows a keyframe's angles (radians) in its controls, in degrees to one decimal. */
+export function showKeyframe(controls: KeyframeControls, angles: EulerAngles): void {
+  for (const axis of ['x', 'y', 'z'] as const)
+    controls[axis].show(Math.round(radToDeg(angles[axis]) * 10) / 10);
+}

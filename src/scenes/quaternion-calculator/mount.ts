@@ -1,0 +1,151 @@
+// Scene "quaternion-calculator" ("Quaternion Operations" to "Norm & Inverse"): two quaternions typed
+// as numbers, as axis + angle, or picked from 1, i, j, k; their sum, both products, the product by
+// parts, conjugates, norms, inverses and the vector product. Bad input gets a message on its field
+// and the last good results stay. The state lives in the query (calc-q1, calc-q2), so a link
+// reproduces it. Logic: quaternion-calculator-logic.ts; URL: quaternion-calculator-url.ts.
+import type { Quat } from '../../math/quaternion';
+import type { MountedScene, SceneView } from '../../host/scene-types';
+import { createStore } from '../../state/store';
+import { inputCard } from './controls';
+import { computeResults, inputOf, readQuat, type QuatInput } from './logic';
+import { resultsPanel } from './readouts';
+import { readUrlState, writeUrlState } from './url-state';
+import * as Q from '../../math/quaternion';
+import './quaternion-calculator.css';
+
+export const kind = 'dom';
+/** A full-width picture with the controls below it (see SceneModule.layout). */
+export const layout = 'below';
+
+/** The start: q₁ = i and q₂ = j, so the products show ij = k and ji = −k ("Quaternion Operations"). */
+export const START: readonly [QuatInput, QuatInput] = [inputOf(Q.I), inputOf(Q.J)];
+
+interface CalcState {
+  /** The inputs as typed (may be bad). */
+  readonly inputs: readonly [QuatInput, QuatInput];
+  /** The last quaternions read from good input: the results always show these. */
+  readonly good: readonly [Quat, Quat];
+  /** Which inputs are bad right now. */
+  readonly bad: readonly [boolean, boolean];
+}
+
+/** Mounts the calculator into the view (lifecycle: see src/host/scene-types.ts). */
+export function mount(view: SceneView): MountedScene {
+  const doc = view.frame.ownerDocument;
+  const win = doc.defaultView;
+  const fromUrl = readUrlState(win?.location.search ?? '', START);
+  const inputs: [QuatInput, QuatInput] = [fromUrl[0] ?? START[0], fromUrl[1] ?? START[1]];
+  const read = (input: QuatInput): Quat => {
+    const r = readQuat(input);
+    return r.ok ? r.q : Q.IDENTITY; // inputs here are START or checked by decodeInput
+  };
+  const state = createStore<CalcState>({
+    inputs,
+    good: [read(inputs[0]), read(inputs[1])],
+    bad: [false, false],
+  });
+
+  view.viewport.classList.add('calc-inputs');
+  view.viewport.setAttribute('role', 'group');
+  view.viewport.setAttribute('aria-label', 'The two quaternions');
+  const status = doc.createElement('p');
+  status.className = 'calc-status';
+  status.setAttribute('aria-live', 'polite');
+
+  const onChange = (index: 0 | 1) => (input: QuatInput, commit: boolean) => {
+    const r = readQuat(input);
+    const card = cards[index];
+    if (r.ok) card.showErrors({});
+    else if (commit) card.showErrors(r.errors);
+    card.showAxisResult(input.mode === 'axis-angle' && r.ok ? r.q : null);
+    state.set((s) => {
+      const nextInputs: [QuatInput, QuatInput] = [...s.inputs];
+      nextInputs[index] = input;
+      const good: [Quat, Quat] = [...s.good];
+      if (r.ok) good[index] = r.q;
+      const bad: [boolean, boolean] = [...s.bad];
+      bad[index] = !r.ok;
+      return { inputs: nextInputs, good, bad };
+    });
+  };
+  const cards = [
+    inputCard(view, 1, inputs[0], onChange(0)),
+    inputCard(view, 2, inputs[1], onChange(1)),
+  ] as const;
+  inputs.forEach((input, i) => {
+    const r = readQuat(input);
+    cards[i as 0 | 1].showAxisResult(input.mode === 'axis-angle' && r.ok ? r.q : null);
+  });
+
+  // Sharing: copy a value, or the link that reproduces the calculator.
+  const copyNote = doc.createElement('p');
+  copyNote.className = 'calc-copy-note';
+  copyNote.setAttribute('aria-live', 'polite');
+  const copy = (text: string, what: string) => {
+    if (text === '') {
+      copyNote.textContent = `${what}: nothing to copy.`;
+      return;
+    }
+    const done = () => (copyNote.textContent = `Copied ${what}: ${text}`);
+    const failed = () =>
+      (copyNote.textContent = `Could not reach the clipboard; select and copy this: ${text}`);
+    const clipboard = win?.navigator.clipboard;
+    if (clipboard) clipboard.writeText(text).then(done, failed);
+    else failed();
+  };
+  const share = doc.createElement('div');
+  share.className = 'calc-share';
+  const linkButton = doc.createElement('button');
+  linkButton.type = 'button';
+  linkButton.className = 'calc-copy';
+  linkButton.textContent = 'Copy link to these values';
+  // The values are in the query; the hash names this calculator, so the link opens the page here.
+  const linkHere = () =>
+    win
+      ? `${win.location.origin}${win.location.pathname}${win.location.search}#${view.frame.id}`
+      : '';
+  view.listen(linkButton, 'click', () => copy(linkHere(), 'the link'));
+  share.append(linkButton, copyNote);
+  view.viewport.append(cards[0].element, cards[1].element, share);
+
+  const panel = resultsPanel(view, copy);
+  view.controls.append(status, panel.element);
+
+  // The URL follows the good input (the hash, the page's deep link, is kept).
+  const writeUrl = (s: CalcState) => {
+    if (!win) return;
+    // A bad input keeps its last good value in the URL; the start values are left out of it.
+    const current = readUrlState(win.location.search, START);
+    const same = (a: QuatInput, b: QuatInput) => JSON.stringify(a) === JSON.stringify(b);
+    const entry = (i: 0 | 1): QuatInput | null =>
+      s.bad[i] ? current[i] : same(s.inputs[i], START[i]) ? null : s.inputs[i];
+    const written: [QuatInput | null, QuatInput | null] = [entry(0), entry(1)];
+    const search = writeUrlState(win.location.search, written);
+    if (search !== win.location.search) {
+      win.history.replaceState(
+        win.history.state,
+        '',
+        `${win.location.pathname}${search}${win.location.hash}`,
+      );
+    }
+  };
+
+  const show = (s: CalcState) => {
+    panel.show(computeResults(s.good[0], s.good[1]));
+    const bad = s.bad[0] || s.bad[1];
+    view.frame.dataset.calcBad = String(bad);
+    status.textContent = bad
+      ? 'A field holds no usable number (see its message): the results below are for the last good values.'
+      : '';
+    status.hidden = !bad;
+    writeUrl(s);
+  };
+  view.watch(state, show);
+  show(state.get());
+
+  return {
+    dispose() {
+      // listeners and the store subscription are removed by the host
+    },
+  };
+}

@@ -1,0 +1,189 @@
+// The calculator's results panel: the sum, q1q2 and q2q1 side by side (differing parts marked),
+// the product built from (w1w2 − v1·v2, v1×v2 + w1v2 + w2v1), conjugate, N(q), inverse, q q⁻¹ and
+// the product of the vector parts. Every value has a Copy button.
+import type { Quat } from '../../math/quaternion';
+import type { SceneView } from '../../host/scene-types';
+import { copyText, formatQuatValue, formatValue, formatVecValue, relativeNoise, type Results } from './logic';
+
+/** The results panel, as the scene drives it. */
+export interface ResultsPanel {
+  readonly element: HTMLElement;
+  show(results: Results): void;
+}
+
+/** Copies `text`; the promise says whether it worked (clipboards can be refused). */
+export type CopyFn = (text: string, what: string) => void;
+
+const COMPONENTS = ['w', 'x', 'y', 'z'] as const;
+
+/** Builds the results panel; `copy` puts a value on the clipboard and says so. */
+export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
+  const doc = view.frame.ownerDocument;
+  const el = <K extends keyof HTMLElementTagNameMap>(tag: K, className = '', text = ''): HTMLElementTagNameMap[K] => {
+    const e = doc.createElement(tag);
+    if (className) e.className = className;
+    if (text) e.textContent = text;
+    return e;
+  };
+  const root = el('div', 'calc-results');
+  const section = (title: string, key: string) => {
+    const s = el('section', 'calc-section');
+    s.dataset.result = key;
+    s.append(el('h3', 'calc-section-title', title));
+    root.append(s);
+    return s;
+  };
+
+  /** A "label = value [Copy]" line; returns the setter of its value. */
+  const line = (parent: HTMLElement, label: string, key: string, copyable = true) => {
+    const row = el('div', 'calc-line');
+    row.dataset.value = key;
+    const name = el('span', 'calc-line-label', label);
+    const value = el('output', 'calc-value');
+    row.append(name, ' = ', value);
+    let plain = '';
+    if (copyable) {
+      const b = el('button', 'calc-copy', 'Copy');
+      b.type = 'button';
+      b.setAttribute('aria-label', `Copy ${label}`);
+      view.listen(b, 'click', () => copy(plain, label));
+      row.append(b);
+    }
+    parent.append(row);
+    return (text: string, copied = text) => {
+      value.textContent = text;
+      plain = copied;
+    };
+  };
+  let noise = 0;
+  const quatLine = (parent: HTMLElement, label: string, key: string) => {
+    const set = line(parent, label, key);
+    return (q: Quat) => set(formatQuatValue(q), copyText(q));
+  };
+
+  const sum = quatLine(section('Sum', 'sum'), 'q₁ + q₂', 'sum');
+
+  // The two products side by side, component by component.
+  const products = section('Products, both ways round', 'products');
+  const pair = el('div', 'calc-pair');
+  products.append(pair);
+  const productBox = (label: string, key: string) => {
+    const box = el('div', 'calc-product');
+    box.dataset.value = key;
+    box.append(el('p', 'calc-product-title', label));
+    const list = el('dl', 'calc-components');
+    const cells = COMPONENTS.map((c) => {
+      const dt = el('dt', '', c === 'w' ? '1' : c === 'x' ? 'i' : c === 'y' ? 'j' : 'k');
+      const dd = el('dd');
+      list.append(dt, dd);
+      return dd;
+    });
+    const b = el('button', 'calc-copy', 'Copy');
+    b.type = 'button';
+    b.setAttribute('aria-label', `Copy ${label}`);
+    let plain = '';
+    view.listen(b, 'click', () => copy(plain, label));
+    box.append(list, b);
+    pair.append(box);
+    return (q: Quat, differs: readonly boolean[]) => {
+      plain = copyText(q);
+      box.setAttribute('aria-label', `${label} = ${formatQuatValue(q)}`);
+      const floor = relativeNoise(q.w, q.x, q.y, q.z);
+      COMPONENTS.forEach((c, i) => {
+        const dd = cells[i]!;
+        dd.textContent = formatValue(q[c], floor);
+        dd.classList.toggle('calc-differs', differs[i] === true);
+      });
+    };
+  };
+  const q1q2 = productBox('q₁q₂', 'q1q2');
+  const q2q1 = productBox('q₂q₁', 'q2q1');
+  const verdict = el('p', 'calc-verdict');
+  products.append(verdict);
+
+  // The product by parts.
+  const partsSection = section('q₁q₂ by parts: (w₁w₂ − v₁·v₂, v₁×v₂ + w₁v₂ + w₂v₁)', 'parts');
+  const partsList = el('div', 'calc-parts');
+  const scalarCol = el('div', 'calc-parts-col');
+  const vectorCol = el('div', 'calc-parts-col');
+  scalarCol.append(el('p', 'calc-parts-title', 'Scalar part'));
+  vectorCol.append(el('p', 'calc-parts-title', 'Vector part'));
+  partsList.append(scalarCol, vectorCol);
+  partsSection.append(partsList);
+  const part = (col: HTMLElement, label: string, key: string) => line(col, label, key, false);
+  const setW1W2 = part(scalarCol, 'w₁w₂', 'w1w2');
+  const setDot = part(scalarCol, 'v₁·v₂', 'dot');
+  const setScalar = part(scalarCol, 'w₁w₂ − v₁·v₂', 'scalar');
+  const setCross = part(vectorCol, 'v₁×v₂', 'cross');
+  const setW1V2 = part(vectorCol, 'w₁v₂', 'w1v2');
+  const setW2V1 = part(vectorCol, 'w₂v₁', 'w2v1');
+  const setVector = part(vectorCol, 'v₁×v₂ + w₁v₂ + w₂v₁', 'vector');
+  const partsCheck = el('p', 'calc-check');
+  partsSection.append(partsCheck);
+
+  // Conjugate, N(q), inverse and q q⁻¹, for each quaternion.
+  const singles = ([1, 2] as const).map((n) => {
+    const s = section(`q${n === 1 ? '₁' : '₂'}: conjugate, norm, inverse`, `single-q${n}`);
+    const sub = n === 1 ? '₁' : '₂';
+    const conj = quatLine(s, `q${sub}*`, `conjugate-q${n}`);
+    const norm = line(s, `N(q${sub}) = q${sub}q${sub}*`, `norm-q${n}`);
+    const inv = line(s, `q${sub}⁻¹ = q${sub}*/N(q${sub})`, `inverse-q${n}`);
+    const check = line(s, `q${sub}q${sub}⁻¹`, `check-q${n}`, false);
+    const reason = el('p', 'calc-reason');
+    reason.setAttribute('role', 'status');
+    s.append(reason);
+    return { conj, norm, inv, check, reason, section: s };
+  });
+
+  // The vector parts as pure quaternions.
+  const vecSection = section('Vector multiplication: v₁v₂ = (−v₁·v₂, v₁×v₂)', 'vectors');
+  const vecNote = el('p', 'calc-hint');
+  vecSection.append(vecNote);
+  const setVec = quatLine(vecSection, 'v₁v₂', 'vector-product');
+
+  return {
+    element: root,
+    show(r) {
+      noise = r.noise;
+      const fv = (x: number) => formatValue(x, noise);
+      const fq = (q: Quat) => formatQuatValue(q);
+      const fvec = (v: Parameters<typeof formatVecValue>[0]) => formatVecValue(v);
+      sum(r.sum);
+      q1q2(r.q1q2, r.differs);
+      q2q1(r.q2q1, r.differs);
+      const differ = r.differs.some(Boolean);
+      verdict.classList.toggle('calc-verdict-differ', differ);
+      verdict.textContent = differ
+        ? `They differ (marked): q₁q₂ − q₂q₁ = 2 (0, v₁×v₂) = ${fq(r.commutator)}. Only the cross product cares about order.`
+        : 'Here q₁q₂ = q₂q₁: the vector parts are parallel (or one is zero), so v₁×v₂ = 0.';
+      const p = r.parts;
+      setW1W2(fv(p.w1w2));
+      setDot(fv(p.dot));
+      setScalar(fv(p.scalar));
+      setCross(fvec(p.cross));
+      setW1V2(fvec(p.w1v2));
+      setW2V1(fvec(p.w2v1));
+      setVector(fvec(p.vector));
+      partsCheck.textContent = `So q₁q₂ = (${fv(p.scalar)}, ${fvec(p.vector)}), the same as the 16-term product ${fq(r.q1q2)}.`;
+      r.single.forEach((s, i) => {
+        const view = singles[i]!;
+        view.conj(s.conjugate);
+        view.norm(fv(s.norm), String(s.norm));
+        view.section.classList.toggle('calc-no-inverse', !s.inverse.ok);
+        if (s.inverse.ok) {
+          view.inv(fq(s.inverse.inverse), copyText(s.inverse.inverse));
+          view.check(`${fq(s.inverse.check)} = 1`);
+          view.reason.textContent = '';
+        } else {
+          view.inv('none', '');
+          view.check('none');
+          view.reason.textContent = s.inverse.reason;
+        }
+      });
+      vecNote.textContent = r.vectors.bothPure
+        ? `Both are pure quaternions (w = 0): v₁ = ${fvec(r.vectors.v1)}, v₂ = ${fvec(r.vectors.v2)}.`
+        : `Using the vector parts v₁ = ${fvec(r.vectors.v1)}, v₂ = ${fvec(r.vectors.v2)} as pure quaternions (0, v); set w = 0 to make q₁q₂ this product.`;
+      setVec(r.vectors.product);
+    },
+  };
+}

@@ -1,0 +1,68 @@
+// The calculator's state in the URL's query, so a link reproduces it. Two parameters of its own,
+// `calc-q1` and `calc-q2`, beside whatever else the query holds (embed, present, debug); the hash
+// is left alone because the page's deep links live there (src/main.ts, src/ui/page-index.ts).
+//   calc-q1=1,2,3,4          numbers w, x, y, z
+//   calc-q2=axis:0,0,1,90    axis x, y, z and the turn angle in degrees
+import { AXIS_FIELDS, NUMBER_FIELDS, readQuat, type Field, type QuatInput } from './logic';
+
+/** The query parameters the calculator owns, for q1 and q2. */
+export const URL_KEYS = ['calc-q1', 'calc-q2'] as const;
+
+const AXIS_PREFIX = 'axis:';
+
+/** One input as a parameter value; only valid input is written (the caller checks with readQuat). */
+export function encodeInput(input: QuatInput): string {
+  const fields = input.mode === 'numbers' ? NUMBER_FIELDS : AXIS_FIELDS;
+  const values = fields.map((f) => input.text[f].trim().replace(/\u2212/g, '-'));
+  return (input.mode === 'numbers' ? '' : AXIS_PREFIX) + values.join(',');
+}
+
+/**
+ * Reads a parameter value back into an input, filling the other mode's fields from `fallback`.
+ * Returns null when the value is missing, malformed, or does not describe a valid quaternion.
+ */
+export function decodeInput(value: string | null, fallback: QuatInput): QuatInput | null {
+  if (value === null) return null;
+  const axis = value.startsWith(AXIS_PREFIX);
+  const parts = (axis ? value.slice(AXIS_PREFIX.length) : value).split(',');
+  const fields: readonly Field[] = axis ? AXIS_FIELDS : NUMBER_FIELDS;
+  if (parts.length !== fields.length) return null;
+  const text: Record<Field, string> = { ...fallback.text };
+  fields.forEach((f, i) => {
+    text[f] = (parts[i] ?? '').trim();
+  });
+  const input: QuatInput = { mode: axis ? 'axis-angle' : 'numbers', text };
+  return readQuat(input).ok ? input : null;
+}
+
+/** The inputs a query string holds (each null where it holds none or a bad one). */
+export function readUrlState(search: string, fallback: readonly [QuatInput, QuatInput]): [QuatInput | null, QuatInput | null] {
+  const params = new URLSearchParams(search);
+  return [decodeInput(params.get(URL_KEYS[0]), fallback[0]), decodeInput(params.get(URL_KEYS[1]), fallback[1])];
+}
+
+/**
+ * The query string with the calculator's parameters set to `inputs` (or removed where an input is
+ * null), every other parameter kept in order. Commas stay readable. Returns '' or '?…'.
+ */
+export function writeUrlState(search: string, inputs: readonly [QuatInput | null, QuatInput | null]): string {
+  // The other parameters stay byte for byte as they were ("?present" stays "?present").
+  const own = new Set<string>(URL_KEYS);
+  const keyOf = (segment: string) => {
+    try {
+      return decodeURIComponent(segment.split('=')[0]!.replace(/\+/g, ' '));
+    } catch {
+      return segment;
+    }
+  };
+  const rest = search
+    .replace(/^\?/, '')
+    .split('&')
+    .filter((segment) => segment !== '' && !own.has(keyOf(segment)))
+    .join('&');
+  const mine = inputs
+    .map((input, i) => (input ? `${URL_KEYS[i]}=${encodeURIComponent(encodeInput(input)).replace(/%2C/g, ',').replace(/%3A/g, ':')}` : ''))
+    .filter((s) => s !== '');
+  const all = [rest, ...mine].filter((s) => s !== '').join('&');
+  return all === '' ? '' : `?${all}`;
+}

@@ -1,0 +1,71 @@
+// The three.js pieces the sphere scenes share: a lit scene, a faint see-through sphere, and lines
+// with room for a path of points that is rewritten as the reader drags. Shapes only; the points come
+// from src/math.
+import {
+  BufferAttribute,
+  BufferGeometry,
+  DirectionalLight,
+  HemisphereLight,
+  Line,
+  LineBasicMaterial,
+  Mesh,
+  MeshLambertMaterial,
+  Scene,
+  SphereGeometry,
+} from 'three';
+import type { Vec3 } from '../../math/vec3';
+
+/** A scene lit from the sky and by one sun at `sun` ("Great Circle Rotation", "Keyframe Interpolation", "Spherical Interpolation"). */
+export function litScene(sun: Vec3, sunIntensity: number): Scene {
+  const scene = new Scene();
+  scene.add(new HemisphereLight(0xffffff, 0x8090a0, 2.2));
+  const light = new DirectionalLight(0xffffff, sunIntensity);
+  light.position.set(sun.x, sun.y, sun.z);
+  scene.add(light);
+  return scene;
+}
+
+/** A see-through sphere that paths are drawn on, drawn after the opaque parts ("Great Circle Rotation", "Spherical Interpolation"). */
+export function faintSphere(
+  radius: number,
+  color: number,
+  opacity: number,
+  segments: readonly [number, number] = [40, 24],
+): Mesh {
+  return new Mesh(
+    new SphereGeometry(radius, segments[0], segments[1]),
+    new MeshLambertMaterial({ color, transparent: true, opacity, depthWrite: false }),
+  );
+}
+
+/** A line with room for `capacity` points, never culled (its points move) ("Great Circle Rotation", "Spherical Interpolation"). */
+export function pathLine(color: number, capacity: number, opacity = 1, depthWrite = true): Line {
+  const geometry = new BufferGeometry();
+  geometry.setAttribute('position', new BufferAttribute(new Float32Array(3 * capacity), 3));
+  const material = new LineBasicMaterial({ color, transparent: opacity < 1, opacity, depthWrite });
+  const l = new Line(geometry, material);
+  l.frustumCulled = false; // the bounding sphere would have to follow every change
+  return l;
+}
+
+/** The positions array of a line made by `pathLine` (x, y, z triples). */
+export const linePositions = (l: Line): Float32Array =>
+  (l.geometry.getAttribute('position') as BufferAttribute).array as Float32Array;
+
+/** Writes points into a line and draws that many, as many as fit ("Great Circle Rotation", "Spherical Interpolation"). */
+export function setLinePoints(l: Line, points: readonly Vec3[]): void {
+  const arr = linePositions(l);
+  const n = Math.min(points.length, arr.length / 3);
+  for (let i = 0; i < n; i++) {
+    arr[3 * i] = points[i]!.x;
+    arr[3 * i + 1] = points[i]!.y;
+    arr[3 * i + 2] = points[i]!.z;
+  }
+  setDrawnCount(l, n);
+}
+
+/** Marks a line's positions as changed and draws its first `count` points. */
+export function setDrawnCount(l: Line, count: number): void {
+  l.geometry.getAttribute('position').needsUpdate = true;
+  l.geometry.setDrawRange(0, count);
+}

@@ -1,0 +1,145 @@
+// Render on demand: an idle page asks for no frames; far scenes get none; animations end by themselves.
+import { describe, expect, it } from 'vitest';
+import { FrameScheduler, type FrameClient } from '../../src/host/frame-scheduler';
+
+/** A fake requestAnimationFrame: `step(ms)` runs the pending callback at time ms. */
+function fakeFrames() {
+  let pending: ((t: number) => void) | undefined;
+  let requests = 0;
+  return {
+    request: (cb: (t: number) => void) => {
+      requests++;
+      pending = cb;
+      return requests;
+    },
+    step(timeMs: number) {
+      const cb = pending;
+      pending = undefined;
+      cb?.(timeMs);
+    },
+    get pending() {
+      return pending !== undefined;
+    },
+    get requests() {
+      return requests;
+    },
+  };
+}
+
+/** A client like a scene slot: near or far, dirty flag, an animation of n frames. */
+function client(near = true) {
+  const c = {
+    near,
+    dirty: false,
+    animationFrames: 0,
+    draws: [] as number[],
+    wantsFrame: () => c.near && (c.dirty || c.animationFrames > 0),
+    drawFrame(dt: number) {
+      if (c.animationFrames > 0) c.animationFrames--;
+      c.dirty = false;
+      c.draws.push(dt);
+    },
+  };
+  return c satisfies FrameClient;
+}
+
+describe('FrameScheduler', () => {
+  it('an idle page requests no frame at all', () => {
+    const f = fakeFrames();
+    const s = new FrameScheduler(f.request);
+    s.add(client());
+    s.add(client());
+    s.request();
+    expect(f.requests).toBe(0);
+    expect(s.pending).toBe(false);
+  });
+
+  it('one change gives exactly one draw, then the loop stops', () => {
+    const f = fakeFrames();
+    const s = new FrameScheduler(f.request);
+    const c = client();
+    s.add(c);
+    c.dirty = true;
+    s.request();
+    s.request(); // asking twice still schedules one frame
+    expect(f.requests).toBe(1);
+    f.step(16);
+    expect(c.draws).toHaveLength(1);
+    expect(f.pending).toBe(false);
+  });
+
+  it('a far scene is not drawn, and is drawn once it comes near', () => {
+    const f = fakeFrames();
+    const s = new FrameScheduler(f.request);
+    const far = client(false);
+    s.add(far);
+    far.dirty = true;
+    s.request();
+    expect(f.requests).toBe(0);
+    far.near = true;
+    s.request();
+    f.step(0);
+    expect(far.draws).toHaveLength(1);
+  });
+
+  it('only the clients that want a frame draw in it', () => {
+    const f = fakeFrames();
+    const s = new FrameScheduler(f.request);
+    const a = client();
+    const b = client();
+    s.add(a);
+    s.add(b);
+    a.dirty = true;
+    s.request();
+    f.step(0);
+    expect(a.draws).toHaveLength(1);
+    expect(b.draws).toHaveLength(0);
+  });
+
+  it('an animation gets one frame per callback until it ends, with dt in seconds', () => {
+    const f = fakeFrames();
+    const s = new FrameScheduler(f.request);
+    const c = client();
+    s.add(c);
+    c.animationFrames = 3;
+    s.request();
+    f.step(1000);
+    f.step(1016);
+    f.step(1048);
+    expect(c.draws).toEqual([0, 0.016, 0.032]);
+    expect(f.pending).toBe(false);
+    expect(s.ticks).toBe(3);
+  });
+
+  it('dt is clamped after a long pause, and restarts at 0 after the loop went idle', () => {
+    const f = fakeFrames();
+    const s = new FrameScheduler(f.request);
+    const c = client();
+    s.add(c);
+    c.animationFrames = 2;
+    s.request();
+    f.step(0);
+    f.step(5000);
+    expect(c.draws).toEqual([0, 0.1]);
+    c.dirty = true;
+    s.request();
+    f.step(9000);
+    expect(c.draws[2]).toBe(0);
+  });
+
+  it('a removed client gets no frames; stop cancels a pending frame', () => {
+    const f = fakeFrames();
+    let cancelled = 0;
+    const s = new FrameScheduler(f.request, () => cancelled++);
+    const c = client();
+    s.add(c);
+    c.dirty = true;
+    s.request();
+    s.stop();
+    expect(cancelled).toBe(1);
+    s.remove(c);
+    s.request();
+    f.step(0);
+    expect(c.draws).toHaveLength(0);
+  });
+});
