@@ -3,7 +3,14 @@ import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 import globals from 'globals';
 
-const domGlobals = ['window', 'document', 'navigator', 'location', 'HTMLElement', 'requestAnimationFrame'];
+const domGlobals = [
+  'window',
+  'document',
+  'navigator',
+  'location',
+  'HTMLElement',
+  'requestAnimationFrame',
+];
 
 export default tseslint.config(
   { ignores: ['dist/**', 'node_modules/**', 'coverage/**', 'test-results/**'] },
@@ -24,11 +31,17 @@ export default tseslint.config(
           patterns: [
             { group: ['three', 'three/*'], message: 'src/math stays pure: three.js only draws.' },
             { group: ['katex', 'katex/*'], message: 'src/math stays pure: no KaTeX here.' },
-            { group: ['**/ui/**', '**/host/**', '**/widgets/**', '**/scenes/**'], message: 'Pure modules import only pure modules.' },
+            {
+              group: ['**/ui/**', '**/host/**', '**/widgets/**', '**/scenes/**'],
+              message: 'Pure modules import only pure modules.',
+            },
           ],
         },
       ],
-      'no-restricted-globals': ['error', ...domGlobals.map((name) => ({ name, message: 'No DOM in pure modules.' }))],
+      'no-restricted-globals': [
+        'error',
+        ...domGlobals.map((name) => ({ name, message: 'No DOM in pure modules.' })),
+      ],
     },
   },
 );

@@ -15,14 +15,18 @@ function lecturePage(): Plugin {
     async transformIndexHtml(html) {
       if (!html.includes(PAGE_MARKER)) return html;
       // Loaded afresh on every request in dev, so edits to the registry or a derivation show on reload.
-      const { module } = await runnerImport<typeof import('./src/lecture/page-source')>(PAGE_SOURCE, {
-        configFile: false,
-        logLevel: 'error',
-      });
+      const { module } = await runnerImport<typeof import('./src/lecture/page-source')>(
+        PAGE_SOURCE,
+        {
+          configFile: false,
+          logLevel: 'error',
+        },
+      );
       return html.replace(PAGE_MARKER, () => module.renderLecture());
     },
     handleHotUpdate({ file, server }) {
-      if (/[/\\]src[/\\](lecture|derivations|math|ui[/\\]tex)/.test(file)) server.ws.send({ type: 'full-reload' });
+      if (/[/\\]src[/\\](lecture|derivations|math|ui[/\\]tex)/.test(file))
+        server.ws.send({ type: 'full-reload' });
     },
   };
 }

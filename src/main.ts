@@ -1,5 +1,6 @@
 /** Composition root: enhances the pre-rendered lecture (steppers, deep links, presenter, embed). */
-import 'katex/dist/katex.min.css';import './styles/main.css';
+import 'katex/dist/katex.min.css';
+import './styles/main.css';
 import './styles/print.css';
 import { enterEmbed, embedIdFrom } from './ui/embed';
 import { setUpEmbedSnippets } from './ui/embed-snippets';
@@ -25,7 +26,12 @@ for (const panel of document.querySelectorAll<HTMLElement>('[data-derivation]'))
     createStepper(panel, d, {
       keysTakenElsewhere: () => presenter?.active() ?? false,
       onUserStep: (s, stepId) => {
-        if (!presenter?.active()) history.replaceState(null, '', `${location.pathname}${location.search}#${s.id}-${stepId}`);
+        if (!presenter?.active())
+          history.replaceState(
+            null,
+            '',
+            `${location.pathname}${location.search}#${s.id}-${stepId}`,
+          );
       },
     }),
   );
@@ -86,11 +92,14 @@ if (document.querySelector('figure.scene-frame[data-scene]')) {
   import('./host/mount-scenes')
     .then(({ mountScenes }) => mountScenes(document))
     .catch((error: unknown) => {
-      for (const frame of document.querySelectorAll<HTMLElement>('figure.scene-frame[data-scene]')) {
+      for (const frame of document.querySelectorAll<HTMLElement>(
+        'figure.scene-frame[data-scene]',
+      )) {
         const note = document.createElement('p');
         note.className = 'scene-load-failed';
         note.setAttribute('role', 'status');
-        note.textContent = 'The interactive scenes could not be loaded (reload the page to try again).';
+        note.textContent =
+          'The interactive scenes could not be loaded (reload the page to try again).';
         frame.append(note);
       }
       console.warn('Scenes failed to load:', error);

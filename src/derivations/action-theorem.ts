@@ -41,7 +41,7 @@ export const theorem: Derivation = {
       id: 'lemma-1',
       tex: "q = |q| \\left(\\cos\\theta', \\vec{v}' \\sin\\theta'\\right), \\quad \\vec{v}' \\cdot \\vec{v}' = 1",
       why: "by Lemma 1 applied to the unit $q/|q|$: its axis $\\vec v'$ is a unit vector",
-      components: ['w', 'x', 'y', 'z', "v⃗′·v⃗′"],
+      components: ['w', 'x', 'y', 'z', 'v⃗′·v⃗′'],
       check: (v) => {
         const q = qk(v);
         const f = toAxisAngle(q);

@@ -266,7 +266,8 @@ export const whatAboutTheta: Derivation = {
         value: thetaSum,
         slide: {
           number: 9,
-          slideTex: '\\theta_3 = \\arctan(\\tan(\\theta_1 + \\theta_2)) = \\hl{\\theta_1 + \\theta_2}',
+          slideTex:
+            '\\theta_3 = \\arctan(\\tan(\\theta_1 + \\theta_2)) = \\hl{\\theta_1 + \\theta_2}',
           why: 'the slide takes $\\arctan(\\tan x) = x$, true only for $|x| < \\pi/2$',
           note:
             'The slide ends with $\\arctan(\\tan(\\theta_1 + \\theta_2)) = \\theta_1 + \\theta_2$, but $\\arctan$ only ' +

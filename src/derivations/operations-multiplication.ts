@@ -2,7 +2,18 @@
 // "More Multiplication" (the product in scalar–vector form). Values are quaternions [w, x, y, z].
 import * as Q from '../math/quaternion';
 import * as V from '../math/vec3';
-import { chain, edge, inputs, num, qmul, qsum, qt, qterm, UNIT_COEFFICIENTS, WXYZ } from './helpers';
+import {
+  chain,
+  edge,
+  inputs,
+  num,
+  qmul,
+  qsum,
+  qt,
+  qterm,
+  UNIT_COEFFICIENTS,
+  WXYZ,
+} from './helpers';
 import type { Derivation, Inputs } from './types';
 
 const UNITS = [Q.IDENTITY, Q.I, Q.J, Q.K] as const;

@@ -2,7 +2,18 @@
 // "The Fourth Coordinate" (ij = k = −ji, …) and "With Quaternions" (q q* = a² + b² + c² + d²).
 import * as C from '../math/complex';
 import * as Q from '../math/quaternion';
-import { chain, edge, inputs, num, qmul, qneg, qsum, qt, qterm, UNIT_COEFFICIENTS } from './helpers';
+import {
+  chain,
+  edge,
+  inputs,
+  num,
+  qmul,
+  qneg,
+  qsum,
+  qt,
+  qterm,
+  UNIT_COEFFICIENTS,
+} from './helpers';
 import type { Derivation, Inputs } from './types';
 
 // ---- "Extending to 3-D" ----

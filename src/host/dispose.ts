@@ -4,7 +4,9 @@ import type { Material, Object3D, Texture } from 'three';
 
 /** True for a three.js texture (duck-typed, as three.js itself does). */
 const isTexture = (value: unknown): value is Texture =>
-  typeof value === 'object' && value !== null && (value as { isTexture?: boolean }).isTexture === true;
+  typeof value === 'object' &&
+  value !== null &&
+  (value as { isTexture?: boolean }).isTexture === true;
 
 /** Disposes a material and every texture it references (maps, env maps, uniforms). */
 export function disposeMaterial(material: Material): void {
@@ -21,7 +23,10 @@ export function disposeMaterial(material: Material): void {
 /** Disposes every geometry, material and texture under `root` (root included), and its background. */
 export function disposeObjectTree(root: Object3D): void {
   root.traverse((object) => {
-    const node = object as Object3D & { geometry?: { dispose(): void }; material?: Material | Material[] };
+    const node = object as Object3D & {
+      geometry?: { dispose(): void };
+      material?: Material | Material[];
+    };
     node.geometry?.dispose();
     const material = node.material;
     if (Array.isArray(material)) material.forEach(disposeMaterial);

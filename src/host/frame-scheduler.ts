@@ -62,7 +62,10 @@ export class FrameScheduler {
     this.handle = undefined;
     this.ticks++;
     // Clamp dt so a tab that slept does not jump an animation to its end in one frame.
-    const dt = this.lastTimeMs === undefined ? 0 : Math.min(0.1, Math.max(0, (timeMs - this.lastTimeMs) / 1000));
+    const dt =
+      this.lastTimeMs === undefined
+        ? 0
+        : Math.min(0.1, Math.max(0, (timeMs - this.lastTimeMs) / 1000));
     this.lastTimeMs = timeMs;
     for (const client of [...this.clients]) {
       if (client.wantsFrame()) client.drawFrame(dt);

@@ -15,7 +15,10 @@ import './scenes.css';
 const NEAR_MARGIN = '50% 0px';
 
 /** Mounts every `figure.scene-frame[data-scene]` under root; dispose() tears all of it down. */
-export function mountScenes(root: ParentNode, catalog: SceneCatalog = sceneCatalog): { dispose(): void } {
+export function mountScenes(
+  root: ParentNode,
+  catalog: SceneCatalog = sceneCatalog,
+): { dispose(): void } {
   const params = new URLSearchParams(window.location.search);
   const { stats, record } = createStats(params.has('debug'), Object.keys(catalog));
   const scheduler = new FrameScheduler(
@@ -49,7 +52,8 @@ export function mountScenes(root: ParentNode, catalog: SceneCatalog = sceneCatal
       host.onFault((fault) => {
         stats.webgl = fault ?? 'ok';
         for (const slot of slots) {
-          if (slot.isMounted && slot.usesWebGL) slot.setFault(fault ? CONTEXT_LOST_MESSAGE : undefined);
+          if (slot.isMounted && slot.usesWebGL)
+            slot.setFault(fault ? CONTEXT_LOST_MESSAGE : undefined);
         }
         scheduler.request();
       });

@@ -141,7 +141,8 @@ export class SceneSlot implements FrameClient {
     }
     this.dirty = false;
     mounted.update?.();
-    if (this.gl && mounted.scene && mounted.camera) this.gl.draw(mounted.scene, mounted.camera, this.canvas);
+    if (this.gl && mounted.scene && mounted.camera)
+      this.gl.draw(mounted.scene, mounted.camera, this.canvas);
     this.frames++;
     this.host.drew(this);
   }

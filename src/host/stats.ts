@@ -1,7 +1,8 @@
 // Frames drawn per scene, counted for tests (window.__sceneStats, data-frames) and shown with ?debug.
 
 /** Where a frame's scene is in its life. */
-export type SceneState = 'waiting' | 'loading' | 'mounted' | 'no-webgl' | 'failed' | 'unknown-scene';
+export type SceneState =
+  'waiting' | 'loading' | 'mounted' | 'no-webgl' | 'failed' | 'unknown-scene';
 
 /** One scene's counts. */
 export interface SceneCounts {
@@ -22,7 +23,10 @@ export interface SceneStats {
   /** The ids the catalog can load. */
   catalog: string[];
   /** Only with ?debug: mounts, draws and disposes scene `id` n times; GPU counts before, while the first is mounted, after. */
-  cycle?: (id: string, n: number) => Promise<{ before: GpuCounts; during: GpuCounts; after: GpuCounts }>;
+  cycle?: (
+    id: string,
+    n: number,
+  ) => Promise<{ before: GpuCounts; during: GpuCounts; after: GpuCounts }>;
 }
 
 /** The renderer's live GPU object counts. */
@@ -39,7 +43,10 @@ declare global {
 }
 
 /** Creates (or replaces) window.__sceneStats and keeps the frames' data attributes and overlays. */
-export function createStats(debug: boolean, catalog: string[]): {
+export function createStats(
+  debug: boolean,
+  catalog: string[],
+): {
   stats: SceneStats;
   record(id: string, frame: HTMLElement, counts: Partial<SceneCounts>): void;
 } {

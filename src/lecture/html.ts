@@ -52,13 +52,52 @@ export function renderDisplay(texSource: string, tex: TexRenderer, className = '
 
 /** TeX commands that have a plain-text form (for slide titles and aria labels, which KaTeX cannot reach). */
 const TEX_SYMBOLS: Readonly<Record<string, string>> = {
-  theta: 'θ', pi: 'π', cdot: '·', times: '×', ldots: '…', cdots: '⋯', pm: '±', neq: '≠', ne: '≠',
-  leq: '≤', le: '≤', geq: '≥', ge: '≥', sqrt: '√', quad: ' ', qquad: ' ', ',': ' ', ' ': ' ',
+  theta: 'θ',
+  pi: 'π',
+  cdot: '·',
+  times: '×',
+  ldots: '…',
+  cdots: '⋯',
+  pm: '±',
+  neq: '≠',
+  ne: '≠',
+  leq: '≤',
+  le: '≤',
+  geq: '≥',
+  ge: '≥',
+  sqrt: '√',
+  quad: ' ',
+  qquad: ' ',
+  ',': ' ',
+  ' ': ' ',
   // Commands that only style or size what follows: their argument stays, they go.
-  operatorname: '', text: '', mathrm: '', mathbf: '', hl: '', left: '', right: '', bigl: '', bigr: '',
+  operatorname: '',
+  text: '',
+  mathrm: '',
+  mathbf: '',
+  hl: '',
+  left: '',
+  right: '',
+  bigl: '',
+  bigr: '',
 };
-const SUBSCRIPT: Readonly<Record<string, string>> = { '0': '₀', '1': '₁', '2': '₂', '3': '₃', '4': '₄', n: 'ₙ' };
-const SUPERSCRIPT: Readonly<Record<string, string>> = { '-': '⁻', '1': '¹', '2': '²', '3': '³', '*': '*', n: 'ⁿ', t: 'ᵗ' };
+const SUBSCRIPT: Readonly<Record<string, string>> = {
+  '0': '₀',
+  '1': '₁',
+  '2': '₂',
+  '3': '₃',
+  '4': '₄',
+  n: 'ₙ',
+};
+const SUPERSCRIPT: Readonly<Record<string, string>> = {
+  '-': '⁻',
+  '1': '¹',
+  '2': '²',
+  '3': '³',
+  '*': '*',
+  n: 'ⁿ',
+  t: 'ᵗ',
+};
 
 /** A script (`_1`, `^{-1}`) in Unicode where every character has a form, else as `_(…)` / `^(…)`. */
 function script(body: string, table: Readonly<Record<string, string>>, mark: string): string {
@@ -72,10 +111,17 @@ function script(body: string, table: Readonly<Record<string, string>>, mark: str
  */
 export function texToText(tex: string): string {
   return tex
-    .replace(/\\vec\s*\{([^{}]*)\}|\\vec\s+([A-Za-z])/g, (_m, a: string | undefined, b: string | undefined) => `${a ?? b}\u20D7`)
+    .replace(
+      /\\vec\s*\{([^{}]*)\}|\\vec\s+([A-Za-z])/g,
+      (_m, a: string | undefined, b: string | undefined) => `${a ?? b}\u20D7`,
+    )
     .replace(/\\([A-Za-z]+|[, ])/g, (_m, name: string) => TEX_SYMBOLS[name] ?? name)
-    .replace(/_\{([^{}]*)\}|_(.)/g, (_m, a: string | undefined, b: string | undefined) => script(a ?? b ?? '', SUBSCRIPT, '_'))
-    .replace(/\^\{([^{}]*)\}|\^(.)/g, (_m, a: string | undefined, b: string | undefined) => script(a ?? b ?? '', SUPERSCRIPT, '^'))
+    .replace(/_\{([^{}]*)\}|_(.)/g, (_m, a: string | undefined, b: string | undefined) =>
+      script(a ?? b ?? '', SUBSCRIPT, '_'),
+    )
+    .replace(/\^\{([^{}]*)\}|\^(.)/g, (_m, a: string | undefined, b: string | undefined) =>
+      script(a ?? b ?? '', SUPERSCRIPT, '^'),
+    )
     .replace(/[{}]/g, '')
     .replace(/\\/g, '')
     .replace(/-/g, '−');
@@ -84,6 +130,10 @@ export function texToText(tex: string): string {
 /** Prose with $inline TeX$ as plain text (aria labels): the TeX pieces through texToText. */
 export function proseToText(text: string): string {
   return splitInlineTex(text)
-    .map((piece) => (piece.kind === 'tex' ? texToText(piece.value) : piece.value.replace(/\*([^*\s][^*]*)\*/g, '$1')))
+    .map((piece) =>
+      piece.kind === 'tex'
+        ? texToText(piece.value)
+        : piece.value.replace(/\*([^*\s][^*]*)\*/g, '$1'),
+    )
     .join('');
 }

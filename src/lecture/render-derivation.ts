@@ -11,7 +11,12 @@ export function stepDomId(derivationId: string, stepId: string): string {
 
 /** A number for an edge case's label: at most 4 decimals, π multiples by name, a real minus sign. */
 function edgeNumber(x: number): string {
-  const pis: Record<string, number> = { 'π': Math.PI, 'π/2': Math.PI / 2, 'π/4': Math.PI / 4, '2π': 2 * Math.PI };
+  const pis: Record<string, number> = {
+    π: Math.PI,
+    'π/2': Math.PI / 2,
+    'π/4': Math.PI / 4,
+    '2π': 2 * Math.PI,
+  };
   for (const [name, value] of Object.entries(pis)) {
     if (Math.abs(Math.abs(x) - value) < 1e-12) return `${x < 0 ? '−' : ''}${name}`;
   }
@@ -72,7 +77,9 @@ function renderInputs(d: Derivation, tex: TexRenderer): string {
 function renderWhy(step: Step, tex: TexRenderer): string {
   const why = `<span class="why"${step.erratum?.why ? ' data-version="correct"' : ''}>${renderInline(step.why, tex)}</span>`;
   const slideWhy = step.erratum?.why;
-  return slideWhy ? `${why}<span class="why" data-version="slide" hidden>${renderInline(slideWhy, tex)}</span>` : why;
+  return slideWhy
+    ? `${why}<span class="why" data-version="slide" hidden>${renderInline(slideWhy, tex)}</span>`
+    : why;
 }
 
 /** How an erratum is named on screen, everywhere: "Erratum 4" (its row in ERRATA.md). */

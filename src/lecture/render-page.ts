@@ -57,7 +57,9 @@ function renderEmbed(section: Section): string {
     ...(section.scene ? [`scene <code>${escapeHtml(section.scene.id)}</code>`] : []),
     ...section.derivations.map((d) => `derivation <code>${escapeHtml(d)}</code>`),
   ];
-  const snippet = escapeHtml(embedSnippet(`index.html?embed=${section.id}`, section.id, section.title));
+  const snippet = escapeHtml(
+    embedSnippet(`index.html?embed=${section.id}`, section.id, section.title),
+  );
   return (
     `<details class="embed-snippet" data-embed-for="${id}"><summary>Embed</summary>` +
     `<p>Copy this into a course page to show this section alone:</p>` +
@@ -123,7 +125,9 @@ function renderSection(
 export function renderPage({ parts, sections, derivations, tex }: PageInput): string {
   const byId = new Map(derivations.map((d) => [d.id, d]));
   const seenScenes = new Set<string>();
-  const agenda = parts.map((p) => `<li><a href="#part-${escapeHtml(p.id)}">${escapeHtml(p.title)}</a></li>`).join('');
+  const agenda = parts
+    .map((p) => `<li><a href="#part-${escapeHtml(p.id)}">${escapeHtml(p.title)}</a></li>`)
+    .join('');
   const body = parts
     .map((part) => {
       const inner = sections

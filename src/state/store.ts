@@ -32,7 +32,10 @@ function sameFields<T extends object>(a: T, b: T): boolean {
 const microtask: Schedule = (flush) => queueMicrotask(flush);
 
 /** Creates a store holding `initial`; `schedule` decides when a batch is delivered. */
-export function createStore<T extends object>(initial: T, schedule: Schedule = microtask): Store<T> {
+export function createStore<T extends object>(
+  initial: T,
+  schedule: Schedule = microtask,
+): Store<T> {
   let state: Readonly<T> = { ...initial };
   let notified: Readonly<T> = state;
   let pending = false;

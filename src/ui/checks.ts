@@ -54,7 +54,9 @@ export function formatNumber(x: number, digits = SHOWN_DIGITS): string {
 
 /** A value at the shown precision: a number, or a tuple "(w, x, y, z)". */
 export function formatValue(v: Value, digits = SHOWN_DIGITS): string {
-  return typeof v === 'number' ? formatNumber(v, digits) : `(${v.map((x) => formatNumber(x, digits)).join(', ')})`;
+  return typeof v === 'number'
+    ? formatNumber(v, digits)
+    : `(${v.map((x) => formatNumber(x, digits)).join(', ')})`;
 }
 
 /**
@@ -81,7 +83,12 @@ export function tupleOrder(v: Value, names: readonly string[] | undefined): stri
  * so where the assumption fails is exactly where the reader can watch the slide's version fail.
  * A tuple's components are named by the step's `components`, else by `components` (the derivation's).
  */
-export function checkStep(step: Step, v: Inputs, slide = false, components?: readonly string[]): CheckResult {
+export function checkStep(
+  step: Step,
+  v: Inputs,
+  slide = false,
+  components?: readonly string[],
+): CheckResult {
   const useSlide = slide && step.erratum !== undefined;
   if (!useSlide && step.assumes && !step.assumes.holds(v)) return { status: 'assumption' };
   const check = useSlide && step.erratum ? step.erratum.check : step.check;

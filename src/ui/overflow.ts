@@ -22,7 +22,9 @@ function apply(el: Element, overflows: boolean): void {
 export function watchOverflow(root: ParentNode): ResizeObserver {
   const observer = new ResizeObserver((entries) => {
     // Read every size first, then write, so the page is laid out once.
-    const results = entries.map((e) => [e.target, e.target.scrollWidth > e.target.clientWidth + 1] as const);
+    const results = entries.map(
+      (e) => [e.target, e.target.scrollWidth > e.target.clientWidth + 1] as const,
+    );
     for (const [el, overflows] of results) apply(el, overflows);
   });
   for (const el of root.querySelectorAll(SCROLLERS)) observer.observe(el);

@@ -11,7 +11,12 @@ export interface PageIndex {
 /** Where a deep link points. */
 export type LinkTarget =
   | { readonly kind: 'section' | 'derivation' | 'scene' | 'part'; readonly id: string }
-  | { readonly kind: 'step'; readonly derivation: string; readonly step: string; readonly index: number };
+  | {
+      readonly kind: 'step';
+      readonly derivation: string;
+      readonly step: string;
+      readonly index: number;
+    };
 
 /** Resolves `#id` (with or without '#'): section, derivation, `<derivation>-<step>`, `scene-<id>`, `part-<id>`. */
 export function resolveHash(hash: string, index: PageIndex): LinkTarget | null {
@@ -30,7 +35,8 @@ export function resolveHash(hash: string, index: PageIndex): LinkTarget | null {
     const i = steps.indexOf(step);
     if (i >= 0) return { kind: 'step', derivation, step, index: i };
   }
-  if (id.startsWith('scene-') && index.scenes.includes(id.slice(6))) return { kind: 'scene', id: id.slice(6) };
+  if (id.startsWith('scene-') && index.scenes.includes(id.slice(6)))
+    return { kind: 'scene', id: id.slice(6) };
   if (id.startsWith('part-')) return { kind: 'part', id: id.slice(5) };
   return null;
 }
@@ -41,14 +47,19 @@ export function resolveEmbed(
   index: PageIndex,
 ): { readonly kind: 'scene' | 'derivation' | 'section'; readonly id: string } | null {
   if (index.scenes.includes(id)) return { kind: 'scene', id };
-  if (id.startsWith('scene-') && index.scenes.includes(id.slice(6))) return { kind: 'scene', id: id.slice(6) };
+  if (id.startsWith('scene-') && index.scenes.includes(id.slice(6)))
+    return { kind: 'scene', id: id.slice(6) };
   if (index.derivations.has(id)) return { kind: 'derivation', id };
   if (index.sections.includes(id)) return { kind: 'section', id };
   return null;
 }
 
 /** Every valid embed id, grouped, for the "unknown id" message and the README. */
-export function embedIds(index: PageIndex): { sections: string[]; derivations: string[]; scenes: string[] } {
+export function embedIds(index: PageIndex): {
+  sections: string[];
+  derivations: string[];
+  scenes: string[];
+} {
   return {
     sections: [...index.sections],
     derivations: [...index.derivations.keys()],
@@ -62,8 +73,15 @@ export function readPageIndex(root: ParentNode): PageIndex {
     Array.from(root.querySelectorAll<HTMLElement>(selector), (el) => el.dataset[key] ?? '');
   const derivations = new Map<string, string[]>();
   for (const panel of root.querySelectorAll<HTMLElement>('[data-derivation]')) {
-    const steps = Array.from(panel.querySelectorAll<HTMLElement>('li.step'), (li) => li.dataset.step ?? '');
+    const steps = Array.from(
+      panel.querySelectorAll<HTMLElement>('li.step'),
+      (li) => li.dataset.step ?? '',
+    );
     derivations.set(panel.dataset.derivation ?? '', steps);
   }
-  return { sections: ids('[data-section]', 'section'), derivations, scenes: [...new Set(ids('[data-scene]', 'scene'))] };
+  return {
+    sections: ids('[data-section]', 'section'),
+    derivations,
+    scenes: [...new Set(ids('[data-scene]', 'scene'))],
+  };
 }

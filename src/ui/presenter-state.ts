@@ -7,7 +7,11 @@ export type PresenterMove =
   | { readonly kind: 'section'; readonly delta: 1 | -1 };
 
 /** Forward: the first panel not at its end takes a step; else the next section. Backward mirrors it. */
-export function presenterMove(counts: readonly number[], currents: readonly number[], dir: 1 | -1): PresenterMove {
+export function presenterMove(
+  counts: readonly number[],
+  currents: readonly number[],
+  dir: 1 | -1,
+): PresenterMove {
   if (dir === 1) {
     for (let i = 0; i < counts.length; i++) {
       if (currents[i] < counts[i] - 1) return { kind: 'step', panel: i, index: currents[i] + 1 };

@@ -33,7 +33,11 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
     const params = new URLSearchParams(doc.location.search);
     params.delete('present');
     const rest = params.toString();
-    history.replaceState(null, '', `${doc.location.pathname}?present${rest ? `&${rest}` : ''}#${place}`);
+    history.replaceState(
+      null,
+      '',
+      `${doc.location.pathname}?present${rest ? `&${rest}` : ''}#${place}`,
+    );
   }
 
   function placeOf(section: HTMLElement): string {
@@ -105,7 +109,8 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       '<button type="button" data-present="next">Next</button>' +
       '<button type="button" data-present="leave">Leave (Esc)</button>';
     el.addEventListener('click', (e) => {
-      const action = (e.target as HTMLElement).closest<HTMLElement>('[data-present]')?.dataset.present;
+      const action = (e.target as HTMLElement).closest<HTMLElement>('[data-present]')?.dataset
+        .present;
       if (action === 'next') move(1);
       else if (action === 'prev') move(-1);
       else if (action === 'leave') presenter.leave();
@@ -141,7 +146,11 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       const params = new URLSearchParams(doc.location.search);
       params.delete('present');
       const rest = params.toString();
-      history.replaceState(null, '', `${doc.location.pathname}${rest ? `?${rest}` : ''}${doc.location.hash}`);
+      history.replaceState(
+        null,
+        '',
+        `${doc.location.pathname}${rest ? `?${rest}` : ''}${doc.location.hash}`,
+      );
       // Back on the page at once: an instant jump (the page scrolls smoothly otherwise, which left the
       // screen blank while it travelled), and again once the window has left full screen and resized.
       const land = (): void => section?.scrollIntoView({ block: 'start', behavior: 'instant' });
@@ -172,7 +181,8 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
         return;
       }
       if (e.key === 'Escape') presenter.leave();
-      else if (FORWARD.has(e.key) && !(e.key === ' ' && target.closest?.('button, summary, a'))) move(1);
+      else if (FORWARD.has(e.key) && !(e.key === ' ' && target.closest?.('button, summary, a')))
+        move(1);
       else if (BACKWARD.has(e.key)) move(-1);
       else if (e.key === 'Home') showSection(0);
       else if (e.key === 'End') showSection(sections.length - 1);

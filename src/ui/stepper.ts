@@ -37,7 +37,11 @@ function fieldText(x: number): string {
 }
 
 /** Enhances `panel` (rendered by src/lecture/render-derivation.ts) for derivation `d`. */
-export function createStepper(panel: HTMLElement, d: Derivation, options: StepperOptions = {}): Stepper {
+export function createStepper(
+  panel: HTMLElement,
+  d: Derivation,
+  options: StepperOptions = {},
+): Stepper {
   const steps = Array.from(panel.querySelectorAll<HTMLLIElement>('li.step'));
   const controls = panel.querySelector<HTMLElement>('.stepper-controls');
   const status = panel.querySelector<HTMLElement>('.step-status');
@@ -140,7 +144,13 @@ export function createStepper(panel: HTMLElement, d: Derivation, options: Steppe
       return null;
     }
     const used = d.normalizeInputs ? d.normalizeInputs(raw) : raw;
-    setNote(describeNormalization(raw, used, fields.map((f) => f.name)));
+    setNote(
+      describeNormalization(
+        raw,
+        used,
+        fields.map((f) => f.name),
+      ),
+    );
     return used;
   }
 
@@ -172,7 +182,8 @@ export function createStepper(panel: HTMLElement, d: Derivation, options: Steppe
       // Scenes follow the proof (e.g. 'action' highlights the part of its picture a step is about).
       const detail = { derivation: d.id, step: state.current, stepId: d.steps[state.current]?.id };
       panel.dispatchEvent(new CustomEvent('stepchange', { bubbles: true, detail }));
-      if (fromUser && state !== before) options.onUserStep?.(stepper, d.steps[state.current]?.id ?? '');
+      if (fromUser && state !== before)
+        options.onUserStep?.(stepper, d.steps[state.current]?.id ?? '');
     },
     dispose: () => abort.abort(),
   };
@@ -200,8 +211,10 @@ export function createStepper(panel: HTMLElement, d: Derivation, options: Steppe
       else slideVersion.delete(i);
       li.classList.toggle('showing-slide', on);
       // The formula and, where the slide reasons differently, the caption: both versions switch together.
-      for (const el of li.querySelectorAll<HTMLElement>('[data-version="correct"]')) el.toggleAttribute('hidden', on);
-      for (const el of li.querySelectorAll<HTMLElement>('[data-version="slide"]')) el.toggleAttribute('hidden', !on);
+      for (const el of li.querySelectorAll<HTMLElement>('[data-version="correct"]'))
+        el.toggleAttribute('hidden', on);
+      for (const el of li.querySelectorAll<HTMLElement>('[data-version="slide"]'))
+        el.toggleAttribute('hidden', !on);
       target.setAttribute('aria-pressed', String(on));
       target.textContent = on ? 'Show the correct version' : 'Show the slide’s version';
       renderCheck(i);
@@ -232,10 +245,14 @@ export function createStepper(panel: HTMLElement, d: Derivation, options: Steppe
     },
     listen,
   );
-  panel.addEventListener('input', () => {
-    const next = readFields();
-    if (next) setValues(next, false);
-  }, listen);
+  panel.addEventListener(
+    'input',
+    () => {
+      const next = readFields();
+      if (next) setValues(next, false);
+    },
+    listen,
+  );
   // The boxes keep what the reader typed (never rewritten behind their back): when the derivation
   // normalizes the values, the note under the boxes says what the checks use instead.
 

@@ -24,7 +24,11 @@ export interface AngleOptions {
 }
 
 /** Builds a labelled slider + typed input for an angle in degrees, appended to `parent`. */
-export function angleControl(view: SceneView, parent: HTMLElement, options: AngleOptions): AngleControl {
+export function angleControl(
+  view: SceneView,
+  parent: HTMLElement,
+  options: AngleOptions,
+): AngleControl {
   const doc = view.frame.ownerDocument;
   const id = nextId(`${view.id}-angle`);
   const row = doc.createElement('div');
@@ -86,7 +90,12 @@ export function angleControl(view: SceneView, parent: HTMLElement, options: Angl
 }
 
 /** A labelled button appended to `parent`. */
-export function button(view: SceneView, parent: HTMLElement, text: string, onClick: () => void): HTMLButtonElement {
+export function button(
+  view: SceneView,
+  parent: HTMLElement,
+  text: string,
+  onClick: () => void,
+): HTMLButtonElement {
   const b = view.frame.ownerDocument.createElement('button');
   b.type = 'button';
   b.className = 'scene-button';
@@ -97,7 +106,11 @@ export function button(view: SceneView, parent: HTMLElement, text: string, onCli
 }
 
 /** A readout line (not live: numbers change too often to be read aloud). */
-export function readout(view: SceneView, parent: HTMLElement, className = 'scene-readout'): HTMLElement {
+export function readout(
+  view: SceneView,
+  parent: HTMLElement,
+  className = 'scene-readout',
+): HTMLElement {
   const p = view.frame.ownerDocument.createElement('p');
   p.className = className;
   parent.append(p);

@@ -5,7 +5,8 @@
 export const INPUT_LIMIT = 1e6;
 
 /** A typed value: a number the checks can use, or why not. */
-export type ParsedInput = { readonly ok: true; readonly value: number } | { readonly ok: false; readonly message: string };
+export type ParsedInput =
+  { readonly ok: true; readonly value: number } | { readonly ok: false; readonly message: string };
 
 /** Non-decimal forms that Number() would read ("0x10" as 16): named, then refused. */
 const NON_DECIMAL: readonly (readonly [RegExp, string])[] = [
@@ -30,12 +31,18 @@ export function parseInput(text: string, limit = INPUT_LIMIT): ParsedInput {
   const t = shown.replace(/\u2212/g, '-');
   if (t === '') return { ok: false, message: 'Type a number' };
   const base = NON_DECIMAL.find(([pattern]) => pattern.test(t));
-  if (base) return { ok: false, message: `Type a decimal number (“${shown}” is written in ${base[1]})` };
-  if (!/^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t)) return { ok: false, message: `Type a number (“${shown}” is not one)` };
+  if (base)
+    return { ok: false, message: `Type a decimal number (“${shown}” is written in ${base[1]})` };
+  if (!/^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t))
+    return { ok: false, message: `Type a number (“${shown}” is not one)` };
   const x = Number(t);
-  if (!Number.isFinite(x)) return { ok: false, message: `${shown} is too large: it overflows to Infinity` };
+  if (!Number.isFinite(x))
+    return { ok: false, message: `${shown} is too large: it overflows to Infinity` };
   if (Math.abs(x) > limit) {
-    return { ok: false, message: `${shown} is too large: keep it between ${readableNumber(-limit)} and ${readableNumber(limit)}` };
+    return {
+      ok: false,
+      message: `${shown} is too large: keep it between ${readableNumber(-limit)} and ${readableNumber(limit)}`,
+    };
   }
   return { ok: true, value: x === 0 ? 0 : x };
 }
@@ -61,14 +68,22 @@ export function describeNormalization(
   names: readonly string[],
   labels: Readonly<Record<string, string>> = {},
 ): string {
-  const moved = names.filter((n) => n in used && Math.abs((used[n] ?? 0) - (raw[n] ?? 0)) > SAME * Math.max(1, Math.abs(raw[n] ?? 0)));
+  const moved = names.filter(
+    (n) =>
+      n in used &&
+      Math.abs((used[n] ?? 0) - (raw[n] ?? 0)) > SAME * Math.max(1, Math.abs(raw[n] ?? 0)),
+  );
   if (moved.length === 0) return '';
   const notes: string[] = [];
   const done = new Set<string>();
   for (const n of moved) {
     if (done.has(n)) continue;
     const prefix = /^(.+)[wxyz]$/.exec(n)?.[1];
-    const group = prefix ? names.filter((m) => m.length === prefix.length + 1 && m.startsWith(prefix) && /[wxyz]$/.test(m)) : [];
+    const group = prefix
+      ? names.filter(
+          (m) => m.length === prefix.length + 1 && m.startsWith(prefix) && /[wxyz]$/.test(m),
+        )
+      : [];
     if (prefix && group.length >= 3) {
       group.forEach((m) => done.add(m));
       const kind = group.length === 4 ? 'quaternion' : 'vector';
@@ -85,7 +100,9 @@ export function describeNormalization(
       );
     } else {
       done.add(n);
-      notes.push(`${labels[n] ?? n} = ${short(raw[n] ?? 0)} is changed to ${short(used[n] ?? 0)} to fit the derivation`);
+      notes.push(
+        `${labels[n] ?? n} = ${short(raw[n] ?? 0)} is changed to ${short(used[n] ?? 0)} to fit the derivation`,
+      );
     }
   }
   const text = notes.join('; ');

@@ -36,12 +36,20 @@ export type Parsed = { ok: true; value: number } | { ok: false; message: string 
  * "1e1"; rejects empty text, words, NaN, ±Infinity and values out of range, with a message.
  */
 export function parseDegrees(text: string, min: number, max: number): Parsed {
-  const cleaned = text.trim().replace(/\u2212/g, '-').replace(/°$/, '').trim();
+  const cleaned = text
+    .trim()
+    .replace(/\u2212/g, '-')
+    .replace(/°$/, '')
+    .trim();
   if (cleaned === '') return { ok: false, message: 'Type a number of degrees.' };
   const value = Number(cleaned);
-  if (!Number.isFinite(value)) return { ok: false, message: `"${text.trim()}" is not a finite number.` };
+  if (!Number.isFinite(value))
+    return { ok: false, message: `"${text.trim()}" is not a finite number.` };
   if (value < min || value > max) {
-    return { ok: false, message: `Use a value from ${formatNumber(min, 0)}° to ${formatNumber(max, 0)}°.` };
+    return {
+      ok: false,
+      message: `Use a value from ${formatNumber(min, 0)}° to ${formatNumber(max, 0)}°.`,
+    };
   }
   return { ok: true, value };
 }

@@ -21,13 +21,23 @@ export interface DragHandlers {
 }
 
 /** Makes `target` (default: the viewport) draggable with one pointer at a time. */
-export function onDrag(view: SceneView, handlers: DragHandlers, target: HTMLElement = view.viewport): void {
+export function onDrag(
+  view: SceneView,
+  handlers: DragHandlers,
+  target: HTMLElement = view.viewport,
+): void {
   let active: number | undefined;
   let lastX = 0;
   let lastY = 0;
   const point = (e: PointerEvent): DragPoint => {
     const r = target.getBoundingClientRect();
-    return { x: e.clientX - r.left, y: e.clientY - r.top, width: r.width, height: r.height, shiftKey: e.shiftKey };
+    return {
+      x: e.clientX - r.left,
+      y: e.clientY - r.top,
+      width: r.width,
+      height: r.height,
+      shiftKey: e.shiftKey,
+    };
   };
   view.listen<PointerEvent>(target, 'pointerdown', (e) => {
     if (active !== undefined || (e.pointerType === 'mouse' && e.button !== 0)) return;
@@ -82,7 +92,11 @@ const ARROWS: Record<string, [number, number]> = {
 };
 
 /** Calls `onStep` for arrow keys pressed while `target` (default: the viewport) has focus. */
-export function onArrowKeys(view: SceneView, onStep: (step: ArrowStep) => void, target: HTMLElement = view.viewport): void {
+export function onArrowKeys(
+  view: SceneView,
+  onStep: (step: ArrowStep) => void,
+  target: HTMLElement = view.viewport,
+): void {
   view.listen<KeyboardEvent>(target, 'keydown', (e) => {
     const arrow = ARROWS[e.key];
     if (!arrow || e.ctrlKey || e.metaKey) return;

@@ -52,7 +52,12 @@ export function rangeControl(view: SceneView, parent: HTMLElement, o: RangeOptio
 }
 
 /** A toggle button (aria-pressed) appended to `parent`. */
-export function toggleButton(view: SceneView, parent: HTMLElement, text: string, onToggle: (on: boolean) => void): {
+export function toggleButton(
+  view: SceneView,
+  parent: HTMLElement,
+  text: string,
+  onToggle: (on: boolean) => void,
+): {
   element: HTMLButtonElement;
   show(on: boolean): void;
 } {

@@ -4,7 +4,14 @@ import { mkdirSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { afterEach, expect, it } from 'vitest';
 import { derivations } from '../../src/derivations/index';
-import { describeInBrowser, openApp, runAxe, saveScreenshot, SCREENSHOT_DIR, type AppPage } from './harness';
+import {
+  describeInBrowser,
+  openApp,
+  runAxe,
+  saveScreenshot,
+  SCREENSHOT_DIR,
+  type AppPage,
+} from './harness';
 
 mkdirSync(SCREENSHOT_DIR, { recursive: true });
 const erratumDerivation = derivations.find((d) => d.steps.some((s) => s.erratum)) ?? derivations[0];
@@ -17,7 +24,8 @@ const viewports = [
 /** Lays out every section, waits for size observers and animations to settle. */
 async function settle(page: Page): Promise<void> {
   await page.evaluate(async () => {
-    for (const s of document.querySelectorAll<HTMLElement>('.lecture-section')) s.style.contentVisibility = 'visible';
+    for (const s of document.querySelectorAll<HTMLElement>('.lecture-section'))
+      s.style.contentVisibility = 'visible';
     const frame = (): Promise<void> => new Promise((r) => requestAnimationFrame(() => r()));
     await frame();
     await frame();
@@ -37,7 +45,10 @@ describeInBrowser('accessibility and screenshots', () => {
     it(`has no WCAG 2.1 AA violations in ${colorScheme}, with every step and a slide version shown`, async () => {
       app = await openApp('', { colorScheme, waitFor: 'html[data-ready="true"]' });
       await app.page.evaluate(() => {
-        for (const b of document.querySelectorAll<HTMLButtonElement>('.stepper-controls [data-action="all"]')) b.click();
+        for (const b of document.querySelectorAll<HTMLButtonElement>(
+          '.stepper-controls [data-action="all"]',
+        ))
+          b.click();
         document.querySelector<HTMLButtonElement>('[data-action="slide-version"]')?.click();
         document.querySelector('details.embed-snippet')?.setAttribute('open', '');
       });
@@ -59,7 +70,11 @@ describeInBrowser('accessibility and screenshots', () => {
   for (const { name, viewport } of viewports) {
     it(`screenshots: page, derivation panel, slide version, presenter, embed (${name})`, async () => {
       for (const colorScheme of ['light', 'dark'] as const) {
-        const top = await openApp('', { viewport, colorScheme, waitFor: 'html[data-ready="true"]' });
+        const top = await openApp('', {
+          viewport,
+          colorScheme,
+          waitFor: 'html[data-ready="true"]',
+        });
         await saveScreenshot(top.page, `page-top-${colorScheme}-${name}`);
         expect(top.errors).toEqual([]);
         await top.close();
@@ -77,7 +92,11 @@ describeInBrowser('accessibility and screenshots', () => {
       await settle(app.page);
       await saveScreenshot(app.page, `presenter-${name}`);
       await app.close();
-      app = await openApp(`?embed=${d.id}`, { viewport, colorScheme: 'dark', waitFor: 'html[data-ready="true"]' });
+      app = await openApp(`?embed=${d.id}`, {
+        viewport,
+        colorScheme: 'dark',
+        waitFor: 'html[data-ready="true"]',
+      });
       await settle(app.page);
       await saveScreenshot(app.page, `embed-dark-${name}`);
       expect(await runAxe(app.page)).toEqual([]);

@@ -11,13 +11,24 @@ const derivationIds = derivations.map((d) => d.id);
 const sectionIds = sections.map((s) => s.id);
 
 /** What the embedded page shows. */
-async function embedded(page: Page): Promise<{ kind: string; ids: string[]; chrome: number; height: number }> {
+async function embedded(
+  page: Page,
+): Promise<{ kind: string; ids: string[]; chrome: number; height: number }> {
   return page.evaluate(() => {
     const root = document.querySelector<HTMLElement>('.embed-root');
     return {
       kind: root?.dataset.embedKind ?? '',
-      ids: Array.from(root?.children ?? [], (c) => (c as HTMLElement).dataset.scene ?? (c as HTMLElement).dataset.derivation ?? (c as HTMLElement).dataset.section ?? ''),
-      chrome: document.querySelectorAll('.site-header, .toc, .site-footer, .embed-snippet:not(.embed-root *)').length,
+      ids: Array.from(
+        root?.children ?? [],
+        (c) =>
+          (c as HTMLElement).dataset.scene ??
+          (c as HTMLElement).dataset.derivation ??
+          (c as HTMLElement).dataset.section ??
+          '',
+      ),
+      chrome: document.querySelectorAll(
+        '.site-header, .toc, .site-footer, .embed-snippet:not(.embed-root *)',
+      ).length,
       height: Number(root?.dataset.postedHeight ?? 0),
     };
   });
@@ -45,16 +56,33 @@ describeInBrowser('embed mode', () => {
     ['scene', sceneIds],
     ['derivation', derivationIds],
     ['section', sectionIds],
-  ] as const)('every %s id renders alone', async (kind, ids) => {
-    for (const id of ids) {
-      await app.page.goto(new URL(`?embed=${id}`, baseUrl()).href, { waitUntil: 'domcontentloaded' });
-      await app.page.waitForSelector('html[data-ready="true"]');
-      const shown = await embedded(app.page);
-      // A section whose id is also a scene id embeds as the scene (scenes win; see src/ui/page-index.ts).
-      const expectedKind = kind === 'section' && sceneIds.includes(id) ? 'scene' : kind === 'section' && derivationIds.includes(id) ? 'derivation' : kind;
-      expect({ id, ...shown, height: shown.height > 0 }).toEqual({ id, kind: expectedKind, ids: [id], chrome: 0, height: true });
-    }
-  }, 300_000);
+  ] as const)(
+    'every %s id renders alone',
+    async (kind, ids) => {
+      for (const id of ids) {
+        await app.page.goto(new URL(`?embed=${id}`, baseUrl()).href, {
+          waitUntil: 'domcontentloaded',
+        });
+        await app.page.waitForSelector('html[data-ready="true"]');
+        const shown = await embedded(app.page);
+        // A section whose id is also a scene id embeds as the scene (scenes win; see src/ui/page-index.ts).
+        const expectedKind =
+          kind === 'section' && sceneIds.includes(id)
+            ? 'scene'
+            : kind === 'section' && derivationIds.includes(id)
+              ? 'derivation'
+              : kind;
+        expect({ id, ...shown, height: shown.height > 0 }).toEqual({
+          id,
+          kind: expectedKind,
+          ids: [id],
+          chrome: 0,
+          height: true,
+        });
+      }
+    },
+    300_000,
+  );
 
   it('posts its height to the parent in the documented shape', async () => {
     const id = derivationIds[0];
@@ -64,8 +92,12 @@ describeInBrowser('embed mode', () => {
       `<script>window.messages = []; addEventListener('message', (e) => messages.push(e.data));</script>` +
         `<iframe title="embed" style="width:360px;height:200px" src="${new URL(`?embed=${id}`, baseUrl()).href}"></iframe>`,
     );
-    await app.page.waitForFunction(() => (window as unknown as { messages: unknown[] }).messages.length > 0);
-    const message = await app.page.evaluate(() => (window as unknown as { messages: unknown[] }).messages.at(-1));
+    await app.page.waitForFunction(
+      () => (window as unknown as { messages: unknown[] }).messages.length > 0,
+    );
+    const message = await app.page.evaluate(() =>
+      (window as unknown as { messages: unknown[] }).messages.at(-1),
+    );
     expect(message).toMatchObject({ type: 'quaternions:height', id });
     expect((message as { height: number }).height).toBeGreaterThan(100);
   }, 120_000);

@@ -113,20 +113,38 @@ export interface AxeViolation {
 }
 
 /** Runs axe-core (injected from node_modules, never fetched) for WCAG 2.1 A and AA on the page. */
-export async function runAxe(page: Page, scope: { include?: string; exclude?: string[] } = {}): Promise<AxeViolation[]> {
+export async function runAxe(
+  page: Page,
+  scope: { include?: string; exclude?: string[] } = {},
+): Promise<AxeViolation[]> {
   await page.addScriptTag({ path: 'node_modules/axe-core/axe.min.js' });
-  return page.evaluate(async ({ include, exclude }) => {
-    type AxeResult = { violations: { id: string; impact: string | null; help: string; nodes: { target: string[] }[] }[] };
-    const axe = (window as unknown as { axe: { run: (ctx: unknown, opts: unknown) => Promise<AxeResult> } }).axe;
-    const context = { include: include ? [include] : [document], exclude: exclude.map((e) => [e]) };
-    const result = await axe.run(context, {
-      runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'] },
-    });
-    return result.violations.map((v) => ({
-      id: v.id,
-      impact: v.impact,
-      help: v.help,
-      nodes: v.nodes.slice(0, 5).map((n) => n.target.join(' ')),
-    }));
-  }, { include: scope.include ?? null, exclude: scope.exclude ?? [] });
+  return page.evaluate(
+    async ({ include, exclude }) => {
+      type AxeResult = {
+        violations: {
+          id: string;
+          impact: string | null;
+          help: string;
+          nodes: { target: string[] }[];
+        }[];
+      };
+      const axe = (
+        window as unknown as { axe: { run: (ctx: unknown, opts: unknown) => Promise<AxeResult> } }
+      ).axe;
+      const context = {
+        include: include ? [include] : [document],
+        exclude: exclude.map((e) => [e]),
+      };
+      const result = await axe.run(context, {
+        runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'] },
+      });
+      return result.violations.map((v) => ({
+        id: v.id,
+        impact: v.impact,
+        help: v.help,
+        nodes: v.nodes.slice(0, 5).map((n) => n.target.join(' ')),
+      }));
+    },
+    { include: scope.include ?? null, exclude: scope.exclude ?? [] },
+  );
 }

@@ -57,9 +57,13 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
     const message = app.page.locator('[id="polar-multiplication--input-a1-message"]');
     await field.fill('0x10');
     expect(await field.getAttribute('aria-invalid')).toBe('true');
-    expect(await message.textContent()).toBe('Type a decimal number (“0x10” is written in hexadecimal)');
+    expect(await message.textContent()).toBe(
+      'Type a decimal number (“0x10” is written in hexadecimal)',
+    );
     await field.fill('2e6');
-    expect(await message.textContent()).toBe('2e6 is too large: keep it between −1,000,000 and 1,000,000');
+    expect(await message.textContent()).toBe(
+      '2e6 is too large: keep it between −1,000,000 and 1,000,000',
+    );
     await field.fill('\u22121e-3');
     expect(await field.getAttribute('aria-invalid')).toBeNull();
     expect(await message.textContent()).toBe('');
@@ -67,11 +71,14 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
 
   it('lemma 1 says why the zero quaternion becomes another one', async () => {
     app = await openApp('#lemma-1', { waitFor: READY });
-    for (const c of ['w', 'x', 'y', 'z']) await app.page.locator(`[id="lemma-1--input-q${c}"]`).fill('0');
+    for (const c of ['w', 'x', 'y', 'z'])
+      await app.page.locator(`[id="lemma-1--input-q${c}"]`).fill('0');
     await app.page.locator('[id="lemma-1--input-qz"]').press('Tab');
     const note = app.page.locator('[id="lemma-1"] .inputs-note');
     expect(await note.isVisible()).toBe(true);
-    expect(await note.textContent()).toMatch(/a unit quaternion is needed: q = \(w, x, y, z\) = \(0, 0, 0, 0\) has no direction/i);
+    expect(await note.textContent()).toMatch(
+      /a unit quaternion is needed: q = \(w, x, y, z\) = \(0, 0, 0, 0\) has no direction/i,
+    );
     // The reader's zeros stay in the boxes; the note says what the checks use.
     expect(await app.page.locator('[id="lemma-1--input-qw"]').inputValue()).toBe('0');
   });
@@ -95,7 +102,10 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
         await settle(app);
         const tops = await app.page.evaluate((id) => {
           const el = document.getElementById(id)!;
-          return { section: el.getBoundingClientRect().top, heading: el.querySelector('h2')!.getBoundingClientRect().top };
+          return {
+            section: el.getBoundingClientRect().top,
+            heading: el.querySelector('h2')!.getBoundingClientRect().top,
+          };
         }, target);
         expect(Math.abs(tops.section)).toBeLessThanOrEqual(4);
         expect(tops.heading).toBeGreaterThanOrEqual(-4);
@@ -105,10 +115,15 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
   }
 
   it('on a phone a wide formula scrolls sideways, with a tab stop and a label', async () => {
-    app = await openApp('#polar-multiplication', { waitFor: READY, viewport: { width: 375, height: 740 } });
+    app = await openApp('#polar-multiplication', {
+      waitFor: READY,
+      viewport: { width: 375, height: 740 },
+    });
     await settle(app);
     const info = await app.page.evaluate(() => {
-      const el = document.querySelector<HTMLElement>('[id="polar-multiplication"] li.step .step-tex')!;
+      const el = document.querySelector<HTMLElement>(
+        '[id="polar-multiplication"] li.step .step-tex',
+      )!;
       return {
         overflows: el.scrollWidth > el.clientWidth,
         overflowX: getComputedStyle(el).overflowX,
@@ -134,17 +149,29 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
     const space = await page.evaluate(() => {
       const section = document.querySelector<HTMLElement>('.lecture-section.presenting')!;
       const bar = document.querySelector<HTMLElement>('.presenter-bar')!;
-      return { padding: parseFloat(getComputedStyle(section).paddingBottom), bar: bar.getBoundingClientRect().height };
+      return {
+        padding: parseFloat(getComputedStyle(section).paddingBottom),
+        bar: bar.getBoundingClientRect().height,
+      };
     });
     expect(space.padding).toBeGreaterThanOrEqual(space.bar);
-    const sectionId = await page.evaluate(() => document.querySelector<HTMLElement>('.lecture-section.presenting')!.id);
+    const sectionId = await page.evaluate(
+      () => document.querySelector<HTMLElement>('.lecture-section.presenting')!.id,
+    );
     await page.keyboard.press('Escape');
     // At once: no smooth scroll travelling over the page (scenes above may mount and move it a
     // moment later; the presenter lands again then).
     await expect
-      .poll(() => page.evaluate((id) => Math.abs(document.getElementById(id)!.getBoundingClientRect().top), sectionId), {
-        timeout: 2_000,
-      })
+      .poll(
+        () =>
+          page.evaluate(
+            (id) => Math.abs(document.getElementById(id)!.getBoundingClientRect().top),
+            sectionId,
+          ),
+        {
+          timeout: 2_000,
+        },
+      )
       .toBeLessThanOrEqual(20);
     expect(await page.evaluate(() => document.body.classList.contains('presenter'))).toBe(false);
   });

@@ -10,20 +10,26 @@ import { sections } from '../../src/lecture/sections';
 import { describeInBrowser, openApp, type AppPage } from './harness';
 
 const longest = [...derivations].sort((a, b) => b.steps.length - a.steps.length)[0];
-const erratumSteps = derivations.flatMap((d) => d.steps.filter((s) => s.erratum).map((step) => ({ d, step })));
+const erratumSteps = derivations.flatMap((d) =>
+  d.steps.filter((s) => s.erratum).map((step) => ({ d, step })),
+);
 const withErratum = erratumSteps.find((e) => !e.step.assumes) ?? erratumSteps[0];
 
 /** Seeded inputs where the step's assumption holds and its slide version fails. */
 function inputsWhereSlideFails(d: Derivation, step: Step): Inputs {
   for (let k = 0; k < 500; k++) {
     const v = drawInputs(d, seededRandom(SEED + k));
-    if (checkStep(step, v).status === 'equal' && checkStep(step, v, true).status === 'differ') return v;
+    if (checkStep(step, v).status === 'equal' && checkStep(step, v, true).status === 'differ')
+      return v;
   }
   throw new Error(`no inputs found where the slide version of ${d.id}/${step.id} fails`);
 }
 
 /** The index of the current step of a panel, and how many steps are shown. */
-async function panelState(app: AppPage, id: string): Promise<{ current: number; shown: number; hash: string }> {
+async function panelState(
+  app: AppPage,
+  id: string,
+): Promise<{ current: number; shown: number; hash: string }> {
   return app.page.evaluate((pid) => {
     const panel = document.getElementById(pid)!;
     const steps = Array.from(panel.querySelectorAll<HTMLElement>('li.step'));
@@ -47,20 +53,35 @@ describeInBrowser('lecture page', () => {
   it('has a section for every registry entry, with its scene frame and derivation panels', async () => {
     app = await openApp('', { waitFor: 'html[data-ready="true"]' });
     const present = await app.page.evaluate(() => ({
-      sections: Array.from(document.querySelectorAll<HTMLElement>('[data-section]'), (e) => e.dataset.section),
-      scenes: Array.from(document.querySelectorAll<HTMLElement>('[data-scene]'), (e) => e.dataset.scene),
-      panels: Array.from(document.querySelectorAll<HTMLElement>('[data-derivation].enhanced'), (e) => e.dataset.derivation),
-      toc: Array.from(document.querySelectorAll<HTMLAnchorElement>('.toc a'), (a) => a.getAttribute('href')),
+      sections: Array.from(
+        document.querySelectorAll<HTMLElement>('[data-section]'),
+        (e) => e.dataset.section,
+      ),
+      scenes: Array.from(
+        document.querySelectorAll<HTMLElement>('[data-scene]'),
+        (e) => e.dataset.scene,
+      ),
+      panels: Array.from(
+        document.querySelectorAll<HTMLElement>('[data-derivation].enhanced'),
+        (e) => e.dataset.derivation,
+      ),
+      toc: Array.from(document.querySelectorAll<HTMLAnchorElement>('.toc a'), (a) =>
+        a.getAttribute('href'),
+      ),
     }));
     expect(present.sections).toEqual(sections.map((s) => s.id));
     for (const s of sections) {
       expect(present.toc).toContain(`#${s.id}`);
       if (s.scene) expect(present.scenes).toContain(s.scene.id);
-      for (const d of s.derivations) if (derivations.some((x) => x.id === d)) expect(present.panels).toContain(d);
+      for (const d of s.derivations)
+        if (derivations.some((x) => x.id === d)) expect(present.panels).toContain(d);
     }
     // As built (before the scenes mount): each frame names its scene and says what will live there.
     const built = await app.page.evaluate(async () => {
-      const doc = new DOMParser().parseFromString(await (await fetch(location.href)).text(), 'text/html');
+      const doc = new DOMParser().parseFromString(
+        await (await fetch(location.href)).text(),
+        'text/html',
+      );
       return Array.from(doc.querySelectorAll('figure.scene-frame'), (f) => ({
         caption: f.querySelector('figcaption')?.textContent ?? '',
         placeholder: f.querySelector('.scene-placeholder')?.textContent ?? '',
@@ -76,7 +97,11 @@ describeInBrowser('lecture page', () => {
   it('a deep link to a step opens its derivation at that step', async () => {
     const step = longest.steps[2];
     app = await openApp(`#${longest.id}-${step.id}`, { waitFor: 'html[data-ready="true"]' });
-    expect(await panelState(app, longest.id)).toEqual({ current: 2, shown: 3, hash: `#${longest.id}-${step.id}` });
+    expect(await panelState(app, longest.id)).toEqual({
+      current: 2,
+      shown: 3,
+      hash: `#${longest.id}-${step.id}`,
+    });
     const box = await app.page.locator(`[id="${longest.id}-${step.id}"]`).boundingBox();
     expect(box && box.y >= -1 && box.y < 900).toBe(true);
   });
@@ -86,7 +111,11 @@ describeInBrowser('lecture page', () => {
     await app.page.focus(`[id="${longest.id}"] ol.steps`);
     await app.page.keyboard.press('ArrowRight');
     await app.page.keyboard.press('ArrowRight');
-    expect(await panelState(app, longest.id)).toEqual({ current: 2, shown: 3, hash: `#${longest.id}-${longest.steps[2].id}` });
+    expect(await panelState(app, longest.id)).toEqual({
+      current: 2,
+      shown: 3,
+      hash: `#${longest.id}-${longest.steps[2].id}`,
+    });
     await app.page.keyboard.press('ArrowLeft');
     expect((await panelState(app, longest.id)).current).toBe(1);
     await app.page.keyboard.press(' ');
@@ -122,7 +151,9 @@ describeInBrowser('lecture page', () => {
   it('every passing check shows both sides equal', async () => {
     app = await openApp('', { waitFor: 'html[data-ready="true"]' });
     const checks = await app.page.evaluate(() =>
-      Array.from(document.querySelectorAll('.check-equal'), (c) => Array.from(c.querySelectorAll('output'), (o) => o.textContent)),
+      Array.from(document.querySelectorAll('.check-equal'), (c) =>
+        Array.from(c.querySelectorAll('output'), (o) => o.textContent),
+      ),
     );
     expect(checks.length).toBeGreaterThan(0);
     for (const [l, r] of checks) expect(l).toBe(r);
@@ -164,23 +195,39 @@ describeInBrowser('lecture page', () => {
     const panel = page.locator('[id="what-about-theta"]');
     await panel.locator('[data-action="all"]').click();
     const statusOf = async (step: string) =>
-      ((await page.locator(`[id="what-about-theta-${step}"] [data-check]`).getAttribute('class')) ?? '').replace('check ', '');
-    const toggle = (step: string) => page.locator(`[id="what-about-theta-${step}"] [data-action="slide-version"]`).click();
+      (
+        (await page
+          .locator(`[id="what-about-theta-${step}"] [data-check]`)
+          .getAttribute('class')) ?? ''
+      ).replace('check ', '');
+    const toggle = (step: string) =>
+      page.locator(`[id="what-about-theta-${step}"] [data-action="slide-version"]`).click();
     // The first values have a1 < 0 and a3 < 0: every correct step passes (none is skipped for a3 > 0).
-    expect(Number(await page.locator('[id="what-about-theta--input-a1"]').inputValue())).toBeLessThan(0);
+    expect(
+      Number(await page.locator('[id="what-about-theta--input-a1"]').inputValue()),
+    ).toBeLessThan(0);
     const ids = derivations.find((d) => d.id === 'what-about-theta')!.steps.map((st) => st.id);
     for (const id of ids) expect(await statusOf(id), id).toBe('check-equal');
-    expect(await page.locator('[id="what-about-theta-start"] .step-tex[data-version="correct"]').innerText()).toContain('atan2');
+    expect(
+      await page
+        .locator('[id="what-about-theta-start"] .step-tex[data-version="correct"]')
+        .innerText(),
+    ).toContain('atan2');
     // The slide's arctan fails at the first line and at the last, where it loses π.
     await toggle('start');
     await toggle('sum');
     expect(await statusOf('start')).toBe('check-differ');
     expect(await statusOf('sum')).toBe('check-differ');
-    expect(await page.locator('[id="what-about-theta-sum"] .why:not([hidden])').innerText()).toContain('arctan');
-    const [lhs, rhs] = (await page.locator('[id="what-about-theta-sum"] .check output').allInnerTexts()).map((t) => Number(t.replace('−', '-')));
+    expect(
+      await page.locator('[id="what-about-theta-sum"] .why:not([hidden])').innerText(),
+    ).toContain('arctan');
+    const [lhs, rhs] = (
+      await page.locator('[id="what-about-theta-sum"] .check output').allInnerTexts()
+    ).map((t) => Number(t.replace('−', '-')));
     expect(Math.abs(Math.abs(lhs! - rhs!) - Math.PI)).toBeLessThan(1e-3);
     // Where every a > 0, the slide is right, and its version passes.
-    for (const [name, x] of Object.entries({ a1: 1, b1: 0.5, a2: 1, b2: 0.25 })) await page.locator(`[id="what-about-theta--input-${name}"]`).fill(String(x));
+    for (const [name, x] of Object.entries({ a1: 1, b1: 0.5, a2: 1, b2: 0.25 }))
+      await page.locator(`[id="what-about-theta--input-${name}"]`).fill(String(x));
     expect(await statusOf('start')).toBe('check-equal');
     expect(await statusOf('sum')).toBe('check-equal');
   });
@@ -188,7 +235,8 @@ describeInBrowser('lecture page', () => {
   it('matrix to quaternion: each caption matches its own version, and every formula fits at 1280 px', async () => {
     app = await openApp('#matrix-to-quaternion', { waitFor: 'html[data-ready="true"]' });
     const page = app.page;
-    const caption = (id: string) => page.locator(`[id="matrix-to-quaternion-${id}"] .why:not([hidden])`).innerText();
+    const caption = (id: string) =>
+      page.locator(`[id="matrix-to-quaternion-${id}"] .why:not([hidden])`).innerText();
     await page.locator('[id="matrix-to-quaternion"] [data-action="all"]').click();
     expect(await caption('x')).toContain('4w');
     for (const id of ['x', 'y', 'z']) {
@@ -196,20 +244,29 @@ describeInBrowser('lecture page', () => {
       const text = await caption(id);
       expect(text, id).toContain('2w');
       expect(text, id).not.toContain('4w');
-      expect(await page.locator(`[id="matrix-to-quaternion-${id}"] [data-version="slide"].step-tex`).innerText()).toContain('2w');
+      expect(
+        await page
+          .locator(`[id="matrix-to-quaternion-${id}"] [data-version="slide"].step-tex`)
+          .innerText(),
+      ).toContain('2w');
     }
     await page.locator('[id="matrix-to-quaternion-x"] [data-action="slide-version"]').click();
     expect(await caption('x')).toContain('4w');
     // Every formula on the page, every step and both versions shown: it fits, or shows the scroll cue.
     await page.evaluate(() => {
       document.querySelectorAll<HTMLButtonElement>('[data-action="all"]').forEach((b) => b.click());
-      document.querySelectorAll('.step-tex[data-version]').forEach((e) => e.removeAttribute('hidden'));
+      document
+        .querySelectorAll('.step-tex[data-version]')
+        .forEach((e) => e.removeAttribute('hidden'));
     });
     await page.waitForTimeout(300);
     const wide = await page.evaluate(() =>
       Array.from(document.querySelectorAll<HTMLElement>('.formula, .step-tex'))
         .filter((e) => e.scrollWidth > e.clientWidth + 1)
-        .map((e) => ({ id: e.closest('[id]')?.id ?? '', cue: /scrolls sideways/.test(e.getAttribute('aria-label') ?? '') })),
+        .map((e) => ({
+          id: e.closest('[id]')?.id ?? '',
+          cue: /scrolls sideways/.test(e.getAttribute('aria-label') ?? ''),
+        })),
     );
     for (const w of wide) expect(w.cue, w.id).toBe(true);
     expect(wide.map((w) => w.id)).not.toContain('matrix-to-quaternion-robust');
@@ -218,10 +275,18 @@ describeInBrowser('lecture page', () => {
   it('every 4-tuple a check prints names its order: (x, y, z, w) for L(q) and R(q⁻¹), (w, x, y, z) for the lemmas', async () => {
     app = await openApp('', { waitFor: 'html[data-ready="true"]' });
     const page = app.page;
-    expect(await page.locator('[id="left-multiplication-sums"] [data-check]').innerText()).toMatch(/left \(x, y, z, w\) = \(/);
-    expect(await page.locator('[id="full-action"] li.step [data-check]').first().innerText()).toMatch(/left \(x, y, z, w\) = \(/);
-    expect(await page.locator('[id="lemma-2"] li.step [data-check]').first().innerText()).toMatch(/left \(w, x, y, z\) = \(/);
-    await page.evaluate(() => document.querySelectorAll<HTMLButtonElement>('[data-action="all"]').forEach((b) => b.click()));
+    expect(await page.locator('[id="left-multiplication-sums"] [data-check]').innerText()).toMatch(
+      /left \(x, y, z, w\) = \(/,
+    );
+    expect(
+      await page.locator('[id="full-action"] li.step [data-check]').first().innerText(),
+    ).toMatch(/left \(x, y, z, w\) = \(/);
+    expect(await page.locator('[id="lemma-2"] li.step [data-check]').first().innerText()).toMatch(
+      /left \(w, x, y, z\) = \(/,
+    );
+    await page.evaluate(() =>
+      document.querySelectorAll<HTMLButtonElement>('[data-action="all"]').forEach((b) => b.click()),
+    );
     const unnamed = await page.evaluate(() =>
       Array.from(document.querySelectorAll<HTMLElement>('.check'))
         .filter((c) => {
@@ -277,7 +342,9 @@ describeInBrowser('lecture page', () => {
     await app.page.click('[data-action="present"]');
     expect(await app.page.evaluate(() => document.body.classList.contains('presenter'))).toBe(true);
     await app.page.click('[data-present="leave"]');
-    expect(await app.page.evaluate(() => document.body.classList.contains('presenter'))).toBe(false);
+    expect(await app.page.evaluate(() => document.body.classList.contains('presenter'))).toBe(
+      false,
+    );
   });
 
   it('presenter mode: End jumps to the last section, Home back to the first', async () => {

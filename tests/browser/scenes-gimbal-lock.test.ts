@@ -3,13 +3,25 @@
 import { afterEach, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { describeInBrowser, runAxe, type AppPage } from './harness';
-import { canvasPixels, glContextCount, openInstrumented, saveScreenshot, sceneStats, settle, showScene } from './scenes-support';
+import {
+  canvasPixels,
+  glContextCount,
+  openInstrumented,
+  saveScreenshot,
+  sceneStats,
+  settle,
+  showScene,
+} from './scenes-support';
 
 const FRAME = '#scene-gimbal-lock';
 
 /** The value of the named slider (Yaw, Pitch, Roll), in degrees. */
 const slider = (page: Page, name: string): Promise<number> =>
-  page.locator(`${FRAME} .scene-angle`, { hasText: name }).locator('input[type=range]').inputValue().then(Number);
+  page
+    .locator(`${FRAME} .scene-angle`, { hasText: name })
+    .locator('input[type=range]')
+    .inputValue()
+    .then(Number);
 
 /** Types degrees into the named field and presses Enter. */
 async function typeAngle(page: Page, name: string, degrees: number): Promise<void> {
@@ -66,7 +78,10 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
     expect((await sceneStats(page)).scenes['gimbal-lock']!.frames).toBeGreaterThan(frames);
     expect((await canvasPixels(page, 'gimbal-lock')).hash).not.toBe(before.hash);
     expect(await page.evaluate(() => window.scrollY)).toBe(scrollY);
-    const touchAction = await page.$eval(`${FRAME} .scene-viewport`, (e) => getComputedStyle(e).touchAction);
+    const touchAction = await page.$eval(
+      `${FRAME} .scene-viewport`,
+      (e) => getComputedStyle(e).touchAction,
+    );
     expect(touchAction).toBe('none');
     expect(await page.evaluate(() => getComputedStyle(document.body).touchAction)).toBe('auto');
   });
@@ -77,9 +92,12 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
     await showScene(page, 'gimbal-lock');
     const box = (await page.locator(`${FRAME} .scene-viewport`).boundingBox())!;
     const cdp = await page.context().newCDPSession(page);
-    const at = (dx: number) => [{ x: box.x + box.width / 2 + dx, y: box.y + box.height / 2, id: 1 }];
+    const at = (dx: number) => [
+      { x: box.x + box.width / 2 + dx, y: box.y + box.height / 2, id: 1 },
+    ];
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(0) });
-    for (const dx of [10, 20, 30, 40]) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(dx) });
+    for (const dx of [10, 20, 30, 40])
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(dx) });
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
     await expect.poll(() => slider(page, 'Yaw')).toBe(50);
   });
@@ -118,7 +136,8 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
       const c = document.querySelector<HTMLCanvasElement>('#scene-gimbal-lock .scene-canvas')!;
       const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
       let n = 0;
-      for (let i = 0; i < d.length; i += 4) if (d[i]! > 180 && d[i + 1]! > 130 && d[i + 2]! < 90) n++;
+      for (let i = 0; i < d.length; i += 4)
+        if (d[i]! > 180 && d[i + 1]! > 130 && d[i + 2]! < 90) n++;
       return n;
     });
     expect(amber).toBeGreaterThan(500);
@@ -143,7 +162,9 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
     await showScene(page, 'gimbal-lock');
     const frames = await settle(page, 'gimbal-lock');
     await page.getByRole('button', { name: 'Play into gimbal lock' }).click();
-    await expect.poll(() => page.getAttribute(FRAME, 'data-gimbal-lock'), { timeout: 20_000 }).toBe('true');
+    await expect
+      .poll(() => page.getAttribute(FRAME, 'data-gimbal-lock'), { timeout: 20_000 })
+      .toBe('true');
     const after = await settle(page, 'gimbal-lock');
     expect(after - frames).toBeGreaterThan(3); // it animated, several frames
     expect(await slider(page, 'Pitch')).toBe(90);
@@ -168,12 +189,19 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
       await field.fill(bad);
       await field.press('Enter');
       expect(await field.getAttribute('aria-invalid')).toBe('true');
-      expect(await page.locator(`${FRAME} .scene-angle`, { hasText: 'Pitch' }).locator('.scene-field-error').innerText()).toMatch(/./);
+      expect(
+        await page
+          .locator(`${FRAME} .scene-angle`, { hasText: 'Pitch' })
+          .locator('.scene-field-error')
+          .innerText(),
+      ).toMatch(/./);
       expect(await slider(page, 'Pitch')).toBe(20);
     }
     expect(await page.locator('body').innerText()).not.toContain('NaN');
     // While it shows an error, the message follows the typing: never one about an older value.
-    const message = page.locator(`${FRAME} .scene-angle`, { hasText: 'Pitch' }).locator('.scene-field-error');
+    const message = page
+      .locator(`${FRAME} .scene-angle`, { hasText: 'Pitch' })
+      .locator('.scene-field-error');
     await field.fill('1,5');
     await field.press('Enter');
     expect(await message.innerText()).toContain('1,5');

@@ -2,7 +2,15 @@
 // a clear message without WebGL or after a lost context, a redraw on restore, and no leaks.
 import { afterEach, expect, it } from 'vitest';
 import { describeInBrowser, type AppPage } from './harness';
-import { canvasPixels, glContextCount, openInstrumented, saveScreenshot, sceneStats, settle, showScene } from './scenes-support';
+import {
+  canvasPixels,
+  glContextCount,
+  openInstrumented,
+  saveScreenshot,
+  sceneStats,
+  settle,
+  showScene,
+} from './scenes-support';
 
 const NO_WEBGL = /needs WebGL/;
 
@@ -22,7 +30,9 @@ describeInBrowser('scene host', { timeout: 180_000 }, () => {
       await page.waitForTimeout(120);
       expect(await glContextCount(page)).toBeLessThanOrEqual(1);
     }
-    const frameIds = await page.$$eval('figure.scene-frame[data-scene]', (fs) => fs.map((f) => f.getAttribute('data-scene')));
+    const frameIds = await page.$$eval('figure.scene-frame[data-scene]', (fs) =>
+      fs.map((f) => f.getAttribute('data-scene')),
+    );
     expect(frameIds.length).toBeGreaterThan(5);
     const stats = await sceneStats(page);
     expect(stats.contexts).toBe(1);
@@ -58,7 +68,9 @@ describeInBrowser('scene host', { timeout: 180_000 }, () => {
     app = await openInstrumented('', { chromiumArgs: ['--disable-webgl', '--disable-webgl2'] });
     const { page } = app;
     await page.locator('#scene-gimbal-lock').scrollIntoViewIfNeeded();
-    await page.waitForFunction(() => window.__sceneStats?.scenes['gimbal-lock']?.state === 'no-webgl');
+    await page.waitForFunction(
+      () => window.__sceneStats?.scenes['gimbal-lock']?.state === 'no-webgl',
+    );
     const message = page.locator('#scene-gimbal-lock .scene-message');
     await expect.poll(() => message.isVisible()).toBe(true);
     expect(await message.innerText()).toMatch(NO_WEBGL);
@@ -76,16 +88,22 @@ describeInBrowser('scene host', { timeout: 180_000 }, () => {
     const frames = await settle(page, 'gimbal-lock');
     await page.evaluate(() => {
       const gl = (window as unknown as { __glContexts: WebGL2RenderingContext[] }).__glContexts[0]!;
-      (window as unknown as { __lose: WEBGL_lose_context }).__lose = gl.getExtension('WEBGL_lose_context')!;
+      (window as unknown as { __lose: WEBGL_lose_context }).__lose =
+        gl.getExtension('WEBGL_lose_context')!;
       (window as unknown as { __lose: WEBGL_lose_context }).__lose.loseContext();
     });
     await page.waitForFunction(() => window.__sceneStats?.webgl === 'lost');
     const message = page.locator('#scene-gimbal-lock .scene-message');
     expect(await message.isVisible()).toBe(true);
     expect(await message.innerText()).toMatch(/context/);
-    await page.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
+    await page.evaluate(() =>
+      (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext(),
+    );
     await page.waitForFunction(() => window.__sceneStats?.webgl === 'ok');
-    await page.waitForFunction((n) => (window.__sceneStats?.scenes['gimbal-lock']?.frames ?? 0) > n, frames);
+    await page.waitForFunction(
+      (n) => (window.__sceneStats?.scenes['gimbal-lock']?.frames ?? 0) > n,
+      frames,
+    );
     expect(await message.isVisible()).toBe(false);
     expect((await canvasPixels(page, 'gimbal-lock')).opaque).toBeGreaterThan(1000);
     expect(await glContextCount(page)).toBe(1);
@@ -102,11 +120,16 @@ describeInBrowser('scene host', { timeout: 180_000 }, () => {
       const result = await page.evaluate(async (sceneId) => {
         const listeners = (window as unknown as { __globalListeners: number }).__globalListeners;
         const r = await window.__sceneStats!.cycle!(sceneId, 50);
-        return { ...r, listenersBefore: listeners, listenersAfter: (window as unknown as { __globalListeners: number }).__globalListeners };
+        return {
+          ...r,
+          listenersBefore: listeners,
+          listenersAfter: (window as unknown as { __globalListeners: number }).__globalListeners,
+        };
       }, id);
       expect(result.after, id).toEqual(result.before);
       // The check bites: while a scratch copy was mounted, its geometries were on the GPU.
-      if (id === 'gimbal-lock') expect(result.during.geometries).toBeGreaterThan(result.before.geometries);
+      if (id === 'gimbal-lock')
+        expect(result.during.geometries).toBeGreaterThan(result.before.geometries);
       expect(result.listenersAfter, id).toBe(result.listenersBefore);
     }
     expect(app.errors).toEqual([]);

@@ -135,7 +135,8 @@ describe.each(derivations.map((d) => [d.id, d] as const))('derivation %s', (_id,
 
   it("each version's caption names the divisor its own formula has (the slide's line gets the slide's reason)", () => {
     // A caption such as "divide by 4w" must not sit above a formula over 2w, in either version.
-    const factors = (text: string): string[] => [...text.matchAll(/\b(\d+)w(?:[xyz])?\b/g)].map((m) => m[1]!);
+    const factors = (text: string): string[] =>
+      [...text.matchAll(/\b(\d+)w(?:[xyz])?\b/g)].map((m) => m[1]!);
     for (const s of d.steps) {
       if (!s.erratum) continue;
       const versions: [string, string, string][] = [
@@ -158,7 +159,10 @@ describe.each(derivations.map((d) => [d.id, d] as const))('derivation %s', (_id,
         const [lhs] = check(v);
         if (typeof lhs === 'number' || lhs.length !== 4) continue;
         const r = checkStep(s, v, check !== s.check, d.components);
-        expect(r.status === 'equal' || r.status === 'differ' ? r.order : 'named', `${d.id}/${s.id}`).toMatch(/^\(.+, .+, .+, .+\)$/);
+        expect(
+          r.status === 'equal' || r.status === 'differ' ? r.order : 'named',
+          `${d.id}/${s.id}`,
+        ).toMatch(/^\(.+, .+, .+, .+\)$/);
       }
     }
   });
@@ -191,9 +195,9 @@ describe('edge values the slides assume away', () => {
     const tangent = stepOf('what-about-theta', 'tangent');
     const sum = stepOf('what-about-theta', 'sum');
     expect(edges.some((v) => v.a1! * v.a2! === 0 && !divide.assumes!.holds(v))).toBe(true);
-    expect(edges.some((v) => v.a1! * v.a2! - v.b1! * v.b2! === 0 && !tangent.assumes!.holds(v))).toBe(
-      true,
-    );
+    expect(
+      edges.some((v) => v.a1! * v.a2! - v.b1! * v.b2! === 0 && !tangent.assumes!.holds(v)),
+    ).toBe(true);
     expect(edges.some((v) => v.a1! < 0 && divide.assumes!.holds(v))).toBe(true);
     // The conclusion θ3 = θ1 + θ2 (mod 2π) holds at every edge with non-zero factors, a < 0 included.
     const nonZero = edges.filter((v) => sum.assumes!.holds(v));
@@ -205,7 +209,8 @@ describe('edge values the slides assume away', () => {
     const xyzw = ['left-multiplication', 'right-multiplication', 'full-action'];
     for (const d of derivations) {
       if (xyzw.includes(d.id)) expect(d.components, d.id).toEqual(['x', 'y', 'z', 'w']);
-      else if (d.components?.length === 4 && d.components[0] !== '1') expect(d.components, d.id).toEqual(['w', 'x', 'y', 'z']);
+      else if (d.components?.length === 4 && d.components[0] !== '1')
+        expect(d.components, d.id).toEqual(['w', 'x', 'y', 'z']);
     }
     // Left-multiplication's first left side is q p laid out as the label says: x first, w last.
     const left = byId.get('left-multiplication')!;

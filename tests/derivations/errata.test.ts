@@ -110,9 +110,13 @@ describe('errata', () => {
       }
       // The slide's first line, θ = arctan(b/a) for p1, p2, p3: wrong exactly where some a < 0.
       const anyNegative = v.a1! < 0 || v.a2! < 0 || a3(v) < 0;
-      expect(checkStep(step('start'), v, true).status, `start at ${where}`).toBe(anyNegative ? 'differ' : 'equal');
+      expect(checkStep(step('start'), v, true).status, `start at ${where}`).toBe(
+        anyNegative ? 'differ' : 'equal',
+      );
       // Its last line, arctan(tan(θ1 + θ2)) = θ1 + θ2: wrong exactly where a3 = r1r2 cos(θ1 + θ2) < 0.
-      expect(checkStep(step('sum'), v, true).status, `sum at ${where}`).toBe(a3(v) < 0 ? 'differ' : 'equal');
+      expect(checkStep(step('sum'), v, true).status, `sum at ${where}`).toBe(
+        a3(v) < 0 ? 'differ' : 'equal',
+      );
     }
     // The correct first line names atan2; the slide's names arctan.
     expect(step('start').tex).toContain('\\operatorname{atan2}');

@@ -1,12 +1,23 @@
 // dispose frees every geometry, material and texture of a graph (each fires its 'dispose' event).
-import { BoxGeometry, DataTexture, Group, Mesh, MeshBasicMaterial, Scene, ShaderMaterial } from 'three';
+import {
+  BoxGeometry,
+  DataTexture,
+  Group,
+  Mesh,
+  MeshBasicMaterial,
+  Scene,
+  ShaderMaterial,
+} from 'three';
 import { describe, expect, it } from 'vitest';
 import { disposeObjectTree } from '../../src/host/dispose';
 
 describe('disposeObjectTree', () => {
   it('disposes geometries, materials (also arrays), their maps, uniform textures and the background', () => {
     const disposed: string[] = [];
-    const track = <T extends { addEventListener(t: 'dispose', f: () => void): void }>(name: string, x: T): T => {
+    const track = <T extends { addEventListener(t: 'dispose', f: () => void): void }>(
+      name: string,
+      x: T,
+    ): T => {
       x.addEventListener('dispose', () => disposed.push(name));
       return x;
     };
@@ -15,7 +26,9 @@ describe('disposeObjectTree', () => {
     const map = track('map', new DataTexture(new Uint8Array(4), 1, 1));
     const uniformTexture = track('uniform', new DataTexture(new Uint8Array(4), 1, 1));
     const group = new Group();
-    group.add(new Mesh(track('g1', new BoxGeometry()), track('m1', new MeshBasicMaterial({ map }))));
+    group.add(
+      new Mesh(track('g1', new BoxGeometry()), track('m1', new MeshBasicMaterial({ map }))),
+    );
     group.add(
       new Mesh(track('g2', new BoxGeometry()), [
         track('m2', new MeshBasicMaterial()),

@@ -19,7 +19,12 @@ export const fixtureDerivation: Derivation = {
     { name: 'b1', tex: 'b_1', min: -2, max: 2 },
   ],
   steps: [
-    { id: 'start', tex: '(a_1 + b_1 i)^2', why: 'the product', check: (v) => [v.a1 ** 2 - v.b1 ** 2, v.a1 ** 2 - v.b1 ** 2] },
+    {
+      id: 'start',
+      tex: '(a_1 + b_1 i)^2',
+      why: 'the product',
+      check: (v) => [v.a1 ** 2 - v.b1 ** 2, v.a1 ** 2 - v.b1 ** 2],
+    },
     {
       id: 'expand',
       tex: '= a_1^2 + 2a_1b_1 i + b_1^2 \\hl{i^2}',

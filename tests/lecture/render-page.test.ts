@@ -9,9 +9,15 @@ import { renderTex } from '../../src/ui/tex';
 import { fixtureDerivation, fixtureParts, fixtureSections } from './fixtures';
 
 /** A fake TeX renderer that makes the output easy to read in assertions. */
-const fakeTex = (tex: string, display: boolean): string => `<${display ? 'D' : 'I'}>${tex}</${display ? 'D' : 'I'}>`;
+const fakeTex = (tex: string, display: boolean): string =>
+  `<${display ? 'D' : 'I'}>${tex}</${display ? 'D' : 'I'}>`;
 
-const page = renderPage({ parts: fixtureParts, sections: fixtureSections, derivations: [fixtureDerivation], tex: fakeTex });
+const page = renderPage({
+  parts: fixtureParts,
+  sections: fixtureSections,
+  derivations: [fixtureDerivation],
+  tex: fakeTex,
+});
 
 describe('renderPage', () => {
   it('renders the three parts in the agenda order, each with its sections', () => {
@@ -20,7 +26,9 @@ describe('renderPage', () => {
     expect([...order].sort((a, b) => a - b)).toEqual(order);
     for (const s of fixtureSections) {
       expect(page).toContain(`id="${s.id}" data-section="${s.id}"`);
-      expect(page.indexOf(`data-section="${s.id}"`)).toBeGreaterThan(page.indexOf(`id="part-${s.part}"`));
+      expect(page.indexOf(`data-section="${s.id}"`)).toBeGreaterThan(
+        page.indexOf(`id="part-${s.part}"`),
+      );
     }
   });
 
@@ -30,7 +38,9 @@ describe('renderPage', () => {
   });
 
   it('typesets prose inline, escapes its text and keeps *emphasis*', () => {
-    expect(page).toContain('Three turns about <I>x</I>, <I>y</I> and <I>z</I> in <em>some</em> order.');
+    expect(page).toContain(
+      'Three turns about <I>x</I>, <I>y</I> and <I>z</I> in <em>some</em> order.',
+    );
     expect(page).toContain('Costs &lt; 1 &amp; &quot;more&quot;.');
   });
 
@@ -40,7 +50,9 @@ describe('renderPage', () => {
   });
 
   it('gives each scene a labelled frame that names the scene to come', () => {
-    expect(page).toContain('<figure class="scene-frame" id="scene-gimbal-lock" data-scene="gimbal-lock">');
+    expect(page).toContain(
+      '<figure class="scene-frame" id="scene-gimbal-lock" data-scene="gimbal-lock">',
+    );
     expect(page).toContain('<figcaption>Scene: Euler angles and gimbal lock</figcaption>');
     expect(page).toMatch(/scene-placeholder">The interactive scene “Euler angles and gimbal lock”/);
     expect(page).not.toContain('data-scene="undefined"');
@@ -73,7 +85,9 @@ describe('renderDerivation', () => {
 
   it('renders every step with its deep-link id, number, reason and TeX', () => {
     fixtureDerivation.steps.forEach((step, i) => {
-      expect(html).toContain(`id="${stepDomId(fixtureDerivation.id, step.id)}" data-step="${step.id}" data-index="${i}"`);
+      expect(html).toContain(
+        `id="${stepDomId(fixtureDerivation.id, step.id)}" data-step="${step.id}" data-index="${i}"`,
+      );
       expect(html).toContain(`Step ${i + 1}</span>`);
       expect(html).toContain(`<D>${step.tex}</D>`);
     });
@@ -82,14 +96,18 @@ describe('renderDerivation', () => {
 
   it('pre-renders the slide version of an erratum step, hidden, with its note and switch', () => {
     expect(html).toContain('data-version="slide" hidden><D>= (a_1^2 + b_1^2) + 2a_1b_1 i</D>');
-    expect(html).toContain('<strong>Erratum 9.</strong> the slide has <I>+b_1^2</I>; correct is <I>-b_1^2</I>.');
+    expect(html).toContain(
+      '<strong>Erratum 9.</strong> the slide has <I>+b_1^2</I>; correct is <I>-b_1^2</I>.',
+    );
     expect(html).toContain('data-action="slide-version" aria-pressed="false"');
   });
 
   it('gives the slide version its own caption when the slide reasons differently, switched with it', () => {
     const withWhy = {
       ...fixtureDerivation,
-      steps: fixtureDerivation.steps.map((st) => (st.erratum ? { ...st, erratum: { ...st.erratum, why: 'the slide adds' } } : st)),
+      steps: fixtureDerivation.steps.map((st) =>
+        st.erratum ? { ...st, erratum: { ...st.erratum, why: 'the slide adds' } } : st,
+      ),
     };
     const out = renderDerivation(withWhy, fakeTex);
     expect(out).toContain('<span class="why" data-version="correct"><I>i^2 = -1</I></span>');
@@ -99,10 +117,15 @@ describe('renderDerivation', () => {
   it('pre-renders assumptions, labelled inputs, edge buttons and the controls', () => {
     expect(html).toContain('<span class="assumption-tex" hidden><I>a_1 \\neq 0</I></span>');
     expect(html).toMatch(/<label for="complex-multiplication--input-a1"><I>a_1<\/I>/);
-    expect(html).toMatch(/data-action="edge" data-edge="0" aria-label="Edge case 1[^"]*" title="Edge case 1[^"]*">1<\/button>/);
+    expect(html).toMatch(
+      /data-action="edge" data-edge="0" aria-label="Edge case 1[^"]*" title="Edge case 1[^"]*">1<\/button>/,
+    );
     expect(html).toContain('>Edge cases:</span>');
-    expect(html).toMatch(/<input type="text" id="complex-multiplication--input-a1"[^>]*inputmode="decimal"[^>]*aria-describedby="complex-multiplication--input-a1-message">/);
-    for (const action of ['prev', 'next', 'all', 'reset', 'new-values']) expect(html).toContain(`data-action="${action}"`);
+    expect(html).toMatch(
+      /<input type="text" id="complex-multiplication--input-a1"[^>]*inputmode="decimal"[^>]*aria-describedby="complex-multiplication--input-a1-message">/,
+    );
+    for (const action of ['prev', 'next', 'all', 'reset', 'new-values'])
+      expect(html).toContain(`data-action="${action}"`);
   });
 
   it('renders with real KaTeX, the highlight macro becoming the class "hl"', () => {
@@ -125,7 +148,9 @@ describe('the real page, as text', () => {
   const html = renderPage({ parts, sections, derivations, tex: fakeTex });
   const outsideTex = html.replace(/<D>[\s\S]*?<\/D>|<I>[\s\S]*?<\/I>/g, ' ');
   const texts = outsideTex.replace(/<[^>]*>/g, ' ');
-  const attributes = [...outsideTex.matchAll(/\s(?:aria-label|title|alt|placeholder)="([^"]*)"/g)].map((m) => m[1]!);
+  const attributes = [
+    ...outsideTex.matchAll(/\s(?:aria-label|title|alt|placeholder)="([^"]*)"/g),
+  ].map((m) => m[1]!);
 
   it('has no TeX command outside TeX output, in text or in labels (e.g. a slide title "Action on \\vec{v}")', () => {
     expect(texts.match(/\\[A-Za-z]+/g) ?? []).toEqual([]);
@@ -144,9 +169,13 @@ describe('the real page, as text', () => {
 describe('texToText', () => {
   it('reads TeX as plain text, with no backslash left', () => {
     expect(texToText('Action on \\vec{v}')).toBe('Action on v⃗');
-    expect(texToText('(-\\vec v_1 \\cdot \\vec v_2, \\vec v_1 \\times \\vec v_2)')).toBe('(−v⃗₁ · v⃗₂, v⃗₁ × v⃗₂)');
+    expect(texToText('(-\\vec v_1 \\cdot \\vec v_2, \\vec v_1 \\times \\vec v_2)')).toBe(
+      '(−v⃗₁ · v⃗₂, v⃗₁ × v⃗₂)',
+    );
     expect(texToText('q^{-1}')).toBe('q⁻¹');
     expect(texToText('\\operatorname{atan2}(b, a)')).toBe('atan2(b, a)');
-    expect(proseToText('Angles add: $\\theta_3 = \\theta_1 + \\theta_2$')).toBe('Angles add: θ₃ = θ₁ + θ₂');
+    expect(proseToText('Angles add: $\\theta_3 = \\theta_1 + \\theta_2$')).toBe(
+      'Angles add: θ₃ = θ₁ + θ₂',
+    );
   });
 });

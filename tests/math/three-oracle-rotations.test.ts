@@ -15,7 +15,14 @@ import type { Quat } from '../../src/math/quaternion';
 import * as V from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/vec3';
 import { EPS, SEED } from '../support/close';
-import { angle, angleGap, middleAngle, unitInterval, unitQuat, unitVec } from './rotation-arbitraries';
+import {
+  angle,
+  angleGap,
+  middleAngle,
+  unitInterval,
+  unitQuat,
+  unitVec,
+} from './rotation-arbitraries';
 
 const CASES = 10_000;
 const toThree = (q: Quat): Quaternion => new Quaternion(q.x, q.y, q.z, q.w);

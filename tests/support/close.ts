@@ -35,7 +35,10 @@ export function relativeError(actual: Numeric, expected: Numeric): number {
 export function expectClose(actual: Numeric, expected: Numeric, eps = EPS): void {
   const err = relativeError(actual, expected);
   if (err <= eps) return; // the message is built only for a failure: property tests call this a lot
-  expect(err, `expected ${JSON.stringify(actual)} ≈ ${JSON.stringify(expected)} (error ${err})`).toBeLessThanOrEqual(eps);
+  expect(
+    err,
+    `expected ${JSON.stringify(actual)} ≈ ${JSON.stringify(expected)} (error ${err})`,
+  ).toBeLessThanOrEqual(eps);
 }
 
 /** Asserts actual ≈ ±expected: for quaternions, where q and −q are the same rotation. */
@@ -43,5 +46,8 @@ export function expectCloseUpToSign(actual: Numeric, expected: Numeric, eps = EP
   const negated = flatten(expected).map((x) => -x);
   const err = Math.min(relativeError(actual, expected), relativeError(actual, negated));
   if (err <= eps) return;
-  expect(err, `expected ${JSON.stringify(actual)} ≈ ±${JSON.stringify(expected)} (error ${err})`).toBeLessThanOrEqual(eps);
+  expect(
+    err,
+    `expected ${JSON.stringify(actual)} ≈ ±${JSON.stringify(expected)} (error ${err})`,
+  ).toBeLessThanOrEqual(eps);
 }

@@ -1,7 +1,14 @@
 // Live numeric checks: both sides evaluated, compared within tolerance, and shown equal when equal.
 import { describe, expect, it } from 'vitest';
 import type { Step } from '../../src/derivations/types';
-import { angleDifference, checkStep, formatNumber, formatValue, tupleOrder, valuesAgree } from '../../src/ui/checks';
+import {
+  angleDifference,
+  checkStep,
+  formatNumber,
+  formatValue,
+  tupleOrder,
+  valuesAgree,
+} from '../../src/ui/checks';
 import { fixtureDerivation } from '../lecture/fixtures';
 
 const [, expand, iSquared, ratio] = fixtureDerivation.steps;
@@ -57,10 +64,22 @@ describe('checks', () => {
   });
 
   it('names the order of a tuple’s components, from the step or else the derivation', () => {
-    const quad: Step = { id: 'p', tex: 'p', why: 'p', check: () => [[1, 2, 3, 4], [1, 2, 3, 4]] };
+    const quad: Step = {
+      id: 'p',
+      tex: 'p',
+      why: 'p',
+      check: () => [
+        [1, 2, 3, 4],
+        [1, 2, 3, 4],
+      ],
+    };
     expect(checkStep(quad, {})).toMatchObject({ status: 'equal', order: '' });
-    expect(checkStep(quad, {}, false, ['x', 'y', 'z', 'w'])).toMatchObject({ order: '(x, y, z, w)' });
-    expect(checkStep({ ...quad, components: ['w', 'x', 'y', 'z'] }, {}, false, ['x', 'y', 'z', 'w'])).toMatchObject({
+    expect(checkStep(quad, {}, false, ['x', 'y', 'z', 'w'])).toMatchObject({
+      order: '(x, y, z, w)',
+    });
+    expect(
+      checkStep({ ...quad, components: ['w', 'x', 'y', 'z'] }, {}, false, ['x', 'y', 'z', 'w']),
+    ).toMatchObject({
       order: '(w, x, y, z)',
     });
     // Names that do not fit the tuple (or a plain number) name nothing.

@@ -15,7 +15,12 @@ describe('resolveHash', () => {
   it('finds sections, derivations and steps', () => {
     expect(resolveHash('#uniqueness', index)).toEqual({ kind: 'section', id: 'uniqueness' });
     expect(resolveHash('#polar', index)).toEqual({ kind: 'derivation', id: 'polar' });
-    expect(resolveHash('#polar-expand', index)).toEqual({ kind: 'step', derivation: 'polar', step: 'expand', index: 1 });
+    expect(resolveHash('#polar-expand', index)).toEqual({
+      kind: 'step',
+      derivation: 'polar',
+      step: 'expand',
+      index: 1,
+    });
   });
 
   it('tells a step from a derivation whose id shares a prefix', () => {
@@ -25,11 +30,17 @@ describe('resolveHash', () => {
       step: 'done',
       index: 1,
     });
-    expect(resolveHash('#polar-multiplication', index)).toEqual({ kind: 'section', id: 'polar-multiplication' });
+    expect(resolveHash('#polar-multiplication', index)).toEqual({
+      kind: 'section',
+      id: 'polar-multiplication',
+    });
   });
 
   it('finds scene frames and parts; unknown or empty hashes resolve to nothing', () => {
-    expect(resolveHash('#scene-complex-plane', index)).toEqual({ kind: 'scene', id: 'complex-plane' });
+    expect(resolveHash('#scene-complex-plane', index)).toEqual({
+      kind: 'scene',
+      id: 'complex-plane',
+    });
     expect(resolveHash('#part-operations', index)).toEqual({ kind: 'part', id: 'operations' });
     expect(resolveHash('#polar-nope', index)).toBeNull();
     expect(resolveHash('', index)).toBeNull();
@@ -40,7 +51,10 @@ describe('resolveHash', () => {
 describe('resolveEmbed', () => {
   it('resolves scene, derivation and section ids, and rejects unknown ones', () => {
     expect(resolveEmbed('complex-plane', index)).toEqual({ kind: 'scene', id: 'complex-plane' });
-    expect(resolveEmbed('scene-complex-plane', index)).toEqual({ kind: 'scene', id: 'complex-plane' });
+    expect(resolveEmbed('scene-complex-plane', index)).toEqual({
+      kind: 'scene',
+      id: 'complex-plane',
+    });
     expect(resolveEmbed('polar', index)).toEqual({ kind: 'derivation', id: 'polar' });
     expect(resolveEmbed('uniqueness', index)).toEqual({ kind: 'section', id: 'uniqueness' });
     expect(resolveEmbed('nope', index)).toBeNull();

@@ -24,8 +24,12 @@ describe('presenterMove', () => {
 describe('presenterPositionText', () => {
   it('names the section, and the step of the derivation being stepped', () => {
     expect(presenterPositionText(5, 23, [])).toBe('Section 6/23');
-    expect(presenterPositionText(5, 23, [{ count: 9, current: 0 }])).toBe('Section 6/23 · step 1/9');
-    expect(presenterPositionText(5, 23, [{ count: 9, current: 2 }])).toBe('Section 6/23 · step 3/9');
+    expect(presenterPositionText(5, 23, [{ count: 9, current: 0 }])).toBe(
+      'Section 6/23 · step 1/9',
+    );
+    expect(presenterPositionText(5, 23, [{ count: 9, current: 2 }])).toBe(
+      'Section 6/23 · step 3/9',
+    );
     expect(
       presenterPositionText(0, 2, [
         { count: 3, current: 2 },

@@ -1,5 +1,10 @@
 import { describe, expect, it } from 'vitest';
-import { describeNormalization, INPUT_LIMIT, parseInput, readableNumber } from '../../src/widgets/number-input';
+import {
+  describeNormalization,
+  INPUT_LIMIT,
+  parseInput,
+  readableNumber,
+} from '../../src/widgets/number-input';
 
 describe('parseInput', () => {
   it('accepts plain, signed, decimal and exponent numbers, and the typographic minus', () => {
@@ -14,7 +19,19 @@ describe('parseInput', () => {
   });
 
   it('refuses empty and non-numeric text with "Type a number"', () => {
-    for (const text of ['', '   ', 'abc', '1e', '-', '1.2.3', 'NaN', 'Infinity', '1,5', '0x', 'x10']) {
+    for (const text of [
+      '',
+      '   ',
+      'abc',
+      '1e',
+      '-',
+      '1.2.3',
+      'NaN',
+      'Infinity',
+      '1,5',
+      '0x',
+      'x10',
+    ]) {
       const r = parseInput(text);
       expect(r.ok).toBe(false);
       if (!r.ok) expect(r.message).toMatch(/^Type a number/);
@@ -33,7 +50,10 @@ describe('parseInput', () => {
       ['0o17', 'octal'],
     ];
     for (const [text, base] of cases) {
-      expect(parseInput(text)).toEqual({ ok: false, message: `Type a decimal number (“${text}” is written in ${base})` });
+      expect(parseInput(text)).toEqual({
+        ok: false,
+        message: `Type a decimal number (“${text}” is written in ${base})`,
+      });
     }
     // Leading zeros stay decimal, as today: "010" is ten, "0.5" and "0e0" are fine.
     expect(parseInput('010')).toEqual({ ok: true, value: 10 });
@@ -44,8 +64,14 @@ describe('parseInput', () => {
   });
 
   it('says that a value overflowing to Infinity is too large', () => {
-    expect(parseInput('1e400')).toEqual({ ok: false, message: '1e400 is too large: it overflows to Infinity' });
-    expect(parseInput('-1e400')).toMatchObject({ ok: false, message: '-1e400 is too large: it overflows to Infinity' });
+    expect(parseInput('1e400')).toEqual({
+      ok: false,
+      message: '1e400 is too large: it overflows to Infinity',
+    });
+    expect(parseInput('-1e400')).toMatchObject({
+      ok: false,
+      message: '-1e400 is too large: it overflows to Infinity',
+    });
   });
 
   it('refuses magnitudes beyond the limit', () => {
@@ -54,7 +80,10 @@ describe('parseInput', () => {
     if (!r.ok) expect(r.message).toBe('2e6 is too large: keep it between −1,000,000 and 1,000,000');
     expect(parseInput('-1000001').ok).toBe(false);
     expect(parseInput('1', 2.5)).toEqual({ ok: true, value: 1 });
-    expect(parseInput('3', 2.5)).toEqual({ ok: false, message: '3 is too large: keep it between −2.5 and 2.5' });
+    expect(parseInput('3', 2.5)).toEqual({
+      ok: false,
+      message: '3 is too large: keep it between −2.5 and 2.5',
+    });
   });
 
   it('writes numbers for people in messages: digit groups, a true minus, no exponent', () => {
@@ -68,25 +97,49 @@ describe('parseInput', () => {
 describe('describeNormalization', () => {
   const q = ['qw', 'qx', 'qy', 'qz'];
   it('is empty when nothing changed (up to the shown digits)', () => {
-    expect(describeNormalization({ qw: 1, qx: 0, qy: 0, qz: 0 }, { qw: 1, qx: 0, qy: 0, qz: 0 }, q)).toBe('');
-    expect(describeNormalization({ qw: 0.7071, qx: 0.7071, qy: 0, qz: 0 }, { qw: Math.SQRT1_2, qx: Math.SQRT1_2, qy: 0, qz: 0 }, q)).toBe('');
+    expect(
+      describeNormalization({ qw: 1, qx: 0, qy: 0, qz: 0 }, { qw: 1, qx: 0, qy: 0, qz: 0 }, q),
+    ).toBe('');
+    expect(
+      describeNormalization(
+        { qw: 0.7071, qx: 0.7071, qy: 0, qz: 0 },
+        { qw: Math.SQRT1_2, qx: Math.SQRT1_2, qy: 0, qz: 0 },
+        q,
+      ),
+    ).toBe('');
   });
 
   it('names the zero quaternion that has no direction', () => {
-    const text = describeNormalization({ qw: 0, qx: 0, qy: 0, qz: 0 }, { qw: 1, qx: 0, qy: 0, qz: 0 }, q);
-    expect(text).toBe('A unit quaternion is needed: q = (w, x, y, z) = (0, 0, 0, 0) has no direction, so the checks use (1, 0, 0, 0).');
+    const text = describeNormalization(
+      { qw: 0, qx: 0, qy: 0, qz: 0 },
+      { qw: 1, qx: 0, qy: 0, qz: 0 },
+      q,
+    );
+    expect(text).toBe(
+      'A unit quaternion is needed: q = (w, x, y, z) = (0, 0, 0, 0) has no direction, so the checks use (1, 0, 0, 0).',
+    );
   });
 
   it('says when a quaternion or vector is scaled to length 1', () => {
-    const text = describeNormalization({ qw: 2, qx: 0, qy: 0, qz: 0 }, { qw: 1, qx: 0, qy: 0, qz: 0 }, q);
-    expect(text).toBe('A unit quaternion is needed: q = (w, x, y, z) = (2, 0, 0, 0) is scaled to length 1, so the checks use (1, 0, 0, 0).');
-    const v = describeNormalization({ vx: 0, vy: 0, vz: 0 }, { vx: 1, vy: 0, vz: 0 }, ['vx', 'vy', 'vz']);
+    const text = describeNormalization(
+      { qw: 2, qx: 0, qy: 0, qz: 0 },
+      { qw: 1, qx: 0, qy: 0, qz: 0 },
+      q,
+    );
+    expect(text).toBe(
+      'A unit quaternion is needed: q = (w, x, y, z) = (2, 0, 0, 0) is scaled to length 1, so the checks use (1, 0, 0, 0).',
+    );
+    const v = describeNormalization({ vx: 0, vy: 0, vz: 0 }, { vx: 1, vy: 0, vz: 0 }, [
+      'vx',
+      'vy',
+      'vz',
+    ]);
     expect(v).toMatch(/^A unit vector is needed: v = \(x, y, z\) = \(0, 0, 0\) has no direction/);
     // A point written w last, as the matrix slides do, is named in its own order.
     const p = ['px', 'py', 'pz', 'pw'];
-    expect(describeNormalization({ px: 0, py: 0, pz: 2, pw: 0 }, { px: 0, py: 0, pz: 1, pw: 0 }, p)).toContain(
-      'p = (x, y, z, w) = (0, 0, 2, 0)',
-    );
+    expect(
+      describeNormalization({ px: 0, py: 0, pz: 2, pw: 0 }, { px: 0, py: 0, pz: 1, pw: 0 }, p),
+    ).toContain('p = (x, y, z, w) = (0, 0, 2, 0)');
   });
 
   it('lists any other changed field', () => {

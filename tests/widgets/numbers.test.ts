@@ -1,6 +1,13 @@
 // Readout numbers and typed angles: true minus signs, no "−0", clear messages for bad input.
 import { describe, expect, it } from 'vitest';
-import { degToRad, formatDegrees, formatNumber, formatQuat, parseDegrees, radToDeg } from '../../src/widgets/numbers';
+import {
+  degToRad,
+  formatDegrees,
+  formatNumber,
+  formatQuat,
+  parseDegrees,
+  radToDeg,
+} from '../../src/widgets/numbers';
 
 describe('formatNumber', () => {
   it('uses a true minus and never shows −0', () => {

@@ -2,7 +2,13 @@
 // the dragged axis and the slider's θ, the point p and its image q p q⁻¹, the proof's split of p
 // (along v, and w across it), the basis (v, ŵ, n̂), the angle from w to w′ MEASURED in the (ŵ, n̂)
 // plane, and which part of the picture each proof panel's step talks about. Pure: no DOM, no three.js.
-import { decompose, findBasis, fromAxisHalfAngle, rotatePoint, type Basis } from '../../math/action';
+import {
+  decompose,
+  findBasis,
+  fromAxisHalfAngle,
+  rotatePoint,
+  type Basis,
+} from '../../math/action';
 import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
@@ -94,7 +100,8 @@ export function turnArc(pic: ActionPicture, turn: number, radius: number, segmen
 }
 
 /** The parts of the picture a proof step can point at. */
-export type ActionPart = 'axis' | 'sandwich' | 'points' | 'along' | 'perpendicular' | 'basis' | 'turn';
+export type ActionPart =
+  'axis' | 'sandwich' | 'points' | 'along' | 'perpendicular' | 'basis' | 'turn';
 
 /** What each highlighted part is called in the caption under the picture. */
 export const PART_NAMES: Readonly<Record<ActionPart, string>> = {
@@ -108,21 +115,32 @@ export const PART_NAMES: Readonly<Record<ActionPart, string>> = {
 };
 
 /** Panel id → the part it is about, with step-level exceptions (step id → part). */
-const PANELS: Readonly<Record<string, { part: ActionPart; steps?: Readonly<Record<string, ActionPart>> }>> = {
+const PANELS: Readonly<
+  Record<string, { part: ActionPart; steps?: Readonly<Record<string, ActionPart>> }>
+> = {
   'lemma-1': { part: 'axis' },
   'lemma-2': { part: 'sandwich' },
   'lemma-3': { part: 'along' },
   'lemma-4': { part: 'points' },
   'lemma-5': { part: 'points' },
-  theorem: { part: 'turn', steps: { 'lemma-1': 'axis', 'lemma-2': 'sandwich', homogeneous: 'points', 'lemma-5': 'points' } },
+  theorem: {
+    part: 'turn',
+    steps: { 'lemma-1': 'axis', 'lemma-2': 'sandwich', homogeneous: 'points', 'lemma-5': 'points' },
+  },
   'finding-a-basis': { part: 'basis', steps: { perpendicular: 'perpendicular', 'unit-v': 'axis' } },
   'action-on-v': { part: 'along' },
   'action-on-w': { part: 'turn', steps: { basis: 'basis', 'basis-2': 'basis' } },
-  interpretation: { part: 'turn', steps: { perpendicular: 'perpendicular', 'perpendicular-distribute': 'perpendicular' } },
+  interpretation: {
+    part: 'turn',
+    steps: { perpendicular: 'perpendicular', 'perpendicular-distribute': 'perpendicular' },
+  },
 };
 
 /** The part of the picture that a proof panel's step points at, or undefined for other panels. */
-export function partForStep(derivation: string, stepId: string | undefined): ActionPart | undefined {
+export function partForStep(
+  derivation: string,
+  stepId: string | undefined,
+): ActionPart | undefined {
   const panel = PANELS[derivation];
   if (!panel) return undefined;
   return (stepId !== undefined && panel.steps?.[stepId]) || panel.part;

@@ -34,7 +34,10 @@ export const ACTION_COLORS = {
   arc: 0xc2185b,
 } as const;
 
-type Tinted = { material: MeshLambertMaterial | LineBasicMaterial | MeshBasicMaterial; color: number };
+type Tinted = {
+  material: MeshLambertMaterial | LineBasicMaterial | MeshBasicMaterial;
+  color: number;
+};
 
 /** The built scene: `place` moves everything to a picture; `parts` lists what each highlight colours. */
 export interface ActionModel {
@@ -53,7 +56,12 @@ export function buildActionModel(): ActionModel {
 
   const sphere = new Mesh(
     new SphereGeometry(1, 40, 24),
-    new MeshLambertMaterial({ color: 0x9aa8c0, transparent: true, opacity: 0.12, depthWrite: false }),
+    new MeshLambertMaterial({
+      color: 0x9aa8c0,
+      transparent: true,
+      opacity: 0.12,
+      depthWrite: false,
+    }),
   );
   const axis = buildArrow(ACTION_COLORS.axis, 0.026);
   const axisBack = buildArrow(ACTION_COLORS.axis, 0.012);
@@ -64,17 +72,35 @@ export function buildActionModel(): ActionModel {
   const wImage = buildArrow(ACTION_COLORS.image, 0.02);
   const wHat = buildArrow(ACTION_COLORS.w, 0.014);
   const nHat = buildArrow(ACTION_COLORS.n, 0.014);
-  const discMaterial = new MeshBasicMaterial({ color: ACTION_COLORS.n, transparent: true, opacity: 0.1, side: DoubleSide, depthWrite: false });
+  const discMaterial = new MeshBasicMaterial({
+    color: ACTION_COLORS.n,
+    transparent: true,
+    opacity: 0.1,
+    side: DoubleSide,
+    depthWrite: false,
+  });
   const disc = new Mesh(new CircleGeometry(1, 64), discMaterial);
   const circle = buildPolyline(0x8a94a6, 130, 0.7);
   const arc = buildPolyline(ACTION_COLORS.arc, 130);
   const arcTube = new Group(); // the arc drawn a second time, 1 px out, so it reads as a thicker line
   const arc2 = buildPolyline(ACTION_COLORS.arc, 130);
   arcTube.add(arc2.line);
-  scene.add(sphere, axis.group, axisBack.group, p.mesh, image.mesh, along.group, w.group, wImage.group);
+  scene.add(
+    sphere,
+    axis.group,
+    axisBack.group,
+    p.mesh,
+    image.mesh,
+    along.group,
+    w.group,
+    wImage.group,
+  );
   scene.add(wHat.group, nHat.group, disc, circle.line, arc.line, arcTube);
 
-  const tint = (material: Tinted['material']): Tinted => ({ material, color: material.color.getHex() });
+  const tint = (material: Tinted['material']): Tinted => ({
+    material,
+    color: material.color.getHex(),
+  });
   const parts = new Map<ActionPart, Tinted[]>([
     ['axis', [tint(axis.material), tint(axisBack.material)]],
     ['sandwich', [tint(p.material), tint(image.material)]],

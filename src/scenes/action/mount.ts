@@ -9,7 +9,16 @@ import { degToRad, formatDegrees, formatQuat, formatVec3, radToDeg } from '../..
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { createStore } from '../../state/store';
-import { actionPicture, axisFromAngles, moveAxis, partForStep, PART_NAMES, turnArc, type ActionPart, type AxisAngles } from './logic';
+import {
+  actionPicture,
+  axisFromAngles,
+  moveAxis,
+  partForStep,
+  PART_NAMES,
+  turnArc,
+  type ActionPart,
+  type AxisAngles,
+} from './logic';
 import { buildActionModel, HIGHLIGHT, type ActionModel } from './model';
 import type { OrbitPose } from '../shared/orbit-camera';
 import { createLabels } from '../shared/shapes';
@@ -28,8 +37,19 @@ interface ActionState {
 
 /** The point that turns (fixed): off the axis for the start pose, so every part shows. */
 export const P = V.vec3(1.05, 0.25, 0.55);
-const START: ActionState = { axis: { lon: degToRad(-60), lat: degToRad(55) }, halfAngle: degToRad(45), highlight: undefined, source: '' };
-const POSE: OrbitPose = { yaw: degToRad(28), elevation: degToRad(18), distance: 4.7, target: V.vec3(0, 0.1, 0), fov: degToRad(34) };
+const START: ActionState = {
+  axis: { lon: degToRad(-60), lat: degToRad(55) },
+  halfAngle: degToRad(45),
+  highlight: undefined,
+  source: '',
+};
+const POSE: OrbitPose = {
+  yaw: degToRad(28),
+  elevation: degToRad(18),
+  distance: 4.7,
+  target: V.vec3(0, 0.1, 0),
+  fov: degToRad(34),
+};
 const DRAG_RAD_PER_PX = degToRad(0.5);
 const KEY_STEP = degToRad(5);
 const FINE_STEP = degToRad(1);
@@ -64,7 +84,8 @@ export function mount(view: SceneView): MountedScene {
   caption.setAttribute('aria-live', 'polite');
 
   onDrag(view, {
-    move: (dx, dy) => state.set((s) => ({ axis: moveAxis(s.axis, dx * DRAG_RAD_PER_PX, -dy * DRAG_RAD_PER_PX) })),
+    move: (dx, dy) =>
+      state.set((s) => ({ axis: moveAxis(s.axis, dx * DRAG_RAD_PER_PX, -dy * DRAG_RAD_PER_PX) })),
   });
   onArrowKeys(view, ({ dx, dy, altKey }) => {
     const step = altKey ? FINE_STEP : KEY_STEP;
@@ -77,7 +98,8 @@ export function mount(view: SceneView): MountedScene {
     'stepchange',
     (e) => {
       const part = partForStep(e.detail.derivation, e.detail.stepId);
-      if (part) state.set({ highlight: part, source: `${e.detail.derivation}, step ${e.detail.step + 1}` });
+      if (part)
+        state.set({ highlight: part, source: `${e.detail.derivation}, step ${e.detail.step + 1}` });
     },
   );
 
@@ -123,8 +145,22 @@ export function mount(view: SceneView): MountedScene {
       put('v', 'v', V.scale(pic.axis, 1.75), `lbl-axis ${hl('axis')}`);
       put('p', 'p', P, `lbl-p ${hl('points')}`, 12, -12);
       put('p2', 'p′', pic.image, `lbl-image ${hl('points')}`, 12, -12);
-      put('w', 'w', V.add(pic.along, V.scale(pic.perpendicular, 0.55)), `lbl-w ${hl('perpendicular')}`, 0, -12);
-      put('wn', 'ŵ, n̂', V.add(pic.along, V.scale(V.add(pic.basis.w, pic.basis.n), 0.3)), `lbl-basis ${hl('basis')}`, -14, 0);
+      put(
+        'w',
+        'w',
+        V.add(pic.along, V.scale(pic.perpendicular, 0.55)),
+        `lbl-w ${hl('perpendicular')}`,
+        0,
+        -12,
+      );
+      put(
+        'wn',
+        'ŵ, n̂',
+        V.add(pic.along, V.scale(V.add(pic.basis.w, pic.basis.n), 0.3)),
+        `lbl-basis ${hl('basis')}`,
+        -14,
+        0,
+      );
       put('along', '(p·v)v', V.scale(pic.along, 0.5), `lbl-along ${hl('along')}`, -30, 0);
       const mid = turnArc(pic, pic.measuredTurn / 2, r * 1.22, 1)[1]!;
       put('turn', `2θ = ${formatDegrees(pic.measuredTurn)}`, mid, `lbl-turn ${hl('turn')}`);

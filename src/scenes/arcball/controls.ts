@@ -18,7 +18,9 @@ export interface ArcballControls {
   readonly mapping: HTMLElement;
   /** The table's caption: live drag, last drag, or none yet. */
   readonly caption: HTMLElement;
-  readonly rows: Readonly<Record<ControllerId, { row: HTMLTableRowElement; ball: HTMLElement; turn: HTMLElement }>>;
+  readonly rows: Readonly<
+    Record<ControllerId, { row: HTMLTableRowElement; ball: HTMLElement; turn: HTMLElement }>
+  >;
   readonly speedUp: HTMLElement;
   readonly composition: HTMLElement;
   readonly orientation: HTMLElement;
@@ -44,7 +46,11 @@ const CONSTRAINTS: readonly [ConstraintSetting, string][] = [
 let uid = 0;
 
 /** Builds the controls into view.controls. */
-export function buildControls(view: SceneView, handlers: ControlHandlers, inertiaAllowed: boolean): ArcballControls {
+export function buildControls(
+  view: SceneView,
+  handlers: ControlHandlers,
+  inertiaAllowed: boolean,
+): ArcballControls {
   const doc = view.frame.ownerDocument;
   const id = `arcball-${++uid}`;
   describeViewport(
@@ -78,7 +84,8 @@ export function buildControls(view: SceneView, handlers: ControlHandlers, inerti
   constraintLabel.textContent = 'Constrain to';
   const select = doc.createElement('select');
   select.id = `${id}-constraint`;
-  for (const [value, text] of CONSTRAINTS) select.append(new Option(text, value, value === 'none', value === 'none'));
+  for (const [value, text] of CONSTRAINTS)
+    select.append(new Option(text, value, value === 'none', value === 'none'));
   view.listen(select, 'change', () => handlers.setConstraint(select.value as ConstraintSetting));
   constraintRow.append(constraintLabel, select);
 
@@ -90,7 +97,9 @@ export function buildControls(view: SceneView, handlers: ControlHandlers, inerti
   view.listen(inertia, 'change', () => handlers.setInertia(inertia.checked));
   inertiaLabel.append(
     inertia,
-    inertiaAllowed ? ' Keep spinning after release (inertia)' : ' Inertia is off: your system asks for reduced motion',
+    inertiaAllowed
+      ? ' Keep spinning after release (inertia)'
+      : ' Inertia is off: your system asks for reduced motion',
   );
 
   view.controls.append(modes, constraintRow, inertiaLabel);
@@ -105,12 +114,16 @@ export function buildControls(view: SceneView, handlers: ControlHandlers, inerti
   const mapping = readout(view, view.controls, 'scene-readout arcball-mapping');
   const table = doc.createElement('table');
   table.className = 'arcball-table';
-  table.innerHTML = '<thead><tr><th scope="col">Controller</th><th scope="col">θ on the ball</th><th scope="col">Object turned</th></tr></thead>';
+  table.innerHTML =
+    '<thead><tr><th scope="col">Controller</th><th scope="col">θ on the ball</th><th scope="col">Object turned</th></tr></thead>';
   const caption = table.createCaption();
   caption.className = 'arcball-caption';
   const body = doc.createElement('tbody');
   table.append(body);
-  const rows = {} as Record<ControllerId, { row: HTMLTableRowElement; ball: HTMLElement; turn: HTMLElement }>;
+  const rows = {} as Record<
+    ControllerId,
+    { row: HTMLTableRowElement; ball: HTMLElement; turn: HTMLElement }
+  >;
   for (const c of CONTROLLERS) {
     const row = doc.createElement('tr');
     row.dataset.controller = c;

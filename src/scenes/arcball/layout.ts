@@ -40,7 +40,11 @@ export function layoutPanes(width: number, height: number, mode: ShowMode): Pane
   return shown.map((controller, i) => ({
     controller,
     cx: column ? width / 2 : paneWidth * (i + 0.5),
-    cy: (column ? paneHeight * i : 0) + TITLE_ROOM + MARGIN + (paneHeight - TITLE_ROOM - 2 * MARGIN) / 2,
+    cy:
+      (column ? paneHeight * i : 0) +
+      TITLE_ROOM +
+      MARGIN +
+      (paneHeight - TITLE_ROOM - 2 * MARGIN) / 2,
     r,
     w: paneWidth,
   }));
@@ -61,7 +65,8 @@ export function paneAt(panes: readonly Pane[], x: number, y: number): Pane | und
 }
 
 /** A picture point (CSS pixels) on pane's ball: corrected "2D to 3D" mapping, outside → rim. */
-export const pointOnBall = (pane: Pane, x: number, y: number): Vec3 => screenToBallInCircle(x, y, pane.cx, pane.cy, pane.r);
+export const pointOnBall = (pane: Pane, x: number, y: number): Vec3 =>
+  screenToBallInCircle(x, y, pane.cx, pane.cy, pane.r);
 
 /** The picture position of a ball point seen from the front: (cx + r x′, cy − r y′). */
 export function ballToScreen(pane: Pane, p: Vec3): { x: number; y: number } {
@@ -84,7 +89,9 @@ export function splitPath(pane: Pane, points: readonly Vec3[]): SplitPath {
     const side = p.z >= -1e-9 ? 'front' : 'back';
     const seg = `${x.toFixed(1)} ${y.toFixed(1)}`;
     const continues = previous?.side === side;
-    const piece = continues ? ` L${seg}` : `${previous ? ` M${previous.x.toFixed(1)} ${previous.y.toFixed(1)} L` : 'M'}${seg}`;
+    const piece = continues
+      ? ` L${seg}`
+      : `${previous ? ` M${previous.x.toFixed(1)} ${previous.y.toFixed(1)} L` : 'M'}${seg}`;
     if (side === 'front') front += piece;
     else back += piece;
     previous = { side, x, y };
@@ -107,14 +114,29 @@ export function constraintCirclePoints(axis: Vec3, n = 96): Vec3[] {
   const points: Vec3[] = [];
   for (let i = 0; i <= n; i++) {
     const t = (2 * Math.PI * i) / n;
-    points.push(V.vec3(b.x * Math.cos(t) + c.x * Math.sin(t), b.y * Math.cos(t) + c.y * Math.sin(t), b.z * Math.cos(t) + c.z * Math.sin(t)));
+    points.push(
+      V.vec3(
+        b.x * Math.cos(t) + c.x * Math.sin(t),
+        b.y * Math.cos(t) + c.y * Math.sin(t),
+        b.z * Math.cos(t) + c.z * Math.sin(t),
+      ),
+    );
   }
   return points;
 }
 
 /** The cursor's mapping as the readout shows it: x′, y′ before pushing, and whether it was pushed. */
-export function mappingOf(pane: Pane, x: number, y: number): { xPrime: number; yPrime: number; ball: Vec3; outside: boolean } {
+export function mappingOf(
+  pane: Pane,
+  x: number,
+  y: number,
+): { xPrime: number; yPrime: number; ball: Vec3; outside: boolean } {
   const xPrime = (x - pane.cx) / pane.r;
   const yPrime = (pane.cy - y) / pane.r;
-  return { xPrime, yPrime, ball: pointOnBall(pane, x, y), outside: xPrime * xPrime + yPrime * yPrime > 1 };
+  return {
+    xPrime,
+    yPrime,
+    ball: pointOnBall(pane, x, y),
+    outside: xPrime * xPrime + yPrime * yPrime > 1,
+  };
 }

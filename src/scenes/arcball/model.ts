@@ -74,7 +74,12 @@ export function buildArcball(): ArcballModel {
 }
 
 /** Fits the camera to a width × height picture in CSS pixels, and puts each object on its ball. */
-export function placeObjects(model: ArcballModel, width: number, height: number, panes: readonly Pane[]): void {
+export function placeObjects(
+  model: ArcballModel,
+  width: number,
+  height: number,
+  panes: readonly Pane[],
+): void {
   const { camera, objects } = model;
   camera.left = -width / 2;
   camera.right = width / 2;

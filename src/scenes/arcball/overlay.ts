@@ -39,10 +39,20 @@ interface BallParts {
 /** The overlay: `draw` puts every ball's marks in place; nothing here changes state. */
 export interface Overlay {
   readonly element: SVGSVGElement;
-  draw(width: number, height: number, panes: readonly Pane[], marks: Partial<Record<ControllerId, BallMarks>>): void;
+  draw(
+    width: number,
+    height: number,
+    panes: readonly Pane[],
+    marks: Partial<Record<ControllerId, BallMarks>>,
+  ): void;
 }
 
-function el<K extends keyof SVGElementTagNameMap>(doc: Document, name: K, cls: string, parent: Element): SVGElementTagNameMap[K] {
+function el<K extends keyof SVGElementTagNameMap>(
+  doc: Document,
+  name: K,
+  cls: string,
+  parent: Element,
+): SVGElementTagNameMap[K] {
   const e = doc.createElementNS(SVG_NS, name);
   e.setAttribute('class', cls);
   parent.append(e);
@@ -93,11 +103,23 @@ export function createOverlay(parent: HTMLElement): Overlay {
         const names = CONTROLLER_NAMES[c];
         const long = `${names.name} · ${names.formula} · turns ${names.turns}`;
         // About 7 px per character at 13 px: the formula goes first when the pane is narrow.
-        p.title.textContent = long.length * 7.2 < pane.w - 8 ? long : `${names.name} · ${names.turns}`;
+        p.title.textContent =
+          long.length * 7.2 < pane.w - 8 ? long : `${names.name} · ${names.turns}`;
         setAttrs(p.title, { x: pane.cx, y: Math.max(16, pane.cy - pane.r - 10) });
         setAttrs(p.circle, { cx: pane.cx, cy: pane.cy, r: pane.r });
         const m = marks[c];
-        for (const e of [p.band, p.bandBack, p.leash, p.u, p.v, p.uLabel, p.vLabel, p.theta, p.constraintFront, p.constraintBack]) {
+        for (const e of [
+          p.band,
+          p.bandBack,
+          p.leash,
+          p.u,
+          p.v,
+          p.uLabel,
+          p.vLabel,
+          p.theta,
+          p.constraintFront,
+          p.constraintBack,
+        ]) {
           show(e, m !== undefined);
         }
         if (!m) continue;
@@ -128,9 +150,14 @@ export function createOverlay(parent: HTMLElement): Overlay {
         if (nx * (mid.x - pane.cx) + ny * (mid.y - pane.cy) < 0) [nx, ny] = [-nx, -ny];
         p.theta.textContent = `θ = ${formatDegrees(m.theta)}`;
         // Anchored at its near end, so the text never lies across the band.
-        setAttrs(p.theta, { x: mid.x + 12 * nx, y: mid.y + 16 * ny + 5, 'text-anchor': Math.abs(nx) < 0.3 ? 'middle' : nx > 0 ? 'start' : 'end' });
+        setAttrs(p.theta, {
+          x: mid.x + 12 * nx,
+          y: mid.y + 16 * ny + 5,
+          'text-anchor': Math.abs(nx) < 0.3 ? 'middle' : nx > 0 ? 'start' : 'end',
+        });
         show(p.leash, m.cursorOff !== undefined);
-        if (m.cursorOff) setAttrs(p.leash, { x1: m.cursorOff.x, y1: m.cursorOff.y, x2: v.x, y2: v.y });
+        if (m.cursorOff)
+          setAttrs(p.leash, { x1: m.cursorOff.x, y1: m.cursorOff.y, x2: v.x, y2: v.y });
       }
     },
   };

@@ -89,7 +89,10 @@ export function keyStep(p: Complex, dx: number, dy: number, snap: boolean, fine:
     return snapPoint(C.complex(re, im));
   }
   const step = fine ? FINE_STEP : KEY_STEP;
-  const moved = C.complex(roundTo(p.re + dx * step, FINE_STEP), roundTo(p.im + dy * step, FINE_STEP));
+  const moved = C.complex(
+    roundTo(p.re + dx * step, FINE_STEP),
+    roundTo(p.im + dy * step, FINE_STEP),
+  );
   return clampPoint(moved);
 }
 
@@ -143,8 +146,18 @@ export function productCheck(p1: Complex, p2: Complex): ProductCheck {
   const a = C.toPolar(p1);
   const b = C.toPolar(p2);
   const c = C.toPolar(product);
-  const wrap = c.r === 0 ? 0 : Math.round((a.theta + b.theta - c.theta) / (2 * Math.PI)) * 2 * Math.PI;
-  return { product, r1: a.r, r2: b.r, r3: c.r, theta1: a.theta, theta2: b.theta, theta3: c.theta, wrap };
+  const wrap =
+    c.r === 0 ? 0 : Math.round((a.theta + b.theta - c.theta) / (2 * Math.PI)) * 2 * Math.PI;
+  return {
+    product,
+    r1: a.r,
+    r2: b.r,
+    r3: c.r,
+    theta1: a.theta,
+    theta2: b.theta,
+    theta3: c.theta,
+    wrap,
+  };
 }
 
 /** The readout lines of the product check. */
@@ -170,7 +183,8 @@ export function conjugateLine(p: Complex, name: string): string {
  */
 export function slideArctanNote(p: Complex, name: string): string {
   if (p.re > 0 || (p.re === 0 && p.im === 0)) return '';
-  if (p.re === 0) return `${name} is on the imaginary axis: the slide's arctan(b/a) divides by zero; atan2 gives ${formatDegrees(C.argument(p))}.`;
+  if (p.re === 0)
+    return `${name} is on the imaginary axis: the slide's arctan(b/a) divides by zero; atan2 gives ${formatDegrees(C.argument(p))}.`;
   const slide = Math.atan(p.im / p.re);
   return `${name} is in the left half-plane: the slide's arctan(b/a) = ${formatDegrees(slide)} points the opposite way; atan2(b, a) = ${formatDegrees(C.argument(p))}.`;
 }

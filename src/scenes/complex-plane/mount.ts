@@ -84,8 +84,12 @@ export function mount(view: SceneView): MountedScene {
   const buttons = doc.createElement('div');
   buttons.className = 'scene-buttons';
   view.controls.append(buttons);
-  button(view, buttons, 'p₁ × i (turn 90°)', () => state.set((s) => ({ p1: timesI(s.p1) }))).dataset.action = 'p1-times-i';
-  button(view, buttons, 'p₂ × i (turn 90°)', () => state.set((s) => ({ p2: timesI(s.p2) }))).dataset.action = 'p2-times-i';
+  button(view, buttons, 'p₁ × i (turn 90°)', () =>
+    state.set((s) => ({ p1: timesI(s.p1) })),
+  ).dataset.action = 'p1-times-i';
+  button(view, buttons, 'p₂ × i (turn 90°)', () =>
+    state.set((s) => ({ p2: timesI(s.p2) })),
+  ).dataset.action = 'p2-times-i';
   button(view, buttons, 'Reset', () => state.set({ ...START })).dataset.action = 'reset';
   const lines = {
     p1: readout(view, view.controls, 'scene-readout cp-line cp-p1'),
@@ -123,7 +127,12 @@ export function mount(view: SceneView): MountedScene {
   });
   for (const name of ['p1', 'p2'] as const) {
     view.listen<KeyboardEvent>(picture.handles[name], 'keydown', (e) => {
-      const arrows: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+      const arrows: Record<string, [number, number]> = {
+        ArrowLeft: [-1, 0],
+        ArrowRight: [1, 0],
+        ArrowUp: [0, 1],
+        ArrowDown: [0, -1],
+      };
       const arrow = arrows[e.key];
       if (!arrow || e.ctrlKey || e.metaKey) return;
       e.preventDefault();
@@ -151,11 +160,16 @@ export function mount(view: SceneView): MountedScene {
     lines.sum.hidden = !s.sum;
     lines.product.hidden = lines.lengths.hidden = lines.angles.hidden = !s.product;
     lines.conjugate.hidden = !s.conjugate;
-    const note = [slideArctanNote(s.p1, 'p₁'), slideArctanNote(s.p2, 'p₂')].filter(Boolean).join(' ');
+    const note = [slideArctanNote(s.p1, 'p₁'), slideArctanNote(s.p2, 'p₂')]
+      .filter(Boolean)
+      .join(' ');
     slideNote.textContent = note;
     slideNote.hidden = note === '';
     for (const name of ['p1', 'p2'] as const) {
-      picture.handles[name].setAttribute('aria-label', `${NAMES[name]} = ${cartesianText(s[name], 2)}, ${polarText(s[name])}`);
+      picture.handles[name].setAttribute(
+        'aria-label',
+        `${NAMES[name]} = ${cartesianText(s[name], 2)}, ${polarText(s[name])}`,
+      );
     }
     view.frame.dataset.p1 = `${s.p1.re},${s.p1.im}`;
     view.frame.dataset.p2 = `${s.p2.re},${s.p2.im}`;

@@ -4,7 +4,13 @@
 // the nose line (inner ring): intrinsic order 'YXZ', q = q_yaw · q_pitch · q_roll. The aeroplane's nose
 // points along −Z and its top along +Y, so a positive pitch lifts the nose.
 import { rotateVector } from '../../math/action';
-import { eulerToQuat, isGimbalLock, type EulerAngles, type EulerFrame, type EulerOrder } from '../../math/euler';
+import {
+  eulerToQuat,
+  isGimbalLock,
+  type EulerAngles,
+  type EulerFrame,
+  type EulerOrder,
+} from '../../math/euler';
 import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
@@ -24,7 +30,11 @@ export interface GimbalAngles {
 export const RANGES_DEG = { yaw: [-180, 180], pitch: [-90, 90], roll: [-180, 180] } as const;
 
 /** The angles under the math module's axis names: pitch = x, yaw = y, roll = z. */
-export const toEulerAngles = (a: GimbalAngles): EulerAngles => ({ x: a.pitch, y: a.yaw, z: a.roll });
+export const toEulerAngles = (a: GimbalAngles): EulerAngles => ({
+  x: a.pitch,
+  y: a.yaw,
+  z: a.roll,
+});
 
 /** The orientation of each ring: outer = q_yaw, middle = q_yaw q_pitch, inner (and plane) = all three. */
 export interface RingOrientations {
@@ -128,5 +138,8 @@ export function lockAnimationAt(
   const target = start.pitch < 0 ? -Math.PI / 2 : Math.PI / 2;
   const t = duration <= 0 ? 1 : elapsed / duration;
   if (t >= 1) return { angles: { ...start, pitch: target }, done: true };
-  return { angles: { ...start, pitch: start.pitch + (target - start.pitch) * ease(t) }, done: false };
+  return {
+    angles: { ...start, pitch: start.pitch + (target - start.pitch) * ease(t) },
+    done: false,
+  };
 }

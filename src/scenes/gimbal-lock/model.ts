@@ -38,14 +38,25 @@ export interface GimbalModel {
   yawAxle: MeshLambertMaterial;
 }
 
-const mesh = (geometry: BufferGeometry, material: MeshLambertMaterial, x = 0, y = 0, z = 0): Mesh => {
+const mesh = (
+  geometry: BufferGeometry,
+  material: MeshLambertMaterial,
+  x = 0,
+  y = 0,
+  z = 0,
+): Mesh => {
   const m = new Mesh(geometry, material);
   m.position.set(x, y, z);
   return m;
 };
 
 /** A thin rod from −half to +half along X, Y or Z. */
-function rod(axis: 'x' | 'y' | 'z', half: number, radius: number, material: MeshLambertMaterial): Mesh {
+function rod(
+  axis: 'x' | 'y' | 'z',
+  half: number,
+  radius: number,
+  material: MeshLambertMaterial,
+): Mesh {
   const g = new CylinderGeometry(radius, radius, 2 * half, 10); // along Y
   if (axis === 'x') g.rotateZ(Math.PI / 2);
   if (axis === 'z') g.rotateX(Math.PI / 2);
@@ -53,7 +64,12 @@ function rod(axis: 'x' | 'y' | 'z', half: number, radius: number, material: Mesh
 }
 
 /** Two short pivot pins on the ±axis, from radius `from` to radius `to`. */
-function pins(axis: 'x' | 'y' | 'z', from: number, to: number, material: MeshLambertMaterial): Mesh[] {
+function pins(
+  axis: 'x' | 'y' | 'z',
+  from: number,
+  to: number,
+  material: MeshLambertMaterial,
+): Mesh[] {
   const mid = (from + to) / 2;
   return [1, -1].map((sign) => {
     const pin = rod(axis, (to - from) / 2 + TUBE, 0.035, material);

@@ -29,7 +29,8 @@ const KEY_STEP_DEG = 5;
 const FINE_STEP_DEG = 1;
 const DRAG_DEG_PER_PX = 0.5;
 
-const clampDeg = (deg: number, [lo, hi]: readonly [number, number]) => Math.min(hi, Math.max(lo, deg));
+const clampDeg = (deg: number, [lo, hi]: readonly [number, number]) =>
+  Math.min(hi, Math.max(lo, deg));
 /** Wraps degrees into (−180, 180] for the yaw and roll sliders. */
 const wrapDeg = (deg: number) => deg - 360 * Math.ceil((deg - 180) / 360);
 
@@ -44,9 +45,24 @@ export function mount(view: SceneView): MountedScene {
   // Controls: three angles, each a slider and a typed field, in degrees.
   const setDeg = (key: keyof GimbalAngles, deg: number) => state.set({ [key]: degToRad(deg) });
   const controls = {
-    yaw: angleControl(view, view.controls, { label: 'Yaw', min: -180, max: 180, onInput: (d) => setDeg('yaw', d) }),
-    pitch: angleControl(view, view.controls, { label: 'Pitch', min: -90, max: 90, onInput: (d) => setDeg('pitch', d) }),
-    roll: angleControl(view, view.controls, { label: 'Roll', min: -180, max: 180, onInput: (d) => setDeg('roll', d) }),
+    yaw: angleControl(view, view.controls, {
+      label: 'Yaw',
+      min: -180,
+      max: 180,
+      onInput: (d) => setDeg('yaw', d),
+    }),
+    pitch: angleControl(view, view.controls, {
+      label: 'Pitch',
+      min: -90,
+      max: 90,
+      onInput: (d) => setDeg('pitch', d),
+    }),
+    roll: angleControl(view, view.controls, {
+      label: 'Roll',
+      min: -180,
+      max: 180,
+      onInput: (d) => setDeg('roll', d),
+    }),
   };
   const buttons = view.frame.ownerDocument.createElement('div');
   buttons.className = 'scene-buttons';

@@ -45,7 +45,12 @@ export const MAX_STEPS = 24;
  * `margin` to spare: the ball's half-angle asin(radius / d) must fit the smaller half-field of view
  * (vertical fovY / 2, or the horizontal one on a tall picture).
  */
-export function framingDistance(radius: number, fovY: number, aspect: number, margin = 1.08): number {
+export function framingDistance(
+  radius: number,
+  fovY: number,
+  aspect: number,
+  margin = 1.08,
+): number {
   const halfY = fovY / 2;
   const halfX = Math.atan(Math.tan(halfY) * (aspect > 0 ? aspect : 1));
   return (radius * margin) / Math.sin(Math.min(halfY, halfX));

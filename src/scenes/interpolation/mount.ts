@@ -232,7 +232,10 @@ export function mount(view: SceneView): MountedScene {
     camera,
     update() {
       const s = state.get();
-      applyPose(camera, { ...VIEW, distance: framingDistance(GHOST_BOUND, VIEW.fov, camera.aspect) });
+      applyPose(camera, {
+        ...VIEW,
+        distance: framingDistance(GHOST_BOUND, VIEW.fov, camera.aspect),
+      });
       setLinearMap(model.plane, poseAt(s.method, s.keys, s.arc, s.t).m);
       model.slerpPlane.visible = s.method !== 'slerp';
       if (model.slerpPlane.visible)

@@ -3,15 +3,7 @@
 // interpolation-logic.ts and src/math; this file only words them.
 import { dot } from '../../math/quaternion';
 import { formatDegrees, formatNumber, formatQuat } from '../../widgets/numbers';
-import {
-  poseAt,
-  signedEnd,
-  stepTurns,
-  steps,
-  type Arc,
-  type Keys,
-  type Method,
-} from './logic';
+import { poseAt, signedEnd, stepTurns, steps, type Arc, type Keys, type Method } from './logic';
 
 /** The four readout lines ("Spherical Interpolation", "Exponential Solution", "Interpolation Hack"). */
 export interface InterpolationReadouts {

@@ -27,7 +27,13 @@ interface QState {
 }
 
 const START: QState = { halfAngle: degToRad(40), sign: 1, t: 0 };
-const POSE: OrbitPose = { yaw: degToRad(35), elevation: degToRad(22), distance: 6.2, target: V.ZERO3, fov: degToRad(34) };
+const POSE: OrbitPose = {
+  yaw: degToRad(35),
+  elevation: degToRad(22),
+  distance: 6.2,
+  target: V.ZERO3,
+  fov: degToRad(34),
+};
 const T_STEP = 0.05;
 const T_PER_PX = 1 / 400;
 const TRACE_SAMPLES = 96;
@@ -63,7 +69,9 @@ export function mount(view: SceneView): MountedScene {
   const buttons = view.frame.ownerDocument.createElement('div');
   buttons.className = 'scene-buttons';
   view.controls.append(buttons);
-  const toggle = toggleButton(view, buttons, 'Use −q instead of q', (on) => state.set({ sign: on ? -1 : 1 }));
+  const toggle = toggleButton(view, buttons, 'Use −q instead of q', (on) =>
+    state.set({ sign: on ? -1 : 1 }),
+  );
   let stopAnimation: (() => void) | undefined;
   const stop = () => {
     stopAnimation?.();
@@ -120,7 +128,9 @@ export function mount(view: SceneView): MountedScene {
     qLine.textContent = `q = ${formatQuat(q)}   −q = ${formatQuat(negate(q))}`;
     shownLine.textContent = `shown: s = ${s.sign === 1 ? '' : '−'}slerp(q, −q, ${formatNumber(s.t, 2)}) = ${formatQuat(shown)}`;
     matrixLine.textContent = formatMatrix('M(±s)', plus);
-    identicalLine.textContent = identical ? 'M(s) and M(−s): identical, entry for entry' : 'M(s) and M(−s) differ (should not happen)';
+    identicalLine.textContent = identical
+      ? 'M(s) and M(−s): identical, entry for entry'
+      : 'M(s) and M(−s) differ (should not happen)';
     turnLine.textContent = `turned from q so far: ${formatDegrees(turnSoFar(q, s.t))} (= 360° × t along the long arc)`;
     view.frame.dataset.sign = String(s.sign);
     view.frame.dataset.turnDeg = String(radToDeg(turnSoFar(q, s.t)));
@@ -138,7 +148,12 @@ export function mount(view: SceneView): MountedScene {
       setOrientation(ghost, q);
       ghost.visible = s.t > 0 && s.t < 1;
       const done = Math.round(s.t * TRACE_SAMPLES);
-      const path = tracePath((t) => shownQuat(q, 1, t * s.t), NOSE_TIP, V.length(NOSE_TIP), Math.max(1, done));
+      const path = tracePath(
+        (t) => shownQuat(q, 1, t * s.t),
+        NOSE_TIP,
+        V.length(NOSE_TIP),
+        Math.max(1, done),
+      );
       trace.set(done > 0 ? path : []);
     },
     dispose() {
@@ -146,4 +161,3 @@ export function mount(view: SceneView): MountedScene {
     },
   };
 }
-

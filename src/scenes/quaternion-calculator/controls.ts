@@ -44,11 +44,20 @@ export type OnInputChange = (input: QuatInput, commit: boolean) => void;
 let uid = 0;
 
 /** Builds the card for q1 or q2 (`index` 1 or 2). */
-export function inputCard(view: SceneView, index: 1 | 2, initial: QuatInput, onChange: OnInputChange): InputCard {
+export function inputCard(
+  view: SceneView,
+  index: 1 | 2,
+  initial: QuatInput,
+  onChange: OnInputChange,
+): InputCard {
   const doc = view.frame.ownerDocument;
   const id = `calc-${++uid}-q${index}`;
   const name = index === 1 ? 'q₁' : 'q₂';
-  const el = <K extends keyof HTMLElementTagNameMap>(tag: K, className = '', text = ''): HTMLElementTagNameMap[K] => {
+  const el = <K extends keyof HTMLElementTagNameMap>(
+    tag: K,
+    className = '',
+    text = '',
+  ): HTMLElementTagNameMap[K] => {
     const e = doc.createElement(tag);
     if (className) e.className = className;
     if (text) e.textContent = text;
@@ -90,7 +99,11 @@ export function inputCard(view: SceneView, index: 1 | 2, initial: QuatInput, onC
     b.setAttribute('aria-label', `Set ${name} to ${p}`);
     view.listen(b, 'click', () => {
       const next = inputOf(PRESETS[p]);
-      emit({ mode: 'numbers', text: { ...current.text, ...pick(next.text, NUMBER_FIELDS) } }, true, true);
+      emit(
+        { mode: 'numbers', text: { ...current.text, ...pick(next.text, NUMBER_FIELDS) } },
+        true,
+        true,
+      );
     });
     presets.append(b);
   }
@@ -120,7 +133,8 @@ export function inputCard(view: SceneView, index: 1 | 2, initial: QuatInput, onC
       box.append(row);
       inputs.set(f, input);
       errors.set(f, error);
-      const read = (commit: boolean) => emit({ ...current, text: { ...current.text, [f]: input.value } }, commit);
+      const read = (commit: boolean) =>
+        emit({ ...current, text: { ...current.text, [f]: input.value } }, commit);
       view.listen(input, 'input', () => read(false));
       view.listen(input, 'change', () => read(true));
       view.listen<KeyboardEvent>(input, 'keydown', (e) => {
@@ -169,13 +183,18 @@ export function inputCard(view: SceneView, index: 1 | 2, initial: QuatInput, onC
       }
     },
     showAxisResult(q) {
-      axisResult.textContent = q ? `${name} = (cos(angle/2), axis · sin(angle/2)) = ${formatQuatValue(q)}` : '';
+      axisResult.textContent = q
+        ? `${name} = (cos(angle/2), axis · sin(angle/2)) = ${formatQuatValue(q)}`
+        : '';
     },
     field: (f) => inputs.get(f)!,
   };
 }
 
 /** The entries of `record` for `keys` only. */
-function pick<T extends string>(record: Readonly<Record<string, string>>, keys: readonly T[]): Record<T, string> {
+function pick<T extends string>(
+  record: Readonly<Record<string, string>>,
+  keys: readonly T[],
+): Record<T, string> {
   return Object.fromEntries(keys.map((k) => [k, record[k] ?? ''])) as Record<T, string>;
 }

@@ -31,7 +31,12 @@ export interface QuatInput {
 }
 
 /** The presets 1, i, j, k ("The Fourth Coordinate"). */
-export const PRESETS: Readonly<Record<'1' | 'i' | 'j' | 'k', Quat>> = { '1': Q.IDENTITY, i: Q.I, j: Q.J, k: Q.K };
+export const PRESETS: Readonly<Record<'1' | 'i' | 'j' | 'k', Quat>> = {
+  '1': Q.IDENTITY,
+  i: Q.I,
+  j: Q.J,
+  k: Q.K,
+};
 export type PresetName = keyof typeof PRESETS;
 
 const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
@@ -43,18 +48,27 @@ const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
  */
 export function parseNumber(text: string): Parsed {
   const cleaned = text.trim().replace(/\u2212/g, '-');
-  if (cleaned === '') return { ok: false, message: 'Empty: type a number (0 if this part is zero).' };
-  if (/^[+-]?nan$/i.test(cleaned)) return { ok: false, message: 'NaN is “not a number”: type a finite number.' };
-  if (/^[+-]?(inf|infinity|∞)$/i.test(cleaned)) return { ok: false, message: 'Infinity is not a number here: type a finite one.' };
-  if (/^[+-]?\d*,\d+$/.test(cleaned)) return { ok: false, message: `“${cleaned}”: use a point for decimals (0.5, not 0,5).` };
+  if (cleaned === '')
+    return { ok: false, message: 'Empty: type a number (0 if this part is zero).' };
+  if (/^[+-]?nan$/i.test(cleaned))
+    return { ok: false, message: 'NaN is “not a number”: type a finite number.' };
+  if (/^[+-]?(inf|infinity|∞)$/i.test(cleaned))
+    return { ok: false, message: 'Infinity is not a number here: type a finite one.' };
+  if (/^[+-]?\d*,\d+$/.test(cleaned))
+    return { ok: false, message: `“${cleaned}”: use a point for decimals (0.5, not 0,5).` };
   if (!DECIMAL.test(cleaned)) return { ok: false, message: `“${text.trim()}” is not a number.` };
   const value = Number(cleaned);
   if (!Number.isFinite(value)) {
-    return { ok: false, message: `${cleaned} is too large for a double: it overflows to Infinity.` };
+    return {
+      ok: false,
+      message: `${cleaned} is too large for a double: it overflows to Infinity.`,
+    };
   }
   const size = Math.abs(value);
-  if (size > MAX_MAGNITUDE) return { ok: false, message: 'Too large: use a number between −1,000,000 and 1,000,000.' };
-  if (size !== 0 && size < MIN_MAGNITUDE) return { ok: false, message: 'Too small: use 0 or a size of at least 0.000001.' };
+  if (size > MAX_MAGNITUDE)
+    return { ok: false, message: 'Too large: use a number between −1,000,000 and 1,000,000.' };
+  if (size !== 0 && size < MIN_MAGNITUDE)
+    return { ok: false, message: 'Too small: use 0 or a size of at least 0.000001.' };
   return { ok: true, value: value === 0 ? 0 : value }; // "-0" reads as 0
 }
 
@@ -92,7 +106,10 @@ export function readQuat(input: QuatInput): ReadQuat {
 /** Field texts showing q as numbers (for presets and defaults); axis fields get a neutral value. */
 export function inputOf(q: Quat): QuatInput {
   const t = (x: number) => formatPlain(x);
-  return { mode: 'numbers', text: { w: t(q.w), x: t(q.x), y: t(q.y), z: t(q.z), ax: '0', ay: '0', az: '1', angle: '90' } };
+  return {
+    mode: 'numbers',
+    text: { w: t(q.w), x: t(q.x), y: t(q.y), z: t(q.z), ax: '0', ay: '0', az: '1', angle: '90' },
+  };
 }
 
 /** The inverse of one quaternion, or why there is none. */
@@ -132,13 +149,19 @@ export interface Results {
   readonly parts: ProductParts;
   readonly single: readonly [SingleResults, SingleResults];
   /** The vector parts multiplied as pure quaternions: (−v1·v2, v1×v2) ("Vector Multiplication"). */
-  readonly vectors: { readonly v1: Vec3; readonly v2: Vec3; readonly product: Quat; readonly bothPure: boolean };
+  readonly vectors: {
+    readonly v1: Vec3;
+    readonly v2: Vec3;
+    readonly product: Quat;
+    readonly bothPure: boolean;
+  };
   /** Values this small are rounding noise of the double arithmetic (shown as 0): 1e-14 × the inputs' scale. */
   readonly noise: number;
 }
 
 /** Tolerance for "the same number" when comparing q1q2 with q2q1 (relative to their size). */
-const sameNumber = (a: number, b: number): boolean => Math.abs(a - b) <= 1e-12 * Math.max(1, Math.abs(a), Math.abs(b));
+const sameNumber = (a: number, b: number): boolean =>
+  Math.abs(a - b) <= 1e-12 * Math.max(1, Math.abs(a), Math.abs(b));
 
 /** The inverse q⁻¹ = q* / N(q) and the check q q⁻¹, or the reason the zero quaternion has none. */
 export function inverseOf(q: Quat): InverseResult {
@@ -149,7 +172,8 @@ export function inverseOf(q: Quat): InverseResult {
     if (!(error instanceof ZeroLengthError)) throw error;
     return {
       ok: false,
-      reason: 'q = 0 has no inverse: N(0) = 0, and q⁻¹ = q*/N(q) would divide by zero. No quaternion times 0 gives 1.',
+      reason:
+        'q = 0 has no inverse: N(0) = 0, and q⁻¹ = q*/N(q) would divide by zero. No quaternion times 0 gives 1.',
     };
   }
 }
@@ -180,9 +204,22 @@ export function computeResults(q1: Quat, q2: Quat): Results {
     q2q1,
     differs: [c('w'), c('x'), c('y'), c('z')],
     commutator: Q.subtract(q1q2, q2q1),
-    parts: { w1w2, dot, scalar: w1w2 - dot, cross, w1v2, w2v1, vector: V.add(V.add(cross, w1v2), w2v1) },
+    parts: {
+      w1w2,
+      dot,
+      scalar: w1w2 - dot,
+      cross,
+      w1v2,
+      w2v1,
+      vector: V.add(V.add(cross, w1v2), w2v1),
+    },
     single: [singleResults(q1), singleResults(q2)],
-    vectors: { v1, v2, product: Q.multiply(Q.fromVector(v1), Q.fromVector(v2)), bothPure: q1.w === 0 && q2.w === 0 },
+    vectors: {
+      v1,
+      v2,
+      product: Q.multiply(Q.fromVector(v1), Q.fromVector(v2)),
+      bothPure: q1.w === 0 && q2.w === 0,
+    },
     noise: 1e-14 * Math.max(1, Q.length(q1), Q.length(q2), Q.length(q1) * Q.length(q2)),
   };
 }
@@ -207,14 +244,16 @@ export function formatValue(x: number, noise = 0): string {
 }
 
 /** Components below 1e-13 × the largest one are rounding noise (e.g. q q⁻¹ = (1, 0, 0, −2.8e−17)). */
-export const relativeNoise = (...components: number[]): number => 1e-13 * Math.max(...components.map(Math.abs));
+export const relativeNoise = (...components: number[]): number =>
+  1e-13 * Math.max(...components.map(Math.abs));
 
 /** A quaternion for the results, scalar first: "(w, x, y, z)"; rounding noise shows as 0. */
 export const formatQuatValue = (q: Quat, noise = relativeNoise(q.w, q.x, q.y, q.z)): string =>
   `(${[q.w, q.x, q.y, q.z].map((c) => formatValue(c, noise)).join(', ')})`;
 
 /** A vector for the results: "(x, y, z)". */
-export const formatVecValue = (v: Vec3, noise = relativeNoise(v.x, v.y, v.z)): string => `(${[v.x, v.y, v.z].map((c) => formatValue(c, noise)).join(', ')})`;
+export const formatVecValue = (v: Vec3, noise = relativeNoise(v.x, v.y, v.z)): string =>
+  `(${[v.x, v.y, v.z].map((c) => formatValue(c, noise)).join(', ')})`;
 
 /** A number as plain, full-precision ASCII text that the fields read back exactly (for copying and URLs). */
 export function formatPlain(x: number): string {
@@ -222,4 +261,5 @@ export function formatPlain(x: number): string {
 }
 
 /** A quaternion as plain text for the clipboard: "(w, x, y, z)" at full precision. */
-export const copyText = (q: Quat): string => `(${[q.w, q.x, q.y, q.z].map(formatPlain).join(', ')})`;
+export const copyText = (q: Quat): string =>
+  `(${[q.w, q.x, q.y, q.z].map(formatPlain).join(', ')})`;

@@ -3,7 +3,14 @@
 // the product of the vector parts. Every value has a Copy button.
 import type { Quat } from '../../math/quaternion';
 import type { SceneView } from '../../host/scene-types';
-import { copyText, formatQuatValue, formatValue, formatVecValue, relativeNoise, type Results } from './logic';
+import {
+  copyText,
+  formatQuatValue,
+  formatValue,
+  formatVecValue,
+  relativeNoise,
+  type Results,
+} from './logic';
 
 /** The results panel, as the scene drives it. */
 export interface ResultsPanel {
@@ -19,7 +26,11 @@ const COMPONENTS = ['w', 'x', 'y', 'z'] as const;
 /** Builds the results panel; `copy` puts a value on the clipboard and says so. */
 export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
   const doc = view.frame.ownerDocument;
-  const el = <K extends keyof HTMLElementTagNameMap>(tag: K, className = '', text = ''): HTMLElementTagNameMap[K] => {
+  const el = <K extends keyof HTMLElementTagNameMap>(
+    tag: K,
+    className = '',
+    text = '',
+  ): HTMLElementTagNameMap[K] => {
     const e = doc.createElement(tag);
     if (className) e.className = className;
     if (text) e.textContent = text;

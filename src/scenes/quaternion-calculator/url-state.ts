@@ -36,16 +36,25 @@ export function decodeInput(value: string | null, fallback: QuatInput): QuatInpu
 }
 
 /** The inputs a query string holds (each null where it holds none or a bad one). */
-export function readUrlState(search: string, fallback: readonly [QuatInput, QuatInput]): [QuatInput | null, QuatInput | null] {
+export function readUrlState(
+  search: string,
+  fallback: readonly [QuatInput, QuatInput],
+): [QuatInput | null, QuatInput | null] {
   const params = new URLSearchParams(search);
-  return [decodeInput(params.get(URL_KEYS[0]), fallback[0]), decodeInput(params.get(URL_KEYS[1]), fallback[1])];
+  return [
+    decodeInput(params.get(URL_KEYS[0]), fallback[0]),
+    decodeInput(params.get(URL_KEYS[1]), fallback[1]),
+  ];
 }
 
 /**
  * The query string with the calculator's parameters set to `inputs` (or removed where an input is
  * null), every other parameter kept in order. Commas stay readable. Returns '' or '?…'.
  */
-export function writeUrlState(search: string, inputs: readonly [QuatInput | null, QuatInput | null]): string {
+export function writeUrlState(
+  search: string,
+  inputs: readonly [QuatInput | null, QuatInput | null],
+): string {
   // The other parameters stay byte for byte as they were ("?present" stays "?present").
   const own = new Set<string>(URL_KEYS);
   const keyOf = (segment: string) => {
@@ -61,7 +70,11 @@ export function writeUrlState(search: string, inputs: readonly [QuatInput | null
     .filter((segment) => segment !== '' && !own.has(keyOf(segment)))
     .join('&');
   const mine = inputs
-    .map((input, i) => (input ? `${URL_KEYS[i]}=${encodeURIComponent(encodeInput(input)).replace(/%2C/g, ',').replace(/%3A/g, ':')}` : ''))
+    .map((input, i) =>
+      input
+        ? `${URL_KEYS[i]}=${encodeURIComponent(encodeInput(input)).replace(/%2C/g, ',').replace(/%3A/g, ':')}`
+        : '',
+    )
     .filter((s) => s !== '');
   const all = [rest, ...mine].filter((s) => s !== '').join('&');
   return all === '' ? '' : `?${all}`;

@@ -34,10 +34,22 @@ export const ENTRY_FORMULAS: Readonly<Record<MatrixName, readonly string[]>> = {
   L: ['w', '−z', 'y', 'x', 'z', 'w', '−x', 'y', '−y', 'x', 'w', 'z', '−x', '−y', '−z', 'w'],
   R: ['w', '−z', 'y', '−x', 'z', 'w', '−x', '−y', '−y', 'x', 'w', '−z', 'x', 'y', 'z', 'w'],
   LR: [
-    '1 − 2(y² + z²)', '2(xy − wz)', '2(xz + wy)', '0',
-    '2(xy + wz)', '1 − 2(x² + z²)', '2(yz − wx)', '0',
-    '2(xz − wy)', '2(yz + wx)', '1 − 2(x² + y²)', '0',
-    '0', '0', '0', '1',
+    '1 − 2(y² + z²)',
+    '2(xy − wz)',
+    '2(xz + wy)',
+    '0',
+    '2(xy + wz)',
+    '1 − 2(x² + z²)',
+    '2(yz − wx)',
+    '0',
+    '2(xz − wy)',
+    '2(yz + wx)',
+    '1 − 2(x² + y²)',
+    '0',
+    '0',
+    '0',
+    '0',
+    '1',
   ],
 };
 
@@ -48,10 +60,22 @@ export function evaluateEntry(name: MatrixName, index: number, q: Quat): number 
     L: [w, -z, y, x, z, w, -x, y, -y, x, w, z, -x, -y, -z, w],
     R: [w, -z, y, -x, z, w, -x, -y, -y, x, w, -z, x, y, z, w],
     LR: [
-      1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y), 0,
-      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x), 0,
-      2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y), 0,
-      0, 0, 0, 1,
+      1 - 2 * (y * y + z * z),
+      2 * (x * y - w * z),
+      2 * (x * z + w * y),
+      0,
+      2 * (x * y + w * z),
+      1 - 2 * (x * x + z * z),
+      2 * (y * z - w * x),
+      0,
+      2 * (x * z - w * y),
+      2 * (y * z + w * x),
+      1 - 2 * (x * x + y * y),
+      0,
+      0,
+      0,
+      0,
+      1,
     ],
   };
   return values[name][index]!;
@@ -71,7 +95,10 @@ export function traceRecovery(m: Mat3): Recovery {
     return { ok: true, q: fromRotationMatrixTrace(m) };
   } catch (e) {
     if (e instanceof IllConditionedError) {
-      return { ok: false, message: 'refused: w < 10⁻⁶, and it would divide by 4w ≈ 0 (rotation too near 180°)' };
+      return {
+        ok: false,
+        message: 'refused: w < 10⁻⁶, and it would divide by 4w ≈ 0 (rotation too near 180°)',
+      };
     }
     throw e;
   }
@@ -82,8 +109,18 @@ export const robustRecovery = (m: Mat3): Recovery => ({ ok: true, q: fromRotatio
 
 /** The distance from a to b up to sign, max over components: min(|a − b|∞, |a + b|∞). */
 export function errorUpToSign(a: Quat, b: Quat): number {
-  const minus = Math.max(Math.abs(a.w - b.w), Math.abs(a.x - b.x), Math.abs(a.y - b.y), Math.abs(a.z - b.z));
-  const plus = Math.max(Math.abs(a.w + b.w), Math.abs(a.x + b.x), Math.abs(a.y + b.y), Math.abs(a.z + b.z));
+  const minus = Math.max(
+    Math.abs(a.w - b.w),
+    Math.abs(a.x - b.x),
+    Math.abs(a.y - b.y),
+    Math.abs(a.z - b.z),
+  );
+  const plus = Math.max(
+    Math.abs(a.w + b.w),
+    Math.abs(a.x + b.x),
+    Math.abs(a.y + b.y),
+    Math.abs(a.z + b.z),
+  );
   return Math.min(minus, plus);
 }
 
@@ -128,7 +165,11 @@ export function errorSeries(axis: Vec3, samples: number): ErrorSample[] {
     const m = cornerOf(fullAction(q).LR);
     const t = traceRecovery(m);
     const r = robustRecovery(m);
-    out.push({ k, trace: t.ok ? errorUpToSign(t.q, q) : undefined, robust: r.ok ? errorUpToSign(r.q, q) : Infinity });
+    out.push({
+      k,
+      trace: t.ok ? errorUpToSign(t.q, q) : undefined,
+      robust: r.ok ? errorUpToSign(r.q, q) : Infinity,
+    });
   }
   return out;
 }
@@ -138,7 +179,8 @@ export const LOG_FLOOR = -17;
 export const LOG_CEIL = -2;
 
 /** log10 of an error, clamped into the plot (0 → the floor). */
-export const plotLog = (err: number): number => Math.max(LOG_FLOOR, Math.min(LOG_CEIL, Math.log10(Math.max(err, 1e-300))));
+export const plotLog = (err: number): number =>
+  Math.max(LOG_FLOOR, Math.min(LOG_CEIL, Math.log10(Math.max(err, 1e-300))));
 
 /** The plot box in SVG units. */
 export interface Box {
@@ -149,7 +191,11 @@ export interface Box {
 }
 
 /** SVG path data of one series; a refused sample breaks the line (pen lifted). */
-export function errorPath(samples: readonly ErrorSample[], key: 'trace' | 'robust', box: Box): string {
+export function errorPath(
+  samples: readonly ErrorSample[],
+  key: 'trace' | 'robust',
+  box: Box,
+): string {
   const parts: string[] = [];
   let pen = false;
   for (const s of samples) {

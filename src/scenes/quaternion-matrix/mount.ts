@@ -41,7 +41,13 @@ import '../shared/labels.css';
 export const kind = 'webgl';
 
 const START: Quat = fromAxisRotationAngle(V.normalize(V.vec3(1, 2, 2)), degToRad(60));
-const POSE: OrbitPose = { yaw: degToRad(30), elevation: degToRad(20), distance: 4.6, target: V.ZERO3, fov: degToRad(34) };
+const POSE: OrbitPose = {
+  yaw: degToRad(30),
+  elevation: degToRad(20),
+  distance: 4.6,
+  target: V.ZERO3,
+  fov: degToRad(34),
+};
 const DRAG_RAD_PER_PX = degToRad(0.5);
 const KEY_STEP = degToRad(5);
 const PLOT_SAMPLES = 90;
@@ -93,7 +99,15 @@ export function mount(view: SceneView): MountedScene {
 
   const turn = (dYaw: number, dPitch: number) =>
     state.set((s) => ({
-      q: Q.normalize(Q.multiply(Q.multiply(fromAxisRotationAngle(V.Y_AXIS, dYaw), fromAxisRotationAngle(V.X_AXIS, dPitch)), s.q)),
+      q: Q.normalize(
+        Q.multiply(
+          Q.multiply(
+            fromAxisRotationAngle(V.Y_AXIS, dYaw),
+            fromAxisRotationAngle(V.X_AXIS, dPitch),
+          ),
+          s.q,
+        ),
+      ),
     }));
   onDrag(view, { move: (dx, dy) => turn(dx * DRAG_RAD_PER_PX, dy * DRAG_RAD_PER_PX) });
   onArrowKeys(view, ({ dx, dy }) => turn(dx * KEY_STEP, -dy * KEY_STEP));
@@ -125,7 +139,8 @@ export function mount(view: SceneView): MountedScene {
     writeRecovery(trace, traceRecovery(m), q);
     writeRecovery(robust, robustRecovery(m), q);
     const axis = axisOf(q);
-    if (!plotted || !V.vecEquals(plotted.axis, axis, 1e-9)) plotted = { axis, samples: errorSeries(axis, PLOT_SAMPLES) };
+    if (!plotted || !V.vecEquals(plotted.axis, axis, 1e-9))
+      plotted = { axis, samples: errorSeries(axis, PLOT_SAMPLES) };
     plot.show(plotted.samples, k);
     view.frame.dataset.q = JSON.stringify([q.w, q.x, q.y, q.z]);
   };

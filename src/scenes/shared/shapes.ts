@@ -87,7 +87,10 @@ export function buildPolyline(color: number, capacity: number, opacity = 1): Pol
 }
 
 /** A dot (small sphere) of the given radius. */
-export function buildDot(color: number, radius = 0.06): { mesh: Mesh; material: MeshLambertMaterial } {
+export function buildDot(
+  color: number,
+  radius = 0.06,
+): { mesh: Mesh; material: MeshLambertMaterial } {
   const material = new MeshLambertMaterial({ color });
   return { mesh: new Mesh(new SphereGeometry(radius, 18, 12), material), material };
 }
@@ -98,7 +101,15 @@ export interface Labels {
   /** The label element `key` (created on first use) with text `text` and extra class `cls`. */
   label(key: string, text: string, cls?: string): HTMLElement;
   /** Puts label `key` at world point p for the camera pose and the picture's size; hides it if behind. */
-  place(key: string, p: Vec3, pose: OrbitPose, width: number, height: number, dx?: number, dy?: number): void;
+  place(
+    key: string,
+    p: Vec3,
+    pose: OrbitPose,
+    width: number,
+    height: number,
+    dx?: number,
+    dy?: number,
+  ): void;
 }
 
 /** Creates the label layer inside `parent` (the viewport). */

@@ -29,8 +29,29 @@ export function setPosition(object: Object3D, p: Vec3): void {
  * Draws an object with the 3×3 row-major matrix m (computed by src/math) as its linear part and p as
  * its position; m need not be a rotation (the interpolation scene's matrix lerp shears and shrinks).
  */
-export function setLinearMap(object: Object3D, m: readonly number[], p: Vec3 = { x: 0, y: 0, z: 0 }): void {
+export function setLinearMap(
+  object: Object3D,
+  m: readonly number[],
+  p: Vec3 = { x: 0, y: 0, z: 0 },
+): void {
   object.matrixAutoUpdate = false;
-  object.matrix.set(m[0]!, m[1]!, m[2]!, p.x, m[3]!, m[4]!, m[5]!, p.y, m[6]!, m[7]!, m[8]!, p.z, 0, 0, 0, 1);
+  object.matrix.set(
+    m[0]!,
+    m[1]!,
+    m[2]!,
+    p.x,
+    m[3]!,
+    m[4]!,
+    m[5]!,
+    p.y,
+    m[6]!,
+    m[7]!,
+    m[8]!,
+    p.z,
+    0,
+    0,
+    0,
+    1,
+  );
   object.matrixWorldNeedsUpdate = true;
 }

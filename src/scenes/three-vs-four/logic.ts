@@ -18,11 +18,14 @@ export const UNIT_QUATS: Readonly<Record<Unit, Quat>> = { '1': Q.IDENTITY, i: Q.
 export type Mode = 'three' | 'three-k' | 'four';
 
 /** A product of units after the rules: a sign and a unit, or an unknown product such as "ij". */
-export type UnitValue = { readonly sign: 1 | -1; readonly unit: Unit } | { readonly sign: 1 | -1; readonly unknown: string };
+export type UnitValue =
+  | { readonly sign: 1 | -1; readonly unit: Unit }
+  | { readonly sign: 1 | -1; readonly unknown: string };
 
 /** The unit product u·v under the mode's rules (from Q.multiply of the unit quaternions). */
 export function unitProduct(u: Unit, v: Unit, mode: Mode): UnitValue {
-  if (mode === 'three' && u !== v && u !== '1' && v !== '1') return { sign: 1, unknown: `${u}${v}` };
+  if (mode === 'three' && u !== v && u !== '1' && v !== '1')
+    return { sign: 1, unknown: `${u}${v}` };
   return asUnit(Q.multiply(UNIT_QUATS[u], UNIT_QUATS[v]));
 }
 
@@ -36,7 +39,8 @@ export function asUnit(q: Quat): { sign: 1 | -1; unit: Unit } {
   ];
   const found = entries.filter(([, c]) => c !== 0);
   const [unit, c] = found[0] ?? ['1', 0];
-  if (found.length !== 1 || Math.abs(c) !== 1) throw new Error(`not a unit: (${q.w}, ${q.x}, ${q.y}, ${q.z})`);
+  if (found.length !== 1 || Math.abs(c) !== 1)
+    throw new Error(`not a unit: (${q.w}, ${q.x}, ${q.y}, ${q.z})`);
   return { sign: c > 0 ? 1 : -1, unit };
 }
 
@@ -90,7 +94,8 @@ const signText = (s: 1 | -1) => (s > 0 ? '+' : MINUS);
 const unitsText = (units: string) => (units === '' ? '' : `·${units}`);
 
 /** Formats a factor such as "bi", "−cj", "a". */
-const factorText = (f: Factor) => `${f.sign < 0 ? MINUS : ''}${f.letter}${f.unit === '1' ? '' : f.unit}`;
+const factorText = (f: Factor) =>
+  `${f.sign < 0 ? MINUS : ''}${f.letter}${f.unit === '1' ? '' : f.unit}`;
 
 /** Expands (a + bi + cj [+ dk])(its conjugate) term by term under the mode's rules. */
 export function expand(mode: Mode): Expansion {
@@ -108,7 +113,10 @@ export function expand(mode: Mode): Expansion {
     right.forEach((r, col) => {
       const sign = (l.sign * r.sign) as 1 | -1;
       const letters = letterPart(l.letter, r.letter);
-      const units = l.unit === r.unit && l.unit !== '1' ? `${l.unit}${SUPER2}` : [l.unit, r.unit].filter((u) => u !== '1').join('');
+      const units =
+        l.unit === r.unit && l.unit !== '1'
+          ? `${l.unit}${SUPER2}`
+          : [l.unit, r.unit].filter((u) => u !== '1').join('');
       const value = unitProduct(l.unit, r.unit, mode);
       const total = (sign * value.sign) as 1 | -1;
       const unitKey = 'unknown' in value ? value.unknown : value.unit === '1' ? '' : value.unit;
@@ -127,7 +135,9 @@ export function expand(mode: Mode): Expansion {
   const partner = new Map<number, number>();
   raw.forEach((t, i) => {
     if (partner.has(i)) return;
-    const j = raw.findIndex((u, k) => k > i && !partner.has(k) && u.key === t.key && u.sign === -t.sign);
+    const j = raw.findIndex(
+      (u, k) => k > i && !partner.has(k) && u.key === t.key && u.sign === -t.sign,
+    );
     if (j >= 0) {
       partner.set(i, j);
       partner.set(j, i);
@@ -136,11 +146,21 @@ export function expand(mode: Mode): Expansion {
   const terms: Term[] = raw.map((t, i) => {
     const p = partner.get(i);
     const real = t.key.endsWith('|');
-    const status: TermStatus = p !== undefined ? 'cancels' : real ? (t.row === t.col && t.row > 0 ? 'square' : 'real') : 'leftover';
+    const status: TermStatus =
+      p !== undefined
+        ? 'cancels'
+        : real
+          ? t.row === t.col && t.row > 0
+            ? 'square'
+            : 'real'
+          : 'leftover';
     return p !== undefined ? { ...t, status, partner: p } : { ...t, status };
   });
   // The sum as the slide writes it: the real terms first, then what is left over.
-  const survivors = [...terms.filter((t) => t.status === 'real' || t.status === 'square'), ...terms.filter((t) => t.status === 'leftover')];
+  const survivors = [
+    ...terms.filter((t) => t.status === 'real' || t.status === 'square'),
+    ...terms.filter((t) => t.status === 'leftover'),
+  ];
   const leftovers = survivors.filter((t) => t.status === 'leftover').map((t) => t.simplified);
   const result = survivors
     .map((t, i) => {
@@ -213,7 +233,9 @@ export function tableEntry(u: Unit, v: Unit): TableEntry {
 /** What the expansion says, in one sentence per mode. */
 export function verdict(e: Expansion): string {
   if (e.mode === 'three') {
-    const left = e.leftovers.map((t, i) => (i === 0 ? t : t.replace(/^([+\u2212])/, '$1 '))).join(' ');
+    const left = e.leftovers
+      .map((t, i) => (i === 0 ? t : t.replace(/^([+\u2212])/, '$1 ')))
+      .join(' ');
     return `Left over: ${left}, that is −bc(ij + ji). It is zero only if ji = −ij, and then ij cannot be 1, i or j: it must be a new unit.`;
   }
   if (e.mode === 'three-k') {

@@ -24,18 +24,29 @@ const R = 80;
 const TURN_SECONDS = 1.2;
 
 /** Screen point of a 3-D direction seen down the diagonal. */
-const project = (v: Vec3) => ({ x: SIZE / 2 + R * V.dot(v, RIGHT) * 1.2, y: SIZE / 2 - R * V.dot(v, UP) * 1.2 });
+const project = (v: Vec3) => ({
+  x: SIZE / 2 + R * V.dot(v, RIGHT) * 1.2,
+  y: SIZE / 2 - R * V.dot(v, UP) * 1.2,
+});
 
 /** The table and the cycle, built into `parent`. */
 export function tableAndCycle(view: SceneView, parent: HTMLElement): void {
   const doc = view.frame.ownerDocument;
-  const el = <K extends keyof HTMLElementTagNameMap>(tag: K, className = '', text = ''): HTMLElementTagNameMap[K] => {
+  const el = <K extends keyof HTMLElementTagNameMap>(
+    tag: K,
+    className = '',
+    text = '',
+  ): HTMLElementTagNameMap[K] => {
     const e = doc.createElement(tag);
     if (className) e.className = className;
     if (text) e.textContent = text;
     return e;
   };
-  const svgEl = <K extends keyof SVGElementTagNameMap>(tag: K, className: string, into: Element): SVGElementTagNameMap[K] => {
+  const svgEl = <K extends keyof SVGElementTagNameMap>(
+    tag: K,
+    className: string,
+    into: Element,
+  ): SVGElementTagNameMap[K] => {
     const e = doc.createElementNS(SVG, tag);
     e.setAttribute('class', className);
     into.append(e);
@@ -79,11 +90,21 @@ export function tableAndCycle(view: SceneView, parent: HTMLElement): void {
   svg.setAttribute('class', 'tvf-cycle');
   svg.setAttribute('viewBox', `0 0 ${SIZE} ${SIZE}`);
   svg.setAttribute('role', 'img');
-  svg.setAttribute('aria-label', 'The axes x, y, z seen down the diagonal, with arrows x to y to z to x: the cycle i to j to k to i');
+  svg.setAttribute(
+    'aria-label',
+    'The axes x, y, z seen down the diagonal, with arrows x to y to z to x: the cycle i to j to k to i',
+  );
   const defs = svgEl('defs', '', svg);
   const marker = svgEl('marker', '', defs);
   marker.id = `tvf-head-${Math.random().toString(36).slice(2, 8)}`;
-  for (const [k, v] of Object.entries({ viewBox: '0 0 10 10', refX: '8', refY: '5', markerWidth: '7', markerHeight: '7', orient: 'auto-start-reverse' })) {
+  for (const [k, v] of Object.entries({
+    viewBox: '0 0 10 10',
+    refX: '8',
+    refY: '5',
+    markerWidth: '7',
+    markerHeight: '7',
+    orient: 'auto-start-reverse',
+  })) {
     marker.setAttribute(k, v);
   }
   svgEl('path', 'tvf-head', marker).setAttribute('d', 'M 0 0 L 10 5 L 0 10 z');
@@ -110,7 +131,12 @@ export function tableAndCycle(view: SceneView, parent: HTMLElement): void {
       const len = Math.hypot(out.x, out.y) || 1;
       const ctrl = { x: mid.x + (out.x / len) * 45, y: mid.y + (out.y / len) * 45 };
       const key = `${a.unit}${b.unit}`;
-      arrows.get(key)!.setAttribute('d', `M ${from.x.toFixed(1)} ${from.y.toFixed(1)} Q ${ctrl.x.toFixed(1)} ${ctrl.y.toFixed(1)} ${to.x.toFixed(1)} ${to.y.toFixed(1)}`);
+      arrows
+        .get(key)!
+        .setAttribute(
+          'd',
+          `M ${from.x.toFixed(1)} ${from.y.toFixed(1)} Q ${ctrl.x.toFixed(1)} ${ctrl.y.toFixed(1)} ${to.x.toFixed(1)} ${to.y.toFixed(1)}`,
+        );
       const label = arrowLabels.get(key)!;
       label.setAttribute('x', (ctrl.x - 14).toFixed(1));
       label.setAttribute('y', (ctrl.y + 4).toFixed(1));
@@ -142,7 +168,11 @@ export function tableAndCycle(view: SceneView, parent: HTMLElement): void {
     }
   };
   drawAxes(0);
-  const caption = el('p', 'tvf-cycle-caption', 'Looking down the diagonal (1, 1, 1): a 120° turn about it takes x to y, y to z and z to x, the same cycle as ij = k, jk = i, ki = j.');
+  const caption = el(
+    'p',
+    'tvf-cycle-caption',
+    'Looking down the diagonal (1, 1, 1): a 120° turn about it takes x to y, y to z and z to x, the same cycle as ij = k, jk = i, ki = j.',
+  );
   const turnNote = el('p', 'tvf-turn-note');
   turnNote.setAttribute('aria-live', 'polite');
   const turnButton = el('button', 'scene-button', 'Turn 120° about the diagonal');
@@ -161,7 +191,10 @@ export function tableAndCycle(view: SceneView, parent: HTMLElement): void {
       const f = duration === 0 ? 1 : Math.min(1, t / duration);
       drawAxes(((2 * Math.PI) / 3) * (from + f * f * (3 - 2 * f)));
       if (f >= 1) {
-        const moved = A.rotateVector(A.fromAxisRotationAngle(DIAGONAL, (2 * Math.PI) / 3), V.X_AXIS);
+        const moved = A.rotateVector(
+          A.fromAxisRotationAngle(DIAGONAL, (2 * Math.PI) / 3),
+          V.X_AXIS,
+        );
         const round = (c: number) => String(Math.round(c) + 0);
         turnNote.textContent =
           `Each axis moved one step along the cycle: the turn takes x = (1, 0, 0) to ` +
@@ -175,7 +208,8 @@ export function tableAndCycle(view: SceneView, parent: HTMLElement): void {
   parent.append(tableBox, cycleBox);
 
   function select(entry: TableEntry): void {
-    for (const [key, b] of cells) b.setAttribute('aria-pressed', String(key === `${entry.u}${entry.v}`));
+    for (const [key, b] of cells)
+      b.setAttribute('aria-pressed', String(key === `${entry.u}${entry.v}`));
     const value = `(${[entry.value.w, entry.value.x, entry.value.y, entry.value.z].map((c) => (c < 0 ? `−${-c}` : String(c))).join(', ')})`;
     why.textContent = `${entry.u}·${entry.v} = ${entry.product}. ${entry.why} (Quaternion product: ${value}.)`;
     for (const [key, path] of arrows) {

@@ -21,7 +21,11 @@ const MODES: readonly { mode: Mode; label: string }[] = [
 /** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
   const doc = view.frame.ownerDocument;
-  const el = <K extends keyof HTMLElementTagNameMap>(tag: K, className = '', text = ''): HTMLElementTagNameMap[K] => {
+  const el = <K extends keyof HTMLElementTagNameMap>(
+    tag: K,
+    className = '',
+    text = '',
+  ): HTMLElementTagNameMap[K] => {
     const e = doc.createElement(tag);
     if (className) e.className = className;
     if (text) e.textContent = text;
@@ -96,12 +100,23 @@ export function mount(view: SceneView): MountedScene {
       for (const t of e.terms.filter((t) => t.row === row)) tr.append(termCell(t, e.terms));
       rows.push(tr);
     });
-    grid.replaceChildren(el('caption', 'tvf-sr', 'Each term: row factor times column factor'), ...rows);
+    grid.replaceChildren(
+      el('caption', 'tvf-sr', 'Each term: row factor times column factor'),
+      ...rows,
+    );
     result.replaceChildren('= ');
     const parts = e.result.split(/ (?=[+−] )/);
     parts.forEach((part, i) => {
-      const leftover = e.leftovers.some((l) => part.replace(/^[+−] /, '') === l.replace(/^[+−]/, ''));
-      result.append(el('span', leftover ? 'tvf-result-leftover' : 'tvf-result-term', `${i > 0 ? ' ' : ''}${part}`));
+      const leftover = e.leftovers.some(
+        (l) => part.replace(/^[+−] /, '') === l.replace(/^[+−]/, ''),
+      );
+      result.append(
+        el(
+          'span',
+          leftover ? 'tvf-result-leftover' : 'tvf-result-term',
+          `${i > 0 ? ' ' : ''}${part}`,
+        ),
+      );
     });
     said.textContent = verdict(e);
   };

@@ -12,13 +12,7 @@ import { group, selectControl } from '../../widgets/scene-widgets';
 import { runDrift, sampleAt, type DriftRun, type DriftSettings } from './drift';
 import { createDriftPlot } from './plot';
 import { operationCounts, type Precision } from './logic';
-import {
-  compareTimings,
-  formatTime,
-  timeCases,
-  timedCases,
-  type Timing,
-} from './timing';
+import { compareTimings, formatTime, timeCases, timedCases, type Timing } from './timing';
 import '../../widgets/widgets.css';
 import './why-quaternions.css';
 

@@ -25,9 +25,13 @@ describe('axis from longitude and latitude', () => {
     expectClose(axisFromAngles({ lon: Math.PI / 2, lat: 0 }), V.vec3(0, 0, -1));
     expect(axisFromAngles({ lon: 0, lat: 2 }).y).toBeCloseTo(Math.sin(MAX_LAT), 12);
     fc.assert(
-      fc.property(fc.double({ min: -10, max: 10, noNaN: true }), fc.double({ min: -3, max: 3, noNaN: true }), (lon, lat) => {
-        expect(Math.abs(V.length(axisFromAngles({ lon, lat })) - 1)).toBeLessThan(EPS);
-      }),
+      fc.property(
+        fc.double({ min: -10, max: 10, noNaN: true }),
+        fc.double({ min: -3, max: 3, noNaN: true }),
+        (lon, lat) => {
+          expect(Math.abs(V.length(axisFromAngles({ lon, lat })) - 1)).toBeLessThan(EPS);
+        },
+      ),
       { numRuns: 1000, seed: SEED },
     );
   });
@@ -44,7 +48,12 @@ describe('the action picture', () => {
     const axis = axisFromAngles({ lon: deg(20), lat: deg(55) });
     for (const thetaDeg of [0, 10, 30, 45, 60, 90, 120, 135, 179.5, 180]) {
       const pic = actionPicture(axis, deg(thetaDeg), P);
-      expectClose(pic.q, { w: Math.cos(deg(thetaDeg)), x: axis.x * Math.sin(deg(thetaDeg)), y: axis.y * Math.sin(deg(thetaDeg)), z: axis.z * Math.sin(deg(thetaDeg)) });
+      expectClose(pic.q, {
+        w: Math.cos(deg(thetaDeg)),
+        x: axis.x * Math.sin(deg(thetaDeg)),
+        y: axis.y * Math.sin(deg(thetaDeg)),
+        z: axis.z * Math.sin(deg(thetaDeg)),
+      });
       expect(pic.measuredTurn).toBeCloseTo(2 * deg(thetaDeg), 10);
     }
   });

@@ -2,9 +2,28 @@
 import { describe, expect, it } from 'vitest';
 import * as Q from '../../../src/math/quaternion';
 import * as V from '../../../src/math/vec3';
-import { arcPoints, ballToScreen, constraintCirclePoints, layoutPanes, mappingOf, paneAt, splitPath } from '../../../src/scenes/arcball/layout';
-import { IDENTITY_ORIENTATIONS, beginDrag, dragReadout, moveDrag, type DragKind } from '../../../src/scenes/arcball/logic';
-import { announcement, describeOrientation, dragNote, formatSpeedUp } from '../../../src/scenes/arcball/readouts';
+import {
+  arcPoints,
+  ballToScreen,
+  constraintCirclePoints,
+  layoutPanes,
+  mappingOf,
+  paneAt,
+  splitPath,
+} from '../../../src/scenes/arcball/layout';
+import {
+  IDENTITY_ORIENTATIONS,
+  beginDrag,
+  dragReadout,
+  moveDrag,
+  type DragKind,
+} from '../../../src/scenes/arcball/logic';
+import {
+  announcement,
+  describeOrientation,
+  dragNote,
+  formatSpeedUp,
+} from '../../../src/scenes/arcball/readouts';
 import { expectClose } from '../../support/close';
 
 describe('layoutPanes', () => {
@@ -76,7 +95,10 @@ describe('the mapping and the drawn curves', () => {
 
 describe('readouts', () => {
   it('say what the drag did, in degrees, without NaN or undefined, for every kind and mode', () => {
-    const s = moveDrag(beginDrag(V.Z_AXIS, IDENTITY_ORIENTATIONS, undefined), V.normalize(V.vec3(1, 0, 1)));
+    const s = moveDrag(
+      beginDrag(V.Z_AXIS, IDENTITY_ORIENTATIONS, undefined),
+      V.normalize(V.vec3(1, 0, 1)),
+    );
     const r = dragReadout(s);
     for (const kind of ['loop', 'full-turn', 'drag', 'tap'] as DragKind[]) {
       for (const shown of [['follow', 'shoemake'], ['follow'], ['shoemake']] as const) {
@@ -84,14 +106,20 @@ describe('readouts', () => {
         expect(text).not.toMatch(/NaN|undefined|Infinity/);
       }
     }
-    expect(dragNote('drag', r, ['follow', 'shoemake'])).toBe('Last drag: θ = 45.0° on the ball; follow-the-cursor turned 45.0°, Shoemake’s turned 90.0°.');
+    expect(dragNote('drag', r, ['follow', 'shoemake'])).toBe(
+      'Last drag: θ = 45.0° on the ball; follow-the-cursor turned 45.0°, Shoemake’s turned 90.0°.',
+    );
     expect(formatSpeedUp(r.speedUp)).toBe('2.00×');
     expect(formatSpeedUp(undefined)).toBe('—');
   });
 
   it('read the orientation as a quaternion and an angle', () => {
-    expect(describeOrientation(Q.IDENTITY)).toBe('q_total = (1.0000, 0.0000, 0.0000, 0.0000), turned 0.0° from the rest pose');
+    expect(describeOrientation(Q.IDENTITY)).toBe(
+      'q_total = (1.0000, 0.0000, 0.0000, 0.0000), turned 0.0° from the rest pose',
+    );
     const half = Q.quat(Math.SQRT1_2, 0, Math.SQRT1_2, 0);
-    expect(describeOrientation(half)).toBe('q_total = (0.7071, 0.0000, 0.7071, 0.0000), turned 90.0° from the rest pose about (0.00, 1.00, 0.00)');
+    expect(describeOrientation(half)).toBe(
+      'q_total = (0.7071, 0.0000, 0.7071, 0.0000), turned 90.0° from the rest pose about (0.00, 1.00, 0.00)',
+    );
   });
 });

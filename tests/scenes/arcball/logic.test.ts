@@ -27,16 +27,24 @@ import { EPS, SEED, expectClose, expectCloseUpToSign } from '../../support/close
 
 const deg = (d: number) => (d * Math.PI) / 180;
 /** A ball point from disc coordinates (x′, y′), as the scene lifts a pixel (outside → rim). */
-const ball = (x: number, y: number): Vec3 => screenToBallInCircle(100 + 100 * x, 100 - 100 * y, 100, 100, 100);
+const ball = (x: number, y: number): Vec3 =>
+  screenToBallInCircle(100 + 100 * x, 100 - 100 * y, 100, 100, 100);
 /** Drags from the first point through the others. */
-const dragThrough = (points: readonly Vec3[], axisKey?: AxisKey, from = IDENTITY_ORIENTATIONS): DragSession =>
-  points.slice(1).reduce(moveDrag, beginDrag(points[0]!, from, axisKey));
+const dragThrough = (
+  points: readonly Vec3[],
+  axisKey?: AxisKey,
+  from = IDENTITY_ORIENTATIONS,
+): DragSession => points.slice(1).reduce(moveDrag, beginDrag(points[0]!, from, axisKey));
 /** n + 1 disc points on the segment a → b. */
 const segment = (a: [number, number], b: [number, number], n = 100): Vec3[] =>
-  Array.from({ length: n + 1 }, (_, i) => ball(a[0] + ((b[0] - a[0]) * i) / n, a[1] + ((b[1] - a[1]) * i) / n));
+  Array.from({ length: n + 1 }, (_, i) =>
+    ball(a[0] + ((b[0] - a[0]) * i) / n, a[1] + ((b[1] - a[1]) * i) / n),
+  );
 /** A closed loop: a circle of radius r round (cx, cy) on the disc, ending where it began. */
 const loop = (cx: number, cy: number, r: number, n = 200): Vec3[] =>
-  Array.from({ length: n + 1 }, (_, i) => ball(cx + r * Math.cos((2 * Math.PI * i) / n), cy + r * Math.sin((2 * Math.PI * i) / n)));
+  Array.from({ length: n + 1 }, (_, i) =>
+    ball(cx + r * Math.cos((2 * Math.PI * i) / n), cy + r * Math.sin((2 * Math.PI * i) / n)),
+  );
 
 describe('a drag along a great circle', () => {
   it('turns the follow-the-cursor object by θ and Shoemake’s by 2θ, θ being the angle on the ball', () => {
@@ -71,7 +79,10 @@ describe('a closed loop', () => {
   });
 
   it('holds for any seeded polygon loop, also one that leaves the ball (points pushed onto the rim)', () => {
-    const corner = fc.tuple(fc.double({ min: -1.6, max: 1.6, noNaN: true }), fc.double({ min: -1.6, max: 1.6, noNaN: true }));
+    const corner = fc.tuple(
+      fc.double({ min: -1.6, max: 1.6, noNaN: true }),
+      fc.double({ min: -1.6, max: 1.6, noNaN: true }),
+    );
     fc.assert(
       fc.property(fc.array(corner, { minLength: 2, maxLength: 8 }), (corners) => {
         const path = [...corners, corners[0]!].map(([x, y]) => ball(x, y));
@@ -87,24 +98,30 @@ describe('composition, q_total = q_drag q_start', () => {
   it('Shoemake’s drags are path independent: u → v → t equals u → t', () => {
     const [u, v, t] = [ball(-0.3, 0.2), ball(0.4, 0.5), ball(0.1, -0.6)];
     const start = { follow: Q.IDENTITY, shoemake: Q.normalize(Q.quat(0.9, 0.1, -0.3, 0.2)) };
-    const twoDrags = sessionOrientations(dragThrough([v, t], undefined, sessionOrientations(dragThrough([u, v], undefined, start))));
+    const twoDrags = sessionOrientations(
+      dragThrough([v, t], undefined, sessionOrientations(dragThrough([u, v], undefined, start))),
+    );
     const direct = Q.multiply(shoemakeQuat(u, t), start.shoemake);
     expectCloseUpToSign(twoDrags.shoemake, direct);
   });
 
   it('stays a unit quaternion, never NaN, over 100,000 random steps (degenerate ones mixed in)', () => {
     let seed = SEED;
-    const rand = () => ((seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 2 ** 32) * 3.2 - 1.6;
+    const rand = () =>
+      ((seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 2 ** 32) * 3.2 - 1.6;
     let s = beginDrag(ball(0, 0), IDENTITY_ORIENTATIONS, undefined);
     let worst = 0;
     for (let i = 0; i < 100_000; i++) {
       const previous = s.rawV;
-      const p = i % 97 === 0 ? previous : i % 89 === 0 ? V.scale(previous, -1) : ball(rand(), rand());
+      const p =
+        i % 97 === 0 ? previous : i % 89 === 0 ? V.scale(previous, -1) : ball(rand(), rand());
       s = i % 1000 === 0 ? beginDrag(p, sessionOrientations(s), undefined) : moveDrag(s, p);
-      for (const q of Object.values(sessionOrientations(s))) worst = Math.max(worst, Math.abs(Q.length(q) - 1));
+      for (const q of Object.values(sessionOrientations(s)))
+        worst = Math.max(worst, Math.abs(Q.length(q) - 1));
     }
     expect(worst).toBeLessThan(1e-12);
-    for (const q of Object.values(sessionOrientations(s))) expect([q.w, q.x, q.y, q.z].every(Number.isFinite)).toBe(true);
+    for (const q of Object.values(sessionOrientations(s)))
+      expect([q.w, q.x, q.y, q.z].every(Number.isFinite)).toBe(true);
   });
 });
 
@@ -115,7 +132,8 @@ describe('degenerate drags', () => {
     expect(classifyDrag(still, dragReadout(still))).toBe('tap');
     const jump = dragThrough([ball(-1, 0), ball(1, 0)]);
     const r = dragReadout(jump);
-    for (const x of [r.ball.follow, r.turn.follow, r.turn.shoemake]) expect(Number.isFinite(x)).toBe(true);
+    for (const x of [r.ball.follow, r.turn.follow, r.turn.shoemake])
+      expect(Number.isFinite(x)).toBe(true);
     expect(r.turn.follow).toBeCloseTo(Math.PI, 12);
   });
 
@@ -127,7 +145,10 @@ describe('degenerate drags', () => {
 
 describe('constraints', () => {
   it('a constrained drag turns each object about its own chosen axis only', () => {
-    const start = { follow: Q.normalize(Q.quat(0.8, 0.3, 0.4, -0.2)), shoemake: Q.normalize(Q.quat(0.6, -0.5, 0.2, 0.4)) };
+    const start = {
+      follow: Q.normalize(Q.quat(0.8, 0.3, 0.4, -0.2)),
+      shoemake: Q.normalize(Q.quat(0.6, -0.5, 0.2, 0.4)),
+    };
     for (const key of ['x', 'y', 'z', 'view'] as const) {
       const s = dragThrough(segment([-0.6, -0.7], [0.7, 0.6], 60), key, start);
       for (const c of ['follow', 'shoemake'] as const) {
@@ -141,14 +162,18 @@ describe('constraints', () => {
   });
 
   it('crossing the point where the projection flips to the front, no step jumps by half a turn', () => {
-    const tilted = { follow: Q.normalize(Q.quat(Math.cos(deg(-27)), Math.sin(deg(-27)), 0, 0)), shoemake: Q.IDENTITY };
+    const tilted = {
+      follow: Q.normalize(Q.quat(Math.cos(deg(-27)), Math.sin(deg(-27)), 0, 0)),
+      shoemake: Q.IDENTITY,
+    };
     const path = segment([-0.88, -0.45], [0.88, -0.45], 200); // its projections cross onto the back and are flipped
     let s = beginDrag(path[0]!, { follow: tilted.follow, shoemake: tilted.follow }, 'y');
     for (const p of path.slice(1)) {
       const before = sessionOrientations(s);
       s = moveDrag(s, p);
       const after = sessionOrientations(s);
-      for (const c of ['follow', 'shoemake'] as const) expect(turnSince(before[c], after[c])).toBeLessThan(deg(10));
+      for (const c of ['follow', 'shoemake'] as const)
+        expect(turnSince(before[c], after[c])).toBeLessThan(deg(10));
     }
   });
 
@@ -172,7 +197,10 @@ describe('keyboard steps', () => {
     const fine = keyStep(IDENTITY_ORIENTATIONS, 0, -1, true);
     expect(turnSince(Q.IDENTITY, fine.shoemake)).toBeCloseTo(deg(1), 12);
     // → turns about +y (the front moves right), ↑ about −x (the front moves up).
-    expectClose(rotateVector(o.shoemake, V.Z_AXIS), V.vec3(Math.sin(deg(15)), 0, Math.cos(deg(15))));
+    expectClose(
+      rotateVector(o.shoemake, V.Z_AXIS),
+      V.vec3(Math.sin(deg(15)), 0, Math.cos(deg(15))),
+    );
   });
 
   it('under a chosen axis, arrows turn about it; 24 steps of 15° make a full turn', () => {

@@ -3,10 +3,17 @@
 import { describe, expect, it } from 'vitest';
 import { screenToBallInCircle } from '../../../src/math/arcball';
 import type { Vec3 } from '../../../src/math/vec3';
-import { START_ORIENTATIONS, beginDrag, dragReadout, moveDrag, type DragReadout } from '../../../src/scenes/arcball/logic';
+import {
+  START_ORIENTATIONS,
+  beginDrag,
+  dragReadout,
+  moveDrag,
+  type DragReadout,
+} from '../../../src/scenes/arcball/logic';
 import { dragTable, draggingNote } from '../../../src/scenes/arcball/readouts';
 
-const ball = (x: number, y: number): Vec3 => screenToBallInCircle(100 + 100 * x, 100 - 100 * y, 100, 100, 100);
+const ball = (x: number, y: number): Vec3 =>
+  screenToBallInCircle(100 + 100 * x, 100 - 100 * y, 100, 100, 100);
 const BOTH = ['follow', 'shoemake'] as const;
 const deg = (t: string) => Number(t.replace('°', ''));
 
@@ -38,7 +45,11 @@ describe('arcball table: press → move → release', () => {
     expect(after.readout).toBe(live);
     // The next press clears last; its fresh live readout is a zero drag, not the old figures.
     last = undefined;
-    const next = dragTable(dragReadout(beginDrag(ball(0, 0), START_ORIENTATIONS, undefined)), last, BOTH);
+    const next = dragTable(
+      dragReadout(beginDrag(ball(0, 0), START_ORIENTATIONS, undefined)),
+      last,
+      BOTH,
+    );
     expect(deg(next.cells.shoemake.turn)).toBe(0);
     expect(next.speedUp).toMatch(/: —$/);
     // Reset (last cleared, no drag): dashes again.
@@ -46,7 +57,9 @@ describe('arcball table: press → move → release', () => {
   });
 
   it('with one object shown, no speed-up and the note names only that object', () => {
-    const r = dragReadout(moveDrag(beginDrag(ball(0, 0), START_ORIENTATIONS, undefined), ball(0.5, 0)));
+    const r = dragReadout(
+      moveDrag(beginDrag(ball(0, 0), START_ORIENTATIONS, undefined), ball(0.5, 0)),
+    );
     expect(dragTable(undefined, r, ['shoemake']).speedUp).toMatch(/: —$/);
     const note = draggingNote(r, ['follow']);
     expect(note).toMatch(/follow-the-cursor/);

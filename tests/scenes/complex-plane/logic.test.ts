@@ -22,7 +22,9 @@ import {
 } from '../../../src/scenes/complex-plane/logic';
 import { SEED, expectClose } from '../../support/close';
 
-const point = fc.tuple(fc.double({ min: -5, max: 5, noNaN: true }), fc.double({ min: -5, max: 5, noNaN: true })).map(([a, b]) => C.complex(a, b));
+const point = fc
+  .tuple(fc.double({ min: -5, max: 5, noNaN: true }), fc.double({ min: -5, max: 5, noNaN: true }))
+  .map(([a, b]) => C.complex(a, b));
 const inDisc = point.map(clampPoint);
 
 describe('the picture’s coordinates', () => {
@@ -98,7 +100,9 @@ describe('the product check', () => {
   });
 
   it('says when θ1 + θ2 left (−180°, 180°] and names the equivalent angle', () => {
-    const [, angles] = productLines(productCheck(C.fromPolar(1, (150 * Math.PI) / 180), C.fromPolar(1, (100 * Math.PI) / 180)));
+    const [, angles] = productLines(
+      productCheck(C.fromPolar(1, (150 * Math.PI) / 180), C.fromPolar(1, (100 * Math.PI) / 180)),
+    );
     expect(angles).toBe('θ₃ = θ₁ + θ₂: 150.0° + 100.0° = 250.0° ≡ −110.0° (mod 360°)');
     const [, zero] = productLines(productCheck(C.complex(0, 0), C.complex(1, 1)));
     expect(zero).toMatch(/no angle/);
@@ -114,19 +118,27 @@ describe('readouts', () => {
   });
 
   it('p p* = r², real', () => {
-    expect(conjugateLine(C.complex(1, 0.5), 'p')).toBe('p* = 1.000 − 0.500i; pp* = 1.250 + 0.000i = r² = 1.250');
+    expect(conjugateLine(C.complex(1, 0.5), 'p')).toBe(
+      'p* = 1.000 − 0.500i; pp* = 1.250 + 0.000i = r² = 1.250',
+    );
   });
 
   it('names the slide’s arctan(b/a) mistake in the left half-plane and on the imaginary axis only', () => {
     expect(slideArctanNote(C.complex(1, 1), 'p')).toBe('');
-    expect(slideArctanNote(C.complex(-1, 1), 'p')).toMatch(/arctan\(b\/a\) = −45.0° points the opposite way; atan2\(b, a\) = 135.0°/);
+    expect(slideArctanNote(C.complex(-1, 1), 'p')).toMatch(
+      /arctan\(b\/a\) = −45.0° points the opposite way; atan2\(b, a\) = 135.0°/,
+    );
     expect(slideArctanNote(C.complex(0, 1), 'p')).toMatch(/divides by zero/);
   });
 
   it('arcs are drawn in either direction and vanish when empty; never NaN', () => {
     const f = planeFrame(400, 300);
     expect(arcPath(f, 1, 0, 0)).toBe('');
-    for (const [a, b] of [[0, 3], [0, -3], [2, 2 + 2 * Math.PI - 0.01]] as const) {
+    for (const [a, b] of [
+      [0, 3],
+      [0, -3],
+      [2, 2 + 2 * Math.PI - 0.01],
+    ] as const) {
       const d = arcPath(f, 1, a, b);
       expect(d.startsWith('M ')).toBe(true);
       expect(d).not.toMatch(/NaN|Infinity/);

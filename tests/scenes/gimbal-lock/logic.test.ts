@@ -20,9 +20,16 @@ import {
 import { EPS, SEED, expectClose } from '../../support/close';
 
 const deg = (d: number) => (d * Math.PI) / 180;
-const angles = (yaw: number, pitch: number, roll: number): GimbalAngles => ({ yaw: deg(yaw), pitch: deg(pitch), roll: deg(roll) });
+const angles = (yaw: number, pitch: number, roll: number): GimbalAngles => ({
+  yaw: deg(yaw),
+  pitch: deg(pitch),
+  roll: deg(roll),
+});
 const q = (a: GimbalAngles) => eulerToQuat(toEulerAngles(a), GIMBAL_ORDER, GIMBAL_FRAME);
-const anyAngle = fc.oneof(fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }), fc.constantFrom(0, Math.PI, -Math.PI, 1e-9));
+const anyAngle = fc.oneof(
+  fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }),
+  fc.constantFrom(0, Math.PI, -Math.PI, 1e-9),
+);
 const ringNormals = (a: GimbalAngles) => {
   const r = ringOrientations(a);
   return {
@@ -62,20 +69,36 @@ describe('lockState', () => {
 
   it('at the lock, yaw +δ turns the aeroplane exactly as roll + rollPerYaw·δ does', () => {
     fc.assert(
-      fc.property(anyAngle, anyAngle, fc.double({ min: -1, max: 1, noNaN: true }), fc.constantFrom(90, -90), (yaw, roll, d, p) => {
-        const a = { yaw, pitch: deg(p), roll };
-        const s = lockState(a);
-        expect(s.rollPerYaw).toBe(p > 0 ? -1 : 1);
-        expect(sameRotation(q({ ...a, yaw: yaw + d }), q({ ...a, roll: roll + s.rollPerYaw * d }), 1e-12)).toBe(true);
-      }),
+      fc.property(
+        anyAngle,
+        anyAngle,
+        fc.double({ min: -1, max: 1, noNaN: true }),
+        fc.constantFrom(90, -90),
+        (yaw, roll, d, p) => {
+          const a = { yaw, pitch: deg(p), roll };
+          const s = lockState(a);
+          expect(s.rollPerYaw).toBe(p > 0 ? -1 : 1);
+          expect(
+            sameRotation(
+              q({ ...a, yaw: yaw + d }),
+              q({ ...a, roll: roll + s.rollPerYaw * d }),
+              1e-12,
+            ),
+          ).toBe(true);
+        },
+      ),
       { numRuns: 1000, seed: SEED },
     );
   });
 
   it('away from the lock, yaw and roll do different things', () => {
     const a = angles(10, 40, 20);
-    expect(sameRotation(q({ ...a, yaw: a.yaw + 0.2 }), q({ ...a, roll: a.roll - 0.2 }), 1e-6)).toBe(false);
-    expect(sameRotation(q({ ...a, yaw: a.yaw + 0.2 }), q({ ...a, roll: a.roll + 0.2 }), 1e-6)).toBe(false);
+    expect(sameRotation(q({ ...a, yaw: a.yaw + 0.2 }), q({ ...a, roll: a.roll - 0.2 }), 1e-6)).toBe(
+      false,
+    );
+    expect(sameRotation(q({ ...a, yaw: a.yaw + 0.2 }), q({ ...a, roll: a.roll + 0.2 }), 1e-6)).toBe(
+      false,
+    );
     expect(lockState(a).rollPerYaw).toBe(0);
   });
 
@@ -84,7 +107,11 @@ describe('lockState', () => {
     const r = ringOrientations(a);
     expectClose({ ...r.rollRing }, { ...q(a) }, EPS);
     // The aeroplane's nose (−Z) at yaw 0, pitch +90: straight up.
-    expectClose({ ...rotateVector(ringOrientations(angles(0, 90, 0)).rollRing, V.vec3(0, 0, -1)) }, { x: 0, y: 1, z: 0 }, 1e-15);
+    expectClose(
+      { ...rotateVector(ringOrientations(angles(0, 90, 0)).rollRing, V.vec3(0, 0, -1)) },
+      { x: 0, y: 1, z: 0 },
+      1e-15,
+    );
   });
 });
 
@@ -93,7 +120,9 @@ describe('lockMessage', () => {
     expect(lockMessage(angles(0, 90, 0))).toMatch(/yaw and roll now turn about the same axis/i);
     expect(lockMessage(angles(0, 90, 0))).toContain('lowering roll');
     expect(lockMessage(angles(0, -90, 0))).toContain('raising roll');
-    expect(lockMessage(angles(0, 80, 0))).toMatch(/Close to lock: the roll axis is 10° from the yaw axis/);
+    expect(lockMessage(angles(0, 80, 0))).toMatch(
+      /Close to lock: the roll axis is 10° from the yaw axis/,
+    );
     expect(lockMessage(angles(0, 10, 0))).toMatch(/independent/);
     expect(lockMessage(angles(0, 10, 0))).toMatch(/middle angle at ±90° that locks/); // as the keyframe scene says for its order
   });

@@ -6,7 +6,15 @@ import { rotatePoint, rotateVector } from '../../../src/math/action';
 import * as Q from '../../../src/math/quaternion';
 import { toRotationMatrix } from '../../../src/math/rotation-matrix';
 import * as V from '../../../src/math/vec3';
-import { Q_AXIS, matricesOfBoth, negate, playAt, qFor, shownQuat, turnSoFar } from '../../../src/scenes/q-and-minus-q/logic';
+import {
+  Q_AXIS,
+  matricesOfBoth,
+  negate,
+  playAt,
+  qFor,
+  shownQuat,
+  turnSoFar,
+} from '../../../src/scenes/q-and-minus-q/logic';
 import { SEED, expectClose } from '../../support/close';
 
 const deg = (d: number) => (d * Math.PI) / 180;
@@ -14,11 +22,15 @@ const deg = (d: number) => (d * Math.PI) / 180;
 describe('q and −q', () => {
   it('give identical rotation matrices, entry for entry, for any unit q', () => {
     fc.assert(
-      fc.property(fc.double({ min: 0, max: Math.PI, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }), (theta, t) => {
-        const s = shownQuat(qFor(theta), 1, t);
-        expect(matricesOfBoth(s).identical).toBe(true);
-        expect(toRotationMatrix(shownQuat(qFor(theta), -1, t))).toEqual(toRotationMatrix(s));
-      }),
+      fc.property(
+        fc.double({ min: 0, max: Math.PI, noNaN: true }),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        (theta, t) => {
+          const s = shownQuat(qFor(theta), 1, t);
+          expect(matricesOfBoth(s).identical).toBe(true);
+          expect(toRotationMatrix(shownQuat(qFor(theta), -1, t))).toEqual(toRotationMatrix(s));
+        },
+      ),
       { numRuns: 1000, seed: SEED },
     );
   });
@@ -39,7 +51,8 @@ describe('q and −q', () => {
     const q = qFor(deg(40));
     expect(shownQuat(q, 1, 0)).toEqual(q);
     expectClose(shownQuat(q, 1, 1), negate(q));
-    for (const t of [0, 0.25, 0.5, 0.75, 1]) expect(turnSoFar(q, t)).toBeCloseTo(2 * Math.PI * t, 9);
+    for (const t of [0, 0.25, 0.5, 0.75, 1])
+      expect(turnSoFar(q, t)).toBeCloseTo(2 * Math.PI * t, 9);
     for (const t of [0.25, 0.5, 0.75]) expect(Q.length(shownQuat(q, 1, t))).toBeCloseTo(1, 12);
   });
   it('the turn is about q’s own axis (the nose comes back round a circle)', () => {

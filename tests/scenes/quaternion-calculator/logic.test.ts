@@ -41,7 +41,19 @@ describe('parseNumber', () => {
   });
 
   it('gives empty text, words, NaN, Infinity and 1e400 each its own message', () => {
-    const messages = ['', '   ', 'abc', 'NaN', 'nan', 'Infinity', '-inf', '1e400', '0x10', '1,5', '1.2.3'].map(message);
+    const messages = [
+      '',
+      '   ',
+      'abc',
+      'NaN',
+      'nan',
+      'Infinity',
+      '-inf',
+      '1e400',
+      '0x10',
+      '1,5',
+      '1.2.3',
+    ].map(message);
     expect(messages[0]).toMatch(/empty/i);
     expect(messages[1]).toMatch(/empty/i);
     expect(messages[2]).toMatch(/“abc” is not a number/);
@@ -65,15 +77,22 @@ describe('parseNumber', () => {
 
   it('never accepts a non-finite value, and what it accepts reads back from the text', () => {
     fc.assert(
-      fc.property(fc.oneof(fc.string(), fc.double().map(String), fc.constantFrom('NaN', 'Infinity', '1e309', '-1e400', '')), (text) => {
-        const r = parseNumber(text);
-        if (r.ok) {
-          expect(Number.isFinite(r.value)).toBe(true);
-          expect(Math.abs(r.value)).toBeLessThanOrEqual(MAX_MAGNITUDE);
-        } else {
-          expect(r.message).not.toMatch(/undefined/);
-        }
-      }),
+      fc.property(
+        fc.oneof(
+          fc.string(),
+          fc.double().map(String),
+          fc.constantFrom('NaN', 'Infinity', '1e309', '-1e400', ''),
+        ),
+        (text) => {
+          const r = parseNumber(text);
+          if (r.ok) {
+            expect(Number.isFinite(r.value)).toBe(true);
+            expect(Math.abs(r.value)).toBeLessThanOrEqual(MAX_MAGNITUDE);
+          } else {
+            expect(r.message).not.toMatch(/undefined/);
+          }
+        },
+      ),
       { numRuns: 1000, seed: SEED },
     );
   });
@@ -116,7 +135,10 @@ describe('readQuat', () => {
     for (const q of [Q.IDENTITY, Q.I, Q.J, Q.K, Q.quat(-0.5, 1e-6, 123.25, -1e6)]) {
       expect(readQuat(inputOf(q))).toEqual({ ok: true, q });
       const copied = copyText(q).slice(1, -1).split(', ');
-      expect(readQuat(numbers(...(copied as [string, string, string, string])))).toEqual({ ok: true, q });
+      expect(readQuat(numbers(...(copied as [string, string, string, string])))).toEqual({
+        ok: true,
+        q,
+      });
     }
   });
 });
@@ -132,16 +154,26 @@ describe('computeResults', () => {
 
   it('the product by parts equals the Hamilton product, and q1q2 − q2q1 = (0, 2 v1×v2)', () => {
     const component = fc.double({ min: -100, max: 100, noNaN: true });
-    const quat = fc.tuple(component, component, component, component).map(([w, x, y, z]) => Q.quat(w, x, y, z));
+    const quat = fc
+      .tuple(component, component, component, component)
+      .map(([w, x, y, z]) => Q.quat(w, x, y, z));
     fc.assert(
-      fc.property(fc.oneof(quat, fc.constantFrom(Q.IDENTITY, Q.I, Q.J, Q.K, Q.quat(0, 0, 0, 0))), quat, (a, b) => {
-        const r = computeResults(a, b);
-        const p = r.parts;
-        expectClose({ w: p.scalar, ...p.vector }, r.q1q2, 1e-9);
-        expectClose(r.q1q2, Q.multiply(a, b), 0);
-        expectClose(r.commutator, { w: 0, ...V.scale(V.cross(Q.vectorPart(a), Q.vectorPart(b)), 2) }, 1e-9);
-        expect(r.sum).toEqual(Q.add(a, b));
-      }),
+      fc.property(
+        fc.oneof(quat, fc.constantFrom(Q.IDENTITY, Q.I, Q.J, Q.K, Q.quat(0, 0, 0, 0))),
+        quat,
+        (a, b) => {
+          const r = computeResults(a, b);
+          const p = r.parts;
+          expectClose({ w: p.scalar, ...p.vector }, r.q1q2, 1e-9);
+          expectClose(r.q1q2, Q.multiply(a, b), 0);
+          expectClose(
+            r.commutator,
+            { w: 0, ...V.scale(V.cross(Q.vectorPart(a), Q.vectorPart(b)), 2) },
+            1e-9,
+          );
+          expect(r.sum).toEqual(Q.add(a, b));
+        },
+      ),
       { numRuns: 1000, seed: SEED },
     );
   });
@@ -184,7 +216,8 @@ describe('formatting', () => {
   it('shows rounding noise as 0 (q q⁻¹ reads (1, 0, 0, 0)) but keeps small true values', () => {
     expect(formatQuatValue(Q.quat(1, 0, 0, -2.776e-17))).toBe('(1, 0, 0, 0)');
     const r = computeResults(Q.quat(1, 2, 3, 4), Q.quat(0.1, 0.2, 0.3, 0.7));
-    for (const s of r.single) if (s.inverse.ok) expect(formatQuatValue(s.inverse.check)).toBe('(1, 0, 0, 0)');
+    for (const s of r.single)
+      if (s.inverse.ok) expect(formatQuatValue(s.inverse.check)).toBe('(1, 0, 0, 0)');
     expect(formatQuatValue(Q.quat(1e-6, 0, 0, 0))).toBe('(1e\u22126, 0, 0, 0)');
     expect(formatValue(3.5e-18, r.noise)).toBe('0');
   });
@@ -192,11 +225,20 @@ describe('formatting', () => {
   it('no result of accepted input prints NaN, Infinity or undefined', () => {
     const edge = fc.constantFrom(0, 1e6, -1e6, 1e-6, -1e-6);
     const component = fc.oneof(edge, fc.double({ min: -1e6, max: 1e6, noNaN: true }));
-    const quat = fc.tuple(component, component, component, component).map(([w, x, y, z]) => Q.quat(w, x, y, z));
+    const quat = fc
+      .tuple(component, component, component, component)
+      .map(([w, x, y, z]) => Q.quat(w, x, y, z));
     fc.assert(
       fc.property(quat, quat, (a, b) => {
         const r = computeResults(a, b);
-        const text = [r.sum, r.q1q2, r.q2q1, r.commutator, r.vectors.product, ...r.single.flatMap((s) => (s.inverse.ok ? [s.inverse.inverse, s.inverse.check] : []))]
+        const text = [
+          r.sum,
+          r.q1q2,
+          r.q2q1,
+          r.commutator,
+          r.vectors.product,
+          ...r.single.flatMap((s) => (s.inverse.ok ? [s.inverse.inverse, s.inverse.check] : [])),
+        ]
           .map(formatQuatValue)
           .join(' ');
         expect(text).not.toMatch(/NaN|Infinity|undefined/);

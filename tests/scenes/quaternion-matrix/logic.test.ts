@@ -5,7 +5,12 @@ import { describe, expect, it } from 'vitest';
 import { fromAxisRotationAngle } from '../../../src/math/action';
 import * as M4 from '../../../src/math/mat4';
 import * as Q from '../../../src/math/quaternion';
-import { leftMatrix, rightInverseMatrix, toRotationMatrix, toRotationMatrix4 } from '../../../src/math/rotation-matrix';
+import {
+  leftMatrix,
+  rightInverseMatrix,
+  toRotationMatrix,
+  toRotationMatrix4,
+} from '../../../src/math/rotation-matrix';
 import * as V from '../../../src/math/vec3';
 import {
   closenessText,
@@ -27,7 +32,12 @@ import {
 import { SEED, expectClose } from '../../support/close';
 
 const unitQuat = fc
-  .tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }))
+  .tuple(
+    fc.double({ min: -1, max: 1, noNaN: true }),
+    fc.double({ min: -1, max: 1, noNaN: true }),
+    fc.double({ min: -1, max: 1, noNaN: true }),
+    fc.double({ min: -1, max: 1, noNaN: true }),
+  )
   .filter(([w, x, y, z]) => Math.hypot(w, x, y, z) > 0.1)
   .map(([w, x, y, z]) => Q.normalize(Q.quat(w, x, y, z)));
 
@@ -50,7 +60,8 @@ describe('the live matrices', () => {
       fc.property(unitQuat, (q) => {
         const ms = fullAction(q);
         for (const name of ['L', 'R', 'LR'] as const) {
-          for (let i = 0; i < 16; i++) expect(Math.abs(evaluateEntry(name, i, q) - ms[name][i]!)).toBeLessThan(1e-12);
+          for (let i = 0; i < 16; i++)
+            expect(Math.abs(evaluateEntry(name, i, q) - ms[name][i]!)).toBeLessThan(1e-12);
         }
       }),
       { numRuns: 1000, seed: SEED },
@@ -127,12 +138,14 @@ describe('toward 180° and the error plot', () => {
 
 describe('closenessText', () => {
   it('says the rotation angle with w to two decimals, away from 180°', () => {
-    expect(closenessText(quatNear180({ x: 0, y: 0, z: 1 }, -Math.log10(Math.cos(Math.PI / 6))))).toBe(
-      'rotation angle 60.00° (w = 0.87)',
-    );
+    expect(
+      closenessText(quatNear180({ x: 0, y: 0, z: 1 }, -Math.log10(Math.cos(Math.PI / 6)))),
+    ).toBe('rotation angle 60.00° (w = 0.87)');
   });
   it('near 180° says how far from 180°, with w as a power of ten', () => {
-    expect(closenessText(quatNear180({ x: 0, y: 0, z: 1 }, 6))).toBe('rotation angle 180° − 0.00011° (w = 1e−6)');
+    expect(closenessText(quatNear180({ x: 0, y: 0, z: 1 }, 6))).toBe(
+      'rotation angle 180° − 0.00011° (w = 1e−6)',
+    );
     expect(formatW(0.5)).toBe('0.50');
     expect(formatW(-1e-9)).toBe('1e−9');
   });

@@ -1,7 +1,11 @@
 // The plots' layout in CSS pixels: the box fills the width at its aspect, the legend wraps into
 // centred rows that fit, and everything sits inside the height it reports.
 import { describe, expect, it } from 'vitest';
-import { estimatedTextWidth, plotLayout, PLOT_FONT_PX } from '../../../src/scenes/shared/plot-layout';
+import {
+  estimatedTextWidth,
+  plotLayout,
+  PLOT_FONT_PX,
+} from '../../../src/scenes/shared/plot-layout';
 
 const SPEC = { left: 40, boxAspect: 1 / 3, minBoxHeight: 80, titled: true };
 

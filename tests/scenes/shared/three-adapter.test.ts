@@ -4,7 +4,12 @@ import { describe, expect, it } from 'vitest';
 import { fromAxisRotationAngle, rotateVector } from '../../../src/math/action';
 import { quat } from '../../../src/math/quaternion';
 import { vec3 } from '../../../src/math/vec3';
-import { setOrientation, setPosition, toThreeQuaternion, toThreeVector } from '../../../src/scenes/shared/three-adapter';
+import {
+  setOrientation,
+  setPosition,
+  toThreeQuaternion,
+  toThreeVector,
+} from '../../../src/scenes/shared/three-adapter';
 import { expectClose } from '../../support/close';
 
 describe('three-adapter', () => {

@@ -2,7 +2,15 @@
 // the i, j, k table, checked against the quaternion product.
 import { describe, expect, it } from 'vitest';
 import * as Q from '../../../src/math/quaternion';
-import { UNIT_QUATS, asUnit, expand, tableEntry, unitProduct, verdict, type Unit } from '../../../src/scenes/three-vs-four/logic';
+import {
+  UNIT_QUATS,
+  asUnit,
+  expand,
+  tableEntry,
+  unitProduct,
+  verdict,
+  type Unit,
+} from '../../../src/scenes/three-vs-four/logic';
 
 describe('the expansion', () => {
   it('with only i² = j² = −1, leaves exactly −bc·ij − bc·ji (the slide "Extending to 3-D")', () => {
@@ -12,7 +20,12 @@ describe('the expansion', () => {
     expect(e.terms).toHaveLength(9);
     expect(e.result).toBe('a² + b² + c² − bc·ij − bc·ji');
     expect(e.leftovers).toEqual(['−bc·ij', '−bc·ji']);
-    expect(e.terms.filter((t) => t.status === 'cancels').map((t) => t.written).sort()).toEqual(['+ab·i', '+ac·j', '−ab·i', '−ac·j']);
+    expect(
+      e.terms
+        .filter((t) => t.status === 'cancels')
+        .map((t) => t.written)
+        .sort(),
+    ).toEqual(['+ab·i', '+ac·j', '−ab·i', '−ac·j']);
     expect(verdict(e)).toMatch(/−bc·ij − bc·ji, that is −bc\(ij \+ ji\)/);
   });
 
@@ -30,7 +43,11 @@ describe('the expansion', () => {
     expect(e.terms).toHaveLength(16);
     expect(e.result).toBe('a² + b² + c² + d²');
     expect(e.leftovers).toEqual([]);
-    expect(e.terms.filter((t) => t.status === 'square').map((t) => t.simplified)).toEqual(['+b²', '+c²', '+d²']);
+    expect(e.terms.filter((t) => t.status === 'square').map((t) => t.simplified)).toEqual([
+      '+b²',
+      '+c²',
+      '+d²',
+    ]);
     expect(e.terms.filter((t) => t.status === 'cancels')).toHaveLength(12);
     // Every pair really is opposite: same letters and unit, opposite signs.
     for (const t of e.terms.filter((t) => t.status === 'cancels')) {
@@ -51,7 +68,11 @@ describe('the i, j, k table', () => {
         expect(e.why.length).toBeGreaterThan(20);
       }
     }
-    expect(['ij', 'jk', 'ki', 'ji', 'kj', 'ik', 'ii'].map((s) => tableEntry(s[0] as Unit, s[1] as Unit).product)).toEqual(['k', 'i', 'j', '−k', '−i', '−j', '−1']);
+    expect(
+      ['ij', 'jk', 'ki', 'ji', 'kj', 'ik', 'ii'].map(
+        (s) => tableEntry(s[0] as Unit, s[1] as Unit).product,
+      ),
+    ).toEqual(['k', 'i', 'j', '−k', '−i', '−j', '−1']);
   });
 
   it('forward along i → j → k → i gives the next unit, backward its negative', () => {
