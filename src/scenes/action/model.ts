@@ -3,17 +3,16 @@
 // arc of the turn. Only shapes live here; every position comes from action-logic.ts (src/math).
 import {
   CircleGeometry,
-  DirectionalLight,
   DoubleSide,
   Group,
-  HemisphereLight,
   Mesh,
   MeshBasicMaterial,
   MeshLambertMaterial,
-  Scene,
   SphereGeometry,
   type LineBasicMaterial,
+  type Scene,
 } from 'three';
+import { litScene } from '../shared/lights';
 import { rotationBetween } from '../../math/great-circle';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
@@ -48,11 +47,7 @@ export interface ActionModel {
 
 /** Builds the scene's objects. */
 export function buildActionModel(): ActionModel {
-  const scene = new Scene();
-  scene.add(new HemisphereLight(0xffffff, 0x8090a0, 2.2));
-  const sun = new DirectionalLight(0xffffff, 1.4);
-  sun.position.set(2, 5, 4);
-  scene.add(sun);
+  const scene = litScene({ x: 2, y: 5, z: 4 }, 1.4);
 
   const sphere = new Mesh(
     new SphereGeometry(1, 40, 24),

@@ -6,17 +6,16 @@ import {
   BoxGeometry,
   ConeGeometry,
   CylinderGeometry,
-  DirectionalLight,
   EdgesGeometry,
   Group,
-  HemisphereLight,
   LineBasicMaterial,
   LineSegments,
   Mesh,
   MeshLambertMaterial,
   OrthographicCamera,
-  Scene,
+  type Scene,
 } from 'three';
+import { litScene } from '../shared/lights';
 import type { ControllerId } from './logic';
 import type { Pane } from './layout';
 
@@ -61,11 +60,7 @@ function buildObject(): Group {
 
 /** Builds the scene: lights fixed to the view, two objects, an orthographic camera. */
 export function buildArcball(): ArcballModel {
-  const scene = new Scene();
-  scene.add(new HemisphereLight(0xffffff, 0x8090a0, 1.6));
-  const sun = new DirectionalLight(0xffffff, 1.9);
-  sun.position.set(-0.5, 0.8, 1);
-  scene.add(sun);
+  const scene = litScene({ x: -0.5, y: 0.8, z: 1 }, 1.9, 1.6);
   const objects = { follow: buildObject(), shoemake: buildObject() };
   scene.add(objects.follow, objects.shoemake);
   const camera = new OrthographicCamera(-1, 1, 1, -1, 1, 4000);

@@ -3,16 +3,15 @@
 import {
   BufferGeometry,
   ConeGeometry,
-  DirectionalLight,
   Float32BufferAttribute,
   Group,
-  HemisphereLight,
   Line,
   LineBasicMaterial,
   Mesh,
   MeshBasicMaterial,
-  Scene,
+  type Scene,
 } from 'three';
+import { litScene } from '../shared/lights';
 import { buildAeroplane, buildAeroplaneOutline } from '../shared/aeroplane';
 
 /** Ghost B's outline colour. */
@@ -47,11 +46,7 @@ function axis(name: 'x' | 'y' | 'z'): Group {
 
 /** Builds the scene: lights, axes and the two ghosts. */
 export function buildCardan(): CardanModel {
-  const scene = new Scene();
-  scene.add(new HemisphereLight(0xffffff, 0x8090a0, 2.2));
-  const sun = new DirectionalLight(0xffffff, 1.5);
-  sun.position.set(3, 6, 4);
-  scene.add(sun);
+  const scene = litScene({ x: 3, y: 6, z: 4 }, 1.5);
   scene.add(axis('x'), axis('y'), axis('z'));
   const ghostA = buildAeroplane({ opacity: 0.6 });
   const ghostB = buildAeroplaneOutline(OUTLINE_COLOR);

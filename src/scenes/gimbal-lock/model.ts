@@ -2,15 +2,14 @@
 // three-ring gimbal on a stand. Only shapes live here; orientations are set from src/math by the scene.
 import {
   CylinderGeometry,
-  DirectionalLight,
   Group,
-  HemisphereLight,
   Mesh,
   MeshLambertMaterial,
-  Scene,
   TorusGeometry,
   type BufferGeometry,
+  type Scene,
 } from 'three';
+import { litScene } from '../shared/lights';
 import { buildAeroplane } from '../shared/aeroplane';
 
 /** Ring radii, outer to inner. */
@@ -88,11 +87,7 @@ function ring(r: number, normal: 'x' | 'y' | 'z', material: MeshLambertMaterial)
 
 /** Builds the whole scene: lights, stand, three rings with their axles, and the aeroplane. */
 export function buildGimbal(): GimbalModel {
-  const scene = new Scene();
-  scene.add(new HemisphereLight(0xffffff, 0x8090a0, 2.2));
-  const sun = new DirectionalLight(0xffffff, 1.6);
-  sun.position.set(3, 6, 4);
-  scene.add(sun);
+  const scene = litScene({ x: 3, y: 6, z: 4 }, 1.6);
 
   const metal = new MeshLambertMaterial({ color: 0x6b7280 });
   const yawRing = new MeshLambertMaterial({ color: COLORS.yaw });

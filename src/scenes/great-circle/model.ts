@@ -13,7 +13,8 @@ import {
   SphereGeometry,
 } from 'three';
 import { buildAeroplane } from '../shared/aeroplane';
-import { faintSphere, litScene, pathLine } from '../shared/lines';
+import { faintSphere, pathLine } from '../shared/lines';
+import { litScene } from '../shared/lights';
 
 /** Writes points into a line and draws that many ("Great Circle Rotation"). */
 export { setLinePoints as setLine } from '../shared/lines';

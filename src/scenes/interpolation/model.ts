@@ -5,7 +5,8 @@
 import { Group, Line, Mesh, MeshBasicMaterial, Scene, SphereGeometry } from 'three';
 import { buildAeroplane, buildAeroplaneOutline } from '../shared/aeroplane';
 import { MAX_STEPS } from './logic';
-import { faintSphere, litScene, pathLine } from '../shared/lines';
+import { faintSphere, pathLine } from '../shared/lines';
+import { litScene } from '../shared/lights';
 
 /** Radius of the sphere the nose paths are drawn on. */
 export const TRACE_RADIUS = 1.55;

@@ -8,11 +8,11 @@ import { NOSE_TIP, RIGHT_WINGTIP, buildAeroplane } from '../shared/aeroplane';
 import {
   faintSphere,
   linePositions,
-  litScene,
   pathLine,
   setDrawnCount,
   setLinePoints,
 } from '../shared/lines';
+import { litScene } from '../shared/lights';
 import { tracePoint, travelled, type PosePath } from '../shared/sphere-trace';
 
 /** Radius of the sphere the paths are traced on (the aeroplane fits inside, radius 1.4). */

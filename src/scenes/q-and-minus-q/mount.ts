@@ -1,7 +1,8 @@
 // Scene "q-and-minus-q" ("Uniqueness"): an aeroplane turned by q. A toggle switches q to −q and the
 // aeroplane does not move (the same rotation matrix, bit for bit); slerp from q to −q, the long way,
 // turns it a full 360°, its nose tracing a whole circle. The note corrects the slide's "only" (ERRATA #4).
-import { DirectionalLight, HemisphereLight, PerspectiveCamera, Scene } from 'three';
+import { PerspectiveCamera } from 'three';
+import { litScene } from '../shared/lights';
 import * as V from '../../math/vec3';
 import { angleControl, button, describeViewport, readout } from '../../widgets/controls';
 import { degToRad, formatDegrees, formatNumber, formatQuat, radToDeg } from '../../widgets/numbers';
@@ -41,11 +42,7 @@ const TRACE_SAMPLES = 96;
 /** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
   const state = createStore<QState>(START);
-  const scene = new Scene();
-  scene.add(new HemisphereLight(0xffffff, 0x8090a0, 2.2));
-  const sun = new DirectionalLight(0xffffff, 1.5);
-  sun.position.set(-3, 6, 4);
-  scene.add(sun);
+  const scene = litScene({ x: -3, y: 6, z: 4 }, 1.5);
   const plane = buildAeroplane();
   const ghost = buildAeroplaneOutline(0x8a94a6);
   const trace = buildPolyline(0xc2185b, TRACE_SAMPLES + 1);

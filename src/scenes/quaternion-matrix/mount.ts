@@ -3,7 +3,8 @@
 // focus. The rotation matrix is turned back into q twice, side by side: by the corrected trace
 // formula (ERRATA #6) and by the robust method. A slider moves the rotation toward 180° (w → 0) and a
 // plot shows the trace formula's error growing there while the robust method's stays flat.
-import { DirectionalLight, HemisphereLight, PerspectiveCamera, Scene } from 'three';
+import { PerspectiveCamera } from 'three';
+import { litScene } from '../shared/lights';
 import { fromAxisRotationAngle } from '../../math/action';
 import * as Q from '../../math/quaternion';
 import type { Quat } from '../../math/quaternion';
@@ -59,11 +60,7 @@ const sci = (x: number) => x.toExponential(1).replace(/-/g, '−');
 /** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
   const state = createStore<{ q: Quat }>({ q: START });
-  const scene = new Scene();
-  scene.add(new HemisphereLight(0xffffff, 0x8090a0, 2.2));
-  const sun = new DirectionalLight(0xffffff, 1.5);
-  sun.position.set(-3, 6, 4);
-  scene.add(sun);
+  const scene = litScene({ x: -3, y: 6, z: 4 }, 1.5);
   const plane = buildAeroplane();
   const axisArrow = buildArrow(0x1f4fd1, 0.02);
   scene.add(plane, axisArrow.group);

@@ -1,29 +1,16 @@
-// The three.js pieces the sphere scenes share: a lit scene, a faint see-through sphere, and lines
+// The three.js pieces the sphere scenes share: a faint see-through sphere, and lines
 // with room for a path of points that is rewritten as the reader drags. Shapes only; the points come
 // from src/math.
 import {
   BufferAttribute,
   BufferGeometry,
-  DirectionalLight,
-  HemisphereLight,
   Line,
   LineBasicMaterial,
   Mesh,
   MeshLambertMaterial,
-  Scene,
   SphereGeometry,
 } from 'three';
 import type { Vec3 } from '../../math/vec3';
-
-/** A scene lit from the sky and by one sun at `sun` ("Great Circle Rotation", "Keyframe Interpolation", "Spherical Interpolation"). */
-export function litScene(sun: Vec3, sunIntensity: number): Scene {
-  const scene = new Scene();
-  scene.add(new HemisphereLight(0xffffff, 0x8090a0, 2.2));
-  const light = new DirectionalLight(0xffffff, sunIntensity);
-  light.position.set(sun.x, sun.y, sun.z);
-  scene.add(light);
-  return scene;
-}
 
 /** A see-through sphere that paths are drawn on, drawn after the opaque parts ("Great Circle Rotation", "Spherical Interpolation"). */
 export function faintSphere(
