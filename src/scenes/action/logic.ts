@@ -12,6 +12,7 @@ import {
 import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
+import { degToRad } from '../../widgets/numbers';
 
 /** The axis as longitude (about +Y, from +X towards −Z) and latitude (up from the XZ plane), radians. */
 export interface AxisAngles {
@@ -20,7 +21,7 @@ export interface AxisAngles {
 }
 
 /** Latitude stays short of the poles, so the arrow keys' ←/→ (longitude) always move the axis. */
-export const MAX_LAT = (85 * Math.PI) / 180;
+export const MAX_LAT = degToRad(85);
 
 /** The unit axis v for longitude and latitude (latitude clamped to ±85°). */
 export function axisFromAngles(a: AxisAngles): Vec3 {

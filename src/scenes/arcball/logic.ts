@@ -12,6 +12,7 @@ import * as Q from '../../math/quaternion';
 import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
+import { degToRad } from '../../widgets/numbers';
 
 /** The two controllers: "follows the cursor" (turns by θ) and Shoemake's (turns by 2θ). */
 export type ControllerId = 'follow' | 'shoemake';
@@ -229,10 +230,10 @@ export function stepReadout(before: Orientations, after: Orientations, theta: nu
 export type DragKind = 'loop' | 'full-turn' | 'drag' | 'tap';
 
 /** End point within this of the start (radians on the ball), after a path at least LOOP_MIN_PATH long: a loop. */
-export const LOOP_CLOSE = (3 * Math.PI) / 180;
-export const LOOP_MIN_PATH = (40 * Math.PI) / 180;
+export const LOOP_CLOSE = degToRad(3);
+export const LOOP_MIN_PATH = degToRad(40);
 /** A Shoemake turn of at least this (radians) counts as a full turn. */
-export const FULL_TURN_MIN = (340 * Math.PI) / 180;
+export const FULL_TURN_MIN = degToRad(340);
 
 /** Classifies a finished drag from its raw points and readout. */
 export function classifyDrag(s: DragSession, r: DragReadout): DragKind {
@@ -243,8 +244,8 @@ export function classifyDrag(s: DragSession, r: DragReadout): DragKind {
 }
 
 /** Keyboard steps: the angle θ on the ball per arrow press (Shift: fine). Shoemake turns 2θ. */
-export const KEY_BALL_STEP = (7.5 * Math.PI) / 180;
-export const FINE_BALL_STEP = (0.5 * Math.PI) / 180;
+export const KEY_BALL_STEP = degToRad(7.5);
+export const FINE_BALL_STEP = degToRad(0.5);
 
 /**
  * The ball points of one arrow-key step, θ apart: free, from the ball's centre towards the arrow

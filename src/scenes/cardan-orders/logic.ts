@@ -13,6 +13,7 @@ import { rotationAngleBetween } from '../../math/interpolation';
 import type { Mat3 } from '../../math/mat3';
 import * as Q from '../../math/quaternion';
 import type { Quat } from '../../math/quaternion';
+import { degToRad, radToDeg } from '../../widgets/numbers';
 
 /** One triple in radians (the UI shows degrees): pitch about x, yaw about y, roll about z. */
 export interface Triple {
@@ -34,13 +35,11 @@ export interface CardanState {
   readonly frame: EulerFrame;
 }
 
-const deg = (d: number): number => (d * Math.PI) / 180;
-
 /** A triple from degrees (pitch, yaw, roll). */
 export const tripleDeg = (pitch: number, yaw: number, roll: number): Triple => ({
-  pitch: deg(pitch),
-  yaw: deg(yaw),
-  roll: deg(roll),
+  pitch: degToRad(pitch),
+  yaw: degToRad(yaw),
+  roll: degToRad(roll),
 });
 
 /** The math module's names: pitch = x, yaw = y, roll = z. */
@@ -103,7 +102,7 @@ export function distinctOrientations(t: Triple, frame: EulerFrame): number {
 }
 
 const fmt = (radians: number): string => {
-  const d = (radians * 180) / Math.PI;
+  const d = radToDeg(radians);
   const r = Math.round(d * 10) / 10;
   return `${Math.abs(r) < 0.05 ? '0.0' : r.toFixed(1).replace('-', '\u2212')}°`;
 };

@@ -14,6 +14,7 @@ import {
 import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
+import { radToDeg } from '../../widgets/numbers';
 
 /** The rig's order and frame: yaw, then pitch, then roll, each about the turned axes. */
 export const GIMBAL_ORDER: EulerOrder = 'YXZ';
@@ -105,7 +106,7 @@ export function lockMessage(a: GimbalAngles): string {
       `turn about the same axis: raising yaw by 10° does what ${same} roll by 10° does.`
     );
   }
-  const gapDeg = Math.round((s.axisGap * 180) / Math.PI);
+  const gapDeg = Math.round(radToDeg(s.axisGap));
   if (gapDeg <= 20) {
     return `Close to lock: the roll axis is ${gapDeg}° from the yaw axis. At pitch ±90° they line up.`;
   }

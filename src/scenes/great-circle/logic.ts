@@ -14,6 +14,7 @@ import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
 import type { OrbitPose } from '../shared/orbit-camera';
+import { degToRad, radToDeg } from '../../widgets/numbers';
 
 /** The scene's state: the two directions, the roll about v (radians) and how far u has turned (0 to 1). */
 export interface CircleState {
@@ -113,7 +114,7 @@ export function pickHandle(
   return dv <= du ? 'v' : 'u';
 }
 
-const deg = (r: number) => Math.round((r * 180) / Math.PI);
+const deg = (r: number) => Math.round(radToDeg(r));
 
 /** The live message: the great-circle turn, and once the reader rolls, why two vectors are not enough. */
 export function circleMessage(s: CircleState, f: CircleFigure): string {
@@ -143,9 +144,9 @@ export const START: CircleState = {
 
 /** The view: front right, above; the reader turns it by dragging off the handles (or Alt+arrows). */
 export const START_VIEW: OrbitPose = {
-  yaw: (30 * Math.PI) / 180,
-  elevation: (22 * Math.PI) / 180,
+  yaw: degToRad(30),
+  elevation: degToRad(22),
   distance: 4.6,
   target: V.ZERO3,
-  fov: (32 * Math.PI) / 180,
+  fov: degToRad(32),
 };

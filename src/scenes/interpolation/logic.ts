@@ -21,6 +21,7 @@ import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
 import { sampleTimes, type PosePath } from '../shared/sphere-trace';
 import { speedSeries, type SpeedSeries } from '../shared/speed-plot';
+import { degToRad } from '../../widgets/numbers';
 
 /** The ways to get from q₀ to q₁ that the scene compares. */
 export type Method = 'slerp' | 'nlerp' | 'matrix' | 'euler';
@@ -227,27 +228,34 @@ export interface Preset {
   readonly label: string;
   readonly keys: Keys;
 }
-const deg = (d: number) => (d * Math.PI) / 180;
 export const PRESETS: readonly Preset[] = [
   {
     label: '120° turn',
     keys: {
       start: Q.IDENTITY,
-      end: fromAxisRotationAngle(V.normalize(V.vec3(0, 1, 0.3)), deg(120)),
+      end: fromAxisRotationAngle(V.normalize(V.vec3(0, 1, 0.3)), degToRad(120)),
     },
   },
   {
     label: 'Nearly 180°',
     keys: {
-      start: fromAxisRotationAngle(V.X_AXIS, deg(-20)),
-      end: fromAxisRotationAngle(V.normalize(V.vec3(1, 1, 0)), deg(170)),
+      start: fromAxisRotationAngle(V.X_AXIS, degToRad(-20)),
+      end: fromAxisRotationAngle(V.normalize(V.vec3(1, 1, 0)), degToRad(170)),
     },
   },
   {
     label: 'Euler detour',
     keys: {
-      start: eulerToQuat({ x: deg(10), y: deg(-60), z: deg(0) }, EULER_ORDER, EULER_FRAME),
-      end: eulerToQuat({ x: deg(70), y: deg(80), z: deg(60) }, EULER_ORDER, EULER_FRAME),
+      start: eulerToQuat(
+        { x: degToRad(10), y: degToRad(-60), z: degToRad(0) },
+        EULER_ORDER,
+        EULER_FRAME,
+      ),
+      end: eulerToQuat(
+        { x: degToRad(70), y: degToRad(80), z: degToRad(60) },
+        EULER_ORDER,
+        EULER_FRAME,
+      ),
     },
   },
 ];

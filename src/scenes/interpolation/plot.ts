@@ -3,6 +3,7 @@
 import type { SceneView } from '../../host/scene-types';
 import { createPlotAxes, speedCurves } from '../shared/plot-axes';
 import { seriesRangeText, type SpeedSeries } from '../shared/speed-plot';
+import { radToDeg } from '../../widgets/numbers';
 
 const SERIES = [
   ['slerp', 'slerp', 'plot-slerp'],
@@ -10,7 +11,7 @@ const SERIES = [
   ['euler', 'Euler', 'plot-euler'],
 ] as const;
 type Name = (typeof SERIES)[number][0];
-const TO_DEG = 180 / Math.PI;
+const TO_DEG = radToDeg(1);
 
 /** The plot: `draw` sets the curves (degrees per unit of t), `cursor` moves the time line. */
 export interface InterpolationPlot {

@@ -10,7 +10,7 @@ import {
 } from '../../math/euler';
 import { lerpEuler, rotationAngleBetween, slerp } from '../../math/interpolation';
 import type { Quat } from '../../math/quaternion';
-import { formatDegrees, formatNumber, formatQuat } from '../../widgets/numbers';
+import { degToRad, formatDegrees, formatNumber, formatQuat, radToDeg } from '../../widgets/numbers';
 import { fromStartSeries, isConstant, speedSeries, type SpeedSeries } from '../shared/speed-plot';
 import type { PosePath } from '../shared/sphere-trace';
 
@@ -24,12 +24,11 @@ export interface Keyframes {
   readonly order: EulerOrder;
 }
 
-const deg = (d: number): number => (d * Math.PI) / 180;
 /** Angles from degrees (pitch, yaw, roll). */
 export const anglesDeg = (pitch: number, yaw: number, roll: number): EulerAngles => ({
-  x: deg(pitch),
-  y: deg(yaw),
-  z: deg(roll),
+  x: degToRad(pitch),
+  y: degToRad(yaw),
+  z: degToRad(roll),
 });
 
 /** The angles of the Euler path at t: each angle slid evenly from start to end (src/math lerpEuler). */
@@ -163,7 +162,7 @@ export function advance(t: number, dtSeconds: number, speed: number): number {
 }
 
 /** radians per unit of t → degrees per second at 1×. */
-export const TO_DEG_PER_S = 180 / Math.PI / DURATION_SECONDS;
+export const TO_DEG_PER_S = radToDeg(1) / DURATION_SECONDS;
 
 /** The note under the plot: the whole turn of each path, a steady Euler rate, and where it locks. */
 export function pathNote(k: Keyframes, d: PlotData): string {

@@ -6,7 +6,7 @@ import { PerspectiveCamera } from 'three';
 import { EULER_ORDERS, type EulerOrder } from '../../math/euler';
 import * as V from '../../math/vec3';
 import { button, describeViewport, liveNote, readout } from '../../widgets/controls';
-import { degToRad, formatNumber } from '../../widgets/numbers';
+import { degToRad, formatNumber, radToDeg } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { setPosition } from '../shared/three-adapter';
@@ -225,7 +225,7 @@ export function mount(view: SceneView): MountedScene {
         plot.draw(
           speeds.eulerFromStart,
           speeds.slerpFromStart,
-          180 / Math.PI,
+          radToDeg(1),
           '°',
           'turn from the start pose',
         );

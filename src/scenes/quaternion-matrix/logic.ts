@@ -18,6 +18,7 @@ import {
 } from '../../math/rotation-matrix';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
+import { radToDeg } from '../../widgets/numbers';
 
 /** Which of the three matrices. */
 export type MatrixName = 'L' | 'R' | 'LR';
@@ -228,7 +229,7 @@ export function formatW(w: number): string {
  * from 180°, to two significant figures: "180° − 0.00011° (w = 1e−6)".
  */
 export function closenessText(q: Quat): string {
-  const short = (2 * Math.atan2(Math.abs(q.w), Math.hypot(q.x, q.y, q.z)) * 180) / Math.PI;
+  const short = radToDeg(2 * Math.atan2(Math.abs(q.w), Math.hypot(q.x, q.y, q.z)));
   const w = `w = ${formatW(q.w / Q.length(q))}`;
   if (short >= 0.01) return `rotation angle ${(180 - short).toFixed(2)}° (${w})`;
   const gap = Number(short.toPrecision(2)).toString().replace('e-', 'e−');

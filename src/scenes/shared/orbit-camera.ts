@@ -5,6 +5,7 @@ import * as Q from '../../math/quaternion';
 import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
+import { degToRad } from '../../widgets/numbers';
 
 /** Where the camera is: turned `yaw` about the vertical, raised by `elevation`, `distance` from `target`. */
 export interface OrbitPose {
@@ -23,7 +24,7 @@ export interface CameraPlacement {
 }
 
 /** Elevation is kept short of straight up or down, so "up" on screen stays defined. */
-export const MAX_ELEVATION = (85 * Math.PI) / 180;
+export const MAX_ELEVATION = degToRad(85);
 
 /** The pose's orientation q = q_yaw(Y) · q_elev(X, −elevation), and position target + q·(0, 0, d). */
 export function placeCamera(pose: OrbitPose): CameraPlacement {
