@@ -3,7 +3,7 @@
 import { button, describeViewport, liveNote, readout } from '../../widgets/controls';
 import type { SceneView } from '../../host/scene-types';
 import { CONTROLLERS, type ConstraintSetting, type ControllerId, type ShowMode } from './logic';
-import { CONTROLLER_NAMES } from './readouts';
+import { CONTROLLER_NAMES, keyHint } from './readouts';
 
 /** What the controls report back to the scene. */
 export interface ControlHandlers {
@@ -53,12 +53,7 @@ export function buildControls(
 ): ArcballControls {
   const doc = view.frame.ownerDocument;
   const id = `arcball-${++uid}`;
-  describeViewport(
-    view,
-    'Arcball: drag the ball to turn the objects',
-    'Drag on a ball (mouse, touch or pen). Or focus the picture and press the arrow keys: each is a drag of ' +
-      '7.5° on the ball (Shift: 0.5°), so Shoemake’s object turns 15° (1°).',
-  );
+  describeViewport(view, 'Arcball: drag the ball to turn the objects', keyHint());
 
   const modes = doc.createElement('fieldset');
   modes.className = 'arcball-modes';

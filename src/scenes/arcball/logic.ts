@@ -247,6 +247,9 @@ export function classifyDrag(s: DragSession, r: DragReadout): DragKind {
 export const KEY_BALL_STEP = degToRad(7.5);
 export const FINE_BALL_STEP = degToRad(0.5);
 
+/** The angle θ on the ball of one arrow press: KEY_BALL_STEP, or FINE_BALL_STEP with Shift. */
+export const ballStep = (fine: boolean): number => (fine ? FINE_BALL_STEP : KEY_BALL_STEP);
+
 /**
  * The ball points of one arrow-key step, θ apart: free, from the ball's centre towards the arrow
  * (right and up are +1); under a constraint axis, along its circle (right/up: positive about the axis).
@@ -278,7 +281,7 @@ export function keyStep(
   fine: boolean,
   axisKey?: AxisKey,
 ): Orientations {
-  const theta = fine ? FINE_BALL_STEP : KEY_BALL_STEP;
+  const theta = ballStep(fine);
   const one = (c: ControllerId) => {
     const axis = axisKey ? constraintAxis(axisKey, orientations[c]) : undefined;
     const { u, v } = keyStepPoints(dx, dy, theta, axis);

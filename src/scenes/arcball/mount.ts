@@ -18,8 +18,7 @@ import {
   chooseConstraint,
   classifyDrag,
   dragReadout,
-  FINE_BALL_STEP,
-  KEY_BALL_STEP,
+  ballStep,
   keyStep,
   moveDrag,
   sessionOrientations,
@@ -40,6 +39,7 @@ import {
   dragNote,
   dragTable,
   draggingNote,
+  keyNote,
   orientationLines,
 } from './readouts';
 import './arcball.css';
@@ -208,15 +208,11 @@ export function mount(view: SceneView): MountedScene {
     const axisKey =
       s.constraint === 'none' || s.constraint === 'nearest' ? undefined : s.constraint;
     const orientations = keyStep(s.orientations, dx, dy, shiftKey, axisKey);
-    const lastDrag = stepReadout(
-      s.orientations,
-      orientations,
-      shiftKey ? FINE_BALL_STEP : KEY_BALL_STEP,
-    );
+    const lastDrag = stepReadout(s.orientations, orientations, ballStep(shiftKey));
     state.set({
       orientations,
       lastDrag,
-      note: `Arrow key: a drag of θ = ${shiftKey ? '0.5' : '7.5'}° on the ball.`,
+      note: keyNote(shiftKey),
     });
     announce(state.get().note);
   });

@@ -3,7 +3,15 @@
 import { toAxisAngle } from '../../math/action';
 import type { Quat } from '../../math/quaternion';
 import { formatDegrees, formatNumber, formatQuat, formatVec3 } from '../../widgets/numbers';
-import type { ControllerId, DragKind, DragReadout, Orientations } from './logic';
+import {
+  FINE_BALL_STEP,
+  KEY_BALL_STEP,
+  ballStep,
+  type ControllerId,
+  type DragKind,
+  type DragReadout,
+  type Orientations,
+} from './logic';
 
 /** Each controller's name and its drag formula, as the readouts and titles show them. */
 export const CONTROLLER_NAMES: Readonly<
@@ -28,6 +36,16 @@ export function describeOrientation(q: Quat): string {
 export function orientationLines(o: Orientations, shown: readonly ControllerId[]): string[] {
   return shown.map((c) => `${CONTROLLER_NAMES[c].name}: ${describeOrientation(o[c])}.`);
 }
+
+/** The keyboard hint: an arrow is a drag of θ on the ball, and Shoemake's object turns 2θ. */
+export const keyHint = (): string =>
+  'Drag on a ball (mouse, touch or pen). Or focus the picture and press the arrow keys: each is a drag of ' +
+  `${formatDegrees(KEY_BALL_STEP)} on the ball (Shift: ${formatDegrees(FINE_BALL_STEP)}), so Shoemake’s object turns ` +
+  `${formatDegrees(2 * KEY_BALL_STEP, 0)} (${formatDegrees(2 * FINE_BALL_STEP, 0)}).`;
+
+/** The note after one arrow press (Shift: the fine step). */
+export const keyNote = (fine: boolean): string =>
+  `Arrow key: a drag of θ = ${formatDegrees(ballStep(fine))} on the ball.`;
 
 /** The note after a drag: what the drag did, in the terms of the slide's question "why is this useful?". */
 export function dragNote(kind: DragKind, r: DragReadout, shown: readonly ControllerId[]): string {

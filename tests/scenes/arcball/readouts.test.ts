@@ -10,7 +10,7 @@ import {
   moveDrag,
   type DragReadout,
 } from '../../../src/scenes/arcball/logic';
-import { dragTable, draggingNote } from '../../../src/scenes/arcball/readouts';
+import { dragTable, draggingNote, keyHint, keyNote } from '../../../src/scenes/arcball/readouts';
 
 const ball = (x: number, y: number): Vec3 =>
   screenToBallInCircle(100 + 100 * x, 100 - 100 * y, 100, 100, 100);
@@ -64,5 +64,16 @@ describe('arcball table: press → move → release', () => {
     const note = draggingNote(r, ['follow']);
     expect(note).toMatch(/follow-the-cursor/);
     expect(note).not.toMatch(/Shoemake/);
+  });
+});
+
+describe('arcball key step texts', () => {
+  it('say the one key step: 7.5° on the ball (Shift 0.5°), Shoemake 15° (1°)', () => {
+    expect(keyHint()).toBe(
+      'Drag on a ball (mouse, touch or pen). Or focus the picture and press the arrow keys: each is a drag of ' +
+        '7.5° on the ball (Shift: 0.5°), so Shoemake’s object turns 15° (1°).',
+    );
+    expect(keyNote(false)).toBe('Arrow key: a drag of θ = 7.5° on the ball.');
+    expect(keyNote(true)).toBe('Arrow key: a drag of θ = 0.5° on the ball.');
   });
 });
