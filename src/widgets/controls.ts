@@ -1,93 +1,11 @@
-// Labelled controls that scenes share: an angle as slider + typed input, a button, a readout, a live
-// note. Every listener goes through view.listen, so the host removes it on dispose.
-import { formatNumber, parseDegrees } from './numbers';
+// Labelled controls that scenes share (the slider has its own file, slider.ts): buttons, a select, a
+// fieldset group, readouts, a live note, captions over the picture, and the picture's name and hint.
+// Every listener goes through view.listen, so the host removes it on dispose.
 import type { SceneView } from '../host/scene-types';
 
 let uid = 0;
 /** A page-unique id for label/for and aria-describedby. */
-const nextId = (prefix: string): string => `${prefix}-${++uid}`;
-
-/** An angle control: a range slider and a number field that show the same degrees. */
-export interface AngleControl {
-  readonly element: HTMLElement;
-  /** Shows `degrees` in both inputs (the field is left alone while the reader is typing in it). */
-  show(degrees: number): void;
-}
-
-/** Options of an angle control; `onInput` gets degrees within [min, max]. */
-export interface AngleOptions {
-  label: string;
-  min: number;
-  max: number;
-  step?: number;
-  onInput(degrees: number): void;
-}
-
-/** Builds a labelled slider + typed input for an angle in degrees, appended to `parent`. */
-export function angleControl(
-  view: SceneView,
-  parent: HTMLElement,
-  options: AngleOptions,
-): AngleControl {
-  const doc = view.frame.ownerDocument;
-  const id = nextId(`${view.id}-angle`);
-  const row = doc.createElement('div');
-  row.className = 'scene-angle';
-  const label = doc.createElement('label');
-  label.htmlFor = `${id}-range`;
-  label.textContent = options.label;
-  const range = doc.createElement('input');
-  range.type = 'range';
-  range.id = `${id}-range`;
-  range.min = String(options.min);
-  range.max = String(options.max);
-  range.step = String(options.step ?? 1);
-  const field = doc.createElement('input');
-  field.type = 'text';
-  field.inputMode = 'decimal';
-  field.id = `${id}-field`;
-  field.setAttribute('aria-label', `${options.label} in degrees`);
-  const error = doc.createElement('span');
-  error.id = `${id}-error`;
-  error.className = 'scene-field-error';
-  error.setAttribute('role', 'alert');
-  field.setAttribute('aria-describedby', error.id);
-  row.append(label, range, field, error);
-  parent.append(row);
-
-  view.listen(range, 'input', () => options.onInput(Number(range.value)));
-  const readField = () => {
-    const parsed = parseDegrees(field.value, options.min, options.max);
-    field.setAttribute('aria-invalid', String(!parsed.ok));
-    error.textContent = parsed.ok ? '' : parsed.message;
-    if (parsed.ok) options.onInput(parsed.value);
-  };
-  view.listen(field, 'change', readField);
-  // While the field shows an error, the message follows what is typed (never one about an older
-  // value); a field without an error is judged when the reader commits it (Enter or leaving it).
-  view.listen(field, 'input', () => {
-    if (field.getAttribute('aria-invalid') !== 'true') return;
-    const parsed = parseDegrees(field.value, options.min, options.max);
-    error.textContent = parsed.ok ? '' : parsed.message;
-    if (parsed.ok) field.removeAttribute('aria-invalid');
-  });
-  view.listen<KeyboardEvent>(field, 'keydown', (e) => {
-    if (e.key === 'Enter') readField();
-  });
-
-  return {
-    element: row,
-    show(degrees) {
-      range.value = String(degrees);
-      range.setAttribute('aria-valuetext', `${formatNumber(degrees, 1)} degrees`);
-      if (doc.activeElement !== field) {
-        field.value = formatNumber(degrees, 1);
-        field.removeAttribute('aria-invalid');
-        error.textContent = '';
-      }
-    },
-  };
-}
+export const nextId = (prefix: string): string => `${prefix}-${++uid}`;
 
 /** A labelled button appended to `parent`. */
 export function button(
@@ -103,6 +21,79 @@ export function button(
   view.listen(b, 'click', onClick);
   parent.append(b);
   return b;
+}
+
+/** A toggle button (aria-pressed) appended to `parent`. */
+export function toggleButton(
+  view: SceneView,
+  parent: HTMLElement,
+  text: string,
+  onToggle: (on: boolean) => void,
+): {
+  element: HTMLButtonElement;
+  show(on: boolean): void;
+} {
+  const b = view.frame.ownerDocument.createElement('button');
+  b.type = 'button';
+  b.className = 'scene-button';
+  b.textContent = text;
+  b.setAttribute('aria-pressed', 'false');
+  view.listen(b, 'click', () => onToggle(b.getAttribute('aria-pressed') !== 'true'));
+  parent.append(b);
+  return { element: b, show: (on) => b.setAttribute('aria-pressed', String(on)) };
+}
+
+/** A labelled <select>: `show` sets the shown value without firing onChange. */
+export interface SelectControl<T extends string> {
+  readonly element: HTMLElement;
+  readonly select: HTMLSelectElement;
+  show(value: T): void;
+}
+
+/** Builds a labelled select of `options` (value → text) appended to `parent`. */
+export function selectControl<T extends string>(
+  view: SceneView,
+  parent: HTMLElement,
+  label: string,
+  options: readonly (readonly [T, string])[],
+  onChange: (value: T) => void,
+): SelectControl<T> {
+  const doc = view.frame.ownerDocument;
+  const row = doc.createElement('div');
+  row.className = 'scene-select';
+  const id = nextId(`${view.id}-select`);
+  const l = doc.createElement('label');
+  l.htmlFor = id;
+  l.textContent = label;
+  const select = doc.createElement('select');
+  select.id = id;
+  for (const [value, text] of options) {
+    const o = doc.createElement('option');
+    o.value = value;
+    o.textContent = text;
+    select.append(o);
+  }
+  row.append(l, select);
+  parent.append(row);
+  view.listen(select, 'change', () => onChange(select.value as T));
+  return { element: row, select, show: (value) => void (select.value = value) };
+}
+
+/** A <fieldset> with a visible legend, appended to `parent`. */
+export function group(
+  view: SceneView,
+  parent: HTMLElement,
+  legend: string,
+  className = 'scene-group',
+): HTMLFieldSetElement {
+  const doc = view.frame.ownerDocument;
+  const fs = doc.createElement('fieldset');
+  fs.className = className;
+  const lg = doc.createElement('legend');
+  lg.textContent = legend;
+  fs.append(lg);
+  parent.append(fs);
+  return fs;
 }
 
 /** A readout line (not live: numbers change too often to be read aloud). */
@@ -137,4 +128,15 @@ export function describeViewport(view: SceneView, label: string, hint: string): 
   p.className = 'scene-hint';
   p.textContent = hint;
   view.controls.prepend(p);
+}
+
+/** A caption over one side of the picture (decorative: the readouts say the same to screen readers). */
+export function caption(view: SceneView, text: string, side: 'left' | 'right'): HTMLElement {
+  const p = view.frame.ownerDocument.createElement('p');
+  p.className = 'scene-caption';
+  p.style[side] = '0.5rem';
+  p.textContent = text;
+  p.setAttribute('aria-hidden', 'true');
+  view.viewport.append(p);
+  return p;
 }

@@ -3,8 +3,10 @@
 // 2θ (measured), and the proof's picture: p split along v and across it (w), the basis (v, ŵ, n̂), and
 // w turned by 2θ in the (ŵ, n̂) plane. Stepping through the proof panels highlights the matching part.
 import { PerspectiveCamera } from 'three';
+import { slider } from '../../widgets/slider';
+import { describeViewport, readout } from '../../widgets/controls';
+import { applyPose } from '../shared/three-adapter';
 import * as V from '../../math/vec3';
-import { angleControl, describeViewport, readout } from '../../widgets/controls';
 import { degToRad, formatDegrees, formatQuat, formatVec3, radToDeg } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
@@ -22,7 +24,6 @@ import {
 import { buildActionModel, HIGHLIGHT, type ActionModel } from './model';
 import type { OrbitPose } from '../shared/orbit-camera';
 import { createLabels } from '../shared/shapes';
-import { applyPose } from '../../widgets/scene-widgets';
 import '../shared/labels.css';
 
 export const kind = 'webgl';
@@ -68,7 +69,8 @@ export function mount(view: SceneView): MountedScene {
     'Drag the picture to move the axis v. Or focus it and use the arrow keys: ←/→ turn v about the ' +
       'vertical, ↑/↓ tilt it (Alt: 1° steps). The θ slider sets q = (cos θ, v sin θ).',
   );
-  const theta = angleControl(view, view.controls, {
+  const theta = slider(view, view.controls, {
+    beside: 'degrees',
     label: 'θ (half the turn)',
     min: 0,
     max: 180,

@@ -1,7 +1,7 @@
 // The arcball scene's controls and readouts (DOM): which objects, the axis constraint, inertia, Reset,
 // the live numbers, and the live region. Built once; the scene fills them from its state.
-import { button, describeViewport, liveNote, readout } from '../../widgets/controls';
 import type { SceneView } from '../../host/scene-types';
+import { button, describeViewport, liveNote, readout } from '../../widgets/controls';
 import { CONTROLLERS, type ConstraintSetting, type ControllerId, type ShowMode } from './logic';
 import { CONTROLLER_NAMES, keyHint } from './readouts';
 

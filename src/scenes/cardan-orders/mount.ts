@@ -3,19 +3,21 @@
 // picks. They overlap exactly when the triples give the same orientation; the readouts show both
 // rotation matrices and both quaternions, equal up to sign when they overlap. Logic: -logic.ts.
 import { PerspectiveCamera } from 'three';
-import { EULER_ORDERS, type EulerFrame, type EulerOrder } from '../../math/euler';
+import { slider, type Slider } from '../../widgets/slider';
 import {
-  angleControl,
   button,
   describeViewport,
   liveNote,
   readout,
-  type AngleControl,
+  group,
+  selectControl,
 } from '../../widgets/controls';
+import { formatMatrix } from '../shared/matrix-text';
+import { EULER_ORDERS, type EulerFrame, type EulerOrder } from '../../math/euler';
 import { degToRad, formatQuat, radToDeg } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
-import { setOrientation } from '../shared/three-adapter';
+import { setOrientation, applyPose } from '../shared/three-adapter';
 import { createStore } from '../../state/store';
 import {
   PRESETS,
@@ -29,7 +31,6 @@ import {
 } from './logic';
 import { OUTLINE_COLOR, buildCardan } from './model';
 import { orbitBy, type OrbitPose } from '../shared/orbit-camera';
-import { applyPose, formatMatrix, group, selectControl } from '../../widgets/scene-widgets';
 import '../../widgets/widgets.css';
 
 export const kind = 'webgl';
@@ -89,8 +90,9 @@ export function mount(view: SceneView): MountedScene {
       state.set((s) => ({
         [key]: { ...s[key], angles: { ...s[key].angles, [name]: degToRad(d) } },
       }));
-    const angle = (name: keyof Triple, label: string): AngleControl =>
-      angleControl(view, fs, {
+    const angle = (name: keyof Triple, label: string): Slider =>
+      slider(view, fs, {
+        beside: 'degrees',
         label: `${label} ${key.toUpperCase()}`,
         min: -180,
         max: 180,

@@ -3,8 +3,8 @@
 // r3 = r1 r2 and θ3 = θ1 + θ2, drawn as arcs; p1* mirrors p1 and p1 p1* = r1². "× i" turns a point
 // by 90°. Shift snaps to the grid; each point takes focus and moves with the arrow keys.
 import * as C from '../../math/complex';
-import type { Complex } from '../../math/complex';
 import { button, liveNote, readout } from '../../widgets/controls';
+import type { Complex } from '../../math/complex';
 import { onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { createStore } from '../../state/store';

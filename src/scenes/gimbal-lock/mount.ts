@@ -2,8 +2,9 @@
 // roll. At pitch ±90° the outer and middle rings lie in one plane and light up, and yaw and roll turn
 // the aeroplane about the same axis. Orientations come from src/math (gimbal-lock-logic.ts).
 import { PerspectiveCamera } from 'three';
+import { slider } from '../../widgets/slider';
+import { button, describeViewport, liveNote, readout } from '../../widgets/controls';
 import { createStore } from '../../state/store';
-import { angleControl, button, describeViewport, liveNote, readout } from '../../widgets/controls';
 import { degToRad, formatDegrees, formatQuat, radToDeg } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
@@ -45,19 +46,22 @@ export function mount(view: SceneView): MountedScene {
   // Controls: three angles, each a slider and a typed field, in degrees.
   const setDeg = (key: keyof GimbalAngles, deg: number) => state.set({ [key]: degToRad(deg) });
   const controls = {
-    yaw: angleControl(view, view.controls, {
+    yaw: slider(view, view.controls, {
+      beside: 'degrees',
       label: 'Yaw',
       min: -180,
       max: 180,
       onInput: (d) => setDeg('yaw', d),
     }),
-    pitch: angleControl(view, view.controls, {
+    pitch: slider(view, view.controls, {
+      beside: 'degrees',
       label: 'Pitch',
       min: -90,
       max: 90,
       onInput: (d) => setDeg('pitch', d),
     }),
-    roll: angleControl(view, view.controls, {
+    roll: slider(view, view.controls, {
+      beside: 'degrees',
       label: 'Roll',
       min: -180,
       max: 180,

@@ -3,11 +3,12 @@
 // is u). The slide's question, "what if we want to roll at the same time?", is a roll slider: u still
 // lands on v, so two vectors cannot fix the roll. Logic in great-circle-logic.ts.
 import { PerspectiveCamera } from 'three';
+import { slider } from '../../widgets/slider';
+import { button, describeViewport, liveNote, readout, group } from '../../widgets/controls';
 import { toAxisAngle } from '../../math/action';
 import { rotationBetween } from '../../math/great-circle';
 import * as Q from '../../math/quaternion';
 import * as V from '../../math/vec3';
-import { angleControl, button, describeViewport, liveNote, readout } from '../../widgets/controls';
 import {
   degToRad,
   formatDegrees,
@@ -18,7 +19,7 @@ import {
 } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
-import { setOrientation, setPosition } from '../shared/three-adapter';
+import { setOrientation, setPosition, applyPose } from '../shared/three-adapter';
 import { createStore } from '../../state/store';
 import { NOSE_TIP } from '../shared/aeroplane';
 import {
@@ -42,7 +43,6 @@ import {
   projectToPicture,
   type OrbitPose,
 } from '../shared/orbit-camera';
-import { applyPose, group, scrubRow } from '../../widgets/scene-widgets';
 import '../../widgets/widgets.css';
 
 export const kind = 'webgl';
@@ -110,20 +110,20 @@ export function mount(view: SceneView): MountedScene {
     camera.set({ pose: START_VIEW });
   });
 
-  const { input: turn, out: turnText } = scrubRow(
-    view,
-    view.controls,
-    'Turned',
-    'turn',
-    100,
-    (t) => {
+  const turn = slider(view, view.controls, {
+    label: 'Turned',
+    min: 0,
+    max: 100,
+    className: 'scene-timeline',
+    onInput: (percent) => {
       stop();
-      state.set({ t });
+      state.set({ t: percent / 100 });
     },
-  );
+  });
 
   const rollGroup = group(view, view.controls, 'What if we want to roll at the same time?');
-  const roll = angleControl(view, rollGroup, {
+  const roll = slider(view, rollGroup, {
+    beside: 'degrees',
     label: 'Roll about v',
     min: -180,
     max: 180,
@@ -168,9 +168,8 @@ export function mount(view: SceneView): MountedScene {
   let lastMessage = '';
   const showState = (s: CircleState) => {
     const f = figure(s);
-    turn.value = String(Math.round(s.t * 100));
-    turnText.textContent = `${formatNumber(s.t * 100, 0)}%`;
-    turn.setAttribute('aria-valuetext', `${formatNumber(s.t * 100, 0)}% of the way from u to v`);
+    const percent = `${formatNumber(s.t * 100, 0)}%`;
+    turn.show(Math.round(s.t * 100), percent, `${percent} of the way from u to v`);
     roll.show(Math.round(radToDeg(s.roll) * 10) / 10);
     const message = circleMessage(s, f);
     if (message !== lastMessage) note.textContent = lastMessage = message;

@@ -1,37 +1,6 @@
-// Small pieces of the interpolation scene's panel: a labelled range with its value beside it, and
-// the note that says what the chosen method does. Listeners go through view.listen.
+// The interpolation scene's words: the note that says what the chosen method does.
 import { formatNumber } from '../../widgets/numbers';
-import type { SceneView } from '../../host/scene-types';
 import { poseAt, type Arc, type Keys, type Method } from './logic';
-
-/** A labelled range input and the <output> that shows its value, appended to the view's controls. */
-export function rangeControl(
-  view: SceneView,
-  label: string,
-  min: number,
-  max: number,
-  step: number,
-  onInput: (v: number) => void,
-): { input: HTMLInputElement; out: HTMLOutputElement } {
-  const doc = view.frame.ownerDocument;
-  const row = doc.createElement('div');
-  row.className = 'ip-range';
-  const l = doc.createElement('label');
-  const input = doc.createElement('input');
-  input.type = 'range';
-  input.min = String(min);
-  input.max = String(max);
-  input.step = String(step);
-  input.id = `${view.id}-${label.replace(/\W+/g, '-').toLowerCase()}`;
-  l.htmlFor = input.id;
-  l.textContent = label;
-  const out = doc.createElement('output');
-  out.htmlFor.add(input.id);
-  row.append(l, input, out);
-  view.controls.append(row);
-  view.listen(input, 'input', () => onInput(Number(input.value)));
-  return { input, out };
-}
 
 /** What the chosen method does, in one sentence (the live note). */
 export function methodNote(method: Method, keys: Keys, arc: Arc): string {

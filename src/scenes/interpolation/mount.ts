@@ -3,16 +3,24 @@
 // the great circle, and the aeroplane moving by slerp, nlerp, a lerp of matrices or a lerp of Euler
 // angles; the sign of q₁ picks the short or the long way round. Logic in interpolation-logic.ts.
 import { PerspectiveCamera } from 'three';
+import {
+  button,
+  describeViewport,
+  liveNote,
+  readout,
+  group,
+  selectControl,
+} from '../../widgets/controls';
 import { rotateVector } from '../../math/action';
 import * as V from '../../math/vec3';
-import { button, describeViewport, liveNote, readout } from '../../widgets/controls';
 import { degToRad, formatNumber } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
-import { setLinearMap, setOrientation, setPosition } from '../shared/three-adapter';
+import { setLinearMap, setOrientation, setPosition, applyPose } from '../shared/three-adapter';
 import { createStore } from '../../state/store';
 import { AEROPLANE_RADIUS, NOSE_TIP } from '../shared/aeroplane';
-import { methodNote, rangeControl } from './controls';
+import { methodNote } from './controls';
+import { slider } from '../../widgets/slider';
 import { createInterpolationPlot } from './plot';
 import { interpolationReadouts } from './readouts';
 import {
@@ -41,7 +49,6 @@ import {
 import { cameraAxes, placeCamera, type OrbitPose } from '../shared/orbit-camera';
 import { setLinePoints } from '../shared/lines';
 import { timelinePlayback } from '../../widgets/playback';
-import { applyPose, group, selectControl } from '../../widgets/scene-widgets';
 import '../../widgets/widgets.css';
 import './interpolation.css';
 
@@ -131,16 +138,21 @@ export function mount(view: SceneView): MountedScene {
     state.set({ turning }),
   );
 
-  // n and t: labelled ranges with their value beside them.
-  const range = (
-    label: string,
-    min: number,
-    max: number,
-    step: number,
-    onInput: (v: number) => void,
-  ) => rangeControl(view, label, min, max, step, onInput);
-  const nRange = range('Steps n', 1, MAX_STEPS, 1, (n) => state.set({ n }));
-  const tRange = range('Time t', 0, 1000, 1, (v) => (pause(), state.set({ t: v / 1000 })));
+  // n and t: sliders with their value beside them.
+  const nRange = slider(view, view.controls, {
+    label: 'Steps n',
+    min: 1,
+    max: MAX_STEPS,
+    className: 'ip-range',
+    onInput: (n) => state.set({ n }),
+  });
+  const tRange = slider(view, view.controls, {
+    label: 'Time t',
+    min: 0,
+    max: 1000,
+    className: 'ip-range',
+    onInput: (v) => (pause(), state.set({ t: v / 1000 })),
+  });
   const playButton = button(view, view.controls, 'Play', playback.toggle);
   const method = selectControl(view, view.controls, 'Method', METHODS, (m: Method) =>
     state.set({ method: m }),
@@ -196,10 +208,8 @@ export function mount(view: SceneView): MountedScene {
   let lastNote = '';
 
   const show = (s: InterpolationState) => {
-    nRange.input.value = String(s.n);
-    nRange.out.textContent = `n = ${s.n}`;
-    tRange.input.value = String(Math.round(s.t * 1000));
-    tRange.out.textContent = `t = ${formatNumber(s.t, 2)}`;
+    nRange.show(s.n, `n = ${s.n}`);
+    tRange.show(Math.round(s.t * 1000), `t = ${formatNumber(s.t, 2)}`);
     playButton.textContent = s.playing ? 'Pause' : 'Play';
     playButton.setAttribute('aria-pressed', String(s.playing));
     method.show(s.method);

@@ -1,17 +1,27 @@
 // Pieces of the keyframe scene's panel: the timeline's scrub row (a range of t with its value
 // beside it) and a keyframe's three angle controls. Listeners go through view.listen.
 import type { EulerAngles } from '../../math/euler';
-import { angleControl, type AngleControl } from '../../widgets/controls';
+import { slider, type Slider } from '../../widgets/slider';
+import { group } from '../../widgets/controls';
 import { radToDeg } from '../../widgets/numbers';
 import type { SceneView } from '../../host/scene-types';
-import { group, scrubRow } from '../../widgets/scene-widgets';
 
 /** The scrub row of "Keyframe Interpolation": t in thousandths, with the <output> showing it. */
-export const timeScrub = (view: SceneView, parent: HTMLElement, onInput: (t: number) => void) =>
-  scrubRow(view, parent, 'Time', 'time', 1000, onInput);
+export const timeScrub = (
+  view: SceneView,
+  parent: HTMLElement,
+  onInput: (t: number) => void,
+): Slider =>
+  slider(view, parent, {
+    label: 'Time',
+    min: 0,
+    max: 1000,
+    className: 'scene-timeline',
+    onInput: (v) => onInput(v / 1000),
+  });
 
 /** A keyframe's pitch, yaw and roll controls ("Keyframe Interpolation"). */
-export type KeyframeControls = Record<keyof EulerAngles, AngleControl>;
+export type KeyframeControls = Record<keyof EulerAngles, Slider>;
 
 /** Builds a keyframe's three angle controls in a group; `onAngle` gets the axis and degrees. */
 export function keyframeControls(
@@ -21,8 +31,9 @@ export function keyframeControls(
   onAngle: (axis: keyof EulerAngles, degrees: number) => void,
 ): KeyframeControls {
   const fs = group(view, view.controls, legend);
-  const angle = (axis: keyof EulerAngles, label: string): AngleControl =>
-    angleControl(view, fs, {
+  const angle = (axis: keyof EulerAngles, label: string): Slider =>
+    slider(view, fs, {
+      beside: 'degrees',
       label: `${label} ${which}`,
       min: -360,
       max: 360,

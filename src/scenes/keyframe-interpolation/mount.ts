@@ -3,13 +3,21 @@
 // one timeline. The nose and right-wingtip paths are traced on a sphere round each aeroplane; a
 // small plot shows the angular speed of both. Logic in -logic.ts, traces in sphere-trace.ts.
 import { PerspectiveCamera } from 'three';
+import {
+  button,
+  describeViewport,
+  liveNote,
+  readout,
+  caption,
+  group,
+  selectControl,
+} from '../../widgets/controls';
 import { EULER_ORDERS, type EulerOrder } from '../../math/euler';
 import * as V from '../../math/vec3';
-import { button, describeViewport, liveNote, readout } from '../../widgets/controls';
 import { degToRad, formatNumber, radToDeg } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
-import { setPosition } from '../shared/three-adapter';
+import { setPosition, applyPose } from '../shared/three-adapter';
 import { createStore } from '../../state/store';
 import { NOSE_TIP, RIGHT_WINGTIP } from '../shared/aeroplane';
 import {
@@ -29,7 +37,6 @@ import { keyframeControls, showKeyframe, timeScrub } from './controls';
 import { TRACE_RADIUS, buildKeyframeScene, placeHalf } from './model';
 import { createSpeedPlot } from './plot';
 import { cameraAxes, placeCamera, type OrbitPose } from '../shared/orbit-camera';
-import { applyPose, caption, group, selectControl } from '../../widgets/scene-widgets';
 import { tracePath, type PosePath } from '../shared/sphere-trace';
 import { timelinePlayback } from '../../widgets/playback';
 import '../../widgets/widgets.css';
@@ -120,7 +127,7 @@ export function mount(view: SceneView): MountedScene {
   timeline.append(buttons);
   const playButton = button(view, buttons, 'Play', playback.toggle);
   playButton.setAttribute('aria-pressed', 'false');
-  const { input: scrub, out: timeText } = timeScrub(view, timeline, (t) => {
+  const scrub = timeScrub(view, timeline, (t) => {
     pause();
     state.set({ t });
   });
@@ -206,11 +213,10 @@ export function mount(view: SceneView): MountedScene {
     const { p, speeds } = derived(s.keys);
     playButton.textContent = s.playing ? 'Pause' : 'Play';
     playButton.setAttribute('aria-pressed', String(s.playing));
-    scrub.value = String(Math.round(s.t * 1000));
     const seconds = (s.t * DURATION_SECONDS) / s.speed;
-    timeText.textContent = `t = ${formatNumber(s.t, 2)}`;
-    scrub.setAttribute(
-      'aria-valuetext',
+    scrub.show(
+      Math.round(s.t * 1000),
+      `t = ${formatNumber(s.t, 2)}`,
       `${formatNumber(s.t * 100, 0)}% of the way, ${formatNumber(seconds, 1)} s at ${s.speed}×`,
     );
     speedSelect.show(String(s.speed) as (typeof SPEEDS)[number][0]);

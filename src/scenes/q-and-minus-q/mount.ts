@@ -2,20 +2,20 @@
 // aeroplane does not move (the same rotation matrix, bit for bit); slerp from q to −q, the long way,
 // turns it a full 360°, its nose tracing a whole circle. The note corrects the slide's "only" (ERRATA #4).
 import { PerspectiveCamera } from 'three';
+import { slider } from '../../widgets/slider';
+import { button, describeViewport, readout, toggleButton } from '../../widgets/controls';
+import { formatMatrix } from '../shared/matrix-text';
 import { litScene } from '../shared/lights';
 import * as V from '../../math/vec3';
-import { angleControl, button, describeViewport, readout } from '../../widgets/controls';
 import { degToRad, formatDegrees, formatNumber, formatQuat, radToDeg } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
-import { setOrientation } from '../shared/three-adapter';
+import { setOrientation, applyPose } from '../shared/three-adapter';
 import { createStore } from '../../state/store';
 import { NOSE_TIP, buildAeroplane, buildAeroplaneOutline } from '../shared/aeroplane';
 import type { OrbitPose } from '../shared/orbit-camera';
-import { rangeControl, toggleButton } from '../../widgets/range-controls';
 import { buildPolyline } from '../shared/shapes';
 import { PLAY_SECONDS, matricesOfBoth, negate, playAt, qFor, shownQuat, turnSoFar } from './logic';
-import { applyPose, formatMatrix } from '../../widgets/scene-widgets';
 import { tracePath } from '../shared/sphere-trace';
 import '../shared/labels.css';
 
@@ -56,7 +56,8 @@ export function mount(view: SceneView): MountedScene {
     'Switch q to −q: the aeroplane stays put. Drag left–right, or focus the picture and press ←/→, ' +
       'to move slerp from q to −q: the aeroplane turns a full 360° (grey outline: where it started).',
   );
-  const theta = angleControl(view, view.controls, {
+  const theta = slider(view, view.controls, {
+    beside: 'degrees',
     label: 'θ of q',
     min: 0,
     max: 180,
@@ -87,7 +88,7 @@ export function mount(view: SceneView): MountedScene {
       return t < 1;
     });
   });
-  const tSlider = rangeControl(view, view.controls, {
+  const tSlider = slider(view, view.controls, {
     label: 'slerp t',
     min: 0,
     max: 1,

@@ -4,20 +4,20 @@
 // formula (ERRATA #6) and by the robust method. A slider moves the rotation toward 180° (w → 0) and a
 // plot shows the trace formula's error growing there while the robust method's stays flat.
 import { PerspectiveCamera } from 'three';
+import { button, describeViewport, readout } from '../../widgets/controls';
+import { slider } from '../../widgets/slider';
 import { litScene } from '../shared/lights';
 import { fromAxisRotationAngle } from '../../math/action';
 import * as Q from '../../math/quaternion';
 import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
-import { button, describeViewport, readout } from '../../widgets/controls';
 import { degToRad, formatQuat, radToDeg } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
-import { setOrientation } from '../shared/three-adapter';
+import { setOrientation, applyPose } from '../shared/three-adapter';
 import { createStore } from '../../state/store';
 import { buildAeroplane } from '../shared/aeroplane';
 import type { OrbitPose } from '../shared/orbit-camera';
-import { rangeControl } from '../../widgets/range-controls';
 import { buildArrow } from '../shared/shapes';
 import {
   K_MAX,
@@ -36,7 +36,6 @@ import {
   type Recovery,
 } from './logic';
 import { buildMatrices, buildPlot, recoveryBox } from './readouts';
-import { applyPose } from '../../widgets/scene-widgets';
 import '../shared/labels.css';
 
 export const kind = 'webgl';
@@ -73,7 +72,7 @@ export function mount(view: SceneView): MountedScene {
     'Drag the picture to turn the aeroplane (left–right about the vertical, up–down about the horizontal), ' +
       'or focus it and use the arrow keys (5° steps).',
   );
-  const toward = rangeControl(view, view.controls, {
+  const toward = slider(view, view.controls, {
     label: 'Toward 180°',
     min: 0,
     max: K_MAX,

@@ -1,9 +1,10 @@
 // The ONE adapter from the project's math to three.js. Orientations and positions are computed by
 // src/math and only copied here; three.js math never computes anything that is shown.
 // Beware the storage order: three.js keeps (x, y, z, w), the lecture and src/math write (w, x, y, z).
-import { Quaternion, Vector3, type Object3D } from 'three';
+import { Quaternion, Vector3, type Camera, type Object3D } from 'three';
 import type { Quat } from '../../math/quaternion';
 import type { Vec3 } from '../../math/vec3';
+import { placeCamera, type OrbitPose } from './orbit-camera';
 
 /** The quaternion q = (w, x, y, z) as a THREE.Quaternion (written into `out` if given). */
 export function toThreeQuaternion(q: Quat, out: Quaternion = new Quaternion()): Quaternion {
@@ -54,4 +55,11 @@ export function setLinearMap(
     1,
   );
   object.matrixWorldNeedsUpdate = true;
+}
+
+/** Places a three.js camera at the pose computed by src/math (orientation and position only). */
+export function applyPose(camera: Camera, pose: OrbitPose): void {
+  const p = placeCamera(pose);
+  setOrientation(camera, p.orientation);
+  setPosition(camera, p.position);
 }

@@ -3,12 +3,18 @@
 // with or without repair, |q| − 1 plotted against the matrix's orthogonality error on a log axis.
 // Cost: the multiplies and adds of composing and of rotating a point (counted by running the
 // formulas), and a "Time it" button that times both in this browser, in chunks.
-import { button, describeViewport, liveNote, readout } from '../../widgets/controls';
 import { degToRad, formatNumber } from '../../widgets/numbers';
+import {
+  button,
+  describeViewport,
+  liveNote,
+  readout,
+  group,
+  selectControl,
+} from '../../widgets/controls';
 import { onArrowKeys, onDrag, type DragPoint } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { createStore } from '../../state/store';
-import { group, selectControl } from '../../widgets/scene-widgets';
 import { runDrift, sampleAt, type DriftRun, type DriftSettings } from './drift';
 import { createDriftPlot } from './plot';
 import { operationCounts, type Precision } from './logic';
