@@ -25,6 +25,7 @@ import { buildActionModel, HIGHLIGHT, type ActionModel } from './model';
 import type { OrbitPose } from '../shared/orbit-camera';
 import { createLabels } from '../shared/shapes';
 import '../shared/labels.css';
+import './action.css';
 
 export const kind = 'webgl';
 

@@ -17,7 +17,7 @@ import type { OrbitPose } from '../shared/orbit-camera';
 import { buildPolyline } from '../shared/shapes';
 import { PLAY_SECONDS, matricesOfBoth, negate, playAt, qFor, shownQuat, turnSoFar } from './logic';
 import { tracePath } from '../shared/sphere-trace';
-import '../shared/labels.css';
+import './q-and-minus-q.css';
 
 export const kind = 'webgl';
 

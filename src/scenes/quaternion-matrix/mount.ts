@@ -36,7 +36,7 @@ import {
   type Recovery,
 } from './logic';
 import { buildMatrices, buildPlot, recoveryBox } from './readouts';
-import '../shared/labels.css';
+import './quaternion-matrix.css';
 
 export const kind = 'webgl';
 

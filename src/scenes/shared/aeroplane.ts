@@ -1,4 +1,4 @@
-// The simple aeroplane the part-1 scenes share: a clear nose (red cone, along −Z), top (dark blue
+// The simple aeroplane most 3D scenes share: a clear nose (red cone, along −Z), top (dark blue
 // cockpit and fin, along +Y) and wings (red left tip at −X, green right tip at +X). Solid, see-through
 // or as an outline ghost. Only shapes live here; orientations are set from src/math by each scene.
 import {

@@ -1,5 +1,5 @@
 // A camera that circles a target, placed by src/math (no three.js lookAt), and the projection of a
-// point to the picture's pixels for picking handles. Shared by the part-1 scenes.
+// point to the picture's pixels for picking handles. Shared by the scenes with an orbiting camera.
 import { fromAxisRotationAngle, rotateVector } from '../../math/action';
 import * as Q from '../../math/quaternion';
 import type { Quat } from '../../math/quaternion';

@@ -1,4 +1,4 @@
-// Small drawing pieces the part-3 scenes share: an arrow between two points, a polyline, a dot, and
+// Small drawing pieces the rotation scenes share (action, q-and-minus-q, quaternion-matrix): an arrow between two points, a polyline, a dot, and
 // HTML labels pinned to 3-D points over the picture. Directions, positions and projections come from
 // src/math (rotationBetween, orbit-camera); three.js only draws them.
 import {
@@ -116,7 +116,7 @@ export interface Labels {
 export function createLabels(parent: HTMLElement, className: string): Labels {
   const doc = parent.ownerDocument;
   const layer = doc.createElement('div');
-  layer.className = `part3-labels ${className}`;
+  layer.className = `picture-labels ${className}`;
   layer.setAttribute('aria-hidden', 'true');
   parent.append(layer);
   const byKey = new Map<string, HTMLElement>();
@@ -129,7 +129,7 @@ export function createLabels(parent: HTMLElement, className: string): Labels {
       byKey.set(key, el);
     }
     if (el.textContent !== text) el.textContent = text;
-    const want = `part3-label ${cls}`.trim();
+    const want = `picture-label ${cls}`.trim();
     if (el.className !== want) el.className = want;
     return el;
   };
