@@ -134,7 +134,7 @@ describeInBrowser('scene action', () => {
       const page = await embedAlone(ID, width);
       const { count, pairs } = await overlappingPairs(
         page,
-        `${frameOf(ID)} .part3-label:not([hidden])`,
+        `${frameOf(ID)} .picture-label:not([hidden])`,
       );
       expect(count).toBeGreaterThanOrEqual(6);
       expect(pairs, `at ${width} px`).toEqual([]);
