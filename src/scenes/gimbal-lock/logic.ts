@@ -5,6 +5,7 @@
 // points along −Z and its top along +Y, so a positive pitch lifts the nose.
 import { rotateVector } from '../../math/action';
 import {
+  GIMBAL_LOCK_EPSILON,
   eulerToQuat,
   isGimbalLock,
   type EulerAngles,
@@ -62,7 +63,7 @@ export interface LockState {
   readonly locked: boolean;
   /** +1 at pitch +90°, −1 at −90°, 0 when not locked. */
   readonly pitchSign: 1 | -1 | 0;
-  /** Which rings share one plane while locked (the outer and middle rings). */
+  /** The rings whose planes coincide (the outer and middle rings at the lock), which light up. */
   readonly coplanarRings: readonly ('yaw' | 'pitch')[];
   /** Locked: a roll of +δ does what a yaw of (rollPerYaw · δ) does; 0 when not locked. */
   readonly rollPerYaw: 1 | -1 | 0;
@@ -73,10 +74,16 @@ export interface LockState {
   readonly axisGap: number;
 }
 
-/** Lock detection for the rig: which rings line up, and how roll and yaw relate. */
-export function lockState(a: GimbalAngles, eps?: number): LockState {
+/**
+ * Lock detection for the rig: which rings line up, and how roll and yaw relate. The outer and middle
+ * rings share a plane when their normals are parallel, |n_yaw × n_pitch| < eps (that length is |cos pitch|).
+ */
+export function lockState(a: GimbalAngles, eps = GIMBAL_LOCK_EPSILON): LockState {
   const rings = ringOrientations(a);
   const locked = isGimbalLock(toEulerAngles(a), GIMBAL_ORDER, GIMBAL_FRAME, eps);
+  const yawNormal = rotateVector(rings.yawRing, RING_REST_NORMALS.yaw);
+  const pitchNormal = rotateVector(rings.pitchRing, RING_REST_NORMALS.pitch);
+  const coplanar = V.length(V.cross(yawNormal, pitchNormal)) < eps;
   const yawAxis = V.Y_AXIS;
   const rollAxis = rotateVector(rings.pitchRing, V.Z_AXIS);
   const cos = Math.min(1, Math.abs(V.dot(yawAxis, rollAxis)));
@@ -87,7 +94,7 @@ export function lockState(a: GimbalAngles, eps?: number): LockState {
   return {
     locked,
     pitchSign,
-    coplanarRings: locked ? ['yaw', 'pitch'] : [],
+    coplanarRings: coplanar ? ['yaw', 'pitch'] : [],
     rollPerYaw,
     yawAxis,
     rollAxis,

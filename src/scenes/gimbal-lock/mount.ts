@@ -150,12 +150,14 @@ export function mount(view: SceneView): MountedScene {
       setOrientation(model.yawGroup, rings.yawRing);
       setOrientation(model.pitchGroup, rings.pitchRing);
       setOrientation(model.rollGroup, rings.rollRing);
-      const { locked } = lockState(a);
-      model.yawRing.color.setHex(locked ? COLORS.locked : COLORS.yaw);
-      model.pitchRing.color.setHex(locked ? COLORS.locked : COLORS.pitch);
-      for (const m of [model.yawRing, model.pitchRing, model.yawAxle, model.rollAxle]) {
+      const { locked, coplanarRings } = lockState(a);
+      const lit = (ring: 'yaw' | 'pitch') => coplanarRings.includes(ring);
+      model.yawRing.color.setHex(lit('yaw') ? COLORS.locked : COLORS.yaw);
+      model.pitchRing.color.setHex(lit('pitch') ? COLORS.locked : COLORS.pitch);
+      model.yawRing.emissive.setHex(lit('yaw') ? COLORS.lockedEmissive : 0x000000);
+      model.pitchRing.emissive.setHex(lit('pitch') ? COLORS.lockedEmissive : 0x000000);
+      for (const m of [model.yawAxle, model.rollAxle])
         m.emissive.setHex(locked ? COLORS.lockedEmissive : 0x000000);
-      }
     },
     dispose() {
       stop(); // the graph, listeners and the store subscription are freed by the host

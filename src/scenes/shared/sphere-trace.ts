@@ -51,14 +51,3 @@ export function travelled(
   out[3 * k + 2] = current.z;
   return k + 1;
 }
-
-/** The great-circle length of a traced path on its sphere, in radians of arc (sum of the chords' arcs). */
-export function arcLength(points: readonly Vec3[]): number {
-  let total = 0;
-  for (let i = 1; i < points.length; i++) {
-    const a = points[i - 1]!;
-    const b = points[i]!;
-    total += Math.atan2(V.length(V.cross(a, b)), V.dot(a, b));
-  }
-  return total;
-}

@@ -59,6 +59,11 @@ describe('lockState', () => {
     const n = ringNormals(angles(30, 20, 15));
     expect(Math.abs(V.dot(n.yaw, n.pitch))).toBeLessThan(0.5);
     expect(lockState(angles(30, 20, 15)).coplanarRings).toEqual([]);
+    // Near the lock but not at it, the rings are not lit: their planes still differ.
+    expect(lockState(angles(30, 89.999, 15)).coplanarRings).toEqual([]);
+    expect(lockState(angles(30, 89.999, 15)).locked).toBe(false);
+    // With a looser eps (a scene that warns early), the same rings count as coplanar.
+    expect(lockState(angles(30, 89.999, 15), 1e-4).coplanarRings).toEqual(['yaw', 'pitch']);
   });
 
   it('at the lock the roll axle lies along the yaw axle (axis gap 0); at pitch p the gap is 90° − |p|', () => {

@@ -11,7 +11,6 @@ import {
   anglesDeg,
 } from '../../../src/scenes/keyframe-interpolation/logic';
 import {
-  arcLength,
   sampleTimes,
   tracePath,
   tracePoint,
@@ -20,6 +19,17 @@ import {
 import { expectClose } from '../../support/close';
 
 const R = 1.55;
+
+/** The great-circle length of a traced path, in radians of arc (the sum of its steps' arcs). */
+function arcLength(points: readonly V.Vec3[]): number {
+  let total = 0;
+  for (let i = 1; i < points.length; i++) {
+    const a = points[i - 1]!;
+    const b = points[i]!;
+    total += Math.atan2(V.length(V.cross(a, b)), V.dot(a, b));
+  }
+  return total;
+}
 
 describe('tracePath', () => {
   it('starts at q0·dir and ends at q1·dir, every point on the sphere', () => {
