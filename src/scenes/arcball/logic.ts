@@ -39,9 +39,6 @@ export type ConstraintSetting = 'none' | AxisKey | 'nearest';
 /** The orientation of each controller's object. */
 export type Orientations = Readonly<Record<ControllerId, Quat>>;
 
-/** Both objects at the identity. */
-export const IDENTITY_ORIENTATIONS: Orientations = { follow: Q.IDENTITY, shoemake: Q.IDENTITY };
-
 /** Where both objects start (and Reset returns): turned 30° about (1, −1, 0), so three faces show. */
 export const START_ORIENTATION: Quat = Q.normalize(
   Q.quat(

@@ -12,11 +12,11 @@ import {
   splitPath,
 } from '../../../src/scenes/arcball/layout';
 import {
-  IDENTITY_ORIENTATIONS,
   beginDrag,
   dragReadout,
   moveDrag,
   type DragKind,
+  type Orientations,
 } from '../../../src/scenes/arcball/logic';
 import {
   announcement,
@@ -25,6 +25,9 @@ import {
   formatSpeedUp,
 } from '../../../src/scenes/arcball/readouts';
 import { expectClose } from '../../support/close';
+
+/** Both objects at the identity. */
+const IDENTITY_ORIENTATIONS: Orientations = { follow: Q.IDENTITY, shoemake: Q.IDENTITY };
 
 describe('layoutPanes', () => {
   it('puts two balls side by side inside a wide picture, one big ball in single mode', () => {

@@ -8,7 +8,6 @@ import * as Q from '../../../src/math/quaternion';
 import * as V from '../../../src/math/vec3';
 import type { Vec3 } from '../../../src/math/vec3';
 import {
-  IDENTITY_ORIENTATIONS,
   ballAngle,
   beginDrag,
   chooseConstraint,
@@ -22,8 +21,12 @@ import {
   turnSince,
   type AxisKey,
   type DragSession,
+  type Orientations,
 } from '../../../src/scenes/arcball/logic';
 import { EPS, SEED, expectClose, expectCloseUpToSign } from '../../support/close';
+
+/** Both objects at the identity. */
+const IDENTITY_ORIENTATIONS: Orientations = { follow: Q.IDENTITY, shoemake: Q.IDENTITY };
 
 const deg = (d: number) => (d * Math.PI) / 180;
 /** A ball point from disc coordinates (x′, y′), as the scene lifts a pixel (outside → rim). */
