@@ -1,20 +1,87 @@
-// The interpolation scene's words: the note that says what the chosen method does.
+// The interpolation scene's controls (DOM): the legend, the presets, which keyframe a drag turns,
+// the n and t sliders, Play, the method and the way round. Built once; `show` sets them from the
+// state, and the handlers are the only way they change it. Listeners go through view.listen.
+import { button, readout, selectControl } from '../../widgets/controls';
 import { formatNumber } from '../../widgets/numbers';
-import { poseAt, type Arc, type Keys, type Method } from './logic';
+import { slider } from '../../widgets/slider';
+import type { SceneView } from '../../host/scene-types';
+import { MAX_STEPS, PRESETS, type Arc, type Keys, type Method } from './logic';
+import { METHODS } from './readouts';
 
-/** What the chosen method does, in one sentence (the live note). */
-export function methodNote(method: Method, keys: Keys, arc: Arc): string {
-  switch (method) {
-    case 'slerp':
-      return 'Slerp passes through every ghost copy: the n equal steps lie on its great circle.';
-    case 'nlerp':
-      return 'nlerp stays on the great circle but its dots bunch at the ends: it moves faster in the middle (see the speed plot).';
-    case 'matrix':
-      return (
-        `Halfway, the lerped matrix is not a rotation: det M = ${formatNumber(poseAt('matrix', keys, arc, 0.5).determinant, 3)} ` +
-        'and the aeroplane shrinks and shears. It ignores the sign of q₁, so it has no long way.'
-      );
-    case 'euler':
-      return 'The Euler-angle path wanders off the great circle (orange against blue), and it ignores the sign of q₁.';
-  }
+const ARCS = [
+  ['short', 'short: q₁ with q₀·q₁ ≥ 0'],
+  ['long', 'long: −q₁, q₀·q₁ < 0'],
+] as const;
+const TURNING = [
+  ['end', 'end orientation q₁'],
+  ['start', 'start orientation q₀'],
+] as const;
+
+/** Which keyframe a drag on the picture turns. */
+export type Turning = (typeof TURNING)[number][0];
+
+/** What the controls show. */
+export interface ControlsState {
+  readonly n: number;
+  readonly t: number;
+  readonly method: Method;
+  readonly arc: Arc;
+  readonly turning: Turning;
+  readonly playing: boolean;
+}
+
+/** What the controls ask of the scene. */
+export interface ControlHandlers {
+  preset(keys: Keys): void;
+  turning(turning: Turning): void;
+  n(n: number): void;
+  t(t: number): void;
+  togglePlay(): void;
+  method(method: Method): void;
+  arc(arc: Arc): void;
+}
+
+/** Builds the controls into view.controls; returns `show`, which sets them from the state. */
+export function buildControls(
+  view: SceneView,
+  on: ControlHandlers,
+): { show(s: ControlsState): void } {
+  const legend = readout(view, view.controls, 'ip-legend');
+  legend.textContent =
+    'Small aeroplanes: grey the start q₀, blue the steps r q₀, r² q₀, …, green the end rⁿ q₀ = q₁. ' +
+    'Blue line: the nose on slerp’s great circle; orange line and dots: the chosen method at t = 0, 1/n, …, 1. ' +
+    'For any method but slerp, a see-through aeroplane flies slerp at the same t, so the two race.';
+  const presets = view.frame.ownerDocument.createElement('div');
+  presets.className = 'scene-buttons';
+  view.controls.append(presets);
+  for (const p of PRESETS) button(view, presets, p.label, () => on.preset(p.keys));
+  const turning = selectControl(view, view.controls, 'Drag turns', TURNING, on.turning);
+  const n = slider(view, view.controls, {
+    label: 'Steps n',
+    min: 1,
+    max: MAX_STEPS,
+    className: 'ip-range',
+    onInput: on.n,
+  });
+  const t = slider(view, view.controls, {
+    label: 'Time t',
+    min: 0,
+    max: 1000,
+    className: 'ip-range',
+    onInput: (v) => on.t(v / 1000),
+  });
+  const play = button(view, view.controls, 'Play', on.togglePlay);
+  const method = selectControl(view, view.controls, 'Method', METHODS, on.method);
+  const arc = selectControl(view, view.controls, 'Way round', ARCS, on.arc);
+  return {
+    show(s) {
+      n.show(s.n, `n = ${s.n}`);
+      t.show(Math.round(s.t * 1000), `t = ${formatNumber(s.t, 2)}`);
+      play.textContent = s.playing ? 'Pause' : 'Play';
+      play.setAttribute('aria-pressed', String(s.playing));
+      method.show(s.method);
+      arc.show(s.arc);
+      turning.show(s.turning);
+    },
+  };
 }
