@@ -5,7 +5,6 @@
 import { toAxisAngle, fromAxisRotationAngle } from '../../math/action';
 import { composeDrag } from '../../math/arcball';
 import * as Q from '../../math/quaternion';
-import { formatNumber, formatQuat, formatVec3 } from '../../widgets/numbers';
 import { onArrowKeys, onDrag, type DragPoint } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { setOrientation } from '../shared/three-adapter';
@@ -33,15 +32,7 @@ import {
 } from './logic';
 import { buildArcball, placeObjects } from './model';
 import { createOverlay, type BallMarks } from './overlay';
-import {
-  CONTROLLER_NAMES,
-  announcement,
-  dragNote,
-  dragTable,
-  draggingNote,
-  keyNote,
-  orientationLines,
-} from './readouts';
+import { buildReadouts, dragNote, keyNote } from './readouts';
 import './arcball.css';
 
 export const kind = 'webgl';
@@ -67,8 +58,6 @@ const SPIN_DECAY_SECONDS = 0.5;
 const SPIN_STOP = 0.05;
 
 const RESET_NOTE = 'Reset: both objects are back in the start pose.';
-
-const full = (q: Q.Quat) => [q.w, q.x, q.y, q.z].map(String).join(' ');
 
 /** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
@@ -98,7 +87,7 @@ export function mount(view: SceneView): MountedScene {
     stopSpin?.();
     stopSpin = undefined;
   };
-  const ui = buildControls(
+  buildControls(
     view,
     {
       setMode: (mode) => {
@@ -126,10 +115,8 @@ export function mount(view: SceneView): MountedScene {
     !view.reducedMotion,
   );
 
-  const announce = (note: string) => {
-    const s = state.get();
-    ui.live.textContent = announcement(note, s.orientations, shownControllers(s.mode));
-  };
+  const readouts = buildReadouts(view);
+  const announce = (note: string) => readouts.announce(note, state.get());
 
   // Input changes state only; drawing follows from the state (view.watch invalidates).
   let lastStep: { time: number; steps: Record<ControllerId, Q.Quat> } | undefined;
@@ -240,44 +227,7 @@ export function mount(view: SceneView): MountedScene {
   }
 
   // The DOM readouts follow the state.
-  const showState = (s: ArcballState) => {
-    const shown = shownControllers(s.mode);
-    view.frame.dataset.qFollow = full(s.orientations.follow);
-    view.frame.dataset.qShoemake = full(s.orientations.shoemake);
-    view.frame.dataset.dragging = String(s.drag !== undefined);
-    const live = s.drag ? dragReadout(s.drag) : undefined;
-    const table = dragTable(live, s.lastDrag, shown);
-    const r = table.readout;
-    ui.caption.textContent = table.caption;
-    for (const c of ['follow', 'shoemake'] as const) {
-      const row = ui.rows[c];
-      row.row.hidden = !shown.includes(c);
-      row.ball.textContent = table.cells[c].ball;
-      row.turn.textContent = table.cells[c].turn;
-      view.frame.dataset[`turn${c === 'follow' ? 'Follow' : 'Shoemake'}`] = r
-        ? String(r.turn[c])
-        : '';
-    }
-    ui.speedUp.textContent = table.speedUp;
-    if (s.cursor && s.drag) {
-      const m = mappingOf(s.cursor.pane, s.cursor.x, s.cursor.y);
-      const at = `cursor (${formatNumber(s.cursor.x - (s.cursor.pane.cx - s.cursor.pane.r), 0)}, ${formatNumber(s.cursor.y - (s.cursor.pane.cy - s.cursor.pane.r), 0)}) px`;
-      ui.mapping.textContent = `${at} → (x′, y′) = (${formatNumber(m.xPrime)}, ${formatNumber(m.yPrime)})${m.outside ? ', outside: pushed onto the rim' : ''} → on the ball ${formatVec3(m.ball)}`;
-    } else {
-      ui.mapping.textContent =
-        'Mapping: press on a ball to see the cursor lifted onto it, (x′, y′, z).';
-    }
-    const c = shown.includes('shoemake') ? 'shoemake' : 'follow';
-    if (s.drag) {
-      const d = s.drag.controllers[c];
-      const q = Q.multiply(d.current, Q.conjugate(d.start));
-      ui.composition.textContent = `${CONTROLLER_NAMES[c].name}: q_total = q_drag q_start = ${formatQuat(q, 3)} · ${formatQuat(d.start, 3)}`;
-    } else {
-      ui.composition.textContent = 'Each drag composes: q_total = q_drag q_start.';
-    }
-    ui.orientation.textContent = orientationLines(s.orientations, shown).join('\n');
-    ui.note.textContent = live ? draggingNote(live, shown) : s.note;
-  };
+  const showState = (s: ArcballState) => readouts.show(s);
   view.watch(state, showState);
   relayout();
   showState(state.get());

@@ -1,16 +1,26 @@
-// The arcball scene's words and numbers: readout rows, the note after each drag, and the sentence
-// the live region reads out. Pure (format.ts only formats numbers); degrees only here, in the UI.
+// The arcball scene's readouts, in one place: the words and numbers (readout rows, the θ / "Object
+// turned" table, the note after each drag, the sentence the live region reads out), as pure functions,
+// and the DOM they are shown in (buildReadouts). Degrees only here, in the UI.
 import { toAxisAngle } from '../../math/action';
+import * as Q from '../../math/quaternion';
 import type { Quat } from '../../math/quaternion';
+import { liveNote, readout } from '../../widgets/controls';
 import { formatDegrees, formatNumber, formatQuat, formatVec3 } from '../../widgets/numbers';
+import type { SceneView } from '../../host/scene-types';
+import { mappingOf, type Pane } from './layout';
 import {
+  CONTROLLERS,
   FINE_BALL_STEP,
   KEY_BALL_STEP,
   ballStep,
+  dragReadout,
+  shownControllers,
   type ControllerId,
   type DragKind,
   type DragReadout,
+  type DragSession,
   type Orientations,
+  type ShowMode,
 } from './logic';
 
 /** Each controller's name and its drag formula, as the readouts and titles show them. */
@@ -130,4 +140,125 @@ export function draggingNote(r: DragReadout, shown: readonly ControllerId[]): st
     (c) => `${c === 'follow' ? 'follow-the-cursor' : 'Shoemake’s'} ${formatDegrees(r.turn[c])}`,
   );
   return `Dragging: θ = ${formatDegrees(ball)} on the ball; turned so far: ${turned.join(', ')}. Release to see the result.`;
+}
+
+/** The mapping line: the cursor in the pane, (x′, y′), and the point on the ball; a hint when idle. */
+export function mappingText(cursor: { pane: Pane; x: number; y: number } | undefined): string {
+  if (!cursor) return 'Mapping: press on a ball to see the cursor lifted onto it, (x′, y′, z).';
+  const { pane, x, y } = cursor;
+  const m = mappingOf(pane, x, y);
+  const at = `cursor (${formatNumber(x - (pane.cx - pane.r), 0)}, ${formatNumber(y - (pane.cy - pane.r), 0)}) px`;
+  return `${at} → (x′, y′) = (${formatNumber(m.xPrime)}, ${formatNumber(m.yPrime)})${m.outside ? ', outside: pushed onto the rim' : ''} → on the ball ${formatVec3(m.ball)}`;
+}
+
+/** The composition line: during a drag, q_total = q_drag q_start for controller `c`. */
+export function compositionText(drag: DragSession | undefined, c: ControllerId): string {
+  if (!drag) return 'Each drag composes: q_total = q_drag q_start.';
+  const d = drag.controllers[c];
+  const q = Q.multiply(d.current, Q.conjugate(d.start));
+  return `${CONTROLLER_NAMES[c].name}: q_total = q_drag q_start = ${formatQuat(q, 3)} · ${formatQuat(d.start, 3)}`;
+}
+
+/** What the readouts show: the scene's state (mount.ts). */
+export interface ReadoutState {
+  readonly orientations: Orientations;
+  readonly mode: ShowMode;
+  readonly drag: DragSession | undefined;
+  /** The pane the drag started in and the cursor (picture pixels), while dragging. */
+  readonly cursor: { pane: Pane; x: number; y: number } | undefined;
+  readonly lastDrag: DragReadout | undefined;
+  readonly note: string;
+}
+
+/** The readouts in the panel: `show` fills them from the state, `announce` speaks a note. */
+export interface ArcballReadouts {
+  show(s: ReadoutState): void;
+  /** Puts the note and each shown object's orientation into the live region. */
+  announce(note: string, s: ReadoutState): void;
+}
+
+const full = (q: Quat) => [q.w, q.x, q.y, q.z].map(String).join(' ');
+
+/**
+ * Builds the readouts into view.controls: the mapping, the θ / "Object turned" table, the speed-up,
+ * the composition, the orientations, the note, the things to try, and the live region. `show` also
+ * sets the frame's data attributes (qFollow, qShoemake, dragging, turnFollow, turnShoemake).
+ */
+export function buildReadouts(view: SceneView): ArcballReadouts {
+  const doc = view.frame.ownerDocument;
+  const mapping = readout(view, view.controls, 'scene-readout arcball-mapping');
+  const table = doc.createElement('table');
+  table.className = 'arcball-table';
+  table.innerHTML =
+    '<thead><tr><th scope="col">Controller</th><th scope="col">θ on the ball</th><th scope="col">Object turned</th></tr></thead>';
+  const caption = table.createCaption();
+  caption.className = 'arcball-caption';
+  const body = doc.createElement('tbody');
+  table.append(body);
+  const rows = {} as Record<
+    ControllerId,
+    { row: HTMLTableRowElement; ball: HTMLElement; turn: HTMLElement }
+  >;
+  for (const c of CONTROLLERS) {
+    const row = doc.createElement('tr');
+    row.dataset.controller = c;
+    const name = doc.createElement('th');
+    name.scope = 'row';
+    name.textContent = `${CONTROLLER_NAMES[c].name} (${CONTROLLER_NAMES[c].turns})`;
+    const ball = doc.createElement('td');
+    const turn = doc.createElement('td');
+    row.append(name, ball, turn);
+    body.append(row);
+    rows[c] = { row, ball, turn };
+  }
+  view.controls.append(table);
+  const speedUp = readout(view, view.controls, 'scene-readout arcball-speedup');
+  const composition = readout(view, view.controls, 'scene-readout arcball-composition');
+  const orientation = readout(view, view.controls, 'scene-readout arcball-orientation');
+  const note = readout(view, view.controls, 'scene-note arcball-note');
+
+  const tries = doc.createElement('ul');
+  tries.className = 'arcball-tries';
+  tries.innerHTML =
+    '<li><strong>A full turn:</strong> drag from the left edge of a ball straight through its centre to the right edge.</li>' +
+    '<li><strong>A loop:</strong> drag round a closed loop and let go where you pressed.</li>' +
+    '<li><strong>Composition:</strong> several drags in a row; each is q_total = q_drag q_start.</li>';
+  const triesTitle = doc.createElement('p');
+  triesTitle.className = 'arcball-tries-title';
+  triesTitle.textContent = 'Why is the double angle useful? Try:';
+  view.controls.append(triesTitle, tries);
+
+  const live = liveNote(view, view.controls);
+  live.classList.add('arcball-live');
+  return {
+    show(s) {
+      const shown = shownControllers(s.mode);
+      const data = view.frame.dataset;
+      data.qFollow = full(s.orientations.follow);
+      data.qShoemake = full(s.orientations.shoemake);
+      data.dragging = String(s.drag !== undefined);
+      const now = s.drag ? dragReadout(s.drag) : undefined;
+      const t = dragTable(now, s.lastDrag, shown);
+      caption.textContent = t.caption;
+      for (const c of CONTROLLERS) {
+        rows[c].row.hidden = !shown.includes(c);
+        rows[c].ball.textContent = t.cells[c].ball;
+        rows[c].turn.textContent = t.cells[c].turn;
+        data[`turn${c === 'follow' ? 'Follow' : 'Shoemake'}`] = t.readout
+          ? String(t.readout.turn[c])
+          : '';
+      }
+      speedUp.textContent = t.speedUp;
+      mapping.textContent = mappingText(s.drag ? s.cursor : undefined);
+      composition.textContent = compositionText(
+        s.drag,
+        shown.includes('shoemake') ? 'shoemake' : 'follow',
+      );
+      orientation.textContent = orientationLines(s.orientations, shown).join('\n');
+      note.textContent = now ? draggingNote(now, shown) : s.note;
+    },
+    announce(text, s) {
+      live.textContent = announcement(text, s.orientations, shownControllers(s.mode));
+    },
+  };
 }
