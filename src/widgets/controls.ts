@@ -7,6 +7,20 @@ let uid = 0;
 /** A page-unique id for label/for and aria-describedby. */
 export const nextId = (prefix: string): string => `${prefix}-${++uid}`;
 
+/** Makes elements in `doc`: `el(tag, className, text)` is a new element with that class and text. */
+export const elementMaker =
+  (doc: Document) =>
+  <K extends keyof HTMLElementTagNameMap>(
+    tag: K,
+    className = '',
+    text = '',
+  ): HTMLElementTagNameMap[K] => {
+    const e = doc.createElement(tag);
+    if (className) e.className = className;
+    if (text) e.textContent = text;
+    return e;
+  };
+
 /** A labelled button appended to `parent`. */
 export function button(
   view: SceneView,

@@ -13,6 +13,7 @@ import {
   type QuatInput,
 } from './logic';
 import type { Quat } from '../../math/quaternion';
+import { elementMaker } from '../../widgets/controls';
 
 const LABELS: Record<Field, string> = {
   w: 'w (scalar)',
@@ -53,16 +54,7 @@ export function inputCard(
   const doc = view.frame.ownerDocument;
   const id = `calc-${++uid}-q${index}`;
   const name = index === 1 ? 'q₁' : 'q₂';
-  const el = <K extends keyof HTMLElementTagNameMap>(
-    tag: K,
-    className = '',
-    text = '',
-  ): HTMLElementTagNameMap[K] => {
-    const e = doc.createElement(tag);
-    if (className) e.className = className;
-    if (text) e.textContent = text;
-    return e;
-  };
+  const el = elementMaker(doc);
   let current: QuatInput = initial;
   const card = el('fieldset', 'calc-card');
   card.dataset.quat = `q${index}`;

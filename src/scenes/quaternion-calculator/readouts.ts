@@ -11,6 +11,7 @@ import {
   relativeNoise,
   type Results,
 } from './logic';
+import { elementMaker } from '../../widgets/controls';
 
 /** The results panel, as the scene drives it. */
 export interface ResultsPanel {
@@ -26,16 +27,7 @@ const COMPONENTS = ['w', 'x', 'y', 'z'] as const;
 /** Builds the results panel; `copy` puts a value on the clipboard and says so. */
 export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
   const doc = view.frame.ownerDocument;
-  const el = <K extends keyof HTMLElementTagNameMap>(
-    tag: K,
-    className = '',
-    text = '',
-  ): HTMLElementTagNameMap[K] => {
-    const e = doc.createElement(tag);
-    if (className) e.className = className;
-    if (text) e.textContent = text;
-    return e;
-  };
+  const el = elementMaker(doc);
   const root = el('div', 'calc-results');
   const section = (title: string, key: string) => {
     const s = el('section', 'calc-section');

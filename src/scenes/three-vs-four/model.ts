@@ -6,6 +6,7 @@ import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
 import type { SceneView } from '../../host/scene-types';
 import { tableEntry, type TableEntry, type Unit } from './logic';
+import { elementMaker } from '../../widgets/controls';
 
 const SVG = 'http://www.w3.org/2000/svg';
 const UNITS: readonly Unit[] = ['i', 'j', 'k'];
@@ -32,16 +33,7 @@ const project = (v: Vec3) => ({
 /** The table and the cycle, built into `parent`. */
 export function tableAndCycle(view: SceneView, parent: HTMLElement): void {
   const doc = view.frame.ownerDocument;
-  const el = <K extends keyof HTMLElementTagNameMap>(
-    tag: K,
-    className = '',
-    text = '',
-  ): HTMLElementTagNameMap[K] => {
-    const e = doc.createElement(tag);
-    if (className) e.className = className;
-    if (text) e.textContent = text;
-    return e;
-  };
+  const el = elementMaker(doc);
   const svgEl = <K extends keyof SVGElementTagNameMap>(
     tag: K,
     className: string,

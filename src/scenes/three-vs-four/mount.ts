@@ -7,6 +7,7 @@ import { createStore } from '../../state/store';
 import { tableAndCycle } from './model';
 import { expand, verdict, type Expansion, type Mode, type Term } from './logic';
 import './three-vs-four.css';
+import { elementMaker } from '../../widgets/controls';
 
 export const kind = 'dom';
 /** A full-width picture with the controls below it (see SceneModule.layout). */
@@ -21,16 +22,7 @@ const MODES: readonly { mode: Mode; label: string }[] = [
 /** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
   const doc = view.frame.ownerDocument;
-  const el = <K extends keyof HTMLElementTagNameMap>(
-    tag: K,
-    className = '',
-    text = '',
-  ): HTMLElementTagNameMap[K] => {
-    const e = doc.createElement(tag);
-    if (className) e.className = className;
-    if (text) e.textContent = text;
-    return e;
-  };
+  const el = elementMaker(doc);
   const state = createStore<{ mode: Mode }>({ mode: 'three' });
   view.viewport.classList.add('tvf-expansion');
 
