@@ -21,6 +21,14 @@ export const elementMaker =
     return e;
   };
 
+/** A row of buttons (class scene-buttons) appended to `parent`, for `button` to fill. */
+export function buttonRow(view: SceneView, parent: HTMLElement = view.controls): HTMLElement {
+  const row = view.frame.ownerDocument.createElement('div');
+  row.className = 'scene-buttons';
+  parent.append(row);
+  return row;
+}
+
 /** A labelled button appended to `parent`. */
 export function button(
   view: SceneView,

@@ -1,7 +1,7 @@
 // The arcball scene's controls (DOM): the picture's hint, which objects, the axis constraint, inertia
 // and Reset. Built once; they change the state only through the handlers. The readouts: readouts.ts.
 import type { SceneView } from '../../host/scene-types';
-import { button, describeViewport } from '../../widgets/controls';
+import { button, describeViewport, buttonRow } from '../../widgets/controls';
 import type { ConstraintSetting, ShowMode } from './logic';
 import { keyHint } from './readouts';
 
@@ -83,9 +83,7 @@ export function buildControls(
   );
 
   view.controls.append(modes, constraintRow, inertiaLabel);
-  const buttons = doc.createElement('div');
-  buttons.className = 'scene-buttons';
-  view.controls.append(buttons);
+  const buttons = buttonRow(view);
   button(view, buttons, 'Reset', () => {
     inertia.checked = false;
     handlers.reset();

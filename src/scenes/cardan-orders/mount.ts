@@ -11,6 +11,7 @@ import {
   readout,
   group,
   selectControl,
+  buttonRow,
 } from '../../widgets/controls';
 import { formatMatrix } from '../shared/matrix-text';
 import { EULER_ORDERS, type EulerFrame, type EulerOrder } from '../../math/euler';
@@ -70,9 +71,7 @@ export function mount(view: SceneView): MountedScene {
       'and use the arrow keys, to look from another side (Shift for small steps).',
   );
 
-  const presets = doc.createElement('div');
-  presets.className = 'scene-buttons';
-  view.controls.append(presets);
+  const presets = buttonRow(view);
   for (const p of PRESETS) button(view, presets, p.label, () => state.set(p.state));
 
   const frameSelect = selectControl(view, view.controls, 'Axes', FRAMES, (frame) =>

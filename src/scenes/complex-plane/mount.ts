@@ -3,7 +3,7 @@
 // r3 = r1 r2 and θ3 = θ1 + θ2, drawn as arcs; p1* mirrors p1 and p1 p1* = r1². "× i" turns a point
 // by 90°. Shift snaps to the grid; each point takes focus and moves with the arrow keys.
 import * as C from '../../math/complex';
-import { button, liveNote, readout } from '../../widgets/controls';
+import { button, liveNote, readout, buttonRow } from '../../widgets/controls';
 import type { Complex } from '../../math/complex';
 import { onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
@@ -81,9 +81,7 @@ export function mount(view: SceneView): MountedScene {
     conjugate: toggle('conjugate', 'conjugate p₁*'),
   };
   view.controls.append(toggles);
-  const buttons = doc.createElement('div');
-  buttons.className = 'scene-buttons';
-  view.controls.append(buttons);
+  const buttons = buttonRow(view);
   button(view, buttons, 'p₁ × i (turn 90°)', () =>
     state.set((s) => ({ p1: timesI(s.p1) })),
   ).dataset.action = 'p1-times-i';

@@ -3,7 +3,7 @@
 // the aeroplane about the same axis. Orientations come from src/math (gimbal-lock-logic.ts).
 import { PerspectiveCamera } from 'three';
 import { slider } from '../../widgets/slider';
-import { button, describeViewport, liveNote, readout } from '../../widgets/controls';
+import { button, describeViewport, liveNote, readout, buttonRow } from '../../widgets/controls';
 import { createStore } from '../../state/store';
 import { degToRad, formatDegrees, formatQuat, radToDeg } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
@@ -45,32 +45,20 @@ export function mount(view: SceneView): MountedScene {
 
   // Controls: three angles, each a slider and a typed field, in degrees.
   const setDeg = (key: keyof GimbalAngles, deg: number) => state.set({ [key]: degToRad(deg) });
+  const angleSlider = (key: keyof GimbalAngles, label: string) =>
+    slider(view, view.controls, {
+      beside: 'degrees',
+      label,
+      min: RANGES_DEG[key][0],
+      max: RANGES_DEG[key][1],
+      onInput: (d) => setDeg(key, d),
+    });
   const controls = {
-    yaw: slider(view, view.controls, {
-      beside: 'degrees',
-      label: 'Yaw',
-      min: -180,
-      max: 180,
-      onInput: (d) => setDeg('yaw', d),
-    }),
-    pitch: slider(view, view.controls, {
-      beside: 'degrees',
-      label: 'Pitch',
-      min: -90,
-      max: 90,
-      onInput: (d) => setDeg('pitch', d),
-    }),
-    roll: slider(view, view.controls, {
-      beside: 'degrees',
-      label: 'Roll',
-      min: -180,
-      max: 180,
-      onInput: (d) => setDeg('roll', d),
-    }),
+    yaw: angleSlider('yaw', 'Yaw'),
+    pitch: angleSlider('pitch', 'Pitch'),
+    roll: angleSlider('roll', 'Roll'),
   };
-  const buttons = view.frame.ownerDocument.createElement('div');
-  buttons.className = 'scene-buttons';
-  view.controls.append(buttons);
+  const buttons = buttonRow(view);
   let stopAnimation: (() => void) | undefined;
   const stop = () => {
     stopAnimation?.();

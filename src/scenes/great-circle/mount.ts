@@ -4,7 +4,14 @@
 // lands on v, so two vectors cannot fix the roll. Logic in great-circle-logic.ts.
 import { PerspectiveCamera } from 'three';
 import { slider } from '../../widgets/slider';
-import { button, describeViewport, liveNote, readout, group } from '../../widgets/controls';
+import {
+  button,
+  describeViewport,
+  liveNote,
+  readout,
+  group,
+  buttonRow,
+} from '../../widgets/controls';
 import { toAxisAngle } from '../../math/action';
 import { rotationBetween } from '../../math/great-circle';
 import * as Q from '../../math/quaternion';
@@ -85,9 +92,7 @@ export function mount(view: SceneView): MountedScene {
     stopPlay?.();
     stopPlay = undefined;
   };
-  const buttons = doc.createElement('div');
-  buttons.className = 'scene-buttons';
-  view.controls.append(buttons);
+  const buttons = buttonRow(view);
   button(view, buttons, 'Turn u onto v', () => {
     stop();
     if (view.reducedMotion) return state.set({ t: 1 });

@@ -1,7 +1,7 @@
 // The interpolation scene's controls (DOM): the legend, the presets, which keyframe a drag turns,
 // the n and t sliders, Play, the method and the way round. Built once; `show` sets them from the
 // state, and the handlers are the only way they change it. Listeners go through view.listen.
-import { button, readout, selectControl } from '../../widgets/controls';
+import { button, readout, selectControl, buttonRow } from '../../widgets/controls';
 import { formatNumber } from '../../widgets/numbers';
 import { slider } from '../../widgets/slider';
 import type { SceneView } from '../../host/scene-types';
@@ -51,9 +51,7 @@ export function buildControls(
     'Small aeroplanes: grey the start q₀, blue the steps r q₀, r² q₀, …, green the end rⁿ q₀ = q₁. ' +
     'Blue line: the nose on slerp’s great circle; orange line and dots: the chosen method at t = 0, 1/n, …, 1. ' +
     'For any method but slerp, a see-through aeroplane flies slerp at the same t, so the two race.';
-  const presets = view.frame.ownerDocument.createElement('div');
-  presets.className = 'scene-buttons';
-  view.controls.append(presets);
+  const presets = buttonRow(view);
   for (const p of PRESETS) button(view, presets, p.label, () => on.preset(p.keys));
   const turning = selectControl(view, view.controls, 'Drag turns', TURNING, on.turning);
   const n = slider(view, view.controls, {

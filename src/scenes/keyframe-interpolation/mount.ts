@@ -11,6 +11,7 @@ import {
   caption,
   group,
   selectControl,
+  buttonRow,
 } from '../../widgets/controls';
 import { EULER_ORDERS, type EulerOrder } from '../../math/euler';
 import * as V from '../../math/vec3';
@@ -96,7 +97,6 @@ export function mount(view: SceneView): MountedScene {
   const right = cameraAxes(placeCamera(VIEW)).right;
   setPosition(model.euler.root, V.scale(right, -SPACING)); // Euler on the left of the picture
   setPosition(model.slerp.root, V.scale(right, SPACING));
-  const doc = view.frame.ownerDocument;
 
   caption(view, 'Euler angles, lerped', 'left');
   caption(view, 'Quaternion slerp', 'right');
@@ -108,9 +108,7 @@ export function mount(view: SceneView): MountedScene {
   );
 
   // Presets.
-  const presets = doc.createElement('div');
-  presets.className = 'scene-buttons';
-  view.controls.append(presets);
+  const presets = buttonRow(view);
   const playback = timelinePlayback(view, state, (t, dt) => advance(t, dt, state.get().speed));
   const pause = playback.pause;
   for (const p of PRESETS) {
@@ -122,9 +120,7 @@ export function mount(view: SceneView): MountedScene {
 
   // The shared timeline: play/pause, scrub, speed.
   const timeline = group(view, view.controls, 'Timeline (both aeroplanes)');
-  const buttons = doc.createElement('div');
-  buttons.className = 'scene-buttons';
-  timeline.append(buttons);
+  const buttons = buttonRow(view, timeline);
   const playButton = button(view, buttons, 'Play', playback.toggle);
   playButton.setAttribute('aria-pressed', 'false');
   const scrub = timeScrub(view, timeline, (t) => {

@@ -3,7 +3,7 @@
 // turns it a full 360°, its nose tracing a whole circle. The note corrects the slide's "only" (ERRATA #4).
 import { PerspectiveCamera } from 'three';
 import { slider } from '../../widgets/slider';
-import { button, describeViewport, readout, toggleButton } from '../../widgets/controls';
+import { button, describeViewport, readout, toggleButton, buttonRow } from '../../widgets/controls';
 import { formatMatrix } from '../shared/matrix-text';
 import { litScene } from '../shared/lights';
 import * as V from '../../math/vec3';
@@ -64,9 +64,7 @@ export function mount(view: SceneView): MountedScene {
     step: 1,
     onInput: (d) => state.set({ halfAngle: degToRad(d) }),
   });
-  const buttons = view.frame.ownerDocument.createElement('div');
-  buttons.className = 'scene-buttons';
-  view.controls.append(buttons);
+  const buttons = buttonRow(view);
   const toggle = toggleButton(view, buttons, 'Use −q instead of q', (on) =>
     state.set({ sign: on ? -1 : 1 }),
   );

@@ -4,7 +4,7 @@
 // formula (ERRATA #6) and by the robust method. A slider moves the rotation toward 180° (w → 0) and a
 // plot shows the trace formula's error growing there while the robust method's stays flat.
 import { PerspectiveCamera } from 'three';
-import { button, describeViewport, readout } from '../../widgets/controls';
+import { button, describeViewport, readout, buttonRow } from '../../widgets/controls';
 import { slider } from '../../widgets/slider';
 import { litScene } from '../shared/lights';
 import { fromAxisRotationAngle } from '../../math/action';
@@ -80,9 +80,7 @@ export function mount(view: SceneView): MountedScene {
     onInput: (k) => state.set((s) => ({ q: quatNear180(axisOf(s.q), k) })),
   });
   const towardLine = readout(view, view.controls);
-  const buttons = view.frame.ownerDocument.createElement('div');
-  buttons.className = 'scene-buttons';
-  view.controls.append(buttons);
+  const buttons = buttonRow(view);
   button(view, buttons, 'Reset', () => state.set({ q: START }));
   const qLine = readout(view, view.controls);
   const matrices = buildMatrices(view, view.controls, () => state.get().q);
