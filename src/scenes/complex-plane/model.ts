@@ -48,10 +48,24 @@ export function buildPlane(doc: Document): PlanePicture {
   const sumGroup = make('g', 'cp-sum-group', art);
   const parallelogram = make('polygon', 'cp-parallelogram', sumGroup);
   const sumEdges = make('path', 'cp-sum-edges', sumGroup);
-  const sumArrow = make('line', 'cp-arrow cp-sum-arrow', sumGroup);
-  const sumDot = make('circle', 'cp-dot cp-sum-dot', sumGroup);
-  const sumLabel = make('text', 'cp-label cp-sum-label', sumGroup);
-  sumLabel.textContent = 'p₁ + p₂';
+  // A point drawn as an arrow from 0, a dot and a label (the sum, the product, the conjugate).
+  const pointer = (
+    name: string,
+    text: string,
+    group: Element,
+    dotClass = `cp-dot cp-${name}-dot`,
+  ) => {
+    const arrow = make('line', `cp-arrow cp-${name}-arrow`, group);
+    const tip = make('circle', dotClass, group);
+    const mark = make('text', `cp-label cp-${name}-label`, group);
+    mark.textContent = text;
+    return (c: Complex, frame: PlaneFrame) => {
+      line(arrow, C.complex(0, 0), c, frame);
+      dot(tip, c, frame);
+      label(mark, c, frame);
+    };
+  };
+  const sumPointer = pointer('sum', 'p₁ + p₂', sumGroup);
   const productGroup = make('g', 'cp-product-group', art);
   const r3Circle = make('circle', 'cp-r3', productGroup);
   const arc1 = make('path', 'cp-arc cp-arc1', productGroup);
@@ -62,16 +76,10 @@ export function buildPlane(doc: Document): PlanePicture {
     e.textContent = t;
     return e;
   });
-  const productArrow = make('line', 'cp-arrow cp-product-arrow', productGroup);
-  const productDot = make('circle', 'cp-dot cp-product-dot', productGroup);
-  const productLabel = make('text', 'cp-label cp-product-label', productGroup);
-  productLabel.textContent = 'p₁p₂';
+  const productPointer = pointer('product', 'p₁p₂', productGroup);
   const conjGroup = make('g', 'cp-conj-group', art);
   const conjLine = make('line', 'cp-conj-line', conjGroup);
-  const conjArrow = make('line', 'cp-arrow cp-conj-arrow', conjGroup);
-  const conjDot = make('circle', 'cp-conj-dot', conjGroup);
-  const conjLabel = make('text', 'cp-label cp-conj-label', conjGroup);
-  conjLabel.textContent = 'p₁*';
+  const conjPointer = pointer('conj', 'p₁*', conjGroup, 'cp-conj-dot');
   const arrow1 = make('line', 'cp-arrow cp-arrow-p1', art);
   const arrow2 = make('line', 'cp-arrow cp-arrow-p2', art);
 
@@ -186,9 +194,7 @@ export function buildPlane(doc: Document): PlanePicture {
           'd',
           `M ${a.x} ${a.y} L ${b.x} ${b.y} M ${c.x} ${c.y} L ${b.x} ${b.y}`,
         );
-        line(sumArrow, zero, sum, frame);
-        dot(sumDot, sum, frame);
-        label(sumLabel, sum, frame);
+        sumPointer(sum, frame);
       }
       // The product: θ1, then θ2 stacked on it, end where p1p2 points; r3 = r1 r2 as a circle.
       productGroup.style.display = s.product ? '' : 'none';
@@ -214,18 +220,14 @@ export function buildPlane(doc: Document): PlanePicture {
           setXY(arcLabels[i]!, p.x - 5, p.y + 4);
         });
         dot(r3Circle, zero, frame, C.modulus(product) * frame.unit);
-        line(productArrow, zero, product, frame);
-        dot(productDot, product, frame);
-        label(productLabel, product, frame);
+        productPointer(product, frame);
       }
       // The conjugate: p1 mirrored in the real axis.
       conjGroup.style.display = s.conjugate ? '' : 'none';
       if (s.conjugate) {
         const conj = C.conjugate(s.p1);
         line(conjLine, s.p1, conj, frame);
-        line(conjArrow, zero, conj, frame);
-        dot(conjDot, conj, frame);
-        label(conjLabel, conj, frame);
+        conjPointer(conj, frame);
       }
     },
   };
