@@ -17,7 +17,7 @@
 //     scene.add(box, new HemisphereLight(0xffffff, 0x444444, 3));
 //     const camera = new PerspectiveCamera(40, 1, 0.1, 50);
 //     camera.position.z = 4;
-//     const angle = angleControl(view, view.controls, {             // src/widgets/controls.ts
+//     const angle = slider(view, view.controls, { beside: 'degrees', // src/widgets/slider.ts
 //       label: 'Angle', min: -180, max: 180, onInput: (d) => state.set({ angle: degToRad(d) }) });
 //     onArrowKeys(view, ({ dx }) => state.set((s) => ({ angle: s.angle + dx * 0.1 })));
 //     view.watch(state, (s) => angle.show(radToDeg(s.angle)));      // redraws on change
