@@ -17,12 +17,7 @@ export function fromAxisHalfAngle(axis: Vec3, halfAngle: number, out?: MutableQu
   const v = V.normalize(axis);
   const s = Math.sin(halfAngle);
   const w = Math.cos(halfAngle);
-  if (!out) return Q.quat(w, v.x * s, v.y * s, v.z * s);
-  out.w = w;
-  out.x = v.x * s;
-  out.y = v.y * s;
-  out.z = v.z * s;
-  return out;
+  return Q.writeQuat(w, v.x * s, v.y * s, v.z * s, out);
 }
 
 /**

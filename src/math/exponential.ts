@@ -3,17 +3,7 @@
 // interpolation.ts, where the app imports them from.
 import { assertFinite, ZeroLengthError } from './errors';
 import * as Q from './quaternion';
-import type { MutableQuat, Quat } from './quaternion';
-
-/** Writes the components into `out` if given, else returns a new quaternion. */
-function write(w: number, x: number, y: number, z: number, out?: MutableQuat): Quat {
-  if (!out) return { w, x, y, z };
-  out.w = w;
-  out.x = x;
-  out.y = y;
-  out.z = z;
-  return out;
-}
+import { writeQuat, type MutableQuat, type Quat } from './quaternion';
 
 /**
  * The quaternion exponential ("Exponential Solution"): exp(w, v) = e^w (cos|v|, v/|v| sin|v|), so
@@ -25,7 +15,7 @@ export function exp(q: Quat, out?: MutableQuat): Quat {
   const e = Math.exp(q.w);
   const k = r === 0 ? 0 : (e * Math.sin(r)) / r;
   assertFinite('exp(q)', e);
-  return write(e * Math.cos(r), k * q.x, k * q.y, k * q.z, out);
+  return writeQuat(e * Math.cos(r), k * q.x, k * q.y, k * q.z, out);
 }
 
 /**
@@ -40,9 +30,9 @@ export function log(q: Quat, out?: MutableQuat): Quat {
     throw new ZeroLengthError('log(0) is undefined: the zero quaternion has no logarithm');
   const r = Math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
   const ln = Math.log(n);
-  if (r === 0) return q.w > 0 ? write(ln, 0, 0, 0, out) : write(ln, Math.PI, 0, 0, out);
+  if (r === 0) return q.w > 0 ? writeQuat(ln, 0, 0, 0, out) : writeQuat(ln, Math.PI, 0, 0, out);
   const k = Math.atan2(r, q.w) / r;
-  return write(ln, k * q.x, k * q.y, k * q.z, out);
+  return writeQuat(ln, k * q.x, k * q.y, k * q.z, out);
 }
 
 /**
@@ -57,12 +47,12 @@ export function pow(q: Quat, t: number, out?: MutableQuat): Quat {
   if (n === 0) throw new ZeroLengthError('pow(0, t) is not defined here: 0 has no logarithm');
   const r = Math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
   const nt = Math.pow(n, t);
-  if (r === 0 && q.w > 0) return write(nt, 0, 0, 0, out);
+  if (r === 0 && q.w > 0) return writeQuat(nt, 0, 0, 0, out);
   const phi = r === 0 ? Math.PI : Math.atan2(r, q.w);
   const c = nt * Math.cos(t * phi);
   const s = nt * Math.sin(t * phi);
-  if (r === 0) return write(c, s, 0, 0, out); // negative real: about the x axis
-  return write(c, (s * q.x) / r, (s * q.y) / r, (s * q.z) / r, out);
+  if (r === 0) return writeQuat(c, s, 0, 0, out); // negative real: about the x axis
+  return writeQuat(c, (s * q.x) / r, (s * q.y) / r, (s * q.z) / r, out);
 }
 
 /**
@@ -74,15 +64,15 @@ export function pow(q: Quat, t: number, out?: MutableQuat): Quat {
 export function sqrt(q: Quat, out?: MutableQuat): Quat {
   Q.assertFiniteQuat('sqrt: q', q);
   const n = Q.length(q);
-  if (n === 0) return write(0, 0, 0, 0, out);
+  if (n === 0) return writeQuat(0, 0, 0, 0, out);
   const r2 = q.x * q.x + q.y * q.y + q.z * q.z;
   // w + |q|, without cancellation when w ≈ −|q|: (w + n)(n − w) = n² − w² = r².
   const s = q.w >= 0 ? q.w + n : r2 / (n - q.w);
   const len = Math.sqrt(s * s + r2);
   const root = Math.sqrt(n);
-  if (len === 0) return write(0, root, 0, 0, out); // q = −n: no preferred axis
+  if (len === 0) return writeQuat(0, root, 0, 0, out); // q = −n: no preferred axis
   const k = root / len;
-  return write(s * k, q.x * k, q.y * k, q.z * k, out);
+  return writeQuat(s * k, q.x * k, q.y * k, q.z * k, out);
 }
 
 /** Throws RangeError unless n is a positive integer (a number of steps, or a root's index). */
@@ -97,7 +87,7 @@ export function assertStepCount(what: string, n: number): void {
  */
 export function nthRoot(q: Quat, n: number, out?: MutableQuat): Quat {
   assertStepCount('nthRoot', n);
-  return n === 1 ? write(q.w, q.x, q.y, q.z, out) : pow(q, 1 / n, out);
+  return n === 1 ? writeQuat(q.w, q.x, q.y, q.z, out) : pow(q, 1 / n, out);
 }
 
 /**
@@ -112,7 +102,7 @@ export function nStep(q: Quat, n: number, out?: MutableQuat): Quat {
   const theta = Math.atan2(sinTheta, u.w);
   const c = Math.cos(theta / n);
   const s = Math.sin(theta / n);
-  if (sinTheta === 0) return u.w > 0 ? write(1, 0, 0, 0, out) : write(c, s, 0, 0, out);
+  if (sinTheta === 0) return u.w > 0 ? writeQuat(1, 0, 0, 0, out) : writeQuat(c, s, 0, 0, out);
   const k = s / sinTheta;
-  return write(c, u.x * k, u.y * k, u.z * k, out);
+  return writeQuat(c, u.x * k, u.y * k, u.z * k, out);
 }

@@ -6,7 +6,7 @@ import { assertFinite, NonFiniteError } from './errors';
 import type { EulerAngles } from './euler';
 import type { Mat3 } from './mat3';
 import * as Q from './quaternion';
-import type { MutableQuat, Quat } from './quaternion';
+import { writeQuat, type MutableQuat, type Quat } from './quaternion';
 import { assertStepCount, pow } from './exponential';
 
 export { exp, log, nStep, nthRoot, pow, sqrt } from './exponential';
@@ -16,16 +16,6 @@ export { exp, log, nStep, nthRoot, pow, sqrt } from './exponential';
  * shorter arc); 'as-given' keeps the sign, so the app can show the long way round ("Uniqueness").
  */
 export type SlerpPath = 'shortest' | 'as-given';
-
-/** Writes the components into `out` if given, else returns a new quaternion. */
-function write(w: number, x: number, y: number, z: number, out?: MutableQuat): Quat {
-  if (!out) return { w, x, y, z };
-  out.w = w;
-  out.x = x;
-  out.y = y;
-  out.z = z;
-  return out;
-}
 
 /** Below this |q0 + q1|, q1 is taken as exactly −q0 and the arc's plane is chosen (see slerp). */
 const ANTIPODAL_EPS = 1e-8;
@@ -90,12 +80,12 @@ function throwNonFinite(q0: Quat, q1: Quat, t: number): never {
 
 /** s·q into out (or a new quaternion), s = ±1: slerp's exact ends, signed zeros included. */
 function scaleInto(q: Quat, s: number, out?: MutableQuat): Quat {
-  return write(s * q.w, s * q.x, s * q.y, s * q.z, out);
+  return writeQuat(s * q.w, s * q.x, s * q.y, s * q.z, out);
 }
 
 /** ka·a + kb·b into out (or a new quaternion). */
 function combine(a: Quat, ka: number, b: Quat, kb: number, out?: MutableQuat): Quat {
-  return write(
+  return writeQuat(
     ka * a.w + kb * b.w,
     ka * a.x + kb * b.x,
     ka * a.y + kb * b.y,
@@ -112,8 +102,8 @@ function combine(a: Quat, ka: number, b: Quat, kb: number, out?: MutableQuat): Q
 function slerpLongArc(q0: Quat, q1: Quat, t: number, out?: MutableQuat): Quat {
   const { w: aw, x: ax, y: ay, z: az } = q0;
   const { w: bw, x: bx, y: by, z: bz } = q1;
-  if (t === 0) return write(aw, ax, ay, az, out);
-  if (t === 1) return write(bw, bx, by, bz, out);
+  if (t === 0) return writeQuat(aw, ax, ay, az, out);
+  if (t === 1) return writeQuat(bw, bx, by, bz, out);
   const p = Math.hypot(aw + bw, ax + bx, ay + by, az + bz); // 2 cos(Ω/2), small near q1 = −q0
   if (p < ANTIPODAL_EPS) return slerpAntipodal(aw, ax, ay, az, t, out);
   const angle = 2 * t * Math.atan2(Math.hypot(aw - bw, ax - bx, ay - by, az - bz), p);
@@ -130,7 +120,7 @@ function slerpLongArc(q0: Quat, q1: Quat, t: number, out?: MutableQuat): Quat {
   const inv = 1 / Math.sqrt(ew * ew + ex * ex + ey * ey + ez * ez);
   const c = Math.cos(angle);
   const s = Math.sin(angle) * inv;
-  return write(aw * c + ew * s, ax * c + ex * s, ay * c + ey * s, az * c + ez * s, out);
+  return writeQuat(aw * c + ew * s, ax * c + ex * s, ay * c + ey * s, az * c + ez * s, out);
 }
 
 /** slerp from q0 to −q0: q0·exp(πt n), n = q0's axis (x if none). A full turn as t runs 0 → 1. */
@@ -151,7 +141,7 @@ function slerpAntipodal(
   const pz = r > 0 ? (w * z) / r : 0;
   const c = Math.cos(Math.PI * t);
   const s = Math.sin(Math.PI * t);
-  return write(w * c + pw * s, x * c + px * s, y * c + py * s, z * c + pz * s, out);
+  return writeQuat(w * c + pw * s, x * c + px * s, y * c + py * s, z * c + pz * s, out);
 }
 
 /**
@@ -167,12 +157,18 @@ export function nlerp(
   out?: MutableQuat,
 ): Quat {
   const s = path === 'shortest' && Q.dot(q0, q1) < 0 ? -1 : 1;
-  if (t === 0) return write(q0.w, q0.x, q0.y, q0.z, out);
-  if (t === 1) return write(s * q1.w, s * q1.x, s * q1.y, s * q1.z, out);
+  if (t === 0) return writeQuat(q0.w, q0.x, q0.y, q0.z, out);
+  if (t === 1) return writeQuat(s * q1.w, s * q1.x, s * q1.y, s * q1.z, out);
   const u = 1 - t;
   const v = s * t;
   return Q.normalize(
-    write(u * q0.w + v * q1.w, u * q0.x + v * q1.x, u * q0.y + v * q1.y, u * q0.z + v * q1.z, out),
+    writeQuat(
+      u * q0.w + v * q1.w,
+      u * q0.x + v * q1.x,
+      u * q0.y + v * q1.y,
+      u * q0.z + v * q1.z,
+      out,
+    ),
     out,
   );
 }

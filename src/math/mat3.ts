@@ -1,6 +1,6 @@
 // 3×3 matrices, row-major: [a11, a12, a13, a21, a22, a23, a31, a32, a33], written as on the
 // slides ("Quaternion to Matrix", "Rot. Matrix to Quaternion": a_rc is row r, column c).
-import type { MutableVec3, Vec3 } from './vec3';
+import { writeVec3, type MutableVec3, type Vec3 } from './vec3';
 
 /** A 3×3 matrix as a read-only 9-tuple, ROW-major: index 3(r − 1) + (c − 1) holds a_rc. */
 // prettier-ignore
@@ -29,7 +29,7 @@ export const mat3 = (
 /** The 3×3 identity matrix I. */
 export const IDENTITY3: Mat3 = Object.freeze(mat3(1, 0, 0, 0, 1, 0, 0, 0, 1));
 
-/** Writes nine entries (row-major) into `out` if given, else returns a new matrix. */
+/** Writes nine entries (row-major) into `out` if given, else returns a new matrix (see writeQuat). */
 // prettier-ignore
 function write(
   a11: number, a12: number, a13: number,
@@ -37,7 +37,7 @@ function write(
   a31: number, a32: number, a33: number,
   out?: MutableMat3,
 ): Mat3 {
-  if (!out) return [a11, a12, a13, a21, a22, a23, a31, a32, a33];
+  if (out === undefined) return [a11, a12, a13, a21, a22, a23, a31, a32, a33];
   out[0] = a11;
   out[1] = a12;
   out[2] = a13;
@@ -92,11 +92,7 @@ export function apply(m: Mat3, v: Vec3, out?: MutableVec3): Vec3 {
   const rx = m[0] * x + m[1] * y + m[2] * z;
   const ry = m[3] * x + m[4] * y + m[5] * z;
   const rz = m[6] * x + m[7] * y + m[8] * z;
-  if (!out) return { x: rx, y: ry, z: rz };
-  out.x = rx;
-  out.y = ry;
-  out.z = rz;
-  return out;
+  return writeVec3(rx, ry, rz, out);
 }
 
 /**

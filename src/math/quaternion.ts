@@ -35,10 +35,12 @@ export const J: Quat = Object.freeze(quat(0, 0, 1, 0));
 export const K: Quat = Object.freeze(quat(0, 0, 0, 1));
 
 /**
- * Writes the components into `out` if given, else returns a new quaternion. (`=== undefined`,
- * not `!out`: V8 compiles `!out` on an object of unknown type to a generic truthiness test.)
+ * Writes the components into `out` if given, else returns a new quaternion: the one helper behind
+ * every optional destination in src/math (internal to src/math; the app calls the named functions).
+ * (`=== undefined`, not `!out`: V8 compiles `!out` on an object of unknown type to a generic
+ * truthiness test.)
  */
-function write(w: number, x: number, y: number, z: number, out?: MutableQuat): Quat {
+export function writeQuat(w: number, x: number, y: number, z: number, out?: MutableQuat): Quat {
   if (out === undefined) return { w, x, y, z };
   out.w = w;
   out.x = x;
@@ -48,19 +50,19 @@ function write(w: number, x: number, y: number, z: number, out?: MutableQuat): Q
 }
 
 /** Copies q into `out` (or a new object). */
-export const copy = (q: Quat, out?: MutableQuat): Quat => write(q.w, q.x, q.y, q.z, out);
+export const copy = (q: Quat, out?: MutableQuat): Quat => writeQuat(q.w, q.x, q.y, q.z, out);
 
 /** q1 + q2, component by component ("Quaternion Operations": addition). */
 export const add = (a: Quat, b: Quat, out?: MutableQuat): Quat =>
-  write(a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z, out);
+  writeQuat(a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z, out);
 
 /** q1 − q2, component by component. */
 export const subtract = (a: Quat, b: Quat, out?: MutableQuat): Quat =>
-  write(a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z, out);
+  writeQuat(a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z, out);
 
 /** s·q = (sw, s v) ("Properties": scalar multiplication commutes, sq = qs). */
 export const scale = (q: Quat, s: number, out?: MutableQuat): Quat =>
-  write(q.w * s, q.x * s, q.y * s, q.z * s, out);
+  writeQuat(q.w * s, q.x * s, q.y * s, q.z * s, out);
 
 /** The 4-D dot product w1w2 + x1x2 + y1y2 + z1z2 (cos of the angle between unit quaternions). */
 export const dot = (a: Quat, b: Quat): number => a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
@@ -77,7 +79,7 @@ export function multiply(a: Quat, b: Quat, out?: MutableQuat): Quat {
   const r = multiplyUnchecked(a, b, scratch);
   // A NaN or ±Infinity anywhere in a or b reaches the sum; x·0 is 0 exactly when x is finite.
   if ((r.w + r.x + r.y + r.z) * 0 !== 0) throwNonFinite('multiply', a, b);
-  return write(r.w, r.x, r.y, r.z, out);
+  return writeQuat(r.w, r.x, r.y, r.z, out);
 }
 
 /** multiply's scratch: where the product waits for its check (not shared with any other function). */
@@ -115,7 +117,8 @@ function throwNonFinite(op: string, a: Quat, b: Quat): never {
 }
 
 /** q* = (w, −v) ("Conjugation"). */
-export const conjugate = (q: Quat, out?: MutableQuat): Quat => write(q.w, -q.x, -q.y, -q.z, out);
+export const conjugate = (q: Quat, out?: MutableQuat): Quat =>
+  writeQuat(q.w, -q.x, -q.y, -q.z, out);
 
 /**
  * N(q) = q q* = w² + x² + y² + z², the lecture's norm ("Norm & Inverse").
@@ -160,7 +163,7 @@ function normalizeCarefully(q: Quat, out: MutableQuat): Quat {
   const len = length(q);
   if (len === 0)
     throw new ZeroLengthError('cannot normalize the zero quaternion: it has no direction');
-  return write(q.w / len, q.x / len, q.y / len, q.z / len, out);
+  return writeQuat(q.w / len, q.x / len, q.y / len, q.z / len, out);
 }
 
 /**
@@ -174,7 +177,7 @@ export function inverse(q: Quat, out?: MutableQuat): Quat {
     throw new ZeroLengthError(
       'the zero quaternion has no inverse: N(0) = 0, and q* / N(q) divides by it',
     );
-  return write(q.w / n, -q.x / n, -q.y / n, -q.z / n, out);
+  return writeQuat(q.w / n, -q.x / n, -q.y / n, -q.z / n, out);
 }
 
 /** True when every component of a and b differs by at most `eps`. */

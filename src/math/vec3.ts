@@ -22,8 +22,11 @@ export const X_AXIS: Vec3 = Object.freeze(vec3(1, 0, 0));
 export const Y_AXIS: Vec3 = Object.freeze(vec3(0, 1, 0));
 export const Z_AXIS: Vec3 = Object.freeze(vec3(0, 0, 1));
 
-/** Writes x, y, z into `out` if given, else returns a new vector. */
-function write(x: number, y: number, z: number, out?: MutableVec3): Vec3 {
+/**
+ * Writes x, y, z into `out` if given, else returns a new vector: the one helper behind every
+ * optional vector destination in src/math (internal to src/math).
+ */
+export function writeVec3(x: number, y: number, z: number, out?: MutableVec3): Vec3 {
   if (out === undefined) return { x, y, z }; // not `!out`, which V8 compiles to a generic test
   out.x = x;
   out.y = y;
@@ -33,22 +36,22 @@ function write(x: number, y: number, z: number, out?: MutableVec3): Vec3 {
 
 /** a + b. */
 export const add = (a: Vec3, b: Vec3, out?: MutableVec3): Vec3 =>
-  write(a.x + b.x, a.y + b.y, a.z + b.z, out);
+  writeVec3(a.x + b.x, a.y + b.y, a.z + b.z, out);
 
 /** a − b. */
 export const subtract = (a: Vec3, b: Vec3, out?: MutableVec3): Vec3 =>
-  write(a.x - b.x, a.y - b.y, a.z - b.z, out);
+  writeVec3(a.x - b.x, a.y - b.y, a.z - b.z, out);
 
 /** s·a. */
 export const scale = (a: Vec3, s: number, out?: MutableVec3): Vec3 =>
-  write(a.x * s, a.y * s, a.z * s, out);
+  writeVec3(a.x * s, a.y * s, a.z * s, out);
 
 /** a·b, the dot product ("Vector Multiplication": the scalar part is −v1·v2). */
 export const dot = (a: Vec3, b: Vec3): number => a.x * b.x + a.y * b.y + a.z * b.z;
 
 /** a × b, the cross product ("Vector Multiplication": the vector part is v1×v2). */
 export const cross = (a: Vec3, b: Vec3, out?: MutableVec3): Vec3 =>
-  write(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x, out);
+  writeVec3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x, out);
 
 /** |a|, the Euclidean length. */
 export const length = (a: Vec3): number => Math.hypot(a.x, a.y, a.z);
@@ -61,7 +64,7 @@ export function normalize(a: Vec3, out?: MutableVec3): Vec3 {
   assertFinite('normalize: vector', a.x, a.y, a.z);
   const len = length(a); // hypot: no under- or overflow for tiny or huge components
   if (len === 0) throw new ZeroLengthError('cannot normalize the zero vector: it has no direction');
-  return write(a.x / len, a.y / len, a.z / len, out);
+  return writeVec3(a.x / len, a.y / len, a.z / len, out);
 }
 
 /** True when every component of a and b differs by at most `eps`. */
