@@ -1,6 +1,7 @@
 // Live numeric checks of derivation steps: evaluate both sides at the reader's values, compare,
 // and format them so that equal sides read equal at the shown precision. Pure; no DOM.
 import type { Comparison, Inputs, Step, Value } from '../derivations/types';
+import { formatNumber, formatTuple } from '../widgets/numbers';
 
 /** Digits after the decimal point in the panels. */
 export const SHOWN_DIGITS = 4;
@@ -42,21 +43,9 @@ export function valuesAgree(lhs: Value, rhs: Value, compare: Comparison = 'value
   return lhs.length === rhs.length && lhs.every((a, i) => closeNumbers(a, rhs[i], compare));
 }
 
-/** One number at the shown precision, without "−0.0000". */
-export function formatNumber(x: number, digits = SHOWN_DIGITS): string {
-  if (Number.isNaN(x)) return 'NaN';
-  if (!Number.isFinite(x)) return x > 0 ? '∞' : '−∞';
-  const text = x.toFixed(digits);
-  const zero = (0).toFixed(digits);
-  if (text === `-${zero}`) return zero;
-  return text.startsWith('-') ? `−${text.slice(1)}` : text;
-}
-
-/** A value at the shown precision: a number, or a tuple "(w, x, y, z)". */
+/** A value at the shown precision: a number, or a tuple "(w, x, y, z)" (as formatNumber shows them). */
 export function formatValue(v: Value, digits = SHOWN_DIGITS): string {
-  return typeof v === 'number'
-    ? formatNumber(v, digits)
-    : `(${v.map((x) => formatNumber(x, digits)).join(', ')})`;
+  return typeof v === 'number' ? formatNumber(v, digits) : formatTuple(v, digits);
 }
 
 /**

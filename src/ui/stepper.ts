@@ -3,7 +3,8 @@
 import { drawInputs, seededRandom } from '../derivations/random';
 import type { Derivation, Inputs } from '../derivations/types';
 import { checkStep } from './checks';
-import { describeNormalization, parseInput } from '../widgets/number-input';
+import { parseInput } from '../widgets/numbers';
+import { describeNormalization } from './normalization';
 import * as S from './stepper-state';
 
 /** A live panel, as main.ts, deep links and presenter mode drive it. */

@@ -1,55 +1,120 @@
-// Numbers for readouts and typed inputs: fixed decimals, a true minus sign, no "−0", degrees in the UI.
+// The one home of numbers on screen: formatting for readouts (fixed decimals, a true minus sign,
+// no "−0", "∞" and never "Infinity" or "NaN") and parsing of what the reader types (decimal only).
+// Angles are radians in code and degrees here, in the UI; the conversion itself lives in src/math.
+import { radToDeg } from '../math/angles';
+
+export { degToRad, radToDeg } from '../math/angles';
 
 const MINUS = '\u2212';
 
-/** x with `digits` decimals, "−" for negatives, and never "−0.000". */
+/** Shown for NaN: 0/0 and its kind have no value, and saying so hides nothing. */
+const NOT_A_NUMBER = 'undefined';
+
+/** x with `digits` decimals, "−" for negatives, never "−0.000"; ±Infinity as "∞", "−∞". */
 export function formatNumber(x: number, digits = 3): string {
-  if (!Number.isFinite(x)) return String(x);
+  if (Number.isNaN(x)) return NOT_A_NUMBER;
+  if (!Number.isFinite(x)) return x > 0 ? '∞' : `${MINUS}∞`;
   const text = Math.abs(x).toFixed(digits);
   const isZero = Number(text) === 0;
   return x < 0 && !isZero ? `${MINUS}${text}` : text;
 }
 
+/** x with at most `digits` decimals, trailing zeros dropped ("0.5", "−2", "0"), for messages. */
+export function formatShort(x: number, digits = 4): string {
+  const text = formatNumber(x, digits);
+  return text.includes('.') ? text.replace(/\.?0+$/, '') : text;
+}
+
+/** A number as people write it, for messages: "1,000,000", "−0.5" (digit groups, no exponent). */
+export function readableNumber(x: number): string {
+  const text = Math.abs(x).toLocaleString('en-US', { maximumFractionDigits: 6 });
+  return x < 0 ? `${MINUS}${text}` : text;
+}
+
 /** An angle given in radians, shown in degrees ("90.0°"). */
 export const formatDegrees = (radians: number, digits = 1): string =>
-  `${formatNumber((radians * 180) / Math.PI, digits)}°`;
+  `${formatNumber(radToDeg(radians), digits)}°`;
 
 /** A quaternion as the lecture writes it, scalar first: "(w, x, y, z)". */
 export const formatQuat = (q: { w: number; x: number; y: number; z: number }, digits = 3): string =>
-  `(${[q.w, q.x, q.y, q.z].map((c) => formatNumber(c, digits)).join(', ')})`;
+  formatTuple([q.w, q.x, q.y, q.z], digits);
 
 /** A vector "(x, y, z)". */
 export const formatVec3 = (v: { x: number; y: number; z: number }, digits = 3): string =>
-  `(${[v.x, v.y, v.z].map((c) => formatNumber(c, digits)).join(', ')})`;
+  formatTuple([v.x, v.y, v.z], digits);
 
-/** Degrees → radians (code keeps radians; the UI speaks degrees). */
-export const degToRad = (degrees: number): number => (degrees * Math.PI) / 180;
+/** Numbers in parentheses, "(1.000, −0.500)", each as formatNumber shows it. */
+export const formatTuple = (xs: readonly number[], digits = 3): string =>
+  `(${xs.map((x) => formatNumber(x, digits)).join(', ')})`;
 
-/** Radians → degrees. */
-export const radToDeg = (radians: number): number => (radians * 180) / Math.PI;
+/** The result of reading a typed number: the value, or why not in plain words. */
+export type Parsed =
+  { readonly ok: true; readonly value: number } | { readonly ok: false; readonly message: string };
 
-/** The result of reading a typed number. */
-export type Parsed = { ok: true; value: number } | { ok: false; message: string };
+/** Non-decimal forms that Number() would read ("0x10" as 16): named, then refused. */
+const NON_DECIMAL: readonly (readonly [RegExp, string])[] = [
+  [/^[+-]?0x[\da-f]+$/i, 'hexadecimal'],
+  [/^[+-]?0b[01]+$/i, 'binary'],
+  [/^[+-]?0o[0-7]+$/i, 'octal'],
+];
+
+/** A decimal number: "1.5", "+3", ".25", "7.", "1e-3" (the only syntax any input accepts). */
+const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
 
 /**
- * Reads a typed angle in degrees within [min, max]: accepts "45", " -30.5 ", "−30" (true minus),
- * "1e1"; rejects empty text, words, NaN, ±Infinity and values out of range, with a message.
+ * Reads a typed decimal number, the one grammar of every input: "1.5", "−2" with a true minus,
+ * "+3", ".25", "1e-3"; "-0" reads as 0. Empty text, words, NaN, Infinity, a decimal comma,
+ * hexadecimal, binary and octal ("0x10", which Number() would read as 16) and values that overflow
+ * to Infinity (1e400) fail, each with a message that names what was typed.
  */
-export function parseDegrees(text: string, min: number, max: number): Parsed {
-  const cleaned = text
-    .trim()
-    .replace(/\u2212/g, '-')
-    .replace(/°$/, '')
-    .trim();
-  if (cleaned === '') return { ok: false, message: 'Type a number of degrees.' };
-  const value = Number(cleaned);
-  if (!Number.isFinite(value))
-    return { ok: false, message: `"${text.trim()}" is not a finite number.` };
-  if (value < min || value > max) {
+export function parseDecimal(text: string): Parsed {
+  const shown = text.trim();
+  const t = shown.replace(/\u2212/g, '-');
+  if (t === '') return { ok: false, message: 'Type a number' };
+  const base = NON_DECIMAL.find(([pattern]) => pattern.test(t));
+  if (base)
+    return { ok: false, message: `Type a decimal number (“${shown}” is written in ${base[1]})` };
+  if (/^[+-]?\d*,\d+$/.test(t))
+    return { ok: false, message: `Type a number with a decimal point (“${shown}” has a comma)` };
+  if (!DECIMAL.test(t)) return { ok: false, message: `Type a number (“${shown}” is not one)` };
+  const x = Number(t);
+  if (!Number.isFinite(x))
+    return { ok: false, message: `${shown} is too large: it overflows to Infinity` };
+  return { ok: true, value: x === 0 ? 0 : x };
+}
+
+/** Largest magnitude a derivation panel accepts: beyond it the checks overflow or lose all digits. */
+export const INPUT_LIMIT = 1e6;
+
+/**
+ * Reads a derivation panel's input box: parseDecimal, and a magnitude of at most `limit`
+ * ("2e6 is too large: keep it between −1,000,000 and 1,000,000").
+ */
+export function parseInput(text: string, limit = INPUT_LIMIT): Parsed {
+  const parsed = parseDecimal(text);
+  if (parsed.ok && Math.abs(parsed.value) > limit) {
     return {
       ok: false,
-      message: `Use a value from ${formatNumber(min, 0)}° to ${formatNumber(max, 0)}°.`,
+      message: `${text.trim()} is too large: keep it between ${readableNumber(-limit)} and ${readableNumber(limit)}`,
     };
   }
-  return { ok: true, value };
+  return parsed;
+}
+
+/**
+ * Reads a typed angle in degrees within [min, max]: parseDecimal, with a "°" after the number
+ * allowed ("12°"); a value out of range fails with the range in its message.
+ */
+export function parseDegrees(text: string, min: number, max: number): Parsed {
+  const number = text.trim().replace(/°$/, '');
+  if (number.trim() === '') return { ok: false, message: 'Type a number of degrees' };
+  const parsed = parseDecimal(number);
+  if (!parsed.ok) return parsed;
+  if (parsed.value < min || parsed.value > max) {
+    return {
+      ok: false,
+      message: `Use a value from ${formatNumber(min, 0)}° to ${formatNumber(max, 0)}°`,
+    };
+  }
+  return parsed;
 }

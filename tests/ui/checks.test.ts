@@ -4,7 +4,6 @@ import type { Step } from '../../src/derivations/types';
 import {
   angleDifference,
   checkStep,
-  formatNumber,
   formatValue,
   tupleOrder,
   valuesAgree,
@@ -15,11 +14,12 @@ const [, expand, iSquared, ratio] = fixtureDerivation.steps;
 
 describe('checks', () => {
   it('formats at four decimals with a true minus sign and no negative zero', () => {
-    expect(formatNumber(1.23456)).toBe('1.2346');
-    expect(formatNumber(-2)).toBe('−2.0000');
-    expect(formatNumber(-1e-9)).toBe('0.0000');
+    expect(formatValue(1.23456)).toBe('1.2346');
+    expect(formatValue(-2)).toBe('−2.0000');
+    expect(formatValue(-1e-9)).toBe('0.0000');
     expect(formatValue([1, -0.5])).toBe('(1.0000, −0.5000)');
-    expect(formatNumber(Infinity)).toBe('∞');
+    expect(formatValue(Infinity)).toBe('∞');
+    expect(formatValue([NaN, -Infinity])).toBe('(undefined, −∞)');
   });
 
   it('compares tuples element by element and rejects mismatched shapes', () => {
