@@ -129,7 +129,3 @@ export const qmul = (...qs: Q.Quat[]): Q.Quat => qs.reduce((a, b) => Q.multiply(
 
 /** −q. */
 export const qneg = (q: Q.Quat): Q.Quat => Q.scale(q, -1);
-
-/** The quaternion a + bi + cj + dk read from inputs named `${a}`, `${b}`, `${c}`, `${d}`. */
-export const quatOf = (v: Inputs, a: string, b: string, c: string, d: string): Q.Quat =>
-  Q.quat(num(v, a), num(v, b), num(v, c), num(v, d));

@@ -35,7 +35,7 @@ export function tableValue(entry: string): Q.Quat {
   return negative ? Q.scale(u, -1) : u;
 }
 /** The unit product as the slides write it before the table: "i^2", "ij", "i", "". */
-export function productTex(a: Unit, b: Unit): string {
+function productTex(a: Unit, b: Unit): string {
   if (a === b && a !== '1') return `${a}^2`;
   return unitTex(a) + unitTex(b);
 }

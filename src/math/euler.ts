@@ -57,7 +57,7 @@ export const EULER_FRAMES: readonly EulerFrame[] = Object.freeze(['intrinsic', '
  * defined. It is this small so that setting one of them to 0 moves the rotation by < 1e-12; a
  * scene that wants to warn earlier passes its own eps to isGimbalLock.
  */
-export const GIMBAL_LOCK_EPSILON = 1e-12;
+const GIMBAL_LOCK_EPSILON = 1e-12;
 
 /** An angle's name in EulerAngles, which is also its axis. */
 type Axis = 'x' | 'y' | 'z';
@@ -166,11 +166,7 @@ function named(
 }
 
 /** matrixToEuler without the rotation check, for a matrix known to be a rotation ("Cardan Angles"). */
-export function rotationMatrixToEuler(
-  m: Mat3,
-  order: EulerOrder,
-  frame: EulerFrame,
-): EulerDecomposition {
+function rotationMatrixToEuler(m: Mat3, order: EulerOrder, frame: EulerFrame): EulerDecomposition {
   const [i, j, k] = intrinsicIndices(order, frame);
   const d = decomposeIntrinsic(
     m,

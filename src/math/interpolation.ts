@@ -7,7 +7,6 @@ import type { EulerAngles } from './euler';
 import type { Mat3 } from './mat3';
 import * as Q from './quaternion';
 import { writeQuat, type MutableQuat, type Quat } from './quaternion';
-import { assertStepCount, pow } from './exponential';
 
 export { exp, log, nStep, nthRoot, pow, sqrt } from './exponential';
 
@@ -183,20 +182,6 @@ export function rotationAngleBetween(q0: Quat, q1: Quat): number {
   const m = Math.hypot(q0.w - q1.w, q0.x - q1.x, q0.y - q1.y, q0.z - q1.z);
   const p = Math.hypot(q0.w + q1.w, q0.x + q1.x, q0.y + q1.y, q0.z + q1.z);
   return 4 * Math.atan2(Math.min(m, p), Math.max(m, p));
-}
-
-/**
- * The n + 1 poses of the n-step path from q0 to q1 ("Interpolation Hack", the scene's ghost copies):
- * rᵏ q0 for k = 0 … n, with r = nStep(q1 q0⁻¹, n) on the short arc. The last is q1 (or −q1) to rounding.
- */
-export function nStepPoses(q0: Quat, q1: Quat, n: number): Quat[] {
-  assertStepCount('nStepPoses', n);
-  const a = Q.isUnit(q0) ? q0 : Q.normalize(q0);
-  let total = Q.multiply(Q.normalize(q1), Q.conjugate(a));
-  if (total.w < 0) total = Q.scale(total, -1);
-  const poses: Quat[] = [a];
-  for (let k = 1; k <= n; k++) poses.push(Q.multiply(pow(total, k / n), a));
-  return poses;
 }
 
 /**

@@ -31,9 +31,6 @@ export const mat4 = (
   a41: number, a42: number, a43: number, a44: number,
 ): Mat4 => [a11, a12, a13, a14, a21, a22, a23, a24, a31, a32, a33, a34, a41, a42, a43, a44];
 
-/** The 4×4 identity matrix I. */
-export const IDENTITY4: Mat4 = Object.freeze(mat4(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1));
-
 /** Scratch space so that multiply and transpose may write into one of their inputs. */
 const scratch: MutableMat4 = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0];
 

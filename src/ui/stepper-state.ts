@@ -12,30 +12,13 @@ export function initialStepper(count: number): StepperState {
   return { count: Math.max(0, count), current: 0 };
 }
 
-/** Jumps to step `index`, clamped to the derivation. */
+/**
+ * Jumps to step `index`, clamped to the derivation: the one move. Next is goTo(s, current + 1),
+ * Previous goTo(s, current − 1), Show all goTo(s, count − 1), Reset goTo(s, 0) (src/ui/stepper.ts).
+ */
 export function goTo(s: StepperState, index: number): StepperState {
   const current = Math.min(Math.max(0, Math.trunc(index)), Math.max(0, s.count - 1));
   return current === s.current ? s : { count: s.count, current };
-}
-
-/** One step on; stays at the last step. */
-export function next(s: StepperState): StepperState {
-  return goTo(s, s.current + 1);
-}
-
-/** One step back; stays at the first step. */
-export function previous(s: StepperState): StepperState {
-  return goTo(s, s.current - 1);
-}
-
-/** Shows every step (the last one becomes current). */
-export function showAll(s: StepperState): StepperState {
-  return goTo(s, s.count - 1);
-}
-
-/** Back to the first step. */
-export function reset(s: StepperState): StepperState {
-  return goTo(s, 0);
 }
 
 /** True when step `index` is shown. */

@@ -7,7 +7,7 @@ import {
   lerpEuler,
   lerpMatrix,
   nlerp,
-  nStepPoses,
+  nStep,
   rotationAngleBetween,
   slerp,
 } from '../../src/math/interpolation';
@@ -155,7 +155,10 @@ describe('the n-step poses ("Interpolation Hack": the ghost copies)', () => {
   it("its poses lie on slerp's path, evenly, from q0 to q1", () => {
     const q0 = eulerToQuat({ x: 0.2, y: 0.1, z: 0 }, 'XYZ', 'intrinsic');
     const q1 = eulerToQuat({ x: PI, y: PI, z: 0 }, 'XYZ', 'intrinsic');
-    const poses = nStepPoses(q0, q1, 8);
+    // r = nStep(q1 q0⁻¹, 8) applied k times to q0, as the scene's ghost copies are made.
+    const r = nStep(Q.multiply(q1, Q.conjugate(q0)), 8);
+    const poses = [q0];
+    for (let k = 1; k <= 8; k++) poses.push(Q.multiply(r, poses[k - 1]!));
     expect(poses).toHaveLength(9);
     expect(poses[0]).toEqual(q0);
     poses.forEach((p, k) => expectCloseUpToSign(p, slerp(q0, q1, k / 8), 4 * EPS));

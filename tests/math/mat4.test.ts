@@ -6,6 +6,9 @@ import type { Mat4, Vec4 } from '../../src/math/mat4';
 import { expectClose } from '../support/close';
 import { RUNS, component } from './quat-arbitraries';
 
+/** The 4×4 identity matrix. */
+const IDENTITY4: Mat4 = M.mat4(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1);
+
 const anyMat4: fc.Arbitrary<Mat4> = fc
   .array(component, { minLength: 16, maxLength: 16 })
   .map((a) => a as unknown as Mat4);
@@ -33,8 +36,8 @@ const SWAP = M.mat4(0, 1, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1); // swaps x 
 
 describe('mat4', () => {
   it('identity, transpose and apply: worked examples', () => {
-    expect(M.multiply(M.IDENTITY4, A)).toEqual(A);
-    expect(M.multiply(A, M.IDENTITY4)).toEqual(A);
+    expect(M.multiply(IDENTITY4, A)).toEqual(A);
+    expect(M.multiply(A, IDENTITY4)).toEqual(A);
     expect(M.transpose(A)).toEqual([2, 1, 0, 1, 0, 3, 1, 0, 1, 0, 4, 0, 0, 1, 0, 5]);
     expect(M.apply(A, [1, 2, 3, 1])).toEqual([5, 8, 14, 6]);
     expect(M.apply(SWAP, [1, 2, 3, 4])).toEqual([2, 1, 3, 4]);
@@ -76,9 +79,9 @@ describe('mat4', () => {
 
   it('orthogonalityError: 0 for permutations, Infinity (not NaN) for NaN', () => {
     expect(M.orthogonalityError(SWAP)).toBe(0);
-    expect(M.orthogonalityError(M.IDENTITY4)).toBe(0);
+    expect(M.orthogonalityError(IDENTITY4)).toBe(0);
     expect(M.orthogonalityError(A)).toBeGreaterThan(1);
-    expect(M.orthogonalityError([NaN, ...M.IDENTITY4.slice(1)] as unknown as Mat4)).toBe(Infinity);
+    expect(M.orthogonalityError([NaN, ...IDENTITY4.slice(1)] as unknown as Mat4)).toBe(Infinity);
     expect(M.matEquals(A, A)).toBe(true);
     expect(M.matEquals(A, SWAP)).toBe(false);
   });

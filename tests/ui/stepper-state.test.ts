@@ -1,6 +1,14 @@
-// The stepper's pure state: Next, Previous, Show all and Reset move within the derivation.
+// The stepper's pure state: Next, Previous, Show all and Reset move within the derivation, each
+// as the stepper makes it, one goTo.
 import { describe, expect, it } from 'vitest';
 import * as S from '../../src/ui/stepper-state';
+import type { StepperState } from '../../src/ui/stepper-state';
+
+/** The buttons' moves, as src/ui/stepper.ts makes them. */
+const next = (s: StepperState) => S.goTo(s, s.current + 1);
+const previous = (s: StepperState) => S.goTo(s, s.current - 1);
+const showAll = (s: StepperState) => S.goTo(s, s.count - 1);
+const reset = (s: StepperState) => S.goTo(s, 0);
 
 describe('stepper state', () => {
   it('starts at the first step, with only that step shown', () => {
@@ -12,10 +20,10 @@ describe('stepper state', () => {
 
   it('Next reveals one more step and stops at the last', () => {
     let s = S.initialStepper(3);
-    s = S.next(s);
+    s = next(s);
     expect(S.isShown(s, 1)).toBe(true);
     expect(S.isShown(s, 2)).toBe(false);
-    s = S.next(S.next(S.next(s)));
+    s = next(next(next(s)));
     expect(s.current).toBe(2);
     expect(S.atEnd(s)).toBe(true);
     expect(S.statusText(s)).toBe('Step 3 of 3');
@@ -23,17 +31,17 @@ describe('stepper state', () => {
 
   it('Previous hides the last shown step and stops at the first', () => {
     let s = S.goTo(S.initialStepper(3), 2);
-    s = S.previous(s);
+    s = previous(s);
     expect(s.current).toBe(1);
-    s = S.previous(S.previous(s));
+    s = previous(previous(s));
     expect(s.current).toBe(0);
     expect(S.atStart(s)).toBe(true);
   });
 
   it('Show all shows every step; Reset goes back to the first', () => {
-    const all = S.showAll(S.initialStepper(5));
+    const all = showAll(S.initialStepper(5));
     expect([0, 1, 2, 3, 4].every((i) => S.isShown(all, i))).toBe(true);
-    expect(S.reset(all).current).toBe(0);
+    expect(reset(all).current).toBe(0);
   });
 
   it('goTo clamps out-of-range and fractional indices', () => {
@@ -45,12 +53,12 @@ describe('stepper state', () => {
 
   it('returns the same object when nothing changes, so callers can skip work', () => {
     const s = S.initialStepper(2);
-    expect(S.previous(s)).toBe(s);
+    expect(previous(s)).toBe(s);
   });
 
   it('handles a derivation with no steps', () => {
     const s = S.initialStepper(0);
-    expect(S.next(s).current).toBe(0);
+    expect(next(s).current).toBe(0);
     expect(S.isShown(s, 0)).toBe(false);
     expect(S.statusText(s)).toBe('No steps');
   });
