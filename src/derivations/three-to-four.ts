@@ -149,17 +149,33 @@ export const extendingTo3d: Derivation = {
 
 const { I, J, K } = Q;
 const ZERO = Q.quat(0, 0, 0, 0);
-type Row = { id: string; tex: string; why: string; value: () => Q.Quat; from?: () => Q.Quat };
-/** One row of the slide "x = … = …" as steps: each step shows the row so far and checks its newest "=". */
+const b = (v: Inputs): number => num(v, 'b');
+const c = (v: Inputs): number => num(v, 'c');
+const bc = (v: Inputs): number => b(v) * c(v);
+type Row = {
+  id: string;
+  tex: string;
+  why: string;
+  value: (v: Inputs) => Q.Quat;
+  from?: (v: Inputs) => Q.Quat;
+};
+/**
+ * One row of the slide "x = … = …" as steps: each step shows the row so far and checks its newest
+ * "=". The units' lines are checked at the inputs: the left factor of each product carries b and the
+ * right one c, so every line is bc times the units' line, and the steps multiply real numbers.
+ */
 function row(lines: readonly Row[]) {
   return lines.map((l) => ({
     id: l.id,
     tex: l.tex,
     why: l.why,
-    value: () => qt(l.value()),
-    ...(l.from ? { from: () => qt(l.from!()) } : {}),
+    value: (v: Inputs) => qt(l.value(v)),
+    ...(l.from ? { from: (v: Inputs) => qt(l.from!(v)) } : {}),
   }));
 }
+/** b·u and c·u: the factors of a row's products at the inputs. */
+const bu = (v: Inputs, u: Q.Quat): Q.Quat => qterm(b(v), u);
+const cu = (v: Inputs, u: Q.Quat): Q.Quat => qterm(c(v), u);
 
 /** ij = k = −ji, jk = i = −kj, ki = j = −ik ("The Fourth Coordinate"). */
 export const fourthCoordinate: Derivation = {
@@ -169,100 +185,99 @@ export const fourthCoordinate: Derivation = {
   components: UNIT_COEFFICIENTS,
   inputs: inputs(-2, 2, ['b', 'b'], ['c', 'c']),
   steps: chain(
-    () => qt(qmul(I, J)),
+    (v) => qt(qmul(bu(v, I), cu(v, J))),
     [
       ...row([
         {
           id: 'ij',
           tex: 'ij = \\hl{k}',
-          why: 'we need $bcij$ and $bcji$ to cancel: name the product $ij$ a new unit $k$',
-          value: () => K,
+          why: 'we need $bcij$ and $bcji$ to cancel: name the product $ij$ a new unit $k$ (the checks multiply $bi$ by $cj$: each line times $bc$)',
+          value: (v) => qterm(bc(v), K),
         },
         {
           id: 'ji',
           tex: 'ij = k = \\hl{-ji}',
           why: 'and make $ji = -ij$, so that they cancel',
-          value: () => qneg(qmul(J, I)),
+          value: (v) => qneg(qmul(cu(v, J), bu(v, I))),
         },
         {
           id: 'jk',
           tex: 'jk = \\hl{j(-ji)}',
           why: 'substitute $k = -ji$',
-          from: () => qmul(J, K),
-          value: () => qmul(J, qneg(qmul(J, I))),
+          from: (v) => qmul(bu(v, J), cu(v, K)),
+          value: (v) => qmul(bu(v, J), qneg(qmul(cu(v, J), I))),
         },
         {
           id: 'jk-square',
           tex: 'jk = j(-ji) = \\hl{-j^2i}',
           why: 'associativity: $j(ji) = (jj)i$',
-          value: () => qneg(qmul(qmul(J, J), I)),
+          value: (v) => qneg(qmul(qmul(bu(v, J), cu(v, J)), I)),
         },
         {
           id: 'jk-minus-one',
           tex: 'jk = j(-ji) = -j^2i = \\hl{-(-1)i}',
           why: '$j^2 = -1$',
-          value: () => qneg(qterm(-1, I)),
+          value: (v) => qneg(qterm(-bc(v), I)),
         },
         {
           id: 'jk-i',
           tex: 'jk = j(-ji) = -j^2i = -(-1)i = \\hl{i}',
           why: '$-(-1) = 1$',
-          value: () => I,
+          value: (v) => qterm(bc(v), I),
         },
         {
           id: 'kj',
           tex: 'jk = j(-ji) = -j^2i = -(-1)i = i = \\hl{-kj}',
           why: 'likewise $kj = (ij)j = ij^2 = -i$',
-          value: () => qneg(qmul(K, J)),
+          value: (v) => qneg(qmul(cu(v, K), bu(v, J))),
         },
         {
           id: 'ki',
           tex: 'ki = \\hl{(-ji)i}',
           why: 'substitute $k = -ji$',
-          from: () => qmul(K, I),
-          value: () => qmul(qneg(qmul(J, I)), I),
+          from: (v) => qmul(bu(v, K), cu(v, I)),
+          value: (v) => qmul(qneg(qmul(bu(v, J), I)), cu(v, I)),
         },
         {
           id: 'ki-square',
           tex: 'ki = (-ji)i = \\hl{-ji^2}',
           why: 'associativity: $(ji)i = j(ii)$',
-          value: () => qneg(qmul(J, qmul(I, I))),
+          value: (v) => qneg(qmul(bu(v, J), qmul(I, cu(v, I)))),
         },
         {
           id: 'ki-minus-one',
           tex: 'ki = (-ji)i = -ji^2 = \\hl{-j(-1)}',
           why: '$i^2 = -1$',
-          value: () => qneg(qterm(-1, J)),
+          value: (v) => qneg(qterm(-bc(v), J)),
         },
         {
           id: 'ki-j',
           tex: 'ki = (-ji)i = -ji^2 = -j(-1) = \\hl{j}',
           why: '$-(-1) = 1$',
-          value: () => J,
+          value: (v) => qterm(bc(v), J),
         },
         {
           id: 'ik',
           tex: 'ki = (-ji)i = -ji^2 = -j(-1) = j = \\hl{-ik}',
           why: 'likewise $ik = i(ij) = i^2j = -j$',
-          value: () => qneg(qmul(I, K)),
+          value: (v) => qneg(qmul(cu(v, I), bu(v, K))),
         },
       ]),
       {
         id: 'cancel',
         tex: '-bc\\,ij - bc\\,ji = -bc\\,k + bc\\,k = \\hl{0}',
         why: 'so the leftover of "Extending to 3-D" now cancels',
-        from: (v: Inputs) =>
-          qt(
-            qsum(
-              qterm(-num(v, 'b') * num(v, 'c'), qmul(I, J)),
-              qterm(-num(v, 'b') * num(v, 'c'), qmul(J, I)),
-            ),
-          ),
+        from: (v: Inputs) => qt(qsum(qterm(-bc(v), qmul(I, J)), qterm(-bc(v), qmul(J, I)))),
         value: () => qt(ZERO),
       },
     ],
   ),
-  edges: [edge(['b', 'c'], {}), edge(['b', 'c'], { b: 1.5 }), edge(['b', 'c'], { c: -2 })],
+  edges: [
+    edge(['b', 'c'], { b: 1, c: 1 }), // the units' own lines: ij = k, …
+    edge(['b', 'c'], {}),
+    edge(['b', 'c'], { b: 1.5 }),
+    edge(['b', 'c'], { c: -2 }),
+  ],
 };
 
 // ---- "With Quaternions" ----

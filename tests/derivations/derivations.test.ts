@@ -39,8 +39,8 @@ describe('the derivation index', () => {
     for (const id of ids) expect(id).toMatch(/^[a-z0-9]+(-[a-z0-9]+)*$/);
   });
 
-  it('holds the part-2 derivations in lecture order', () => {
-    const part2 = [
+  it('holds the derivations from complex numbers to the norm in lecture order', () => {
+    const fromComplexToNorm = [
       'complex-multiplication',
       'complex-conjugation',
       'polar-multiplication',
@@ -54,7 +54,7 @@ describe('the derivation index', () => {
       'norm-and-inverse',
     ];
     const ids = derivations.map((d) => d.id);
-    expect(ids.filter((id) => part2.includes(id))).toEqual(part2);
+    expect(ids.filter((id) => fromComplexToNorm.includes(id))).toEqual(fromComplexToNorm);
   });
 });
 
@@ -100,6 +100,40 @@ describe.each(derivations.map((d) => [d.id, d] as const))('derivation %s', (_id,
       ).toBeGreaterThanOrEqual(MIN_SHARE_HELD * RUNS);
     }
     expect(failures.slice(0, 5), `${failures.length} failures`).toEqual([]);
+  });
+
+  it('every step is checked at its inputs: each check reads them, and its sides vary with them', () => {
+    // A check that reads no input runs one comparison however many random inputs it is given.
+    if (names.length === 0) return;
+    const unread: string[] = [];
+    for (const step of d.steps) {
+      const read = new Set<string>();
+      const v = random[0]!;
+      const watched = new Proxy(v, {
+        get: (target, key) => {
+          if (typeof key === 'string') read.add(key);
+          return Reflect.get(target, key);
+        },
+      });
+      try {
+        step.check(watched);
+      } catch {
+        // A throw is failureAt's to report; what matters here is what was read before it.
+      }
+      if (![...read].some((n) => names.includes(n))) unread.push(step.id);
+    }
+    expect(unread, 'steps whose check ignores the inputs').toEqual([]);
+    const sides = (step: Step, v: Inputs): string => {
+      try {
+        return JSON.stringify(step.check(v));
+      } catch {
+        return 'throws';
+      }
+    };
+    const varying = d.steps.filter((step) => new Set(random.map((v) => sides(step, v))).size > 1);
+    expect(varying.length, 'steps whose sides change with the inputs').toBeGreaterThanOrEqual(
+      d.steps.length / 2,
+    );
   });
 
   it('a line that continues the chain ("= …") starts from the previous line\'s value', () => {
