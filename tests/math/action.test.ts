@@ -22,6 +22,21 @@ const { X_AXIS, Y_AXIS, Z_AXIS } = V;
 /** Tolerance scaled to the size of the rotated vectors. */
 const near = (a: Vec3, b: Vec3, size: number) => expectClose(a, b, 1e-12 * Math.max(1, size));
 
+/**
+ * Rodrigues' rotation by 2θ about v̂ for unit q = (cos θ, v̂ sin θ), in q's components:
+ * (w² − s·s) p + 2 (s·p) s + 2w (s × p) with s = (x, y, z). Written out here, independent of the code.
+ */
+function rodrigues(q: Q.Quat, p: Vec3): Vec3 {
+  const { w, x, y, z } = q;
+  const ss = x * x + y * y + z * z;
+  const sp = x * p.x + y * p.y + z * p.z;
+  return V.vec3(
+    (w * w - ss) * p.x + 2 * sp * x + 2 * w * (y * p.z - z * p.y),
+    (w * w - ss) * p.y + 2 * sp * y + 2 * w * (z * p.x - x * p.z),
+    (w * w - ss) * p.z + 2 * sp * z + 2 * w * (x * p.y - y * p.x),
+  );
+}
+
 describe('constructors: which angle is meant', () => {
   it("fromAxisHalfAngle takes the lecture's θ and turns by 2θ: θ = 45° about z takes x to y", () => {
     const q = A.fromAxisHalfAngle(Z_AXIS, Math.PI / 4);
@@ -151,11 +166,15 @@ describe('the action q p q⁻¹ (the Theorem)', () => {
     expect(() => A.rotatePoint(Q.quat(0, 0, 0, 0), X_AXIS)).toThrow(ZeroLengthError);
   });
 
-  it('rotateVectorUnchecked gives exactly what rotateVector gives, and passes NaN through as documented', () => {
+  it("rotateVectorUnchecked is the sandwich q v q⁻¹ and Rodrigues' formula, rotateVector adds only its check; NaN passes through", () => {
     fc.assert(
       fc.property(unitQuat, anyVec, (q, v) => {
         const out = { x: 0, y: 0, z: 0 };
         expect(A.rotateVectorUnchecked(q, v, out)).toBe(out);
+        // Independent oracles: the lecture's sandwich of two Hamilton products, and Rodrigues'
+        // rotation by 2θ about the axis, written out here.
+        expectClose(out, A.rotatePoint(q, v));
+        expectClose(out, rodrigues(q, v));
         expect(out).toEqual(A.rotateVector(q, v));
       }),
       RUNS,

@@ -23,6 +23,21 @@ function vectorFormProduct(a: Quat, b: Quat): Quat {
   return Q.quat(a.w * b.w - V.dot(v1, v2), v.x, v.y, v.z);
 }
 
+/**
+ * The component formula as the slide "Quaternion Operations" writes it, for q1 = a1 + b1 i + c1 j + d1 k
+ * and q2 = a2 + b2 i + c2 j + d2 k, written out here so that a wrong sign in Q.multiply would fail.
+ */
+function slideProduct(q1: Quat, q2: Quat): Quat {
+  const [a1, b1, c1, d1] = [q1.w, q1.x, q1.y, q1.z];
+  const [a2, b2, c2, d2] = [q2.w, q2.x, q2.y, q2.z];
+  return Q.quat(
+    a1 * a2 - b1 * b2 - c1 * c2 - d1 * d2,
+    a1 * b2 + b1 * a2 + c1 * d2 - d1 * c2,
+    a1 * c2 - b1 * d2 + c1 * a2 + d1 * b2,
+    a1 * d2 + b1 * c2 - c1 * b2 + d1 * a2,
+  );
+}
+
 describe('worked examples ("The Fourth Coordinate")', () => {
   it('ij = k = −ji, jk = i = −kj, ki = j = −ik, exactly', () => {
     expect(parts(Q.multiply(I, J))).toEqual(parts(K));
@@ -157,11 +172,14 @@ describe('multiplication', () => {
     expect(() => Q.multiply(Q.quat(1e200, 0, 0, 0), Q.quat(1e200, 0, 0, 0))).toThrow(/overflow/);
   });
 
-  it('multiplyUnchecked gives exactly what multiply gives, and passes NaN through as documented', () => {
+  it("multiplyUnchecked is the slide's component formula and the vector form, multiply adds only its check; NaN passes through as documented", () => {
     fc.assert(
       fc.property(anyQuat, anyQuat, (a, b) => {
         const out = { w: 0, x: 0, y: 0, z: 0 };
         expect(Q.multiplyUnchecked(a, b, out)).toBe(out);
+        // Independent oracles: the formula as the slide writes it, and the "More Multiplication" form.
+        expectClose(out, slideProduct(a, b));
+        expectClose(out, vectorFormProduct(a, b));
         expect(out).toEqual(Q.multiply(a, b));
         const alias = { ...a };
         Q.multiplyUnchecked(alias, b, alias);
