@@ -125,7 +125,7 @@ export function toAxisAngle(q: Quat): AxisAngle {
     );
   }
   const halfAngle = Math.atan2(s, q.w);
-  const axis = s === 0 ? V.X_AXIS : V.vec3(q.x / s, q.y / s, q.z / s);
+  const axis = s === 0 ? V.X_AXIS : V.normalize(Q.vectorPart(q)); // exact for subnormal |v| too
   return { axis, halfAngle, rotationAngle: 2 * halfAngle };
 }
 

@@ -4,6 +4,16 @@
 import { assertFinite, ZeroLengthError } from './errors';
 import * as Q from './quaternion';
 import { writeQuat, type MutableQuat, type Quat } from './quaternion';
+import * as V from './vec3';
+import type { Vec3 } from './vec3';
+
+/**
+ * The unit axis v/|v| of q's vector part, given r = |v| > 0. A subnormal v carries few significant
+ * bits, and so would v/r: V.normalize scales it up exactly first. So φ·axis never overflows as
+ * (φ/r)·v would, and the axis has length 1 however tiny v is.
+ */
+const axisOf = (q: Quat, r: number): Vec3 =>
+  r >= 1e-290 ? { x: q.x / r, y: q.y / r, z: q.z / r } : V.normalize(Q.vectorPart(q));
 
 /**
  * The quaternion exponential ("Exponential Solution"): exp(w, v) = e^w (cos|v|, v/|v| sin|v|), so
@@ -28,11 +38,12 @@ export function log(q: Quat, out?: MutableQuat): Quat {
   const n = Q.length(q);
   if (n === 0)
     throw new ZeroLengthError('log(0) is undefined: the zero quaternion has no logarithm');
-  const r = Math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
+  const r = Math.hypot(q.x, q.y, q.z); // hypot: a tiny |v| does not underflow to a wrong length
   const ln = Math.log(n);
   if (r === 0) return q.w > 0 ? writeQuat(ln, 0, 0, 0, out) : writeQuat(ln, Math.PI, 0, 0, out);
-  const k = Math.atan2(r, q.w) / r;
-  return writeQuat(ln, k * q.x, k * q.y, k * q.z, out);
+  const phi = Math.atan2(r, q.w);
+  const a = axisOf(q, r);
+  return writeQuat(ln, phi * a.x, phi * a.y, phi * a.z, out);
 }
 
 /**
@@ -45,14 +56,15 @@ export function pow(q: Quat, t: number, out?: MutableQuat): Quat {
   assertFinite('pow: t', t);
   const n = Q.length(q);
   if (n === 0) throw new ZeroLengthError('pow(0, t) is not defined here: 0 has no logarithm');
-  const r = Math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
+  const r = Math.hypot(q.x, q.y, q.z); // as in log
   const nt = Math.pow(n, t);
   if (r === 0 && q.w > 0) return writeQuat(nt, 0, 0, 0, out);
   const phi = r === 0 ? Math.PI : Math.atan2(r, q.w);
   const c = nt * Math.cos(t * phi);
   const s = nt * Math.sin(t * phi);
   if (r === 0) return writeQuat(c, s, 0, 0, out); // negative real: about the x axis
-  return writeQuat(c, (s * q.x) / r, (s * q.y) / r, (s * q.z) / r, out);
+  const a = axisOf(q, r);
+  return writeQuat(c, s * a.x, s * a.y, s * a.z, out);
 }
 
 /**
@@ -65,14 +77,17 @@ export function sqrt(q: Quat, out?: MutableQuat): Quat {
   Q.assertFiniteQuat('sqrt: q', q);
   const n = Q.length(q);
   if (n === 0) return writeQuat(0, 0, 0, 0, out);
-  const r2 = q.x * q.x + q.y * q.y + q.z * q.z;
-  // w + |q|, without cancellation when w ≈ −|q|: (w + n)(n − w) = n² − w² = r².
-  const s = q.w >= 0 ? q.w + n : r2 / (n - q.w);
-  const len = Math.sqrt(s * s + r2);
+  const r = Math.hypot(q.x, q.y, q.z); // as in log
+  // w + |q|, without cancellation when w ≈ −|q|: (w + n)(n − w) = n² − w² = r² (r·(r/…): no underflow).
+  const s = q.w >= 0 ? q.w + n : r * (r / (n - q.w));
+  const len = Math.hypot(s, r);
   const root = Math.sqrt(n);
   if (len === 0) return writeQuat(0, root, 0, 0, out); // q = −n: no preferred axis
-  const k = root / len;
-  return writeQuat(s * k, q.x * k, q.y * k, q.z * k, out);
+  if (r === 0) return writeQuat(root, 0, 0, 0, out); // positive real
+  // The unit direction (s, v)/len, then √|q|: root/len overflows when len is subnormal.
+  const a = axisOf(q, r);
+  const k = root * (r / len);
+  return writeQuat(root * (s / len), k * a.x, k * a.y, k * a.z, out);
 }
 
 /** Throws RangeError unless n is a positive integer (a number of steps, or a root's index). */
@@ -98,11 +113,11 @@ export function nthRoot(q: Quat, n: number, out?: MutableQuat): Quat {
 export function nStep(q: Quat, n: number, out?: MutableQuat): Quat {
   assertStepCount('nStep', n);
   const u = Q.normalize(q);
-  const sinTheta = Math.sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
+  const sinTheta = Math.hypot(u.x, u.y, u.z); // as in log
   const theta = Math.atan2(sinTheta, u.w);
   const c = Math.cos(theta / n);
   const s = Math.sin(theta / n);
   if (sinTheta === 0) return u.w > 0 ? writeQuat(1, 0, 0, 0, out) : writeQuat(c, s, 0, 0, out);
-  const k = s / sinTheta;
-  return writeQuat(c, u.x * k, u.y * k, u.z * k, out);
+  const a = axisOf(u, sinTheta);
+  return writeQuat(c, s * a.x, s * a.y, s * a.z, out);
 }

@@ -64,6 +64,9 @@ export function normalize(a: Vec3, out?: MutableVec3): Vec3 {
   assertFinite('normalize: vector', a.x, a.y, a.z);
   const len = length(a); // hypot: no under- or overflow for tiny or huge components
   if (len === 0) throw new ZeroLengthError('cannot normalize the zero vector: it has no direction');
+  // Subnormal components carry few significant bits, and so would their quotients: scale them up
+  // first, exactly (by a power of two), so that the direction is as precise as the input.
+  if (len < 1e-290) return normalize(scale(a, 2 ** 600), out);
   return writeVec3(a.x / len, a.y / len, a.z / len, out);
 }
 

@@ -16,7 +16,7 @@ import {
   nonZeroQuat,
   unitQuat,
   vecPair,
-} from './quat-arbitraries';
+} from './arbitraries';
 
 const { X_AXIS, Y_AXIS, Z_AXIS } = V;
 /** Tolerance scaled to the size of the rotated vectors. */

@@ -17,7 +17,7 @@ import type { MutableQuat, Quat } from '../../src/math/quaternion';
 import * as V from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/vec3';
 import { EPS, SEED, expectClose, expectCloseUpToSign } from '../support/close';
-import { unitVec } from './rotation-arbitraries';
+import { unitVec } from './arbitraries';
 
 const RUNS = { numRuns: 1000, seed: SEED };
 const W = 640;

@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import * as C from '../../src/math/complex';
 import { NonFiniteError } from '../../src/math/errors';
 import { expectClose } from '../support/close';
-import { RUNS, angle, component } from './quat-arbitraries';
+import { RUNS, angle, component } from './arbitraries';
 
 const anyComplex = fc.tuple(component, component).map(([re, im]) => C.complex(re, im));
 const TWO_PI = 2 * Math.PI;

@@ -16,7 +16,7 @@ import * as M3 from '../../src/math/mat3';
 import * as Q from '../../src/math/quaternion';
 import { toRotationMatrix } from '../../src/math/rotation-matrix';
 import { EPS, SEED, expectClose, expectCloseUpToSign } from '../support/close';
-import { angle, angleGap, middleAngle, near, nearUpToSign } from './rotation-arbitraries';
+import { angleGap, middleAngle, near, nearUpToSign, principalAngle } from './arbitraries';
 
 const PI = Math.PI;
 const CONVENTIONS: [EulerOrder, EulerFrame][] = EULER_ORDERS.flatMap((o) =>
@@ -29,7 +29,7 @@ const Z = { x: 0, y: 0, z: 1 };
 
 /** Angles for (order): outer angles anywhere in [−π, π], the middle one in [−π/2, π/2]. */
 const anglesFor = (order: EulerOrder): fc.Arbitrary<EulerAngles> =>
-  fc.tuple(angle, angle, middleAngle).map(([a, b, m]) => {
+  fc.tuple(principalAngle, principalAngle, middleAngle).map(([a, b, m]) => {
     const out = { x: a, y: b, z: 0 };
     const rest = (['x', 'y', 'z'] as const).filter((k) => k !== axisKey(order[1]!));
     out[rest[0]!] = a;

@@ -6,7 +6,7 @@ import { exp, log, nStep, nthRoot, pow, sqrt } from '../../src/math/exponential'
 import * as Q from '../../src/math/quaternion';
 import type { Quat } from '../../src/math/quaternion';
 import { EPS, SEED, expectClose } from '../support/close';
-import { unitInterval, unitQuat, unitVec } from './rotation-arbitraries';
+import { unitInterval, unitQuat, unitVec } from './arbitraries';
 
 const RUNS = { numRuns: 1000, seed: SEED };
 const PI = Math.PI;
@@ -35,6 +35,21 @@ const anyQuat = fc.oneof(
   },
 );
 describe('exp, log, pow, sqrt, nthRoot ("Exponential Solution")', () => {
+  it('keeps a subnormal vector part pointing its way: no overflow to NaN, no axis longer than 1', () => {
+    // Found by the merged generators: v/|v| of components near 5e-324 has almost no digits left.
+    for (const q of [
+      Q.quat(-0.25, 5e-324, 0, 5e-324),
+      Q.quat(-0.0033770196328508566, 0, 0, -1.5717277847026288e-162),
+      Q.quat(-1, 0, 4.94e-321, -4.94e-321),
+    ]) {
+      const l = log(q);
+      expect(Math.hypot(l.x, l.y, l.z)).toBeCloseTo(Math.atan2(Math.hypot(q.x, q.y, q.z), q.w), 12);
+      expectClose(exp(l), q, 4 * EPS);
+      expectClose(Q.multiply(sqrt(q), sqrt(q)), q, 4 * EPS);
+      expectClose(power(nthRoot(q, 3), 3), q, 16 * EPS);
+    }
+  });
+
   it("exp(0, θv) is the lecture's (cos θ, v sin θ)", () => {
     fc.assert(
       fc.property(unitVec, fc.double({ min: -10, max: 10, noNaN: true }), (v, theta) => {

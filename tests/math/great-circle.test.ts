@@ -7,7 +7,7 @@ import * as Q from '../../src/math/quaternion';
 import * as V from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/vec3';
 import { EPS, SEED, expectClose } from '../support/close';
-import { unitInterval, unitVec } from './rotation-arbitraries';
+import { unitInterval, unitVec } from './arbitraries';
 
 const X = V.X_AXIS;
 const Y = V.Y_AXIS;

@@ -15,7 +15,7 @@ import * as M3 from '../../src/math/mat3';
 import * as Q from '../../src/math/quaternion';
 import type { Quat } from '../../src/math/quaternion';
 import { EPS, SEED, expectClose, expectCloseUpToSign } from '../support/close';
-import { unitInterval, unitQuat, unitVec } from './rotation-arbitraries';
+import { unitInterval, unitQuat, unitVec } from './arbitraries';
 
 const RUNS = { numRuns: 1000, seed: SEED };
 const PI = Math.PI;

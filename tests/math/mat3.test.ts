@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import * as M from '../../src/math/mat3';
 import type { Mat3 } from '../../src/math/mat3';
 import { expectClose } from '../support/close';
-import { RUNS, angle, anyVec, component } from './quat-arbitraries';
+import { RUNS, angle, anyVec, component } from './arbitraries';
 
 const anyMat3: fc.Arbitrary<Mat3> = fc
   .array(component, { minLength: 9, maxLength: 9 })

@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import * as M from '../../src/math/mat4';
 import type { Mat4, Vec4 } from '../../src/math/mat4';
 import { expectClose } from '../support/close';
-import { RUNS, component } from './quat-arbitraries';
+import { RUNS, component } from './arbitraries';
 
 /** The 4×4 identity matrix. */
 const IDENTITY4: Mat4 = M.mat4(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1);

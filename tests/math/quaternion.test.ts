@@ -6,7 +6,7 @@ import * as Q from '../../src/math/quaternion';
 import type { Quat } from '../../src/math/quaternion';
 import * as V from '../../src/math/vec3';
 import { EPS, expectClose } from '../support/close';
-import { RUNS, anyQuat, anyVec, component, nonZeroQuat, parts, unitQuat } from './quat-arbitraries';
+import { RUNS, anyQuat, anyVec, component, nonZeroQuat, parts, unitQuat } from './arbitraries';
 
 const { I, J, K } = Q;
 const minus = (q: Quat) => Q.scale(q, -1);

@@ -17,7 +17,7 @@ import type { Quat } from '../../src/math/quaternion';
 import * as R from '../../src/math/rotation-matrix';
 import * as V from '../../src/math/vec3';
 import { expectClose, expectCloseUpToSign } from '../support/close';
-import { RUNS, anyQuat, anyVec, nonZeroQuat, unitQuat } from './quat-arbitraries';
+import { RUNS, anyQuat, anyVec, nonZeroQuat, unitQuat } from './arbitraries';
 
 /** A quaternion as the slides' homogeneous column (px, py, pz, pw), w last, and back. */
 const column = (p: Quat): Vec4 => [p.x, p.y, p.z, p.w];

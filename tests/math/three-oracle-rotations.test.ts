@@ -16,13 +16,13 @@ import * as V from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/vec3';
 import { EPS, SEED } from '../support/close';
 import {
-  angle,
   angleGap,
   middleAngle,
+  principalAngle,
   unitInterval,
   unitQuat,
   unitVec,
-} from './rotation-arbitraries';
+} from './arbitraries';
 
 const CASES = 10_000;
 const toThree = (q: Quat): Quaternion => new Quaternion(q.x, q.y, q.z, q.w);
@@ -92,7 +92,7 @@ describe('slerp against three.js slerpQuaternions', () => {
 
 /** Angles for an order: outer angles in [−π, π], the middle angle in [−π/2, π/2], near lock mixed in. */
 const anglesFor = (order: EulerOrder): fc.Arbitrary<EulerAngles> =>
-  fc.tuple(angle, angle, middleAngle).map(([a, b, m]) => {
+  fc.tuple(principalAngle, principalAngle, middleAngle).map(([a, b, m]) => {
     const middle = order[1]!.toLowerCase() as 'x' | 'y' | 'z';
     const [p, q] = (['x', 'y', 'z'] as const).filter((k) => k !== middle);
     return { [p]: a, [q]: b, [middle]: m } as unknown as EulerAngles;

@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { NonFiniteError, ZeroLengthError } from '../../src/math/errors';
 import * as V from '../../src/math/vec3';
 import { expectClose } from '../support/close';
-import { RUNS, axisVec, vecPair } from './quat-arbitraries';
+import { RUNS, axisVec, vecPair } from './arbitraries';
 
 describe('vec3', () => {
   it('adds, subtracts, scales, dots and crosses as on paper', () => {
@@ -53,6 +53,12 @@ describe('vec3', () => {
     );
     expect(V.normalize(V.vec3(0, 1e-300, 0))).toEqual(V.Y_AXIS);
     expect(V.normalize(V.vec3(0, 0, 1e300))).toEqual(V.Z_AXIS);
+    // Subnormal components have few digits: the direction still comes out at full precision.
+    expectClose(V.normalize(V.vec3(5e-324, 0, 5e-324)), V.vec3(Math.SQRT1_2, 0, Math.SQRT1_2));
+    expectClose(
+      V.normalize(V.vec3(0, 4.94e-321, -4.94e-321)),
+      V.vec3(0, Math.SQRT1_2, -Math.SQRT1_2),
+    );
     expect(() => V.normalize(V.ZERO3)).toThrow(ZeroLengthError);
     expect(() => V.normalize(V.vec3(NaN, 0, 1))).toThrow(NonFiniteError);
     expect(() => V.normalize(V.vec3(Infinity, 0, 1))).toThrow(NonFiniteError);

@@ -21,7 +21,7 @@ import {
   type Keys,
 } from '../../../src/scenes/interpolation/logic';
 import { isConstant } from '../../../src/scenes/shared/speed-plot';
-import { RUNS, unitQuat } from '../../math/quat-arbitraries';
+import { RUNS, unitQuat } from '../../math/arbitraries';
 import { expectClose, expectCloseUpToSign } from '../../support/close';
 
 const deg = (d: number) => (d * Math.PI) / 180;

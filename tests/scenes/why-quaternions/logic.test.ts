@@ -19,7 +19,7 @@ import {
   quatRotateFast,
   quatRotateSandwich,
 } from '../../../src/scenes/why-quaternions/logic';
-import { RUNS, anyVec, unitQuat } from '../../math/quat-arbitraries';
+import { RUNS, anyVec, unitQuat } from '../../math/arbitraries';
 import { expectClose } from '../../support/close';
 
 const isFloat32 = (x: number) => Math.fround(x) === x;
