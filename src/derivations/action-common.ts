@@ -1,4 +1,4 @@
-// Small shared pieces for the part-3 derivations (action, matrices, interpolation, arcball):
+// Small shared pieces for the derivations of rotations (action, matrices, interpolation, arcball):
 // reading quaternions and vectors out of Inputs, unit-length normalizers, vector tuples, and the
 // vector-form product. The chain builder and quaternion tuples are in ./helpers.
 import * as Q from '../math/quaternion';

@@ -1,5 +1,5 @@
-// Small shared pieces for the part-2 derivations (complex numbers, three to four coordinates,
-// quaternion operations): a chain-of-equalities builder, value tuples, and sums of unit terms,
+// Small shared pieces for the derivations of numbers and operations (complex numbers, three to
+// four coordinates, quaternion operations), used by the rotation derivations too: a chain-of-equalities builder, value tuples, and sums of unit terms,
 // so that each line's value is computed as the line literally says.
 import * as C from '../math/complex';
 import * as Q from '../math/quaternion';

@@ -1,5 +1,6 @@
-// three.js as an oracle for slerp, Euler angles and the rotation between two vectors: at least
-// 10,000 seeded cases each, edge values mixed in. three.js stores quaternions as (x, y, z, w) and
+// three.js as an oracle for the rotations built from other things: slerp, Euler angles (both ways)
+// and the rotation between two vectors, at least 10,000 seeded cases each, edge values mixed in
+// (the products and matrix conversions are in three-oracle.test.ts). three.js stores quaternions as (x, y, z, w) and
 // its Euler orders are intrinsic. Inputs are drawn with fc.sample (seeded) and the worst error is
 // asserted once, so the test stays fast; the message names the worst case.
 import fc from 'fast-check';

@@ -1,7 +1,8 @@
-// Differential tests against three.js as an oracle, for multiply, rotateVector and
-// fromRotationMatrix: 10,000 seeded cases each, edge cases first. three.js stores (x, y, z, w)
-// and column-major matrices; Matrix4.set takes row-major arguments, so the layouts meet there.
-// three.js computes these three in double precision with the same formulas (no approximation),
+// Differential tests against three.js as an oracle, for the products and the matrix conversions:
+// multiply, rotateVector, fromRotationMatrix and toRotationMatrix, 10,000 seeded cases each, edge
+// cases first (slerp, Euler angles and rotationBetween are in three-oracle-rotations.test.ts).
+// three.js stores (x, y, z, w) and column-major matrices; Matrix4.set takes row-major arguments, so
+// the layouts meet there. three.js computes these four in double precision with the same formulas,
 // so the shared tolerance EPS = 1e-12 holds everywhere; no looser tolerance is needed.
 import { Matrix4, Quaternion, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
