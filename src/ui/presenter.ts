@@ -29,10 +29,15 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       .map((p) => steppers.get(p.dataset.derivation ?? ''))
       .filter((s): s is Stepper => s !== undefined);
 
-  function writeUrl(place: string): void {
+  /** The page's query without `present`, as "a=1&b=2" (or ''). */
+  function queryWithoutPresent(): string {
     const params = new URLSearchParams(doc.location.search);
     params.delete('present');
-    const rest = params.toString();
+    return params.toString();
+  }
+
+  function writeUrl(place: string): void {
+    const rest = queryWithoutPresent();
     history.replaceState(
       null,
       '',
@@ -143,9 +148,7 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       bar?.remove();
       bar = null;
       doc.documentElement.style.removeProperty('--presenter-bar-height');
-      const params = new URLSearchParams(doc.location.search);
-      params.delete('present');
-      const rest = params.toString();
+      const rest = queryWithoutPresent();
       history.replaceState(
         null,
         '',

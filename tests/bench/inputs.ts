@@ -4,24 +4,13 @@ import { Matrix4, Quaternion, Vector3 } from 'three';
 import { mat3 as glMat3, quat as glQuat, vec3 as glVec3 } from 'gl-matrix';
 import { quat } from '../../src/math/quaternion';
 import { vec3 } from '../../src/math/vec3';
+import { seededRandom } from '../../src/derivations/random';
 
 /** The tests' seed (tests/support/close.ts), repeated here because that file imports vitest. */
 export const BENCH_SEED = 20261214;
 
 /** How many distinct inputs each operation cycles through (a power of two, fits in L1/L2). */
 export const N = 1024;
-
-/** mulberry32: a small seeded PRNG, uniform in [0, 1). */
-export function seededRandom(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 type Q4 = [w: number, x: number, y: number, z: number];
 type V3 = [x: number, y: number, z: number];

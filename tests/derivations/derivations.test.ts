@@ -4,6 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { derivations } from '../../src/derivations';
 import * as Q from '../../src/math/quaternion';
 import { splitInlineTex } from '../../src/lecture/html';
+import { sections } from '../../src/lecture/sections';
 import type { Derivation, Inputs, Step } from '../../src/derivations/types';
 import { checkStep } from '../../src/ui/checks';
 import { RUNS, disagreement, hasNaN, randomInputs, renderTex } from './check-support';
@@ -39,22 +40,15 @@ describe('the derivation index', () => {
     for (const id of ids) expect(id).toMatch(/^[a-z0-9]+(-[a-z0-9]+)*$/);
   });
 
-  it('holds the derivations from complex numbers to the norm in lecture order', () => {
-    const fromComplexToNorm = [
+  it('holds the derivations in the order the page shows them, section by section', () => {
+    // The page's sections (src/lecture) are the one list of where each derivation goes.
+    const onPage = sections.flatMap((s) => s.derivations);
+    expect(derivations.map((d) => d.id)).toEqual(onPage);
+    expect(onPage.slice(0, 3)).toEqual([
       'complex-multiplication',
       'complex-conjugation',
       'polar-multiplication',
-      'what-about-theta',
-      'extending-to-3d',
-      'fourth-coordinate',
-      'with-quaternions',
-      'quaternion-multiplication',
-      'vector-multiplication',
-      'more-multiplication',
-      'norm-and-inverse',
-    ];
-    const ids = derivations.map((d) => d.id);
-    expect(ids.filter((id) => fromComplexToNorm.includes(id))).toEqual(fromComplexToNorm);
+    ]);
   });
 });
 

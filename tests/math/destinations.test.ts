@@ -6,6 +6,7 @@ import * as A from '../../src/math/action';
 import * as E from '../../src/math/exponential';
 import * as L from '../../src/math/interpolation';
 import * as M3 from '../../src/math/mat3';
+import * as M4 from '../../src/math/mat4';
 import * as Q from '../../src/math/quaternion';
 import type { MutableQuat, Quat } from '../../src/math/quaternion';
 import * as V from '../../src/math/vec3';
@@ -77,16 +78,46 @@ describe('optional destinations', () => {
     expectClose(a, fresh);
   });
 
-  it('mat3 multiply and transpose write into out, also when out is an input', () => {
-    const product = M3.multiply(m, n);
-    const out: M3.MutableMat3 = [0, 0, 0, 0, 0, 0, 0, 0, 0];
-    expect(M3.multiply(m, n, out)).toBe(out);
+  /** Both matrix types: a·b written into a or b, and the transpose into the matrix itself. */
+  function matrixDestinations<T extends readonly number[], U extends number[]>(
+    multiply: (a: T, b: T, out?: U) => T,
+    transpose: (m: T, out?: U) => T,
+    A: T,
+    B: T,
+  ): void {
+    const product = multiply(A, B);
+    const out = A.map(() => 0) as unknown as U;
+    expect(multiply(A, B, out)).toBe(out);
     expect(out).toEqual(product);
-    const a: M3.MutableMat3 = [...m];
-    expect(M3.multiply(a, n, a)).toBe(a);
+    const a = [...A] as unknown as U;
+    expect(multiply(a as unknown as T, B, a)).toBe(a);
     expect(a).toEqual(product);
-    expect(M3.transpose(a, a)).toBe(a);
-    expect(a).toEqual(M3.transpose(product));
-    expect(M3.multiply(m, n)).not.toBe(M3.multiply(m, n)); // without out, a new matrix each time
+    const b = [...B] as unknown as U;
+    multiply(A, b as unknown as T, b);
+    expect(b).toEqual(product);
+    const t = [...A] as unknown as U;
+    expect(transpose(t as unknown as T, t)).toBe(t);
+    expect(t).toEqual(transpose(A));
+    expect(multiply(A, B)).not.toBe(multiply(A, B)); // without out, a new matrix each time
+  }
+
+  it('mat3 multiply and transpose write into out, also when out is an input', () => {
+    matrixDestinations(M3.multiply, M3.transpose, m, n);
+    matrixDestinations(M3.multiply, M3.transpose, n, M3.mat3(0, 1, 0, -1, 0, 0, 0, 0, 2));
+    const v = { x: 1, y: 0, z: -1 };
+    M3.apply(n, v, v);
+    expect(v).toEqual({ x: -2, y: -2, z: -3 });
+  });
+
+  it('mat4 multiply and transpose write into out, also when out is an input', () => {
+    // prettier-ignore
+    const A = M4.mat4(
+      2, 0, 1, 0,
+      1, 3, 0, 1,
+      0, 1, 4, 0,
+      1, 0, 0, 5,
+    );
+    const SWAP = M4.mat4(0, 1, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1); // swaps x and y
+    matrixDestinations(M4.multiply, M4.transpose, A, SWAP);
   });
 });

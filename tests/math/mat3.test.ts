@@ -57,21 +57,6 @@ describe('mat3', () => {
     );
   });
 
-  it('writes into out, also when out is an input', () => {
-    const a = [...A] as M.MutableMat3;
-    M.multiply(a, B, a);
-    expect(a).toEqual(M.multiply(A, B));
-    const b = [...B] as M.MutableMat3;
-    M.multiply(A, b, b);
-    expect(b).toEqual(M.multiply(A, B));
-    const t = [...A] as M.MutableMat3;
-    M.transpose(t, t);
-    expect(t).toEqual(M.transpose(A));
-    const v = { x: 1, y: 0, z: -1 };
-    M.apply(A, v, v);
-    expect(v).toEqual({ x: -2, y: -2, z: -3 });
-  });
-
   it('orthogonalityError is 0 for rotations, large otherwise, Infinity (not NaN) for NaN', () => {
     fc.assert(
       fc.property(angle, (t) => {

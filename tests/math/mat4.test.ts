@@ -65,18 +65,6 @@ describe('mat4', () => {
     );
   });
 
-  it('writes into out, also when out is an input', () => {
-    const a = [...A] as M.MutableMat4;
-    M.multiply(a, SWAP, a);
-    expect(a).toEqual(M.multiply(A, SWAP));
-    const b = [...SWAP] as M.MutableMat4;
-    M.multiply(A, b, b);
-    expect(b).toEqual(M.multiply(A, SWAP));
-    const t = [...A] as M.MutableMat4;
-    M.transpose(t, t);
-    expect(t).toEqual(M.transpose(A));
-  });
-
   it('orthogonalityError: 0 for permutations, Infinity (not NaN) for NaN', () => {
     expect(M.orthogonalityError(SWAP)).toBe(0);
     expect(M.orthogonalityError(IDENTITY4)).toBe(0);
