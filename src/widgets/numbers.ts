@@ -3,6 +3,7 @@
 // Angles are radians in code and degrees here, in the UI; the conversion itself lives in src/math.
 import { radToDeg } from '../math/angles';
 
+/** Degrees ⇄ radians for the scenes' sliders and fields (the one conversion, src/math/angles.ts). */
 export { degToRad, radToDeg } from '../math/angles';
 
 const MINUS = '\u2212';
