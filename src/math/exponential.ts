@@ -5,15 +5,18 @@ import { assertFinite, ZeroLengthError } from './errors';
 import * as Q from './quaternion';
 import { writeQuat, type MutableQuat, type Quat } from './quaternion';
 import * as V from './vec3';
-import type { Vec3 } from './vec3';
+import type { MutableVec3, Vec3 } from './vec3';
+
+/** axisOf's result: a module-level scratch vector, so that the hot paths allocate nothing. */
+const axisScratch: MutableVec3 = { x: 0, y: 0, z: 0 };
 
 /**
- * The unit axis v/|v| of q's vector part, given r = |v| > 0. A subnormal v carries few significant
- * bits, and so would v/r: V.normalize scales it up exactly first. So φ·axis never overflows as
- * (φ/r)·v would, and the axis has length 1 however tiny v is.
+ * The unit axis v/|v| of q's vector part, given r = |v| > 0 (in a scratch vector: read it at once).
+ * A subnormal v carries few significant bits, and so would v/r: V.normalize scales it up exactly
+ * first. So φ·axis never overflows as (φ/r)·v would, and the axis has length 1 however tiny v is.
  */
 const axisOf = (q: Quat, r: number): Vec3 =>
-  r >= 1e-290 ? { x: q.x / r, y: q.y / r, z: q.z / r } : V.normalize(Q.vectorPart(q));
+  r >= 1e-290 ? V.writeVec3(q.x / r, q.y / r, q.z / r, axisScratch) : V.normalize(q, axisScratch); // q's x, y, z are its vector part
 
 /**
  * The quaternion exponential ("Exponential Solution"): exp(w, v) = e^w (cos|v|, v/|v| sin|v|), so
