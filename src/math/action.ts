@@ -17,12 +17,7 @@ export function fromAxisHalfAngle(axis: Vec3, halfAngle: number, out?: MutableQu
   const v = V.normalize(axis);
   const s = Math.sin(halfAngle);
   const w = Math.cos(halfAngle);
-  if (!out) return Q.quat(w, v.x * s, v.y * s, v.z * s);
-  out.w = w;
-  out.x = v.x * s;
-  out.y = v.y * s;
-  out.z = v.z * s;
-  return out;
+  return Q.writeQuat(w, v.x * s, v.y * s, v.z * s, out);
 }
 
 /**
@@ -130,7 +125,7 @@ export function toAxisAngle(q: Quat): AxisAngle {
     );
   }
   const halfAngle = Math.atan2(s, q.w);
-  const axis = s === 0 ? V.X_AXIS : V.vec3(q.x / s, q.y / s, q.z / s);
+  const axis = s === 0 ? V.X_AXIS : V.normalize(Q.vectorPart(q)); // exact for subnormal |v| too
   return { axis, halfAngle, rotationAngle: 2 * halfAngle };
 }
 

@@ -4,6 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { derivations } from '../../src/derivations';
 import * as Q from '../../src/math/quaternion';
 import { splitInlineTex } from '../../src/lecture/html';
+import { sections } from '../../src/lecture/sections';
 import type { Derivation, Inputs, Step } from '../../src/derivations/types';
 import { checkStep } from '../../src/ui/checks';
 import { RUNS, disagreement, hasNaN, randomInputs, renderTex } from './check-support';
@@ -39,22 +40,15 @@ describe('the derivation index', () => {
     for (const id of ids) expect(id).toMatch(/^[a-z0-9]+(-[a-z0-9]+)*$/);
   });
 
-  it('holds the part-2 derivations in lecture order', () => {
-    const part2 = [
+  it('holds the derivations in the order the page shows them, section by section', () => {
+    // The page's sections (src/lecture) are the one list of where each derivation goes.
+    const onPage = sections.flatMap((s) => s.derivations);
+    expect(derivations.map((d) => d.id)).toEqual(onPage);
+    expect(onPage.slice(0, 3)).toEqual([
       'complex-multiplication',
       'complex-conjugation',
       'polar-multiplication',
-      'what-about-theta',
-      'extending-to-3d',
-      'fourth-coordinate',
-      'with-quaternions',
-      'quaternion-multiplication',
-      'vector-multiplication',
-      'more-multiplication',
-      'norm-and-inverse',
-    ];
-    const ids = derivations.map((d) => d.id);
-    expect(ids.filter((id) => part2.includes(id))).toEqual(part2);
+    ]);
   });
 });
 
@@ -100,6 +94,40 @@ describe.each(derivations.map((d) => [d.id, d] as const))('derivation %s', (_id,
       ).toBeGreaterThanOrEqual(MIN_SHARE_HELD * RUNS);
     }
     expect(failures.slice(0, 5), `${failures.length} failures`).toEqual([]);
+  });
+
+  it('every step is checked at its inputs: each check reads them, and its sides vary with them', () => {
+    // A check that reads no input runs one comparison however many random inputs it is given.
+    if (names.length === 0) return;
+    const unread: string[] = [];
+    for (const step of d.steps) {
+      const read = new Set<string>();
+      const v = random[0]!;
+      const watched = new Proxy(v, {
+        get: (target, key) => {
+          if (typeof key === 'string') read.add(key);
+          return Reflect.get(target, key);
+        },
+      });
+      try {
+        step.check(watched);
+      } catch {
+        // A throw is failureAt's to report; what matters here is what was read before it.
+      }
+      if (![...read].some((n) => names.includes(n))) unread.push(step.id);
+    }
+    expect(unread, 'steps whose check ignores the inputs').toEqual([]);
+    const sides = (step: Step, v: Inputs): string => {
+      try {
+        return JSON.stringify(step.check(v));
+      } catch {
+        return 'throws';
+      }
+    };
+    const varying = d.steps.filter((step) => new Set(random.map((v) => sides(step, v))).size > 1);
+    expect(varying.length, 'steps whose sides change with the inputs').toBeGreaterThanOrEqual(
+      d.steps.length / 2,
+    );
   });
 
   it('a line that continues the chain ("= …") starts from the previous line\'s value', () => {

@@ -1,5 +1,6 @@
-// three.js as an oracle for slerp, Euler angles and the rotation between two vectors: at least
-// 10,000 seeded cases each, edge values mixed in. three.js stores quaternions as (x, y, z, w) and
+// three.js as an oracle for the rotations built from other things: slerp, Euler angles (both ways)
+// and the rotation between two vectors, at least 10,000 seeded cases each, edge values mixed in
+// (the products and matrix conversions are in three-oracle.test.ts). three.js stores quaternions as (x, y, z, w) and
 // its Euler orders are intrinsic. Inputs are drawn with fc.sample (seeded) and the worst error is
 // asserted once, so the test stays fast; the message names the worst case.
 import fc from 'fast-check';
@@ -16,13 +17,13 @@ import * as V from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/vec3';
 import { EPS, SEED } from '../support/close';
 import {
-  angle,
   angleGap,
   middleAngle,
+  principalAngle,
   unitInterval,
   unitQuat,
   unitVec,
-} from './rotation-arbitraries';
+} from './arbitraries';
 
 const CASES = 10_000;
 const toThree = (q: Quat): Quaternion => new Quaternion(q.x, q.y, q.z, q.w);
@@ -92,7 +93,7 @@ describe('slerp against three.js slerpQuaternions', () => {
 
 /** Angles for an order: outer angles in [−π, π], the middle angle in [−π/2, π/2], near lock mixed in. */
 const anglesFor = (order: EulerOrder): fc.Arbitrary<EulerAngles> =>
-  fc.tuple(angle, angle, middleAngle).map(([a, b, m]) => {
+  fc.tuple(principalAngle, principalAngle, middleAngle).map(([a, b, m]) => {
     const middle = order[1]!.toLowerCase() as 'x' | 'y' | 'z';
     const [p, q] = (['x', 'y', 'z'] as const).filter((k) => k !== middle);
     return { [p]: a, [q]: b, [middle]: m } as unknown as EulerAngles;
