@@ -89,8 +89,8 @@ watchOverflow(document);
 
 // Scenes (three.js, and each scene's file) load only when the page has scene frames.
 if (document.querySelector('figure.scene-frame[data-scene]')) {
-  import('./host/mount-scenes')
-    .then(({ mountScenes }) => mountScenes(document))
+  Promise.all([import('./host/mount-scenes'), import('./scenes/index')])
+    .then(([{ mountScenes }, { sceneCatalog }]) => mountScenes(document, sceneCatalog))
     .catch((error: unknown) => {
       for (const frame of document.querySelectorAll<HTMLElement>(
         'figure.scene-frame[data-scene]',

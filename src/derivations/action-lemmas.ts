@@ -20,6 +20,11 @@ const axis = (v: Inputs): V.Vec3 => (sinOk(v) ? slideAxis(v) : V.X_AXIS);
  */
 const sinOk = (v: Inputs): boolean => Math.abs(sinTheta(v)) > 1e-9;
 const SIN_NONZERO = assume('\\sin\\theta \\neq 0', sinOk);
+/** Both sides of "v is a unit axis and v sin θ = (x, y, z)", for the axis `a`. */
+const axisCheck = (a: V.Vec3, v: Inputs): [number[], number[]] => [
+  [V.length(a), ...vt(V.scale(a, sinTheta(v)))],
+  [1, ...vt(Q.vectorPart(q(v)))],
+];
 
 const Q_EDGES = [
   quatEdge('q', 1, 0, 0, 0),
@@ -67,12 +72,14 @@ export const lemma1: Derivation = {
       why: '$\\sin^2\\theta = 1 - w^2 = x^2 + y^2 + z^2$, so $\\vec v$ is a unit vector; the slide always divides by $\\sin\\theta$, undefined at $q = \\pm 1$ (Erratum 3)',
       // Not a quaternion: the length of v, then v sin θ against q's vector part (x, y, z).
       components: ['|v⃗|', 'x', 'y', 'z'],
-      check: (v) => {
-        const a = axis(v);
-        return [
-          [V.length(a), ...vt(V.scale(a, sinTheta(v)))],
-          [1, ...vt(Q.vectorPart(q(v)))],
-        ];
+      check: (v) => axisCheck(axis(v), v),
+      erratum: {
+        number: 3,
+        slideTex:
+          '\\vec{v} = \\left(\\frac{x}{\\sin \\theta}, \\frac{y}{\\sin \\theta}, \\frac{z}{\\sin \\theta} \\right)',
+        note: 'The slide divides by $\\sin\\theta$ with no condition; correct is that this needs $\\sin\\theta \\neq 0$: at $q = \\pm 1$ (edge cases 1 and 2) the slide’s $\\vec v$ is $0/0$, and any unit axis will do.',
+        check: (v) => axisCheck(slideAxis(v), v),
+        failsAt: 'edges',
       },
     },
     ...chain(

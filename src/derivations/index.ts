@@ -1,5 +1,5 @@
-// Every derivation of the lecture, in lecture order. One import line and one list entry per
-// derivation file, so that each helper adds its own lines (part 2: deriv-1; part 3: deriv-2).
+// Every derivation of the lecture, in lecture order: the registry of derivation ids (each is also
+// its embed id and deep-link prefix). The sections of src/lecture place them on the page.
 import { complexConjugation, complexMultiplication } from './complex-operations';
 import { polarMultiplication, whatAboutTheta } from './complex-polar';
 import {
@@ -7,6 +7,7 @@ import {
   quaternionMultiplication,
   vectorMultiplication,
 } from './operations-multiplication';
+import { quaternionProperties } from './operations-properties';
 import { normAndInverse } from './operations-norm';
 import { extendingTo3d, fourthCoordinate, withQuaternions } from './three-to-four';
 import { lemma1, lemma2, lemma3 } from './action-lemmas';
@@ -15,6 +16,7 @@ import { findingABasis, theorem } from './action-theorem';
 import { actionOnV } from './action-on-v';
 import { actionOnW } from './action-on-w';
 import { interpretation } from './action-interpretation';
+import { minusQ } from './action-uniqueness';
 import { leftMultiplication, rightMultiplication } from './matrix-multiplication';
 import { fullAction } from './matrix-full-action';
 import { matrixToQuaternion } from './matrix-to-quaternion';
@@ -35,6 +37,7 @@ export const derivations: readonly Derivation[] = [
   withQuaternions,
   // Part 2: quaternion operations.
   quaternionMultiplication,
+  quaternionProperties,
   vectorMultiplication,
   moreMultiplication,
   normAndInverse,
@@ -49,6 +52,7 @@ export const derivations: readonly Derivation[] = [
   actionOnV,
   actionOnW,
   interpretation,
+  minusQ,
   leftMultiplication,
   rightMultiplication,
   fullAction,
@@ -59,7 +63,3 @@ export const derivations: readonly Derivation[] = [
   arcballComputingQuaternion,
   arcballVersion,
 ];
-
-/** The derivation with this id, or undefined. */
-export const derivationById = (id: string): Derivation | undefined =>
-  derivations.find((d) => d.id === id);

@@ -27,9 +27,9 @@ export interface Assumption {
   readonly holds: (v: Inputs) => boolean;
 }
 
-/** The slide's own (wrong) version of a step, from ERRATA.md; its check must fail. */
+/** The slide's own (wrong) version of a step (src/lecture/errata.ts lists the errata); its check must fail. */
 export interface Erratum {
-  /** The row number in ERRATA.md. */
+  /** The erratum's number in src/lecture/errata.ts. */
   readonly number: number;
   /** What the slide has, typeset. */
   readonly slideTex: string;
@@ -39,6 +39,11 @@ export interface Erratum {
   readonly check: (v: Inputs) => readonly [Value, Value];
   /** The step's reason as the slide's line has it ("divide by 2w"), where the step's own `why` would not fit it. */
   readonly why?: string;
+  /**
+   * Where the slide's version fails: at most inputs (when absent), or only at the derivation's edge
+   * values ('edges'), for a case the slide assumes away, such as sin θ = 0.
+   */
+  readonly failsAt?: 'edges';
 }
 
 /** One line of a derivation. */

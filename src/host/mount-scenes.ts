@@ -1,7 +1,6 @@
 // The scene host's entry: finds the page's scene frames, loads each scene when its frame first comes
 // near the viewport, and runs them all on one frame loop and (for webgl scenes) one WebGLRenderer.
 // This file does not import three.js: the renderer and each scene are loaded only when needed.
-import { sceneCatalog } from '../scenes/index';
 import { disposeObjectTree } from './dispose';
 import { FrameScheduler } from './frame-scheduler';
 import type { GlFault, GlHost } from './gl-host';
@@ -14,11 +13,8 @@ import './scenes.css';
 /** How far outside the viewport a scene counts as near (loaded, updated, drawn). */
 const NEAR_MARGIN = '50% 0px';
 
-/** Mounts every `figure.scene-frame[data-scene]` under root; dispose() tears all of it down. */
-export function mountScenes(
-  root: ParentNode,
-  catalog: SceneCatalog = sceneCatalog,
-): { dispose(): void } {
+/** Mounts every `figure.scene-frame[data-scene]` under root from `catalog` (main.ts passes src/scenes/index.ts); dispose() tears all of it down. */
+export function mountScenes(root: ParentNode, catalog: SceneCatalog): { dispose(): void } {
   const params = new URLSearchParams(window.location.search);
   const { stats, record } = createStats(params.has('debug'), Object.keys(catalog));
   const scheduler = new FrameScheduler(

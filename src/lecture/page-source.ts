@@ -2,10 +2,11 @@
 // browser): the registry and the derivations, typeset with the KaTeX wrapper.
 import { derivations } from '../derivations/index';
 import { renderTex } from '../ui/tex';
+import { errata } from './errata';
 import { renderPage } from './render-page';
 import { parts, sections } from './sections';
 
-/** The page body's HTML, from src/lecture/sections.ts and src/derivations/index.ts. */
+/** The page body's HTML, from src/lecture/sections.ts, src/lecture/errata.ts and src/derivations/index.ts. */
 export function renderLecture(): string {
-  return renderPage({ parts, sections, derivations, tex: renderTex });
+  return renderPage({ parts, sections, derivations, errata, tex: renderTex });
 }

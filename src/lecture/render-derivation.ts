@@ -1,7 +1,8 @@
 // Build-time HTML of one derivation panel. Every step is pre-rendered, both in its correct form and,
-// where ERRATA.md lists a mistake, in the slide's form; the stepper (src/ui/stepper.ts) only toggles.
+// where a slide has a mistake (src/lecture/errata.ts), in the slide's form; the stepper (src/ui/stepper.ts) only toggles.
 import type { Derivation, Step } from '../derivations/types';
 import type { TexRenderer } from '../ui/tex';
+import { erratumName } from './errata';
 import { escapeHtml, proseToText, renderInline, texToText } from './html';
 
 /** DOM id (and deep link) of a derivation step: `<derivation id>-<step id>`. */
@@ -80,11 +81,6 @@ function renderWhy(step: Step, tex: TexRenderer): string {
   return slideWhy
     ? `${why}<span class="why" data-version="slide" hidden>${renderInline(slideWhy, tex)}</span>`
     : why;
-}
-
-/** How an erratum is named on screen, everywhere: "Erratum 4" (its row in ERRATA.md). */
-export function erratumName(n: number): string {
-  return `Erratum ${n}`;
 }
 
 function renderStep(d: Derivation, step: Step, index: number, tex: TexRenderer): string {

@@ -3,14 +3,23 @@
 import type { Derivation } from '../derivations/types';
 import type { TexRenderer } from '../ui/tex';
 import type { Part, Section } from './types';
+import { sectionNoting, type SlideErratum } from './errata';
 import { escapeHtml, renderDisplay, renderInline, texToText } from './html';
-import { erratumName, renderDerivation } from './render-derivation';
+import { renderDerivation } from './render-derivation';
+import { renderEmbed } from './render-embed';
+import {
+  ERRATA_SECTION_ID,
+  ERRATA_SECTION_TITLE,
+  renderErrataSection,
+  renderErratumNote,
+} from './render-errata';
 
 /** Everything the page is made of. */
 export interface PageInput {
   readonly parts: readonly Part[];
   readonly sections: readonly Section[];
   readonly derivations: readonly Derivation[];
+  readonly errata: readonly SlideErratum[];
   readonly tex: TexRenderer;
 }
 
@@ -29,10 +38,11 @@ function renderToc(parts: readonly Part[], sections: readonly Section[], tex: Te
       return `<li><a href="#part-${escapeHtml(part.id)}">${escapeHtml(part.title)}</a><ol>${links}</ol></li>`;
     })
     .join('');
+  const errata = `<li><a href="#${ERRATA_SECTION_ID}">${ERRATA_SECTION_TITLE}</a></li>`;
   // A <details>, open as built; main.ts folds it on narrow screens so the lecture comes first.
   return (
     `<nav class="toc" id="contents" aria-labelledby="contents-title"><details class="toc-details" open>` +
-    `<summary><h2 id="contents-title">Contents</h2></summary><ol>${items}</ol></details></nav>`
+    `<summary><h2 id="contents-title">Contents</h2></summary><ol>${items}${errata}</ol></details></nav>`
   );
 }
 
@@ -46,63 +56,36 @@ function renderSceneFrame(section: Section, seen: Set<string>): string {
   return (
     `<figure class="scene-frame" id="${escapeHtml(id)}" data-scene="${escapeHtml(scene.id)}">` +
     `<figcaption>Scene: ${title}</figcaption>` +
-    `<p class="scene-placeholder">The interactive scene “${title}” (<code>${escapeHtml(scene.id)}</code>) will live here.</p>` +
+    `<p class="scene-placeholder scene-about">${escapeHtml(scene.about)}</p>` +
     `</figure>`
   );
 }
 
-function renderEmbed(section: Section): string {
-  const id = escapeHtml(section.id);
-  const others = [
+/** What inside a section embeds alone: its scene and its derivation panels. */
+function embeddableParts(section: Section): string[] {
+  return [
     ...(section.scene ? [`scene <code>${escapeHtml(section.scene.id)}</code>`] : []),
     ...section.derivations.map((d) => `derivation <code>${escapeHtml(d)}</code>`),
   ];
-  const snippet = escapeHtml(
-    embedSnippet(`index.html?embed=${section.id}`, section.id, section.title),
-  );
-  return (
-    `<details class="embed-snippet" data-embed-for="${id}"><summary>Embed</summary>` +
-    `<p>Copy this into a course page to show this section alone:</p>` +
-    `<textarea readonly rows="6" aria-label="Embed code for ${escapeHtml(section.title)}">${snippet}</textarea>` +
-    `<button type="button" data-action="copy-embed">Copy</button>` +
-    (others.length ? `<p>Also embeddable alone: ${others.join(', ')}.</p>` : '') +
-    `</details>`
-  );
-}
-
-/** The iframe snippet for embed id `id` at `src`, with a listener that sizes the frame from its height messages. */
-export function embedSnippet(src: string, id: string, title: string): string {
-  return (
-    `<iframe src="${src}" title="${title.replace(/"/g, '&quot;')}" data-quaternions-embed="${id}" ` +
-    `style="width:100%;height:480px;border:0" loading="lazy"></iframe>\n` +
-    `<script>addEventListener('message',(e)=>{const m=e.data;if(!m||m.type!=='quaternions:height')return;` +
-    `for(const f of document.querySelectorAll('iframe[data-quaternions-embed]'))` +
-    `if(f.contentWindow===e.source)f.style.height=m.height+'px';});</script>`
-  );
 }
 
 function renderSection(
   section: Section,
   byId: ReadonlyMap<string, Derivation>,
+  notes: readonly SlideErratum[],
   seenScenes: Set<string>,
   tex: TexRenderer,
 ): string {
   const id = escapeHtml(section.id);
   const prose = section.prose.map((p) => `<p>${renderInline(p, tex)}</p>`).join('');
   const formulas = section.formulas.map((f) => renderDisplay(f, tex)).join('');
-  const errata = (section.errata ?? [])
-    .map(
-      (e) =>
-        `<aside class="erratum" aria-label="${erratumName(e.number)}"><p><strong>${erratumName(e.number)}.</strong> ` +
-        `${renderInline(e.note, tex)}</p></aside>`,
-    )
-    .join('');
+  const errata = notes.map((e) => renderErratumNote(e, tex)).join('');
   const panels = section.derivations
     .map((dId) => {
       const d = byId.get(dId);
-      return d
-        ? renderDerivation(d, tex)
-        : `<p class="missing-derivation">The derivation “${escapeHtml(dId)}” is not written yet.</p>`;
+      // An unknown id fails the build: the page never shows a placeholder for a missing panel.
+      if (!d) throw new Error(`Section "${section.id}" names the unknown derivation "${dId}"`);
+      return renderDerivation(d, tex);
     })
     .join('');
   // Slide titles are kept exactly as in the lecture text ("Action on \vec{v}"); shown as plain text.
@@ -116,14 +99,15 @@ function renderSection(
     errata +
     renderSceneFrame(section, seenScenes) +
     panels +
-    renderEmbed(section) +
+    renderEmbed(section.id, section.title, embeddableParts(section)) +
     `</section>`
   );
 }
 
-/** The page body: header with the agenda and the Present button, contents, the three parts, footer. */
-export function renderPage({ parts, sections, derivations, tex }: PageInput): string {
+/** The page body: header with the agenda and the Present button, contents, the three parts, the errata, footer. */
+export function renderPage({ parts, sections, derivations, errata, tex }: PageInput): string {
   const byId = new Map(derivations.map((d) => [d.id, d]));
+  const notesOf = (s: Section) => errata.filter((e) => sectionNoting(e, sections) === s);
   const seenScenes = new Set<string>();
   const agenda = parts
     .map((p) => `<li><a href="#part-${escapeHtml(p.id)}">${escapeHtml(p.title)}</a></li>`)
@@ -132,7 +116,7 @@ export function renderPage({ parts, sections, derivations, tex }: PageInput): st
     .map((part) => {
       const inner = sections
         .filter((s) => s.part === part.id)
-        .map((s) => renderSection(s, byId, seenScenes, tex))
+        .map((s) => renderSection(s, byId, notesOf(s), seenScenes, tex))
         .join('');
       return (
         `<section class="part" id="part-${escapeHtml(part.id)}" aria-labelledby="part-${escapeHtml(part.id)}--title">` +
@@ -148,7 +132,7 @@ export function renderPage({ parts, sections, derivations, tex }: PageInput): st
     `<h2 class="agenda-title">Agenda</h2><ol class="agenda">${agenda}</ol>` +
     `<button type="button" class="present-button" data-action="present" hidden>Present (P)</button>` +
     `</div></header>` +
-    `<div class="layout">${renderToc(parts, sections, tex)}<main id="app" tabindex="-1">${body}</main></div>` +
+    `<div class="layout">${renderToc(parts, sections, tex)}<main id="app" tabindex="-1">${body}${renderErrataSection(errata, sections, derivations, tex)}</main></div>` +
     `<footer class="site-footer"><p>From the lecture “03: Quaternions” by Dr. Hamish Carr and Dr. Rafael Kuffner dos Anjos. ` +
     `Where the slides have a mistake, this page shows the correct mathematics with a note.</p></footer>`
   );

@@ -49,15 +49,11 @@ export const operationsSections: readonly Section[] = [
       tex`\theta_3 \equiv \theta_1 + \theta_2 \pmod{2\pi}`,
       tex`p_1p_2 = r_1r_2\bigl(\cos(\theta_1 + \theta_2) + i\sin(\theta_1 + \theta_2)\bigr)`,
     ],
-    errata: [
-      {
-        number: 9,
-        note: tex`The slide has $\theta = \arctan(b/a)$ and divides by $a_1a_2$; correct is $\theta = \operatorname{atan2}(b, a)$, which also works when $a \le 0$, and $\theta_3 = \theta_1 + \theta_2$ holds only up to a multiple of $2\pi$.`,
-      },
-    ],
     scene: {
       id: 'complex-plane',
       title: 'The complex plane: adding translates, multiplying scales and rotates',
+      about:
+        'Two complex numbers as points in the plane. Drag them: their sum is translation, their product multiplies the lengths and adds the angles.',
     },
     derivations: ['polar-multiplication', 'what-about-theta'],
   },
@@ -77,7 +73,12 @@ export const operationsSections: readonly Section[] = [
       tex`i^2 = j^2 = k^2 = ijk = -1`,
       tex`(a + bi + cj + dk)(a - bi - cj - dk) = a^2 + b^2 + c^2 + d^2`,
     ],
-    scene: { id: 'three-vs-four', title: 'Three coordinates leave a cross term; four cancel it' },
+    scene: {
+      id: 'three-vs-four',
+      title: 'Three coordinates leave a cross term; four cancel it',
+      about:
+        'Multiply a number by its conjugate with three coordinates, then with four. With three a cross term is left over; with four every cross term cancels.',
+    },
     derivations: ['extending-to-3d', 'fourth-coordinate', 'with-quaternions'],
   },
   {
@@ -95,7 +96,12 @@ export const operationsSections: readonly Section[] = [
       tex`\begin{aligned} q_1q_2 &= (a_1a_2 - b_1b_2 - c_1c_2 - d_1d_2) \\ &\quad + (a_1b_2 + b_1a_2 + c_1d_2 - d_1c_2)\,i \\ &\quad + (a_1c_2 - b_1d_2 + c_1a_2 + d_1b_2)\,j \\ &\quad + (a_1d_2 + b_1c_2 - c_1b_2 + d_1a_2)\,k \end{aligned}`,
       tex`q = w + xi + yj + zk = (w, x, y, z) = (w, \vec v)`,
     ],
-    scene: { id: 'quaternion-calculator', title: 'A quaternion calculator' },
+    scene: {
+      id: 'quaternion-calculator',
+      title: 'A quaternion calculator',
+      about:
+        'Type two quaternions, as numbers, as axis and angle, or as 1, i, j, k, and see their sum, both products, conjugates, norms and inverses: pq and qp differ.',
+    },
     derivations: ['quaternion-multiplication'],
   },
   {
@@ -116,13 +122,7 @@ export const operationsSections: readonly Section[] = [
       tex`(w, x, y, z)^* = (w, -x, -y, -z), \qquad (w, \vec v)^* = (w, -\vec v), \qquad (pq)^* = q^*p^*`,
       tex`(w, \vec v) + (w, \vec v)^* = (2w, \vec 0)`,
     ],
-    errata: [
-      {
-        number: 2,
-        note: tex`The slide calls $(pq)^* = q^*p^*$ anti-commutativity; correct is that this is the rule for the conjugate of a product, and quaternion multiplication is non-commutative ($pq \ne qp$ in general), not anti-commutative ($pq = -qp$ fails too, e.g. $1 \cdot i = i \cdot 1$).`,
-      },
-    ],
-    derivations: [],
+    derivations: ['quaternion-properties'],
   },
   {
     id: 'products-of-vectors',
@@ -138,12 +138,6 @@ export const operationsSections: readonly Section[] = [
       tex`\vec v_1\vec v_2 = (-x_1x_2 - y_1y_2 - z_1z_2) + (y_1z_2 - z_1y_2)\,i + (z_1x_2 - x_1z_2)\,j + (x_1y_2 - y_1x_2)\,k`,
       tex`\vec v_1\vec v_2 = (-\vec v_1 \cdot \vec v_2,\ \vec v_1 \times \vec v_2)`,
       tex`q_1q_2 = (w_1w_2 - \vec v_1 \cdot \vec v_2,\ \vec v_1 \times \vec v_2 + w_1\vec v_2 + w_2\vec v_1)`,
-    ],
-    errata: [
-      {
-        number: 1,
-        note: tex`The slide has the $j$-term $(0 - x_1z_2 - 0 - z_1x_2)$, the $k$-term $(0 - x_1y_2 - y_1x_2 - 0)$ and the scalar $-x_1x_2 - y_2y_2 - z_1z_2$; correct is $z_1x_2 - x_1z_2$, $x_1y_2 - y_1x_2$ and $-x_1x_2 - y_1y_2 - z_1z_2$. The slide's final line $(-\vec v_1 \cdot \vec v_2, \vec v_1 \times \vec v_2)$ is right.`,
-      },
     ],
     derivations: ['vector-multiplication', 'more-multiplication'],
   },

@@ -28,13 +28,12 @@ export const appliedSections: readonly Section[] = [
       tex`qpq^{-1} = ${L}\left(${R}${P}\right)`,
       tex`L(q)\,R(q^{-1}) = ${ROTATION} \quad (N(q) = 1)`,
     ],
-    errata: [
-      {
-        number: 5,
-        note: tex`The slide has $q^{-1} = (xi - yj - zk + w)$ and ends the $k$-term with $+ wp_z + wp_w$; correct is $q^{-1} = q^* = (-xi - yj - zk + w)$ for a unit $q$, and the $k$-term ends $+ wp_z - zp_w$. The slide's final matrix is right.`,
-      },
-    ],
-    scene: { id: 'quaternion-matrix', title: 'From a quaternion to its rotation matrix and back' },
+    scene: {
+      id: 'quaternion-matrix',
+      title: 'From a quaternion to its rotation matrix and back',
+      about:
+        'Turn an aeroplane and read its quaternion as a matrix, live; then get the quaternion back from the matrix, by the trace formula and by the robust method, towards 180°.',
+    },
     derivations: ['left-multiplication', 'right-multiplication', 'full-action'],
   },
   {
@@ -52,12 +51,6 @@ export const appliedSections: readonly Section[] = [
       tex`a_{32} - a_{23} = 2(yz + wx) - 2(yz - wx) = 4wx`,
       tex`x = \frac{a_{32} - a_{23}}{4w}, \qquad y = \frac{a_{13} - a_{31}}{4w}, \qquad z = \frac{a_{21} - a_{12}}{4w}`,
       tex`4x^2 = 1 + a_{11} - a_{22} - a_{33}, \quad 4y^2 = 1 - a_{11} + a_{22} - a_{33}, \quad 4z^2 = 1 - a_{11} - a_{22} + a_{33}`,
-    ],
-    errata: [
-      {
-        number: 6,
-        note: tex`The slide has $a_{32} - a_{23} = (yz + wx) - (yz - wx) = 2wx$, so $x = (a_{32} - a_{23})/(2w)$; correct is that the entries are $2(yz + wx)$ and $2(yz - wx)$, so $a_{32} - a_{23} = 4wx$ and $x = (a_{32} - a_{23})/(4w)$, and likewise $4w$ for $y$ and $z$.`,
-      },
     ],
     derivations: ['matrix-to-quaternion'],
   },
@@ -81,6 +74,8 @@ export const appliedSections: readonly Section[] = [
     scene: {
       id: 'interpolation',
       title: 'Slerp and n equal steps, against Euler-angle and matrix interpolation',
+      about:
+        'Between two orientations, the aeroplane moves by slerp, by nlerp, by a lerp of matrices or of Euler angles; n equal steps mark the great circle, and the sign of q₁ picks the short or the long way.',
     },
     derivations: ['exponential-solution', 'interpolation-hack'],
   },
@@ -99,13 +94,12 @@ export const appliedSections: readonly Section[] = [
       tex`(u'_x, u'_y) \leftarrow \frac{(u'_x, u'_y)}{\sqrt{u'^2_x + u'^2_y}} \quad \text{if } u'^2_x + u'^2_y > 1`,
       tex`u'_z = \sqrt{1 - (u'^2_x + u'^2_y)}`,
     ],
-    errata: [
-      {
-        number: 7,
-        note: tex`The slide has $u'_x = 2.0 - u_x/(0.5w)$ and $u'_y = 2.0 - u_y/(0.5h)$, which map $[0, w]$ to $[2, 0]$; correct is $u'_x = u_x/(0.5w) - 1$ and $u'_y = 1 - u_y/(0.5h)$ (screen $y$ grows downward), and then points outside the unit circle are pushed onto it.`,
-      },
-    ],
-    scene: { id: 'arcball', title: 'The arcball: follow the cursor, or Shoemake’s double angle' },
+    scene: {
+      id: 'arcball',
+      title: 'The arcball: follow the cursor, or Shoemake’s double angle',
+      about:
+        'Drag on a ball to turn the object: follow the cursor, or Shoemake’s double-angle arcball, where a closed loop of the cursor brings the object back.',
+    },
     derivations: ['arcball-2d-to-3d'],
   },
   {
@@ -123,12 +117,6 @@ export const appliedSections: readonly Section[] = [
       tex`-q_vq_u = (\vec u \cdot \vec v,\ \vec u \times \vec v) = (\cos\theta,\ \vec n\sin\theta)`,
       tex`q = \sqrt{-q_vq_u} = \left(\cos\frac{\theta}{2},\ \vec n\sin\frac{\theta}{2}\right)`,
       tex`qq_uq^{-1} = q_v`,
-    ],
-    errata: [
-      {
-        number: 8,
-        note: tex`The slide has $q = \sqrt{-q_vq_u} = \sqrt{-q_v}\sqrt{q_u}$ and checks $qq_uq$; correct is that $\sqrt{ab} \ne \sqrt{a}\sqrt{b}$ for quaternions that do not commute, and the check is $qq_uq^{-1} = q_v$. The formula $q = \sqrt{-q_vq_u}$ itself is right.`,
-      },
     ],
     derivations: ['arcball-computing-quaternion'],
   },

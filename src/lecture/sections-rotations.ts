@@ -19,7 +19,12 @@ export const actionSections: readonly Section[] = [
       tex`p' = qpq^{-1}`,
       tex`q = (k\cos\theta,\ k\vec v\sin\theta), \quad \lVert \vec v \rVert = 1,\ k \ne 0 \quad\Longrightarrow\quad p' = p \text{ turned by } 2\theta \text{ about } \vec v`,
     ],
-    scene: { id: 'action', title: 'The sandwich q p q⁻¹ turns p by 2θ about the axis v' },
+    scene: {
+      id: 'action',
+      title: 'The sandwich q p q⁻¹ turns p by 2θ about the axis v',
+      about:
+        'Drag the axis v and set θ: the sandwich qpq⁻¹ turns the point p about v by 2θ, and the proof’s picture splits p along v and across it.',
+    },
     derivations: [],
   },
   {
@@ -40,12 +45,6 @@ export const actionSections: readonly Section[] = [
       tex`2p_w = p + p^* = q\vec uq^* + q\vec u^*q^* = q(\vec u + \vec u^*)q^* = q\,0\,q^* = 0`,
       tex`qpq^{-1} = q(w + \vec u)q^{-1} = w + \vec u', \qquad N(\vec u') = N(p') - w^2 = N(p) - w^2 = N(\vec u)`,
       tex`q = (k\cos\theta,\ k\vec v\sin\theta) \quad\Longrightarrow\quad q\,(w, \vec u)\,q^{-1} = (w,\ \vec u \text{ turned by } 2\theta \text{ about } \vec v)`,
-    ],
-    errata: [
-      {
-        number: 3,
-        note: tex`The slide has $\vec v = (x, y, z)/\sin\theta$ with no condition; correct is that this needs $\sin\theta \ne 0$. When $\sin\theta = 0$, $q = \pm 1$ is the identity rotation and any unit axis $\vec v$ will do.`,
-      },
     ],
     derivations: ['lemma-1', 'lemma-2', 'lemma-3', 'lemma-4', 'lemma-5', 'theorem'],
   },
@@ -89,14 +88,13 @@ export const actionSections: readonly Section[] = [
       tex`-q = \bigl(\cos(\theta + \pi),\ \vec v\sin(\theta + \pi)\bigr)`,
       tex`q_2(q_1pq_1^{-1})q_2^{-1} = (q_2q_1)\,p\,(q_2q_1)^{-1}, \qquad N(q_2q_1) = N(q_2)\,N(q_1) = 1`,
     ],
-    errata: [
-      {
-        number: 4,
-        note: tex`The slide has "the *only* unit quaternion that gives the specified rotation"; correct is that $q$ and $-q$ give the same rotation, $(-q)p(-q)^{-1} = qpq^{-1}$, so the unit quaternions cover the rotations twice.`,
-      },
-    ],
-    scene: { id: 'q-and-minus-q', title: 'q and −q: one rotation, two quaternions' },
-    derivations: [],
+    scene: {
+      id: 'q-and-minus-q',
+      title: 'q and −q: one rotation, two quaternions',
+      about:
+        'Flip the quaternion q to −q and the aeroplane does not move: two unit quaternions give every rotation.',
+    },
+    derivations: ['minus-q'],
   },
   {
     id: 'quaternions-versus-matrices',
@@ -112,7 +110,12 @@ export const actionSections: readonly Section[] = [
       tex`q_1q_2:\ 16 \text{ multiplications}, \qquad M_1M_2:\ 27 \text{ multiplications}`,
       tex`q \leftarrow \frac{q}{\sqrt{N(q)}} \quad\text{versus}\quad M \leftarrow \text{Gram--Schmidt}(M)`,
     ],
-    scene: { id: 'why-quaternions', title: 'Quaternions against matrices: cost and drift' },
+    scene: {
+      id: 'why-quaternions',
+      title: 'Quaternions against matrices: cost and drift',
+      about:
+        'Many small rotations composed as a quaternion and as a matrix, side by side: how far each drifts from a true rotation, and what each costs.',
+    },
     derivations: [],
   },
 ];

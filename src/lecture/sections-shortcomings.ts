@@ -19,7 +19,12 @@ export const shortcomingsSections: readonly Section[] = [
       tex`R(\alpha, \beta, \gamma) = R_z(\gamma)\,R_y(\beta)\,R_x(\alpha)`,
       tex`R(\alpha, 90^\circ, \gamma) = R_y(90^\circ)\,R_x(\alpha - \gamma), \qquad R(\alpha, -90^\circ, \gamma) = R_y(-90^\circ)\,R_x(\alpha + \gamma)`,
     ],
-    scene: { id: 'gimbal-lock', title: 'Euler angles and gimbal lock' },
+    scene: {
+      id: 'gimbal-lock',
+      title: 'Euler angles and gimbal lock',
+      about:
+        'An aeroplane turned by three Euler angles. Set the middle angle to 90° and the other two angles turn it about the same axis: one degree of freedom is lost.',
+    },
     derivations: [],
   },
   {
@@ -36,7 +41,12 @@ export const shortcomingsSections: readonly Section[] = [
       tex`R_y(180^\circ)\,R_x(180^\circ) = \operatorname{diag}(-1, 1, -1)\operatorname{diag}(1, -1, -1) = \operatorname{diag}(-1, -1, 1) = R_z(180^\circ)`,
       tex`R_y(\beta)\,R_x(\alpha) \ne R_x(\alpha)\,R_y(\beta) \quad \text{in general}`,
     ],
-    scene: { id: 'cardan-orders', title: 'The same three angles in different orders' },
+    scene: {
+      id: 'cardan-orders',
+      title: 'The same three angles in different orders',
+      about:
+        'One aeroplane, the same three angles, applied in different orders. Switch the order and the aeroplane ends up in a different pose.',
+    },
     derivations: [],
   },
   {
@@ -57,6 +67,8 @@ export const shortcomingsSections: readonly Section[] = [
     scene: {
       id: 'keyframe-interpolation',
       title: 'Interpolating the keyframes: Euler angles against one quaternion turn',
+      about:
+        'Two keyframes, joined two ways: by sliding the three Euler angles, and by one steady quaternion turn. Scrub the timeline and compare the paths and the speeds.',
     },
     derivations: [],
   },
@@ -90,7 +102,12 @@ export const shortcomingsSections: readonly Section[] = [
       tex`\vec n = \frac{\vec u \times \vec v}{\lVert \vec u \times \vec v \rVert}, \qquad \vec w = \vec v \times \vec n`,
       tex`\varphi = \operatorname{atan2}\bigl(\lVert \vec u \times \vec v \rVert,\ \vec u \cdot \vec v\bigr)`,
     ],
-    scene: { id: 'great-circle', title: 'Turning one direction onto another along a great circle' },
+    scene: {
+      id: 'great-circle',
+      title: 'Turning one direction onto another along a great circle',
+      about:
+        'Drag u and v on a sphere: u turns onto v along the great circle, about n = u × v. A roll slider shows what two directions cannot fix.',
+    },
     derivations: [],
   },
 ];

@@ -1,4 +1,5 @@
 // The registry's types: every slide of the lecture has a place in one section.
+import type { SceneId } from '../scenes/index';
 
 /** The lecture's three parts, in the agenda's order. */
 export type PartId = 'shortcomings' | 'operations' | 'rotations';
@@ -9,19 +10,14 @@ export interface Part {
   readonly title: string;
 }
 
-/** The interactive scene a section's frame holds (or will hold). */
+/** The interactive scene a section's frame holds. */
 export interface SceneRef {
-  /** Embed id and DOM id of the frame, e.g. 'gimbal-lock'. */
-  readonly id: string;
+  /** Embed id and DOM id of the frame, e.g. 'gimbal-lock': a key of the scene catalog. */
+  readonly id: SceneId;
   /** What the scene shows, e.g. 'Euler angles and gimbal lock'. */
   readonly title: string;
-}
-
-/** A visible note where the app corrects the slide (ERRATA.md). */
-export interface ErratumNote {
-  readonly number: number;
-  /** "The slide has …; correct is …". May contain $inline TeX$. */
-  readonly note: string;
+  /** One or two sentences on what the reader does there: the frame's text before it mounts, and in print. */
+  readonly about: string;
 }
 
 /** One section of the page: a slide, or a run of slides on one idea. */
@@ -36,7 +32,6 @@ export interface Section {
   readonly prose: readonly string[];
   /** The slides' formulas (correct versions), as display TeX. */
   readonly formulas: readonly string[];
-  readonly errata?: readonly ErratumNote[];
   readonly scene?: SceneRef;
   /** Ids of the derivation panels shown in this section (src/derivations). */
   readonly derivations: readonly string[];

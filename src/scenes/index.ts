@@ -1,9 +1,10 @@
 // The scene catalog: scene id (the frame's data-scene, and ?embed=<id>) → the lazy import of its file.
 // Each import is its own chunk, so three.js and a scene load only when its frame comes near.
+// The catalog's keys are the scene ids: a section naming any other id is a type error.
 import type { SceneCatalog } from '../host/scene-types';
 
-/** Every scene that exists so far; a frame whose id is missing keeps the page's placeholder. */
-export const sceneCatalog: SceneCatalog = {
+/** Every scene, by id; main.ts hands it to the scene host. */
+export const sceneCatalog = {
   'gimbal-lock': () => import('./gimbal-lock/mount'),
   'cardan-orders': () => import('./cardan-orders/mount'),
   'keyframe-interpolation': () => import('./keyframe-interpolation/mount'),
@@ -17,4 +18,10 @@ export const sceneCatalog: SceneCatalog = {
   'quaternion-matrix': () => import('./quaternion-matrix/mount'),
   interpolation: () => import('./interpolation/mount'),
   'why-quaternions': () => import('./why-quaternions/mount'),
-};
+} as const satisfies SceneCatalog;
+
+/** A scene's id: a key of the catalog. */
+export type SceneId = keyof typeof sceneCatalog;
+
+/** Every scene id, in the catalog's order. */
+export const sceneIds = Object.keys(sceneCatalog) as SceneId[];

@@ -55,7 +55,7 @@ export function enterEmbed(doc: Document, id: string): HTMLElement {
         ? `[data-scene="${CSS.escape(target.id)}"]`
         : target.kind === 'derivation'
           ? `[data-derivation="${CSS.escape(target.id)}"]`
-          : `[data-section="${CSS.escape(target.id)}"]`;
+          : `[data-section="${CSS.escape(target.id)}"], [data-appendix="${CSS.escape(target.id)}"]`;
     const element = doc.querySelector<HTMLElement>(selector);
     if (element) root.append(element);
     root.dataset.embedKind = target.kind;

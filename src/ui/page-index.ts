@@ -1,5 +1,7 @@
 // What the page holds, by id: sections, derivation panels with their step ids, scene frames. Read
-// from the DOM once; the pure resolvers below turn a hash or an embed id into a target.
+// from the DOM once; the pure resolvers below turn a hash or an embed id into a target. Sections are
+// the lecture's (data-section, one per registry entry; presenter mode steps through them) and the
+// page's appendix, the Errata (data-appendix): both deep-link and embed the same way.
 
 /** The ids on the page, in page order. */
 export interface PageIndex {
@@ -80,7 +82,7 @@ export function readPageIndex(root: ParentNode): PageIndex {
     derivations.set(panel.dataset.derivation ?? '', steps);
   }
   return {
-    sections: ids('[data-section]', 'section'),
+    sections: [...ids('[data-section]', 'section'), ...ids('[data-appendix]', 'appendix')],
     derivations,
     scenes: [...new Set(ids('[data-scene]', 'scene'))],
   };

@@ -6,7 +6,7 @@ import { derivations } from '../../src/derivations/index';
 import { sections } from '../../src/lecture/sections';
 import { baseUrl, describeInBrowser, openApp, type AppPage } from './harness';
 
-const sceneIds = [...new Set(sections.flatMap((s) => (s.scene ? [s.scene.id] : [])))];
+const sceneIds: string[] = [...new Set(sections.flatMap((s) => (s.scene ? [s.scene.id] : [])))];
 const derivationIds = derivations.map((d) => d.id);
 const sectionIds = sections.map((s) => s.id);
 

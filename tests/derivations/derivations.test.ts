@@ -4,6 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { derivations } from '../../src/derivations';
 import * as Q from '../../src/math/quaternion';
 import { splitInlineTex } from '../../src/lecture/html';
+import { sections } from '../../src/lecture/sections';
 import type { Derivation, Inputs, Step } from '../../src/derivations/types';
 import { checkStep } from '../../src/ui/checks';
 import { RUNS, disagreement, hasNaN, randomInputs, renderTex } from './check-support';
@@ -40,21 +41,16 @@ describe('the derivation index', () => {
   });
 
   it('holds the part-2 derivations in lecture order', () => {
-    const part2 = [
-      'complex-multiplication',
-      'complex-conjugation',
-      'polar-multiplication',
-      'what-about-theta',
-      'extending-to-3d',
-      'fourth-coordinate',
-      'with-quaternions',
-      'quaternion-multiplication',
-      'vector-multiplication',
-      'more-multiplication',
-      'norm-and-inverse',
-    ];
+    // The registry's part 2 (src/lecture/sections.ts), from "Complex Operations" to "Norm & Inverse".
+    const part2 = sections.filter((s) => s.part === 'operations').flatMap((s) => s.derivations);
+    expect(part2[0]).toBe('complex-multiplication');
+    expect(part2.at(-1)).toBe('norm-and-inverse');
     const ids = derivations.map((d) => d.id);
     expect(ids.filter((id) => part2.includes(id))).toEqual(part2);
+  });
+
+  it('is in the order in which the sections place the derivations on the page', () => {
+    expect(derivations.map((d) => d.id)).toEqual(sections.flatMap((s) => s.derivations));
   });
 });
 

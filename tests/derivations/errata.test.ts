@@ -1,35 +1,57 @@
 // Every erratum note is true: the slide's version of the step really fails its numeric check at
-// most random inputs (while the corrected step passes there), and its number is a row of ERRATA.md.
-import { existsSync, readFileSync } from 'node:fs';
-import { resolve } from 'node:path';
+// most random inputs (or, for a case the slide assumes away, at the derivation's edge values) while
+// the corrected step passes there. And the errata (src/lecture/errata.ts) and the steps agree both
+// ways: every erratum has a step whose slide version fails, and every slide version names an erratum.
 import { describe, expect, it } from 'vitest';
 import { derivations } from '../../src/derivations';
 import { drawInputs, seededRandom } from '../../src/derivations/random';
 import type { Derivation, Inputs, Step } from '../../src/derivations/types';
+import { errata, stepsShowing } from '../../src/lecture/errata';
 import { checkStep } from '../../src/ui/checks';
 import { seedFor } from '../../src/ui/stepper';
 import { RUNS, disagreement, randomInputs } from './check-support';
 
-/** ERRATA.md lives beside the lecture, outside the repository (`../shared/lecture`). */
-const ERRATA_PATH = resolve(__dirname, '../../../shared/lecture/ERRATA.md');
-
-/** The numbers of the rows of the table in ERRATA.md ("| 1 | Vector Multiplication | …"). */
-function errataNumbers(): Set<number> {
-  const text = readFileSync(ERRATA_PATH, 'utf8');
-  return new Set([...text.matchAll(/^\|\s*(\d+)\s*\|/gm)].map((m) => Number(m[1])));
-}
+/** The numbers of the errata (src/lecture/errata.ts). */
+const errataNumbers = (): Set<number> => new Set(errata.map((e) => e.number));
 
 const withErrata: [string, Derivation, Step][] = derivations.flatMap((d) =>
   d.steps
     .filter((s) => s.erratum)
     .map((s) => [`${d.id} / ${s.id}`, d, s] as [string, Derivation, Step]),
 );
+/** Slide versions wrong at most inputs, and those wrong only where the slide assumes a case away. */
+const mostly = withErrata.filter(([, , s]) => s.erratum!.failsAt === undefined);
+const atEdges = withErrata.filter(([, , s]) => s.erratum!.failsAt === 'edges');
+
+/** True when the slide's version of step fails at inputs v. */
+const slideFails = (step: Step, v: Inputs): boolean => {
+  const [lhs, rhs] = step.erratum!.check(v);
+  return disagreement(lhs, rhs, step.compare) !== null;
+};
 
 describe('errata', () => {
-  it('ERRATA.md is there and lists rows 1 to 9', () => {
-    expect(existsSync(ERRATA_PATH), ERRATA_PATH).toBe(true);
+  it('the errata data lists errata 1 to 9, each with its slide, what it has and what is correct', () => {
     const numbers = errataNumbers();
-    for (let n = 1; n <= 9; n++) expect(numbers.has(n), `row ${n}`).toBe(true);
+    for (let n = 1; n <= 9; n++) expect(numbers.has(n), `erratum ${n}`).toBe(true);
+    expect(errata.length).toBe(9);
+    for (const e of errata) {
+      expect(e.slides.length, `erratum ${e.number}`).toBeGreaterThan(0);
+      expect(e.has.trim(), `erratum ${e.number}`).not.toBe('');
+      expect(e.correct.trim(), `erratum ${e.number}`).not.toBe('');
+    }
+  });
+
+  it('every erratum has a step whose slide version fails, on a derivation of its slide', () => {
+    for (const e of errata) {
+      const shown = stepsShowing(e.number, derivations);
+      expect(shown.length, `erratum ${e.number} has no slide version`).toBeGreaterThan(0);
+      const fails = shown.some(({ derivation, step }) =>
+        [...randomInputs(derivation), ...derivation.edges].some((v) => slideFails(step, v)),
+      );
+      expect(fails, `erratum ${e.number}: no slide version fails`).toBe(true);
+      for (const { derivation, step } of shown)
+        expect(e.slides, `${derivation.id}/${step.id}`).toContain(derivation.slide);
+    }
   });
 
   it('the part-2 derivations carry Erratum 1 (Vector Multiplication) and Erratum 9 (What about Theta?)', () => {
@@ -43,7 +65,7 @@ describe('errata', () => {
   });
 
   it.each(withErrata)(
-    '%s: the erratum number is a row of ERRATA.md, with a note',
+    '%s: the slide version names an erratum of the errata data, with a note',
     (_name, _d, step) => {
       expect(errataNumbers().has(step.erratum!.number)).toBe(true);
       expect(step.erratum!.note).toMatch(/slide/i);
@@ -51,11 +73,11 @@ describe('errata', () => {
     },
   );
 
-  it.each(withErrata)(
+  it.each(mostly)(
     "%s: the slide's version fails at most random inputs, the correct one passes",
     (_name, d, step) => {
       let tried = 0;
-      let slideFails = 0;
+      let failed = 0;
       for (const v of randomInputs(d)) {
         if (step.assumes && !step.assumes.holds(v)) continue;
         tried++;
@@ -64,16 +86,45 @@ describe('errata', () => {
           disagreement(lhs, rhs, step.compare),
           `correct step at ${JSON.stringify(v)}`,
         ).toBeNull();
-        const [slideLhs, slideRhs] = step.erratum!.check(v);
-        if (disagreement(slideLhs, slideRhs, step.compare) !== null) slideFails++;
+        if (slideFails(step, v)) failed++;
       }
       expect(tried).toBeGreaterThan(0);
       expect(
-        slideFails,
-        `the slide's version fails at ${slideFails} of ${tried} inputs (of ${RUNS} drawn)`,
+        failed,
+        `the slide's version fails at ${failed} of ${tried} inputs (of ${RUNS} drawn)`,
       ).toBeGreaterThan(tried / 2);
     },
   );
+
+  it.each(atEdges)(
+    "%s: the slide's version fails at an edge value the slide assumes away, and holds elsewhere",
+    (_name, d, step) => {
+      const failing = d.edges.filter((v) => slideFails(step, v));
+      expect(failing.length, 'edges where the slide version fails').toBeGreaterThan(0);
+      for (const v of d.edges) {
+        const [lhs, rhs] = step.check(v);
+        expect(
+          disagreement(lhs, rhs, step.compare),
+          `correct step at ${JSON.stringify(v)}`,
+        ).toBeNull();
+      }
+      const random = randomInputs(d);
+      const elsewhere = random.filter((v) => slideFails(step, v)).length;
+      expect(elsewhere, 'random inputs where the slide version fails').toBeLessThan(
+        random.length / 2,
+      );
+    },
+  );
+
+  it('Erratum 3: the slide’s axis (x, y, z)/sin θ fails exactly at q = ±1, where any axis will do', () => {
+    const d = derivations.find((x) => x.id === 'lemma-1')!;
+    const axis = d.steps.find((s) => s.id === 'axis')!;
+    const at = (w: number) => ({ qw: w, qx: 0, qy: 0, qz: 0 });
+    expect(checkStep(axis, at(1), true).status).toBe('differ');
+    expect(checkStep(axis, at(-1), true).status).toBe('differ');
+    expect(checkStep(axis, at(1)).status).toBe('equal');
+    expect(checkStep(axis, at(-1)).status).toBe('equal');
+  });
 
   // The errata's specific claims, at hand-picked inputs.
   it('Erratum 9: the slide\u2019s arctan(b/a) is off by π for a < 0, and right for a > 0', () => {

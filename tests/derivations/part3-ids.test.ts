@@ -2,58 +2,40 @@
 import { describe, expect, it } from 'vitest';
 import { derivations } from '../../src/derivations';
 import type { Value } from '../../src/derivations/types';
+import { sections } from '../../src/lecture/sections';
+import { SLIDE_TITLES } from '../fixtures/slide-titles';
 import { randomInputs } from './check-support';
 
-const PART3 = [
-  'lemma-1',
-  'lemma-2',
-  'lemma-3',
-  'lemma-4',
-  'lemma-5',
-  'theorem',
-  'finding-a-basis',
-  'action-on-v',
-  'action-on-w',
-  'interpretation',
-  'left-multiplication',
-  'right-multiplication',
-  'full-action',
-  'matrix-to-quaternion',
-  'exponential-solution',
-  'interpolation-hack',
-  'arcball-2d-to-3d',
-  'arcball-computing-quaternion',
-  'arcball-version',
-];
+/** The derivations that part 3's sections place, in page order (the registry, src/lecture/sections.ts). */
+const PART3 = sections.filter((s) => s.part === 'rotations').flatMap((s) => s.derivations);
 
 describe('part-3 derivations', () => {
   it('are all in the index, in lecture order, after part 2', () => {
+    expect(PART3.length).toBeGreaterThanOrEqual(19);
+    expect(PART3[0]).toBe('lemma-1');
+    expect(PART3.at(-1)).toBe('arcball-version');
     const ids = derivations.map((d) => d.id);
     expect(ids.filter((id) => PART3.includes(id))).toEqual(PART3);
     expect(ids.slice(-PART3.length)).toEqual(PART3);
   });
 
-  it('carry the errata of their slides: #5, #6, #7, #8', () => {
+  it('carry the errata of their slides: #3, #4, #5, #6, #7, #8', () => {
     const numbers = (id: string) =>
       derivations
         .find((d) => d.id === id)!
         .steps.flatMap((s) => (s.erratum ? [s.erratum.number] : []));
+    expect(numbers('lemma-1')).toEqual([3]);
+    expect(numbers('minus-q')).toEqual([4]);
     expect(numbers('right-multiplication')).toEqual([5, 5]);
     expect(numbers('matrix-to-quaternion')).toEqual([6, 6, 6, 6, 6]);
     expect(numbers('arcball-2d-to-3d')).toEqual([7, 7]);
     expect(numbers('arcball-computing-quaternion')).toEqual([8, 8]);
   });
 
-  it('name a slide title of the lecture for each derivation', async () => {
-    const { readFileSync } = await import('node:fs');
-    const { resolve } = await import('node:path');
-    const text = readFileSync(
-      resolve(__dirname, '../../../shared/lecture/lecture-03-quaternions.txt'),
-      'utf8',
-    );
-    const lines = new Set(text.split('\n').map((l) => l.trim()));
+  it('name a slide title of the lecture for each derivation', () => {
+    const titles = new Set(SLIDE_TITLES);
     for (const d of derivations.filter((x) => PART3.includes(x.id)))
-      expect(lines.has(d.slide), d.slide).toBe(true);
+      expect(titles.has(d.slide), d.slide).toBe(true);
   });
 
   // A step whose sides do not depend on the inputs checks nothing; only the chains that are 0 (or 1)

@@ -1,6 +1,7 @@
 // Small stand-ins for the registry and the derivations, so the renderer and the stepper are tested
 // on known data (the real registry has its own test, tests/lecture/sections.test.ts).
 import type { Derivation } from '../../src/derivations/types';
+import type { SlideErratum } from '../../src/lecture/errata';
 import type { Part, Section } from '../../src/lecture/types';
 
 export const fixtureParts: Part[] = [
@@ -66,7 +67,11 @@ export const fixtureSections: Section[] = [
     slides: ['Euler Angles'],
     prose: ['Three turns about $x$, $y$ and $z$ in *some* order.', 'Costs < 1 & "more".'],
     formulas: ['R = R_z R_y R_x'],
-    scene: { id: 'gimbal-lock', title: 'Euler angles and gimbal lock' },
+    scene: {
+      id: 'gimbal-lock',
+      title: 'Euler angles and gimbal lock',
+      about: 'Three angles turn an aeroplane; at 90° two of them do the same.',
+    },
     derivations: [],
   },
   {
@@ -76,9 +81,12 @@ export const fixtureSections: Section[] = [
     slides: ['Quaternions', 'Complex Operations'],
     prose: ['Multiply like polynomials.'],
     formulas: [],
-    errata: [{ number: 2, note: 'the slide says $pq = -qp$.' }],
-    scene: { id: 'complex-plane', title: 'The complex plane' },
-    derivations: ['complex-multiplication', 'not-yet-written'],
+    scene: {
+      id: 'complex-plane',
+      title: 'The complex plane',
+      about: 'Drag two points: adding moves, multiplying turns.',
+    },
+    derivations: ['complex-multiplication'],
   },
   {
     id: 'uniqueness',
@@ -88,5 +96,21 @@ export const fixtureSections: Section[] = [
     prose: ['$q$ and $-q$.'],
     formulas: [],
     derivations: [],
+  },
+];
+
+/** Two errata: #2 is on a slide of the fixture sections, #9 is the slide version of the fixture derivation's step 3. */
+export const fixtureErrata: SlideErratum[] = [
+  {
+    number: 2,
+    slides: ['Complex Operations'],
+    has: '$pq = -qp$',
+    correct: '$pq \\ne qp$ in general.',
+  },
+  {
+    number: 9,
+    slides: ['What about Theta?'],
+    has: '$+b_1^2$',
+    correct: '$-b_1^2$.',
   },
 ];

@@ -1,12 +1,14 @@
 // The build-time page renderer: every registry entry gets its section, frame, panels and links.
 import { describe, expect, it } from 'vitest';
 import { renderDerivation, stepDomId } from '../../src/lecture/render-derivation';
-import { embedSnippet, renderPage } from '../../src/lecture/render-page';
+import { renderPage } from '../../src/lecture/render-page';
+import { embedSnippet } from '../../src/lecture/render-embed';
 import { derivations } from '../../src/derivations';
+import { errata } from '../../src/lecture/errata';
 import { proseToText, texToText } from '../../src/lecture/html';
 import { parts, sections } from '../../src/lecture/sections';
 import { renderTex } from '../../src/ui/tex';
-import { fixtureDerivation, fixtureParts, fixtureSections } from './fixtures';
+import { fixtureDerivation, fixtureErrata, fixtureParts, fixtureSections } from './fixtures';
 
 /** A fake TeX renderer that makes the output easy to read in assertions. */
 const fakeTex = (tex: string, display: boolean): string =>
@@ -16,6 +18,7 @@ const page = renderPage({
   parts: fixtureParts,
   sections: fixtureSections,
   derivations: [fixtureDerivation],
+  errata: fixtureErrata,
   tex: fakeTex,
 });
 
@@ -46,15 +49,23 @@ describe('renderPage', () => {
 
   it('typesets the slide formulas in display mode, and shows the section errata', () => {
     expect(page).toContain('<div class="formula"><D>R = R_z R_y R_x</D></div>');
-    expect(page).toContain('<strong>Erratum 2.</strong> the slide says <I>pq = -qp</I>.');
+    expect(page).toContain(
+      '<strong>Erratum 2.</strong> The slide has <I>pq = -qp</I>; correct is <I>pq \\ne qp</I> in general.',
+    );
+    // An erratum is noted once, in the first section that holds its slide; #9's slide is not here.
+    expect(page.match(/<aside class="erratum" aria-label="Erratum 2">/g)?.length).toBe(1);
+    expect(page).not.toContain('<strong>Erratum 9.</strong> The slide has');
   });
 
-  it('gives each scene a labelled frame that names the scene to come', () => {
+  it('gives each scene a labelled frame that says what the scene is about', () => {
     expect(page).toContain(
       '<figure class="scene-frame" id="scene-gimbal-lock" data-scene="gimbal-lock">',
     );
     expect(page).toContain('<figcaption>Scene: Euler angles and gimbal lock</figcaption>');
-    expect(page).toMatch(/scene-placeholder">The interactive scene “Euler angles and gimbal lock”/);
+    expect(page).toMatch(
+      /scene-about">Three angles turn an aeroplane; at 90° two of them do the same\.<\/p>/,
+    );
+    expect(page).not.toMatch(/will live/i);
     expect(page).not.toContain('data-scene="undefined"');
   });
 
@@ -63,20 +74,74 @@ describe('renderPage', () => {
       parts: fixtureParts,
       sections: [fixtureSections[0], { ...fixtureSections[2], scene: fixtureSections[0].scene }],
       derivations: [],
+      errata: [],
       tex: fakeTex,
     });
     expect(twice).toContain('id="scene-gimbal-lock"');
     expect(twice).toContain('id="scene-gimbal-lock--uniqueness"');
   });
 
-  it('places the section’s derivation panels, and says so when one is missing', () => {
+  it('places the section’s derivation panels, and refuses to build with an unknown one', () => {
     expect(page).toContain('data-derivation="complex-multiplication"');
-    expect(page).toContain('The derivation “not-yet-written” is not written yet.');
+    const unknown = {
+      ...fixtureSections[1]!,
+      derivations: ['complex-multiplication', 'not-yet-written'],
+    };
+    expect(() =>
+      renderPage({
+        parts: fixtureParts,
+        sections: [unknown],
+        derivations: [fixtureDerivation],
+        errata: [],
+        tex: fakeTex,
+      }),
+    ).toThrow('Section "complex-operations" names the unknown derivation "not-yet-written"');
+    expect(page).not.toContain('not written yet');
   });
 
   it('has an Embed button per section with an iframe snippet', () => {
     for (const s of fixtureSections) expect(page).toContain(`data-embed-for="${s.id}"`);
     expect(page).toContain('index.html?embed=euler-angles');
+  });
+});
+
+describe('the Errata section', () => {
+  const section = page.slice(
+    page.indexOf('<section class="errata-section"'),
+    page.indexOf('</main>'),
+  );
+
+  it('comes after the parts, in the contents, with its own Embed button', () => {
+    expect(page).toContain('<section class="errata-section" id="errata" data-appendix="errata"');
+    expect(page.indexOf('id="errata"')).toBeGreaterThan(page.indexOf('id="part-rotations"'));
+    const toc = page.slice(page.indexOf('<nav class="toc"'), page.indexOf('</nav>'));
+    expect(toc).toContain('<a href="#errata">Errata</a>');
+    expect(section).toContain('data-embed-for="errata"');
+    expect(section).toContain('index.html?embed=errata');
+  });
+
+  it('lists every erratum with its slide, what the slide has and what is correct', () => {
+    const items = [...section.matchAll(/<li class="errata-item" id="erratum-(\d+)"/g)].map(
+      (m) => m[1],
+    );
+    expect(items).toEqual(['2', '9']);
+    expect(section).toContain(
+      '<span class="errata-number">Erratum 2</span> <span class="errata-slide">Slide “Complex Operations”</span>',
+    );
+    expect(section).toContain('<dt>The slide has</dt><dd><I>pq = -qp</I></dd>');
+    expect(section).toContain('<dt>Correct is</dt><dd><I>pq \\ne qp</I> in general.</dd>');
+    // Its home section, where the note is.
+    expect(section).toContain('On the page: <a href="#complex-operations">Complex operations</a>');
+  });
+
+  it('links each erratum to the derivation steps that show the slide’s version, by deep link', () => {
+    const nine = section.slice(section.indexOf('id="erratum-9"'));
+    expect(nine).toContain(
+      '<a href="#complex-multiplication-i-squared" data-erratum-step>Complex multiplication, step 3</a>',
+    );
+    // #2 has no step in the fixtures: no empty list.
+    const two = section.slice(section.indexOf('id="erratum-2"'), section.indexOf('id="erratum-9"'));
+    expect(two).not.toContain('data-erratum-step');
   });
 });
 
@@ -145,7 +210,7 @@ describe('embedSnippet', () => {
 
 describe('the real page, as text', () => {
   // Everything a fake TeX renderer wraps is TeX output; what is left is what the reader sees as text.
-  const html = renderPage({ parts, sections, derivations, tex: fakeTex });
+  const html = renderPage({ parts, sections, derivations, errata, tex: fakeTex });
   const outsideTex = html.replace(/<D>[\s\S]*?<\/D>|<I>[\s\S]*?<\/I>/g, ' ');
   const texts = outsideTex.replace(/<[^>]*>/g, ' ');
   const attributes = [
@@ -161,8 +226,29 @@ describe('the real page, as text', () => {
 
   it('names errata one way on screen: "Erratum 4", never "ERRATA #4"', () => {
     expect(texts).not.toMatch(/errat\w*\s*#/i);
-    // Inside TeX-free prose the same: every mention is "Erratum <n>".
-    for (const m of texts.matchAll(/errat\w*\s*\S*/gi)) expect(m[0]).toMatch(/^Erratum \d/);
+    // Inside TeX-free prose the same: every mention is "Erratum <n>", or the name of the Errata section.
+    // (The embed snippets' code, which names the id "errata", is not prose.)
+    const prose = outsideTex
+      .replace(/<textarea[^>]*>[^<]*<\/textarea>/g, ' ')
+      .replace(/<[^>]*>/g, ' ');
+    for (const m of prose.matchAll(/errat\w*\s*\S*/gi))
+      expect(m[0]).toMatch(/^(Erratum \d|Errata\s)/);
+  });
+
+  it('has an Errata section listing all nine errata, each linking to a step that exists', () => {
+    const items = [...html.matchAll(/<li class="errata-item" id="erratum-(\d+)"/g)].map((m) =>
+      Number(m[1]),
+    );
+    expect(items).toEqual([1, 2, 3, 4, 5, 6, 7, 8, 9]);
+    const steps = new Set(derivations.flatMap((d) => d.steps.map((s) => stepDomId(d.id, s.id))));
+    for (const n of items) {
+      const item = html
+        .slice(html.indexOf(`id="erratum-${n}"`))
+        .split('</li><li class="errata-item"')[0]!;
+      const links = [...item.matchAll(/<a href="#([^"]+)" data-erratum-step>/g)].map((m) => m[1]!);
+      expect(links.length, `erratum ${n}`).toBeGreaterThan(0);
+      for (const id of links) expect(steps.has(id), `erratum ${n}: #${id}`).toBe(true);
+    }
   });
 });
 

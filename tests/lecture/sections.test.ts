@@ -1,118 +1,20 @@
-// The slide registry against the lecture text: every slide has a place, ids are sound, and every
-// piece of TeX (formulas, inline prose, erratum notes) renders with KaTeX.
-import { readFileSync } from 'node:fs';
-import { dirname, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
+// The slide registry against the lecture's slides (tests/fixtures/slide-titles.ts): every slide has
+// a place, ids are sound and agree with the catalogs they name, and every piece of TeX (formulas,
+// inline prose, erratum notes) renders with KaTeX.
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
+import { derivations } from '../../src/derivations/index';
+import { errata, erratumNote, sectionNoting } from '../../src/lecture/errata';
 import { parts, sections } from '../../src/lecture/sections';
+import { sceneCatalog, sceneIds } from '../../src/scenes/index';
 import { TEX_MACROS } from '../../src/ui/tex';
+import { SLIDE_TITLES } from '../fixtures/slide-titles';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const lectureDir = resolve(here, '../../../shared/lecture');
-const lecture = readFileSync(resolve(lectureDir, 'lecture-03-quaternions.txt'), 'utf8');
-const errataText = readFileSync(resolve(lectureDir, 'ERRATA.md'), 'utf8');
+/** The lecture's slides, in order, with their numbers (from 1) for messages. */
+const slideTitles = SLIDE_TITLES.map((title, i) => ({ line: i + 1, title }));
 
-/**
- * Lines of the lecture text that look like slide titles (a short line after a blank line, starting
- * with a capital or digit, not a bullet or TeX) but are not: the title slide and the agenda (the
- * page header covers those), and body text of slides.
- */
-const NOT_TITLES = new Set([
-  '03: Quaternions',
-  'Agenda',
-  'Initial Rotation:',
-  'Final Rotation:',
-  'Intermediate Rotation:',
-  'Pitch = 0',
-  'Pitch = 180',
-  'Pitch = n',
-  'Yaw = 0',
-  'Yaw = 180',
-  'Yaw = n',
-  'Roll = 0',
-  'Addition:',
-  'Multiplication:',
-  'Conjugation:',
-  'Treat as *points* in 2D:',
-  'Complex Addition:',
-  'Is translation!',
-  'In a quaternion $q=(w,x,y,z)$',
-  'Let q be a quaternion.',
-  'Claim:',
-  'AND:',
-  'Proof: Applying Lemmas 3 & 4, we get:',
-  'Converting the',
-  'Similarly,',
-  'Quaternions rotate on',
-  'Assume that:',
-  'Do likewise with v_z .',
-  'Look at slide 46!',
-]);
-
-/** Candidate title lines of the lecture text, in order, with their line numbers. */
-function candidateTitles(text: string): { line: number; title: string }[] {
-  const lines = text.split(/\r?\n/).map((l) => l.trim());
-  const out: { line: number; title: string }[] = [];
-  lines.forEach((title, i) => {
-    const afterBlank = i === 0 || lines[i - 1] === '';
-    if (title !== '' && afterBlank && title.length <= 40 && /^[A-Z0-9]/.test(title)) {
-      out.push({ line: i + 1, title });
-    }
-  });
-  return out;
-}
-
-const slideTitles = candidateTitles(lecture).filter((c) => !NOT_TITLES.has(c.title));
-
-const DERIVATION_IDS = [
-  'complex-multiplication',
-  'complex-conjugation',
-  'polar-multiplication',
-  'what-about-theta',
-  'extending-to-3d',
-  'fourth-coordinate',
-  'with-quaternions',
-  'quaternion-multiplication',
-  'vector-multiplication',
-  'more-multiplication',
-  'norm-and-inverse',
-  'lemma-1',
-  'lemma-2',
-  'lemma-3',
-  'lemma-4',
-  'lemma-5',
-  'theorem',
-  'finding-a-basis',
-  'action-on-v',
-  'action-on-w',
-  'interpretation',
-  'left-multiplication',
-  'right-multiplication',
-  'full-action',
-  'matrix-to-quaternion',
-  'exponential-solution',
-  'interpolation-hack',
-  'arcball-2d-to-3d',
-  'arcball-computing-quaternion',
-  'arcball-version',
-];
-
-const SCENE_IDS = [
-  'gimbal-lock',
-  'cardan-orders',
-  'keyframe-interpolation',
-  'great-circle',
-  'complex-plane',
-  'three-vs-four',
-  'quaternion-calculator',
-  'action',
-  'q-and-minus-q',
-  'quaternion-matrix',
-  'interpolation',
-  'why-quaternions',
-  'arcball',
-];
+/** The registry of derivation ids: the derivation index. */
+const DERIVATION_IDS = derivations.map((d) => d.id);
 
 /** Renders TeX as the page does, but stricter: any KaTeX warning fails too. */
 function render(tex: string, displayMode: boolean): string {
@@ -134,7 +36,7 @@ function inlineTex(text: string): string[] {
 }
 
 describe('slide registry (src/lecture/sections.ts)', () => {
-  it('finds the lecture’s 50 slides, as the lecture text has them', () => {
+  it('knows the lecture’s 50 slides, as the lecture text has them', () => {
     expect(slideTitles.length).toBe(50);
     expect(slideTitles[0]?.title).toBe('Euler Angles');
     expect(slideTitles.at(-1)?.title).toBe('Arcball Version');
@@ -152,12 +54,12 @@ describe('slide registry (src/lecture/sections.ts)', () => {
         if (slideTitles[at + 1]?.title === slide) at++;
         else if (slideTitles[at]?.title !== slide) {
           throw new Error(
-            `section "${section.id}" lists "${slide}", but the next slide is "${slideTitles[at + 1]?.title}" (line ${slideTitles[at + 1]?.line})`,
+            `section "${section.id}" lists "${slide}", but the next slide is "${slideTitles[at + 1]?.title}" (slide ${slideTitles[at + 1]?.line})`,
           );
         }
       }
     }
-    const missing = slideTitles.slice(at + 1).map((s) => `${s.title} (line ${s.line})`);
+    const missing = slideTitles.slice(at + 1).map((s) => `${s.title} (slide ${s.line})`);
     expect(missing, 'slides without a section').toEqual([]);
   });
 
@@ -181,7 +83,7 @@ describe('slide registry (src/lecture/sections.ts)', () => {
     for (const id of ids) expect(id).toMatch(/^[a-z0-9]+(-[a-z0-9]+)*$/);
     expect(new Set(ids).size).toBe(ids.length);
     for (const id of ids) {
-      expect(SCENE_IDS, id).not.toContain(id);
+      expect(sceneIds, id).not.toContain(id);
       expect(DERIVATION_IDS, id).not.toContain(id);
       // Derivation steps deep-link as #<derivation id>-<step id>; keep section ids out of that space.
       for (const d of DERIVATION_IDS) expect(id.startsWith(`${d}-`), `${id} vs ${d}`).toBe(false);
@@ -218,10 +120,21 @@ describe('slide registry (src/lecture/sections.ts)', () => {
     expect([...listed].sort()).toEqual([...DERIVATION_IDS].sort());
   });
 
-  it('uses every scene id exactly once, each in the section of its slides', () => {
+  it('uses every scene of the catalog exactly once, each in the section of its slides, with a description', () => {
     const scenes = sections.flatMap((s) => (s.scene ? [s.scene] : []));
-    expect(scenes.map((s) => s.id).sort()).toEqual([...SCENE_IDS].sort());
-    for (const scene of scenes) expect(scene.title.trim().length, scene.id).toBeGreaterThan(10);
+    // Both ways: a catalog scene placed in no section fails, and so does a section naming an unknown scene.
+    expect(scenes.map((s) => s.id).sort()).toEqual([...sceneIds].sort());
+    for (const scene of scenes) expect(Object.hasOwn(sceneCatalog, scene.id), scene.id).toBe(true);
+    for (const scene of scenes) {
+      expect(scene.title.trim().length, scene.id).toBeGreaterThan(10);
+      // One or two sentences on what the reader does there, never a placeholder.
+      expect(scene.about, scene.id).toMatch(/^[A-Z].{40,}[.!]$/);
+      expect(
+        scene.about.split(/[.!](?:\s|$)/).filter(Boolean).length,
+        scene.id,
+      ).toBeLessThanOrEqual(2);
+      expect(scene.about, scene.id).not.toMatch(/will live|placeholder|coming soon|todo/i);
+    }
     const home = (sceneId: string) => sections.find((s) => s.scene?.id === sceneId)?.slides ?? [];
     expect(home('gimbal-lock')).toContain('Euler Angles');
     expect(home('cardan-orders')).toContain('Cardan Angles');
@@ -251,24 +164,20 @@ describe('slide registry (src/lecture/sections.ts)', () => {
     expect(arcball).toMatch(/360\^\\circ/);
   });
 
-  it('notes every erratum #1–#9 once, in a section that holds the slide ERRATA.md names', () => {
-    const rows = [...errataText.matchAll(/^\| (\d+) \| ([^|]+) \|/gm)].map((m) => ({
-      number: Number(m[1]),
-      slides: m[2]!
-        .replace(/\(.*?\)/g, '')
-        .split(',')
-        .map((t) => t.trim()),
-    }));
-    expect(rows.map((r) => r.number)).toEqual([1, 2, 3, 4, 5, 6, 7, 8, 9]);
-    const notes = sections.flatMap((s) => (s.errata ?? []).map((e) => ({ section: s, e })));
-    expect(notes.map((n) => n.e.number).sort((a, b) => a - b)).toEqual([1, 2, 3, 4, 5, 6, 7, 8, 9]);
-    for (const { section, e } of notes) {
-      const row = rows.find((r) => r.number === e.number)!;
+  it('notes every erratum #1–#9 once, in a section that holds the slide the erratum names', () => {
+    expect(errata.map((e) => e.number)).toEqual([1, 2, 3, 4, 5, 6, 7, 8, 9]);
+    const slideSet = new Set(SLIDE_TITLES);
+    for (const e of errata) {
+      for (const t of e.slides) expect(slideSet.has(t), `erratum ${e.number}: "${t}"`).toBe(true);
+      const section = sectionNoting(e, sections);
+      expect(section, `erratum ${e.number}`).toBeDefined();
       expect(
-        row.slides.some((t) => section.slides.includes(t)),
-        `erratum ${e.number} in ${section.id}`,
+        e.slides.some((t) => section!.slides.includes(t)),
+        `erratum ${e.number} in ${section!.id}`,
       ).toBe(true);
-      expect(e.note, `erratum ${e.number}`).toMatch(/^The slide (has|calls) .+; correct is /);
+      expect(erratumNote(e), `erratum ${e.number}`).toMatch(
+        /^The slide (has|calls) .+; correct is /,
+      );
     }
   });
 
@@ -280,7 +189,8 @@ describe('slide registry (src/lecture/sections.ts)', () => {
         expect(() => render(f, true), where(f)).not.toThrow();
         count++;
       }
-      for (const text of [s.title, ...s.prose, ...(s.errata ?? []).map((e) => e.note)]) {
+      const notes = errata.filter((e) => sectionNoting(e, sections) === s).map(erratumNote);
+      for (const text of [s.title, ...s.prose, ...notes, ...(s.scene ? [s.scene.about] : [])]) {
         for (const t of inlineTex(text)) {
           expect(() => render(t, false), where(t)).not.toThrow();
           count++;
@@ -291,11 +201,11 @@ describe('slide registry (src/lecture/sections.ts)', () => {
     expect(count).toBeGreaterThan(200);
   });
 
-  it('puts each written derivation in the section of its slide', async () => {
-    // Imported here, so a derivation file in progress fails this test only.
-    const { derivations } = await import('../../src/derivations/index');
+  it('puts each derivation in the section of its slide, and names a slide of the lecture', () => {
+    const slideSet = new Set(SLIDE_TITLES);
     for (const d of derivations) {
       expect(DERIVATION_IDS, d.id).toContain(d.id);
+      expect(slideSet.has(d.slide), `${d.id}: "${d.slide}"`).toBe(true);
       const home = sections.find((s) => s.derivations.includes(d.id));
       expect(home?.slides, `${d.id} (slide "${d.slide}")`).toContain(d.slide);
     }
