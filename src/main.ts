@@ -1,6 +1,7 @@
 /** Composition root: enhances the pre-rendered lecture (steppers, deep links, presenter, embed). */
 import 'katex/dist/katex.min.css';
 import './styles/main.css';
+import './styles/errata.css';
 import './styles/print.css';
 import { enterEmbed, embedIdFrom } from './ui/embed';
 import { setUpEmbedSnippets } from './ui/embed-snippets';

@@ -76,7 +76,7 @@ describeInBrowser('lecture page', () => {
       for (const d of s.derivations)
         if (derivations.some((x) => x.id === d)) expect(present.panels).toContain(d);
     }
-    // As built (before the scenes mount): each frame names its scene and says what will live there.
+    // As built (before the scenes mount): each frame names its scene and says what the scene is about.
     const built = await app.page.evaluate(async () => {
       const doc = new DOMParser().parseFromString(
         await (await fetch(location.href)).text(),
@@ -87,11 +87,13 @@ describeInBrowser('lecture page', () => {
         placeholder: f.querySelector('.scene-placeholder')?.textContent ?? '',
       }));
     });
-    expect(built.length).toBe(sections.filter((s) => s.scene).length);
-    for (const frame of built) {
+    const framed = sections.flatMap((s) => (s.scene ? [s.scene] : []));
+    expect(built.length).toBe(framed.length);
+    built.forEach((frame, k) => {
       expect(frame.caption).toMatch(/^Scene: \S/);
-      expect(frame.placeholder).toMatch(/^The interactive scene “.+” \(.+\) will live here\.$/);
-    }
+      expect(frame.placeholder).toBe(framed[k]!.about);
+      expect(frame.placeholder).not.toMatch(/will live/);
+    });
   });
 
   it('a deep link to a step opens its derivation at that step', async () => {
