@@ -127,6 +127,11 @@ export function texToText(tex: string): string {
     .replace(/-/g, '−');
 }
 
+/** A slide title as plain text: its TeX commands read (`Action on \\vec{v}` → "Action on v⃗"), its hyphens kept. */
+export function slideTitleText(title: string): string {
+  return title.replace(/\\[A-Za-z]+\s*(\{[^{}]*\}|[A-Za-z])?/g, (command) => texToText(command));
+}
+
 /** Prose with $inline TeX$ as plain text (aria labels): the TeX pieces through texToText. */
 export function proseToText(text: string): string {
   return splitInlineTex(text)

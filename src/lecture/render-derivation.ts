@@ -3,7 +3,7 @@
 import type { Derivation, Step } from '../derivations/types';
 import type { TexRenderer } from '../ui/tex';
 import { erratumName } from './errata';
-import { escapeHtml, proseToText, renderInline, texToText } from './html';
+import { escapeHtml, proseToText, renderInline, slideTitleText } from './html';
 
 /** DOM id (and deep link) of a derivation step: `<derivation id>-<step id>`. */
 export function stepDomId(derivationId: string, stepId: string): string {
@@ -115,7 +115,7 @@ export function renderDerivation(d: Derivation, tex: TexRenderer): string {
     `<section class="derivation" id="${escapeHtml(d.id)}" data-derivation="${escapeHtml(d.id)}" ` +
     `aria-labelledby="${escapeHtml(titleId)}">` +
     `<header class="derivation-head"><h4 id="${escapeHtml(titleId)}">${renderInline(d.title, tex)}</h4>` +
-    `<p class="from-slide">From the slide “${escapeHtml(texToText(d.slide))}”</p></header>` +
+    `<p class="from-slide">From the slide “${escapeHtml(slideTitleText(d.slide))}”</p></header>` +
     renderInputs(d, tex) +
     `<ol class="steps" aria-label="Steps of ${escapeHtml(proseToText(d.title))}">${steps}</ol>` +
     `<div class="stepper-controls" role="group" aria-label="Step through ${escapeHtml(proseToText(d.title))}" hidden>` +

@@ -12,7 +12,7 @@ import {
   type ErratumStep,
   type SlideErratum,
 } from './errata';
-import { escapeHtml, renderInline, texToText } from './html';
+import { escapeHtml, renderInline, slideTitleText } from './html';
 import { renderEmbed } from './render-embed';
 import { stepDomId } from './render-derivation';
 import type { Section } from './types';
@@ -32,13 +32,24 @@ export function renderErratumNote(e: SlideErratum, tex: TexRenderer): string {
   );
 }
 
-/** A link to a step that shows the erratum: "Lemma 1: …, step 4". */
-function stepLink({ derivation, step, index }: ErratumStep, tex: TexRenderer): string {
-  const where = step.erratum?.failsAt === 'edges' ? ' (at its edge cases)' : '';
-  return (
-    `<li><a href="#${escapeHtml(stepDomId(derivation.id, step.id))}" data-erratum-step>` +
-    `${renderInline(derivation.title, tex)}, step ${index + 1}</a>${where}</li>`
-  );
+/** One derivation's steps that show the erratum: "Lemma 1: …: step 4 (at its edge cases)". */
+function stepLinks(steps: readonly ErratumStep[], tex: TexRenderer): string {
+  const { derivation } = steps[0]!;
+  const links = steps
+    .map(({ step, index }) => {
+      const where = step.erratum?.failsAt === 'edges' ? ' (at its edge cases)' : '';
+      const href = escapeHtml(stepDomId(derivation.id, step.id));
+      return `<a href="#${href}" data-erratum-step>step ${index + 1}</a>${where}`;
+    })
+    .join(', ');
+  return `<li>${renderInline(derivation.title, tex)}: ${links}</li>`;
+}
+
+/** The steps, grouped by derivation, in page order. */
+function byDerivation(steps: readonly ErratumStep[]): ErratumStep[][] {
+  const groups = new Map<string, ErratumStep[]>();
+  for (const s of steps) groups.set(s.derivation.id, [...(groups.get(s.derivation.id) ?? []), s]);
+  return [...groups.values()];
 }
 
 function renderItem(
@@ -48,10 +59,10 @@ function renderItem(
   tex: TexRenderer,
 ): string {
   const id = erratumDomId(e.number);
-  const slides = e.slides.map((s) => `“${escapeHtml(texToText(s))}”`).join(' and ');
+  const slides = e.slides.map((s) => `“${escapeHtml(slideTitleText(s))}”`).join(' and ');
   const home = sectionNoting(e, sections);
-  const steps = stepsShowing(e.number, derivations)
-    .map((s) => stepLink(s, tex))
+  const steps = byDerivation(stepsShowing(e.number, derivations))
+    .map((group) => stepLinks(group, tex))
     .join('');
   return (
     `<li class="errata-item" id="${id}" data-erratum="${e.number}" aria-labelledby="${id}--title">` +

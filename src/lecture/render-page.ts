@@ -4,7 +4,7 @@ import type { Derivation } from '../derivations/types';
 import type { TexRenderer } from '../ui/tex';
 import type { Part, Section } from './types';
 import { sectionNoting, type SlideErratum } from './errata';
-import { escapeHtml, renderDisplay, renderInline, texToText } from './html';
+import { escapeHtml, renderDisplay, renderInline, slideTitleText } from './html';
 import { renderDerivation } from './render-derivation';
 import { renderEmbed } from './render-embed';
 import {
@@ -89,7 +89,7 @@ function renderSection(
     })
     .join('');
   // Slide titles are kept exactly as in the lecture text ("Action on \vec{v}"); shown as plain text.
-  const slides = section.slides.map((s) => `“${escapeHtml(texToText(s))}”`).join(', ');
+  const slides = section.slides.map((s) => `“${escapeHtml(slideTitleText(s))}”`).join(', ');
   return (
     `<section class="lecture-section" id="${id}" data-section="${id}" aria-labelledby="${id}--title">` +
     `<header class="section-head"><h3 id="${id}--title">${renderInline(section.title, tex)}</h3>` +

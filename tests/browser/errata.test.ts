@@ -2,7 +2,7 @@
 // derivation step whose slide version the reader can watch fail, and the section embeddable alone.
 import { afterEach, expect, it } from 'vitest';
 import { derivations } from '../../src/derivations/index';
-import { texToText } from '../../src/lecture/html';
+import { slideTitleText } from '../../src/lecture/html';
 import { errata, stepsShowing } from '../../src/lecture/errata';
 import { describeInBrowser, openApp, type AppPage } from './harness';
 
@@ -42,7 +42,7 @@ describeInBrowser('Errata section', () => {
       const e = errata[k]!;
       expect(item.text).toMatch(new RegExp(`^Erratum ${e.number}\\b`));
       for (const slide of e.slides)
-        expect(item.text, `erratum ${e.number}`).toContain(texToText(slide));
+        expect(item.text, `erratum ${e.number}`).toContain(slideTitleText(slide));
       expect(item.text).toMatch(/The slide has/i);
       expect(item.text).toMatch(/Correct is/i);
       expect(item.text, `erratum ${e.number}`).not.toMatch(/\bNaN\b|\bundefined\b/);

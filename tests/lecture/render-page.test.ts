@@ -5,7 +5,7 @@ import { renderPage } from '../../src/lecture/render-page';
 import { embedSnippet } from '../../src/lecture/render-embed';
 import { derivations } from '../../src/derivations';
 import { errata } from '../../src/lecture/errata';
-import { proseToText, texToText } from '../../src/lecture/html';
+import { proseToText, slideTitleText, texToText } from '../../src/lecture/html';
 import { parts, sections } from '../../src/lecture/sections';
 import { renderTex } from '../../src/ui/tex';
 import { fixtureDerivation, fixtureErrata, fixtureParts, fixtureSections } from './fixtures';
@@ -137,7 +137,7 @@ describe('the Errata section', () => {
   it('links each erratum to the derivation steps that show the slide’s version, by deep link', () => {
     const nine = section.slice(section.indexOf('id="erratum-9"'));
     expect(nine).toContain(
-      '<a href="#complex-multiplication-i-squared" data-erratum-step>Complex multiplication, step 3</a>',
+      '<li>Complex multiplication: <a href="#complex-multiplication-i-squared" data-erratum-step>step 3</a></li>',
     );
     // #2 has no step in the fixtures: no empty list.
     const two = section.slice(section.indexOf('id="erratum-2"'), section.indexOf('id="erratum-9"'));
@@ -255,6 +255,9 @@ describe('the real page, as text', () => {
 describe('texToText', () => {
   it('reads TeX as plain text, with no backslash left', () => {
     expect(texToText('Action on \\vec{v}')).toBe('Action on v⃗');
+    // A slide title keeps its hyphens: "Right-Multiplication", not "Right−Multiplication".
+    expect(slideTitleText('Action on \\vec{v}')).toBe('Action on v⃗');
+    expect(slideTitleText('Right-Multiplication')).toBe('Right-Multiplication');
     expect(texToText('(-\\vec v_1 \\cdot \\vec v_2, \\vec v_1 \\times \\vec v_2)')).toBe(
       '(−v⃗₁ · v⃗₂, v⃗₁ × v⃗₂)',
     );
