@@ -56,37 +56,70 @@ describeInBrowser('Errata section', () => {
   });
 
   it('each link opens its derivation at the step, where the slide’s version fails its check', async () => {
-    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
-    const { page } = app;
+    // The scenes are not what is tested here: without WebGL they show their message and cost nothing
+    // as the links scroll past them (the software renderer would draw every one on the way).
+    app = await openApp('', {
+      waitFor: 'html[data-ready="true"]',
+      reducedMotion: 'reduce',
+      chromiumArgs: ['--disable-webgl', '--disable-webgl2'],
+    });
+    // One round trip per link: click it, let the page open the step, show the slide's version and,
+    // where the slide is wrong only at edge values, try those (else draw new values a few times).
     for (const { number, derivation, step, index } of links) {
       const where = `erratum ${number}: ${derivation.id}/${step.id}`;
-      const stepId = `${derivation.id}-${step.id}`;
-      await page.locator(`#errata a[href="#${stepId}"]`).click();
-      await page.waitForFunction((id) => location.hash === `#${id}`, stepId);
-      const li = page.locator(`[id="${stepId}"]`);
-      await li.waitFor({ state: 'visible' });
-      const current = await page.evaluate((pid) => {
-        const steps = Array.from(document.getElementById(pid)!.querySelectorAll('li.step'));
-        return steps.findIndex((s) => s.classList.contains('current'));
-      }, derivation.id);
-      expect(current, where).toBe(index);
-      // Show the slide's version; where the slide is wrong only at edge values, try those.
-      await li.locator('[data-action="slide-version"]').click();
-      const check = li.locator('.check');
-      const fails = async () =>
-        ((await check.getAttribute('class')) ?? '').includes('check-differ');
-      const panel = page.locator(`[id="${derivation.id}"]`);
-      const tries =
-        step.erratum!.failsAt === 'edges'
-          ? derivation.edges.map((_, i) => panel.locator(`[data-action="edge"][data-edge="${i}"]`))
-          : Array.from({ length: 8 }, () => panel.locator('[data-action="new-values"]'));
-      for (const button of tries) {
-        if (await fails()) break;
-        await button.click();
-      }
-      await expect.poll(fails, { timeout: 5000 }).toBe(true);
-      expect(await check.innerText(), where).toContain('fails its check');
-      expect(await li.locator('.step-tex[data-version="slide"]').isVisible(), where).toBe(true);
+      const seen = await app.page.evaluate(
+        async ({ stepId, panelId, atEdges }) => {
+          const link = document.querySelector<HTMLAnchorElement>(`#errata a[href="#${stepId}"]`);
+          if (!link) return null;
+          const opened = new Promise((done) =>
+            addEventListener('hashchange', done, { once: true }),
+          );
+          link.click();
+          await opened;
+          const panel = document.getElementById(panelId)!;
+          const li = document.getElementById(stepId)!;
+          const top = li.getBoundingClientRect().top;
+          const current = Array.from(panel.querySelectorAll('li.step')).findIndex((s) =>
+            s.classList.contains('current'),
+          );
+          li.querySelector<HTMLButtonElement>('[data-action="slide-version"]')!.click();
+          const check = li.querySelector<HTMLElement>('.check')!;
+          const fails = () => check.classList.contains('check-differ');
+          const tries = atEdges
+            ? Array.from(panel.querySelectorAll<HTMLButtonElement>('[data-action="edge"]'))
+            : Array.from({ length: 8 }, () =>
+                panel.querySelector<HTMLButtonElement>('[data-action="new-values"]')!,
+              );
+          for (const button of tries) {
+            if (fails()) break;
+            button.click();
+          }
+          return {
+            hash: location.hash,
+            current,
+            inView: !li.hidden && top >= -2 && top < innerHeight,
+            fails: fails(),
+            check: check.innerText,
+            slideShown: !li.querySelector<HTMLElement>('.step-tex[data-version="slide"]')!.hidden,
+          };
+        },
+        {
+          stepId: `${derivation.id}-${step.id}`,
+          panelId: derivation.id,
+          atEdges: step.erratum!.failsAt === 'edges',
+        },
+      );
+      expect(seen, where).not.toBeNull();
+      expect({ ...seen!, check: undefined }, where).toEqual({
+        hash: `#${derivation.id}-${step.id}`,
+        current: index,
+        inView: true,
+        fails: true,
+        check: undefined,
+        slideShown: true,
+      });
+      expect(seen!.check, where).toContain('fails its check');
+      expect(seen!.check, where).not.toMatch(/\bundefined\b/);
     }
   });
 
