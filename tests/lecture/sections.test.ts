@@ -5,6 +5,7 @@ import katex from 'katex';
 import { describe, expect, it } from 'vitest';
 import { derivations } from '../../src/derivations/index';
 import { errata, erratumNote, sectionNoting } from '../../src/lecture/errata';
+import { ERRATA_SECTION_ID } from '../../src/lecture/render-errata';
 import { parts, sections } from '../../src/lecture/sections';
 import { sceneCatalog, sceneIds } from '../../src/scenes/index';
 import { TEX_MACROS } from '../../src/ui/tex';
@@ -79,7 +80,8 @@ describe('slide registry (src/lecture/sections.ts)', () => {
   });
 
   it('has unique lowercase-kebab ids that clash with no scene or derivation id', () => {
-    const ids = sections.map((s) => s.id);
+    // The Errata section deep-links and embeds like a section, so its id is held to the same rules.
+    const ids = [...sections.map((s) => s.id), ERRATA_SECTION_ID];
     for (const id of ids) expect(id).toMatch(/^[a-z0-9]+(-[a-z0-9]+)*$/);
     expect(new Set(ids).size).toBe(ids.length);
     for (const id of ids) {
