@@ -1,6 +1,7 @@
 /** Composition root: enhances the pre-rendered lecture (steppers, deep links, presenter, embed). */
 import 'katex/dist/katex.min.css';
 import './styles/main.css';
+import './styles/errata.css';
 import './styles/print.css';
 import { enterEmbed, embedIdFrom } from './ui/embed';
 import { setUpEmbedSnippets } from './ui/embed-snippets';
@@ -89,8 +90,8 @@ watchOverflow(document);
 
 // Scenes (three.js, and each scene's file) load only when the page has scene frames.
 if (document.querySelector('figure.scene-frame[data-scene]')) {
-  import('./host/mount-scenes')
-    .then(({ mountScenes }) => mountScenes(document))
+  Promise.all([import('./host/mount-scenes'), import('./scenes/index')])
+    .then(([{ mountScenes }, { sceneCatalog }]) => mountScenes(document, sceneCatalog))
     .catch((error: unknown) => {
       for (const frame of document.querySelectorAll<HTMLElement>(
         'figure.scene-frame[data-scene]',

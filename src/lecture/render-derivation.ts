@@ -1,8 +1,9 @@
 // Build-time HTML of one derivation panel. Every step is pre-rendered, both in its correct form and,
-// where ERRATA.md lists a mistake, in the slide's form; the stepper (src/ui/stepper.ts) only toggles.
+// where a slide has a mistake (src/lecture/errata.ts), in the slide's form; the stepper (src/ui/stepper.ts) only toggles.
 import type { Derivation, Step } from '../derivations/types';
 import type { TexRenderer } from '../ui/tex';
-import { escapeHtml, proseToText, renderInline, texToText } from './html';
+import { erratumName } from './errata';
+import { escapeHtml, proseToText, renderInline, slideTitleText } from './html';
 
 /** DOM id (and deep link) of a derivation step: `<derivation id>-<step id>`. */
 export function stepDomId(derivationId: string, stepId: string): string {
@@ -82,11 +83,6 @@ function renderWhy(step: Step, tex: TexRenderer): string {
     : why;
 }
 
-/** How an erratum is named on screen, everywhere: "Erratum 4" (its row in ERRATA.md). */
-export function erratumName(n: number): string {
-  return `Erratum ${n}`;
-}
-
 function renderStep(d: Derivation, step: Step, index: number, tex: TexRenderer): string {
   const id = stepDomId(d.id, step.id);
   const parts = [
@@ -119,7 +115,7 @@ export function renderDerivation(d: Derivation, tex: TexRenderer): string {
     `<section class="derivation" id="${escapeHtml(d.id)}" data-derivation="${escapeHtml(d.id)}" ` +
     `aria-labelledby="${escapeHtml(titleId)}">` +
     `<header class="derivation-head"><h4 id="${escapeHtml(titleId)}">${renderInline(d.title, tex)}</h4>` +
-    `<p class="from-slide">From the slide “${escapeHtml(texToText(d.slide))}”</p></header>` +
+    `<p class="from-slide">From the slide “${escapeHtml(slideTitleText(d.slide))}”</p></header>` +
     renderInputs(d, tex) +
     `<ol class="steps" aria-label="Steps of ${escapeHtml(proseToText(d.title))}">${steps}</ol>` +
     `<div class="stepper-controls" role="group" aria-label="Step through ${escapeHtml(proseToText(d.title))}" hidden>` +

@@ -57,7 +57,7 @@ export const EULER_FRAMES: readonly EulerFrame[] = Object.freeze(['intrinsic', '
  * defined. It is this small so that setting one of them to 0 moves the rotation by < 1e-12; a
  * scene that wants to warn earlier passes its own eps to isGimbalLock.
  */
-const GIMBAL_LOCK_EPSILON = 1e-12;
+export const GIMBAL_LOCK_EPSILON = 1e-12;
 
 /** An angle's name in EulerAngles, which is also its axis. */
 type Axis = 'x' | 'y' | 'z';

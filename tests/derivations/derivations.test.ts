@@ -40,15 +40,17 @@ describe('the derivation index', () => {
     for (const id of ids) expect(id).toMatch(/^[a-z0-9]+(-[a-z0-9]+)*$/);
   });
 
-  it('holds the derivations in the order the page shows them, section by section', () => {
-    // The page's sections (src/lecture) are the one list of where each derivation goes.
-    const onPage = sections.flatMap((s) => s.derivations);
-    expect(derivations.map((d) => d.id)).toEqual(onPage);
-    expect(onPage.slice(0, 3)).toEqual([
-      'complex-multiplication',
-      'complex-conjugation',
-      'polar-multiplication',
-    ]);
+  it('holds the derivations from complex numbers to the norm in lecture order', () => {
+    // The registry's second part (src/lecture/sections.ts), from "Complex Operations" to "Norm & Inverse".
+    const part2 = sections.filter((s) => s.part === 'operations').flatMap((s) => s.derivations);
+    expect(part2[0]).toBe('complex-multiplication');
+    expect(part2.at(-1)).toBe('norm-and-inverse');
+    const ids = derivations.map((d) => d.id);
+    expect(ids.filter((id) => part2.includes(id))).toEqual(part2);
+  });
+
+  it('is in the order in which the sections place the derivations on the page', () => {
+    expect(derivations.map((d) => d.id)).toEqual(sections.flatMap((s) => s.derivations));
   });
 });
 
