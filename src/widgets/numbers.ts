@@ -8,8 +8,8 @@ export { degToRad, radToDeg } from '../math/angles';
 
 const MINUS = '\u2212';
 
-/** Shown for NaN: 0/0 and its kind have no value, and saying so hides nothing. */
-const NOT_A_NUMBER = 'undefined';
+/** Shown for NaN (0/0 and its kind have no value): a dash, never "NaN" or "undefined" on screen. */
+const NOT_A_NUMBER = '—';
 
 /** x with `digits` decimals, "−" for negatives, never "−0.000"; ±Infinity as "∞", "−∞". */
 export function formatNumber(x: number, digits = 3): string {

@@ -23,8 +23,8 @@ describe('formatNumber', () => {
     expect(formatNumber(-0, 1)).toBe('0.0');
     expect(formatNumber(2, 0)).toBe('2');
   });
-  it('shows non-finite values as what they are instead of hiding them, in words and ∞', () => {
-    expect(formatNumber(NaN)).toBe('undefined');
+  it('shows ±Infinity as ∞ and NaN as a dash, never the words NaN, Infinity or undefined', () => {
+    expect(formatNumber(NaN)).toBe('—');
     expect(formatNumber(Infinity)).toBe('∞');
     expect(formatNumber(-Infinity, 1)).toBe('\u2212∞');
     for (const x of [NaN, Infinity, -Infinity]) {
