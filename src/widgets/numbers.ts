@@ -77,7 +77,11 @@ export function parseDecimal(text: string): Parsed {
     return { ok: false, message: `Type a decimal number (“${shown}” is written in ${base[1]})` };
   if (/^[+-]?\d*,\d+$/.test(t))
     return { ok: false, message: `Type a number with a decimal point (“${shown}” has a comma)` };
-  if (!DECIMAL.test(t)) return { ok: false, message: `Type a number (“${shown}” is not one)` };
+  if (/^[+-]?nan$/i.test(t))
+    return { ok: false, message: `Type a number (“${shown}” is NaN, “not a number”)` };
+  if (/^[+-]?(inf|infinity|∞)$/i.test(t))
+    return { ok: false, message: `Type a number (“${shown}” is Infinity, not a finite number)` };
+  if (!DECIMAL.test(t)) return { ok: false, message: `Type a number (“${shown}” is not a number)` };
   const x = Number(t);
   if (!Number.isFinite(x))
     return { ok: false, message: `${shown} is too large: it overflows to Infinity` };

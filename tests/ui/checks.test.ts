@@ -19,7 +19,7 @@ describe('checks', () => {
     expect(formatValue(-1e-9)).toBe('0.0000');
     expect(formatValue([1, -0.5])).toBe('(1.0000, −0.5000)');
     expect(formatValue(Infinity)).toBe('∞');
-    expect(formatValue([NaN, -Infinity])).toBe('(undefined, −∞)');
+    expect(formatValue([NaN, -Infinity])).toBe('(—, −∞)');
   });
 
   it('compares tuples element by element and rejects mismatched shapes', () => {

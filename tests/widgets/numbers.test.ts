@@ -28,8 +28,8 @@ describe('formatNumber', () => {
     expect(formatNumber(Infinity)).toBe('∞');
     expect(formatNumber(-Infinity, 1)).toBe('\u2212∞');
     for (const x of [NaN, Infinity, -Infinity]) {
-      expect(formatNumber(x)).not.toMatch(/NaN|Infinity/);
-      expect(formatQuat({ w: x, x: 0, y: 0, z: 0 })).not.toMatch(/NaN|Infinity/);
+      expect(formatNumber(x)).not.toMatch(/NaN|Infinity|undefined/);
+      expect(formatQuat({ w: x, x: 0, y: 0, z: 0 })).not.toMatch(/NaN|Infinity|undefined/);
     }
   });
   it('formatShort drops trailing zeros, keeps a true minus and never shows −0', () => {

@@ -7,7 +7,7 @@ import * as Q from '../../math/quaternion';
 import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
-import { degToRad, formatNumber, type Parsed } from '../../widgets/numbers';
+import { degToRad, formatNumber, parseDecimal, type Parsed } from '../../widgets/numbers';
 
 /** The largest magnitude a field accepts: products and N(q) then stay far from overflow. */
 export const MAX_MAGNITUDE = 1e6;
@@ -39,37 +39,22 @@ export const PRESETS: Readonly<Record<'1' | 'i' | 'j' | 'k', Quat>> = {
 };
 export type PresetName = keyof typeof PRESETS;
 
-const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
-
 /**
- * Reads one typed number: accepts "2", " -0.5 ", "−3" (true minus), "+1", "1e-3"; rejects empty
- * text, words, NaN, Infinity, numbers that overflow (1e400) and magnitudes outside
- * [MIN_MAGNITUDE, MAX_MAGNITUDE] (0 is fine), each with its own message.
+ * Reads one typed number with the page's one grammar (parseDecimal: "2", " -0.5 ", "−3", "+1",
+ * "1e-3"; no words, NaN, Infinity, hexadecimal or overflow), then keeps its magnitude within
+ * [MIN_MAGNITUDE, MAX_MAGNITUDE] (0 is fine); an empty field says what to type instead.
  */
 export function parseNumber(text: string): Parsed {
-  const cleaned = text.trim().replace(/\u2212/g, '-');
-  if (cleaned === '')
+  if (text.trim() === '')
     return { ok: false, message: 'Empty: type a number (0 if this part is zero).' };
-  if (/^[+-]?nan$/i.test(cleaned))
-    return { ok: false, message: 'NaN is “not a number”: type a finite number.' };
-  if (/^[+-]?(inf|infinity|∞)$/i.test(cleaned))
-    return { ok: false, message: 'Infinity is not a number here: type a finite one.' };
-  if (/^[+-]?\d*,\d+$/.test(cleaned))
-    return { ok: false, message: `“${cleaned}”: use a point for decimals (0.5, not 0,5).` };
-  if (!DECIMAL.test(cleaned)) return { ok: false, message: `“${text.trim()}” is not a number.` };
-  const value = Number(cleaned);
-  if (!Number.isFinite(value)) {
-    return {
-      ok: false,
-      message: `${cleaned} is too large for a double: it overflows to Infinity.`,
-    };
-  }
-  const size = Math.abs(value);
+  const parsed = parseDecimal(text);
+  if (!parsed.ok) return parsed;
+  const size = Math.abs(parsed.value);
   if (size > MAX_MAGNITUDE)
     return { ok: false, message: 'Too large: use a number between −1,000,000 and 1,000,000.' };
   if (size !== 0 && size < MIN_MAGNITUDE)
     return { ok: false, message: 'Too small: use 0 or a size of at least 0.000001.' };
-  return { ok: true, value: value === 0 ? 0 : value }; // "-0" reads as 0
+  return parsed;
 }
 
 /** The result of reading one quaternion's input. */

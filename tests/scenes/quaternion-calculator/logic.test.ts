@@ -62,8 +62,8 @@ describe('parseNumber', () => {
     expect(messages[5]).toMatch(/Infinity/);
     expect(messages[6]).toMatch(/Infinity/);
     expect(messages[7]).toMatch(/1e400 is too large.*overflows/);
-    expect(messages[8]).toMatch(/not a number/);
-    expect(messages[9]).toMatch(/use a point/);
+    expect(messages[8]).toMatch(/written in hexadecimal/);
+    expect(messages[9]).toMatch(/decimal point/);
     expect(messages[10]).toMatch(/not a number/);
     // The four kinds the issue names get four different messages.
     expect(new Set([messages[0], messages[2], messages[7], messages[3]]).size).toBe(4);
