@@ -20,10 +20,14 @@ export function mountScenes(
   catalog: SceneCatalog = sceneCatalog,
 ): { dispose(): void } {
   const params = new URLSearchParams(window.location.search);
-  const { stats, record } = createStats(params.has('debug'), Object.keys(catalog));
   const scheduler = new FrameScheduler(
     (cb) => window.requestAnimationFrame(cb),
     (h) => window.cancelAnimationFrame(h),
+  );
+  const { stats, record } = createStats(
+    params.has('debug'),
+    Object.keys(catalog),
+    () => scheduler.pending,
   );
   const reducedMotion = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
   const slots: SceneSlot[] = [];

@@ -19,6 +19,8 @@ export interface SceneStats {
   webgl: 'pending' | 'ok' | 'unavailable' | 'lost';
   /** Frame callbacks run by the host's loop (0 while idle). */
   ticks: number;
+  /** True while the host's loop has a frame pending; false once every scene is idle. */
+  readonly pending: boolean;
   scenes: Record<string, SceneCounts>;
   /** The ids the catalog can load. */
   catalog: string[];
@@ -42,15 +44,28 @@ declare global {
   }
 }
 
-/** Creates (or replaces) window.__sceneStats and keeps the frames' data attributes and overlays. */
+/**
+ * Creates (or replaces) window.__sceneStats and keeps the frames' data attributes and overlays;
+ * `pending` tells whether the host's loop has a frame pending.
+ */
 export function createStats(
   debug: boolean,
   catalog: string[],
+  pending: () => boolean,
 ): {
   stats: SceneStats;
   record(id: string, frame: HTMLElement, counts: Partial<SceneCounts>): void;
 } {
-  const stats: SceneStats = { contexts: 0, webgl: 'pending', ticks: 0, scenes: {}, catalog };
+  const stats: SceneStats = {
+    contexts: 0,
+    webgl: 'pending',
+    ticks: 0,
+    get pending() {
+      return pending();
+    },
+    scenes: {},
+    catalog,
+  };
   window.__sceneStats = stats;
   return {
     stats,
