@@ -59,15 +59,25 @@ export async function showScene(page: Page, id: string): Promise<void> {
   );
 }
 
-/** Waits until scene `id` has drawn no frame for `quietMs`; returns its frame count. */
-export async function settle(page: Page, id: string, quietMs = 400): Promise<number> {
-  let last = -1;
-  for (;;) {
-    const frames = (await sceneStats(page)).scenes[id]?.frames ?? 0;
-    if (frames === last) return frames;
-    last = frames;
-    await page.waitForTimeout(quietMs);
-  }
+/**
+ * Waits until scene `id` is idle, as the host signals it: two frames in a row with no frame pending
+ * in the host's loop and no new frame drawn by the scene. Returns the scene's frame count.
+ */
+export function settle(page: Page, id: string): Promise<number> {
+  return page.evaluate(async (sceneId) => {
+    const nextFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
+    const deadline = performance.now() + 60_000;
+    let frames = -1;
+    for (let quiet = 0; quiet < 2;) {
+      await nextFrame();
+      const stats = window.__sceneStats;
+      const now = stats?.scenes[sceneId]?.frames ?? 0;
+      quiet = stats && !stats.pending && now === frames ? quiet + 1 : 0;
+      frames = now;
+      if (performance.now() > deadline) throw new Error(`scene ${sceneId} never went idle`);
+    }
+    return frames;
+  }, id);
 }
 
 /** The scene's canvas pixels: how many are not transparent, and a hash of all of them. */
