@@ -1,6 +1,7 @@
 // Vite builds the static app; vitest runs two projects: pure unit tests, and browser tests in Chromium.
 // The plugin `lecture-page` renders the lecture (registry + derivations, typeset with KaTeX) into
 // index.html at dev and build time, so the browser receives finished HTML and no KaTeX JavaScript.
+import { availableParallelism } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { runnerImport, type Plugin } from 'vite';
 import { defineConfig } from 'vitest/config';
@@ -40,6 +41,8 @@ export default defineConfig({
     reportCompressedSize: true,
   },
   test: {
+    // Two workers even on a 2-core machine: the browser files spend much of their time waiting.
+    maxWorkers: Math.max(2, availableParallelism() - 1),
     projects: [
       {
         extends: true,
@@ -59,7 +62,6 @@ export default defineConfig({
           globalSetup: ['tests/browser/global-setup.ts'],
           testTimeout: 240_000,
           hookTimeout: 120_000,
-          fileParallelism: false,
         },
       },
     ],

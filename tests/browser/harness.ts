@@ -1,7 +1,8 @@
-// The browser-test harness: one Chromium per test file, pages that record console errors and
-// every request that leaves the app's own origin.
+// The browser-test harness: one Chromium per test worker, a fresh context per page, pages that
+// record console errors and every request that leaves the app's own origin.
 import { chromium, type Browser, type BrowserContextOptions, type Page } from 'playwright-core';
 import { afterAll, describe, inject } from 'vitest';
+import { CHROMIUM_ARGS } from './chromium-args';
 
 /** True when a Chromium was found; under CI=true the global setup fails instead of returning false. */
 export const hasBrowser = inject('chromiumPath') !== '';
@@ -12,36 +13,30 @@ export const describeInBrowser = describe.skipIf(!hasBrowser);
 /** URL of the served app, ending in '/'. */
 export const baseUrl = (): string => inject('baseUrl');
 
-/** Flags for headless Chromium on a machine with no network and no GPU (WebGL via SwiftShader). */
-const CHROMIUM_ARGS = [
-  '--no-sandbox',
-  '--disable-gpu',
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--disable-dev-shm-usage',
-];
-
 let browser: Browser | undefined;
 
-/** Launches (once per file) the Debian Chromium; never downloads a browser. */
+/**
+ * The Chromium for this file: with no extra flags, this worker's browser started by the global
+ * setup (connecting takes milliseconds); with extra flags, a browser of its own, never downloaded.
+ */
 export async function getBrowser(extraArgs: string[] = []): Promise<Browser> {
-  if (browser && extraArgs.length === 0) return browser;
-  const launched = await chromium.launch({
-    executablePath: inject('chromiumPath'),
-    headless: true,
-    args: [...CHROMIUM_ARGS, ...extraArgs],
-  });
-  if (extraArgs.length === 0) browser = launched;
-  return launched;
+  if (extraArgs.length > 0) {
+    return chromium.launch({
+      executablePath: inject('chromiumPath'),
+      headless: true,
+      args: [...CHROMIUM_ARGS, ...extraArgs],
+    });
+  }
+  if (!browser) {
+    const endpoints = inject('browserEndpoints');
+    const worker = Number(process.env.VITEST_POOL_ID ?? '1') - 1;
+    browser = await chromium.connect(endpoints[worker % endpoints.length]!);
+  }
+  return browser;
 }
 
 afterAll(async () => {
-  await browser?.close();
+  await browser?.close(); // disconnects: closes this file's contexts, the worker's browser stays
   browser = undefined;
 });
 
