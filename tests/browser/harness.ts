@@ -89,6 +89,31 @@ export async function openApp(
   };
 }
 
+/**
+ * Waits until the page holds still, as it signals: fonts loaded, no scene loading, and for three
+ * frames in a row the same page height and (with `selector`) the same top of that element, which
+ * it returns (NaN without a selector).
+ */
+export function pageStill(page: Page, selector?: string): Promise<number> {
+  return page.evaluate(async (sel) => {
+    const nextFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
+    const measure = () =>
+      `${document.documentElement.scrollHeight} ${sel ? document.querySelector(sel)!.getBoundingClientRect().top : NaN}`;
+    const loading = () =>
+      document.fonts.status !== 'loaded' ||
+      Object.values(window.__sceneStats?.scenes ?? {}).some((s) => s.state === 'loading');
+    const deadline = performance.now() + 30_000;
+    let last = '';
+    for (let still = 0; still < 3 && performance.now() < deadline;) {
+      await nextFrame();
+      const now = measure();
+      still = now === last && !loading() ? still + 1 : 0;
+      last = now;
+    }
+    return Number(last.split(' ')[1]);
+  }, selector);
+}
+
 /** Where screenshots for review go (gitignored). */
 export const SCREENSHOT_DIR = 'test-results/screenshots';
 

@@ -3,20 +3,12 @@
 // phone widths; wide formulas scroll with a tab stop; the presenter bar reserves its space, shows
 // the step, and leaving lands back on the section at once.
 import { afterEach, expect, it } from 'vitest';
-import { describeInBrowser, openApp, type AppPage } from './harness';
+import { describeInBrowser, openApp, pageStill, type AppPage } from './harness';
 
 const READY = 'html[data-ready="true"]';
 
 /** Waits until the page's height has stopped changing (scenes and fonts settle). */
-async function settle(app: AppPage): Promise<void> {
-  let last = -1;
-  for (let k = 0; k < 40; k++) {
-    const h = await app.page.evaluate(() => document.documentElement.scrollHeight);
-    if (h === last) return;
-    last = h;
-    await app.page.waitForTimeout(150);
-  }
-}
+const settle = (app: AppPage): Promise<number> => pageStill(app.page);
 
 describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () => {
   let app: AppPage | undefined;

@@ -7,7 +7,7 @@ import type { Derivation, Inputs, Step } from '../../src/derivations/types';
 import { checkStep } from '../../src/ui/checks';
 import { SEED } from '../support/close';
 import { sections } from '../../src/lecture/sections';
-import { describeInBrowser, openApp, type AppPage } from './harness';
+import { describeInBrowser, openApp, pageStill, type AppPage } from './harness';
 
 const longest = [...derivations].sort((a, b) => b.steps.length - a.steps.length)[0];
 const erratumSteps = derivations.flatMap((d) =>
@@ -259,7 +259,7 @@ describeInBrowser('lecture page', () => {
         .querySelectorAll('.step-tex[data-version]')
         .forEach((e) => e.removeAttribute('hidden'));
     });
-    await page.waitForTimeout(300);
+    await pageStill(page); // laid out, and the overflow watcher has marked what scrolls
     const wide = await page.evaluate(() =>
       Array.from(document.querySelectorAll<HTMLElement>('.formula, .step-tex'))
         .filter((e) => e.scrollWidth > e.clientWidth + 1)

@@ -13,10 +13,11 @@ import type { Pane } from '../../src/scenes/arcball/layout';
 import {
   describeInBrowser,
   openApp,
+  pageStill,
   saveScreenshot as saveWindowScreenshot,
   type AppPage,
 } from './harness';
-import { saveScreenshot, showScene } from './scenes-support';
+import { saveScreenshot, settle, showScene } from './scenes-support';
 
 const FRAME = '#scene-arcball';
 const deg = (rad: number) => (rad * 180) / Math.PI;
@@ -77,17 +78,8 @@ const pictureTop = (page: Page) =>
     (frame) => document.querySelector(`${frame} .scene-viewport`)!.getBoundingClientRect().top,
     FRAME,
   );
-/** Waits until the picture stays put for 400 ms (a smooth scroll or late layout above it has ended). */
-async function stillPicture(page: Page): Promise<number> {
-  let last = NaN;
-  for (let i = 0; i < 40; i++) {
-    const top = await pictureTop(page);
-    if (Math.abs(top - last) < 0.5) return top;
-    last = top;
-    await page.waitForTimeout(400);
-  }
-  return last;
-}
+/** Waits until the picture stays put (a smooth scroll or late layout above it has ended). */
+const stillPicture = (page: Page): Promise<number> => pageStill(page, `${FRAME} .scene-viewport`);
 const readDegrees = (text: string) => Number(text.replace('°', '').replace('\u2212', '-'));
 
 async function openArcball(
@@ -149,7 +141,7 @@ describeInBrowser('arcball scene', () => {
     expect(mid.text).toMatch(
       /\(x′, y′\) = \(0\.550, 0\.350\) → on the ball \(0\.550, 0\.350, 0\.758\)/,
     );
-    await page.waitForTimeout(150);
+    await settle(page, 'arcball');
     await saveScreenshot(page, FRAME, 'arcball-mid-drag');
     await page.mouse.up();
     const after = await readScene(page);
@@ -186,7 +178,7 @@ describeInBrowser('arcball scene', () => {
     expect(s.text).toMatch(
       /Closed loop: Shoemake’s object is back where it started .*; the follow-the-cursor object is left turned by \d+\.\d°/,
     );
-    await page.waitForTimeout(150);
+    await settle(page, 'arcball');
     await saveScreenshot(page, FRAME, 'arcball-after-loop');
   });
 
@@ -357,7 +349,7 @@ describeInBrowser('arcball scene', () => {
     await page.mouse.up();
     await page.locator(FRAME).getByLabel('Shoemake’s only').check();
     expect(Object.keys(await panes(page))).toEqual(['shoemake']);
-    await page.waitForTimeout(150);
+    await settle(page, 'arcball');
     await saveScreenshot(page, FRAME, 'arcball-single');
   });
 });

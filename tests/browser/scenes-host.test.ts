@@ -1,10 +1,11 @@
 // The scene host in the real Chromium: one WebGL context for the whole page, no frames while idle,
 // a clear message without WebGL or after a lost context, a redraw on restore, and no leaks.
 import { afterEach, expect, it } from 'vitest';
-import { describeInBrowser, type AppPage } from './harness';
+import { describeInBrowser, pageStill, type AppPage } from './harness';
 import {
   canvasPixels,
   glContextCount,
+  idleWindow,
   openInstrumented,
   saveScreenshot,
   sceneStats,
@@ -27,7 +28,7 @@ describeInBrowser('scene host', { timeout: 180_000 }, () => {
     const height = await page.evaluate(() => document.documentElement.scrollHeight);
     for (let y = 0; y <= height; y += 700) {
       await page.evaluate((top) => window.scrollTo(0, top), y);
-      await page.waitForTimeout(120);
+      await pageStill(page); // the scenes that came near have loaded
       expect(await glContextCount(page)).toBeLessThanOrEqual(1);
     }
     const frameIds = await page.$$eval('figure.scene-frame[data-scene]', (fs) =>
@@ -47,11 +48,8 @@ describeInBrowser('scene host', { timeout: 180_000 }, () => {
     const { page } = app;
     await showScene(page, 'gimbal-lock');
     const frames = await settle(page, 'gimbal-lock');
-    const ticks = (await sceneStats(page)).ticks;
-    await page.waitForTimeout(2000);
-    const after = await sceneStats(page);
-    expect(after.scenes['gimbal-lock']?.frames).toBe(frames);
-    expect(after.ticks).toBe(ticks); // not even an empty frame callback ran
+    const idle = await idleWindow(page, 'gimbal-lock', frames, 2000);
+    await idle(); // no frame drawn, not even an empty frame callback ran
   });
 
   it('does not load, update or draw scenes far from the viewport', async () => {

@@ -9,7 +9,7 @@ import {
   canvasPixels,
   openInstrumented,
   saveScreenshot,
-  sceneStats,
+  idleWindow,
   settle,
   showScene,
   smallestPlotText,
@@ -21,15 +21,8 @@ const BAD_TEXT = /NaN|undefined|Infinity/;
 const PLOT_TEXT_PX = 11.9;
 const text = (page: Page, id: string) => page.locator(frameOf(id)).innerText();
 
-/** No frame and no host tick for 1.5 s once the scene settled. */
-async function idles(page: Page, id: string): Promise<void> {
-  const frames = await settle(page, id);
-  const ticks = (await sceneStats(page)).ticks;
-  await page.waitForTimeout(1500);
-  const after = await sceneStats(page);
-  expect(after.scenes[id]!.frames).toBe(frames);
-  expect(after.ticks).toBe(ticks);
-}
+/** Starts a 1.5 s window, once the scene settled, with no frame and no host tick (see idleWindow). */
+const idles = async (page: Page, id: string) => idleWindow(page, id, await settle(page, id), 1500);
 
 const noOverflow = (page: Page) =>
   page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
@@ -46,13 +39,14 @@ describeInBrowser('scene interpolation', () => {
     app = await openInstrumented('');
     const { page } = app;
     await showScene(page, ID);
-    await idles(page, ID);
+    const idle = await idles(page, ID); // the checks until the first input run inside the window
     const px = await canvasPixels(page, ID);
     expect(px.opaque / (px.width * px.height)).toBeGreaterThan(0.02);
     expect(await page.getAttribute(frameOf(ID), 'data-ghosts')).toBe('6');
     expect(await text(page, ID)).toMatch(/each of the 6 steps turns by 2θ\/n = 20\.0°/);
     await saveScreenshot(page, frameOf(ID), 'part3b-interpolation');
     await page.screenshot({ path: 'test-results/screenshots/part3b-interpolation-page.png' });
+    await idle();
     for (const n of [1, 11, 24]) {
       await page.locator(frameOf(ID)).getByLabel('Steps n').fill(String(n));
       await expect.poll(() => page.getAttribute(frameOf(ID), 'data-ghosts')).toBe(String(n));
@@ -159,7 +153,7 @@ describeInBrowser('scene why-quaternions', () => {
     app = await openInstrumented('');
     const { page } = app;
     await showScene(page, ID);
-    await idles(page, ID);
+    const idle = await idles(page, ID); // the checks until the first input run inside the window
     const row = (op: string) =>
       page.locator(`${frameOf(ID)} tr[data-op="${op}"] td`).allInnerTexts();
     expect((await row('compose-quat')).slice(0, 2)).toEqual(['16', '12']);
@@ -168,6 +162,7 @@ describeInBrowser('scene why-quaternions', () => {
     expect((await row('rotate-quat-fast')).slice(0, 2)).toEqual(['18', '12']);
     const q32 = Math.abs(Number(await page.getAttribute(frameOf(ID), 'data-quat-error')));
     expect(q32).toBeGreaterThan(1e-6);
+    await idle();
     await page.locator(frameOf(ID)).getByLabel('Precision').selectOption('float64');
     await expect
       .poll(async () => Math.abs(Number(await page.getAttribute(frameOf(ID), 'data-quat-error'))))

@@ -15,7 +15,7 @@ import {
   openInstrumented,
   overlappingPairs,
   saveScreenshot,
-  sceneStats,
+  idleWindow,
   settle,
   showScene,
 } from './scenes-support';
@@ -36,13 +36,10 @@ async function embedAlone(id: string, width = 1280): Promise<Page> {
   const frames = await settle(page, id);
   expect((await canvasPixels(page, id)).opaque).toBeGreaterThan(1000);
   expect(await glContextCount(page)).toBe(1);
-  const ticks = (await sceneStats(page)).ticks;
-  await page.waitForTimeout(2000);
-  const after = await sceneStats(page);
-  expect(after.scenes[id]!.frames).toBe(frames);
-  expect(after.ticks).toBe(ticks);
+  const idle = await idleWindow(page, id, frames, 2000); // the checks below run inside the window
   expect(await page.locator(frameOf(id)).innerText()).not.toMatch(/NaN|undefined|Infinity/);
   expect(await runAxe(page, { include: frameOf(id) })).toEqual([]);
+  await idle();
   return page;
 }
 

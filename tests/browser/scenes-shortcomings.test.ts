@@ -10,6 +10,7 @@ import { describeInBrowser, type AppPage } from './harness';
 import {
   canvasPixels,
   glContextCount,
+  idleWindow,
   openInstrumented,
   saveScreenshot,
   sceneStats,
@@ -58,14 +59,11 @@ async function drawsAndIdles(app: AppPage, id: string, shot: string): Promise<vo
   expect(px.width).toBeGreaterThan(200);
   expect(px.opaque / (px.width * px.height)).toBeGreaterThan(0.02);
   expect(px.opaque / (px.width * px.height)).toBeLessThan(0.9);
-  const ticks = (await sceneStats(page)).ticks;
-  await page.waitForTimeout(2000);
-  const after = await sceneStats(page);
-  expect(after.scenes[id]!.frames).toBe(frames);
-  expect(after.ticks).toBe(ticks);
+  const idle = await idleWindow(page, id, frames, 2000); // the checks below run inside the window
   await saveScreenshot(page, frameOf(id), shot);
   const text = await frameText(page, id);
   expect(text).not.toMatch(/NaN|undefined|Infinity/);
+  await idle();
   expect(app.errors).toEqual([]);
 }
 

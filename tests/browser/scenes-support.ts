@@ -2,6 +2,7 @@
 // scene's pixels back from its canvas, and save screenshots for review.
 import { mkdir } from 'node:fs/promises';
 import type { Page } from 'playwright-core';
+import { expect } from 'vitest';
 import { baseUrl, openApp, type AppPage } from './harness';
 import type { SceneStats } from '../../src/host/stats';
 
@@ -78,6 +79,27 @@ export function settle(page: Page, id: string): Promise<number> {
     }
     return frames;
   }, id);
+}
+
+/**
+ * Starts a window in which scene `id` (now at `frames`) must stay idle. The returned check, called
+ * after other work, waits until the window has lasted `ms`, then asserts that the scene drew no
+ * frame and the host ran no frame callback at all since the window began.
+ */
+export async function idleWindow(
+  page: Page,
+  id: string,
+  frames: number,
+  ms: number,
+): Promise<() => Promise<void>> {
+  const { ticks } = await sceneStats(page);
+  const start = Date.now();
+  return async () => {
+    await page.waitForTimeout(Math.max(0, ms - (Date.now() - start)));
+    const after = await sceneStats(page);
+    expect(after.scenes[id]!.frames, `${id}: frames drawn while idle`).toBe(frames);
+    expect(after.ticks, 'frame callbacks while idle').toBe(ticks);
+  };
 }
 
 /** The scene's canvas pixels: how many are not transparent, and a hash of all of them. */
