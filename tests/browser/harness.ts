@@ -1,7 +1,7 @@
-// The browser-test harness: one Chromium per test worker, a fresh context per page, pages that
-// record console errors and every request that leaves the app's own origin.
+// The browser-test harness: one Chromium per test worker, a fresh context per page (closed after its
+// test at the latest), pages that record console errors and every request that leaves the app's origin.
 import { chromium, type Browser, type BrowserContextOptions, type Page } from 'playwright-core';
-import { afterAll, describe, inject } from 'vitest';
+import { afterAll, describe, inject, onTestFinished } from 'vitest';
 import { CHROMIUM_ARGS } from './chromium-args';
 
 /** True when a Chromium was found; under CI=true the global setup fails instead of returning false. */
@@ -49,6 +49,7 @@ export interface AppPage {
   warnings: string[];
   /** Every request whose origin is not the app's. */
   offOrigin: string[];
+  /** Closes the page's context (again: nothing); a page left open is closed after its test. */
   close(): Promise<void>;
 }
 
@@ -75,18 +76,32 @@ export async function openApp(
     if (url.startsWith('data:') || url.startsWith('blob:') || url === 'about:blank') return;
     if (new URL(url).origin !== origin) offOrigin.push(url);
   });
-  await page.goto(new URL(path, baseUrl()).href, { waitUntil: 'load' });
-  if (waitFor) await page.waitForSelector(waitFor);
-  return {
+  let closed = false;
+  const app: AppPage = {
     page,
     errors,
     warnings,
     offOrigin,
     close: async () => {
+      if (closed) return;
+      closed = true;
       await context.close();
       if (chromiumArgs.length > 0) await b.close();
     },
   };
+  closeAfterTest(app);
+  await page.goto(new URL(path, baseUrl()).href, { waitUntil: 'load' });
+  if (waitFor) await page.waitForSelector(waitFor);
+  return app;
+}
+
+/** A page opened in a test is closed when the test has finished (after its afterEach hooks). */
+function closeAfterTest(app: AppPage): void {
+  try {
+    onTestFinished(() => app.close());
+  } catch {
+    // Opened outside a test (in beforeAll): the hook that opened it closes it.
+  }
 }
 
 /**

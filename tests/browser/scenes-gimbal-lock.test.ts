@@ -1,17 +1,17 @@
 // The gimbal-lock scene in the real Chromium: it draws, it answers a drag and the arrow keys, its
 // sliders and typed fields set the angles, and at pitch 90° it shows the lock. Screenshots for review.
-import { afterEach, expect, it } from 'vitest';
+import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { describeInBrowser, runAxe, type AppPage } from './harness';
+import { describeInBrowser, runAxe } from './harness';
 import {
   canvasPixels,
-  glContextCount,
   openInstrumented,
   saveScreenshot,
   sceneStats,
   settle,
   showScene,
 } from './scenes-support';
+import { rendersAlone } from './scene-checks';
 
 const FRAME = '#scene-gimbal-lock';
 
@@ -38,14 +38,8 @@ async function readQuat(page: Page): Promise<number[]> {
 }
 
 describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
-  let app: AppPage | undefined;
-  afterEach(async () => {
-    await app?.close();
-    app = undefined;
-  });
-
   it('draws an aeroplane in its rig: many non-blank pixels read back from the canvas', async () => {
-    app = await openInstrumented('');
+    const app = await openInstrumented('');
     const { page } = app;
     await showScene(page, 'gimbal-lock');
     await settle(page, 'gimbal-lock');
@@ -61,7 +55,7 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
   });
 
   it('a drag on the picture turns yaw and pitch, redraws, and does not scroll the page', async () => {
-    app = await openInstrumented('');
+    const app = await openInstrumented('');
     const { page } = app;
     await showScene(page, 'gimbal-lock');
     const frames = await settle(page, 'gimbal-lock');
@@ -87,7 +81,7 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
   });
 
   it('a touch drag turns the scene too (pointer events from a touchscreen)', async () => {
-    app = await openInstrumented('', { hasTouch: true });
+    const app = await openInstrumented('', { hasTouch: true });
     const { page } = app;
     await showScene(page, 'gimbal-lock');
     const box = (await page.locator(`${FRAME} .scene-viewport`).boundingBox())!;
@@ -103,7 +97,7 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
   });
 
   it('takes focus and answers the arrow keys (yaw, pitch; Shift for roll)', async () => {
-    app = await openInstrumented('');
+    const app = await openInstrumented('');
     const { page } = app;
     await showScene(page, 'gimbal-lock');
     const viewport = page.locator(`${FRAME} .scene-viewport`);
@@ -121,7 +115,7 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
   });
 
   it('at pitch 90° shows the lock: rings highlighted, the message, and yaw +10° = roll −10°', async () => {
-    app = await openInstrumented('');
+    const app = await openInstrumented('');
     const { page } = app;
     await showScene(page, 'gimbal-lock');
     await typeAngle(page, 'Pitch', 90);
@@ -157,7 +151,7 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
   });
 
   it('the button plays into the lock, then the scene goes idle', async () => {
-    app = await openInstrumented('');
+    const app = await openInstrumented('');
     const { page } = app;
     await showScene(page, 'gimbal-lock');
     const frames = await settle(page, 'gimbal-lock');
@@ -171,7 +165,7 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
   });
 
   it('with reduced motion the button jumps straight into the lock', async () => {
-    app = await openInstrumented('', { reducedMotion: 'reduce' });
+    const app = await openInstrumented('', { reducedMotion: 'reduce' });
     const { page } = app;
     await showScene(page, 'gimbal-lock');
     const frames = await settle(page, 'gimbal-lock');
@@ -181,7 +175,7 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
   });
 
   it('a typed value out of range or not a number gets a message, and the angle stays', async () => {
-    app = await openInstrumented('');
+    const app = await openInstrumented('');
     const { page } = app;
     await showScene(page, 'gimbal-lock');
     const field = page.getByRole('textbox', { name: 'Pitch in degrees' });
@@ -216,14 +210,10 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
   });
 
   it('renders alone in embed mode, on the same one-context host', async () => {
-    app = await openInstrumented('?embed=gimbal-lock');
-    const { page } = app;
-    expect(await page.locator('figure.scene-frame').count()).toBe(1);
-    await showScene(page, 'gimbal-lock');
-    await settle(page, 'gimbal-lock');
-    expect((await canvasPixels(page, 'gimbal-lock')).opaque).toBeGreaterThan(1000);
-    expect(await glContextCount(page)).toBe(1);
-    await saveScreenshot(page, 'body', 'scenes-gimbal-lock-embed');
-    expect(app.errors).toEqual([]);
+    await rendersAlone(
+      await openInstrumented('?embed=gimbal-lock'),
+      'gimbal-lock',
+      'scenes-gimbal-lock-embed',
+    );
   });
 });

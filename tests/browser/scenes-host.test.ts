@@ -1,7 +1,8 @@
 // The scene host in the real Chromium: one WebGL context for the whole page, no frames while idle,
-// a clear message without WebGL or after a lost context, a redraw on restore, and no leaks.
-import { afterEach, expect, it } from 'vitest';
-import { describeInBrowser, pageStill, type AppPage } from './harness';
+// a clear message without WebGL or after a lost context, and a redraw on restore (leaks and ?debug:
+// scenes-host-debug.test.ts).
+import { expect, it } from 'vitest';
+import { describeInBrowser, pageStill } from './harness';
 import {
   canvasPixels,
   glContextCount,
@@ -16,14 +17,8 @@ import {
 const NO_WEBGL = /needs WebGL/;
 
 describeInBrowser('scene host', { timeout: 180_000 }, () => {
-  let app: AppPage | undefined;
-  afterEach(async () => {
-    await app?.close();
-    app = undefined;
-  });
-
   it('keeps one WebGL context while scrolling through every scene, with no context warning', async () => {
-    app = await openInstrumented('');
+    const app = await openInstrumented('');
     const { page } = app;
     const height = await page.evaluate(() => document.documentElement.scrollHeight);
     for (let y = 0; y <= height; y += 700) {
@@ -44,7 +39,7 @@ describeInBrowser('scene host', { timeout: 180_000 }, () => {
   });
 
   it('draws zero frames while the page is idle for 2 s', async () => {
-    app = await openInstrumented('');
+    const app = await openInstrumented('');
     const { page } = app;
     await showScene(page, 'gimbal-lock');
     const frames = await settle(page, 'gimbal-lock');
@@ -53,7 +48,7 @@ describeInBrowser('scene host', { timeout: 180_000 }, () => {
   });
 
   it('does not load, update or draw scenes far from the viewport', async () => {
-    app = await openInstrumented('');
+    const app = await openInstrumented('');
     const stats = await sceneStats(app.page);
     const far = Object.values(stats.scenes).filter((s) => !s.near);
     expect(far.length).toBeGreaterThan(0);
@@ -63,7 +58,9 @@ describeInBrowser('scene host', { timeout: 180_000 }, () => {
   });
 
   it('with WebGL disabled, the frame shows its message and the prose still works', async () => {
-    app = await openInstrumented('', { chromiumArgs: ['--disable-webgl', '--disable-webgl2'] });
+    const app = await openInstrumented('', {
+      chromiumArgs: ['--disable-webgl', '--disable-webgl2'],
+    });
     const { page } = app;
     await page.locator('#scene-gimbal-lock').scrollIntoViewIfNeeded();
     await page.waitForFunction(
@@ -80,7 +77,7 @@ describeInBrowser('scene host', { timeout: 180_000 }, () => {
   });
 
   it('a lost context shows the message in the frame; the restored context redraws the scene', async () => {
-    app = await openInstrumented('');
+    const app = await openInstrumented('');
     const { page } = app;
     await showScene(page, 'gimbal-lock');
     const frames = await settle(page, 'gimbal-lock');
@@ -105,41 +102,5 @@ describeInBrowser('scene host', { timeout: 180_000 }, () => {
     expect(await message.isVisible()).toBe(false);
     expect((await canvasPixels(page, 'gimbal-lock')).opaque).toBeGreaterThan(1000);
     expect(await glContextCount(page)).toBe(1);
-  });
-
-  it('mounting and disposing every scene 50 times leaves GPU memory and global listeners where they were', async () => {
-    app = await openInstrumented('?debug');
-    const { page } = app;
-    await showScene(page, 'gimbal-lock');
-    await settle(page, 'gimbal-lock');
-    const ids = (await sceneStats(page)).catalog;
-    expect(ids).toContain('gimbal-lock');
-    for (const id of ids) {
-      const result = await page.evaluate(async (sceneId) => {
-        const listeners = (window as unknown as { __globalListeners: number }).__globalListeners;
-        const r = await window.__sceneStats!.cycle!(sceneId, 50);
-        return {
-          ...r,
-          listenersBefore: listeners,
-          listenersAfter: (window as unknown as { __globalListeners: number }).__globalListeners,
-        };
-      }, id);
-      expect(result.after, id).toEqual(result.before);
-      // The check bites: while a scratch copy was mounted, its geometries were on the GPU.
-      if (id === 'gimbal-lock')
-        expect(result.during.geometries).toBeGreaterThan(result.before.geometries);
-      expect(result.listenersAfter, id).toBe(result.listenersBefore);
-    }
-    expect(app.errors).toEqual([]);
-  }, 900_000); // 13 scenes × 50 mounts: minutes on a loaded 2-core machine; a ceiling, not a timing
-
-  it('?debug shows the frame counts on screen', async () => {
-    app = await openInstrumented('?debug');
-    const { page } = app;
-    await showScene(page, 'gimbal-lock');
-    const frames = await settle(page, 'gimbal-lock');
-    const text = await page.locator('#scene-gimbal-lock .scene-debug').innerText();
-    expect(text).toContain(`${frames} frames`);
-    expect(await page.getAttribute('#scene-gimbal-lock', 'data-frames')).toBe(String(frames));
   });
 });

@@ -61,8 +61,9 @@ export async function showScene(page: Page, id: string): Promise<void> {
 }
 
 /**
- * Waits until scene `id` is idle, as the host signals it: two frames in a row with no frame pending
- * in the host's loop and no new frame drawn by the scene. Returns the scene's frame count.
+ * Waits until scene `id` is idle, as the page signals it: for two frames in a row, no frame pending
+ * in the host's loop, no new frame drawn by the scene, no font loading and no scene loading (either
+ * may change the layout and so the picture's size). Returns the scene's frame count.
  */
 export function settle(page: Page, id: string): Promise<number> {
   return page.evaluate(async (sceneId) => {
@@ -73,7 +74,12 @@ export function settle(page: Page, id: string): Promise<number> {
       await nextFrame();
       const stats = window.__sceneStats;
       const now = stats?.scenes[sceneId]?.frames ?? 0;
-      quiet = stats && !stats.pending && now === frames ? quiet + 1 : 0;
+      const still =
+        stats !== undefined &&
+        !stats.pending &&
+        document.fonts.status === 'loaded' &&
+        !Object.values(stats.scenes).some((s) => s.state === 'loading');
+      quiet = still && now === frames ? quiet + 1 : 0;
       frames = now;
       if (performance.now() > deadline) throw new Error(`scene ${sceneId} never went idle`);
     }

@@ -1,0 +1,88 @@
+// The action scene in the real Chromium: the readout's turn is 2θ for the slider's θ; stepping a
+// proof panel highlights the matching part of the picture; labels do not overlap; it renders alone
+// in embed mode (also at 360 px), draws no frame while idle, shows no NaN, logs no errors.
+import { expect, it } from 'vitest';
+import { describeInBrowser } from './harness';
+import {
+  canvasPixels,
+  openInstrumented,
+  overlappingPairs,
+  saveScreenshot,
+  settle,
+  showScene,
+} from './scenes-support';
+import { frameOf, typeInto, embedAlone, aloneAt360 } from './scene-checks';
+
+describeInBrowser('scene action', () => {
+  const ID = 'action';
+  it('reads out a turn of 2θ for the slider’s θ, at several values', async () => {
+    const app = await embedAlone(ID);
+    const { page } = app;
+    await saveScreenshot(page, frameOf(ID), 'scenes-action');
+    for (const theta of [10, 45, 90, 135, 170]) {
+      await typeInto(page, 'θ (half the turn) in degrees', String(theta));
+      await settle(page, ID);
+      const turn = Number(await page.getAttribute(frameOf(ID), 'data-turn-deg'));
+      expect(turn).toBeCloseTo(2 * theta, 6);
+      const text = await page.locator(`${frameOf(ID)} .action-turn`).innerText();
+      expect(text).toContain(`θ = ${theta.toFixed(1)}°`);
+      expect(text).toContain(`2θ = ${(2 * theta).toFixed(1)}°`);
+      expect(await page.locator(`${frameOf(ID)} [data-label="turn"]`).innerText()).toBe(
+        `2θ = ${(2 * theta).toFixed(1)}°`,
+      );
+    }
+    await saveScreenshot(page, frameOf(ID), 'scenes-action-170');
+    // The keyboard moves the axis (the drag's alternative): the picture changes.
+    await page.locator(`${frameOf(ID)} .scene-viewport`).focus();
+    const before = await canvasPixels(page, ID);
+    await page.keyboard.press('ArrowLeft');
+    await page.keyboard.press('ArrowUp');
+    await settle(page, ID);
+    expect((await canvasPixels(page, ID)).hash).not.toBe(before.hash);
+    expect(app.errors).toEqual([]);
+  });
+
+  it('stepping through a proof panel highlights the matching part of the picture', async () => {
+    const app = await openInstrumented('');
+    const { page } = app;
+    await showScene(page, ID);
+    const next = (panel: string) =>
+      page.locator(`[data-derivation="${panel}"] [data-action="next"]`).click();
+    await next('action-on-v');
+    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-highlight')).toBe('along');
+    await next('action-on-w');
+    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-highlight')).toBe('turn');
+    await next('finding-a-basis');
+    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-highlight')).toBe('axis');
+    await next('finding-a-basis');
+    await next('finding-a-basis');
+    await next('finding-a-basis');
+    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-highlight')).toBe('basis');
+    await showScene(page, ID);
+    await settle(page, ID);
+    expect(await page.locator(`${frameOf(ID)} .action-caption`).innerText()).toMatch(
+      /finding-a-basis, step 5\): the basis/,
+    );
+    await saveScreenshot(page, frameOf(ID), 'scenes-action-highlight-basis');
+    expect(app.errors).toEqual([]);
+  });
+
+  it('renders alone at 360 px without overflowing', async () => {
+    const app = await aloneAt360(ID, 'scenes-action-360');
+    expect(app.errors).toEqual([]);
+  });
+
+  it('at the start pose no two labels of the picture overlap, at 1280 and 375 px', async () => {
+    for (const width of [1280, 375]) {
+      const app = await embedAlone(ID, width);
+      const { page } = app;
+      const { count, pairs } = await overlappingPairs(
+        page,
+        `${frameOf(ID)} .part3-label:not([hidden])`,
+      );
+      expect(count).toBeGreaterThanOrEqual(6);
+      expect(pairs, `at ${width} px`).toEqual([]);
+      expect(app.errors).toEqual([]);
+    }
+  });
+});

@@ -1,0 +1,98 @@
+// The great-circle scene in the real Chromium: the sphere, u, v and their circle; dragging v's handle
+// moves v, a drag elsewhere turns the view, the keys move v and u; the roll slider; it idles and
+// renders alone in embed mode.
+import { expect, it, vi } from 'vitest';
+import type { Page } from 'playwright-core';
+import { START, START_VIEW } from '../../src/scenes/great-circle/logic';
+import { projectToPicture } from '../../src/scenes/shared/orbit-camera';
+import { describeInBrowser } from './harness';
+import {
+  canvasPixels,
+  openInstrumented,
+  saveScreenshot,
+  settle,
+  showScene,
+} from './scenes-support';
+import {
+  drag,
+  drawsAndIdles,
+  frameOf,
+  frameText,
+  keysRedraw,
+  rendersAlone,
+  typeInto,
+} from './scene-checks';
+
+vi.setConfig({ testTimeout: 150_000 }); // the shared 2-core machine is slow; nothing here is timed
+
+describeInBrowser('scene great-circle', () => {
+  const ID = 'great-circle';
+  /** The "u = (…)   v = (…)" readout line. */
+  const vectors = async (page: Page) =>
+    (await frameText(page, ID)).match(/u = \([^)]*\)\s+v = \([^)]*\)/)?.[0] ?? '';
+
+  it('draws the sphere, the vectors and the circle, and idles', async () => {
+    const app = await openInstrumented('');
+    await drawsAndIdles(app, ID, 'scenes-great-circle');
+    const text = await frameText(app.page, ID);
+    expect(text).toMatch(/n = u×v\/\|u×v\| = \(/);
+    expect(text).toMatch(/w = v×n = \(/);
+    expect(text).toMatch(/What if we want to roll at the same time\?/);
+  });
+
+  it('dragging the v handle moves v; dragging elsewhere turns the view; arrows move v and Shift+arrows u', async () => {
+    const app = await openInstrumented('');
+    const { page } = app;
+    await showScene(page, ID);
+    await settle(page, ID);
+    const box = (await page.locator(`${frameOf(ID)} .scene-viewport`).boundingBox())!;
+    // Where v's handle is, from the scene's own projection (pure module, same numbers as the page).
+    const at = projectToPicture(START_VIEW, START.v, box.width, box.height);
+    const start = await vectors(page);
+    await drag(page, ID, 30, 25, at.x / box.width, at.y / box.height);
+    await expect.poll(() => vectors(page)).not.toBe(start);
+    expect((await vectors(page)).startsWith(start.slice(0, start.indexOf('v =')).trim())).toBe(
+      true,
+    ); // u did not move
+    const moved = await vectors(page);
+    const pixels = await canvasPixels(page, ID);
+    await drag(page, ID, 50, 0, 0.05, 0.9); // a corner: no handle there
+    await settle(page, ID);
+    expect((await canvasPixels(page, ID)).hash).not.toBe(pixels.hash);
+    expect(await vectors(page)).toBe(moved);
+    expect(await keysRedraw(page, ID, ['ArrowRight'])).toBeGreaterThan(0);
+    const afterV = await vectors(page);
+    expect(afterV).not.toBe(moved);
+    await page.keyboard.press('Shift+ArrowUp');
+    await expect.poll(() => vectors(page)).not.toBe(afterV);
+    expect(app.errors).toEqual([]);
+  });
+
+  it('the roll slider: u still lands on v, and the message says why two vectors are not enough', async () => {
+    const app = await openInstrumented('');
+    const { page } = app;
+    await showScene(page, ID);
+    // Halfway along (the start), without roll: the readout says the turn so far, half of the whole.
+    const [, sofar, whole] =
+      /now, at 50%: q_t = \(.+\), turned (\d+\.\d)° of (\d+\.\d)°/.exec(
+        await frameText(page, ID),
+      ) ?? [];
+    expect(Number(sofar)).toBeCloseTo(Number(whole) / 2, 0);
+    await typeInto(page, 'Roll about v in degrees', '90');
+    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-roll')).toBe('90.0');
+    const text = await frameText(page, ID);
+    expect(text).toMatch(/roll about v is free: many rotations take u to v/);
+    expect(text).toMatch(/\|q u q⁻¹ − v\| = 0\.000000: at 100%, u lands on v/);
+    await page.getByRole('button', { name: 'Turn u onto v' }).click();
+    await settle(page, ID);
+    await saveScreenshot(page, frameOf(ID), 'scenes-great-circle-roll');
+    await page.getByRole('button', { name: 'Make v = −u' }).click();
+    await expect.poll(() => frameText(page, ID)).toMatch(/v = −u: u × v = 0/);
+    expect(await frameText(page, ID)).not.toMatch(/NaN|undefined|Infinity/);
+    expect(app.errors).toEqual([]);
+  });
+
+  it('renders alone in embed mode', async () => {
+    await rendersAlone(await openInstrumented(`?embed=${ID}`), ID, 'scenes-great-circle-embed');
+  });
+});

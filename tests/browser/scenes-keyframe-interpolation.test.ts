@@ -1,0 +1,116 @@
+// The keyframe-interpolation scene in the real Chromium: Euler and slerp aeroplanes with their traces,
+// a drag and the keys scrub the shared timeline, typed keyframes and presets change the paths, it
+// plays and pauses (frame times PRINTED, not asserted), idles, and renders alone in embed mode.
+import { expect, it, vi } from 'vitest';
+import type { Page } from 'playwright-core';
+import { describeInBrowser } from './harness';
+import { openInstrumented, saveScreenshot, sceneStats, settle, showScene } from './scenes-support';
+import {
+  drag,
+  drawsAndIdles,
+  frameOf,
+  frameText,
+  keysRedraw,
+  rendersAlone,
+  typeInto,
+} from './scene-checks';
+
+vi.setConfig({ testTimeout: 150_000 }); // the shared 2-core machine is slow; nothing here is timed
+
+describeInBrowser('scene keyframe-interpolation', () => {
+  const ID = 'keyframe-interpolation';
+  const tOf = async (page: Page) => Number(await page.getAttribute(frameOf(ID), 'data-t'));
+
+  it('draws both aeroplanes with their traces, halfway through the lecture example, and idles', async () => {
+    const app = await openInstrumented('');
+    await drawsAndIdles(app, ID, 'scenes-keyframe-interpolation');
+    const text = await frameText(app.page, ID);
+    expect(text).toMatch(
+      /Euler \(left\): angles \(90\.0°, 90\.0°, 0\.0°\), q = \(0\.500, 0\.500, 0\.500, −0\.500\); 120\.0° from the start/,
+    );
+    expect(text).toMatch(
+      /Slerp \(right\): q = \(0\.707, 0\.000, 0\.000, −0\.707\).*90\.0° from the start, speed 45\.0°\/s/,
+    );
+    expect(text).toMatch(/gimbal lock at t = 0\.50/);
+  });
+
+  it('a drag scrubs the shared timeline; arrows step it, Home/End jump; typed keyframes and presets change the paths', async () => {
+    const app = await openInstrumented('');
+    const { page } = app;
+    await showScene(page, ID);
+    const frames = await settle(page, ID);
+    await drag(page, ID, -80, 0);
+    await expect.poll(() => tOf(page)).toBeLessThan(0.45);
+    expect(await settle(page, ID)).toBeGreaterThan(frames);
+    await page.locator(`${frameOf(ID)} .scene-viewport`).focus();
+    await page.keyboard.press('End');
+    await expect.poll(() => tOf(page)).toBe(1);
+    expect(await keysRedraw(page, ID, ['ArrowLeft', 'ArrowLeft'])).toBeGreaterThan(0);
+    expect(await tOf(page)).toBeCloseTo(0.9, 6);
+    await typeInto(page, 'Roll end in degrees', '90');
+    await expect.poll(() => frameText(page, ID)).toMatch(/Pitch end|Roll end/);
+    await page.getByRole('button', { name: /Through gimbal lock/ }).click();
+    await expect.poll(() => frameText(page, ID)).toMatch(/Slerp turns 30\.0° in all/);
+    await page.getByLabel('Plot', { exact: true }).selectOption('from-start');
+    await settle(page, ID);
+    await saveScreenshot(page, frameOf(ID), 'scenes-keyframe-interpolation-lock');
+    expect(await frameText(page, ID)).not.toMatch(/NaN|undefined/);
+    expect(app.errors).toEqual([]);
+  });
+
+  it('plays (Space on the picture, or the button), pauses, and PRINTS the frame times while playing', async () => {
+    const app = await openInstrumented('');
+    const { page } = app;
+    await showScene(page, ID);
+    await page.getByLabel('Speed', { exact: true }).selectOption('0.25'); // 16 s for the whole path
+    await page.locator(`${frameOf(ID)} .scene-viewport`).focus();
+    await page.keyboard.press('Home');
+    const before = (await sceneStats(page)).scenes[ID]!.frames;
+    await page.keyboard.press(' ');
+    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-playing')).toBe('true');
+    // rAF timestamps over 3 s of play, and the host's frame count over the same time.
+    const sample = await page.evaluate(
+      (id) =>
+        new Promise<{ deltas: number[]; frames: number; ms: number }>((resolve) => {
+          const stamps: number[] = [];
+          const f0 = window.__sceneStats!.scenes[id]!.frames;
+          const t0 = performance.now();
+          const step = (ts: number) => {
+            stamps.push(ts);
+            if (ts - stamps[0]! < 3000) requestAnimationFrame(step);
+            else
+              resolve({
+                deltas: stamps.slice(1).map((s, i) => s - stamps[i]!),
+                frames: window.__sceneStats!.scenes[id]!.frames - f0,
+                ms: performance.now() - t0,
+              });
+          };
+          requestAnimationFrame(step);
+        }),
+      ID,
+    );
+    const sorted = [...sample.deltas].sort((a, b) => a - b);
+    const pick = (q: number) => sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))]!;
+    console.log(
+      `[keyframe-interpolation playing, headless Chromium/SwiftShader] frame time median ${pick(0.5).toFixed(1)} ms, ` +
+        `p95 ${pick(0.95).toFixed(1)} ms over ${sorted.length} frames; scene drew ${sample.frames} frames in ${sample.ms.toFixed(0)} ms`,
+    );
+    expect(sample.frames).toBeGreaterThan(3);
+    await page.getByRole('button', { name: 'Pause' }).click();
+    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-playing')).toBe('false');
+    const paused = await settle(page, ID);
+    expect(paused).toBeGreaterThan(before);
+    const t = Number(await page.getAttribute(frameOf(ID), 'data-t'));
+    expect(t).toBeGreaterThan(0);
+    expect(t).toBeLessThan(1);
+    expect(app.errors).toEqual([]);
+  });
+
+  it('renders alone in embed mode', async () => {
+    await rendersAlone(
+      await openInstrumented(`?embed=${ID}`),
+      ID,
+      'scenes-keyframe-interpolation-embed',
+    );
+  });
+});
