@@ -1,38 +1,8 @@
-// Embed mode: every section, scene and derivation id renders alone without page chrome, posts its
-// height to the parent, and an unknown id lists the valid ones.
+// Embed mode: every scene id renders alone without page chrome, the page posts its height to the
+// parent, and an unknown id lists the valid ones (derivations and sections: embed-panels.test.ts).
 import { afterAll, beforeAll, expect, it } from 'vitest';
-import type { Page } from 'playwright-core';
-import { derivations } from '../../src/derivations/index';
-import { sections } from '../../src/lecture/sections';
 import { baseUrl, describeInBrowser, openApp, type AppPage } from './harness';
-
-const sceneIds = [...new Set(sections.flatMap((s) => (s.scene ? [s.scene.id] : [])))];
-const derivationIds = derivations.map((d) => d.id);
-const sectionIds = sections.map((s) => s.id);
-
-/** What the embedded page shows. */
-async function embedded(
-  page: Page,
-): Promise<{ kind: string; ids: string[]; chrome: number; height: number }> {
-  return page.evaluate(() => {
-    const root = document.querySelector<HTMLElement>('.embed-root');
-    return {
-      kind: root?.dataset.embedKind ?? '',
-      ids: Array.from(
-        root?.children ?? [],
-        (c) =>
-          (c as HTMLElement).dataset.scene ??
-          (c as HTMLElement).dataset.derivation ??
-          (c as HTMLElement).dataset.section ??
-          '',
-      ),
-      chrome: document.querySelectorAll(
-        '.site-header, .toc, .site-footer, .embed-snippet:not(.embed-root *)',
-      ).length,
-      height: Number(root?.dataset.postedHeight ?? 0),
-    };
-  });
-}
+import { derivationIds, expectAlone, sceneIds, sectionIds } from './embed-support';
 
 describeInBrowser('embed mode', () => {
   let app: AppPage;
@@ -52,37 +22,9 @@ describeInBrowser('embed mode', () => {
     for (const id of [...sceneIds, ...derivationIds, ...sectionIds]) expect(listed).toContain(id);
   });
 
-  it.each([
-    ['scene', sceneIds],
-    ['derivation', derivationIds],
-    ['section', sectionIds],
-  ] as const)(
-    'every %s id renders alone',
-    async (kind, ids) => {
-      for (const id of ids) {
-        await app.page.goto(new URL(`?embed=${id}`, baseUrl()).href, {
-          waitUntil: 'domcontentloaded',
-        });
-        await app.page.waitForSelector('html[data-ready="true"]');
-        const shown = await embedded(app.page);
-        // A section whose id is also a scene id embeds as the scene (scenes win; see src/ui/page-index.ts).
-        const expectedKind =
-          kind === 'section' && sceneIds.includes(id)
-            ? 'scene'
-            : kind === 'section' && derivationIds.includes(id)
-              ? 'derivation'
-              : kind;
-        expect({ id, ...shown, height: shown.height > 0 }).toEqual({
-          id,
-          kind: expectedKind,
-          ids: [id],
-          chrome: 0,
-          height: true,
-        });
-      }
-    },
-    300_000,
-  );
+  it('every scene id renders alone', async () => {
+    for (const id of sceneIds) await expectAlone(app.page, 'scene', id);
+  }, 300_000);
 
   it('posts its height to the parent in the documented shape', async () => {
     const id = derivationIds[0];

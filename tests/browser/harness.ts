@@ -61,6 +61,8 @@ export async function openApp(
   const { chromiumArgs = [], waitFor, ...contextOptions } = options;
   const b = await getBrowser(chromiumArgs);
   const context = await b.newContext({ viewport: { width: 1280, height: 900 }, ...contextOptions });
+  // Two test files share the 2-core machine: a wait may take longer than playwright's default 30 s.
+  context.setDefaultTimeout(90_000);
   const page = await context.newPage();
   const origin = new URL(baseUrl()).origin;
   const errors: string[] = [];

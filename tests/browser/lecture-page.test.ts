@@ -1,5 +1,5 @@
 // The lecture page in Chromium: every registry entry on the page, deep links to steps, keyboard
-// stepping, errata switches and presenter mode with a clicker's PageDown.
+// stepping and errata switches (presenter mode: lecture-presenter.test.ts).
 import { afterEach, expect, it } from 'vitest';
 import { derivations } from '../../src/derivations/index';
 import { drawInputs, seededRandom } from '../../src/derivations/random';
@@ -8,6 +8,7 @@ import { checkStep } from '../../src/ui/checks';
 import { SEED } from '../support/close';
 import { sections } from '../../src/lecture/sections';
 import { describeInBrowser, openApp, pageStill, type AppPage } from './harness';
+import { panelState } from './lecture-support';
 
 const longest = [...derivations].sort((a, b) => b.steps.length - a.steps.length)[0];
 const erratumSteps = derivations.flatMap((d) =>
@@ -23,22 +24,6 @@ function inputsWhereSlideFails(d: Derivation, step: Step): Inputs {
       return v;
   }
   throw new Error(`no inputs found where the slide version of ${d.id}/${step.id} fails`);
-}
-
-/** The index of the current step of a panel, and how many steps are shown. */
-async function panelState(
-  app: AppPage,
-  id: string,
-): Promise<{ current: number; shown: number; hash: string }> {
-  return app.page.evaluate((pid) => {
-    const panel = document.getElementById(pid)!;
-    const steps = Array.from(panel.querySelectorAll<HTMLElement>('li.step'));
-    return {
-      current: steps.findIndex((s) => s.classList.contains('current')),
-      shown: steps.filter((s) => !s.hidden).length,
-      hash: location.hash,
-    };
-  }, id);
 }
 
 describeInBrowser('lecture page', () => {
@@ -296,69 +281,5 @@ describeInBrowser('lecture page', () => {
         .map((c) => c.closest('li.step')?.id ?? ''),
     );
     expect(unnamed).toEqual([]);
-  });
-
-  it('presenter mode: P, PageDown through steps and sections, reload keeps the place, Esc leaves', async () => {
-    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
-    const page = app.page;
-    await page.keyboard.press('p');
-    const shown = (): Promise<string[]> =>
-      page.evaluate(() =>
-        Array.from(document.querySelectorAll<HTMLElement>('[data-section]'))
-          .filter((s) => s.offsetParent !== null || getComputedStyle(s).display !== 'none')
-          .map((s) => s.id),
-      );
-    expect(await page.evaluate(() => document.body.classList.contains('presenter'))).toBe(true);
-    expect(await shown()).toEqual([sections[0].id]);
-    expect(page.url()).toContain('?present');
-    await page.keyboard.press('PageDown');
-    expect(await shown()).toEqual([sections[1].id]);
-    // Walk to the longest derivation's section and step through it with PageDown.
-    const target = sections.findIndex((s) => s.derivations.includes(longest.id));
-    while ((await shown())[0] !== sections[target].id) await page.keyboard.press('PageDown');
-    const panelsBefore = sections[target].derivations.indexOf(longest.id);
-    for (const id of sections[target].derivations.slice(0, panelsBefore)) {
-      const d = derivations.find((x) => x.id === id);
-      for (let k = 1; k < (d?.steps.length ?? 1); k++) await page.keyboard.press('PageDown');
-    }
-    await page.keyboard.press('PageDown');
-    expect((await panelState(app, longest.id)).current).toBe(1);
-    expect(page.url()).toContain(`#${longest.id}-${longest.steps[1].id}`);
-    await page.keyboard.press('PageUp');
-    expect((await panelState(app, longest.id)).current).toBe(0);
-    await page.keyboard.press('ArrowRight');
-    await page.reload({ waitUntil: 'load' });
-    await page.waitForSelector('html[data-ready="true"]');
-    expect(await shown()).toEqual([sections[target].id]);
-    expect((await panelState(app, longest.id)).current).toBe(1);
-    await page.keyboard.press('Escape');
-    expect(await page.evaluate(() => document.body.classList.contains('presenter'))).toBe(false);
-    expect(page.url()).not.toContain('present');
-    expect((await shown()).length).toBe(sections.length);
-  });
-
-  it('the Present button starts presenter mode too', async () => {
-    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
-    await app.page.click('[data-action="present"]');
-    expect(await app.page.evaluate(() => document.body.classList.contains('presenter'))).toBe(true);
-    await app.page.click('[data-present="leave"]');
-    expect(await app.page.evaluate(() => document.body.classList.contains('presenter'))).toBe(
-      false,
-    );
-  });
-
-  it('presenter mode: End jumps to the last section, Home back to the first', async () => {
-    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
-    const page = app.page;
-    const presenting = () =>
-      page.evaluate(() => document.querySelector<HTMLElement>('.lecture-section.presenting')?.id);
-    await page.keyboard.press('p');
-    expect(await presenting()).toBe(sections[0].id);
-    await page.keyboard.press('End');
-    expect(await presenting()).toBe(sections[sections.length - 1].id);
-    expect(await page.locator('.presenter-position').innerText()).toContain(`${sections.length}`);
-    await page.keyboard.press('Home');
-    expect(await presenting()).toBe(sections[0].id);
-    await page.keyboard.press('Escape');
   });
 });
