@@ -5,6 +5,7 @@ import { expect } from 'vitest';
 import { runAxe, type AppPage } from './harness';
 import {
   canvasPixels,
+  frameOf,
   glContextCount,
   idleWindow,
   openInstrumented,
@@ -22,9 +23,6 @@ export const BAD_TEXT = /NaN|undefined|Infinity/;
 /** How far the page scrolls sideways (0 or less: not at all). */
 export const sideScroll = (page: Page): Promise<number> =>
   page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
-
-/** The frame of scene `id`. */
-export const frameOf = (id: string): string => `#scene-${id}`;
 
 /** Drags across the middle of the scene's picture by (dx, dy) CSS pixels, from (fx, fy) of its size. */
 export async function drag(

@@ -5,13 +5,14 @@ import { expect, it } from 'vitest';
 import { describeInBrowser } from './harness';
 import {
   canvasPixels,
+  frameOf,
   openInstrumented,
   overlappingPairs,
   saveScreenshot,
   settle,
   showScene,
 } from './scenes-support';
-import { frameOf, typeInto, embedAlone, aloneAt360 } from './scene-checks';
+import { typeInto, embedAlone, aloneAt360 } from './scene-checks';
 
 describeInBrowser('scene action', () => {
   const ID = 'action';

@@ -9,16 +9,9 @@ import {
   saveScreenshot,
   settle,
   showScene,
-} from './scenes-support';
-import {
-  drag,
-  drawsAndIdles,
   frameOf,
-  frameText,
-  keysRedraw,
-  rendersAlone,
-  typeInto,
-} from './scene-checks';
+} from './scenes-support';
+import * as check from './scene-checks';
 
 vi.setConfig({ testTimeout: 150_000 }); // the shared 2-core machine is slow; nothing here is timed
 
@@ -27,10 +20,10 @@ describeInBrowser('scene cardan-orders', () => {
 
   it('draws two ghosts that overlap for the slide preset, and idles at zero frames', async () => {
     const app = await openInstrumented('');
-    await drawsAndIdles(app, ID, 'scenes-cardan-orders');
+    await check.drawsAndIdles(app, ID, 'scenes-cardan-orders');
     const { page } = app;
     expect(await page.getAttribute(frameOf(ID), 'data-overlap')).toBe('true');
-    const text = await frameText(page, ID);
+    const text = await check.frameText(page, ID);
     expect(text).toMatch(/equal up to sign/);
     expect(text).toMatch(/q_A = \(0\.000, 0\.000, 0\.000, −1\.000\)/);
     expect(text).toMatch(/q_B = \(0\.000, 0\.000, 0\.000, 1\.000\)\s+q_B = −q_A: equal up to sign/);
@@ -40,11 +33,13 @@ describeInBrowser('scene cardan-orders', () => {
     const app = await openInstrumented('');
     const { page } = app;
     await showScene(page, ID);
-    await typeInto(page, 'Roll B in degrees', '150');
+    await check.typeInto(page, 'Roll B in degrees', '150');
     await expect.poll(() => page.getAttribute(frameOf(ID), 'data-overlap')).toBe('false');
-    expect(await frameText(page, ID)).toMatch(/a turn of 30\.0° takes A onto B/);
+    expect(await check.frameText(page, ID)).toMatch(/a turn of 30\.0° takes A onto B/);
     await page.getByRole('button', { name: 'Same three angles, two orders' }).click();
-    await expect.poll(() => frameText(page, ID)).toMatch(/A turns in order XYZ, B in order ZYX/);
+    await expect
+      .poll(() => check.frameText(page, ID))
+      .toMatch(/A turns in order XYZ, B in order ZYX/);
     await settle(page, ID);
     await saveScreenshot(page, frameOf(ID), 'scenes-cardan-orders-two-orders');
     await page.getByLabel('Order', { exact: true }).nth(1).selectOption('XYZ');
@@ -59,15 +54,19 @@ describeInBrowser('scene cardan-orders', () => {
     const frames = await settle(page, ID);
     const before = await canvasPixels(page, ID);
     const scrollY = await page.evaluate(() => window.scrollY);
-    await drag(page, ID, 60, 20);
+    await check.drag(page, ID, 60, 20);
     const after = await settle(page, ID);
     expect(after).toBeGreaterThan(frames);
     expect((await canvasPixels(page, ID)).hash).not.toBe(before.hash);
     expect(await page.evaluate(() => window.scrollY)).toBe(scrollY);
-    expect(await keysRedraw(page, ID, ['ArrowLeft', 'ArrowUp'])).toBeGreaterThan(0);
+    expect(await check.keysRedraw(page, ID, ['ArrowLeft', 'ArrowUp'])).toBeGreaterThan(0);
   });
 
   it('renders alone in embed mode', async () => {
-    await rendersAlone(await openInstrumented(`?embed=${ID}`), ID, 'scenes-cardan-orders-embed');
+    await check.rendersAlone(
+      await openInstrumented(`?embed=${ID}`),
+      ID,
+      'scenes-cardan-orders-embed',
+    );
   });
 });

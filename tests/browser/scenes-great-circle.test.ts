@@ -12,16 +12,9 @@ import {
   saveScreenshot,
   settle,
   showScene,
-} from './scenes-support';
-import {
-  drag,
-  drawsAndIdles,
   frameOf,
-  frameText,
-  keysRedraw,
-  rendersAlone,
-  typeInto,
-} from './scene-checks';
+} from './scenes-support';
+import * as check from './scene-checks';
 
 vi.setConfig({ testTimeout: 150_000 }); // the shared 2-core machine is slow; nothing here is timed
 
@@ -29,12 +22,12 @@ describeInBrowser('scene great-circle', () => {
   const ID = 'great-circle';
   /** The "u = (…)   v = (…)" readout line. */
   const vectors = async (page: Page) =>
-    (await frameText(page, ID)).match(/u = \([^)]*\)\s+v = \([^)]*\)/)?.[0] ?? '';
+    (await check.frameText(page, ID)).match(/u = \([^)]*\)\s+v = \([^)]*\)/)?.[0] ?? '';
 
   it('draws the sphere, the vectors and the circle, and idles', async () => {
     const app = await openInstrumented('');
-    await drawsAndIdles(app, ID, 'scenes-great-circle');
-    const text = await frameText(app.page, ID);
+    await check.drawsAndIdles(app, ID, 'scenes-great-circle');
+    const text = await check.frameText(app.page, ID);
     expect(text).toMatch(/n = u×v\/\|u×v\| = \(/);
     expect(text).toMatch(/w = v×n = \(/);
     expect(text).toMatch(/What if we want to roll at the same time\?/);
@@ -49,18 +42,18 @@ describeInBrowser('scene great-circle', () => {
     // Where v's handle is, from the scene's own projection (pure module, same numbers as the page).
     const at = projectToPicture(START_VIEW, START.v, box.width, box.height);
     const start = await vectors(page);
-    await drag(page, ID, 30, 25, at.x / box.width, at.y / box.height);
+    await check.drag(page, ID, 30, 25, at.x / box.width, at.y / box.height);
     await expect.poll(() => vectors(page)).not.toBe(start);
     expect((await vectors(page)).startsWith(start.slice(0, start.indexOf('v =')).trim())).toBe(
       true,
     ); // u did not move
     const moved = await vectors(page);
     const pixels = await canvasPixels(page, ID);
-    await drag(page, ID, 50, 0, 0.05, 0.9); // a corner: no handle there
+    await check.drag(page, ID, 50, 0, 0.05, 0.9); // a corner: no handle there
     await settle(page, ID);
     expect((await canvasPixels(page, ID)).hash).not.toBe(pixels.hash);
     expect(await vectors(page)).toBe(moved);
-    expect(await keysRedraw(page, ID, ['ArrowRight'])).toBeGreaterThan(0);
+    expect(await check.keysRedraw(page, ID, ['ArrowRight'])).toBeGreaterThan(0);
     const afterV = await vectors(page);
     expect(afterV).not.toBe(moved);
     await page.keyboard.press('Shift+ArrowUp');
@@ -75,24 +68,28 @@ describeInBrowser('scene great-circle', () => {
     // Halfway along (the start), without roll: the readout says the turn so far, half of the whole.
     const [, sofar, whole] =
       /now, at 50%: q_t = \(.+\), turned (\d+\.\d)° of (\d+\.\d)°/.exec(
-        await frameText(page, ID),
+        await check.frameText(page, ID),
       ) ?? [];
     expect(Number(sofar)).toBeCloseTo(Number(whole) / 2, 0);
-    await typeInto(page, 'Roll about v in degrees', '90');
+    await check.typeInto(page, 'Roll about v in degrees', '90');
     await expect.poll(() => page.getAttribute(frameOf(ID), 'data-roll')).toBe('90.0');
-    const text = await frameText(page, ID);
+    const text = await check.frameText(page, ID);
     expect(text).toMatch(/roll about v is free: many rotations take u to v/);
     expect(text).toMatch(/\|q u q⁻¹ − v\| = 0\.000000: at 100%, u lands on v/);
     await page.getByRole('button', { name: 'Turn u onto v' }).click();
     await settle(page, ID);
     await saveScreenshot(page, frameOf(ID), 'scenes-great-circle-roll');
     await page.getByRole('button', { name: 'Make v = −u' }).click();
-    await expect.poll(() => frameText(page, ID)).toMatch(/v = −u: u × v = 0/);
-    expect(await frameText(page, ID)).not.toMatch(/NaN|undefined|Infinity/);
+    await expect.poll(() => check.frameText(page, ID)).toMatch(/v = −u: u × v = 0/);
+    expect(await check.frameText(page, ID)).not.toMatch(/NaN|undefined|Infinity/);
     expect(app.errors).toEqual([]);
   });
 
   it('renders alone in embed mode', async () => {
-    await rendersAlone(await openInstrumented(`?embed=${ID}`), ID, 'scenes-great-circle-embed');
+    await check.rendersAlone(
+      await openInstrumented(`?embed=${ID}`),
+      ID,
+      'scenes-great-circle-embed',
+    );
   });
 });

@@ -5,6 +5,7 @@ import { expect, it } from 'vitest';
 import { describeInBrowser, runAxe } from './harness';
 import {
   canvasPixels,
+  frameOf,
   idleWindow,
   openInstrumented,
   saveScreenshot,
@@ -12,7 +13,7 @@ import {
   showScene,
   smallestPlotText,
 } from './scenes-support';
-import { BAD_TEXT, frameOf, frameText, PLOT_TEXT_PX, sideScroll } from './scene-checks';
+import { BAD_TEXT, frameText, PLOT_TEXT_PX, sideScroll } from './scene-checks';
 
 describeInBrowser('scene interpolation', () => {
   const ID = 'interpolation';

@@ -4,16 +4,15 @@
 import { expect, it, vi } from 'vitest';
 import type { Page } from 'playwright-core';
 import { describeInBrowser } from './harness';
-import { openInstrumented, saveScreenshot, sceneStats, settle, showScene } from './scenes-support';
 import {
-  drag,
-  drawsAndIdles,
+  openInstrumented,
+  saveScreenshot,
+  sceneStats,
+  settle,
+  showScene,
   frameOf,
-  frameText,
-  keysRedraw,
-  rendersAlone,
-  typeInto,
-} from './scene-checks';
+} from './scenes-support';
+import * as check from './scene-checks';
 
 vi.setConfig({ testTimeout: 150_000 }); // the shared 2-core machine is slow; nothing here is timed
 
@@ -23,8 +22,8 @@ describeInBrowser('scene keyframe-interpolation', () => {
 
   it('draws both aeroplanes with their traces, halfway through the lecture example, and idles', async () => {
     const app = await openInstrumented('');
-    await drawsAndIdles(app, ID, 'scenes-keyframe-interpolation');
-    const text = await frameText(app.page, ID);
+    await check.drawsAndIdles(app, ID, 'scenes-keyframe-interpolation');
+    const text = await check.frameText(app.page, ID);
     expect(text).toMatch(
       /Euler \(left\): angles \(90\.0°, 90\.0°, 0\.0°\), q = \(0\.500, 0\.500, 0\.500, −0\.500\); 120\.0° from the start/,
     );
@@ -39,22 +38,22 @@ describeInBrowser('scene keyframe-interpolation', () => {
     const { page } = app;
     await showScene(page, ID);
     const frames = await settle(page, ID);
-    await drag(page, ID, -80, 0);
+    await check.drag(page, ID, -80, 0);
     await expect.poll(() => tOf(page)).toBeLessThan(0.45);
     expect(await settle(page, ID)).toBeGreaterThan(frames);
     await page.locator(`${frameOf(ID)} .scene-viewport`).focus();
     await page.keyboard.press('End');
     await expect.poll(() => tOf(page)).toBe(1);
-    expect(await keysRedraw(page, ID, ['ArrowLeft', 'ArrowLeft'])).toBeGreaterThan(0);
+    expect(await check.keysRedraw(page, ID, ['ArrowLeft', 'ArrowLeft'])).toBeGreaterThan(0);
     expect(await tOf(page)).toBeCloseTo(0.9, 6);
-    await typeInto(page, 'Roll end in degrees', '90');
-    await expect.poll(() => frameText(page, ID)).toMatch(/Pitch end|Roll end/);
+    await check.typeInto(page, 'Roll end in degrees', '90');
+    await expect.poll(() => check.frameText(page, ID)).toMatch(/Pitch end|Roll end/);
     await page.getByRole('button', { name: /Through gimbal lock/ }).click();
-    await expect.poll(() => frameText(page, ID)).toMatch(/Slerp turns 30\.0° in all/);
+    await expect.poll(() => check.frameText(page, ID)).toMatch(/Slerp turns 30\.0° in all/);
     await page.getByLabel('Plot', { exact: true }).selectOption('from-start');
     await settle(page, ID);
     await saveScreenshot(page, frameOf(ID), 'scenes-keyframe-interpolation-lock');
-    expect(await frameText(page, ID)).not.toMatch(/NaN|undefined/);
+    expect(await check.frameText(page, ID)).not.toMatch(/NaN|undefined/);
     expect(app.errors).toEqual([]);
   });
 
@@ -107,7 +106,7 @@ describeInBrowser('scene keyframe-interpolation', () => {
   });
 
   it('renders alone in embed mode', async () => {
-    await rendersAlone(
+    await check.rendersAlone(
       await openInstrumented(`?embed=${ID}`),
       ID,
       'scenes-keyframe-interpolation-embed',

@@ -5,12 +5,13 @@ import type { Page } from 'playwright-core';
 import { describeInBrowser } from './harness';
 import {
   canvasPixels,
+  frameOf,
   openInstrumented,
   saveScreenshot,
   settle,
   showScene,
 } from './scenes-support';
-import { frameOf, embedAlone, aloneAt360 } from './scene-checks';
+import { embedAlone, aloneAt360 } from './scene-checks';
 
 /** Elements inside the frame whose right edge passes the frame's right edge (more than 0.5 px). */
 async function overflowingRight(page: Page, id: string): Promise<string[]> {

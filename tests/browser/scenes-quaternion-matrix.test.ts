@@ -8,8 +8,8 @@ import * as Q from '../../src/math/quaternion';
 import { readFile } from 'node:fs/promises';
 import { fromRotationMatrix, leftMatrix, rightInverseMatrix } from '../../src/math/rotation-matrix';
 import { describeInBrowser } from './harness';
-import { saveScreenshot, settle } from './scenes-support';
-import { frameOf, embedAlone, aloneAt360 } from './scene-checks';
+import { frameOf, saveScreenshot, settle } from './scenes-support';
+import { embedAlone, aloneAt360 } from './scene-checks';
 
 describeInBrowser('scene quaternion-matrix', () => {
   const ID = 'quaternion-matrix';

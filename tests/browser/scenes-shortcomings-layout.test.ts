@@ -3,8 +3,7 @@
 import { expect, it, vi } from 'vitest';
 import type { Page } from 'playwright-core';
 import { describeInBrowser } from './harness';
-import { openInstrumented, saveScreenshot, settle, showScene } from './scenes-support';
-import { frameOf } from './scene-checks';
+import { frameOf, openInstrumented, saveScreenshot, settle, showScene } from './scenes-support';
 
 vi.setConfig({ testTimeout: 150_000 }); // the shared 2-core machine is slow; nothing here is timed
 

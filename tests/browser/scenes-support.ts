@@ -39,6 +39,9 @@ export async function openInstrumented(
   return app;
 }
 
+/** The frame of scene `id`. */
+export const frameOf = (id: string): string => `#scene-${id}`;
+
 /** The host's counters. */
 export const sceneStats = (page: Page): Promise<SceneStats> =>
   page.evaluate(() => JSON.parse(JSON.stringify(window.__sceneStats)) as SceneStats);

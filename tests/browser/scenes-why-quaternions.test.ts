@@ -3,8 +3,15 @@
 // speed); it renders alone in embed mode at 360 px; no NaN on screen, no console errors, axe clean.
 import { expect, it } from 'vitest';
 import { describeInBrowser, runAxe } from './harness';
-import { idleWindow, openInstrumented, saveScreenshot, settle, showScene } from './scenes-support';
-import { BAD_TEXT, frameOf, frameText, sideScroll } from './scene-checks';
+import {
+  frameOf,
+  idleWindow,
+  openInstrumented,
+  saveScreenshot,
+  settle,
+  showScene,
+} from './scenes-support';
+import { BAD_TEXT, frameText, sideScroll } from './scene-checks';
 
 describeInBrowser('scene why-quaternions', () => {
   const ID = 'why-quaternions';
