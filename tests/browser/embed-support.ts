@@ -1,10 +1,10 @@
 // Embed mode, shared by the embed browser tests: the ids, what an embedded page shows, and the check
 // that one id renders alone.
 import type { Page } from 'playwright-core';
-import { expect } from 'vitest';
+import { afterAll, beforeAll, expect } from 'vitest';
 import { derivations } from '../../src/derivations/index';
 import { sections } from '../../src/lecture/sections';
-import { baseUrl } from './harness';
+import { baseUrl, openApp, type AppPage } from './harness';
 
 export const sceneIds = [...new Set(sections.flatMap((s) => (s.scene ? [s.scene.id] : [])))];
 export const derivationIds = derivations.map((d) => d.id);
@@ -59,4 +59,18 @@ export async function expectAlone(
     chrome: 0,
     height: true,
   });
+}
+
+/** One page for the whole file (each id is a navigation in it); at the end it logged no error and fetched nothing off the app's origin. */
+export function sharedEmbedPage(): () => AppPage {
+  let app: AppPage | undefined;
+  beforeAll(async () => {
+    app = await openApp('?embed=none-such', { waitFor: 'html[data-ready="true"]' });
+  });
+  afterAll(async () => {
+    expect(app!.errors).toEqual([]);
+    expect(app!.offOrigin).toEqual([]);
+    await app!.close();
+  });
+  return () => app!;
 }

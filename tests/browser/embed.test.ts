@@ -1,43 +1,35 @@
 // Embed mode: every scene id renders alone without page chrome, the page posts its height to the
 // parent, and an unknown id lists the valid ones (derivations and sections: embed-panels.test.ts).
-import { afterAll, beforeAll, expect, it } from 'vitest';
-import { baseUrl, describeInBrowser, openApp, type AppPage } from './harness';
-import { derivationIds, expectAlone, sceneIds, sectionIds } from './embed-support';
+import { expect, it } from 'vitest';
+import { baseUrl, describeInBrowser } from './harness';
+import { derivationIds, expectAlone, sceneIds, sectionIds, sharedEmbedPage } from './embed-support';
 
 describeInBrowser('embed mode', () => {
-  let app: AppPage;
-  beforeAll(async () => {
-    app = await openApp('?embed=none-such', { waitFor: 'html[data-ready="true"]' });
-  });
-  afterAll(async () => {
-    expect(app.errors).toEqual([]);
-    expect(app.offOrigin).toEqual([]);
-    await app.close();
-  });
+  const shared = sharedEmbedPage();
 
   it('an unknown id shows a clear message listing the valid ids', async () => {
-    const alert = app.page.locator('.embed-error[role="alert"]');
+    const alert = shared().page.locator('.embed-error[role="alert"]');
     expect(await alert.innerText()).toContain('Nothing to embed with the id “none-such”');
     const listed = await alert.locator('code').allInnerTexts();
     for (const id of [...sceneIds, ...derivationIds, ...sectionIds]) expect(listed).toContain(id);
   });
 
   it('every scene id renders alone', async () => {
-    for (const id of sceneIds) await expectAlone(app.page, 'scene', id);
+    for (const id of sceneIds) await expectAlone(shared().page, 'scene', id);
   }, 300_000);
 
   it('posts its height to the parent in the documented shape', async () => {
     const id = derivationIds[0];
     // The parent page: any page of the same server, its content replaced by an iframe.
-    await app.page.goto(new URL('?embed=none-such', baseUrl()).href);
-    await app.page.setContent(
+    await shared().page.goto(new URL('?embed=none-such', baseUrl()).href);
+    await shared().page.setContent(
       `<script>window.messages = []; addEventListener('message', (e) => messages.push(e.data));</script>` +
         `<iframe title="embed" style="width:360px;height:200px" src="${new URL(`?embed=${id}`, baseUrl()).href}"></iframe>`,
     );
-    await app.page.waitForFunction(
+    await shared().page.waitForFunction(
       () => (window as unknown as { messages: unknown[] }).messages.length > 0,
     );
-    const message = await app.page.evaluate(() =>
+    const message = await shared().page.evaluate(() =>
       (window as unknown as { messages: unknown[] }).messages.at(-1),
     );
     expect(message).toMatchObject({ type: 'quaternions:height', id });

@@ -1,7 +1,7 @@
 // The browser-test harness: one Chromium per test worker, a fresh context per page (closed after its
 // test at the latest), pages that record console errors and every request that leaves the app's origin.
 import { chromium, type Browser, type BrowserContextOptions, type Page } from 'playwright-core';
-import { afterAll, describe, inject, onTestFinished } from 'vitest';
+import { afterAll, afterEach, describe, expect, inject, onTestFinished } from 'vitest';
 import { CHROMIUM_ARGS } from './chromium-args';
 
 /** True when a Chromium was found; under CI=true the global setup fails instead of returning false. */
@@ -97,13 +97,30 @@ export async function openApp(
   return app;
 }
 
+/** The pages the running test opened (what expectCleanPages checks). */
+let testPages: AppPage[] = [];
+
 /** A page opened in a test is closed when the test has finished (after its afterEach hooks). */
 function closeAfterTest(app: AppPage): void {
   try {
-    onTestFinished(() => app.close());
+    onTestFinished(async () => {
+      testPages = [];
+      await app.close();
+    });
+    testPages.push(app);
   } catch {
     // Opened outside a test (in beforeAll): the hook that opened it closes it.
   }
+}
+
+/** After each test: every page it opened logged no error and fetched nothing off the app's origin. */
+export function expectCleanPages(): void {
+  afterEach(() => {
+    for (const app of testPages) {
+      expect(app.errors).toEqual([]);
+      expect(app.offOrigin).toEqual([]);
+    }
+  });
 }
 
 /**

@@ -2,8 +2,8 @@
 // keep the last good ones; normalizations are said; deep links land on their target at desktop and
 // phone widths; wide formulas scroll with a tab stop; the presenter bar reserves its space, shows
 // the step, and leaving lands back on the section at once.
-import { afterEach, expect, it } from 'vitest';
-import { describeInBrowser, openApp, pageStill, type AppPage } from './harness';
+import { expect, it } from 'vitest';
+import { describeInBrowser, expectCleanPages, openApp, pageStill, type AppPage } from './harness';
 
 const READY = 'html[data-ready="true"]';
 
@@ -11,16 +11,10 @@ const READY = 'html[data-ready="true"]';
 const settle = (app: AppPage): Promise<number> => pageStill(app.page);
 
 describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () => {
-  let app: AppPage | undefined;
-  afterEach(async () => {
-    expect(app?.errors ?? []).toEqual([]);
-    expect(app?.offOrigin ?? []).toEqual([]);
-    await app?.close();
-    app = undefined;
-  });
+  expectCleanPages();
 
   it('typing 1e400 names the problem on the field and the checks keep the last good values', async () => {
-    app = await openApp('#polar-multiplication', { waitFor: READY });
+    const app = await openApp('#polar-multiplication', { waitFor: READY });
     const page = app.page;
     const field = page.locator('[id="polar-multiplication--input-a2"]');
     const check = page.locator('[id="polar-multiplication"] li.step [data-check]').first();
@@ -44,7 +38,7 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
   });
 
   it('a hexadecimal value is refused with its name, and the range is written for people', async () => {
-    app = await openApp('#polar-multiplication', { waitFor: READY });
+    const app = await openApp('#polar-multiplication', { waitFor: READY });
     const field = app.page.locator('[id="polar-multiplication--input-a1"]');
     const message = app.page.locator('[id="polar-multiplication--input-a1-message"]');
     await field.fill('0x10');
@@ -62,7 +56,7 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
   });
 
   it('lemma 1 says why the zero quaternion becomes another one', async () => {
-    app = await openApp('#lemma-1', { waitFor: READY });
+    const app = await openApp('#lemma-1', { waitFor: READY });
     for (const c of ['w', 'x', 'y', 'z'])
       await app.page.locator(`[id="lemma-1--input-q${c}"]`).fill('0');
     await app.page.locator('[id="lemma-1--input-qz"]').press('Tab');
@@ -76,7 +70,7 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
   });
 
   it('the edge-case buttons have a visible label and name their case', async () => {
-    app = await openApp('#polar-multiplication', { waitFor: READY });
+    const app = await openApp('#polar-multiplication', { waitFor: READY });
     const group = app.page.locator('[id="polar-multiplication"] .edge-values');
     expect(await group.textContent()).toMatch(/^Edge cases:/);
     const first = group.locator('button').first();
@@ -90,7 +84,7 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
   ]) {
     for (const target of ['part-operations', 'part-rotations']) {
       it(`a deep link to #${target} lands on it at ${viewport.width} px`, async () => {
-        app = await openApp(`#${target}`, { waitFor: READY, viewport });
+        const app = await openApp(`#${target}`, { waitFor: READY, viewport });
         await settle(app);
         const tops = await app.page.evaluate((id) => {
           const el = document.getElementById(id)!;
@@ -107,7 +101,7 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
   }
 
   it('on a phone a wide formula scrolls sideways, with a tab stop and a label', async () => {
-    app = await openApp('#polar-multiplication', {
+    const app = await openApp('#polar-multiplication', {
       waitFor: READY,
       viewport: { width: 375, height: 740 },
     });
@@ -131,7 +125,7 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
   });
 
   it('presenter: the bar reserves its space, shows the step, and Esc lands back on the section at once', async () => {
-    app = await openApp('?present#polar-multiplication', { waitFor: READY });
+    const app = await openApp('?present#polar-multiplication', { waitFor: READY });
     const page = app.page;
     const position = page.locator('.presenter-position');
     const start = await position.textContent();

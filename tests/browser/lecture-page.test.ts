@@ -1,13 +1,13 @@
 // The lecture page in Chromium: every registry entry on the page, deep links to steps, keyboard
 // stepping and errata switches (presenter mode: lecture-presenter.test.ts).
-import { afterEach, expect, it } from 'vitest';
+import { expect, it } from 'vitest';
 import { derivations } from '../../src/derivations/index';
 import { drawInputs, seededRandom } from '../../src/derivations/random';
 import type { Derivation, Inputs, Step } from '../../src/derivations/types';
 import { checkStep } from '../../src/ui/checks';
 import { SEED } from '../support/close';
 import { sections } from '../../src/lecture/sections';
-import { describeInBrowser, openApp, pageStill, type AppPage } from './harness';
+import { describeInBrowser, expectCleanPages, openApp, pageStill } from './harness';
 import { panelState } from './lecture-support';
 
 const longest = [...derivations].sort((a, b) => b.steps.length - a.steps.length)[0];
@@ -27,16 +27,10 @@ function inputsWhereSlideFails(d: Derivation, step: Step): Inputs {
 }
 
 describeInBrowser('lecture page', () => {
-  let app: AppPage | undefined;
-  afterEach(async () => {
-    expect(app?.errors ?? []).toEqual([]);
-    expect(app?.offOrigin ?? []).toEqual([]);
-    await app?.close();
-    app = undefined;
-  });
+  expectCleanPages();
 
   it('has a section for every registry entry, with its scene frame and derivation panels', async () => {
-    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp('', { waitFor: 'html[data-ready="true"]' });
     const present = await app.page.evaluate(() => ({
       sections: Array.from(
         document.querySelectorAll<HTMLElement>('[data-section]'),
@@ -81,7 +75,7 @@ describeInBrowser('lecture page', () => {
 
   it('a deep link to a step opens its derivation at that step', async () => {
     const step = longest.steps[2];
-    app = await openApp(`#${longest.id}-${step.id}`, { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp(`#${longest.id}-${step.id}`, { waitFor: 'html[data-ready="true"]' });
     expect(await panelState(app, longest.id)).toEqual({
       current: 2,
       shown: 3,
@@ -92,7 +86,7 @@ describeInBrowser('lecture page', () => {
   });
 
   it('steps with → ← and space, the URL following', async () => {
-    app = await openApp(`#${longest.id}`, { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp(`#${longest.id}`, { waitFor: 'html[data-ready="true"]' });
     await app.page.focus(`[id="${longest.id}"] ol.steps`);
     await app.page.keyboard.press('ArrowRight');
     await app.page.keyboard.press('ArrowRight');
@@ -114,7 +108,7 @@ describeInBrowser('lecture page', () => {
   it('shows live checks passing, and the slide version of an erratum failing', async () => {
     expect(withErratum).toBeDefined();
     const { d, step } = withErratum!;
-    app = await openApp(`#${d.id}-${step.id}`, { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp(`#${d.id}-${step.id}`, { waitFor: 'html[data-ready="true"]' });
     const values = inputsWhereSlideFails(d, step);
     for (const [name, x] of Object.entries(values)) {
       const field = app.page.locator(`[id="${d.id}"] input[name="${name}"]`);
@@ -134,7 +128,7 @@ describeInBrowser('lecture page', () => {
   });
 
   it('every passing check shows both sides equal', async () => {
-    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp('', { waitFor: 'html[data-ready="true"]' });
     const checks = await app.page.evaluate(() =>
       Array.from(document.querySelectorAll('.check-equal'), (c) =>
         Array.from(c.querySelectorAll('output'), (o) => o.textContent),
@@ -146,7 +140,7 @@ describeInBrowser('lecture page', () => {
   });
 
   it('no page text or label holds a TeX command outside KaTeX output (slide titles read as text)', async () => {
-    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp('', { waitFor: 'html[data-ready="true"]' });
     const found = await app.page.evaluate(() => {
       const command = /\\[A-Za-z]+/;
       const hits: string[] = [];
@@ -175,7 +169,7 @@ describeInBrowser('lecture page', () => {
   });
 
   it('"What about Theta?": atan2 is the correct version, and the checks agree with the mathematics', async () => {
-    app = await openApp('#what-about-theta', { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp('#what-about-theta', { waitFor: 'html[data-ready="true"]' });
     const page = app.page;
     const panel = page.locator('[id="what-about-theta"]');
     await panel.locator('[data-action="all"]').click();
@@ -218,7 +212,7 @@ describeInBrowser('lecture page', () => {
   });
 
   it('matrix to quaternion: each caption matches its own version, and every formula fits at 1280 px', async () => {
-    app = await openApp('#matrix-to-quaternion', { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp('#matrix-to-quaternion', { waitFor: 'html[data-ready="true"]' });
     const page = app.page;
     const caption = (id: string) =>
       page.locator(`[id="matrix-to-quaternion-${id}"] .why:not([hidden])`).innerText();
@@ -258,7 +252,7 @@ describeInBrowser('lecture page', () => {
   });
 
   it('every 4-tuple a check prints names its order: (x, y, z, w) for L(q) and R(q⁻¹), (w, x, y, z) for the lemmas', async () => {
-    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp('', { waitFor: 'html[data-ready="true"]' });
     const page = app.page;
     expect(await page.locator('[id="left-multiplication-sums"] [data-check]').innerText()).toMatch(
       /left \(x, y, z, w\) = \(/,

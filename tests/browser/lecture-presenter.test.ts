@@ -1,24 +1,18 @@
 // Presenter mode in Chromium: P and the Present button start it, a clicker's PageDown walks through
 // steps and sections, a reload keeps the place, End and Home jump, Esc leaves.
-import { afterEach, expect, it } from 'vitest';
+import { expect, it } from 'vitest';
 import { derivations } from '../../src/derivations/index';
 import { sections } from '../../src/lecture/sections';
-import { describeInBrowser, openApp, type AppPage } from './harness';
+import { describeInBrowser, expectCleanPages, openApp } from './harness';
 import { panelState } from './lecture-support';
 
 const longest = [...derivations].sort((a, b) => b.steps.length - a.steps.length)[0];
 
 describeInBrowser('presenter mode', () => {
-  let app: AppPage | undefined;
-  afterEach(async () => {
-    expect(app?.errors ?? []).toEqual([]);
-    expect(app?.offOrigin ?? []).toEqual([]);
-    await app?.close();
-    app = undefined;
-  });
+  expectCleanPages();
 
   it('presenter mode: P, PageDown through steps and sections, reload keeps the place, Esc leaves', async () => {
-    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp('', { waitFor: 'html[data-ready="true"]' });
     const page = app.page;
     await page.keyboard.press('p');
     const shown = (): Promise<string[]> =>
@@ -57,7 +51,7 @@ describeInBrowser('presenter mode', () => {
   });
 
   it('the Present button starts presenter mode too', async () => {
-    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp('', { waitFor: 'html[data-ready="true"]' });
     await app.page.click('[data-action="present"]');
     expect(await app.page.evaluate(() => document.body.classList.contains('presenter'))).toBe(true);
     await app.page.click('[data-present="leave"]');
@@ -67,7 +61,7 @@ describeInBrowser('presenter mode', () => {
   });
 
   it('presenter mode: End jumps to the last section, Home back to the first', async () => {
-    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp('', { waitFor: 'html[data-ready="true"]' });
     const page = app.page;
     const presenting = () =>
       page.evaluate(() => document.querySelector<HTMLElement>('.lecture-section.presenting')?.id);
