@@ -16,10 +16,14 @@ const NEAR_MARGIN = '50% 0px';
 /** Mounts every `figure.scene-frame[data-scene]` under root from `catalog` (main.ts passes src/scenes/index.ts); dispose() tears all of it down. */
 export function mountScenes(root: ParentNode, catalog: SceneCatalog): { dispose(): void } {
   const params = new URLSearchParams(window.location.search);
-  const { stats, record } = createStats(params.has('debug'), Object.keys(catalog));
   const scheduler = new FrameScheduler(
     (cb) => window.requestAnimationFrame(cb),
     (h) => window.cancelAnimationFrame(h),
+  );
+  const { stats, record } = createStats(
+    params.has('debug'),
+    Object.keys(catalog),
+    () => scheduler.pending,
   );
   const reducedMotion = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
   const slots: SceneSlot[] = [];

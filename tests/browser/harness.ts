@@ -1,7 +1,8 @@
-// The browser-test harness: one Chromium per test file, pages that record console errors and
-// every request that leaves the app's own origin.
+// The browser-test harness: one Chromium per test worker, a fresh context per page (closed after its
+// test at the latest), pages that record console errors and every request that leaves the app's origin.
 import { chromium, type Browser, type BrowserContextOptions, type Page } from 'playwright-core';
-import { afterAll, describe, inject } from 'vitest';
+import { afterAll, afterEach, describe, expect, inject, onTestFinished } from 'vitest';
+import { CHROMIUM_ARGS } from './chromium-args';
 
 /** True when a Chromium was found; under CI=true the global setup fails instead of returning false. */
 export const hasBrowser = inject('chromiumPath') !== '';
@@ -12,36 +13,30 @@ export const describeInBrowser = describe.skipIf(!hasBrowser);
 /** URL of the served app, ending in '/'. */
 export const baseUrl = (): string => inject('baseUrl');
 
-/** Flags for headless Chromium on a machine with no network and no GPU (WebGL via SwiftShader). */
-const CHROMIUM_ARGS = [
-  '--no-sandbox',
-  '--disable-gpu',
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--disable-dev-shm-usage',
-];
-
 let browser: Browser | undefined;
 
-/** Launches (once per file) the Debian Chromium; never downloads a browser. */
+/**
+ * The Chromium for this file: with no extra flags, this worker's browser started by the global
+ * setup (connecting takes milliseconds); with extra flags, a browser of its own, never downloaded.
+ */
 export async function getBrowser(extraArgs: string[] = []): Promise<Browser> {
-  if (browser && extraArgs.length === 0) return browser;
-  const launched = await chromium.launch({
-    executablePath: inject('chromiumPath'),
-    headless: true,
-    args: [...CHROMIUM_ARGS, ...extraArgs],
-  });
-  if (extraArgs.length === 0) browser = launched;
-  return launched;
+  if (extraArgs.length > 0) {
+    return chromium.launch({
+      executablePath: inject('chromiumPath'),
+      headless: true,
+      args: [...CHROMIUM_ARGS, ...extraArgs],
+    });
+  }
+  if (!browser) {
+    const endpoints = inject('browserEndpoints');
+    const worker = Number(process.env.VITEST_POOL_ID ?? '1') - 1;
+    browser = await chromium.connect(endpoints[worker % endpoints.length]!);
+  }
+  return browser;
 }
 
 afterAll(async () => {
-  await browser?.close();
+  await browser?.close(); // disconnects: closes this file's contexts, the worker's browser stays
   browser = undefined;
 });
 
@@ -54,6 +49,7 @@ export interface AppPage {
   warnings: string[];
   /** Every request whose origin is not the app's. */
   offOrigin: string[];
+  /** Closes the page's context (again: nothing); a page left open is closed after its test. */
   close(): Promise<void>;
 }
 
@@ -65,6 +61,8 @@ export async function openApp(
   const { chromiumArgs = [], waitFor, ...contextOptions } = options;
   const b = await getBrowser(chromiumArgs);
   const context = await b.newContext({ viewport: { width: 1280, height: 900 }, ...contextOptions });
+  // Two test files share the 2-core machine: a wait may take longer than playwright's default 30 s.
+  context.setDefaultTimeout(90_000);
   const page = await context.newPage();
   const origin = new URL(baseUrl()).origin;
   const errors: string[] = [];
@@ -80,18 +78,74 @@ export async function openApp(
     if (url.startsWith('data:') || url.startsWith('blob:') || url === 'about:blank') return;
     if (new URL(url).origin !== origin) offOrigin.push(url);
   });
-  await page.goto(new URL(path, baseUrl()).href, { waitUntil: 'load' });
-  if (waitFor) await page.waitForSelector(waitFor);
-  return {
+  let closed = false;
+  const app: AppPage = {
     page,
     errors,
     warnings,
     offOrigin,
     close: async () => {
+      if (closed) return;
+      closed = true;
       await context.close();
       if (chromiumArgs.length > 0) await b.close();
     },
   };
+  closeAfterTest(app);
+  await page.goto(new URL(path, baseUrl()).href, { waitUntil: 'load' });
+  if (waitFor) await page.waitForSelector(waitFor);
+  return app;
+}
+
+/** The pages the running test opened (what expectCleanPages checks). */
+let testPages: AppPage[] = [];
+
+/** A page opened in a test is closed when the test has finished (after its afterEach hooks). */
+function closeAfterTest(app: AppPage): void {
+  try {
+    onTestFinished(async () => {
+      testPages = [];
+      await app.close();
+    });
+    testPages.push(app);
+  } catch {
+    // Opened outside a test (in beforeAll): the hook that opened it closes it.
+  }
+}
+
+/** After each test: every page it opened logged no error and fetched nothing off the app's origin. */
+export function expectCleanPages(): void {
+  afterEach(() => {
+    for (const app of testPages) {
+      expect(app.errors).toEqual([]);
+      expect(app.offOrigin).toEqual([]);
+    }
+  });
+}
+
+/**
+ * Waits until the page holds still, as it signals: fonts loaded, no scene loading, and for three
+ * frames in a row the same page height and (with `selector`) the same top of that element, which
+ * it returns (NaN without a selector).
+ */
+export function pageStill(page: Page, selector?: string): Promise<number> {
+  return page.evaluate(async (sel) => {
+    const nextFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
+    const measure = () =>
+      `${document.documentElement.scrollHeight} ${sel ? document.querySelector(sel)!.getBoundingClientRect().top : NaN}`;
+    const loading = () =>
+      document.fonts.status !== 'loaded' ||
+      Object.values(window.__sceneStats?.scenes ?? {}).some((s) => s.state === 'loading');
+    const deadline = performance.now() + 30_000;
+    let last = '';
+    for (let still = 0; still < 3 && performance.now() < deadline;) {
+      await nextFrame();
+      const now = measure();
+      still = now === last && !loading() ? still + 1 : 0;
+      last = now;
+    }
+    return Number(last.split(' ')[1]);
+  }, selector);
 }
 
 /** Where screenshots for review go (gitignored). */

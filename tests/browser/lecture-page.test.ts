@@ -1,13 +1,14 @@
 // The lecture page in Chromium: every registry entry on the page, deep links to steps, keyboard
-// stepping, errata switches and presenter mode with a clicker's PageDown.
-import { afterEach, expect, it } from 'vitest';
+// stepping and errata switches (presenter mode: lecture-presenter.test.ts).
+import { expect, it } from 'vitest';
 import { derivations } from '../../src/derivations/index';
 import { drawInputs, seededRandom } from '../../src/derivations/random';
 import type { Derivation, Inputs, Step } from '../../src/derivations/types';
 import { checkStep } from '../../src/ui/checks';
 import { SEED } from '../support/close';
 import { sections } from '../../src/lecture/sections';
-import { describeInBrowser, openApp, type AppPage } from './harness';
+import { describeInBrowser, expectCleanPages, openApp, pageStill } from './harness';
+import { panelState } from './lecture-support';
 
 const longest = [...derivations].sort((a, b) => b.steps.length - a.steps.length)[0];
 const erratumSteps = derivations.flatMap((d) =>
@@ -25,33 +26,11 @@ function inputsWhereSlideFails(d: Derivation, step: Step): Inputs {
   throw new Error(`no inputs found where the slide version of ${d.id}/${step.id} fails`);
 }
 
-/** The index of the current step of a panel, and how many steps are shown. */
-async function panelState(
-  app: AppPage,
-  id: string,
-): Promise<{ current: number; shown: number; hash: string }> {
-  return app.page.evaluate((pid) => {
-    const panel = document.getElementById(pid)!;
-    const steps = Array.from(panel.querySelectorAll<HTMLElement>('li.step'));
-    return {
-      current: steps.findIndex((s) => s.classList.contains('current')),
-      shown: steps.filter((s) => !s.hidden).length,
-      hash: location.hash,
-    };
-  }, id);
-}
-
 describeInBrowser('lecture page', () => {
-  let app: AppPage | undefined;
-  afterEach(async () => {
-    expect(app?.errors ?? []).toEqual([]);
-    expect(app?.offOrigin ?? []).toEqual([]);
-    await app?.close();
-    app = undefined;
-  });
+  expectCleanPages();
 
   it('has a section for every registry entry, with its scene frame and derivation panels', async () => {
-    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp('', { waitFor: 'html[data-ready="true"]' });
     const present = await app.page.evaluate(() => ({
       sections: Array.from(
         document.querySelectorAll<HTMLElement>('[data-section]'),
@@ -98,7 +77,7 @@ describeInBrowser('lecture page', () => {
 
   it('a deep link to a step opens its derivation at that step', async () => {
     const step = longest.steps[2];
-    app = await openApp(`#${longest.id}-${step.id}`, { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp(`#${longest.id}-${step.id}`, { waitFor: 'html[data-ready="true"]' });
     expect(await panelState(app, longest.id)).toEqual({
       current: 2,
       shown: 3,
@@ -109,7 +88,7 @@ describeInBrowser('lecture page', () => {
   });
 
   it('steps with → ← and space, the URL following', async () => {
-    app = await openApp(`#${longest.id}`, { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp(`#${longest.id}`, { waitFor: 'html[data-ready="true"]' });
     await app.page.focus(`[id="${longest.id}"] ol.steps`);
     await app.page.keyboard.press('ArrowRight');
     await app.page.keyboard.press('ArrowRight');
@@ -131,7 +110,7 @@ describeInBrowser('lecture page', () => {
   it('shows live checks passing, and the slide version of an erratum failing', async () => {
     expect(withErratum).toBeDefined();
     const { d, step } = withErratum!;
-    app = await openApp(`#${d.id}-${step.id}`, { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp(`#${d.id}-${step.id}`, { waitFor: 'html[data-ready="true"]' });
     const values = inputsWhereSlideFails(d, step);
     for (const [name, x] of Object.entries(values)) {
       const field = app.page.locator(`[id="${d.id}"] input[name="${name}"]`);
@@ -151,7 +130,7 @@ describeInBrowser('lecture page', () => {
   });
 
   it('every passing check shows both sides equal', async () => {
-    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp('', { waitFor: 'html[data-ready="true"]' });
     const checks = await app.page.evaluate(() =>
       Array.from(document.querySelectorAll('.check-equal'), (c) =>
         Array.from(c.querySelectorAll('output'), (o) => o.textContent),
@@ -163,7 +142,7 @@ describeInBrowser('lecture page', () => {
   });
 
   it('no page text or label holds a TeX command outside KaTeX output (slide titles read as text)', async () => {
-    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp('', { waitFor: 'html[data-ready="true"]' });
     const found = await app.page.evaluate(() => {
       const command = /\\[A-Za-z]+/;
       const hits: string[] = [];
@@ -192,7 +171,7 @@ describeInBrowser('lecture page', () => {
   });
 
   it('"What about Theta?": atan2 is the correct version, and the checks agree with the mathematics', async () => {
-    app = await openApp('#what-about-theta', { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp('#what-about-theta', { waitFor: 'html[data-ready="true"]' });
     const page = app.page;
     const panel = page.locator('[id="what-about-theta"]');
     await panel.locator('[data-action="all"]').click();
@@ -235,7 +214,7 @@ describeInBrowser('lecture page', () => {
   });
 
   it('matrix to quaternion: each caption matches its own version, and every formula fits at 1280 px', async () => {
-    app = await openApp('#matrix-to-quaternion', { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp('#matrix-to-quaternion', { waitFor: 'html[data-ready="true"]' });
     const page = app.page;
     const caption = (id: string) =>
       page.locator(`[id="matrix-to-quaternion-${id}"] .why:not([hidden])`).innerText();
@@ -261,7 +240,7 @@ describeInBrowser('lecture page', () => {
         .querySelectorAll('.step-tex[data-version]')
         .forEach((e) => e.removeAttribute('hidden'));
     });
-    await page.waitForTimeout(300);
+    await pageStill(page); // laid out, and the overflow watcher has marked what scrolls
     const wide = await page.evaluate(() =>
       Array.from(document.querySelectorAll<HTMLElement>('.formula, .step-tex'))
         .filter((e) => e.scrollWidth > e.clientWidth + 1)
@@ -275,7 +254,7 @@ describeInBrowser('lecture page', () => {
   });
 
   it('every 4-tuple a check prints names its order: (x, y, z, w) for L(q) and R(q⁻¹), (w, x, y, z) for the lemmas', async () => {
-    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp('', { waitFor: 'html[data-ready="true"]' });
     const page = app.page;
     expect(await page.locator('[id="left-multiplication-sums"] [data-check]').innerText()).toMatch(
       /left \(x, y, z, w\) = \(/,
@@ -298,69 +277,5 @@ describeInBrowser('lecture page', () => {
         .map((c) => c.closest('li.step')?.id ?? ''),
     );
     expect(unnamed).toEqual([]);
-  });
-
-  it('presenter mode: P, PageDown through steps and sections, reload keeps the place, Esc leaves', async () => {
-    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
-    const page = app.page;
-    await page.keyboard.press('p');
-    const shown = (): Promise<string[]> =>
-      page.evaluate(() =>
-        Array.from(document.querySelectorAll<HTMLElement>('[data-section]'))
-          .filter((s) => s.offsetParent !== null || getComputedStyle(s).display !== 'none')
-          .map((s) => s.id),
-      );
-    expect(await page.evaluate(() => document.body.classList.contains('presenter'))).toBe(true);
-    expect(await shown()).toEqual([sections[0].id]);
-    expect(page.url()).toContain('?present');
-    await page.keyboard.press('PageDown');
-    expect(await shown()).toEqual([sections[1].id]);
-    // Walk to the longest derivation's section and step through it with PageDown.
-    const target = sections.findIndex((s) => s.derivations.includes(longest.id));
-    while ((await shown())[0] !== sections[target].id) await page.keyboard.press('PageDown');
-    const panelsBefore = sections[target].derivations.indexOf(longest.id);
-    for (const id of sections[target].derivations.slice(0, panelsBefore)) {
-      const d = derivations.find((x) => x.id === id);
-      for (let k = 1; k < (d?.steps.length ?? 1); k++) await page.keyboard.press('PageDown');
-    }
-    await page.keyboard.press('PageDown');
-    expect((await panelState(app, longest.id)).current).toBe(1);
-    expect(page.url()).toContain(`#${longest.id}-${longest.steps[1].id}`);
-    await page.keyboard.press('PageUp');
-    expect((await panelState(app, longest.id)).current).toBe(0);
-    await page.keyboard.press('ArrowRight');
-    await page.reload({ waitUntil: 'load' });
-    await page.waitForSelector('html[data-ready="true"]');
-    expect(await shown()).toEqual([sections[target].id]);
-    expect((await panelState(app, longest.id)).current).toBe(1);
-    await page.keyboard.press('Escape');
-    expect(await page.evaluate(() => document.body.classList.contains('presenter'))).toBe(false);
-    expect(page.url()).not.toContain('present');
-    expect((await shown()).length).toBe(sections.length);
-  });
-
-  it('the Present button starts presenter mode too', async () => {
-    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
-    await app.page.click('[data-action="present"]');
-    expect(await app.page.evaluate(() => document.body.classList.contains('presenter'))).toBe(true);
-    await app.page.click('[data-present="leave"]');
-    expect(await app.page.evaluate(() => document.body.classList.contains('presenter'))).toBe(
-      false,
-    );
-  });
-
-  it('presenter mode: End jumps to the last section, Home back to the first', async () => {
-    app = await openApp('', { waitFor: 'html[data-ready="true"]' });
-    const page = app.page;
-    const presenting = () =>
-      page.evaluate(() => document.querySelector<HTMLElement>('.lecture-section.presenting')?.id);
-    await page.keyboard.press('p');
-    expect(await presenting()).toBe(sections[0].id);
-    await page.keyboard.press('End');
-    expect(await presenting()).toBe(sections[sections.length - 1].id);
-    expect(await page.locator('.presenter-position').innerText()).toContain(`${sections.length}`);
-    await page.keyboard.press('Home');
-    expect(await presenting()).toBe(sections[0].id);
-    await page.keyboard.press('Escape');
   });
 });

@@ -2,6 +2,7 @@
 // scene's pixels back from its canvas, and save screenshots for review.
 import { mkdir } from 'node:fs/promises';
 import type { Page } from 'playwright-core';
+import { expect } from 'vitest';
 import { baseUrl, openApp, type AppPage } from './harness';
 import type { SceneStats } from '../../src/host/stats';
 
@@ -38,6 +39,9 @@ export async function openInstrumented(
   return app;
 }
 
+/** The frame of scene `id`. */
+export const frameOf = (id: string): string => `#scene-${id}`;
+
 /** The host's counters. */
 export const sceneStats = (page: Page): Promise<SceneStats> =>
   page.evaluate(() => JSON.parse(JSON.stringify(window.__sceneStats)) as SceneStats);
@@ -59,15 +63,52 @@ export async function showScene(page: Page, id: string): Promise<void> {
   );
 }
 
-/** Waits until scene `id` has drawn no frame for `quietMs`; returns its frame count. */
-export async function settle(page: Page, id: string, quietMs = 400): Promise<number> {
-  let last = -1;
-  for (;;) {
-    const frames = (await sceneStats(page)).scenes[id]?.frames ?? 0;
-    if (frames === last) return frames;
-    last = frames;
-    await page.waitForTimeout(quietMs);
-  }
+/**
+ * Waits until scene `id` is idle, as the page signals it: for two frames in a row, no frame pending
+ * in the host's loop, no new frame drawn by the scene, no font loading and no scene loading (either
+ * may change the layout and so the picture's size). Returns the scene's frame count.
+ */
+export function settle(page: Page, id: string): Promise<number> {
+  return page.evaluate(async (sceneId) => {
+    const nextFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
+    const deadline = performance.now() + 60_000;
+    let frames = -1;
+    for (let quiet = 0; quiet < 2;) {
+      await nextFrame();
+      const stats = window.__sceneStats;
+      const now = stats?.scenes[sceneId]?.frames ?? 0;
+      const still =
+        stats !== undefined &&
+        !stats.pending &&
+        document.fonts.status === 'loaded' &&
+        !Object.values(stats.scenes).some((s) => s.state === 'loading');
+      quiet = still && now === frames ? quiet + 1 : 0;
+      frames = now;
+      if (performance.now() > deadline) throw new Error(`scene ${sceneId} never went idle`);
+    }
+    return frames;
+  }, id);
+}
+
+/**
+ * Starts a window in which scene `id` (now at `frames`) must stay idle. The returned check, called
+ * after other work, waits until the window has lasted `ms`, then asserts that the scene drew no
+ * frame and the host ran no frame callback at all since the window began.
+ */
+export async function idleWindow(
+  page: Page,
+  id: string,
+  frames: number,
+  ms: number,
+): Promise<() => Promise<void>> {
+  const { ticks } = await sceneStats(page);
+  const start = Date.now();
+  return async () => {
+    await page.waitForTimeout(Math.max(0, ms - (Date.now() - start)));
+    const after = await sceneStats(page);
+    expect(after.scenes[id]!.frames, `${id}: frames drawn while idle`).toBe(frames);
+    expect(after.ticks, 'frame callbacks while idle').toBe(ticks);
+  };
 }
 
 /** The scene's canvas pixels: how many are not transparent, and a hash of all of them. */
