@@ -6,7 +6,9 @@ import { derivations } from '../../src/derivations/index';
 import { sections } from '../../src/lecture/sections';
 import { baseUrl, openApp, type AppPage } from './harness';
 
-export const sceneIds: string[] = [...new Set(sections.flatMap((s) => (s.scene ? [s.scene.id] : [])))];
+export const sceneIds: string[] = [
+  ...new Set(sections.flatMap((s) => (s.scene ? [s.scene.id] : []))),
+];
 export const derivationIds = derivations.map((d) => d.id);
 export const sectionIds = sections.map((s) => s.id);
 
