@@ -86,7 +86,7 @@ export class SceneSlot implements FrameClient {
     this.invalidate();
   }
 
-  /** Hides the page's "scene will live here" line: the scene or its message takes its place. */
+  /** Hides the frame's description of the scene (shown before it mounts): the scene or its message takes its place. */
   private hidePlaceholder(): void {
     this.frame.querySelector('.scene-placeholder')?.setAttribute('hidden', '');
   }
