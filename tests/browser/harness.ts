@@ -191,6 +191,9 @@ export async function runAxe(
       };
       const result = await axe.run(context, {
         runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'] },
+        // Every violation is still reported in full; passes and incomplete results keep one node
+        // each, which spares axe building selectors for the page's ~100,000 elements.
+        resultTypes: ['violations'],
       });
       return result.violations.map((v) => ({
         id: v.id,

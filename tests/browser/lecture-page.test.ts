@@ -256,15 +256,15 @@ describeInBrowser('lecture page', () => {
   it('every 4-tuple a check prints names its order: (x, y, z, w) for L(q) and R(q⁻¹), (w, x, y, z) for the lemmas', async () => {
     const app = await openApp('', { waitFor: 'html[data-ready="true"]' });
     const page = app.page;
-    expect(await page.locator('[id="left-multiplication-sums"] [data-check]').innerText()).toMatch(
+    // The text each check prints (textContent: a section far from view is not laid out, content-visibility).
+    const seen = (selector: string) => page.locator(selector).first().textContent();
+    expect(await seen('[id="left-multiplication-sums"] [data-check]')).toMatch(
       /left \(x, y, z, w\) = \(/,
     );
-    expect(
-      await page.locator('[id="full-action"] li.step [data-check]').first().innerText(),
-    ).toMatch(/left \(x, y, z, w\) = \(/);
-    expect(await page.locator('[id="lemma-2"] li.step [data-check]').first().innerText()).toMatch(
-      /left \(w, x, y, z\) = \(/,
+    expect(await seen('[id="full-action"] li.step [data-check]')).toMatch(
+      /left \(x, y, z, w\) = \(/,
     );
+    expect(await seen('[id="lemma-2"] li.step [data-check]')).toMatch(/left \(w, x, y, z\) = \(/);
     await page.evaluate(() =>
       document.querySelectorAll<HTMLButtonElement>('[data-action="all"]').forEach((b) => b.click()),
     );
