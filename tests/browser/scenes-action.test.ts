@@ -3,15 +3,7 @@
 // in embed mode (also at 360 px), draws no frame while idle, shows no NaN, logs no errors.
 import { expect, it } from 'vitest';
 import { describeInBrowser } from './harness';
-import {
-  canvasPixels,
-  frameOf,
-  openInstrumented,
-  overlappingPairs,
-  saveScreenshot,
-  settle,
-  showScene,
-} from './scenes-support';
+import * as scenes from './scenes-support';
 import { typeInto, embedAlone, aloneAt360 } from './scene-checks';
 
 describeInBrowser('scene action', () => {
@@ -19,52 +11,50 @@ describeInBrowser('scene action', () => {
   it('reads out a turn of 2θ for the slider’s θ, at several values', async () => {
     const app = await embedAlone(ID);
     const { page } = app;
-    await saveScreenshot(page, frameOf(ID), 'scenes-action');
+    await scenes.saveScreenshot(page, scenes.frameOf(ID), 'scenes-action');
     for (const theta of [10, 45, 90, 135, 170]) {
       await typeInto(page, 'θ (half the turn) in degrees', String(theta));
-      await settle(page, ID);
-      const turn = Number(await page.getAttribute(frameOf(ID), 'data-turn-deg'));
+      await scenes.settle(page, ID);
+      const turn = Number(await page.getAttribute(scenes.frameOf(ID), 'data-turn-deg'));
       expect(turn).toBeCloseTo(2 * theta, 6);
-      const text = await page.locator(`${frameOf(ID)} .action-turn`).innerText();
+      const text = await page.locator(`${scenes.frameOf(ID)} .action-turn`).innerText();
       expect(text).toContain(`θ = ${theta.toFixed(1)}°`);
       expect(text).toContain(`2θ = ${(2 * theta).toFixed(1)}°`);
-      expect(await page.locator(`${frameOf(ID)} [data-label="turn"]`).innerText()).toBe(
+      expect(await page.locator(`${scenes.frameOf(ID)} [data-label="turn"]`).innerText()).toBe(
         `2θ = ${(2 * theta).toFixed(1)}°`,
       );
     }
-    await saveScreenshot(page, frameOf(ID), 'scenes-action-170');
+    await scenes.saveScreenshot(page, scenes.frameOf(ID), 'scenes-action-170');
     // The keyboard moves the axis (the drag's alternative): the picture changes.
-    await page.locator(`${frameOf(ID)} .scene-viewport`).focus();
-    const before = await canvasPixels(page, ID);
+    await page.locator(`${scenes.frameOf(ID)} .scene-viewport`).focus();
+    const before = await scenes.canvasPixels(page, ID);
     await page.keyboard.press('ArrowLeft');
     await page.keyboard.press('ArrowUp');
-    await settle(page, ID);
-    expect((await canvasPixels(page, ID)).hash).not.toBe(before.hash);
+    await scenes.settle(page, ID);
+    expect((await scenes.canvasPixels(page, ID)).hash).not.toBe(before.hash);
     expect(app.errors).toEqual([]);
   });
 
   it('stepping through a proof panel highlights the matching part of the picture', async () => {
-    const app = await openInstrumented('');
-    const { page } = app;
-    await showScene(page, ID);
+    const { app, page } = await scenes.openScene(ID);
     const next = (panel: string) =>
       page.locator(`[data-derivation="${panel}"] [data-action="next"]`).click();
     await next('action-on-v');
-    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-highlight')).toBe('along');
+    await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-highlight')).toBe('along');
     await next('action-on-w');
-    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-highlight')).toBe('turn');
+    await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-highlight')).toBe('turn');
     await next('finding-a-basis');
-    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-highlight')).toBe('axis');
+    await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-highlight')).toBe('axis');
     await next('finding-a-basis');
     await next('finding-a-basis');
     await next('finding-a-basis');
-    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-highlight')).toBe('basis');
-    await showScene(page, ID);
-    await settle(page, ID);
-    expect(await page.locator(`${frameOf(ID)} .action-caption`).innerText()).toMatch(
+    await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-highlight')).toBe('basis');
+    await scenes.showScene(page, ID);
+    await scenes.settle(page, ID);
+    expect(await page.locator(`${scenes.frameOf(ID)} .action-caption`).innerText()).toMatch(
       /finding-a-basis, step 5\): the basis/,
     );
-    await saveScreenshot(page, frameOf(ID), 'scenes-action-highlight-basis');
+    await scenes.saveScreenshot(page, scenes.frameOf(ID), 'scenes-action-highlight-basis');
     expect(app.errors).toEqual([]);
   });
 
@@ -77,9 +67,9 @@ describeInBrowser('scene action', () => {
     for (const width of [1280, 375]) {
       const app = await embedAlone(ID, width);
       const { page } = app;
-      const { count, pairs } = await overlappingPairs(
+      const { count, pairs } = await scenes.overlappingPairs(
         page,
-        `${frameOf(ID)} .picture-label:not([hidden])`,
+        `${scenes.frameOf(ID)} .picture-label:not([hidden])`,
       );
       expect(count).toBeGreaterThanOrEqual(6);
       expect(pairs, `at ${width} px`).toEqual([]);

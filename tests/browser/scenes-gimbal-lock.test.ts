@@ -3,14 +3,7 @@
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { describeInBrowser, runAxe } from './harness';
-import {
-  canvasPixels,
-  openInstrumented,
-  saveScreenshot,
-  sceneStats,
-  settle,
-  showScene,
-} from './scenes-support';
+import * as scenes from './scenes-support';
 import { rendersAlone } from './scene-checks';
 
 const FRAME = '#scene-gimbal-lock';
@@ -39,27 +32,21 @@ async function readQuat(page: Page): Promise<number[]> {
 
 describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
   it('draws an aeroplane in its rig: many non-blank pixels read back from the canvas', async () => {
-    const app = await openInstrumented('');
-    const { page } = app;
-    await showScene(page, 'gimbal-lock');
-    await settle(page, 'gimbal-lock');
-    const px = await canvasPixels(page, 'gimbal-lock');
+    const { app, page } = await scenes.openScene('gimbal-lock');
+    const px = await scenes.canvasPixels(page, 'gimbal-lock');
     expect(px.width).toBeGreaterThan(200);
     // The rig covers a good part of the picture, but not all of it (the background is clear).
     expect(px.opaque / (px.width * px.height)).toBeGreaterThan(0.03);
     expect(px.opaque / (px.width * px.height)).toBeLessThan(0.8);
-    await saveScreenshot(page, FRAME, 'scenes-gimbal-lock');
+    await scenes.saveScreenshot(page, FRAME, 'scenes-gimbal-lock');
     expect(app.errors).toEqual([]);
     // Every control is labelled; axe finds nothing in the frame (WCAG 2.1 A and AA).
     expect(await runAxe(page, { include: FRAME })).toEqual([]);
   });
 
   it('a drag on the picture turns yaw and pitch, redraws, and does not scroll the page', async () => {
-    const app = await openInstrumented('');
-    const { page } = app;
-    await showScene(page, 'gimbal-lock');
-    const frames = await settle(page, 'gimbal-lock');
-    const before = await canvasPixels(page, 'gimbal-lock');
+    const { page, frames } = await scenes.openScene('gimbal-lock');
+    const before = await scenes.canvasPixels(page, 'gimbal-lock');
     const box = (await page.locator(`${FRAME} .scene-viewport`).boundingBox())!;
     const scrollY = await page.evaluate(() => window.scrollY);
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
@@ -68,9 +55,9 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
     await page.mouse.up();
     await expect.poll(() => slider(page, 'Yaw')).toBe(50); // 30° + 40 px · 0.5°/px
     expect(await slider(page, 'Pitch')).toBe(30); // 20° + 20 px up · 0.5°/px
-    await settle(page, 'gimbal-lock');
-    expect((await sceneStats(page)).scenes['gimbal-lock']!.frames).toBeGreaterThan(frames);
-    expect((await canvasPixels(page, 'gimbal-lock')).hash).not.toBe(before.hash);
+    await scenes.settle(page, 'gimbal-lock');
+    expect((await scenes.sceneStats(page)).scenes['gimbal-lock']!.frames).toBeGreaterThan(frames);
+    expect((await scenes.canvasPixels(page, 'gimbal-lock')).hash).not.toBe(before.hash);
     expect(await page.evaluate(() => window.scrollY)).toBe(scrollY);
     const touchAction = await page.$eval(
       `${FRAME} .scene-viewport`,
@@ -81,9 +68,7 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
   });
 
   it('a touch drag turns the scene too (pointer events from a touchscreen)', async () => {
-    const app = await openInstrumented('', { hasTouch: true });
-    const { page } = app;
-    await showScene(page, 'gimbal-lock');
+    const { page } = await scenes.openScene('gimbal-lock', '', { hasTouch: true });
     const box = (await page.locator(`${FRAME} .scene-viewport`).boundingBox())!;
     const cdp = await page.context().newCDPSession(page);
     const at = (dx: number) => [
@@ -97,34 +82,30 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
   });
 
   it('takes focus and answers the arrow keys (yaw, pitch; Shift for roll)', async () => {
-    const app = await openInstrumented('');
-    const { page } = app;
-    await showScene(page, 'gimbal-lock');
+    const { page } = await scenes.openScene('gimbal-lock');
     const viewport = page.locator(`${FRAME} .scene-viewport`);
     expect(await viewport.getAttribute('aria-label')).toMatch(/Aeroplane/);
     await viewport.focus();
-    const frames = await settle(page, 'gimbal-lock');
+    const frames = await scenes.settle(page, 'gimbal-lock');
     await page.keyboard.press('ArrowRight');
     await page.keyboard.press('ArrowUp');
     await page.keyboard.press('Shift+ArrowLeft');
     await expect.poll(() => slider(page, 'Yaw')).toBe(35);
     expect(await slider(page, 'Pitch')).toBe(25);
     expect(await slider(page, 'Roll')).toBe(10);
-    await settle(page, 'gimbal-lock');
-    expect((await sceneStats(page)).scenes['gimbal-lock']!.frames).toBeGreaterThan(frames);
+    await scenes.settle(page, 'gimbal-lock');
+    expect((await scenes.sceneStats(page)).scenes['gimbal-lock']!.frames).toBeGreaterThan(frames);
   });
 
   it('at pitch 90° shows the lock: rings highlighted, the message, and yaw +10° = roll −10°', async () => {
-    const app = await openInstrumented('');
-    const { page } = app;
-    await showScene(page, 'gimbal-lock');
+    const { page } = await scenes.openScene('gimbal-lock');
     await typeAngle(page, 'Pitch', 90);
     await expect.poll(() => page.getAttribute(FRAME, 'data-gimbal-lock')).toBe('true');
     const note = page.locator(`${FRAME} .scene-note`);
     expect(await note.getAttribute('aria-live')).toBe('polite');
     expect(await note.innerText()).toMatch(/yaw and roll now turn about the same axis/i);
-    await settle(page, 'gimbal-lock');
-    await saveScreenshot(page, FRAME, 'scenes-gimbal-lock-locked');
+    await scenes.settle(page, 'gimbal-lock');
+    await scenes.saveScreenshot(page, FRAME, 'scenes-gimbal-lock-locked');
     // The highlight is visible: the lock colour (amber) now covers many pixels.
     const amber = await page.evaluate(() => {
       const c = document.querySelector<HTMLCanvasElement>('#scene-gimbal-lock .scene-canvas')!;
@@ -151,33 +132,25 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
   });
 
   it('the button plays into the lock, then the scene goes idle', async () => {
-    const app = await openInstrumented('');
-    const { page } = app;
-    await showScene(page, 'gimbal-lock');
-    const frames = await settle(page, 'gimbal-lock');
+    const { page, frames } = await scenes.openScene('gimbal-lock');
     await page.getByRole('button', { name: 'Play into gimbal lock' }).click();
     await expect
       .poll(() => page.getAttribute(FRAME, 'data-gimbal-lock'), { timeout: 20_000 })
       .toBe('true');
-    const after = await settle(page, 'gimbal-lock');
+    const after = await scenes.settle(page, 'gimbal-lock');
     expect(after - frames).toBeGreaterThan(3); // it animated, several frames
     expect(await slider(page, 'Pitch')).toBe(90);
   });
 
   it('with reduced motion the button jumps straight into the lock', async () => {
-    const app = await openInstrumented('', { reducedMotion: 'reduce' });
-    const { page } = app;
-    await showScene(page, 'gimbal-lock');
-    const frames = await settle(page, 'gimbal-lock');
+    const { page, frames } = await scenes.openScene('gimbal-lock', '', { reducedMotion: 'reduce' });
     await page.getByRole('button', { name: 'Play into gimbal lock' }).click();
     await expect.poll(() => page.getAttribute(FRAME, 'data-gimbal-lock')).toBe('true');
-    expect((await settle(page, 'gimbal-lock')) - frames).toBeLessThanOrEqual(2);
+    expect((await scenes.settle(page, 'gimbal-lock')) - frames).toBeLessThanOrEqual(2);
   });
 
   it('a typed value out of range or not a number gets a message, and the angle stays', async () => {
-    const app = await openInstrumented('');
-    const { page } = app;
-    await showScene(page, 'gimbal-lock');
+    const { page } = await scenes.openScene('gimbal-lock');
     const field = page.getByRole('textbox', { name: 'Pitch in degrees' });
     for (const bad of ['120', 'abc', '1e400']) {
       await field.fill(bad);
@@ -211,7 +184,7 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
 
   it('renders alone in embed mode, on the same one-context host', async () => {
     await rendersAlone(
-      await openInstrumented('?embed=gimbal-lock'),
+      await scenes.openInstrumented('?embed=gimbal-lock'),
       'gimbal-lock',
       'scenes-gimbal-lock-embed',
     );

@@ -6,14 +6,7 @@ import type { Page } from 'playwright-core';
 import { START, START_VIEW } from '../../src/scenes/great-circle/logic';
 import { projectToPicture } from '../../src/scenes/shared/orbit-camera';
 import { describeInBrowser } from './harness';
-import {
-  canvasPixels,
-  openInstrumented,
-  saveScreenshot,
-  settle,
-  showScene,
-  frameOf,
-} from './scenes-support';
+import * as scenes from './scenes-support';
 import * as check from './scene-checks';
 
 vi.setConfig({ testTimeout: 150_000 }); // the shared 2-core machine is slow; nothing here is timed
@@ -25,7 +18,7 @@ describeInBrowser('scene great-circle', () => {
     (await check.frameText(page, ID)).match(/u = \([^)]*\)\s+v = \([^)]*\)/)?.[0] ?? '';
 
   it('draws the sphere, the vectors and the circle, and idles', async () => {
-    const app = await openInstrumented('');
+    const app = await scenes.openInstrumented('');
     await check.drawsAndIdles(app, ID, 'scenes-great-circle');
     const text = await check.frameText(app.page, ID);
     expect(text).toMatch(/n = u×v\/\|u×v\| = \(/);
@@ -34,11 +27,8 @@ describeInBrowser('scene great-circle', () => {
   });
 
   it('dragging the v handle moves v; dragging elsewhere turns the view; arrows move v and Shift+arrows u', async () => {
-    const app = await openInstrumented('');
-    const { page } = app;
-    await showScene(page, ID);
-    await settle(page, ID);
-    const box = (await page.locator(`${frameOf(ID)} .scene-viewport`).boundingBox())!;
+    const { app, page } = await scenes.openScene(ID);
+    const box = (await page.locator(`${scenes.frameOf(ID)} .scene-viewport`).boundingBox())!;
     // Where v's handle is, from the scene's own projection (pure module, same numbers as the page).
     const at = projectToPicture(START_VIEW, START.v, box.width, box.height);
     const start = await vectors(page);
@@ -48,10 +38,10 @@ describeInBrowser('scene great-circle', () => {
       true,
     ); // u did not move
     const moved = await vectors(page);
-    const pixels = await canvasPixels(page, ID);
+    const pixels = await scenes.canvasPixels(page, ID);
     await check.drag(page, ID, 50, 0, 0.05, 0.9); // a corner: no handle there
-    await settle(page, ID);
-    expect((await canvasPixels(page, ID)).hash).not.toBe(pixels.hash);
+    await scenes.settle(page, ID);
+    expect((await scenes.canvasPixels(page, ID)).hash).not.toBe(pixels.hash);
     expect(await vectors(page)).toBe(moved);
     expect(await check.keysRedraw(page, ID, ['ArrowRight'])).toBeGreaterThan(0);
     const afterV = await vectors(page);
@@ -62,9 +52,7 @@ describeInBrowser('scene great-circle', () => {
   });
 
   it('the roll slider: u still lands on v, and the message says why two vectors are not enough', async () => {
-    const app = await openInstrumented('');
-    const { page } = app;
-    await showScene(page, ID);
+    const { app, page } = await scenes.openScene(ID);
     // Halfway along (the start), without roll: the readout says the turn so far, half of the whole.
     const [, sofar, whole] =
       /now, at 50%: q_t = \(.+\), turned (\d+\.\d)° of (\d+\.\d)°/.exec(
@@ -72,13 +60,13 @@ describeInBrowser('scene great-circle', () => {
       ) ?? [];
     expect(Number(sofar)).toBeCloseTo(Number(whole) / 2, 0);
     await check.typeInto(page, 'Roll about v in degrees', '90');
-    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-roll')).toBe('90.0');
+    await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-roll')).toBe('90.0');
     const text = await check.frameText(page, ID);
     expect(text).toMatch(/roll about v is free: many rotations take u to v/);
     expect(text).toMatch(/\|q u q⁻¹ − v\| = 0\.000000: at 100%, u lands on v/);
     await page.getByRole('button', { name: 'Turn u onto v' }).click();
-    await settle(page, ID);
-    await saveScreenshot(page, frameOf(ID), 'scenes-great-circle-roll');
+    await scenes.settle(page, ID);
+    await scenes.saveScreenshot(page, scenes.frameOf(ID), 'scenes-great-circle-roll');
     await page.getByRole('button', { name: 'Make v = −u' }).click();
     await expect.poll(() => check.frameText(page, ID)).toMatch(/v = −u: u × v = 0/);
     expect(await check.frameText(page, ID)).not.toMatch(/NaN|undefined|Infinity/);
@@ -87,7 +75,7 @@ describeInBrowser('scene great-circle', () => {
 
   it('renders alone in embed mode', async () => {
     await check.rendersAlone(
-      await openInstrumented(`?embed=${ID}`),
+      await scenes.openInstrumented(`?embed=${ID}`),
       ID,
       'scenes-great-circle-embed',
     );

@@ -2,14 +2,11 @@
 // leaves GPU memory and global listeners where they were, and the frame counts show on screen.
 import { expect, it } from 'vitest';
 import { describeInBrowser } from './harness';
-import { openInstrumented, sceneStats, settle, showScene } from './scenes-support';
+import { openScene, sceneStats } from './scenes-support';
 
 describeInBrowser('scene host with ?debug', { timeout: 180_000 }, () => {
   it('mounting and disposing every scene 50 times leaves GPU memory and global listeners where they were', async () => {
-    const app = await openInstrumented('?debug');
-    const { page } = app;
-    await showScene(page, 'gimbal-lock');
-    await settle(page, 'gimbal-lock');
+    const { app, page } = await openScene('gimbal-lock', '?debug');
     const ids = (await sceneStats(page)).catalog;
     expect(ids).toContain('gimbal-lock');
     for (const id of ids) {
@@ -32,10 +29,7 @@ describeInBrowser('scene host with ?debug', { timeout: 180_000 }, () => {
   }, 900_000); // 13 scenes × 50 mounts: minutes on a loaded 2-core machine; a ceiling, not a timing
 
   it('?debug shows the frame counts on screen', async () => {
-    const app = await openInstrumented('?debug');
-    const { page } = app;
-    await showScene(page, 'gimbal-lock');
-    const frames = await settle(page, 'gimbal-lock');
+    const { page, frames } = await openScene('gimbal-lock', '?debug');
     const text = await page.locator('#scene-gimbal-lock .scene-debug').innerText();
     expect(text).toContain(`${frames} frames`);
     expect(await page.getAttribute('#scene-gimbal-lock', 'data-frames')).toBe(String(frames));

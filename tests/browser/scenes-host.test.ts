@@ -8,10 +8,9 @@ import {
   glContextCount,
   idleWindow,
   openInstrumented,
+  openScene,
   saveScreenshot,
   sceneStats,
-  settle,
-  showScene,
 } from './scenes-support';
 
 const NO_WEBGL = /needs WebGL/;
@@ -39,10 +38,7 @@ describeInBrowser('scene host', { timeout: 180_000 }, () => {
   });
 
   it('draws zero frames while the page is idle for 2 s', async () => {
-    const app = await openInstrumented('');
-    const { page } = app;
-    await showScene(page, 'gimbal-lock');
-    const frames = await settle(page, 'gimbal-lock');
+    const { page, frames } = await openScene('gimbal-lock');
     const idle = await idleWindow(page, 'gimbal-lock', frames, 2000);
     await idle(); // no frame drawn, not even an empty frame callback ran
   });
@@ -77,10 +73,7 @@ describeInBrowser('scene host', { timeout: 180_000 }, () => {
   });
 
   it('a lost context shows the message in the frame; the restored context redraws the scene', async () => {
-    const app = await openInstrumented('');
-    const { page } = app;
-    await showScene(page, 'gimbal-lock');
-    const frames = await settle(page, 'gimbal-lock');
+    const { page, frames } = await openScene('gimbal-lock');
     await page.evaluate(() => {
       const gl = (window as unknown as { __glContexts: WebGL2RenderingContext[] }).__glContexts[0]!;
       (window as unknown as { __lose: WEBGL_lose_context }).__lose =

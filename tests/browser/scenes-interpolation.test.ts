@@ -2,67 +2,54 @@
 // and readout), keys and drags respond, nothing is drawn while idle, each method and the long way
 // round show, it renders alone in embed mode at 360 px; no NaN on screen, no console errors, axe clean.
 import { expect, it } from 'vitest';
-import { describeInBrowser, runAxe } from './harness';
-import {
-  canvasPixels,
-  frameOf,
-  idleWindow,
-  openInstrumented,
-  saveScreenshot,
-  settle,
-  showScene,
-  smallestPlotText,
-} from './scenes-support';
-import { BAD_TEXT, frameText, PLOT_TEXT_PX, sideScroll } from './scene-checks';
+import { describeInBrowser } from './harness';
+import * as scenes from './scenes-support';
+import { aloneAt360, BAD_TEXT, frameText, PLOT_TEXT_PX, sideScroll } from './scene-checks';
 
 describeInBrowser('scene interpolation', () => {
   const ID = 'interpolation';
 
   it('shows n ghost copies for the slider’s n, draws, and idles at zero frames', async () => {
-    const app = await openInstrumented('');
-    const { page } = app;
-    await showScene(page, ID);
-    const idle = await idleWindow(page, ID, await settle(page, ID), 1500); // the checks until the screenshots run inside the window
-    const px = await canvasPixels(page, ID);
+    const { app, page, frames } = await scenes.openScene(ID);
+    const idle = await scenes.idleWindow(page, ID, frames, 1500); // the checks until the screenshots run inside the window
+    const px = await scenes.canvasPixels(page, ID);
     expect(px.opaque / (px.width * px.height)).toBeGreaterThan(0.02);
-    expect(await page.getAttribute(frameOf(ID), 'data-ghosts')).toBe('6');
+    expect(await page.getAttribute(scenes.frameOf(ID), 'data-ghosts')).toBe('6');
     expect(await frameText(page, ID)).toMatch(/each of the 6 steps turns by 2θ\/n = 20\.0°/);
     await idle();
-    await saveScreenshot(page, frameOf(ID), 'part3b-interpolation'); // may scroll: outside the window
+    await scenes.saveScreenshot(page, scenes.frameOf(ID), 'part3b-interpolation'); // may scroll: outside the window
     await page.screenshot({ path: 'test-results/screenshots/part3b-interpolation-page.png' });
     for (const n of [1, 11, 24]) {
-      await page.locator(frameOf(ID)).getByLabel('Steps n').fill(String(n));
-      await expect.poll(() => page.getAttribute(frameOf(ID), 'data-ghosts')).toBe(String(n));
+      await page.locator(scenes.frameOf(ID)).getByLabel('Steps n').fill(String(n));
+      await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-ghosts')).toBe(String(n));
       expect(await frameText(page, ID)).toContain(`each of the ${n} steps turns`);
       expect(
         await page
-          .locator(`${frameOf(ID)} output`)
+          .locator(`${scenes.frameOf(ID)} output`)
           .first()
           .innerText(),
       ).toBe(`n = ${n}`);
     }
-    await settle(page, ID);
-    await saveScreenshot(page, frameOf(ID), 'part3b-interpolation-n24');
+    await scenes.settle(page, ID);
+    await scenes.saveScreenshot(page, scenes.frameOf(ID), 'part3b-interpolation-n24');
     expect(await frameText(page, ID)).not.toMatch(BAD_TEXT);
     expect(app.errors).toEqual([]);
   });
 
   it('keys change n and turn the keyframe; a drag turns it too; the page does not scroll', async () => {
-    const app = await openInstrumented('');
-    const { page } = app;
-    await showScene(page, ID);
-    const viewport = page.locator(`${frameOf(ID)} .scene-viewport`);
+    const { app, page } = await scenes.openScene(ID);
+    const viewport = page.locator(`${scenes.frameOf(ID)} .scene-viewport`);
     await viewport.focus();
-    const frames = await settle(page, ID);
-    const before = await canvasPixels(page, ID);
+    const frames = await scenes.settle(page, ID);
+    const before = await scenes.canvasPixels(page, ID);
     await page.keyboard.press('+');
     await page.keyboard.press('+');
-    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-ghosts')).toBe('8');
+    await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-ghosts')).toBe('8');
     const readout = await frameText(page, ID);
     await page.keyboard.press('ArrowRight');
     await expect.poll(() => frameText(page, ID)).not.toBe(readout);
-    expect(await settle(page, ID)).toBeGreaterThan(frames);
-    expect((await canvasPixels(page, ID)).hash).not.toBe(before.hash);
+    expect(await scenes.settle(page, ID)).toBeGreaterThan(frames);
+    expect((await scenes.canvasPixels(page, ID)).hash).not.toBe(before.hash);
     const scrollY = await page.evaluate(() => window.scrollY);
     const box = (await viewport.boundingBox())!;
     const after = await frameText(page, ID);
@@ -76,50 +63,40 @@ describeInBrowser('scene interpolation', () => {
   });
 
   it('each method and the long way round show, with det and orthogonality live, never NaN', async () => {
-    const app = await openInstrumented(`?embed=${ID}`);
-    const { page } = app;
-    await showScene(page, ID);
-    const frame = page.locator(frameOf(ID));
+    const { app, page } = await scenes.openScene(ID, `?embed=${ID}`);
+    const frame = page.locator(scenes.frameOf(ID));
     await frame.getByLabel('Method').selectOption('matrix');
-    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-method')).toBe('matrix');
-    const det = Number(await page.getAttribute(frameOf(ID), 'data-determinant'));
+    await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-method')).toBe('matrix');
+    const det = Number(await page.getAttribute(scenes.frameOf(ID), 'data-determinant'));
     expect(det).toBeLessThan(0.95); // the preset at t = 0.5 shrinks
     expect(await frameText(page, ID)).toMatch(/det M = 0\.\d{3}/);
-    await settle(page, ID);
-    await saveScreenshot(page, frameOf(ID), 'part3b-interpolation-matrix');
+    await scenes.settle(page, ID);
+    await scenes.saveScreenshot(page, scenes.frameOf(ID), 'part3b-interpolation-matrix');
     for (const m of ['nlerp', 'euler']) {
       await frame.getByLabel('Method').selectOption(m);
-      await settle(page, ID);
-      await saveScreenshot(page, frameOf(ID), `part3b-interpolation-${m}`);
+      await scenes.settle(page, ID);
+      await scenes.saveScreenshot(page, scenes.frameOf(ID), `part3b-interpolation-${m}`);
       expect(await frameText(page, ID)).not.toMatch(BAD_TEXT);
     }
     await frame.getByLabel('Method').selectOption('slerp');
-    const shortTurn = Number(await page.getAttribute(frameOf(ID), 'data-step-rotation'));
+    const shortTurn = Number(await page.getAttribute(scenes.frameOf(ID), 'data-step-rotation'));
     await frame.getByLabel('Way round').selectOption('long');
-    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-arc')).toBe('long');
-    const longTurn = Number(await page.getAttribute(frameOf(ID), 'data-step-rotation'));
+    await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-arc')).toBe('long');
+    const longTurn = Number(await page.getAttribute(scenes.frameOf(ID), 'data-step-rotation'));
     expect((shortTurn + longTurn) * 6).toBeCloseTo(2 * Math.PI, 6); // 120° + 240° in six steps
-    await settle(page, ID);
-    await saveScreenshot(page, frameOf(ID), 'part3b-interpolation-long');
+    await scenes.settle(page, ID);
+    await scenes.saveScreenshot(page, scenes.frameOf(ID), 'part3b-interpolation-long');
     // A preset names a short turn: it sets the way round back to short (120°, not 240°).
     await frame.getByRole('button', { name: '120° turn' }).click();
-    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-arc')).toBe('short');
+    await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-arc')).toBe('short');
     expect(await frameText(page, ID)).toMatch(/turns by 2θ = 120\.0°/);
-    expect(await smallestPlotText(page, ID)).toBeGreaterThanOrEqual(PLOT_TEXT_PX); // the speed plot's text
+    expect(await scenes.smallestPlotText(page, ID)).toBeGreaterThanOrEqual(PLOT_TEXT_PX); // the speed plot's text
     expect(await frameText(page, ID)).not.toMatch(BAD_TEXT);
     expect(app.errors).toEqual([]);
   });
 
   it('renders alone in embed mode at 360 px without sideways scrolling; axe finds nothing', async () => {
-    const app = await openInstrumented(`?embed=${ID}`, { viewport: { width: 360, height: 800 } });
-    const { page } = app;
-    expect(await page.locator('figure.scene-frame').count()).toBe(1);
-    await showScene(page, ID);
-    await settle(page, ID);
-    expect((await canvasPixels(page, ID)).opaque).toBeGreaterThan(1000);
-    expect(await sideScroll(page)).toBeLessThanOrEqual(0);
-    await saveScreenshot(page, 'body', 'part3b-interpolation-embed-360');
-    expect(await runAxe(page, { include: frameOf(ID) })).toEqual([]);
-    expect(app.errors).toEqual([]);
+    const app = await aloneAt360(ID, 'part3b-interpolation-embed-360');
+    expect(await sideScroll(app.page)).toBeLessThanOrEqual(0);
   });
 });

@@ -4,24 +4,17 @@
 import { expect, it, vi } from 'vitest';
 import type { Page } from 'playwright-core';
 import { describeInBrowser } from './harness';
-import {
-  openInstrumented,
-  saveScreenshot,
-  sceneStats,
-  settle,
-  showScene,
-  frameOf,
-} from './scenes-support';
+import * as scenes from './scenes-support';
 import * as check from './scene-checks';
 
 vi.setConfig({ testTimeout: 150_000 }); // the shared 2-core machine is slow; nothing here is timed
 
 describeInBrowser('scene keyframe-interpolation', () => {
   const ID = 'keyframe-interpolation';
-  const tOf = async (page: Page) => Number(await page.getAttribute(frameOf(ID), 'data-t'));
+  const tOf = async (page: Page) => Number(await page.getAttribute(scenes.frameOf(ID), 'data-t'));
 
   it('draws both aeroplanes with their traces, halfway through the lecture example, and idles', async () => {
-    const app = await openInstrumented('');
+    const app = await scenes.openInstrumented('');
     await check.drawsAndIdles(app, ID, 'scenes-keyframe-interpolation');
     const text = await check.frameText(app.page, ID);
     expect(text).toMatch(
@@ -34,14 +27,11 @@ describeInBrowser('scene keyframe-interpolation', () => {
   });
 
   it('a drag scrubs the shared timeline; arrows step it, Home/End jump; typed keyframes and presets change the paths', async () => {
-    const app = await openInstrumented('');
-    const { page } = app;
-    await showScene(page, ID);
-    const frames = await settle(page, ID);
+    const { app, page, frames } = await scenes.openScene(ID);
     await check.drag(page, ID, -80, 0);
     await expect.poll(() => tOf(page)).toBeLessThan(0.45);
-    expect(await settle(page, ID)).toBeGreaterThan(frames);
-    await page.locator(`${frameOf(ID)} .scene-viewport`).focus();
+    expect(await scenes.settle(page, ID)).toBeGreaterThan(frames);
+    await page.locator(`${scenes.frameOf(ID)} .scene-viewport`).focus();
     await page.keyboard.press('End');
     await expect.poll(() => tOf(page)).toBe(1);
     expect(await check.keysRedraw(page, ID, ['ArrowLeft', 'ArrowLeft'])).toBeGreaterThan(0);
@@ -51,22 +41,20 @@ describeInBrowser('scene keyframe-interpolation', () => {
     await page.getByRole('button', { name: /Through gimbal lock/ }).click();
     await expect.poll(() => check.frameText(page, ID)).toMatch(/Slerp turns 30\.0° in all/);
     await page.getByLabel('Plot', { exact: true }).selectOption('from-start');
-    await settle(page, ID);
-    await saveScreenshot(page, frameOf(ID), 'scenes-keyframe-interpolation-lock');
+    await scenes.settle(page, ID);
+    await scenes.saveScreenshot(page, scenes.frameOf(ID), 'scenes-keyframe-interpolation-lock');
     expect(await check.frameText(page, ID)).not.toMatch(/NaN|undefined/);
     expect(app.errors).toEqual([]);
   });
 
   it('plays (Space on the picture, or the button), pauses, and PRINTS the frame times while playing', async () => {
-    const app = await openInstrumented('');
-    const { page } = app;
-    await showScene(page, ID);
+    const { app, page } = await scenes.openScene(ID);
     await page.getByLabel('Speed', { exact: true }).selectOption('0.25'); // 16 s for the whole path
-    await page.locator(`${frameOf(ID)} .scene-viewport`).focus();
+    await page.locator(`${scenes.frameOf(ID)} .scene-viewport`).focus();
     await page.keyboard.press('Home');
-    const before = (await sceneStats(page)).scenes[ID]!.frames;
+    const before = (await scenes.sceneStats(page)).scenes[ID]!.frames;
     await page.keyboard.press(' ');
-    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-playing')).toBe('true');
+    await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-playing')).toBe('true');
     // rAF timestamps over 3 s of play, and the host's frame count over the same time.
     const sample = await page.evaluate(
       (id) =>
@@ -96,10 +84,10 @@ describeInBrowser('scene keyframe-interpolation', () => {
     );
     expect(sample.frames).toBeGreaterThan(3);
     await page.getByRole('button', { name: 'Pause' }).click();
-    await expect.poll(() => page.getAttribute(frameOf(ID), 'data-playing')).toBe('false');
-    const paused = await settle(page, ID);
+    await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-playing')).toBe('false');
+    const paused = await scenes.settle(page, ID);
     expect(paused).toBeGreaterThan(before);
-    const t = Number(await page.getAttribute(frameOf(ID), 'data-t'));
+    const t = Number(await page.getAttribute(scenes.frameOf(ID), 'data-t'));
     expect(t).toBeGreaterThan(0);
     expect(t).toBeLessThan(1);
     expect(app.errors).toEqual([]);
@@ -107,7 +95,7 @@ describeInBrowser('scene keyframe-interpolation', () => {
 
   it('renders alone in embed mode', async () => {
     await check.rendersAlone(
-      await openInstrumented(`?embed=${ID}`),
+      await scenes.openInstrumented(`?embed=${ID}`),
       ID,
       'scenes-keyframe-interpolation-embed',
     );

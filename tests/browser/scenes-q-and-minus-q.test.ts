@@ -3,14 +3,7 @@
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { describeInBrowser } from './harness';
-import {
-  canvasPixels,
-  frameOf,
-  openInstrumented,
-  saveScreenshot,
-  settle,
-  showScene,
-} from './scenes-support';
+import * as scenes from './scenes-support';
 import { embedAlone, aloneAt360 } from './scene-checks';
 
 /** Elements inside the frame whose right edge passes the frame's right edge (more than 0.5 px). */
@@ -24,33 +17,36 @@ async function overflowingRight(page: Page, id: string): Promise<string[]> {
         (e) =>
           `${e.tagName.toLowerCase()}.${e.className} right=${e.getBoundingClientRect().right.toFixed(0)} > ${right.toFixed(0)}`,
       );
-  }, frameOf(id));
+  }, scenes.frameOf(id));
 }
 
 describeInBrowser('scene q-and-minus-q', () => {
   const ID = 'q-and-minus-q';
-  const viewportShot = (page: Page) => page.locator(`${frameOf(ID)} .scene-viewport`).screenshot();
+  const viewportShot = (page: Page) =>
+    page.locator(`${scenes.frameOf(ID)} .scene-viewport`).screenshot();
 
   it('switching q to −q leaves the pixels identical, at t = 0 and mid-slerp', async () => {
     const app = await embedAlone(ID);
     const { page } = app;
     const toggle = page.getByRole('button', { name: 'Use −q instead of q' });
     for (const presses of [0, 6]) {
-      await page.locator(`${frameOf(ID)} .scene-viewport`).focus();
+      await page.locator(`${scenes.frameOf(ID)} .scene-viewport`).focus();
       for (let i = 0; i < presses; i++) await page.keyboard.press('ArrowRight');
       await toggle.focus(); // the same focus in both shots
-      const frames = await settle(page, ID);
-      const pixels = await canvasPixels(page, ID);
+      const frames = await scenes.settle(page, ID);
+      const pixels = await scenes.canvasPixels(page, ID);
       const shot = await viewportShot(page);
-      const sign = await page.getAttribute(frameOf(ID), 'data-sign');
+      const sign = await page.getAttribute(scenes.frameOf(ID), 'data-sign');
       await toggle.click();
-      await expect.poll(() => page.getAttribute(frameOf(ID), 'data-sign')).not.toBe(sign);
-      expect(await settle(page, ID)).toBeGreaterThan(frames); // it did draw again
-      expect(await canvasPixels(page, ID)).toEqual(pixels);
+      await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-sign')).not.toBe(sign);
+      expect(await scenes.settle(page, ID)).toBeGreaterThan(frames); // it did draw again
+      expect(await scenes.canvasPixels(page, ID)).toEqual(pixels);
       expect(Buffer.compare(await viewportShot(page), shot)).toBe(0);
     }
-    expect(await page.locator(frameOf(ID)).innerText()).toMatch(/identical, entry for entry/);
-    await saveScreenshot(page, frameOf(ID), 'scenes-q-and-minus-q');
+    expect(await page.locator(scenes.frameOf(ID)).innerText()).toMatch(
+      /identical, entry for entry/,
+    );
+    await scenes.saveScreenshot(page, scenes.frameOf(ID), 'scenes-q-and-minus-q');
     expect(app.errors).toEqual([]);
   });
 
@@ -59,16 +55,18 @@ describeInBrowser('scene q-and-minus-q', () => {
     const { page } = app;
     await page.getByRole('slider', { name: 'slerp t' }).fill('0.5');
     await expect
-      .poll(async () => Number(await page.getAttribute(frameOf(ID), 'data-turn-deg')))
+      .poll(async () => Number(await page.getAttribute(scenes.frameOf(ID), 'data-turn-deg')))
       .toBeCloseTo(180, 6);
-    await settle(page, ID);
-    await saveScreenshot(page, frameOf(ID), 'scenes-q-and-minus-q-half');
+    await scenes.settle(page, ID);
+    await scenes.saveScreenshot(page, scenes.frameOf(ID), 'scenes-q-and-minus-q-half');
     await page.getByRole('slider', { name: 'slerp t' }).fill('1');
     await expect
-      .poll(async () => Number(await page.getAttribute(frameOf(ID), 'data-turn-deg')))
+      .poll(async () => Number(await page.getAttribute(scenes.frameOf(ID), 'data-turn-deg')))
       .toBeCloseTo(360, 6);
-    expect(await page.locator(frameOf(ID)).innerText()).toMatch(/turned from q so far: 360\.0°/);
-    expect(await page.locator(frameOf(ID)).innerText()).toMatch(/Erratum 4/);
+    expect(await page.locator(scenes.frameOf(ID)).innerText()).toMatch(
+      /turned from q so far: 360\.0°/,
+    );
+    expect(await page.locator(scenes.frameOf(ID)).innerText()).toMatch(/Erratum 4/);
     expect(app.errors).toEqual([]);
   });
 
@@ -82,24 +80,21 @@ describeInBrowser('scene q-and-minus-q', () => {
       ['', 375],
       [`?embed=${ID}`, 375],
     ] as const) {
-      const app = await openInstrumented(path, { viewport: { width, height: 900 } });
-      const { page } = app;
-      await showScene(page, ID);
-      await settle(page, ID);
+      const { app, page } = await scenes.openScene(ID, path, { viewport: { width, height: 900 } });
       expect(await overflowingRight(page, ID)).toEqual([]);
       // the controls column holds its content: nothing wider than the column
       expect(
         await page
-          .locator(`${frameOf(ID)} .scene-controls`)
+          .locator(`${scenes.frameOf(ID)} .scene-controls`)
           .evaluate((e) => e.scrollWidth - e.clientWidth),
       ).toBeLessThanOrEqual(0);
       await page.getByRole('button', { name: 'Use −q instead of q' }).click();
       await page.getByRole('slider', { name: 'slerp t' }).fill('0.37');
-      await settle(page, ID);
+      await scenes.settle(page, ID);
       expect(await overflowingRight(page, ID)).toEqual([]);
-      await saveScreenshot(
+      await scenes.saveScreenshot(
         page,
-        frameOf(ID),
+        scenes.frameOf(ID),
         `scenes-q-and-minus-q-fit-${path ? 'alone' : 'page'}-${width}`,
       );
       expect(app.errors).toEqual([]);

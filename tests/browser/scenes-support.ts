@@ -39,6 +39,20 @@ export async function openInstrumented(
   return app;
 }
 
+/**
+ * Opens the app at `path` (instrumented), scrolls to scene `id`, and waits until it has mounted,
+ * drawn and gone idle; returns the page with the scene's frame count.
+ */
+export async function openScene(
+  id: string,
+  path = '',
+  options: Parameters<typeof openApp>[1] = {},
+): Promise<{ app: AppPage; page: Page; frames: number }> {
+  const app = await openInstrumented(path, options);
+  await showScene(app.page, id);
+  return { app, page: app.page, frames: await settle(app.page, id) };
+}
+
 /** The frame of scene `id`. */
 export const frameOf = (id: string): string => `#scene-${id}`;
 
