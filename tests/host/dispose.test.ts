@@ -1,13 +1,5 @@
 // dispose frees every geometry, material and texture of a graph (each fires its 'dispose' event).
-import {
-  BoxGeometry,
-  DataTexture,
-  Group,
-  Mesh,
-  MeshBasicMaterial,
-  Scene,
-  ShaderMaterial,
-} from 'three';
+import * as THREE from 'three';
 import { describe, expect, it } from 'vitest';
 import { disposeObjectTree } from '../../src/host/dispose';
 
@@ -21,18 +13,21 @@ describe('disposeObjectTree', () => {
       x.addEventListener('dispose', () => disposed.push(name));
       return x;
     };
-    const scene = new Scene();
-    scene.background = track('background', new DataTexture(new Uint8Array(4), 1, 1));
-    const map = track('map', new DataTexture(new Uint8Array(4), 1, 1));
-    const uniformTexture = track('uniform', new DataTexture(new Uint8Array(4), 1, 1));
-    const group = new Group();
+    const scene = new THREE.Scene();
+    scene.background = track('background', new THREE.DataTexture(new Uint8Array(4), 1, 1));
+    const map = track('map', new THREE.DataTexture(new Uint8Array(4), 1, 1));
+    const uniformTexture = track('uniform', new THREE.DataTexture(new Uint8Array(4), 1, 1));
+    const group = new THREE.Group();
     group.add(
-      new Mesh(track('g1', new BoxGeometry()), track('m1', new MeshBasicMaterial({ map }))),
+      new THREE.Mesh(
+        track('g1', new THREE.BoxGeometry()),
+        track('m1', new THREE.MeshBasicMaterial({ map })),
+      ),
     );
     group.add(
-      new Mesh(track('g2', new BoxGeometry()), [
-        track('m2', new MeshBasicMaterial()),
-        track('m3', new ShaderMaterial({ uniforms: { t: { value: uniformTexture } } })),
+      new THREE.Mesh(track('g2', new THREE.BoxGeometry()), [
+        track('m2', new THREE.MeshBasicMaterial()),
+        track('m3', new THREE.ShaderMaterial({ uniforms: { t: { value: uniformTexture } } })),
       ]),
     );
     scene.add(group);

@@ -2,94 +2,82 @@
 // "NaN"), decimal input only, and clear messages for bad input.
 import { describe, expect, it } from 'vitest';
 import * as M from '../../src/math/angles';
-import {
-  degToRad,
-  formatDegrees,
-  formatNumber,
-  formatQuat,
-  formatShort,
-  INPUT_LIMIT,
-  parseDecimal,
-  parseDegrees,
-  parseInput,
-  radToDeg,
-  readableNumber,
-} from '../../src/widgets/numbers';
+import * as N from '../../src/widgets/numbers';
 
 describe('formatNumber', () => {
   it('uses a true minus and never shows −0', () => {
-    expect(formatNumber(-1.5, 2)).toBe('\u22121.50');
-    expect(formatNumber(-0.0001, 3)).toBe('0.000');
-    expect(formatNumber(-0, 1)).toBe('0.0');
-    expect(formatNumber(2, 0)).toBe('2');
+    expect(N.formatNumber(-1.5, 2)).toBe('\u22121.50');
+    expect(N.formatNumber(-0.0001, 3)).toBe('0.000');
+    expect(N.formatNumber(-0, 1)).toBe('0.0');
+    expect(N.formatNumber(2, 0)).toBe('2');
   });
   it('shows ±Infinity as ∞ and NaN as a dash, never the words NaN, Infinity or undefined', () => {
-    expect(formatNumber(NaN)).toBe('—');
-    expect(formatNumber(Infinity)).toBe('∞');
-    expect(formatNumber(-Infinity, 1)).toBe('\u2212∞');
+    expect(N.formatNumber(NaN)).toBe('—');
+    expect(N.formatNumber(Infinity)).toBe('∞');
+    expect(N.formatNumber(-Infinity, 1)).toBe('\u2212∞');
     for (const x of [NaN, Infinity, -Infinity]) {
-      expect(formatNumber(x)).not.toMatch(/NaN|Infinity|undefined/);
-      expect(formatQuat({ w: x, x: 0, y: 0, z: 0 })).not.toMatch(/NaN|Infinity|undefined/);
+      expect(N.formatNumber(x)).not.toMatch(/NaN|Infinity|undefined/);
+      expect(N.formatQuat({ w: x, x: 0, y: 0, z: 0 })).not.toMatch(/NaN|Infinity|undefined/);
     }
   });
   it('formatShort drops trailing zeros, keeps a true minus and never shows −0', () => {
-    expect(formatShort(0.5)).toBe('0.5');
-    expect(formatShort(-2)).toBe('\u22122');
-    expect(formatShort(900)).toBe('900');
-    expect(formatShort(1.23456)).toBe('1.2346');
-    expect(formatShort(-0.00001)).toBe('0');
-    expect(formatShort(10, 0)).toBe('10');
-    expect(formatShort(Infinity)).toBe('∞');
+    expect(N.formatShort(0.5)).toBe('0.5');
+    expect(N.formatShort(-2)).toBe('\u22122');
+    expect(N.formatShort(900)).toBe('900');
+    expect(N.formatShort(1.23456)).toBe('1.2346');
+    expect(N.formatShort(-0.00001)).toBe('0');
+    expect(N.formatShort(10, 0)).toBe('10');
+    expect(N.formatShort(Infinity)).toBe('∞');
   });
 });
 
 describe('angles', () => {
   it('re-exports the one conversion of src/math, for the scenes', () => {
-    expect(degToRad).toBe(M.degToRad);
-    expect(radToDeg).toBe(M.radToDeg);
+    expect(N.degToRad).toBe(M.degToRad);
+    expect(N.radToDeg).toBe(M.radToDeg);
   });
   it('formats radians as degrees and quaternions scalar first', () => {
-    expect(formatDegrees(Math.PI / 2)).toBe('90.0°');
-    expect(formatQuat({ w: 1, x: 0, y: -0.5, z: 0 }, 2)).toBe('(1.00, 0.00, \u22120.50, 0.00)');
+    expect(N.formatDegrees(Math.PI / 2)).toBe('90.0°');
+    expect(N.formatQuat({ w: 1, x: 0, y: -0.5, z: 0 }, 2)).toBe('(1.00, 0.00, \u22120.50, 0.00)');
   });
 });
 
 describe('parseDegrees', () => {
   it('reads plain, signed, true-minus, degree-marked and exponent forms', () => {
-    expect(parseDegrees(' 45 ', -90, 90)).toEqual({ ok: true, value: 45 });
-    expect(parseDegrees('\u221230.5', -90, 90)).toEqual({ ok: true, value: -30.5 });
-    expect(parseDegrees('12°', -90, 90)).toEqual({ ok: true, value: 12 });
-    expect(parseDegrees('1e1', -90, 90)).toEqual({ ok: true, value: 10 });
+    expect(N.parseDegrees(' 45 ', -90, 90)).toEqual({ ok: true, value: 45 });
+    expect(N.parseDegrees('\u221230.5', -90, 90)).toEqual({ ok: true, value: -30.5 });
+    expect(N.parseDegrees('12°', -90, 90)).toEqual({ ok: true, value: 12 });
+    expect(N.parseDegrees('1e1', -90, 90)).toEqual({ ok: true, value: 10 });
   });
   it('rejects empty text, words, NaN, huge values and out-of-range values with a message', () => {
     for (const text of ['', '   ', 'abc', 'NaN', '1e400', 'Infinity', '91', '-90.5']) {
-      const r = parseDegrees(text, -90, 90);
+      const r = N.parseDegrees(text, -90, 90);
       expect(r.ok, text).toBe(false);
       if (!r.ok) expect(r.message.length).toBeGreaterThan(5);
     }
-    const r = parseDegrees('120', -90, 90);
+    const r = N.parseDegrees('120', -90, 90);
     expect(!r.ok && r.message).toContain('−90° to 90°');
   });
   it('is decimal only, as every input: "0x10" is not 16°, "1,5" is not 1.5°', () => {
-    expect(parseDegrees('0x10', -90, 90)).toEqual({
+    expect(N.parseDegrees('0x10', -90, 90)).toEqual({
       ok: false,
       message: 'Type a decimal number (“0x10” is written in hexadecimal)',
     });
-    expect(parseDegrees('0b1°', -90, 90)).toMatchObject({ ok: false });
-    expect(parseDegrees('0o7', -90, 90)).toMatchObject({ ok: false });
-    const comma = parseDegrees('1,5', -90, 90);
+    expect(N.parseDegrees('0b1°', -90, 90)).toMatchObject({ ok: false });
+    expect(N.parseDegrees('0o7', -90, 90)).toMatchObject({ ok: false });
+    const comma = N.parseDegrees('1,5', -90, 90);
     expect(!comma.ok && comma.message).toContain('“1,5”');
-    expect(parseDegrees('', -90, 90)).toEqual({ ok: false, message: 'Type a number of degrees' });
+    expect(N.parseDegrees('', -90, 90)).toEqual({ ok: false, message: 'Type a number of degrees' });
   });
 });
 
 describe('parseDecimal', () => {
   it('is the grammar parseInput and parseDegrees share, with no limit of its own', () => {
-    expect(parseDecimal('2e6')).toEqual({ ok: true, value: 2e6 });
-    expect(parseDecimal('7.')).toEqual({ ok: true, value: 7 });
-    expect(parseDecimal('0x10')).toEqual(parseInput('0x10'));
-    expect(parseDecimal('1e400')).toEqual(parseInput('1e400'));
-    expect(parseDecimal('1,5')).toEqual({
+    expect(N.parseDecimal('2e6')).toEqual({ ok: true, value: 2e6 });
+    expect(N.parseDecimal('7.')).toEqual({ ok: true, value: 7 });
+    expect(N.parseDecimal('0x10')).toEqual(N.parseInput('0x10'));
+    expect(N.parseDecimal('1e400')).toEqual(N.parseInput('1e400'));
+    expect(N.parseDecimal('1,5')).toEqual({
       ok: false,
       message: 'Type a number with a decimal point (“1,5” has a comma)',
     });
@@ -98,14 +86,14 @@ describe('parseDecimal', () => {
 
 describe('parseInput', () => {
   it('accepts plain, signed, decimal and exponent numbers, and the typographic minus', () => {
-    expect(parseInput('1.5')).toEqual({ ok: true, value: 1.5 });
-    expect(parseInput(' -2 ')).toEqual({ ok: true, value: -2 });
-    expect(parseInput('\u22123')).toEqual({ ok: true, value: -3 });
-    expect(parseInput('.25')).toEqual({ ok: true, value: 0.25 });
-    expect(parseInput('1e-3')).toEqual({ ok: true, value: 0.001 });
-    expect(parseInput('-0')).toEqual({ ok: true, value: 0 });
-    expect(Object.is((parseInput('-0') as { value: number }).value, 0)).toBe(true);
-    expect(parseInput(String(INPUT_LIMIT))).toEqual({ ok: true, value: INPUT_LIMIT });
+    expect(N.parseInput('1.5')).toEqual({ ok: true, value: 1.5 });
+    expect(N.parseInput(' -2 ')).toEqual({ ok: true, value: -2 });
+    expect(N.parseInput('\u22123')).toEqual({ ok: true, value: -3 });
+    expect(N.parseInput('.25')).toEqual({ ok: true, value: 0.25 });
+    expect(N.parseInput('1e-3')).toEqual({ ok: true, value: 0.001 });
+    expect(N.parseInput('-0')).toEqual({ ok: true, value: 0 });
+    expect(Object.is((N.parseInput('-0') as { value: number }).value, 0)).toBe(true);
+    expect(N.parseInput(String(N.INPUT_LIMIT))).toEqual({ ok: true, value: N.INPUT_LIMIT });
   });
 
   it('refuses empty and non-numeric text with "Type a number"', () => {
@@ -122,7 +110,7 @@ describe('parseInput', () => {
       '0x',
       'x10',
     ]) {
-      const r = parseInput(text);
+      const r = N.parseInput(text);
       expect(r.ok).toBe(false);
       if (!r.ok) expect(r.message).toMatch(/^Type a number/);
     }
@@ -140,46 +128,46 @@ describe('parseInput', () => {
       ['0o17', 'octal'],
     ];
     for (const [text, base] of cases) {
-      expect(parseInput(text)).toEqual({
+      expect(N.parseInput(text)).toEqual({
         ok: false,
         message: `Type a decimal number (“${text}” is written in ${base})`,
       });
     }
     // Leading zeros stay decimal, as today: "010" is ten, "0.5" and "0e0" are fine.
-    expect(parseInput('010')).toEqual({ ok: true, value: 10 });
-    expect(parseInput('0.5')).toEqual({ ok: true, value: 0.5 });
-    expect(parseInput('0e0')).toEqual({ ok: true, value: 0 });
-    expect(parseInput('+3')).toEqual({ ok: true, value: 3 });
-    expect(parseInput('1E3')).toEqual({ ok: true, value: 1000 });
+    expect(N.parseInput('010')).toEqual({ ok: true, value: 10 });
+    expect(N.parseInput('0.5')).toEqual({ ok: true, value: 0.5 });
+    expect(N.parseInput('0e0')).toEqual({ ok: true, value: 0 });
+    expect(N.parseInput('+3')).toEqual({ ok: true, value: 3 });
+    expect(N.parseInput('1E3')).toEqual({ ok: true, value: 1000 });
   });
 
   it('says that a value overflowing to Infinity is too large', () => {
-    expect(parseInput('1e400')).toEqual({
+    expect(N.parseInput('1e400')).toEqual({
       ok: false,
       message: '1e400 is too large: it overflows to Infinity',
     });
-    expect(parseInput('-1e400')).toMatchObject({
+    expect(N.parseInput('-1e400')).toMatchObject({
       ok: false,
       message: '-1e400 is too large: it overflows to Infinity',
     });
   });
 
   it('refuses magnitudes beyond the limit', () => {
-    const r = parseInput('2e6');
+    const r = N.parseInput('2e6');
     expect(r.ok).toBe(false);
     if (!r.ok) expect(r.message).toBe('2e6 is too large: keep it between −1,000,000 and 1,000,000');
-    expect(parseInput('-1000001').ok).toBe(false);
-    expect(parseInput('1', 2.5)).toEqual({ ok: true, value: 1 });
-    expect(parseInput('3', 2.5)).toEqual({
+    expect(N.parseInput('-1000001').ok).toBe(false);
+    expect(N.parseInput('1', 2.5)).toEqual({ ok: true, value: 1 });
+    expect(N.parseInput('3', 2.5)).toEqual({
       ok: false,
       message: '3 is too large: keep it between −2.5 and 2.5',
     });
   });
 
   it('writes numbers for people in messages: digit groups, a true minus, no exponent', () => {
-    expect(readableNumber(1e6)).toBe('1,000,000');
-    expect(readableNumber(-1e6)).toBe('−1,000,000');
-    expect(readableNumber(0.25)).toBe('0.25');
-    for (const x of [1e6, 1e9, 123456.5]) expect(readableNumber(x)).not.toMatch(/e/i);
+    expect(N.readableNumber(1e6)).toBe('1,000,000');
+    expect(N.readableNumber(-1e6)).toBe('−1,000,000');
+    expect(N.readableNumber(0.25)).toBe('0.25');
+    for (const x of [1e6, 1e9, 123456.5]) expect(N.readableNumber(x)).not.toMatch(/e/i);
   });
 });
