@@ -1,5 +1,6 @@
 // 3×3 matrices, row-major: [a11, a12, a13, a21, a22, a23, a31, a32, a33], written as on the
 // slides ("Quaternion to Matrix", "Rot. Matrix to Quaternion": a_rc is row r, column c).
+import { entriesEqual, orthogonalityErrorN } from './square-matrix';
 import { writeVec3, type MutableVec3, type Vec3 } from './vec3';
 
 /** A 3×3 matrix as a read-only 9-tuple, ROW-major: index 3(r − 1) + (c − 1) holds a_rc. */
@@ -99,21 +100,7 @@ export function apply(m: Mat3, v: Vec3, out?: MutableVec3): Vec3 {
  * max |MᵀM − I| over the nine entries: 0 for an orthonormal matrix (rows and columns unit and
  * perpendicular). Returns Infinity when m holds NaN or ±Infinity, never NaN.
  */
-export function orthogonalityError(m: Mat3): number {
-  let worst = 0;
-  for (let r = 0; r < 3; r++) {
-    for (let c = r; c < 3; c++) {
-      // (MᵀM)_rc is the dot product of columns r and c.
-      const d = m[r]! * m[c]! + m[3 + r]! * m[3 + c]! + m[6 + r]! * m[6 + c]! - (r === c ? 1 : 0);
-      if (Number.isNaN(d)) return Infinity;
-      worst = Math.max(worst, Math.abs(d));
-    }
-  }
-  return worst;
-}
+export const orthogonalityError = (m: Mat3): number => orthogonalityErrorN(m, 3);
 
 /** True when every entry of a and b differs by at most `eps`. */
-export function matEquals(a: Mat3, b: Mat3, eps = 1e-12): boolean {
-  for (let i = 0; i < 9; i++) if (!(Math.abs(a[i]! - b[i]!) <= eps)) return false;
-  return true;
-}
+export const matEquals = (a: Mat3, b: Mat3, eps = 1e-12): boolean => entriesEqual(a, b, eps);

@@ -1,5 +1,6 @@
 // 4×4 matrices, row-major, acting on homogeneous points p = (px, py, pz, pw) with w LAST, as
 // the slides lay them out ("Quaternion to Matrix" to "Full Action").
+import { entriesEqual, orthogonalityErrorN } from './square-matrix';
 
 /** A 4×4 matrix as a read-only 16-tuple, ROW-major: index 4(r − 1) + (c − 1) holds a_rc. */
 // prettier-ignore
@@ -94,21 +95,7 @@ export function apply(m: Mat4, p: Vec4): Vec4 {
 }
 
 /** max |MᵀM − I| over the 16 entries (0 when orthonormal); Infinity when m holds NaN. */
-export function orthogonalityError(m: Mat4): number {
-  let worst = 0;
-  for (let r = 0; r < 4; r++) {
-    for (let c = r; c < 4; c++) {
-      let d = r === c ? -1 : 0;
-      for (let k = 0; k < 4; k++) d += m[4 * k + r]! * m[4 * k + c]!;
-      if (Number.isNaN(d)) return Infinity;
-      worst = Math.max(worst, Math.abs(d));
-    }
-  }
-  return worst;
-}
+export const orthogonalityError = (m: Mat4): number => orthogonalityErrorN(m, 4);
 
 /** True when every entry of a and b differs by at most `eps`. */
-export function matEquals(a: Mat4, b: Mat4, eps = 1e-12): boolean {
-  for (let i = 0; i < 16; i++) if (!(Math.abs(a[i]! - b[i]!) <= eps)) return false;
-  return true;
-}
+export const matEquals = (a: Mat4, b: Mat4, eps = 1e-12): boolean => entriesEqual(a, b, eps);
