@@ -75,13 +75,8 @@ const scratch: MutableVec3 = { x: 0, y: 0, z: 0 };
  * be finite; anywhere else use rotateVector. `out` is required (nothing is allocated) and may be v.
  */
 export function rotateVectorUnchecked(q: Quat, v: Vec3, out: MutableVec3): Vec3 {
-  const qx = q.x;
-  const qy = q.y;
-  const qz = q.z;
-  const qw = q.w;
-  const vx = v.x;
-  const vy = v.y;
-  const vz = v.z;
+  const { w: qw, x: qx, y: qy, z: qz } = q;
+  const { x: vx, y: vy, z: vz } = v;
   // t = 2 * cross(q.xyz, v)
   const tx = 2 * (qy * vz - qz * vy);
   const ty = 2 * (qz * vx - qx * vz);

@@ -94,14 +94,8 @@ const scratch: MutableQuat = { w: 0, x: 0, y: 0, z: 0 };
  */
 export function multiplyUnchecked(a: Quat, b: Quat, out: MutableQuat): Quat {
   // The slide's names: q1 = a1 + b1 i + c1 j + d1 k, q2 = a2 + b2 i + c2 j + d2 k.
-  const a1 = a.w;
-  const b1 = a.x;
-  const c1 = a.y;
-  const d1 = a.z;
-  const a2 = b.w;
-  const b2 = b.x;
-  const c2 = b.y;
-  const d2 = b.z;
+  const { w: a1, x: b1, y: c1, z: d1 } = a;
+  const { w: a2, x: b2, y: c2, z: d2 } = b;
   out.w = a1 * a2 - b1 * b2 - c1 * c2 - d1 * d2; // 1
   out.x = a1 * b2 + b1 * a2 + c1 * d2 - d1 * c2; // i
   out.y = a1 * c2 - b1 * d2 + c1 * a2 + d1 * b2; // j
