@@ -114,11 +114,8 @@ function assertFiniteAngles(what: string, a: EulerAngles): void {
  */
 export function eulerToQuat(angles: EulerAngles, order: EulerOrder, frame: EulerFrame): Quat {
   assertFiniteAngles('eulerToQuat: angles', angles);
-  const [a, b, c] = intrinsicAxes(order, frame);
-  return Q.multiply(
-    Q.multiply(axisQuat(a, angles[a]), axisQuat(b, angles[b])),
-    axisQuat(c, angles[c]),
-  );
+  const [qa, qb, qc] = intrinsicAxes(order, frame).map((e) => axisQuat(e, angles[e]));
+  return Q.multiply(Q.multiply(qa, qb), qc);
 }
 
 /**
@@ -127,11 +124,8 @@ export function eulerToQuat(angles: EulerAngles, order: EulerOrder, frame: Euler
  */
 export function eulerToMatrix(angles: EulerAngles, order: EulerOrder, frame: EulerFrame): Mat3 {
   assertFiniteAngles('eulerToMatrix: angles', angles);
-  const [a, b, c] = intrinsicAxes(order, frame);
-  return M3.multiply(
-    M3.multiply(axisMatrix(a, angles[a]), axisMatrix(b, angles[b])),
-    axisMatrix(c, angles[c]),
-  );
+  const [ma, mb, mc] = intrinsicAxes(order, frame).map((e) => axisMatrix(e, angles[e]));
+  return M3.multiply(M3.multiply(ma, mb), mc);
 }
 
 /**
