@@ -50,16 +50,11 @@ function unitVec(rand: () => number): V3 {
 
 /** The rotation matrix of a unit quaternion, row-major (written out here, independent of src/math). */
 function matrixOf([w, x, y, z]: Q4): M9 {
+  // prettier-ignore
   return [
-    1 - 2 * (y * y + z * z),
-    2 * (x * y - w * z),
-    2 * (x * z + w * y),
-    2 * (x * y + w * z),
-    1 - 2 * (x * x + z * z),
-    2 * (y * z - w * x),
-    2 * (x * z - w * y),
-    2 * (y * z + w * x),
-    1 - 2 * (x * x + y * y),
+    1 - 2 * (y * y + z * z), 2 * (x * y - w * z),     2 * (x * z + w * y),
+    2 * (x * y + w * z),     1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+    2 * (x * z - w * y),     2 * (y * z + w * x),     1 - 2 * (x * x + y * y),
   ];
 }
 
