@@ -1,7 +1,7 @@
 // "Complex Operations": multiplication and conjugation of complex numbers, line by line.
 // Values are complex numbers as tuples [re, im]; i and i² are computed with src/math/complex.
 import * as C from '../math/complex';
-import { CI, C1, chain, csum, ct, cterm, edge, inputs, num } from './helpers';
+import { CI, C1, chain, csum, ct, cterm, edge, inputs, num, productByParts } from './helpers';
 import type { Derivation, Inputs } from './types';
 
 const NAMES2 = ['a1', 'b1', 'a2', 'b2'] as const;
@@ -9,6 +9,9 @@ const p1 = (v: Inputs): C.Complex => C.complex(num(v, 'a1'), num(v, 'b1'));
 const p2 = (v: Inputs): C.Complex => C.complex(num(v, 'a2'), num(v, 'b2'));
 /** i² computed as i·i, so a line that still says i² is evaluated as the product, not as −1. */
 const iSquared = (): C.Complex => C.multiply(CI, CI);
+/** a1a2 + a1b2 i + b1a2 i + b1b2 i², the product multiplied out, with the value of i² given. */
+const expanded = ({ a1, b1, a2, b2 }: Inputs, i2: C.Complex): C.Complex =>
+  csum(cterm(a1 * a2, C1), cterm(a1 * b2, CI), cterm(b1 * a2, CI), cterm(b1 * b2, i2));
 
 /** (a1 + b1 i)(a2 + b2 i) = (a1a2 − b1b2) + (a1b2 + b1a2)i ("Complex Operations": multiplication). */
 export const complexMultiplication: Derivation = {
@@ -23,42 +26,19 @@ export const complexMultiplication: Derivation = {
         id: 'expand',
         tex: '(a_1 + b_1i)(a_2 + b_2i) = \\hl{a_1a_2 + a_1b_2i + b_1a_2i + b_1b_2i^2}',
         why: 'multiply out: each term of the first factor times each term of the second',
-        value: (v) => {
-          const { a1, b1, a2, b2 } = v;
-          return ct(
-            csum(
-              cterm(a1 * a2, C1),
-              cterm(a1 * b2, CI),
-              cterm(b1 * a2, CI),
-              cterm(b1 * b2, iSquared()),
-            ),
-          );
-        },
+        value: (v) => ct(expanded(v, iSquared())),
       },
       {
         id: 'i-squared',
         tex: '= a_1a_2 + a_1b_2i + b_1a_2i + b_1b_2\\hl{(-1)}',
         why: '$i^2 = -1$',
-        value: (v) => {
-          const { a1, b1, a2, b2 } = v;
-          return ct(
-            csum(
-              cterm(a1 * a2, C1),
-              cterm(a1 * b2, CI),
-              cterm(b1 * a2, CI),
-              cterm(b1 * b2 * -1, C1),
-            ),
-          );
-        },
+        value: (v) => ct(expanded(v, C.complex(-1, 0))),
       },
       {
         id: 'collect',
         tex: '= \\hl{(a_1a_2 - b_1b_2) + (a_1b_2 + b_1a_2)i}',
         why: 'collect the real terms and the $i$ terms',
-        value: (v) => {
-          const { a1, b1, a2, b2 } = v;
-          return ct(csum(cterm(a1 * a2 - b1 * b2, C1), cterm(a1 * b2 + b1 * a2, CI)));
-        },
+        value: (v) => ct(productByParts(v)),
       },
     ],
   ),

@@ -1,7 +1,7 @@
 // "Polar Multiplication" (r3 = r1 r2) and "What about Theta?" (θ3 = θ1 + θ2, with the atan2
 // caveat of Erratum 9). p1 = a1 + b1 i, p2 = a2 + b2 i, p3 = p1 p2 = a3 + b3 i.
 import * as C from '../math/complex';
-import { C1, CI, chain, csum, ct, cterm, edge, inputs, num } from './helpers';
+import { chain, ct, edge, inputs, num, productByParts } from './helpers';
 import type { Assumption, Derivation, Inputs } from './types';
 
 const NAMES = ['a1', 'b1', 'a2', 'b2'] as const;
@@ -36,10 +36,7 @@ export const polarMultiplication: Derivation = {
           id: 'product',
           tex: 'p_3 = p_1p_2 = (a_1 + b_1i)(a_2 + b_2i) = \\hl{(a_1a_2 - b_1b_2) + (a_1b_2 + b_1a_2)i}',
           why: 'multiply (Complex Operations); so $a_3 = a_1a_2 - b_1b_2,\\ b_3 = a_1b_2 + b_1a_2$',
-          value: (v) => {
-            const { a1, b1, a2, b2 } = v;
-            return ct(csum(cterm(a1 * a2 - b1 * b2, C1), cterm(a1 * b2 + b1 * a2, CI)));
-          },
+          value: (v) => ct(productByParts(v)),
         },
       ],
     ),

@@ -106,6 +106,10 @@ export const cterm = (coef: number, u: C.Complex): C.Complex => C.complex(coef *
 export const csum = (...ps: C.Complex[]): C.Complex =>
   ps.reduce((a, b) => C.add(a, b), C.complex(0, 0));
 
+/** (a1a2 − b1b2) + (a1b2 + b1a2)i: the product of p1 = a1 + b1 i and p2 = a2 + b2 i by its parts ("Complex Operations"). */
+export const productByParts = ({ a1, b1, a2, b2 }: Inputs): C.Complex =>
+  csum(cterm(a1 * a2 - b1 * b2, C1), cterm(a1 * b2 + b1 * a2, CI));
+
 // ---- quaternion values, as tuples [w, x, y, z] ----
 
 /** How a quaternion tuple's components are named on screen: (w, x, y, z), scalar first as in the lecture. */
