@@ -3,7 +3,7 @@
 import * as Q from '../math/quaternion';
 import * as V from '../math/vec3';
 import { pq, vecEdge, vecIn, vecInputs, vt, withUnitVec } from './action-common';
-import { chain, qmul } from './helpers';
+import { chain, qmul, type ChainLine } from './helpers';
 import type { Derivation, Inputs } from './types';
 
 const theta = (v: Inputs): number => v['theta'] ?? 0;
@@ -25,6 +25,27 @@ const wPrimeFormula = (v: Inputs): V.Vec3 => V.add(V.scale(w(v), c2(v)), V.scale
 /** w' = q w q⁻¹, computed with the Hamilton product. */
 const wPrime = (v: Inputs): V.Vec3 => act(v, w(v));
 
+/**
+ * The first two lines of w'·x, for x = v or w: w' written out as "Action on w" found it, then the
+ * dot product distributed. Each line is evaluated as it reads.
+ */
+function wPrimeDot(id: string, x: (v: Inputs) => V.Vec3, xTex: string): ChainLine[] {
+  return [
+    {
+      id,
+      tex: `\\vec{w}' \\cdot ${xTex} = (\\cos 2\\theta \\vec{w} + \\sin 2\\theta \\vec{n}) \\cdot ${xTex}`,
+      why: '$\\vec w\' = q\\vec w q^{-1}$, from "Action on $\\vec w$"',
+      value: (v) => V.dot(wPrimeFormula(v), x(v)),
+    },
+    {
+      id: `${id}-distribute`,
+      tex: `= \\hl{\\cos 2\\theta (\\vec{w} \\cdot ${xTex}) + \\sin 2\\theta (\\vec{n} \\cdot ${xTex})}`,
+      why: 'the dot product distributes',
+      value: (v) => c2(v) * V.dot(w(v), x(v)) + s2(v) * V.dot(n(v), x(v)),
+    },
+  ];
+}
+
 /** w'·v = 0 and w'·w = cos 2θ: q turns w by 2θ about v and keeps v ("Interpretation"). */
 export const interpretation: Derivation = {
   id: 'interpretation',
@@ -40,18 +61,7 @@ export const interpretation: Derivation = {
     ...chain(
       (v) => V.dot(wPrime(v), axis(v)),
       [
-        {
-          id: 'perpendicular',
-          tex: "\\vec{w}' \\cdot \\vec{v} = (\\cos 2\\theta \\vec{w} + \\sin 2\\theta \\vec{n}) \\cdot \\vec{v}",
-          why: '$\\vec w\' = q\\vec w q^{-1}$, from "Action on $\\vec w$"',
-          value: (v) => V.dot(wPrimeFormula(v), axis(v)),
-        },
-        {
-          id: 'perpendicular-distribute',
-          tex: '= \\hl{\\cos 2\\theta (\\vec{w} \\cdot \\vec{v}) + \\sin 2\\theta (\\vec{n} \\cdot \\vec{v})}',
-          why: 'the dot product distributes',
-          value: (v) => c2(v) * V.dot(w(v), axis(v)) + s2(v) * V.dot(n(v), axis(v)),
-        },
+        ...wPrimeDot('perpendicular', axis, '\\vec{v}'),
         {
           id: 'perpendicular-basis',
           tex: '= \\cos 2\\theta \\hl{(0)} + \\sin 2\\theta \\hl{(0)}',
@@ -69,18 +79,7 @@ export const interpretation: Derivation = {
     ...chain(
       (v) => V.dot(wPrime(v), w(v)),
       [
-        {
-          id: 'cosine',
-          tex: "\\vec{w}' \\cdot \\vec{w} = (\\cos 2\\theta \\vec{w} + \\sin 2\\theta \\vec{n}) \\cdot \\vec{w}",
-          why: '$\\vec w\' = q\\vec w q^{-1}$, from "Action on $\\vec w$"',
-          value: (v) => V.dot(wPrimeFormula(v), w(v)),
-        },
-        {
-          id: 'cosine-distribute',
-          tex: '= \\hl{\\cos 2\\theta (\\vec{w} \\cdot \\vec{w}) + \\sin 2\\theta (\\vec{n} \\cdot \\vec{w})}',
-          why: 'the dot product distributes',
-          value: (v) => c2(v) * V.dot(w(v), w(v)) + s2(v) * V.dot(n(v), w(v)),
-        },
+        ...wPrimeDot('cosine', w, '\\vec{w}'),
         {
           id: 'cosine-basis',
           tex: '= \\cos 2\\theta \\hl{(1)} + \\sin 2\\theta \\hl{(0)}',
