@@ -62,15 +62,12 @@ export const quaternionMultiplication: Derivation = {
           '\\begin{aligned} &= \\hl{(a_1a_2 - b_1b_2 - c_1c_2 - d_1d_2)1} \\\\ &\\quad \\hl{+ (a_1b_2 + b_1a_2 + c_1d_2 - d_1c_2)i} \\\\ ' +
           '&\\quad \\hl{+ (a_1c_2 - b_1d_2 + c_1a_2 + d_1b_2)j} \\\\ &\\quad \\hl{+ (a_1d_2 + b_1c_2 - c_1b_2 + d_1a_2)k} \\end{aligned}',
         why: 'collect by unit, with $i^2 = j^2 = k^2 = -1$, $ij = k = -ji$, $jk = i = -kj$, $ki = j = -ik$',
-        value: (v) => {
-          const { a1, b1, c1, d1, a2, b2, c2, d2 } = v;
-          return [
-            a1 * a2 - b1 * b2 - c1 * c2 - d1 * d2,
-            a1 * b2 + b1 * a2 + c1 * d2 - d1 * c2,
-            a1 * c2 - b1 * d2 + c1 * a2 + d1 * b2,
-            a1 * d2 + b1 * c2 - c1 * b2 + d1 * a2,
-          ];
-        },
+        value: ({ a1, b1, c1, d1, a2, b2, c2, d2 }) => [
+          a1 * a2 - b1 * b2 - c1 * c2 - d1 * d2,
+          a1 * b2 + b1 * a2 + c1 * d2 - d1 * c2,
+          a1 * c2 - b1 * d2 + c1 * a2 + d1 * b2,
+          a1 * d2 + b1 * c2 - c1 * b2 + d1 * a2,
+        ],
       },
     ],
   ),
@@ -124,30 +121,24 @@ export const vectorMultiplication: Derivation = {
           '\\begin{aligned} &= \\hl{(0 - x_1x_2 - y_1y_2 - z_1z_2)} \\\\ &\\quad \\hl{+ (0 + 0 + y_1z_2 - z_1y_2)i} \\\\ ' +
           '&\\quad \\hl{+ (0 - x_1z_2 + 0 + z_1x_2)j} \\\\ &\\quad \\hl{+ (0 + x_1y_2 - y_1x_2 + 0)k} \\end{aligned}',
         why: 'the product by components with $a_1 = a_2 = 0$',
-        value: (v) => {
-          const { x1, y1, z1, x2, y2, z2 } = v;
-          return [
-            0 - x1 * x2 - y1 * y2 - z1 * z2,
-            0 + 0 + y1 * z2 - z1 * y2,
-            0 - x1 * z2 + 0 + z1 * x2,
-            0 + x1 * y2 - y1 * x2 + 0,
-          ];
-        },
+        value: ({ x1, y1, z1, x2, y2, z2 }) => [
+          0 - x1 * x2 - y1 * y2 - z1 * z2,
+          0 + 0 + y1 * z2 - z1 * y2,
+          0 - x1 * z2 + 0 + z1 * x2,
+          0 + x1 * y2 - y1 * x2 + 0,
+        ],
         slide: {
           number: 1,
           slideTex:
             '\\begin{aligned} &= (0 - x_1x_2 - y_1y_2 - z_1z_2) \\\\ &\\quad (0 + 0 + y_1z_2 - z_1y_2)i \\\\ ' +
             '&\\quad (0 - x_1z_2 - 0 - z_1x_2)j \\\\ &\\quad (0 - x_1y_2 - y_1x_2 - 0)k \\end{aligned}',
           note: ERRATUM_1_NOTE,
-          value: (v) => {
-            const { x1, y1, z1, x2, y2, z2 } = v;
-            return [
-              0 - x1 * x2 - y1 * y2 - z1 * z2,
-              0 + 0 + y1 * z2 - z1 * y2,
-              0 - x1 * z2 - 0 - z1 * x2,
-              0 - x1 * y2 - y1 * x2 - 0,
-            ];
-          },
+          value: ({ x1, y1, z1, x2, y2, z2 }) => [
+            0 - x1 * x2 - y1 * y2 - z1 * z2,
+            0 + 0 + y1 * z2 - z1 * y2,
+            0 - x1 * z2 - 0 - z1 * x2,
+            0 - x1 * y2 - y1 * x2 - 0,
+          ],
         },
       },
       {
@@ -156,15 +147,12 @@ export const vectorMultiplication: Derivation = {
           '\\begin{aligned} &= (\\hl{-x_1x_2 - y_1y_2 - z_1z_2}) \\\\ &\\quad + (\\hl{y_1z_2 - z_1y_2})i \\\\ ' +
           '&\\quad + (\\hl{-x_1z_2 + z_1x_2})j \\\\ &\\quad + (\\hl{x_1y_2 - y_1x_2})k \\end{aligned}',
         why: 'drop the zeros',
-        value: (v) => {
-          const { x1, y1, z1, x2, y2, z2 } = v;
-          return [
-            -x1 * x2 - y1 * y2 - z1 * z2,
-            y1 * z2 - z1 * y2,
-            -x1 * z2 + z1 * x2,
-            x1 * y2 - y1 * x2,
-          ];
-        },
+        value: ({ x1, y1, z1, x2, y2, z2 }) => [
+          -x1 * x2 - y1 * y2 - z1 * z2,
+          y1 * z2 - z1 * y2,
+          -x1 * z2 + z1 * x2,
+          x1 * y2 - y1 * x2,
+        ],
         slide: {
           number: 1,
           slideTex:
@@ -172,15 +160,12 @@ export const vectorMultiplication: Derivation = {
             '&\\quad + (-x_1z_2 + z_1x_2)j \\\\ &\\quad + (x_1y_2 - y_1x_2)k \\end{aligned}',
           note: ERRATUM_1_NOTE,
           // The slide's j- and k-terms are right here; its scalar has y2y2 for y1y2.
-          value: (v) => {
-            const { x1, y1, z1, x2, y2, z2 } = v;
-            return [
-              -x1 * x2 - y2 * y2 - z1 * z2,
-              y1 * z2 - z1 * y2,
-              -x1 * z2 + z1 * x2,
-              x1 * y2 - y1 * x2,
-            ];
-          },
+          value: ({ x1, y1, z1, x2, y2, z2 }) => [
+            -x1 * x2 - y2 * y2 - z1 * z2,
+            y1 * z2 - z1 * y2,
+            -x1 * z2 + z1 * x2,
+            x1 * y2 - y1 * x2,
+          ],
         },
       },
       {
@@ -267,33 +252,27 @@ export const moreMultiplication: Derivation = {
           '= \\hl{(w_1 w_2, \\vec 0)} + \\left(\\hl{(0, w_1 \\vec v_2)} + \\hl{(0, w_2 \\vec v_1)} + ' +
           '\\hl{(-\\vec v_1 \\cdot \\vec v_2, \\vec v_1 \\times \\vec v_2)}\\right)',
         why: 'a scalar scales (Properties); two vectors multiply as in Vector Multiplication',
-        value: (v) => {
-          const a = v1(v);
-          const b = v2(v);
-          return qt(
+        value: (v) =>
+          qt(
             qsum(
               pair(w1(v) * w2(v), V.ZERO3),
-              pair(0, V.scale(b, w1(v))),
-              pair(0, V.scale(a, w2(v))),
-              pair(-V.dot(a, b), V.cross(a, b)),
+              pair(0, V.scale(v2(v), w1(v))),
+              pair(0, V.scale(v1(v), w2(v))),
+              pair(-V.dot(v1(v), v2(v)), V.cross(v1(v), v2(v))),
             ),
-          );
-        },
+          ),
       },
       {
         id: 'collect',
         tex: '= \\hl{(w_1 w_2 - \\vec v_1 \\cdot \\vec v_2, \\vec v_1 \\times \\vec v_2 + w_1 \\vec v_2 + w_2 \\vec v_1)}',
         why: 'add the scalar parts and the vector parts',
-        value: (v) => {
-          const a = v1(v);
-          const b = v2(v);
-          return qt(
+        value: (v) =>
+          qt(
             pair(
-              w1(v) * w2(v) - V.dot(a, b),
-              V.add(V.add(V.cross(a, b), V.scale(b, w1(v))), V.scale(a, w2(v))),
+              w1(v) * w2(v) - V.dot(v1(v), v2(v)),
+              V.add(V.add(V.cross(v1(v), v2(v)), V.scale(v2(v), w1(v))), V.scale(v1(v), w2(v))),
             ),
-          );
-        },
+          ),
       },
     ],
   ),
