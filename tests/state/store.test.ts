@@ -16,6 +16,15 @@ function manualSchedule(): { schedule: Schedule; run(): void; queued(): number }
   };
 }
 
+/** A store on a manual schedule with one listener subscribed: where most tests start. */
+function subscribed<T extends object>(initial: T) {
+  const m = manualSchedule();
+  const s = createStore(initial, m.schedule);
+  const listener = vi.fn();
+  const off = s.subscribe(listener);
+  return { m, s, listener, off };
+}
+
 describe('store', () => {
   it('get returns the latest set at once, before any subscriber hears', () => {
     const s = createStore({ yaw: 0, pitch: 0 }, manualSchedule().schedule);
@@ -24,10 +33,7 @@ describe('store', () => {
   });
 
   it('batches many sets in one task into one notification with the final state', () => {
-    const m = manualSchedule();
-    const s = createStore({ yaw: 0, pitch: 0 }, m.schedule);
-    const listener = vi.fn();
-    s.subscribe(listener);
+    const { m, s, listener } = subscribed({ yaw: 0, pitch: 0 });
     s.set({ yaw: 1 });
     s.set({ pitch: 2 });
     s.set((st) => ({ yaw: st.yaw + 1 }));
@@ -39,10 +45,7 @@ describe('store', () => {
   });
 
   it('setting equal values schedules nothing and notifies no one', () => {
-    const m = manualSchedule();
-    const s = createStore({ yaw: 0, name: 'a' }, m.schedule);
-    const listener = vi.fn();
-    s.subscribe(listener);
+    const { m, s, listener } = subscribed({ yaw: 0, name: 'a' });
     s.set({ yaw: 0, name: 'a' });
     expect(m.queued()).toBe(0);
     m.run();
@@ -50,10 +53,7 @@ describe('store', () => {
   });
 
   it('a change undone within the batch notifies no one', () => {
-    const m = manualSchedule();
-    const s = createStore({ yaw: 0 }, m.schedule);
-    const listener = vi.fn();
-    s.subscribe(listener);
+    const { m, s, listener } = subscribed({ yaw: 0 });
     const before = s.get();
     s.set({ yaw: 1 });
     s.set({ yaw: 0 });
@@ -63,10 +63,7 @@ describe('store', () => {
   });
 
   it('unsubscribe stops notifications, also for a batch already pending', () => {
-    const m = manualSchedule();
-    const s = createStore({ n: 0 }, m.schedule);
-    const listener = vi.fn();
-    const off = s.subscribe(listener);
+    const { m, s, listener, off } = subscribed({ n: 0 });
     s.set({ n: 1 });
     off();
     m.run();
@@ -74,10 +71,7 @@ describe('store', () => {
   });
 
   it('flush delivers a pending batch at once', () => {
-    const m = manualSchedule();
-    const s = createStore({ n: 0 }, m.schedule);
-    const listener = vi.fn();
-    s.subscribe(listener);
+    const { m, s, listener } = subscribed({ n: 0 });
     s.set({ n: 5 });
     s.flush();
     expect(listener).toHaveBeenCalledWith({ n: 5 }, { n: 0 });
