@@ -54,6 +54,13 @@ export interface Operation {
 /** Why the checked rows have no goal against the peers. */
 const NON_FINITE_CHECK = 'also rejects NaN and ±Infinity (peers do not)';
 
+/**
+ * A row of a function that also has an unchecked form (multiply, rotateVector): the checked row
+ * does extra work and so has no goal; the unchecked row, like with like, has the 1.3× gl-matrix goal.
+ */
+const finiteCheckRow = (checked: boolean, name: string, checkedName: string) =>
+  checked ? { name: checkedName, extraWork: NON_FINITE_CHECK } : { name, glGoal: 1.3 };
+
 /** Every result is folded into this once per pass, so the compiler must keep the work. */
 export const sink = new Float64Array(1);
 
@@ -96,15 +103,13 @@ export function makeOperations(raw: RawInputs): Operation[] {
       rg = glQ(),
       rh = threeQ();
     return {
-      name: checked ? 'multiply, checked' : 'multiply',
-      ...(checked ? { extraWork: NON_FINITE_CHECK } : {}),
+      ...finiteCheckRow(checked, 'multiply', 'multiply, checked'),
       calls: {
         ours: checked ? 'multiply(a, b, out)' : 'multiplyUnchecked(a, b, out)',
         'gl-matrix': 'quat.multiply(out, a, b)',
         'three.js': 'out.multiplyQuaternions(a, b)',
       },
       signFree: false,
-      ...(checked ? {} : { glGoal: 1.3 }),
       sides: {
         ours: {
           kernel: checked
@@ -143,15 +148,13 @@ export function makeOperations(raw: RawInputs): Operation[] {
       rg = g.v.map((v) => glVec3.clone(v));
     const vh = h.v.map((v) => v.clone());
     return {
-      name: checked ? 'rotate, checked' : 'rotate a vector',
-      ...(checked ? { extraWork: NON_FINITE_CHECK } : {}),
+      ...finiteCheckRow(checked, 'rotate a vector', 'rotate, checked'),
       calls: {
         ours: checked ? 'rotateVector(q, v, v)' : 'rotateVectorUnchecked(q, v, v)',
         'gl-matrix': 'vec3.transformQuat(v, v, q)',
         'three.js': 'v.applyQuaternion(q)',
       },
       signFree: false,
-      ...(checked ? {} : { glGoal: 1.3 }),
       sides: {
         ours: {
           kernel: checked
