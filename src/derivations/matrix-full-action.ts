@@ -2,36 +2,24 @@
 // Points are p = (px, py, pz, pw), w LAST as on the slides; values are the homogeneous tuple [x, y, z, w].
 import * as M4 from '../math/mat4';
 import * as Q from '../math/quaternion';
-import { quatEdge, quatIn, quatInputs, withUnitQuat } from './action-common';
+import { quatEdge, quatInputs, withUnitQuat } from './action-common';
 import { chain, qmul } from './helpers';
-import { XYZW } from './matrix-terms';
-import type { Derivation, InputSpec, Inputs } from './types';
+import {
+  bmatrix,
+  h,
+  L_MATRIX,
+  P_INPUTS,
+  P_TEX,
+  pOf,
+  pVec,
+  q,
+  R_MATRIX,
+  XYZW,
+} from './matrix-terms';
+import type { Derivation } from './types';
 
-const q = (v: Inputs): Q.Quat => quatIn(v, 'q');
-const pVec = (v: Inputs): M4.Vec4 => [v['px'] ?? 0, v['py'] ?? 0, v['pz'] ?? 0, v['pw'] ?? 0];
-const pQuat = (v: Inputs): Q.Quat => Q.quat(v['pw'] ?? 0, v['px'] ?? 0, v['py'] ?? 0, v['pz'] ?? 0);
-const h = (a: Q.Quat): number[] => [a.x, a.y, a.z, a.w];
-const P_INPUTS: InputSpec[] = ['x', 'y', 'z', 'w'].map((c) => ({
-  name: `p${c}`,
-  tex: `p_${c}`,
-  min: -2,
-  max: 2,
-}));
-const bmatrix = (rows: readonly (readonly string[])[]): string =>
-  `\\begin{bmatrix} ${rows.map((r) => r.join(' & ')).join(' \\\\ ')} \\end{bmatrix}`;
-const P_TEX = bmatrix([['p_x'], ['p_y'], ['p_z'], ['p_w']]);
-const L_TEX = bmatrix([
-  ['w', '-z', 'y', 'x'],
-  ['z', 'w', '-x', 'y'],
-  ['-y', 'x', 'w', 'z'],
-  ['-x', '-y', '-z', 'w'],
-]);
-const R_TEX = bmatrix([
-  ['w', '-z', 'y', '-x'],
-  ['z', 'w', '-x', '-y'],
-  ['-y', 'x', 'w', '-z'],
-  ['x', 'y', 'z', 'w'],
-]);
+const L_TEX = bmatrix(L_MATRIX);
+const R_TEX = bmatrix(R_MATRIX);
 
 /** The slide's L(q), row-major. */
 export function slideLeftMatrix(a: Q.Quat): M4.Mat4 {
@@ -87,7 +75,7 @@ export const fullAction: Derivation = {
   inputs: [...quatInputs('q', 'q'), ...P_INPUTS],
   normalizeInputs: (v) => withUnitQuat(v, 'q'),
   steps: chain(
-    (v) => h(qmul(q(v), pQuat(v), Q.inverse(q(v)))),
+    (v) => h(qmul(q(v), pOf(v), Q.inverse(q(v)))),
     [
       {
         id: 'two-matrices',

@@ -20,6 +20,7 @@ import {
   q,
   qc,
   Q_TERMS,
+  R_MATRIX,
   rows,
   sumOf,
   TABLE,
@@ -150,12 +151,6 @@ const QINV_TERMS: readonly Term[] = [
   ['-y', (v) => -q(v).y, 'j'],
   ['-z', (v) => -q(v).z, 'k'],
   ['w', qc('w'), '1'],
-];
-const R_MATRIX = [
-  ['w', '-z', 'y', '-x'],
-  ['z', 'w', '-x', '-y'],
-  ['-y', 'x', 'w', '-z'],
-  ['x', 'y', 'z', 'w'],
 ];
 /** "−p_x i x i": the sign of the q⁻¹ term, then p's coefficient and unit, then q⁻¹'s. */
 const rTerm = (b: string, a: string, tail: string): string =>

@@ -1,5 +1,6 @@
 // The term machinery of "Left-Multiplication" and "Right-Multiplication": the units 1, i, j, k, the
-// slides' table of their products, and the TeX of four-row expansions. Points are p = (px, py, pz, pw),
+// slides' table of their products, and the TeX of four-row expansions; with the point p, q, L(q),
+// R(q⁻¹) and the typeset matrices that "Full Action" and "Rot. Matrix to Quaternion" use too. Points are p = (px, py, pz, pw),
 // w LAST as on the slides, so values are homogeneous tuples [i, j, k, 1] = [x, y, z, w].
 import * as M4 from '../math/mat4';
 import * as Q from '../math/quaternion';
@@ -56,9 +57,13 @@ export const hlProduct = (a: Unit, b: Unit): string =>
 /** The sum of a factor's terms, coefficient times unit. */
 export const sumOf = (terms: readonly Term[], v: Inputs): Q.Quat =>
   qsum(...terms.map(([, c, u]) => Q.scale(UNITS[u], c(v))));
+/** A matrix of entries, typeset row by row. */
+export const bmatrix = (m: readonly (readonly string[])[]): string =>
+  `\\begin{bmatrix} ${m.map((r) => r.join(' & ')).join(' \\\\ ')} \\end{bmatrix}`;
+/** The column p = (p_x, p_y, p_z, p_w), typeset. */
+export const P_TEX = bmatrix([['p_x'], ['p_y'], ['p_z'], ['p_w']]);
 /** A 4×4 matrix of entries times the column p, typeset. */
-export const matrixTex = (m: readonly (readonly string[])[]): string =>
-  `\\begin{bmatrix} ${m.map((r) => r.join(' & ')).join(' \\\\ ')} \\end{bmatrix} \\begin{bmatrix} p_x \\\\ p_y \\\\ p_z \\\\ p_w \\end{bmatrix}`;
+export const matrixTex = (m: readonly (readonly string[])[]): string => `${bmatrix(m)} ${P_TEX}`;
 
 /** The point p = p_x i + p_y j + p_z k + p_w, term by term. */
 export const P_TERMS: readonly Term[] = [
@@ -99,12 +104,19 @@ export const Q_TERMS: readonly Term[] = [
   ['z', qc('z'), 'k'],
   ['w', qc('w'), '1'],
 ];
-/** The slide's L(q), entry by entry: [tex, value]. */
+/** The slide's L(q), entry by entry. */
 export const L_MATRIX = [
   ['w', '-z', 'y', 'x'],
   ['z', 'w', '-x', 'y'],
   ['-y', 'x', 'w', 'z'],
   ['-x', '-y', '-z', 'w'],
+];
+/** The slide's R(q⁻¹) for a unit q, entry by entry. */
+export const R_MATRIX = [
+  ['w', '-z', 'y', '-x'],
+  ['z', 'w', '-x', '-y'],
+  ['-y', 'x', 'w', '-z'],
+  ['x', 'y', 'z', 'w'],
 ];
 /** Evaluates a matrix of entries "w", "−z", … at q. */
 export function entries(m: readonly (readonly string[])[], v: Inputs): M4.Mat4 {

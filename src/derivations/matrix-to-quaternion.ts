@@ -4,9 +4,10 @@ import * as M3 from '../math/mat3';
 import * as M4 from '../math/mat4';
 import * as Q from '../math/quaternion';
 import { fromRotationMatrix, TRACE_FORMULA_MIN_W } from '../math/rotation-matrix';
-import { assume, quatEdge, quatIn, quatInputs, withUnitQuat } from './action-common';
+import { assume, quatEdge, quatInputs, withUnitQuat } from './action-common';
 import { chain, qt, WXYZ } from './helpers';
 import { slideLeftMatrix, slideRightInverseMatrix, unitForm } from './matrix-full-action';
+import { bmatrix, q } from './matrix-terms';
 import type { Derivation, Inputs } from './types';
 
 /** q as a unit quaternion with w ≥ 0: q and −q give the same R (ERRATA #4), and the root below is ≥ 0. */
@@ -16,7 +17,6 @@ function normalize(v: Inputs): Record<string, number> {
     ? { ...u, qw: -u['qw']!, qx: -u['qx']!, qy: -u['qy']!, qz: -u['qz']! }
     : u;
 }
-const q = (v: Inputs): Q.Quat => quatIn(v, 'q');
 /** The rotation matrix R = L(q) R(q⁻¹) from "Full Action", computed by multiplying the two matrices. */
 const R = (v: Inputs): M4.Mat4 => M4.multiply(slideLeftMatrix(q(v)), slideRightInverseMatrix(q(v)));
 /** a_rc of R, 1-based as on the slide. */
@@ -26,15 +26,13 @@ const trace1 = (v: Inputs): number => a(v, 1, 1) + a(v, 2, 2) + a(v, 3, 3) + 1;
 const wOf = (v: Inputs): number => 0.5 * Math.sqrt(Math.max(0, trace1(v)));
 const W_NONZERO = assume(`w \\neq 0 \\ (w \\geq 10^{-6})`, (v) => wOf(v) >= TRACE_FORMULA_MIN_W);
 
-const matrixTex = (rows: readonly (readonly string[])[]): string =>
-  `\\begin{bmatrix} ${rows.map((r) => r.join(' & ')).join(' \\\\ ')} \\end{bmatrix}`;
-const A_TEX = matrixTex([
+const A_TEX = bmatrix([
   ['a_{11}', 'a_{12}', 'a_{13}', '0'],
   ['a_{21}', 'a_{22}', 'a_{23}', '0'],
   ['a_{31}', 'a_{32}', 'a_{33}', '0'],
   ['0', '0', '0', '1'],
 ]);
-const Q_TEX = matrixTex([
+const Q_TEX = bmatrix([
   ['1 - 2(y^2 + z^2)', '2(xy - wz)', '2(xz + wy)', '0'],
   ['2(xy + wz)', '1 - 2(x^2 + z^2)', '2(yz - wx)', '0'],
   ['2(xz - wy)', '2(yz + wx)', '1 - 2(x^2 + y^2)', '0'],
