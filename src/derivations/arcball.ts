@@ -15,6 +15,16 @@ const py = (v: Inputs): number => v['uy'] ?? 0;
 const fx = (x: number, w: number): number => x / (0.5 * w) - 1;
 const fy = (y: number, h: number): number => 1 - y / (0.5 * h);
 const slideF = (t: number, size: number): number => 2.0 - t / (0.5 * size);
+/** A map f of [0, size] at t, at 0 and at size: the three values the x and y lines are checked at. */
+const atEnds = (f: (t: number, size: number) => number, t: number, size: number): number[] => [
+  f(t, size),
+  f(0, size),
+  f(size, size),
+];
+/** Where u'x must land at ux, 0 and w: −1 + 2ux/w, −1 and +1. */
+const xTargets = (v: Inputs): number[] => [-1 + (2 * px(v)) / width(v), -1, 1];
+/** Where u'y must land at uy, 0 and h: 1 − 2uy/h, +1 (the top) and −1 (the bottom). */
+const yTargets = (v: Inputs): number[] => [1 - (2 * py(v)) / height(v), 1, -1];
 /** (u'x, u'y) pushed onto the unit circle when outside it. */
 function onDisc(v: Inputs): [number, number] {
   const x = fx(px(v), width(v));
@@ -49,48 +59,24 @@ export const arcball2dTo3d: Derivation = {
       id: 'x',
       tex: "u'_x = \\frac{u_x}{0.5w} - 1",
       why: 'scale and translate $[0, w]$ onto $[-1, +1]$: $0 \\mapsto -1$, $w \\mapsto +1$',
-      check: (v) => {
-        const w = width(v);
-        return [
-          [fx(px(v), w), fx(0, w), fx(w, w)],
-          [-1 + (2 * px(v)) / w, -1, 1],
-        ];
-      },
+      check: (v) => [atEnds(fx, px(v), width(v)), xTargets(v)],
       erratum: {
         number: 7,
         slideTex: "u'_x = \\hl{2.0 -} \\frac{u_x}{0.5w}",
         note: "the slide has u'x = 2.0 − ux/(0.5w), which maps [0, w] to [2, 0]; correct is u'x = ux/(0.5w) − 1.",
-        check: (v) => {
-          const w = width(v);
-          return [
-            [slideF(px(v), w), slideF(0, w), slideF(w, w)],
-            [-1 + (2 * px(v)) / w, -1, 1],
-          ];
-        },
+        check: (v) => [atEnds(slideF, px(v), width(v)), xTargets(v)],
       },
     },
     {
       id: 'y',
       tex: "u'_y = 1 - \\frac{u_y}{0.5h}",
       why: 'screen $y$ grows downward: the top $0 \\mapsto +1$, the bottom $h \\mapsto -1$',
-      check: (v) => {
-        const h = height(v);
-        return [
-          [fy(py(v), h), fy(0, h), fy(h, h)],
-          [1 - (2 * py(v)) / h, 1, -1],
-        ];
-      },
+      check: (v) => [atEnds(fy, py(v), height(v)), yTargets(v)],
       erratum: {
         number: 7,
         slideTex: "u'_y = \\hl{2.0 -} \\frac{u_y}{0.5h}",
         note: "the slide has u'y = 2.0 − uy/(0.5h), which maps [0, h] to [2, 0]; correct is u'y = 1 − uy/(0.5h).",
-        check: (v) => {
-          const h = height(v);
-          return [
-            [slideF(py(v), h), slideF(0, h), slideF(h, h)],
-            [1 - (2 * py(v)) / h, 1, -1],
-          ];
-        },
+        check: (v) => [atEnds(slideF, py(v), height(v)), yTargets(v)],
       },
     },
     {
