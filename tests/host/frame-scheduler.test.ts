@@ -27,11 +27,11 @@ function fakeFrames() {
 }
 
 /** A client like a scene slot: near or far, dirty flag, an animation of n frames. */
-function client(near = true) {
+function client({ near = true, animationFrames = 0 } = {}) {
   const c = {
     near,
     dirty: false,
-    animationFrames: 0,
+    animationFrames,
     draws: [] as number[],
     wantsFrame: () => c.near && (c.dirty || c.animationFrames > 0),
     drawFrame(dt: number) {
@@ -43,22 +43,25 @@ function client(near = true) {
   return c satisfies FrameClient;
 }
 
+/** A scheduler on fake frames, with `clients` added. */
+function scheduling(...clients: FrameClient[]) {
+  const f = fakeFrames();
+  const s = new FrameScheduler(f.request);
+  for (const c of clients) s.add(c);
+  return { f, s };
+}
+
 describe('FrameScheduler', () => {
   it('an idle page requests no frame at all', () => {
-    const f = fakeFrames();
-    const s = new FrameScheduler(f.request);
-    s.add(client());
-    s.add(client());
+    const { f, s } = scheduling(client(), client());
     s.request();
     expect(f.requests).toBe(0);
     expect(s.pending).toBe(false);
   });
 
   it('one change gives exactly one draw, then the loop stops', () => {
-    const f = fakeFrames();
-    const s = new FrameScheduler(f.request);
     const c = client();
-    s.add(c);
+    const { f, s } = scheduling(c);
     c.dirty = true;
     s.request();
     s.request(); // asking twice still schedules one frame
@@ -69,10 +72,8 @@ describe('FrameScheduler', () => {
   });
 
   it('a far scene is not drawn, and is drawn once it comes near', () => {
-    const f = fakeFrames();
-    const s = new FrameScheduler(f.request);
-    const far = client(false);
-    s.add(far);
+    const far = client({ near: false });
+    const { f, s } = scheduling(far);
     far.dirty = true;
     s.request();
     expect(f.requests).toBe(0);
@@ -83,12 +84,9 @@ describe('FrameScheduler', () => {
   });
 
   it('only the clients that want a frame draw in it', () => {
-    const f = fakeFrames();
-    const s = new FrameScheduler(f.request);
     const a = client();
     const b = client();
-    s.add(a);
-    s.add(b);
+    const { f, s } = scheduling(a, b);
     a.dirty = true;
     s.request();
     f.step(0);
@@ -97,11 +95,8 @@ describe('FrameScheduler', () => {
   });
 
   it('an animation gets one frame per callback until it ends, with dt in seconds', () => {
-    const f = fakeFrames();
-    const s = new FrameScheduler(f.request);
-    const c = client();
-    s.add(c);
-    c.animationFrames = 3;
+    const c = client({ animationFrames: 3 });
+    const { f, s } = scheduling(c);
     s.request();
     f.step(1000);
     f.step(1016);
@@ -112,11 +107,8 @@ describe('FrameScheduler', () => {
   });
 
   it('dt is clamped after a long pause, and restarts at 0 after the loop went idle', () => {
-    const f = fakeFrames();
-    const s = new FrameScheduler(f.request);
-    const c = client();
-    s.add(c);
-    c.animationFrames = 2;
+    const c = client({ animationFrames: 2 });
+    const { f, s } = scheduling(c);
     s.request();
     f.step(0);
     f.step(5000);
