@@ -2,14 +2,12 @@
 // part of u and turns the w part by 2θ about v. Values are numbers and vectors [x, y, z].
 import * as Q from '../math/quaternion';
 import * as V from '../math/vec3';
-import { pq, vecEdge, vecIn, vecInputs, vt, withUnitVec } from './action-common';
+import { vecEdge, vecIn, vecInputs, vt, withUnitVec } from './action-common';
+import { axis, q, theta, THETA_INPUT } from './action-sandwich';
 import { chain, qmul, type ChainLine } from './helpers';
 import type { Derivation, Inputs } from './types';
 
-const theta = (v: Inputs): number => v['theta'] ?? 0;
-const axis = (v: Inputs): V.Vec3 => vecIn(v, 'v');
 const u = (v: Inputs): V.Vec3 => vecIn(v, 'u');
-const q = (v: Inputs): Q.Quat => pq(Math.cos(theta(v)), V.scale(axis(v), Math.sin(theta(v))));
 const act = (v: Inputs, a: V.Vec3): V.Vec3 =>
   Q.vectorPart(qmul(q(v), Q.fromVector(a), Q.inverse(q(v))));
 /** u − (u·v)v, the part of u perpendicular to v ("Finding a Basis"). */
@@ -51,11 +49,7 @@ export const interpretation: Derivation = {
   id: 'interpretation',
   title: 'Interpretation: the w part turns by 2θ, the v part stays',
   slide: 'Interpretation',
-  inputs: [
-    { name: 'theta', tex: '\\theta', min: -Math.PI, max: Math.PI },
-    ...vecInputs('v', '\\vec{v}'),
-    ...vecInputs('u', '\\vec{u}'),
-  ],
+  inputs: [THETA_INPUT, ...vecInputs('v', '\\vec{v}'), ...vecInputs('u', '\\vec{u}')],
   normalizeInputs: (v) => withUnitVec(v, 'v'),
   steps: [
     ...chain(

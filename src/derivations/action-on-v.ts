@@ -2,24 +2,14 @@
 // (s, a) with the vector-form product of "More Multiplication". Values are quaternions [w, x, y, z].
 import * as Q from '../math/quaternion';
 import * as V from '../math/vec3';
-import { pairProduct, pq, vecEdge, vecIn, vecInputs, vsum, withUnitVec } from './action-common';
+import { pairProduct, pq, vecEdge, vecInputs, vsum, withUnitVec } from './action-common';
+import { axis, c, msv, q, qStar, s, sandwichLines, THETA_INPUT } from './action-sandwich';
 import { chain, qmul, qt, WXYZ } from './helpers';
 import type { Derivation, Inputs } from './types';
 
-const theta = (v: Inputs): number => v['theta'] ?? 0;
-const c = (v: Inputs): number => Math.cos(theta(v));
-const s = (v: Inputs): number => Math.sin(theta(v));
-const axis = (v: Inputs): V.Vec3 => vecIn(v, 'v');
-const sv = (v: Inputs): V.Vec3 => V.scale(axis(v), s(v));
-const msv = (v: Inputs): V.Vec3 => V.scale(axis(v), -s(v));
-/** q = (cos θ, sin θ v). */
-const q = (v: Inputs): Q.Quat => pq(c(v), sv(v));
-/** The slide's right factor (cos θ, −sin θ v) = q* = q⁻¹. */
-const qStar = (v: Inputs): Q.Quat => pq(c(v), msv(v));
 /** (s, a) times (cos θ, −sin θ v), with the Hamilton product of src/math. */
 const timesQStar = (v: Inputs, s0: number, a: V.Vec3): number[] =>
   qt(Q.multiply(pq(s0, a), qStar(v)));
-const thetaInput = { name: 'theta', tex: '\\theta', min: -Math.PI, max: Math.PI };
 
 /** q v q⁻¹ = (0, v): the axis is not moved ("Action on v"). */
 export const actionOnV: Derivation = {
@@ -27,36 +17,12 @@ export const actionOnV: Derivation = {
   title: 'The action on the axis v',
   slide: 'Action on \\vec{v}',
   components: WXYZ,
-  inputs: [thetaInput, ...vecInputs('v', '\\vec{v}')],
+  inputs: [THETA_INPUT, ...vecInputs('v', '\\vec{v}')],
   normalizeInputs: (v) => withUnitVec(v, 'v'),
   steps: chain(
     (v) => qt(qmul(q(v), Q.fromVector(axis(v)), Q.inverse(q(v)))),
     [
-      {
-        id: 'sandwich',
-        tex: 'q\\vec{v}q^{-1} = (\\cos\\theta, \\sin\\theta\\vec{v})(0, \\vec{v})(\\cos\\theta, -\\sin\\theta\\vec{v})',
-        why: '$q^{-1} = q^* = (\\cos\\theta, -\\sin\\theta\\vec v)$ for a unit $q$',
-        value: (v) => qt(qmul(q(v), Q.fromVector(axis(v)), qStar(v))),
-      },
-      {
-        id: 'first-product',
-        tex: '= \\hl{(0\\cos\\theta - (\\sin\\theta\\vec{v}) \\cdot \\vec{v}, (\\sin\\theta\\vec{v}) \\times \\vec{v} + \\cos\\theta\\vec{v} + 0(\\sin\\theta\\vec{v}))}(\\cos\\theta, -\\sin\\theta\\vec{v})',
-        why: '"More Multiplication": $(w_1w_2 - \\vec v_1 \\cdot \\vec v_2,\\ \\vec v_1 \\times \\vec v_2 + w_1\\vec v_2 + w_2\\vec v_1)$',
-        value: (v) => qt(Q.multiply(pairProduct(c(v), sv(v), 0, axis(v)), qStar(v))),
-      },
-      {
-        id: 'pull-out',
-        tex: '= (\\hl{0 - \\sin\\theta(\\vec{v} \\cdot \\vec{v})}, \\hl{\\sin\\theta(\\vec{v} \\times \\vec{v})} + \\cos\\theta\\vec{v} + \\hl{\\vec{0}})(\\cos\\theta, -\\sin\\theta\\vec{v})',
-        why: 'scalars come out of dot and cross products',
-        value: (v) => {
-          const a = axis(v);
-          return timesQStar(
-            v,
-            0 - s(v) * V.dot(a, a),
-            vsum(V.scale(V.cross(a, a), s(v)), V.scale(a, c(v)), V.ZERO3),
-          );
-        },
-      },
+      ...sandwichLines(axis, '\\vec{v}'),
       {
         id: 'unit-axis',
         tex: '= (-\\sin\\theta\\hl{(1)}, \\sin\\theta\\hl{(\\vec{0})} + \\cos\\theta\\vec{v})(\\cos\\theta, -\\sin\\theta\\vec{v})',

@@ -13,20 +13,12 @@ import {
   withUnitPerpendicular,
   withUnitVec,
 } from './action-common';
+import { axis, c, msv, q, qStar, s, sandwichLines, theta, THETA_INPUT } from './action-sandwich';
 import { chain, qmul, qt, WXYZ } from './helpers';
 import type { Derivation, Inputs } from './types';
 
-const theta = (v: Inputs): number => v['theta'] ?? 0;
-const c = (v: Inputs): number => Math.cos(theta(v));
-const s = (v: Inputs): number => Math.sin(theta(v));
-const axis = (v: Inputs): V.Vec3 => vecIn(v, 'v');
 const w = (v: Inputs): V.Vec3 => vecIn(v, 'w');
 const n = (v: Inputs): V.Vec3 => V.cross(axis(v), w(v));
-const sv = (v: Inputs): V.Vec3 => V.scale(axis(v), s(v));
-const msv = (v: Inputs): V.Vec3 => V.scale(axis(v), -s(v));
-const q = (v: Inputs): Q.Quat => pq(c(v), sv(v));
-/** The slide's right factor (cos θ, −sin θ v) = q* = q⁻¹. */
-const qStar = (v: Inputs): Q.Quat => pq(c(v), msv(v));
 /** sin θ n + cos θ w, the vector part after the first product. */
 const mid = (v: Inputs): V.Vec3 => V.add(V.scale(n(v), s(v)), V.scale(w(v), c(v)));
 
@@ -36,39 +28,12 @@ export const actionOnW: Derivation = {
   title: 'The action on w, perpendicular to the axis',
   slide: 'Action on \\vec{w}',
   components: WXYZ,
-  inputs: [
-    { name: 'theta', tex: '\\theta', min: -Math.PI, max: Math.PI },
-    ...vecInputs('v', '\\vec{v}'),
-    ...vecInputs('w', '\\vec{w}'),
-  ],
+  inputs: [THETA_INPUT, ...vecInputs('v', '\\vec{v}'), ...vecInputs('w', '\\vec{w}')],
   normalizeInputs: (v) => withUnitPerpendicular(withUnitVec(v, 'v'), 'w', 'v'),
   steps: chain(
     (v) => qt(qmul(q(v), Q.fromVector(w(v)), Q.inverse(q(v)))),
     [
-      {
-        id: 'sandwich',
-        tex: 'q\\vec{w}q^{-1} = (\\cos\\theta, \\sin\\theta\\vec{v})(0, \\vec{w})(\\cos\\theta, -\\sin\\theta\\vec{v})',
-        why: '$q^{-1} = q^* = (\\cos\\theta, -\\sin\\theta\\vec v)$ for a unit $q$',
-        value: (v) => qt(qmul(q(v), Q.fromVector(w(v)), qStar(v))),
-      },
-      {
-        id: 'first-product',
-        tex: '= \\hl{(0\\cos\\theta - (\\sin\\theta\\vec{v}) \\cdot \\vec{w}, (\\sin\\theta\\vec{v}) \\times \\vec{w} + \\cos\\theta\\vec{w} + 0(\\sin\\theta\\vec{v}))}(\\cos\\theta, -\\sin\\theta\\vec{v})',
-        why: '"More Multiplication": $(w_1w_2 - \\vec v_1 \\cdot \\vec v_2,\\ \\vec v_1 \\times \\vec v_2 + w_1\\vec v_2 + w_2\\vec v_1)$',
-        value: (v) => qt(Q.multiply(pairProduct(c(v), sv(v), 0, w(v)), qStar(v))),
-      },
-      {
-        id: 'pull-out',
-        tex: '= (\\hl{0 - \\sin\\theta(\\vec{v} \\cdot \\vec{w})}, \\hl{\\sin\\theta(\\vec{v} \\times \\vec{w})} + \\cos\\theta\\vec{w} + \\hl{\\vec{0}})(\\cos\\theta, -\\sin\\theta\\vec{v})',
-        why: 'scalars come out of dot and cross products',
-        value: (v) => {
-          const left = pq(
-            0 - s(v) * V.dot(axis(v), w(v)),
-            vsum(V.scale(V.cross(axis(v), w(v)), s(v)), V.scale(w(v), c(v)), V.ZERO3),
-          );
-          return qt(Q.multiply(left, qStar(v)));
-        },
-      },
+      ...sandwichLines(w, '\\vec{w}'),
       {
         id: 'basis',
         tex: '= (-\\sin\\theta\\hl{(0)}, \\sin\\theta\\hl{(\\vec{n})} + \\cos\\theta\\vec{w})(\\cos\\theta, -\\sin\\theta\\vec{v})',
