@@ -22,6 +22,8 @@ const qInv = (v: Inputs): Q.Quat => Q.inverse(q(v));
 const U = (v: Inputs): Q.Quat => Q.fromVector(vecIn(v, 'u'));
 /** p = q u q⁻¹, computed with src/math. */
 const pOfU = (v: Inputs): Q.Quat => qmul(q(v), U(v), qInv(v));
+/** p + p*, as a tuple: (2p_w, 0) ("Conjugation"). */
+const plusConjugate = (p: Q.Quat): number[] => qt(Q.add(p, Q.conjugate(p)));
 
 const EDGES_4 = [
   { ...quatEdge('q', 1, 0, 0, 0), ...vecEdge('u', 1, 2, 3) },
@@ -45,25 +47,19 @@ export const lemma4: Derivation = {
         id: 'conjugate-sum',
         tex: '2p_w = p + p^*',
         why: '$(w, \\vec v) + (w, \\vec v)^* = (2w, \\vec 0)$ ("Conjugation"), with $p = q\\vec u q^{-1}$',
-        value: (v) => qt(Q.add(pOfU(v), Q.conjugate(pOfU(v)))),
+        value: (v) => plusConjugate(pOfU(v)),
       },
       {
         id: 'substitute',
         tex: '= \\hl{q\\vec{u}q^{-1} + (q\\vec{u}q^{-1})^*}',
         why: '$p = q\\vec u q^{-1}$',
-        value: (v) => {
-          const p = qmul(q(v), U(v), qInv(v));
-          return qt(Q.add(p, Q.conjugate(p)));
-        },
+        value: (v) => plusConjugate(qmul(q(v), U(v), qInv(v))),
       },
       {
         id: 'unit-inverse',
         tex: '= q\\vec{u}\\hl{q^*} + (q\\vec{u}\\hl{q^*})^*',
         why: '$q^{-1} = q^*/N(q) = q^*$ for a unit $q$',
-        value: (v) => {
-          const p = qmul(q(v), U(v), qStar(v));
-          return qt(Q.add(p, Q.conjugate(p)));
-        },
+        value: (v) => plusConjugate(qmul(q(v), U(v), qStar(v))),
       },
       {
         id: 'conjugate-product',
