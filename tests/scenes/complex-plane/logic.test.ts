@@ -3,33 +3,17 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import * as C from '../../../src/math/complex';
-import {
-  GRID,
-  MAX_R,
-  arcPath,
-  cartesianText,
-  clampPoint,
-  conjugateLine,
-  dragTo,
-  keyStep,
-  planeFrame,
-  polarText,
-  productCheck,
-  productLines,
-  slideArctanNote,
-  snapPoint,
-  timesI,
-} from '../../../src/scenes/complex-plane/logic';
+import * as logic from '../../../src/scenes/complex-plane/logic';
 import { SEED, expectClose } from '../../support/close';
 
 const point = fc
   .tuple(fc.double({ min: -5, max: 5, noNaN: true }), fc.double({ min: -5, max: 5, noNaN: true }))
   .map(([a, b]) => C.complex(a, b));
-const inDisc = point.map(clampPoint);
+const inDisc = point.map(logic.clampPoint);
 
 describe('the picture’s coordinates', () => {
   it('puts 0 in the middle, 1 to the right and i up, and maps back', () => {
-    const f = planeFrame(400, 300);
+    const f = logic.planeFrame(400, 300);
     expect(f.toPx(C.complex(0, 0))).toEqual({ x: 200, y: 150 });
     expect(f.toPx(C.complex(1, 0)).x).toBeGreaterThan(200);
     expect(f.toPx(C.complex(0, 1)).y).toBeLessThan(150);
@@ -40,8 +24,8 @@ describe('the picture’s coordinates', () => {
   });
 
   it('keeps the largest product inside the picture', () => {
-    const f = planeFrame(360, 270);
-    const far = f.toPx(C.fromPolar(MAX_R * MAX_R, Math.PI / 2));
+    const f = logic.planeFrame(360, 270);
+    const far = f.toPx(C.fromPolar(logic.MAX_R * logic.MAX_R, Math.PI / 2));
     expect(far.y).toBeGreaterThanOrEqual(0);
   });
 });
@@ -50,31 +34,35 @@ describe('where drags and keys put a point', () => {
   it('clamps to |p| ≤ MAX_R along the same direction; snapping lands on the grid inside the disc', () => {
     fc.assert(
       fc.property(point, (p) => {
-        const c = dragTo(p, false);
-        expect(C.modulus(c)).toBeLessThanOrEqual(MAX_R + 1e-12);
+        const c = logic.dragTo(p, false);
+        expect(C.modulus(c)).toBeLessThanOrEqual(logic.MAX_R + 1e-12);
         if (C.modulus(p) > 1e-9) expect(Math.abs(C.argument(c) - C.argument(p))).toBeLessThan(1e-9);
-        const s = dragTo(p, true);
-        expect(C.modulus(s)).toBeLessThanOrEqual(MAX_R);
-        expect(Number.isInteger(s.re / GRID) && Number.isInteger(s.im / GRID)).toBe(true);
+        const s = logic.dragTo(p, true);
+        expect(C.modulus(s)).toBeLessThanOrEqual(logic.MAX_R);
+        expect(Number.isInteger(s.re / logic.GRID) && Number.isInteger(s.im / logic.GRID)).toBe(
+          true,
+        );
       }),
       { numRuns: 1000, seed: SEED },
     );
-    expect(snapPoint(C.complex(1.3, 0.74))).toEqual(C.complex(1.5, 0.5));
+    expect(logic.snapPoint(C.complex(1.3, 0.74))).toEqual(C.complex(1.5, 0.5));
   });
 
   it('arrows step by 0.1 (Alt 0.01), Shift jumps to the next grid line', () => {
-    expect(keyStep(C.complex(1, 0.5), 1, 0, false, false)).toEqual(C.complex(1.1, 0.5));
-    expect(keyStep(C.complex(1, 0.5), 0, -1, false, true)).toEqual(C.complex(1, 0.49));
-    expect(keyStep(C.complex(0.3, 0.2), 1, 0, true, false)).toEqual(C.complex(0.5, 0));
-    expect(keyStep(C.complex(0.5, 0), 1, 0, true, false)).toEqual(C.complex(1, 0));
-    expect(keyStep(C.complex(-0.5, 0), -1, 0, true, false)).toEqual(C.complex(-1, 0));
-    expect(C.modulus(keyStep(C.complex(1.8, 0), 1, 0, false, false))).toBeLessThanOrEqual(MAX_R);
+    expect(logic.keyStep(C.complex(1, 0.5), 1, 0, false, false)).toEqual(C.complex(1.1, 0.5));
+    expect(logic.keyStep(C.complex(1, 0.5), 0, -1, false, true)).toEqual(C.complex(1, 0.49));
+    expect(logic.keyStep(C.complex(0.3, 0.2), 1, 0, true, false)).toEqual(C.complex(0.5, 0));
+    expect(logic.keyStep(C.complex(0.5, 0), 1, 0, true, false)).toEqual(C.complex(1, 0));
+    expect(logic.keyStep(C.complex(-0.5, 0), -1, 0, true, false)).toEqual(C.complex(-1, 0));
+    expect(C.modulus(logic.keyStep(C.complex(1.8, 0), 1, 0, false, false))).toBeLessThanOrEqual(
+      logic.MAX_R,
+    );
   });
 
   it('× i keeps the length and turns by 90°', () => {
     fc.assert(
       fc.property(inDisc, (p) => {
-        const q = timesI(p);
+        const q = logic.timesI(p);
         expectClose(C.modulus(q), C.modulus(p));
         expectClose(q, C.complex(-p.im, p.re));
       }),
@@ -87,7 +75,7 @@ describe('the product check', () => {
   it('r3 = r1 r2 and θ3 = θ1 + θ2 up to whole turns', () => {
     fc.assert(
       fc.property(inDisc, inDisc, (a, b) => {
-        const c = productCheck(a, b);
+        const c = logic.productCheck(a, b);
         expectClose(c.product, C.multiply(a, b), 0);
         expectClose(c.r3, c.r1 * c.r2, 1e-12);
         if (c.r3 > 1e-9) {
@@ -100,46 +88,49 @@ describe('the product check', () => {
   });
 
   it('says when θ1 + θ2 left (−180°, 180°] and names the equivalent angle', () => {
-    const [, angles] = productLines(
-      productCheck(C.fromPolar(1, (150 * Math.PI) / 180), C.fromPolar(1, (100 * Math.PI) / 180)),
+    const [, angles] = logic.productLines(
+      logic.productCheck(
+        C.fromPolar(1, (150 * Math.PI) / 180),
+        C.fromPolar(1, (100 * Math.PI) / 180),
+      ),
     );
     expect(angles).toBe('θ₃ = θ₁ + θ₂: 150.0° + 100.0° = 250.0° ≡ −110.0° (mod 360°)');
-    const [, zero] = productLines(productCheck(C.complex(0, 0), C.complex(1, 1)));
+    const [, zero] = logic.productLines(logic.productCheck(C.complex(0, 0), C.complex(1, 1)));
     expect(zero).toMatch(/no angle/);
   });
 });
 
 describe('readouts', () => {
   it('Cartesian and polar text, with a true minus and no −0', () => {
-    expect(cartesianText(C.complex(-0.25, -1))).toBe('−0.250 − 1.000i');
-    expect(cartesianText(C.complex(1, -0.0001))).toBe('1.000 + 0.000i');
-    expect(polarText(C.complex(0, 2))).toBe('r = 2.000, θ = 90.0°');
-    expect(polarText(C.complex(0, 0))).toMatch(/undefined at 0/);
+    expect(logic.cartesianText(C.complex(-0.25, -1))).toBe('−0.250 − 1.000i');
+    expect(logic.cartesianText(C.complex(1, -0.0001))).toBe('1.000 + 0.000i');
+    expect(logic.polarText(C.complex(0, 2))).toBe('r = 2.000, θ = 90.0°');
+    expect(logic.polarText(C.complex(0, 0))).toMatch(/undefined at 0/);
   });
 
   it('p p* = r², real', () => {
-    expect(conjugateLine(C.complex(1, 0.5), 'p')).toBe(
+    expect(logic.conjugateLine(C.complex(1, 0.5), 'p')).toBe(
       'p* = 1.000 − 0.500i; pp* = 1.250 + 0.000i = r² = 1.250',
     );
   });
 
   it('names the slide’s arctan(b/a) mistake in the left half-plane and on the imaginary axis only', () => {
-    expect(slideArctanNote(C.complex(1, 1), 'p')).toBe('');
-    expect(slideArctanNote(C.complex(-1, 1), 'p')).toMatch(
+    expect(logic.slideArctanNote(C.complex(1, 1), 'p')).toBe('');
+    expect(logic.slideArctanNote(C.complex(-1, 1), 'p')).toMatch(
       /arctan\(b\/a\) = −45.0° points the opposite way; atan2\(b, a\) = 135.0°/,
     );
-    expect(slideArctanNote(C.complex(0, 1), 'p')).toMatch(/divides by zero/);
+    expect(logic.slideArctanNote(C.complex(0, 1), 'p')).toMatch(/divides by zero/);
   });
 
   it('arcs are drawn in either direction and vanish when empty; never NaN', () => {
-    const f = planeFrame(400, 300);
-    expect(arcPath(f, 1, 0, 0)).toBe('');
+    const f = logic.planeFrame(400, 300);
+    expect(logic.arcPath(f, 1, 0, 0)).toBe('');
     for (const [a, b] of [
       [0, 3],
       [0, -3],
       [2, 2 + 2 * Math.PI - 0.01],
     ] as const) {
-      const d = arcPath(f, 1, a, b);
+      const d = logic.arcPath(f, 1, a, b);
       expect(d.startsWith('M ')).toBe(true);
       expect(d).not.toMatch(/NaN|Infinity/);
     }
