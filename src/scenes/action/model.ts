@@ -1,17 +1,7 @@
 // The action scene's objects: the axis v, a faint sphere through p, p and p′, the part of p along v,
 // w and w′ across it, the basis arrows ŵ and n̂, the (ŵ, n̂) plane as a disc, p's full circle and the
 // arc of the turn. Only shapes live here; every position comes from action-logic.ts (src/math).
-import {
-  CircleGeometry,
-  DoubleSide,
-  Group,
-  Mesh,
-  MeshBasicMaterial,
-  MeshLambertMaterial,
-  SphereGeometry,
-  type LineBasicMaterial,
-  type Scene,
-} from 'three';
+import * as THREE from 'three';
 import { litScene } from '../shared/lights';
 import { rotationBetween } from '../../math/great-circle';
 import * as V from '../../math/vec3';
@@ -34,13 +24,13 @@ export const ACTION_COLORS = {
 } as const;
 
 type Tinted = {
-  material: MeshLambertMaterial | LineBasicMaterial | MeshBasicMaterial;
+  material: THREE.MeshLambertMaterial | THREE.LineBasicMaterial | THREE.MeshBasicMaterial;
   color: number;
 };
 
 /** The built scene: `place` moves everything to a picture; `parts` lists what each highlight colours. */
 export interface ActionModel {
-  readonly scene: Scene;
+  readonly scene: THREE.Scene;
   readonly parts: ReadonlyMap<ActionPart, readonly Tinted[]>;
   place(pic: ActionPicture, arc: readonly Vec3[], circle: readonly Vec3[]): void;
 }
@@ -49,9 +39,9 @@ export interface ActionModel {
 export function buildActionModel(): ActionModel {
   const scene = litScene({ x: 2, y: 5, z: 4 }, 1.4);
 
-  const sphere = new Mesh(
-    new SphereGeometry(1, 40, 24),
-    new MeshLambertMaterial({
+  const sphere = new THREE.Mesh(
+    new THREE.SphereGeometry(1, 40, 24),
+    new THREE.MeshLambertMaterial({
       color: 0x9aa8c0,
       transparent: true,
       opacity: 0.12,
@@ -67,17 +57,17 @@ export function buildActionModel(): ActionModel {
   const wImage = buildArrow(ACTION_COLORS.image, 0.02);
   const wHat = buildArrow(ACTION_COLORS.w, 0.014);
   const nHat = buildArrow(ACTION_COLORS.n, 0.014);
-  const discMaterial = new MeshBasicMaterial({
+  const discMaterial = new THREE.MeshBasicMaterial({
     color: ACTION_COLORS.n,
     transparent: true,
     opacity: 0.1,
-    side: DoubleSide,
+    side: THREE.DoubleSide,
     depthWrite: false,
   });
-  const disc = new Mesh(new CircleGeometry(1, 64), discMaterial);
+  const disc = new THREE.Mesh(new THREE.CircleGeometry(1, 64), discMaterial);
   const circle = buildPolyline(0x8a94a6, 130, 0.7);
   const arc = buildPolyline(ACTION_COLORS.arc, 130);
-  const arcTube = new Group(); // the arc drawn a second time, 1 px out, so it reads as a thicker line
+  const arcTube = new THREE.Group(); // the arc drawn a second time, 1 px out, so it reads as a thicker line
   const arc2 = buildPolyline(ACTION_COLORS.arc, 130);
   arcTube.add(arc2.line);
   scene.add(

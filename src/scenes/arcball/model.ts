@@ -2,19 +2,7 @@
 // (red, green, blue) reaching to the ball, seen through an orthographic camera measured in CSS pixels,
 // so the ball's circle drawn over the picture has exactly the radius the mapping uses.
 // Only shapes live here; orientations are set from src/math by the scene.
-import {
-  BoxGeometry,
-  ConeGeometry,
-  CylinderGeometry,
-  EdgesGeometry,
-  Group,
-  LineBasicMaterial,
-  LineSegments,
-  Mesh,
-  MeshLambertMaterial,
-  OrthographicCamera,
-  type Scene,
-} from 'three';
+import * as THREE from 'three';
 import { litScene } from '../shared/lights';
 import type { ControllerId } from './logic';
 import type { Pane } from './layout';
@@ -28,19 +16,19 @@ const HALF_EDGE = 0.42;
 
 /** The built scene: camera, and one object group per controller. */
 export interface ArcballModel {
-  readonly scene: Scene;
-  readonly camera: OrthographicCamera;
-  readonly objects: Readonly<Record<ControllerId, Group>>;
+  readonly scene: THREE.Scene;
+  readonly camera: THREE.OrthographicCamera;
+  readonly objects: Readonly<Record<ControllerId, THREE.Group>>;
 }
 
 /** One axis: a rod from the centre and a cone tip at the ball's surface. */
-function axisArrow(axis: 'x' | 'y' | 'z'): Group {
-  const material = new MeshLambertMaterial({ color: AXIS_COLORS[axis] });
-  const rod = new Mesh(new CylinderGeometry(0.025, 0.025, 0.84, 10), material);
+function axisArrow(axis: 'x' | 'y' | 'z'): THREE.Group {
+  const material = new THREE.MeshLambertMaterial({ color: AXIS_COLORS[axis] });
+  const rod = new THREE.Mesh(new THREE.CylinderGeometry(0.025, 0.025, 0.84, 10), material);
   rod.position.y = 0.42;
-  const tip = new Mesh(new ConeGeometry(0.07, 0.16, 14), material);
+  const tip = new THREE.Mesh(new THREE.ConeGeometry(0.07, 0.16, 14), material);
   tip.position.y = 0.92;
-  const g = new Group();
+  const g = new THREE.Group();
   g.add(rod, tip);
   if (axis === 'x') g.rotation.z = -Math.PI / 2; // the rod is built along +y; turn it onto +x
   if (axis === 'z') g.rotation.x = Math.PI / 2; // and onto +z
@@ -48,12 +36,17 @@ function axisArrow(axis: 'x' | 'y' | 'z'): Group {
 }
 
 /** One controller's object, in ball units (radius 1). */
-function buildObject(): Group {
-  const object = new Group();
-  const box = new BoxGeometry(2 * HALF_EDGE, 2 * HALF_EDGE, 2 * HALF_EDGE);
-  const faces = FACE_COLORS.map((color) => new MeshLambertMaterial({ color }));
-  object.add(new Mesh(box, faces));
-  object.add(new LineSegments(new EdgesGeometry(box), new LineBasicMaterial({ color: 0x33415c })));
+function buildObject(): THREE.Group {
+  const object = new THREE.Group();
+  const box = new THREE.BoxGeometry(2 * HALF_EDGE, 2 * HALF_EDGE, 2 * HALF_EDGE);
+  const faces = FACE_COLORS.map((color) => new THREE.MeshLambertMaterial({ color }));
+  object.add(new THREE.Mesh(box, faces));
+  object.add(
+    new THREE.LineSegments(
+      new THREE.EdgesGeometry(box),
+      new THREE.LineBasicMaterial({ color: 0x33415c }),
+    ),
+  );
   object.add(axisArrow('x'), axisArrow('y'), axisArrow('z'));
   return object;
 }
@@ -63,7 +56,7 @@ export function buildArcball(): ArcballModel {
   const scene = litScene({ x: -0.5, y: 0.8, z: 1 }, 1.9, 1.6);
   const objects = { follow: buildObject(), shoemake: buildObject() };
   scene.add(objects.follow, objects.shoemake);
-  const camera = new OrthographicCamera(-1, 1, 1, -1, 1, 4000);
+  const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 1, 4000);
   camera.position.set(0, 0, 2000); // looks down −z: x right, y up, z towards the reader, as on the ball
   return { scene, camera, objects };
 }

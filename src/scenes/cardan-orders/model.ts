@@ -1,16 +1,6 @@
 // The cardan-orders scene's objects: world axes (x red, y green, z blue), ghost A (the aeroplane,
 // see-through) and ghost B (the aeroplane's orange outline). Shapes only; src/math turns them.
-import {
-  BufferGeometry,
-  ConeGeometry,
-  Float32BufferAttribute,
-  Group,
-  Line,
-  LineBasicMaterial,
-  Mesh,
-  MeshBasicMaterial,
-  type Scene,
-} from 'three';
+import * as THREE from 'three';
 import { litScene } from '../shared/lights';
 import { buildAeroplane, buildAeroplaneOutline } from '../shared/aeroplane';
 
@@ -22,23 +12,23 @@ const AXIS_LENGTH = 2.1;
 
 /** The built scene and the two ghosts the scene file turns. */
 export interface CardanModel {
-  scene: Scene;
-  ghostA: Group;
-  ghostB: Group;
+  scene: THREE.Scene;
+  ghostA: THREE.Group;
+  ghostB: THREE.Group;
 }
 
 /** One world axis from the origin, with a cone at its positive end. */
-function axis(name: 'x' | 'y' | 'z'): Group {
-  const g = new Group();
+function axis(name: 'x' | 'y' | 'z'): THREE.Group {
+  const g = new THREE.Group();
   const end = { x: [AXIS_LENGTH, 0, 0], y: [0, AXIS_LENGTH, 0], z: [0, 0, AXIS_LENGTH] }[name];
-  const geometry = new BufferGeometry();
-  geometry.setAttribute('position', new Float32BufferAttribute([0, 0, 0, ...end], 3));
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.Float32BufferAttribute([0, 0, 0, ...end], 3));
   const color = AXIS_COLORS[name];
-  g.add(new Line(geometry, new LineBasicMaterial({ color })));
-  const cone = new ConeGeometry(0.05, 0.16, 12); // along +Y
+  g.add(new THREE.Line(geometry, new THREE.LineBasicMaterial({ color })));
+  const cone = new THREE.ConeGeometry(0.05, 0.16, 12); // along +Y
   if (name === 'x') cone.rotateZ(-Math.PI / 2);
   if (name === 'z') cone.rotateX(Math.PI / 2);
-  const tip = new Mesh(cone, new MeshBasicMaterial({ color }));
+  const tip = new THREE.Mesh(cone, new THREE.MeshBasicMaterial({ color }));
   tip.position.set(end[0]!, end[1]!, end[2]!);
   g.add(tip);
   return g;

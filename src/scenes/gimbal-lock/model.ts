@@ -1,14 +1,6 @@
 // The gimbal-lock scene's objects: the shared aeroplane (src/scenes/shared/aeroplane.ts) in a
 // three-ring gimbal on a stand. Only shapes live here; orientations are set from src/math by the scene.
-import {
-  CylinderGeometry,
-  Group,
-  Mesh,
-  MeshLambertMaterial,
-  TorusGeometry,
-  type BufferGeometry,
-  type Scene,
-} from 'three';
+import * as THREE from 'three';
 import { litScene } from '../shared/lights';
 import { buildAeroplane } from '../shared/aeroplane';
 
@@ -27,24 +19,24 @@ export const COLORS = {
 
 /** The built scene and the parts the scene file turns and recolours. */
 export interface GimbalModel {
-  scene: Scene;
-  yawGroup: Group;
-  pitchGroup: Group;
-  rollGroup: Group;
-  yawRing: MeshLambertMaterial;
-  pitchRing: MeshLambertMaterial;
-  rollAxle: MeshLambertMaterial;
-  yawAxle: MeshLambertMaterial;
+  scene: THREE.Scene;
+  yawGroup: THREE.Group;
+  pitchGroup: THREE.Group;
+  rollGroup: THREE.Group;
+  yawRing: THREE.MeshLambertMaterial;
+  pitchRing: THREE.MeshLambertMaterial;
+  rollAxle: THREE.MeshLambertMaterial;
+  yawAxle: THREE.MeshLambertMaterial;
 }
 
 const mesh = (
-  geometry: BufferGeometry,
-  material: MeshLambertMaterial,
+  geometry: THREE.BufferGeometry,
+  material: THREE.MeshLambertMaterial,
   x = 0,
   y = 0,
   z = 0,
-): Mesh => {
-  const m = new Mesh(geometry, material);
+): THREE.Mesh => {
+  const m = new THREE.Mesh(geometry, material);
   m.position.set(x, y, z);
   return m;
 };
@@ -54,9 +46,9 @@ function rod(
   axis: 'x' | 'y' | 'z',
   half: number,
   radius: number,
-  material: MeshLambertMaterial,
-): Mesh {
-  const g = new CylinderGeometry(radius, radius, 2 * half, 10); // along Y
+  material: THREE.MeshLambertMaterial,
+): THREE.Mesh {
+  const g = new THREE.CylinderGeometry(radius, radius, 2 * half, 10); // along Y
   if (axis === 'x') g.rotateZ(Math.PI / 2);
   if (axis === 'z') g.rotateX(Math.PI / 2);
   return mesh(g, material);
@@ -67,8 +59,8 @@ function pins(
   axis: 'x' | 'y' | 'z',
   from: number,
   to: number,
-  material: MeshLambertMaterial,
-): Mesh[] {
+  material: THREE.MeshLambertMaterial,
+): THREE.Mesh[] {
   const mid = (from + to) / 2;
   return [1, -1].map((sign) => {
     const pin = rod(axis, (to - from) / 2 + TUBE, 0.035, material);
@@ -78,8 +70,8 @@ function pins(
 }
 
 /** A ring of radius r whose plane has the given rest normal (the torus is built normal to Z). */
-function ring(r: number, normal: 'x' | 'y' | 'z', material: MeshLambertMaterial): Mesh {
-  const g = new TorusGeometry(r, TUBE, 12, 96);
+function ring(r: number, normal: 'x' | 'y' | 'z', material: THREE.MeshLambertMaterial): THREE.Mesh {
+  const g = new THREE.TorusGeometry(r, TUBE, 12, 96);
   if (normal === 'y') g.rotateX(Math.PI / 2);
   if (normal === 'x') g.rotateY(Math.PI / 2);
   return mesh(g, material);
@@ -89,12 +81,12 @@ function ring(r: number, normal: 'x' | 'y' | 'z', material: MeshLambertMaterial)
 export function buildGimbal(): GimbalModel {
   const scene = litScene({ x: 3, y: 6, z: 4 }, 1.6);
 
-  const metal = new MeshLambertMaterial({ color: 0x6b7280 });
-  const yawRing = new MeshLambertMaterial({ color: COLORS.yaw });
-  const pitchRing = new MeshLambertMaterial({ color: COLORS.pitch });
-  const rollRing = new MeshLambertMaterial({ color: COLORS.roll });
-  const yawAxle = new MeshLambertMaterial({ color: COLORS.yaw });
-  const rollAxle = new MeshLambertMaterial({ color: COLORS.roll });
+  const metal = new THREE.MeshLambertMaterial({ color: 0x6b7280 });
+  const yawRing = new THREE.MeshLambertMaterial({ color: COLORS.yaw });
+  const pitchRing = new THREE.MeshLambertMaterial({ color: COLORS.pitch });
+  const rollRing = new THREE.MeshLambertMaterial({ color: COLORS.roll });
+  const yawAxle = new THREE.MeshLambertMaterial({ color: COLORS.yaw });
+  const rollAxle = new THREE.MeshLambertMaterial({ color: COLORS.roll });
 
   // The stand and the vertical yaw axle (fixed: yaw turns about it).
   const stand = rod('y', 0.35, 0.05, metal);
@@ -102,21 +94,21 @@ export function buildGimbal(): GimbalModel {
   const topPin = rod('y', 0.2, 0.04, metal);
   topPin.position.y = RING_RADIUS.yaw + 0.15;
   scene.add(topPin);
-  const base = new CylinderGeometry(0.7, 0.8, 0.12, 32);
+  const base = new THREE.CylinderGeometry(0.7, 0.8, 0.12, 32);
   scene.add(stand, mesh(base, metal, 0, -RING_RADIUS.yaw - 0.72, 0));
   const yawLine = rod('y', RING_RADIUS.yaw + 0.5, 0.012, yawAxle);
   scene.add(yawLine);
 
   // Outer ring: turns about Y; its plane holds Y and the pitch pivots on X.
-  const yawGroup = new Group();
+  const yawGroup = new THREE.Group();
   yawGroup.add(ring(RING_RADIUS.yaw, 'z', yawRing));
   // Middle ring: turns about X; its plane holds X and the roll pivots on Z.
-  const pitchGroup = new Group();
+  const pitchGroup = new THREE.Group();
   pitchGroup.add(ring(RING_RADIUS.pitch, 'y', pitchRing));
   pitchGroup.add(...pins('x', RING_RADIUS.pitch, RING_RADIUS.yaw, metal));
   pitchGroup.add(rod('z', RING_RADIUS.pitch + 0.5, 0.012, rollAxle)); // the roll axle line
   // Inner ring: turns about Z (the nose line) and carries the aeroplane.
-  const rollGroup = new Group();
+  const rollGroup = new THREE.Group();
   rollGroup.add(ring(RING_RADIUS.roll, 'x', rollRing));
   rollGroup.add(...pins('z', RING_RADIUS.roll, RING_RADIUS.pitch, metal));
   rollGroup.add(buildAeroplane());

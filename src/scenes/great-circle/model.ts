@@ -1,17 +1,7 @@
 // The great-circle scene's objects: a see-through unit sphere, the arrows u, v, n, w, the great
 // circle and the arc u → v, the path u would take as one single turn, the moving point, and a small
 // aeroplane whose nose is u. Shapes only; every direction and point is set from src/math.
-import {
-  ConeGeometry,
-  CylinderGeometry,
-  Group,
-  Line,
-  Mesh,
-  MeshBasicMaterial,
-  MeshLambertMaterial,
-  Scene,
-  SphereGeometry,
-} from 'three';
+import * as THREE from 'three';
 import { buildAeroplane } from '../shared/aeroplane';
 import { faintSphere, pathLine } from '../shared/lines';
 import { litScene } from '../shared/lights';
@@ -32,26 +22,26 @@ export type ArrowName = 'u' | 'v' | 'n' | 'w';
 
 /** The built scene and the parts the scene file moves. */
 export interface CircleModel {
-  readonly scene: Scene;
+  readonly scene: THREE.Scene;
   /** Arrows of length 1 along +Y at rest; turned to their direction by the scene. */
-  readonly arrows: Record<ArrowName, Group>;
-  readonly handles: { readonly u: Mesh; readonly v: Mesh };
-  readonly point: Mesh;
-  readonly circle: Line;
-  readonly arc: Line;
-  readonly single: Line;
-  readonly plane: Group;
+  readonly arrows: Record<ArrowName, THREE.Group>;
+  readonly handles: { readonly u: THREE.Mesh; readonly v: THREE.Mesh };
+  readonly point: THREE.Mesh;
+  readonly circle: THREE.Line;
+  readonly arc: THREE.Line;
+  readonly single: THREE.Line;
+  readonly plane: THREE.Group;
 }
 
 /** A unit arrow along +Y: a shaft and a cone head. */
-function arrow(color: number, radius = 0.018): Group {
-  const g = new Group();
-  const material = new MeshLambertMaterial({ color });
-  const shaftGeometry = new CylinderGeometry(radius, radius, 0.9, 10);
+function arrow(color: number, radius = 0.018): THREE.Group {
+  const g = new THREE.Group();
+  const material = new THREE.MeshLambertMaterial({ color });
+  const shaftGeometry = new THREE.CylinderGeometry(radius, radius, 0.9, 10);
   shaftGeometry.translate(0, 0.45, 0);
-  const headGeometry = new ConeGeometry(radius * 3, 0.1, 14);
+  const headGeometry = new THREE.ConeGeometry(radius * 3, 0.1, 14);
   headGeometry.translate(0, 0.95, 0);
-  g.add(new Mesh(shaftGeometry, material), new Mesh(headGeometry, material));
+  g.add(new THREE.Mesh(shaftGeometry, material), new THREE.Mesh(headGeometry, material));
   return g;
 }
 
@@ -67,16 +57,16 @@ export function buildCircleScene(capacity: number): CircleModel {
     w: arrow(CIRCLE_COLORS.w, 0.012),
   };
   const handle = (color: number) =>
-    new Mesh(new SphereGeometry(0.06, 16, 12), new MeshBasicMaterial({ color }));
+    new THREE.Mesh(new THREE.SphereGeometry(0.06, 16, 12), new THREE.MeshBasicMaterial({ color }));
   const handles = { u: handle(CIRCLE_COLORS.u), v: handle(CIRCLE_COLORS.v) };
-  const point = new Mesh(
-    new SphereGeometry(0.045, 14, 10),
-    new MeshBasicMaterial({ color: CIRCLE_COLORS.arc }),
+  const point = new THREE.Mesh(
+    new THREE.SphereGeometry(0.045, 14, 10),
+    new THREE.MeshBasicMaterial({ color: CIRCLE_COLORS.arc }),
   );
   const circle = pathLine(CIRCLE_COLORS.circle, capacity, 0.7);
   const arc = pathLine(CIRCLE_COLORS.arc, capacity);
   const single = pathLine(CIRCLE_COLORS.single, capacity);
-  const plane = new Group();
+  const plane = new THREE.Group();
   const aeroplane = buildAeroplane();
   aeroplane.scale.setScalar(0.36); // the nose reaches half-way out along u
   plane.add(aeroplane);

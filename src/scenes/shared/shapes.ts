@@ -1,18 +1,7 @@
 // Small drawing pieces the rotation scenes share (action, q-and-minus-q, quaternion-matrix): an arrow between two points, a polyline, a dot, and
 // HTML labels pinned to 3-D points over the picture. Directions, positions and projections come from
 // src/math (rotationBetween, orbit-camera); three.js only draws them.
-import {
-  BufferAttribute,
-  BufferGeometry,
-  ConeGeometry,
-  CylinderGeometry,
-  Group,
-  Line,
-  LineBasicMaterial,
-  Mesh,
-  MeshLambertMaterial,
-  SphereGeometry,
-} from 'three';
+import * as THREE from 'three';
 import { rotationBetween } from '../../math/great-circle';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
@@ -21,20 +10,20 @@ import { projectToPicture, type OrbitPose } from './orbit-camera';
 
 /** An arrow from one point to another: a shaft and a cone head; its colour can be changed. */
 export interface Arrow {
-  readonly group: Group;
-  readonly material: MeshLambertMaterial;
+  readonly group: THREE.Group;
+  readonly material: THREE.MeshLambertMaterial;
   /** Places the arrow from `from` to `to`; hidden when they (nearly) coincide. */
   set(from: Vec3, to: Vec3): void;
 }
 
 /** Builds an arrow of shaft radius `radius` (the head is 2.6× wider and 0.16 long at most). */
 export function buildArrow(color: number, radius = 0.022): Arrow {
-  const material = new MeshLambertMaterial({ color });
-  const shaftGeometry = new CylinderGeometry(radius, radius, 1, 10);
+  const material = new THREE.MeshLambertMaterial({ color });
+  const shaftGeometry = new THREE.CylinderGeometry(radius, radius, 1, 10);
   shaftGeometry.translate(0, 0.5, 0); // from y = 0 to y = 1
-  const shaft = new Mesh(shaftGeometry, material);
-  const head = new Mesh(new ConeGeometry(radius * 2.6, 1, 14), material);
-  const group = new Group();
+  const shaft = new THREE.Mesh(shaftGeometry, material);
+  const head = new THREE.Mesh(new THREE.ConeGeometry(radius * 2.6, 1, 14), material);
+  const group = new THREE.Group();
   group.add(shaft, head);
   return {
     group,
@@ -56,23 +45,23 @@ export function buildArrow(color: number, radius = 0.022): Arrow {
 
 /** A polyline with room for `capacity` points. */
 export interface Polyline {
-  readonly line: Line;
-  readonly material: LineBasicMaterial;
+  readonly line: THREE.Line;
+  readonly material: THREE.LineBasicMaterial;
   set(points: readonly Vec3[]): void;
 }
 
 /** Builds a polyline of `capacity` points (dashed look is left to the material's opacity). */
 export function buildPolyline(color: number, capacity: number, opacity = 1): Polyline {
-  const geometry = new BufferGeometry();
-  geometry.setAttribute('position', new BufferAttribute(new Float32Array(capacity * 3), 3));
-  const material = new LineBasicMaterial({ color, transparent: opacity < 1, opacity });
-  const line = new Line(geometry, material);
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(capacity * 3), 3));
+  const material = new THREE.LineBasicMaterial({ color, transparent: opacity < 1, opacity });
+  const line = new THREE.Line(geometry, material);
   line.frustumCulled = false;
   return {
     line,
     material,
     set(points) {
-      const attr = geometry.getAttribute('position') as BufferAttribute;
+      const attr = geometry.getAttribute('position') as THREE.BufferAttribute;
       const arr = attr.array as Float32Array;
       const n = Math.min(points.length, capacity);
       for (let i = 0; i < n; i++) {
@@ -90,9 +79,9 @@ export function buildPolyline(color: number, capacity: number, opacity = 1): Pol
 export function buildDot(
   color: number,
   radius = 0.06,
-): { mesh: Mesh; material: MeshLambertMaterial } {
-  const material = new MeshLambertMaterial({ color });
-  return { mesh: new Mesh(new SphereGeometry(radius, 18, 12), material), material };
+): { mesh: THREE.Mesh; material: THREE.MeshLambertMaterial } {
+  const material = new THREE.MeshLambertMaterial({ color });
+  return { mesh: new THREE.Mesh(new THREE.SphereGeometry(radius, 18, 12), material), material };
 }
 
 /** HTML labels over the picture, each pinned to a 3-D point (decorative: the readouts say it all). */
