@@ -192,6 +192,7 @@ export class SceneSlot implements FrameClient {
           this.invalidate();
         });
         this.cleanups.push(off);
+        listener?.(store.get()); // the controls show the state from the start, not from its first change
       },
       onDispose: (cleanup) => {
         this.cleanups.push(cleanup);

@@ -20,7 +20,7 @@
 //     const angle = slider(view, view.controls, { beside: 'degrees', // src/widgets/slider.ts
 //       label: 'Angle', min: -180, max: 180, onInput: (d) => state.set({ angle: degToRad(d) }) });
 //     onArrowKeys(view, ({ dx }) => state.set((s) => ({ angle: s.angle + dx * 0.1 })));
-//     view.watch(state, (s) => angle.show(radToDeg(s.angle)));      // redraws on change
+//     view.watch(state, (s) => angle.show(radToDeg(s.angle)));      // shows it now, then on change
 //     const update = () => setOrientation(box, fromAxisRotationAngle(Y_AXIS, state.get().angle));
 //     return { scene, camera, update, dispose() {} };                // the host frees the graph
 //   }
@@ -63,7 +63,10 @@ export interface SceneView {
     handler: (event: E) => void,
     options?: AddEventListenerOptions,
   ): void;
-  /** Subscribes to a store: each batch of changes calls `listener` (if any) and invalidates. */
+  /**
+   * Subscribes to a store: calls `listener` (if any) with the current state at once, then after
+   * each batch of changes, and invalidates on each change.
+   */
   watch<T extends object>(store: Store<T>, listener?: (state: Readonly<T>) => void): void;
   /** Runs `cleanup` on dispose, after the scene's own dispose. */
   onDispose(cleanup: () => void): void;

@@ -121,7 +121,6 @@ export function mount(view: SceneView): MountedScene {
     view.frame.dataset.highlight = s.highlight ?? '';
   };
   view.watch(state, show);
-  show(state.get());
 
   const paint = (part: ActionPart | undefined) => {
     for (const [p, mats] of model.parts) {

@@ -227,10 +227,8 @@ export function mount(view: SceneView): MountedScene {
   }
 
   // The DOM readouts follow the state.
-  const showState = (s: ArcballState) => readouts.show(s);
-  view.watch(state, showState);
   relayout();
-  showState(state.get());
+  view.watch(state, (s) => readouts.show(s));
 
   /** What each ball shows during a drag: u, v, θ, the constraint, and the cursor if it left the ball. */
   const marksOf = (s: ArcballState): Partial<Record<ControllerId, BallMarks>> => {

@@ -153,7 +153,6 @@ export function mount(view: SceneView): MountedScene {
     quats.textContent = `q_A = ${formatQuat(c.qa, 3)}\nq_B = ${formatQuat(c.qb, 3)}\n${sign}`;
   };
   view.watch(state, showState);
-  showState(state.get());
 
   return {
     scene: model.scene,

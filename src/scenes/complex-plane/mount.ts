@@ -173,7 +173,6 @@ export function mount(view: SceneView): MountedScene {
     view.frame.dataset.p2 = `${s.p2.re},${s.p2.im}`;
   };
   view.watch(state, showState);
-  showState(state.get());
 
   return {
     resize(width, height) {

@@ -127,7 +127,6 @@ export function mount(view: SceneView): MountedScene {
     quaternion.textContent = `q = q_yaw·q_pitch·q_roll = ${formatQuat(q, 4)}`;
   };
   view.watch(state, showState);
-  showState(state.get());
 
   return {
     scene: model.scene,

@@ -192,7 +192,6 @@ export function mount(view: SceneView): MountedScene {
     view.frame.dataset.roll = formatNumber(radToDeg(s.roll), 1);
   };
   view.watch(state, showState);
-  showState(state.get());
 
   const pointArrow = (name: ArrowName, dir: V.Vec3) =>
     setOrientation(model.arrows[name], rotationBetween(V.Y_AXIS, dir));

@@ -115,7 +115,6 @@ export function mount(view: SceneView): MountedScene {
     readouts.show(s);
   };
   view.watch(state, show);
-  show(state.get());
 
   return {
     scene: model.scene,

@@ -246,7 +246,6 @@ export function mount(view: SceneView): MountedScene {
     view.frame.dataset.playing = String(s.playing);
   };
   view.watch(state, showState);
-  showState(state.get());
 
   return {
     scene: model.scene,

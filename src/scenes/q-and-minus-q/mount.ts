@@ -132,7 +132,6 @@ export function mount(view: SceneView): MountedScene {
     view.frame.dataset.turnDeg = String(radToDeg(turnSoFar(q, s.t)));
   };
   view.watch(state, show);
-  show(state.get());
 
   return {
     scene,

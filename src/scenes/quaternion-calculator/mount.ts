@@ -141,7 +141,6 @@ export function mount(view: SceneView): MountedScene {
     writeUrl(s);
   };
   view.watch(state, show);
-  show(state.get());
 
   return {
     dispose() {

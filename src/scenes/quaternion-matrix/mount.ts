@@ -139,7 +139,6 @@ export function mount(view: SceneView): MountedScene {
     view.frame.dataset.q = JSON.stringify([q.w, q.x, q.y, q.z]);
   };
   view.watch(state, show);
-  show(state.get());
 
   return {
     scene,

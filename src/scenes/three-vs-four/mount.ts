@@ -113,7 +113,6 @@ export function mount(view: SceneView): MountedScene {
     said.textContent = verdict(e);
   };
   view.watch(state, (s) => show(expand(s.mode)));
-  show(expand(state.get().mode));
 
   // The table and the cycle.
   view.controls.classList.add('tvf-controls');

@@ -222,7 +222,6 @@ export function mount(view: SceneView): MountedScene {
           : 'Times are measured here, in this browser, when you press the button. On the plot, errors below 10⁻¹⁷ (and exact zeros) sit on the bottom line.';
   };
   view.watch(state, show);
-  show(state.get());
 
   return {
     update() {},
