@@ -4,15 +4,7 @@
 // rotation matrices and both quaternions, equal up to sign when they overlap. Logic: -logic.ts.
 import { PerspectiveCamera } from 'three';
 import { slider, type Slider } from '../../widgets/slider';
-import {
-  button,
-  describeViewport,
-  liveNote,
-  readout,
-  group,
-  selectControl,
-  buttonRow,
-} from '../../widgets/controls';
+import * as controls from '../../widgets/controls';
 import { formatMatrix } from '../shared/matrix-text';
 import { EULER_ORDERS, type EulerFrame, type EulerOrder } from '../../math/euler';
 import { degToRad, formatQuat, radToDeg } from '../../widgets/numbers';
@@ -64,25 +56,25 @@ export function mount(view: SceneView): MountedScene {
   const cam = new PerspectiveCamera(30, 4 / 3, 0.1, 100);
   const doc = view.frame.ownerDocument;
 
-  describeViewport(
+  controls.describeViewport(
     view,
     'Two ghost aeroplanes, A see-through and B an orange outline, on the x (red), y (green) and z (blue) axes',
     'The objects overlap when the two triples give the same orientation. Drag the picture, or focus it ' +
       'and use the arrow keys, to look from another side (Shift for small steps).',
   );
 
-  const presets = buttonRow(view);
-  for (const p of PRESETS) button(view, presets, p.label, () => state.set(p.state));
+  const presets = controls.buttonRow(view);
+  for (const p of PRESETS) controls.button(view, presets, p.label, () => state.set(p.state));
 
-  const frameSelect = selectControl(view, view.controls, 'Axes', FRAMES, (frame) =>
+  const frameSelect = controls.selectControl(view, view.controls, 'Axes', FRAMES, (frame) =>
     state.set({ frame }),
   );
 
   // One group per ghost: its order and its three angles.
   type Key = 'a' | 'b';
   const ghostControls = (key: Key, legend: string) => {
-    const fs = group(view, view.controls, legend);
-    const order = selectControl(view, fs, 'Order', ORDERS, (o: EulerOrder) =>
+    const fs = controls.group(view, view.controls, legend);
+    const order = controls.selectControl(view, fs, 'Order', ORDERS, (o: EulerOrder) =>
       state.set((s) => ({ [key]: { ...s[key], order: o } })),
     );
     const setAngle = (name: keyof Triple, d: number) =>
@@ -111,10 +103,10 @@ export function mount(view: SceneView): MountedScene {
   swatch.style.background = `#${OUTLINE_COLOR.toString(16).padStart(6, '0')}`;
   controlsB.order.element.parentElement?.querySelector('legend')?.prepend(swatch);
 
-  const note = liveNote(view, view.controls);
-  const orderNotes = readout(view, view.controls, 'scene-hint');
-  const matrices = readout(view, view.controls, 'scene-readout scene-matrix');
-  const quats = readout(view, view.controls, 'scene-readout scene-lines');
+  const note = controls.liveNote(view, view.controls);
+  const orderNotes = controls.readout(view, view.controls, 'scene-hint');
+  const matrices = controls.readout(view, view.controls, 'scene-readout scene-matrix');
+  const quats = controls.readout(view, view.controls, 'scene-readout scene-lines');
 
   const nudgeView = (dYawDeg: number, dElevDeg: number) =>
     camera.set((c) => ({ pose: orbitBy(c.pose, degToRad(dYawDeg), degToRad(dElevDeg)) }));

@@ -4,14 +4,7 @@
 // lands on v, so two vectors cannot fix the roll. Logic in great-circle-logic.ts.
 import { PerspectiveCamera } from 'three';
 import { slider } from '../../widgets/slider';
-import {
-  button,
-  describeViewport,
-  liveNote,
-  readout,
-  group,
-  buttonRow,
-} from '../../widgets/controls';
+import * as controls from '../../widgets/controls';
 import { toAxisAngle } from '../../math/action';
 import { rotationBetween } from '../../math/great-circle';
 import * as Q from '../../math/quaternion';
@@ -80,7 +73,7 @@ export function mount(view: SceneView): MountedScene {
     view.viewport.append(l);
     labels[name] = l;
   }
-  describeViewport(
+  controls.describeViewport(
     view,
     'Unit sphere with the vectors u (blue) and v (orange), n = u × v (purple), w = v × n (green), and the great circle',
     'Drag the blue or orange dot to move u or v (drag elsewhere to turn the view). Keys, with the picture ' +
@@ -92,8 +85,8 @@ export function mount(view: SceneView): MountedScene {
     stopPlay?.();
     stopPlay = undefined;
   };
-  const buttons = buttonRow(view);
-  button(view, buttons, 'Turn u onto v', () => {
+  const buttons = controls.buttonRow(view);
+  controls.button(view, buttons, 'Turn u onto v', () => {
     stop();
     if (view.reducedMotion) return state.set({ t: 1 });
     state.set({ t: 0 });
@@ -105,11 +98,11 @@ export function mount(view: SceneView): MountedScene {
       return t < 1;
     });
   });
-  button(view, buttons, 'Make v = −u', () => {
+  controls.button(view, buttons, 'Make v = −u', () => {
     stop();
     state.set((s) => ({ v: V.scale(s.u, -1) }));
   });
-  button(view, buttons, 'Reset', () => {
+  controls.button(view, buttons, 'Reset', () => {
     stop();
     state.set(START);
     camera.set({ pose: START_VIEW });
@@ -126,7 +119,11 @@ export function mount(view: SceneView): MountedScene {
     },
   });
 
-  const rollGroup = group(view, view.controls, 'What if we want to roll at the same time?');
+  const rollGroup = controls.group(
+    view,
+    view.controls,
+    'What if we want to roll at the same time?',
+  );
   const roll = slider(view, rollGroup, {
     beside: 'degrees',
     label: 'Roll about v',
@@ -134,9 +131,9 @@ export function mount(view: SceneView): MountedScene {
     max: 180,
     onInput: (d) => state.set({ roll: degToRad(d) }),
   });
-  const note = liveNote(view, view.controls);
-  const vectors = readout(view, view.controls, 'scene-readout scene-lines');
-  const quats = readout(view, view.controls, 'scene-readout scene-lines');
+  const note = controls.liveNote(view, view.controls);
+  const vectors = controls.readout(view, view.controls, 'scene-readout scene-lines');
+  const quats = controls.readout(view, view.controls, 'scene-readout scene-lines');
 
   // Input: drag a handle (or the view), arrow keys for v, u and the view.
   const axes = () => cameraAxes(placeCamera(camera.get().pose));

@@ -3,16 +3,7 @@
 // one timeline. The nose and right-wingtip paths are traced on a sphere round each aeroplane; a
 // small plot shows the angular speed of both. Logic in -logic.ts, traces in sphere-trace.ts.
 import { PerspectiveCamera } from 'three';
-import {
-  button,
-  describeViewport,
-  liveNote,
-  readout,
-  caption,
-  group,
-  selectControl,
-  buttonRow,
-} from '../../widgets/controls';
+import * as controls from '../../widgets/controls';
 import { EULER_ORDERS, type EulerOrder } from '../../math/euler';
 import * as V from '../../math/vec3';
 import { degToRad, formatNumber, radToDeg } from '../../widgets/numbers';
@@ -98,9 +89,9 @@ export function mount(view: SceneView): MountedScene {
   setPosition(model.euler.root, V.scale(right, -SPACING)); // Euler on the left of the picture
   setPosition(model.slerp.root, V.scale(right, SPACING));
 
-  caption(view, 'Euler angles, lerped', 'left');
-  caption(view, 'Quaternion slerp', 'right');
-  describeViewport(
+  controls.caption(view, 'Euler angles, lerped', 'left');
+  controls.caption(view, 'Quaternion slerp', 'right');
+  controls.describeViewport(
     view,
     'Two aeroplanes on one timeline: left, Euler angles lerped; right, quaternion slerp; nose and wingtip paths traced on a sphere round each',
     'Drag the picture left or right to scrub the timeline; or focus it and use ←/→ (Shift for small steps), ' +
@@ -108,43 +99,53 @@ export function mount(view: SceneView): MountedScene {
   );
 
   // Presets.
-  const presets = buttonRow(view);
+  const presets = controls.buttonRow(view);
   const playback = timelinePlayback(view, state, (t, dt) => advance(t, dt, state.get().speed));
   const pause = playback.pause;
   for (const p of PRESETS) {
-    button(view, presets, p.label, () => {
+    controls.button(view, presets, p.label, () => {
       pause();
       state.set({ keys: p.keys, t: 0.5 });
     });
   }
 
   // The shared timeline: play/pause, scrub, speed.
-  const timeline = group(view, view.controls, 'Timeline (both aeroplanes)');
-  const buttons = buttonRow(view, timeline);
-  const playButton = button(view, buttons, 'Play', playback.toggle);
+  const timeline = controls.group(view, view.controls, 'Timeline (both aeroplanes)');
+  const buttons = controls.buttonRow(view, timeline);
+  const playButton = controls.button(view, buttons, 'Play', playback.toggle);
   playButton.setAttribute('aria-pressed', 'false');
   const scrub = timeScrub(view, timeline, (t) => {
     pause();
     state.set({ t });
   });
-  const speedSelect = selectControl(view, timeline, 'Speed', SPEEDS, (v) =>
+  const speedSelect = controls.selectControl(view, timeline, 'Speed', SPEEDS, (v) =>
     state.set({ speed: Number(v) }),
   );
 
-  const plotSelect = selectControl(view, view.controls, 'Plot', PLOT_MODES, (plot: PlotMode) =>
-    state.set({ plot }),
+  const plotSelect = controls.selectControl(
+    view,
+    view.controls,
+    'Plot',
+    PLOT_MODES,
+    (plot: PlotMode) => state.set({ plot }),
   );
   const plot = createSpeedPlot(view, view.controls);
-  const eulerLine = readout(view, view.controls);
-  const slerpLine = readout(view, view.controls);
-  const totals = readout(view, view.controls, 'scene-hint');
-  const note = liveNote(view, view.controls);
+  const eulerLine = controls.readout(view, view.controls);
+  const slerpLine = controls.readout(view, view.controls);
+  const totals = controls.readout(view, view.controls, 'scene-hint');
+  const note = controls.liveNote(view, view.controls);
 
   // Keyframes: order, then start and end angles (sliders to drag, fields to type).
-  const orderSelect = selectControl(view, view.controls, 'Order', ORDERS, (order: EulerOrder) => {
-    pause();
-    state.set((s) => ({ keys: { ...s.keys, order } }));
-  });
+  const orderSelect = controls.selectControl(
+    view,
+    view.controls,
+    'Order',
+    ORDERS,
+    (order: EulerOrder) => {
+      pause();
+      state.set((s) => ({ keys: { ...s.keys, order } }));
+    },
+  );
   const keyControls = (which: 'start' | 'end', legend: string) =>
     keyframeControls(view, which, legend, (axis, d) => {
       pause();

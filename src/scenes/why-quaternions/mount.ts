@@ -4,14 +4,7 @@
 // Cost: the multiplies and adds of composing and of rotating a point (counted by running the
 // formulas), and a "Time it" button that times both in this browser, in chunks.
 import { degToRad, formatNumber } from '../../widgets/numbers';
-import {
-  button,
-  describeViewport,
-  liveNote,
-  readout,
-  group,
-  selectControl,
-} from '../../widgets/controls';
+import * as controls from '../../widgets/controls';
 import { onArrowKeys, onDrag, type DragPoint } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { createStore } from '../../state/store';
@@ -66,7 +59,7 @@ export function mount(view: SceneView): MountedScene {
     timings: [],
     progress: 0,
   });
-  describeViewport(
+  controls.describeViewport(
     view,
     'Drift plot: |q| − 1 of the composed quaternion and the orthogonality error of the composed matrix, against the number of steps, log scale',
     'Drag across the plot, or focus it and use ←/→ (Shift: bigger steps), Home/End, to read the errors after any number of steps.',
@@ -79,11 +72,15 @@ export function mount(view: SceneView): MountedScene {
   view.viewport.style.touchAction = 'none';
 
   // Settings.
-  const drift = group(view, view.controls, 'Compose many 1° turns about the axis (1, 2, 3)');
-  const precision = selectControl(view, drift, 'Precision', PRECISIONS, (p: Precision) =>
+  const drift = controls.group(
+    view,
+    view.controls,
+    'Compose many 1° turns about the axis (1, 2, 3)',
+  );
+  const precision = controls.selectControl(view, drift, 'Precision', PRECISIONS, (p: Precision) =>
     state.set((s) => ({ settings: { ...s.settings, precision: p } })),
   );
-  const steps = selectControl(view, drift, 'Steps', STEP_COUNTS, (v) =>
+  const steps = controls.selectControl(view, drift, 'Steps', STEP_COUNTS, (v) =>
     state.set((s) => ({ settings: { ...s.settings, steps: Number(v) } })),
   );
   const renormRow = doc.createElement('label');
@@ -95,13 +92,13 @@ export function mount(view: SceneView): MountedScene {
   view.listen(renorm, 'change', () =>
     state.set((s) => ({ settings: { ...s.settings, renormalize: renorm.checked } })),
   );
-  const atLine = readout(view, view.controls);
-  const quatOut = readout(view, view.controls);
-  const matOut = readout(view, view.controls);
-  const note = liveNote(view, view.controls);
+  const atLine = controls.readout(view, view.controls);
+  const quatOut = controls.readout(view, view.controls);
+  const matOut = controls.readout(view, view.controls);
+  const note = controls.liveNote(view, view.controls);
 
   // Cost: counts (computed once) and live timing.
-  const cost = group(view, view.controls, 'Cost of one operation');
+  const cost = controls.group(view, view.controls, 'Cost of one operation');
   const table = doc.createElement('table');
   table.className = 'wq-table';
   table.innerHTML =
@@ -132,7 +129,7 @@ export function mount(view: SceneView): MountedScene {
   scroller.append(table);
   cost.append(scroller);
   let disposed = false;
-  const timeButton = button(view, cost, 'Time it', () => {
+  const timeButton = controls.button(view, cost, 'Time it', () => {
     if (state.get().timing === 'running') return;
     state.set({ timing: 'running', timings: [], progress: 0 });
     void timeCases(timedCases(), {
@@ -144,7 +141,7 @@ export function mount(view: SceneView): MountedScene {
       if (!disposed) state.set({ timing: 'done', timings });
     });
   });
-  const timeNote = liveNote(view, cost);
+  const timeNote = controls.liveNote(view, cost);
 
   // Input on the plot: drag or arrows move the cursor.
   const moveCursor = (d: number) =>
