@@ -1,14 +1,8 @@
 // The cardan-orders scene's logic, with no drawing ("Cardan Angles", "Cardan Interpolation"): two
 // angle triples, each turned in an order the reader picks, give two orientations; they overlap when
 // the rotations are the same, and then the quaternions are equal or opposite (q and −q).
-import {
-  EULER_ORDERS,
-  eulerToMatrix,
-  eulerToQuat,
-  type EulerAngles,
-  type EulerFrame,
-  type EulerOrder,
-} from '../../math/euler';
+import { EULER_ORDERS, eulerToMatrix, eulerToQuat } from '../../math/euler';
+import type { EulerAngles, EulerFrame, EulerOrder } from '../../math/euler';
 import { rotationAngleBetween } from '../../math/interpolation';
 import type { Mat3 } from '../../math/mat3';
 import * as Q from '../../math/quaternion';

@@ -4,14 +4,8 @@
 // the nose line (inner ring): intrinsic order 'YXZ', q = q_yaw · q_pitch · q_roll. The aeroplane's nose
 // points along −Z and its top along +Y, so a positive pitch lifts the nose.
 import { rotateVector } from '../../math/action';
-import {
-  GIMBAL_LOCK_EPSILON,
-  eulerToQuat,
-  isGimbalLock,
-  type EulerAngles,
-  type EulerFrame,
-  type EulerOrder,
-} from '../../math/euler';
+import { GIMBAL_LOCK_EPSILON, eulerToQuat, isGimbalLock } from '../../math/euler';
+import type { EulerAngles, EulerFrame, EulerOrder } from '../../math/euler';
 import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';

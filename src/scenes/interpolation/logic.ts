@@ -4,13 +4,8 @@
 // the sign of q₁ picks the short or the long arc. Pure: no DOM, no three.js.
 import { fromAxisRotationAngle, toAxisAngle } from '../../math/action';
 import { ZeroLengthError } from '../../math/errors';
-import {
-  eulerToQuat,
-  quatToEuler,
-  type EulerAngles,
-  type EulerFrame,
-  type EulerOrder,
-} from '../../math/euler';
+import { eulerToQuat, quatToEuler } from '../../math/euler';
+import type { EulerAngles, EulerFrame, EulerOrder } from '../../math/euler';
 import { lerpEuler, lerpMatrix, nlerp, nStep, slerp } from '../../math/interpolation';
 import * as M from '../../math/mat3';
 import type { Mat3 } from '../../math/mat3';

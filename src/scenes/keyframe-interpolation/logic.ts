@@ -1,13 +1,8 @@
 // The keyframe-interpolation scene's logic, with no drawing ("Keyframe Interpolation"): two keyframes
 // given as angles; the Euler path lerps the angles, (1−t)a + t b, the quaternion path slerps between
 // the two orientations. Traces, speeds and readouts come from here.
-import {
-  eulerToQuat,
-  quatToEuler,
-  type EulerAngles,
-  type EulerFrame,
-  type EulerOrder,
-} from '../../math/euler';
+import { eulerToQuat, quatToEuler } from '../../math/euler';
+import type { EulerAngles, EulerFrame, EulerOrder } from '../../math/euler';
 import { lerpEuler, rotationAngleBetween, slerp } from '../../math/interpolation';
 import type { Quat } from '../../math/quaternion';
 import { degToRad, formatDegrees, formatNumber, formatQuat, radToDeg } from '../../widgets/numbers';
