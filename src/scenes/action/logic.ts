@@ -12,7 +12,7 @@ import {
 import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
-import { degToRad } from '../../widgets/numbers';
+import { clampLatitude, wrapLongitude } from '../shared/sphere-angles';
 
 /** The axis as longitude (about +Y, from +X towards −Z) and latitude (up from the XZ plane), radians. */
 export interface AxisAngles {
@@ -20,19 +20,15 @@ export interface AxisAngles {
   readonly lat: number;
 }
 
-/** Latitude stays short of the poles, so the arrow keys' ←/→ (longitude) always move the axis. */
-export const MAX_LAT = degToRad(85);
-
 /** The unit axis v for longitude and latitude (latitude clamped to ±85°). */
 export function axisFromAngles(a: AxisAngles): Vec3 {
-  const lat = Math.max(-MAX_LAT, Math.min(MAX_LAT, a.lat));
+  const lat = clampLatitude(a.lat); // short of the poles, so ←/→ (longitude) always move the axis
   return V.vec3(Math.cos(lat) * Math.cos(a.lon), Math.sin(lat), -Math.cos(lat) * Math.sin(a.lon));
 }
 
 /** The axis moved by a drag or key step (radians): longitude wraps into (−π, π], latitude is clamped. */
 export function moveAxis(a: AxisAngles, dLon: number, dLat: number): AxisAngles {
-  const lon = Math.atan2(Math.sin(a.lon + dLon), Math.cos(a.lon + dLon));
-  return { lon, lat: Math.max(-MAX_LAT, Math.min(MAX_LAT, a.lat + dLat)) };
+  return { lon: wrapLongitude(a.lon + dLon), lat: clampLatitude(a.lat + dLat) };
 }
 
 /** Everything the picture and the readouts show for one axis, θ and point. */

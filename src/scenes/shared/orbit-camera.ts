@@ -5,7 +5,7 @@ import * as Q from '../../math/quaternion';
 import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
-import { degToRad } from '../../widgets/numbers';
+import { clampLatitude, wrapLongitude } from './sphere-angles';
 
 /** Where the camera is: turned `yaw` about the vertical, raised by `elevation`, `distance` from `target`. */
 export interface OrbitPose {
@@ -23,12 +23,9 @@ export interface CameraPlacement {
   readonly position: Vec3;
 }
 
-/** Elevation is kept short of straight up or down, so "up" on screen stays defined. */
-export const MAX_ELEVATION = degToRad(85);
-
 /** The pose's orientation q = q_yaw(Y) · q_elev(X, −elevation), and position target + q·(0, 0, d). */
 export function placeCamera(pose: OrbitPose): CameraPlacement {
-  const elevation = Math.max(-MAX_ELEVATION, Math.min(MAX_ELEVATION, pose.elevation));
+  const elevation = clampLatitude(pose.elevation); // short of straight up, so "up" stays defined
   const orientation = Q.multiply(
     fromAxisRotationAngle(V.Y_AXIS, pose.yaw),
     fromAxisRotationAngle(V.X_AXIS, -elevation),
@@ -39,9 +36,11 @@ export function placeCamera(pose: OrbitPose): CameraPlacement {
 
 /** The pose turned by a drag or key step (radians): yaw wraps, elevation stays within ±85°. */
 export function orbitBy(pose: OrbitPose, dYaw: number, dElevation: number): OrbitPose {
-  const yaw = Math.atan2(Math.sin(pose.yaw + dYaw), Math.cos(pose.yaw + dYaw));
-  const elevation = Math.max(-MAX_ELEVATION, Math.min(MAX_ELEVATION, pose.elevation + dElevation));
-  return { ...pose, yaw, elevation };
+  return {
+    ...pose,
+    yaw: wrapLongitude(pose.yaw + dYaw),
+    elevation: clampLatitude(pose.elevation + dElevation),
+  };
 }
 
 /** The camera's right, up and back (towards the viewer) directions in world coordinates. */

@@ -5,7 +5,6 @@ import { describe, expect, it } from 'vitest';
 import * as V from '../../../src/math/vec3';
 import {
   LINKED_PANELS,
-  MAX_LAT,
   PART_NAMES,
   actionPicture,
   axisFromAngles,
@@ -14,6 +13,7 @@ import {
   turnArc,
 } from '../../../src/scenes/action/logic';
 import { derivations } from '../../../src/derivations';
+import { MAX_LATITUDE } from '../../../src/scenes/shared/sphere-angles';
 import { EPS, SEED, expectClose } from '../../support/close';
 
 const deg = (d: number) => (d * Math.PI) / 180;
@@ -23,7 +23,7 @@ describe('axis from longitude and latitude', () => {
   it('is a unit vector, +X at (0, 0), +Y towards the pole, latitude clamped to ±85°', () => {
     expectClose(axisFromAngles({ lon: 0, lat: 0 }), V.X_AXIS);
     expectClose(axisFromAngles({ lon: Math.PI / 2, lat: 0 }), V.vec3(0, 0, -1));
-    expect(axisFromAngles({ lon: 0, lat: 2 }).y).toBeCloseTo(Math.sin(MAX_LAT), 12);
+    expect(axisFromAngles({ lon: 0, lat: 2 }).y).toBeCloseTo(Math.sin(MAX_LATITUDE), 12);
     fc.assert(
       fc.property(
         fc.double({ min: -10, max: 10, noNaN: true }),
@@ -38,8 +38,8 @@ describe('axis from longitude and latitude', () => {
   it('moveAxis wraps longitude into (−π, π] and clamps latitude', () => {
     const a = moveAxis({ lon: Math.PI - 0.1, lat: 0 }, 0.3, 0);
     expect(a.lon).toBeCloseTo(-Math.PI + 0.2, 12);
-    expect(moveAxis({ lon: 0, lat: 1.4 }, 0, 1).lat).toBe(MAX_LAT);
-    expect(moveAxis({ lon: 0, lat: -1.4 }, 0, -1).lat).toBe(-MAX_LAT);
+    expect(moveAxis({ lon: 0, lat: 1.4 }, 0, 1).lat).toBe(MAX_LATITUDE);
+    expect(moveAxis({ lon: 0, lat: -1.4 }, 0, -1).lat).toBe(-MAX_LATITUDE);
   });
 });
 
