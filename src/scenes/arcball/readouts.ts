@@ -229,7 +229,7 @@ export function buildReadouts(view: SceneView): ArcballReadouts {
   view.controls.append(triesTitle, tries);
 
   const live = liveNote(view, view.controls);
-  live.classList.add('arcball-live');
+  live.classList.add('arcball-live', 'visually-hidden');
   return {
     show(s) {
       const shown = shownControllers(s.mode);
