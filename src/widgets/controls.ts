@@ -1,5 +1,6 @@
 // Labelled controls that scenes share (the slider has its own file, slider.ts): buttons, a select, a
-// fieldset group, readouts, a live note, captions over the picture, and the picture's name and hint.
+// fieldset group, readouts, a live note, captions over the picture, and the picture's name and hint;
+// and the makers of the HTML and SVG elements they and the scenes' pictures are built from.
 // Every listener goes through view.listen, so the host removes it on dispose.
 import type { SceneView } from '../host/scene-types';
 
@@ -18,6 +19,23 @@ export const elementMaker =
     const e = doc.createElement(tag);
     if (className) e.className = className;
     if (text) e.textContent = text;
+    return e;
+  };
+
+/** The SVG namespace, for createElementNS. */
+export const SVG_NS = 'http://www.w3.org/2000/svg';
+
+/** Makes SVG elements in `doc`: `svg(tag, className, parent)` is a new element with that class, appended to parent. */
+export const svgMaker =
+  (doc: Document) =>
+  <K extends keyof SVGElementTagNameMap>(
+    tag: K,
+    className: string,
+    parent: Element,
+  ): SVGElementTagNameMap[K] => {
+    const e = doc.createElementNS(SVG_NS, tag);
+    e.setAttribute('class', className);
+    parent.append(e);
     return e;
   };
 

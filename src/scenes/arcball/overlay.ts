@@ -1,13 +1,12 @@
 // The arcball scene's 2D layer over the picture (SVG): each ball's circle and title, and during a drag
 // the start point u, the current point v, the rubber band between them, θ, the constraint circle, and
 // where the cursor is when it has left the ball. Decorative for screen readers (the readouts say it).
+import { SVG_NS, svgMaker } from '../../widgets/controls';
 import { formatDegrees } from '../../widgets/numbers';
 import type { Vec3 } from '../../math/vec3';
 import { arcPoints, ballToScreen, constraintCirclePoints, splitPath, type Pane } from './layout';
 import type { ControllerId } from './logic';
 import { CONTROLLER_NAMES } from './readouts';
-
-const SVG_NS = 'http://www.w3.org/2000/svg';
 
 /** What one ball shows during a drag (points in ball coordinates). */
 export interface BallMarks {
@@ -47,18 +46,6 @@ export interface Overlay {
   ): void;
 }
 
-function el<K extends keyof SVGElementTagNameMap>(
-  doc: Document,
-  name: K,
-  cls: string,
-  parent: Element,
-): SVGElementTagNameMap[K] {
-  const e = doc.createElementNS(SVG_NS, name);
-  e.setAttribute('class', cls);
-  parent.append(e);
-  return e;
-}
-
 function setAttrs(e: Element, attrs: Record<string, string | number>): void {
   for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, String(v));
 }
@@ -66,27 +53,28 @@ function setAttrs(e: Element, attrs: Record<string, string | number>): void {
 /** Builds the overlay inside `parent` (the picture). */
 export function createOverlay(parent: HTMLElement): Overlay {
   const doc = parent.ownerDocument;
+  const el = svgMaker(doc);
   const svg = doc.createElementNS(SVG_NS, 'svg');
   svg.setAttribute('class', 'arcball-overlay');
   svg.setAttribute('aria-hidden', 'true');
   parent.append(svg);
   const parts = {} as Record<ControllerId, BallParts>;
   for (const c of ['follow', 'shoemake'] as const) {
-    const group = el(doc, 'g', `arcball-ball arcball-ball-${c}`, svg);
+    const group = el('g', `arcball-ball arcball-ball-${c}`, svg);
     parts[c] = {
       group,
-      title: el(doc, 'text', 'arcball-title', group),
-      circle: el(doc, 'circle', 'arcball-circle', group),
-      constraintBack: el(doc, 'path', 'arcball-constraint arcball-back', group),
-      constraintFront: el(doc, 'path', 'arcball-constraint', group),
-      bandBack: el(doc, 'path', 'arcball-band arcball-back', group),
-      band: el(doc, 'path', 'arcball-band', group),
-      leash: el(doc, 'line', 'arcball-leash', group),
-      u: el(doc, 'circle', 'arcball-point arcball-u', group),
-      v: el(doc, 'circle', 'arcball-point arcball-v', group),
-      uLabel: el(doc, 'text', 'arcball-point-label', group),
-      vLabel: el(doc, 'text', 'arcball-point-label', group),
-      theta: el(doc, 'text', 'arcball-theta', group),
+      title: el('text', 'arcball-title', group),
+      circle: el('circle', 'arcball-circle', group),
+      constraintBack: el('path', 'arcball-constraint arcball-back', group),
+      constraintFront: el('path', 'arcball-constraint', group),
+      bandBack: el('path', 'arcball-band arcball-back', group),
+      band: el('path', 'arcball-band', group),
+      leash: el('line', 'arcball-leash', group),
+      u: el('circle', 'arcball-point arcball-u', group),
+      v: el('circle', 'arcball-point arcball-v', group),
+      uLabel: el('text', 'arcball-point-label', group),
+      vLabel: el('text', 'arcball-point-label', group),
+      theta: el('text', 'arcball-theta', group),
     };
   }
   const show = (e: Element, on: boolean) => e.toggleAttribute('hidden', !on);

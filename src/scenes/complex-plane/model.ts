@@ -3,9 +3,8 @@
 // Built once; draw() only moves things. Colours come from complex-plane.css (both themes).
 import * as C from '../../math/complex';
 import type { Complex } from '../../math/complex';
+import { SVG_NS, svgMaker } from '../../widgets/controls';
 import { GRID, arcPath, type PlaneFrame } from './logic';
-
-const SVG = 'http://www.w3.org/2000/svg';
 
 /** What the picture shows. */
 export interface PlaneShown {
@@ -25,17 +24,8 @@ export interface PlanePicture {
 
 /** Builds the SVG picture in `doc`. */
 export function buildPlane(doc: Document): PlanePicture {
-  const make = <K extends keyof SVGElementTagNameMap>(
-    tag: K,
-    className: string,
-    parent: Element,
-  ): SVGElementTagNameMap[K] => {
-    const e = doc.createElementNS(SVG, tag);
-    e.setAttribute('class', className);
-    parent.append(e);
-    return e;
-  };
-  const svg = doc.createElementNS(SVG, 'svg');
+  const make = svgMaker(doc);
+  const svg = doc.createElementNS(SVG_NS, 'svg');
   svg.setAttribute('class', 'cp-svg');
   svg.setAttribute('role', 'group');
   svg.setAttribute('aria-label', 'The complex plane with the unit circle, p₁ and p₂');

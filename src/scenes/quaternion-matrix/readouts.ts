@@ -1,5 +1,6 @@
 // The quaternion-matrix scene's DOM: the three 4×4 matrices as tables whose entries show their
 // formula on hover or focus, the two recoveries side by side, and the error plot (SVG).
+import { SVG_NS } from '../../widgets/controls';
 import { formatNumber } from '../../widgets/numbers';
 import type { SceneView } from '../../host/scene-types';
 import type { Mat4 } from '../../math/mat4';
@@ -17,7 +18,6 @@ import {
   type MatrixName,
 } from './logic';
 
-const SVG_NS = 'http://www.w3.org/2000/svg';
 const TITLES: Record<MatrixName, string> = { L: 'L(q)', R: 'R(q⁻¹)', LR: 'L(q) R(q⁻¹)' };
 
 /** The matrix tables: `show` writes every entry; hovering or focusing one writes its formula. */

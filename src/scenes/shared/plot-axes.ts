@@ -3,6 +3,7 @@
 // the x labels, the series paths, a cursor and the legend, and lays them out again when the width
 // changes. The speed plots of "Keyframe Interpolation" and "Spherical Interpolation" and the drift
 // plot of "Uniqueness" are built on it; each fills in its own curves and numbers.
+import { SVG_NS } from '../../widgets/controls';
 import { formatNumber } from '../../widgets/numbers';
 import type { SceneView } from '../../host/scene-types';
 import {
@@ -14,8 +15,6 @@ import {
 } from './plot-layout';
 import { niceCeiling, seriesPath, type PlotBox, type SpeedSeries } from './speed-plot';
 import './plot.css';
-
-const SVG_NS = 'http://www.w3.org/2000/svg';
 
 /** A y tick: where it sits (0 the bottom of the box, 1 the top), its label, and a grid line or not. */
 export interface PlotTick {

@@ -6,9 +6,8 @@ import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
 import type { SceneView } from '../../host/scene-types';
 import { tableEntry, type TableEntry, type Unit } from './logic';
-import { elementMaker } from '../../widgets/controls';
+import { SVG_NS, elementMaker, svgMaker } from '../../widgets/controls';
 
-const SVG = 'http://www.w3.org/2000/svg';
 const UNITS: readonly Unit[] = ['i', 'j', 'k'];
 const AXES: readonly { unit: Unit; name: string; v: Vec3 }[] = [
   { unit: 'i', name: 'x', v: V.X_AXIS },
@@ -34,16 +33,7 @@ const project = (v: Vec3) => ({
 export function tableAndCycle(view: SceneView, parent: HTMLElement): void {
   const doc = view.frame.ownerDocument;
   const el = elementMaker(doc);
-  const svgEl = <K extends keyof SVGElementTagNameMap>(
-    tag: K,
-    className: string,
-    into: Element,
-  ): SVGElementTagNameMap[K] => {
-    const e = doc.createElementNS(SVG, tag);
-    e.setAttribute('class', className);
-    into.append(e);
-    return e;
-  };
+  const svgEl = svgMaker(doc);
 
   // The table: rows are the left factor, columns the right one.
   const tableBox = el('div', 'tvf-table-box');
@@ -78,7 +68,7 @@ export function tableAndCycle(view: SceneView, parent: HTMLElement): void {
 
   // The cycle: the axes seen down (1, 1, 1), arrows x → y → z → x fixed, the axes turnable.
   const cycleBox = el('div', 'tvf-cycle-box');
-  const svg = doc.createElementNS(SVG, 'svg');
+  const svg = doc.createElementNS(SVG_NS, 'svg');
   svg.setAttribute('class', 'tvf-cycle');
   svg.setAttribute('viewBox', `0 0 ${SIZE} ${SIZE}`);
   svg.setAttribute('role', 'img');
