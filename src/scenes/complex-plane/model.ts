@@ -58,9 +58,7 @@ export function buildPlane(doc: Document): PlanePicture {
   const sumPointer = pointer('sum', 'p₁ + p₂', sumGroup);
   const productGroup = make('g', 'cp-product-group', art);
   const r3Circle = make('circle', 'cp-r3', productGroup);
-  const arc1 = make('path', 'cp-arc cp-arc1', productGroup);
-  const arc2 = make('path', 'cp-arc cp-arc2', productGroup);
-  const arc3 = make('path', 'cp-arc cp-arc3', productGroup);
+  const arcs = [1, 2, 3].map((i) => make('path', `cp-arc cp-arc${i}`, productGroup));
   const arcLabels = (['θ₁', 'θ₂', 'θ₃'] as const).map((t, i) => {
     const e = make('text', `cp-arc-label cp-arc-label${i + 1}`, productGroup);
     e.textContent = t;
@@ -196,17 +194,16 @@ export function buildPlane(doc: Document): PlanePicture {
         // label sits between its own arc and the next one out.
         const [r1, r2, r3] = [24, 46, 68].map((px) => px / frame.unit) as [number, number, number];
         const gap = 11 / frame.unit;
-        arc1.setAttribute('d', arcPath(frame, r1, 0, t1));
-        arc2.setAttribute('d', arcPath(frame, r2, t1, t1 + t2));
-        arc3.setAttribute('d', arcPath(frame, r3, 0, C.argument(product)));
         const t3 = C.argument(product);
-        const mid = [
-          [r1 + gap, t1 / 2],
-          [r2 + gap, t1 + t2 / 2],
-          [r3 + gap, t3 / 2],
+        // Each arc: its radius, where it starts and ends, and the angle its label sits at.
+        const spans = [
+          [r1, 0, t1, t1 / 2],
+          [r2, t1, t1 + t2, t1 + t2 / 2],
+          [r3, 0, t3, t3 / 2],
         ] as const;
-        mid.forEach(([radius, angle], i) => {
-          const p = frame.toPx(C.fromPolar(radius, angle));
+        spans.forEach(([radius, from, to, mid], i) => {
+          arcs[i]!.setAttribute('d', arcPath(frame, radius, from, to));
+          const p = frame.toPx(C.fromPolar(radius + gap, mid));
           setXY(arcLabels[i]!, p.x - 5, p.y + 4);
         });
         dot(r3Circle, zero, frame, C.modulus(product) * frame.unit);
