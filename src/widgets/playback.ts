@@ -1,7 +1,8 @@
 // Play and pause for a scene whose state has a time t from 0 to 1 and a `playing` flag: play runs
 // t to 1 frame by frame (from 0 again when it is at the end), pause stops it, and the animation is
-// cancelled when the scene is disposed.
-import type { SceneView } from '../host/scene-types';
+// cancelled when the scene is disposed. And, for a scene's one-off animations, a slot that holds one
+// animation at a time.
+import type { AnimationTick, SceneView } from '../host/scene-types';
 import type { Store } from '../state/store';
 
 /** The part of a scene's state that playback moves. */
@@ -54,4 +55,28 @@ export function timelinePlayback(
     stop = undefined;
   });
   return { play, pause, toggle: () => (stop ? pause() : play()) };
+}
+
+/** One animation at a time: a new one replaces the one running, any input can stop it. */
+export interface AnimationSlot {
+  /** Stops the running animation, if any, and plays `tick` (as SceneView.animate). */
+  play(tick: AnimationTick): void;
+  /** Stops the running animation, if any. */
+  stop(): void;
+}
+
+/** An animation slot of `view` ("Euler Angles" play into lock, "Uniqueness" slerp q → −q, "Great Circle Rotation" turn, "Arcball Controller" spin). */
+export function animationSlot(view: SceneView): AnimationSlot {
+  let cancel: (() => void) | undefined;
+  const stop = () => {
+    cancel?.();
+    cancel = undefined;
+  };
+  return {
+    play(tick) {
+      stop();
+      cancel = view.animate(tick);
+    },
+    stop,
+  };
 }

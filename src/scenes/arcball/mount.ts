@@ -6,6 +6,7 @@ import { toAxisAngle, fromAxisRotationAngle } from '../../math/action';
 import { composeDrag } from '../../math/arcball';
 import * as Q from '../../math/quaternion';
 import { onArrowKeys, onDrag, type DragPoint } from '../../widgets/picture-input';
+import { animationSlot } from '../../widgets/playback';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { setOrientation } from '../shared/three-adapter';
 import { createStore } from '../../state/store';
@@ -82,11 +83,8 @@ export function mount(view: SceneView): MountedScene {
     view.frame.dataset.panes = JSON.stringify(panes);
   };
 
-  let stopSpin: (() => void) | undefined;
-  const stop = () => {
-    stopSpin?.();
-    stopSpin = undefined;
-  };
+  const spinning = animationSlot(view);
+  const stop = spinning.stop;
   buildControls(
     view,
     {
@@ -211,7 +209,7 @@ export function mount(view: SceneView): MountedScene {
       const angle = rotationAngle > Math.PI ? rotationAngle - 2 * Math.PI : rotationAngle;
       return { c, axis, speed: angle * 60 }; // one step per 60 Hz frame, as radians per second
     });
-    stopSpin = view.animate((dt) => {
+    spinning.play((dt) => {
       const o = { ...state.get().orientations };
       let alive = false;
       for (const r of rates) {

@@ -7,6 +7,7 @@ import { button, describeViewport, liveNote, readout, buttonRow } from '../../wi
 import { createStore } from '../../state/store';
 import { degToRad, formatDegrees, formatQuat, radToDeg } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
+import { animationSlot } from '../../widgets/playback';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { setOrientation } from '../shared/three-adapter';
 import { COLORS, buildGimbal } from './model';
@@ -59,17 +60,14 @@ export function mount(view: SceneView): MountedScene {
     roll: angleSlider('roll', 'Roll'),
   };
   const buttons = buttonRow(view);
-  let stopAnimation: (() => void) | undefined;
-  const stop = () => {
-    stopAnimation?.();
-    stopAnimation = undefined;
-  };
+  const animation = animationSlot(view);
+  const stop = animation.stop;
   button(view, buttons, 'Play into gimbal lock', () => {
     stop();
     const from = state.get();
     const duration = view.reducedMotion ? 0 : LOCK_ANIMATION_SECONDS;
     let elapsed = 0;
-    stopAnimation = view.animate((dt) => {
+    animation.play((dt) => {
       elapsed += dt;
       const { angles, done } = lockAnimationAt(from, elapsed, duration);
       state.set(angles);

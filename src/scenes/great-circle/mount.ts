@@ -18,6 +18,7 @@ import {
   radToDeg,
 } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
+import { animationSlot } from '../../widgets/playback';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { setOrientation, setPosition, applyPose } from '../shared/three-adapter';
 import { createStore } from '../../state/store';
@@ -80,21 +81,17 @@ export function mount(view: SceneView): MountedScene {
       'focused: arrows move v, Shift+arrows move u, Alt+arrows turn the view.',
   );
 
-  let stopPlay: (() => void) | undefined;
-  const stop = () => {
-    stopPlay?.();
-    stopPlay = undefined;
-  };
+  const animation = animationSlot(view);
+  const stop = animation.stop;
   const buttons = controls.buttonRow(view);
   controls.button(view, buttons, 'Turn u onto v', () => {
     stop();
     if (view.reducedMotion) return state.set({ t: 1 });
     state.set({ t: 0 });
-    stopPlay = view.animate((dt) => {
+    animation.play((dt) => {
       const t = Math.min(1, state.get().t + Math.min(dt, 0.1) / PLAY_SECONDS);
       state.set({ t });
       state.flush();
-      if (t >= 1) stopPlay = undefined;
       return t < 1;
     });
   });

@@ -9,6 +9,7 @@ import { litScene } from '../shared/lights';
 import * as V from '../../math/vec3';
 import { degToRad, formatDegrees, formatNumber, formatQuat, radToDeg } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
+import { animationSlot } from '../../widgets/playback';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { setOrientation, applyPose } from '../shared/three-adapter';
 import { createStore } from '../../state/store';
@@ -68,17 +69,14 @@ export function mount(view: SceneView): MountedScene {
   const toggle = toggleButton(view, buttons, 'Use −q instead of q', (on) =>
     state.set({ sign: on ? -1 : 1 }),
   );
-  let stopAnimation: (() => void) | undefined;
-  const stop = () => {
-    stopAnimation?.();
-    stopAnimation = undefined;
-  };
+  const animation = animationSlot(view);
+  const stop = animation.stop;
   button(view, buttons, 'Play slerp q → −q', () => {
     stop();
     const duration = view.reducedMotion ? 0 : PLAY_SECONDS;
     let elapsed = 0;
     state.set({ t: 0 });
-    stopAnimation = view.animate((dt) => {
+    animation.play((dt) => {
       elapsed += dt;
       const t = playAt(elapsed, duration);
       state.set({ t });

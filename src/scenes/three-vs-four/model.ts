@@ -7,6 +7,7 @@ import type { Vec3 } from '../../math/vec3';
 import type { SceneView } from '../../host/scene-types';
 import { tableEntry, type TableEntry, type Unit } from './logic';
 import { SVG_NS, elementMaker, svgMaker } from '../../widgets/controls';
+import { animationSlot } from '../../widgets/playback';
 
 const UNITS: readonly Unit[] = ['i', 'j', 'k'];
 const AXES: readonly { unit: Unit; name: string; v: Vec3 }[] = [
@@ -159,16 +160,15 @@ export function tableAndCycle(view: SceneView, parent: HTMLElement): void {
   turnNote.setAttribute('aria-live', 'polite');
   const turnButton = el('button', 'scene-button', 'Turn 120° about the diagonal');
   turnButton.type = 'button';
-  let stop: (() => void) | undefined;
+  const turning = animationSlot(view);
   let turns = 0;
   view.listen(turnButton, 'click', () => {
-    stop?.();
     const duration = view.reducedMotion ? 0 : TURN_SECONDS;
     const from = turns;
     turns = (turns + 1) % 3;
     let t = 0;
     turnNote.textContent = '';
-    stop = view.animate((dt) => {
+    turning.play((dt) => {
       t += dt;
       const f = duration === 0 ? 1 : Math.min(1, t / duration);
       drawAxes(((2 * Math.PI) / 3) * (from + f * f * (3 - 2 * f)));
@@ -185,7 +185,7 @@ export function tableAndCycle(view: SceneView, parent: HTMLElement): void {
       return f < 1;
     });
   });
-  view.onDispose(() => stop?.());
+  view.onDispose(turning.stop);
   cycleBox.append(svg, caption, turnButton, turnNote);
   parent.append(tableBox, cycleBox);
 
