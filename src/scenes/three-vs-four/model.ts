@@ -6,9 +6,9 @@ import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
 import type { SceneView } from '../../host/scene-types';
 import { tableEntry, type TableEntry, type Unit } from './logic';
-import { elementMaker } from '../../widgets/controls';
+import { SVG_NS, elementMaker, svgMaker } from '../../widgets/controls';
+import { animationSlot } from '../../widgets/playback';
 
-const SVG = 'http://www.w3.org/2000/svg';
 const UNITS: readonly Unit[] = ['i', 'j', 'k'];
 const AXES: readonly { unit: Unit; name: string; v: Vec3 }[] = [
   { unit: 'i', name: 'x', v: V.X_AXIS },
@@ -34,16 +34,7 @@ const project = (v: Vec3) => ({
 export function tableAndCycle(view: SceneView, parent: HTMLElement): void {
   const doc = view.frame.ownerDocument;
   const el = elementMaker(doc);
-  const svgEl = <K extends keyof SVGElementTagNameMap>(
-    tag: K,
-    className: string,
-    into: Element,
-  ): SVGElementTagNameMap[K] => {
-    const e = doc.createElementNS(SVG, tag);
-    e.setAttribute('class', className);
-    into.append(e);
-    return e;
-  };
+  const svgEl = svgMaker(doc);
 
   // The table: rows are the left factor, columns the right one.
   const tableBox = el('div', 'tvf-table-box');
@@ -78,7 +69,7 @@ export function tableAndCycle(view: SceneView, parent: HTMLElement): void {
 
   // The cycle: the axes seen down (1, 1, 1), arrows x → y → z → x fixed, the axes turnable.
   const cycleBox = el('div', 'tvf-cycle-box');
-  const svg = doc.createElementNS(SVG, 'svg');
+  const svg = doc.createElementNS(SVG_NS, 'svg');
   svg.setAttribute('class', 'tvf-cycle');
   svg.setAttribute('viewBox', `0 0 ${SIZE} ${SIZE}`);
   svg.setAttribute('role', 'img');
@@ -169,16 +160,15 @@ export function tableAndCycle(view: SceneView, parent: HTMLElement): void {
   turnNote.setAttribute('aria-live', 'polite');
   const turnButton = el('button', 'scene-button', 'Turn 120° about the diagonal');
   turnButton.type = 'button';
-  let stop: (() => void) | undefined;
+  const turning = animationSlot(view);
   let turns = 0;
   view.listen(turnButton, 'click', () => {
-    stop?.();
     const duration = view.reducedMotion ? 0 : TURN_SECONDS;
     const from = turns;
     turns = (turns + 1) % 3;
     let t = 0;
     turnNote.textContent = '';
-    stop = view.animate((dt) => {
+    turning.play((dt) => {
       t += dt;
       const f = duration === 0 ? 1 : Math.min(1, t / duration);
       drawAxes(((2 * Math.PI) / 3) * (from + f * f * (3 - 2 * f)));
@@ -195,7 +185,7 @@ export function tableAndCycle(view: SceneView, parent: HTMLElement): void {
       return f < 1;
     });
   });
-  view.onDispose(() => stop?.());
+  view.onDispose(turning.stop);
   cycleBox.append(svg, caption, turnButton, turnNote);
   parent.append(tableBox, cycleBox);
 
