@@ -3,6 +3,7 @@
 // quaternion q = (cos θ, v sin θ) turns points by 2θ about v. Names say which angle is meant.
 import { NonFiniteError, ZeroLengthError, assertFinite } from './errors';
 import * as Q from './quaternion';
+import { binaryExponent, ldexp } from './scaling';
 import type { MutableQuat, Quat } from './quaternion';
 import * as V from './vec3';
 import type { MutableVec3, Vec3 } from './vec3';
@@ -48,33 +49,31 @@ export function rotatePoint(q: Quat, p: Vec3): Vec3 {
 
 /**
  * q v q⁻¹ for a UNIT quaternion q by the fast formula (as in three.js's applyQuaternion):
- * t = 2 q.xyz × v, then v + w t + q.xyz × t, 15 multiplications instead of the sandwich's 32.
- * q is assumed to have unit length; `out` may be v itself. Throws NonFiniteError, before
- * writing `out`, when q or v holds NaN or ±Infinity.
+ * t = 2 q.xyz × v, then v + w t + q.xyz × t, 15 multiplications instead of the sandwich's 32
+ * ("Action of a Quaternion"). q is assumed to have unit length (for another q the result is
+ * this formula's value, not q v q⁻¹); `out` may be v itself. Throws NonFiniteError, before
+ * writing `out`, when q or v holds NaN or ±Infinity or the result is beyond the double range.
  */
 export function rotateVector(q: Quat, v: Vec3, out?: MutableVec3): Vec3 {
-  // The result goes to a scratch vector first, so `out` (which may be v) is written only with a
-  // finite result, and the inputs are still there to name in the error.
-  const r = rotateVectorUnchecked(q, v, scratch);
-  // NaN or ±Infinity in q or v always reaches the result; x·0 is 0 exactly when x is finite.
-  if ((r.x + r.y + r.z) * 0 !== 0) throwNonFinite(q, v);
-  if (out === undefined) return V.vec3(r.x, r.y, r.z);
-  out.x = r.x;
-  out.y = r.y;
-  out.z = r.z;
-  return out;
+  if (out === undefined) return rotate(q, v, { x: 0, y: 0, z: 0 }, true);
+  return rotate(q, v, out, true);
 }
 
-/** rotateVector's scratch: where the result waits for its check (not shared with any other function). */
-const scratch: MutableVec3 = { x: 0, y: 0, z: 0 };
-
 /**
- * q v q⁻¹ as in rotateVector, WITHOUT its finite check ("Action of a Quaternion"): the one
- * implementation of the fast formula, which rotateVector checks. NaN or ±Infinity in q or v comes
- * out as NaN or ±Infinity, as with three.js's applyQuaternion: for hot loops over values known to
- * be finite; anywhere else use rotateVector. `out` is required (nothing is allocated) and may be v.
+ * q v q⁻¹ as in rotateVector, WITHOUT its finite check ("Action of a Quaternion"): the same
+ * implementation (rotate) with the check switched off. NaN or ±Infinity in q or v comes out as
+ * NaN or ±Infinity, as with three.js's applyQuaternion: for hot loops over values known to be
+ * finite; anywhere else use rotateVector. `out` is required (nothing is allocated) and may be v.
  */
 export function rotateVectorUnchecked(q: Quat, v: Vec3, out: MutableVec3): Vec3 {
+  return rotate(q, v, out, false);
+}
+
+/**
+ * The one implementation of the fast formula: into locals, checked if `checked` (a constant at
+ * both call sites), then written once, so `out` (which may be v) only ever gets a finite result.
+ */
+function rotate(q: Quat, v: Vec3, out: MutableVec3, checked: boolean): Vec3 {
   const { w: qw, x: qx, y: qy, z: qz } = q;
   const { x: vx, y: vy, z: vz } = v;
   // t = 2 * cross(q.xyz, v)
@@ -82,17 +81,40 @@ export function rotateVectorUnchecked(q: Quat, v: Vec3, out: MutableVec3): Vec3 
   const ty = 2 * (qz * vx - qx * vz);
   const tz = 2 * (qx * vy - qy * vx);
   // v + q.w * t + cross(q.xyz, t)
-  out.x = vx + qw * tx + qy * tz - qz * ty;
-  out.y = vy + qw * ty + qz * tx - qx * tz;
-  out.z = vz + qw * tz + qx * ty - qy * tx;
+  const x = vx + qw * tx + qy * tz - qz * ty;
+  const y = vy + qw * ty + qz * tx - qx * tz;
+  const z = vz + qw * tz + qx * ty - qy * tx;
+  // Each component on its own (c − c is 0 exactly when c is finite), not their sum, which overflows.
+  if (checked && !(x - x + (y - y) + (z - z) === 0)) return rotateCarefully(q, v, out);
+  out.x = x;
+  out.y = y;
+  out.z = z;
   return out;
 }
 
-/** Names the non-finite input of rotateVector (its cold path). */
-function throwNonFinite(q: Quat, v: Vec3): never {
+/**
+ * rotateVector's cold path: names an input that is not finite; else t = 2 q.xyz × v overflowed,
+ * so it rotates v·2^−k (exact; the formula is linear in v) and scales back, and throws only if
+ * the result itself is beyond the double range.
+ */
+function rotateCarefully(q: Quat, v: Vec3, out: MutableVec3): Vec3 {
   Q.assertFiniteQuat('rotateVector: q', q);
   assertFinite('rotateVector: v', v.x, v.y, v.z);
-  throw new NonFiniteError('rotateVector: the result overflowed (inputs too large)');
+  const k = binaryExponent(v.x, v.y, v.z);
+  const r = rotate(
+    q,
+    V.vec3(ldexp(v.x, -k), ldexp(v.y, -k), ldexp(v.z, -k)),
+    V.vec3(0, 0, 0),
+    false,
+  );
+  const x = ldexp(r.x, k);
+  const y = ldexp(r.y, k);
+  const z = ldexp(r.z, k);
+  if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z)))
+    throw new NonFiniteError(
+      `rotateVector: q = ${Q.describe(q)} applied to v = (${v.x}, ${v.y}, ${v.z}) overflows the double range`,
+    );
+  return V.writeVec3(x, y, z, out);
 }
 
 /** Axis and angles of a rotation quaternion (see toAxisAngle). */
