@@ -3,6 +3,7 @@
 import { assertFinite, ZeroLengthError } from './errors';
 import { rotationBetween } from './great-circle';
 import * as Q from './quaternion';
+import { binaryExponent, ldexp } from './scaling';
 import type { MutableQuat, Quat } from './quaternion';
 import * as V from './vec3';
 import type { Vec3 } from './vec3';
@@ -20,8 +21,37 @@ function assertSize(width: number, height: number): void {
 function lift(x: number, y: number): Vec3 {
   const r2 = x * x + y * y;
   if (r2 <= 1) return V.vec3(x, y, Math.sqrt(1 - r2));
+  // Far outside, r² overflows: the rim point is the direction of (x′, y′)·2^−k (exact).
+  if (!(r2 < 1e300)) return rim(x, y);
   const r = Math.sqrt(r2);
   return V.vec3(x / r, y / r, 0);
+}
+
+/** The rim point (x, y)/|(x, y)|, z = 0, for finite (x, y) ≠ 0 of any size. */
+function rim(x: number, y: number): Vec3 {
+  const k = binaryExponent(x, y);
+  const sx = ldexp(x, -k);
+  const sy = ldexp(y, -k);
+  const r = Math.hypot(sx, sy);
+  return V.vec3(sx / r, sy / r, 0);
+}
+
+/** A quotient n/d (d > 0, both finite) as [mantissa, exponent], n/d = m·2^e, so it cannot overflow. */
+function quotient(n: number, d: number): [number, number] {
+  const en = binaryExponent(n);
+  const ed = binaryExponent(d);
+  return [ldexp(n, -en) / ldexp(d, -ed), en - ed];
+}
+
+/**
+ * lift(a·2^ea − 1, 1 − b·2^eb) for the ball's scaled coordinates given as mantissa and exponent:
+ * the cold path of the arcball maps, where x′ or y′ overflows (a point far off a tiny canvas, or a
+ * canvas so small that 0.5·width is rounded). Beyond 2^1000 the ∓1 is below the last digit.
+ */
+function liftScaled(a: number, ea: number, b: number, eb: number): Vec3 {
+  if (ea < 1000 && eb < 1000) return lift(ldexp(a, ea) - 1, 1 - ldexp(b, eb));
+  const e = Math.max(ea, eb);
+  return rim(ldexp(a, ea - e) - ldexp(1, -e), ldexp(1, -e) - ldexp(b, eb - e));
 }
 
 /**
@@ -34,7 +64,14 @@ function lift(x: number, y: number): Vec3 {
 export function screenToBall(px: number, py: number, width: number, height: number): Vec3 {
   assertFinite('screenToBall: the pointer position', px, py);
   assertSize(width, height);
-  return lift(px / (0.5 * width) - 1, 1 - py / (0.5 * height));
+  const x = px / (0.5 * width);
+  const y = py / (0.5 * height);
+  // Fast path: a canvas not absurdly small (0.5·size is exact) and quotients that did not overflow.
+  if (width > 1e-300 && height > 1e-300 && x - x + (y - y) === 0) return lift(x - 1, 1 - y);
+  // px/(0.5w) = 2px/w, as mantissa and exponent: exact halving is not available for subnormal w.
+  const [a, ea] = quotient(px, width);
+  const [b, eb] = quotient(py, height);
+  return liftScaled(a, ea + 1, b, eb + 1);
 }
 
 /**
@@ -50,7 +87,13 @@ export function screenToBallInCircle(
 ): Vec3 {
   assertFinite('screenToBallInCircle: the pointer position', px, py, cx, cy);
   assertSize(radius, radius);
-  return lift((px - cx) / radius, (cy - py) / radius);
+  const x = (px - cx) / radius;
+  const y = (cy - py) / radius;
+  if (x - x + (y - y) === 0) return lift(x, y);
+  // px − cx or the quotient overflowed: halve the differences (exact for such large numbers).
+  const [a, ea] = quotient(0.5 * px - 0.5 * cx, radius);
+  const [b, eb] = quotient(0.5 * cy - 0.5 * py, radius);
+  return rim(ldexp(a, ea + 1 - Math.max(ea, eb)), ldexp(b, eb + 1 - Math.max(ea, eb)));
 }
 
 /**

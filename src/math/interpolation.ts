@@ -2,11 +2,13 @@
 // of matrices) the app compares them to. exp, log, pow, sqrt, nthRoot and nStep live in
 // exponential.ts and are re-exported here.
 // Slides "Spherical Interpolation", "Exponential Solution", "Interpolation Hack", "Keyframe Interpolation".
-import { assertFinite, NonFiniteError } from './errors';
+import { assertFinite, ZeroLengthError } from './errors';
+import { cosSinOfProduct } from './exponential';
 import type { EulerAngles } from './euler';
 import type { Mat3 } from './mat3';
 import * as Q from './quaternion';
 import { writeQuat, type MutableQuat, type Quat } from './quaternion';
+import { binaryExponent, ldexp } from './scaling';
 
 export { exp, log, nStep, nthRoot, pow, sqrt } from './exponential';
 
@@ -19,11 +21,16 @@ export type SlerpPath = 'shortest' | 'as-given';
 /** Below this |q0 + q1|, q1 is taken as exactly −q0 and the arc's plane is chosen (see slerp). */
 const ANTIPODAL_EPS = 1e-8;
 
+/** How far N(q) may be from 1 for slerp to take q as unit, as given (isUnit's default). */
+const UNIT_EPS = 1e-12;
+
 /**
  * Spherical linear interpolation ("Spherical Interpolation": quaternions rotate on great circles):
  * q0 sin((1−t)Ω)/sin Ω + q1 sin(tΩ)/sin Ω for unit q0, q1 at 4-D angle Ω, so the object turns at
- * constant angular speed. Exact at the ends: t = 0 returns q0's components, t = 1 returns q1's
- * (or −q1's, when 'shortest' flipped it). Ω = acos(q0·q1) while cos Ω < 0.9; nearer, from
+ * constant angular speed. Inputs that are not unit (|N(q) − 1| > 1e-12) are NORMALIZED first, so
+ * the result is always a unit quaternion (ZeroLengthError for a zero input); t may be any finite
+ * number (outside [0, 1] it extrapolates round the circle). Exact at the ends for unit inputs:
+ * t = 0 returns q0's components, t = 1 returns q1's (or −q1's, when 'shortest' flipped it). Ω = acos(q0·q1) while cos Ω < 0.9; nearer, from
  * |q0 − q1| = 2 sin(Ω/2), which keeps every digit when q0 ≈ q1. With 'as-given' and q0·q1 < 0 the long
  * arc is taken; for q1 = −q0 (to 1e-8) it continues about q0's own axis (x if q0 = ±1): a full
  * extra 360° turn. Allocation-free with `out`, which may alias q0 or q1. Throws NonFiniteError
@@ -32,8 +39,13 @@ const ANTIPODAL_EPS = 1e-8;
 export function slerp(q0: Quat, q1: Quat, t: number, path?: SlerpPath, out?: MutableQuat): Quat {
   // Kept small, with small helpers, so V8 inlines it and calls with `out` allocate nothing.
   // `path` undefined means 'shortest'.
+  const n0 = q0.w * q0.w + q0.x * q0.x + q0.y * q0.y + q0.z * q0.z;
+  const n1 = q1.w * q1.w + q1.x * q1.x + q1.y * q1.y + q1.z * q1.z;
+  // One test for all that the fast path needs: unit (hence finite) inputs and |t| < 1e300 (so tΩ
+  // is finite); NaN fails every comparison. Anything else goes to slerpCarefully.
+  if (!(Math.abs(n0 - 1) <= UNIT_EPS && Math.abs(n1 - 1) <= UNIT_EPS && Math.abs(t) < 1e300))
+    return slerpCarefully(q0, q1, t, path, out);
   const d = Q.dot(q0, q1);
-  if (!(d - d + (t - t) === 0)) throwNonFinite(q0, q1, t); // NaN or ±Infinity anywhere
   if (d < 0 && path === 'as-given') return slerpLongArc(q0, q1, t, out);
   const sign = d < 0 ? -1 : 1; // −q1 is the same rotation as q1, on the short arc
   if (t === 0) return scaleInto(q0, 1, out);
@@ -66,15 +78,40 @@ function chord(a: Quat, b: Quat, s: number): number {
   const dx = a.x - s * b.x;
   const dy = a.y - s * b.y;
   const dz = a.z - s * b.z;
-  return Math.sqrt(dw * dw + dx * dx + dy * dy + dz * dz);
+  const m2 = dw * dw + dx * dx + dy * dy + dz * dz;
+  return m2 > 1e-290 ? Math.sqrt(m2) : Math.hypot(dw, dx, dy, dz); // tiny chords: no underflow
 }
 
-/** slerp's check, out of line: throws NonFiniteError naming the input that is not finite. */
-function throwNonFinite(q0: Quat, q1: Quat, t: number): never {
+/**
+ * slerp's cold path: names an input that is not finite, normalizes inputs that are not unit, and
+ * for |t| ≥ 1e300 (where tΩ may overflow) evaluates the arc with cosSinOfProduct.
+ */
+function slerpCarefully(
+  q0: Quat,
+  q1: Quat,
+  t: number,
+  path: SlerpPath | undefined,
+  out?: MutableQuat,
+): Quat {
   Q.assertFiniteQuat('slerp: q0', q0);
   Q.assertFiniteQuat('slerp: q1', q1);
   assertFinite('slerp: t', t);
-  throw new NonFiniteError('slerp: q0·q1 overflowed'); // finite inputs whose dot product is ±Infinity
+  const u0 = unitOrThrow('slerp: q0', q0);
+  const u1 = unitOrThrow('slerp: q1', q1);
+  if (Math.abs(t) < 1e300) return slerp(u0, u1, t, path, out);
+  const d = Q.dot(u0, u1);
+  if (d < 0 && path === 'as-given') return slerpLongArc(u0, u1, t, out);
+  // The short arc: q(t) = u0 cos tΩ + e sin tΩ, e the unit direction of u1' − (u0·u1')u0, as
+  // slerpLongArc writes it, with u1' = ±u1 on the short side.
+  return slerpLongArc(u0, d < 0 ? Q.scale(u1, -1) : u1, t, out);
+}
+
+/** q if N(q) is within UNIT_EPS of 1, else q/|q|; ZeroLengthError, naming `what`, for q = 0. */
+function unitOrThrow(what: string, q: Quat): Quat {
+  if (Math.abs(Q.squaredNorm(q) - 1) <= UNIT_EPS) return q;
+  if (q.w === 0 && q.x === 0 && q.y === 0 && q.z === 0)
+    throw new ZeroLengthError(`${what} is the zero quaternion, which is no rotation`);
+  return Q.normalize(q);
 }
 
 /** s·q into out (or a new quaternion), s = ±1: slerp's exact ends, signed zeros included. */
@@ -97,6 +134,7 @@ function combine(a: Quat, ka: number, b: Quat, kb: number, out?: MutableQuat): Q
  * slerp the long way (as given, q0·q1 < 0, so Ω > 90°): q0 cos tΩ + e sin tΩ, with e the unit
  * direction of q1 − (q0·q1)q0 made exactly perpendicular to q0, and Ω = 2 atan2(|q0 − q1|, |q0 + q1|).
  * Dividing by a small sin Ω, as the short-arc formula does, would cost digits near Ω = 180°.
+ * (Correct for any Ω; slerpCarefully also uses it for the short arc at huge t.)
  */
 function slerpLongArc(q0: Quat, q1: Quat, t: number, out?: MutableQuat): Quat {
   const { w: aw, x: ax, y: ay, z: az } = q0;
@@ -105,7 +143,11 @@ function slerpLongArc(q0: Quat, q1: Quat, t: number, out?: MutableQuat): Quat {
   if (t === 1) return writeQuat(bw, bx, by, bz, out);
   const p = Math.hypot(aw + bw, ax + bx, ay + by, az + bz); // 2 cos(Ω/2), small near q1 = −q0
   if (p < ANTIPODAL_EPS) return slerpAntipodal(aw, ax, ay, az, t, out);
-  const angle = 2 * t * Math.atan2(Math.hypot(aw - bw, ax - bx, ay - by, az - bz), p);
+  // (2t)·atan2 as t·(2 atan2), the same number (×2 is exact), so that a huge t cannot overflow.
+  const { c, s: sinAngle } = cosSinOfProduct(
+    t,
+    2 * Math.atan2(Math.hypot(aw - bw, ax - bx, ay - by, az - bz), p),
+  );
   let d = aw * bw + ax * bx + ay * by + az * bz;
   let ew = bw - d * aw;
   let ex = bx - d * ax;
@@ -116,9 +158,10 @@ function slerpLongArc(q0: Quat, q1: Quat, t: number, out?: MutableQuat): Quat {
   ex -= d * ax;
   ey -= d * ay;
   ez -= d * az;
-  const inv = 1 / Math.sqrt(ew * ew + ex * ex + ey * ey + ez * ez);
-  const c = Math.cos(angle);
-  const s = Math.sin(angle) * inv;
+  const e2 = ew * ew + ex * ex + ey * ey + ez * ez;
+  if (!(e2 > 0)) return writeQuat(aw * c, ax * c, ay * c, az * c, out); // q1 = q0: no direction
+  const inv = 1 / Math.sqrt(e2);
+  const s = sinAngle * inv;
   return writeQuat(aw * c + ew * s, ax * c + ex * s, ay * c + ey * s, az * c + ez * s, out);
 }
 
@@ -138,15 +181,16 @@ function slerpAntipodal(
   const px = r > 0 ? (w * x) / r : w;
   const py = r > 0 ? (w * y) / r : 0;
   const pz = r > 0 ? (w * z) / r : 0;
-  const c = Math.cos(Math.PI * t);
-  const s = Math.sin(Math.PI * t);
+  const { c, s } = cosSinOfProduct(t, Math.PI);
   return writeQuat(w * c + pw * s, x * c + px * s, y * c + py * s, z * c + pz * s, out);
 }
 
 /**
  * Normalized linear interpolation: (1−t)q0 + t q1, normalized. Cheaper than slerp, same path, but
- * uneven speed (the scene's speed plot shows it). Same `path` rule and exact ends as slerp.
- * Throws ZeroLengthError where the chord passes through 0 ('as-given', q1 = −q0, t = ½).
+ * uneven speed (the scene's speed plot shows it). Same `path` rule and exact ends as slerp; any
+ * finite quaternions and t (not normalized first: for non-unit inputs it is the direction of the
+ * chord's point). Throws NonFiniteError for NaN or ±Infinity, ZeroLengthError where the chord
+ * passes through 0 ('as-given', q1 = −q0, t = ½).
  */
 export function nlerp(
   q0: Quat,
@@ -155,20 +199,51 @@ export function nlerp(
   path: SlerpPath = 'shortest',
   out?: MutableQuat,
 ): Quat {
-  const s = path === 'shortest' && Q.dot(q0, q1) < 0 ? -1 : 1;
+  Q.assertFiniteQuat('nlerp: q0', q0);
+  Q.assertFiniteQuat('nlerp: q1', q1);
+  assertFinite('nlerp: t', t);
+  // The sign of q0·q1 from scaled copies: the dot product itself may overflow.
+  const s = path === 'shortest' && Q.dot(unitScaled(q0), unitScaled(q1)) < 0 ? -1 : 1;
   if (t === 0) return writeQuat(q0.w, q0.x, q0.y, q0.z, out);
   if (t === 1) return writeQuat(s * q1.w, s * q1.x, s * q1.y, s * q1.z, out);
   const u = 1 - t;
   const v = s * t;
-  return Q.normalize(
-    writeQuat(
-      u * q0.w + v * q1.w,
-      u * q0.x + v * q1.x,
-      u * q0.y + v * q1.y,
-      u * q0.z + v * q1.z,
-      out,
-    ),
-    out,
+  let c = Q.quat(
+    u * q0.w + v * q1.w,
+    u * q0.x + v * q1.x,
+    u * q0.y + v * q1.y,
+    u * q0.z + v * q1.z,
+  );
+  if (!Q.isFiniteQuat(c)) c = combineScaled(u, q0, v, q1); // only the direction is wanted
+  if (c.w === 0 && c.x === 0 && c.y === 0 && c.z === 0)
+    throw new ZeroLengthError(
+      `nlerp: (1 − t)q0 + t q1 is 0 for q0 = ${Q.describe(q0)}, q1 = ${Q.describe(q1)}, t = ${t}`,
+    );
+  return Q.normalize(c, out);
+}
+
+/** q·2^−k with components near 1 (exact): for signs and directions of huge or tiny q. */
+const unitScaled = (q: Quat): Quat => Q.scaledBy(q, -binaryExponent(q.w, q.x, q.y, q.z));
+
+/**
+ * A positive multiple of u·a + v·b whose largest term is near 1, for finite u, v, a, b where the
+ * sum itself overflows: each term as (mantissas)·2^(its exponent − the largest), exactly scaled.
+ */
+function combineScaled(u: number, a: Quat, v: number, b: Quat): Quat {
+  const eu = binaryExponent(u);
+  const ea = binaryExponent(a.w, a.x, a.y, a.z);
+  const ev = binaryExponent(v);
+  const eb = binaryExponent(b.w, b.x, b.y, b.z);
+  const e = Math.max(eu + ea, ev + eb);
+  const ku = ldexp(ldexp(u, -eu), eu + ea - e);
+  const kv = ldexp(ldexp(v, -ev), ev + eb - e);
+  const sa = Q.scaledBy(a, -ea);
+  const sb = Q.scaledBy(b, -eb);
+  return Q.quat(
+    ku * sa.w + kv * sb.w,
+    ku * sa.x + kv * sb.x,
+    ku * sa.y + kv * sb.y,
+    ku * sa.z + kv * sb.z,
   );
 }
 

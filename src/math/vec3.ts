@@ -67,6 +67,8 @@ export function normalize(a: Vec3, out?: MutableVec3): Vec3 {
   // Subnormal components carry few significant bits, and so would their quotients: scale them up
   // first, exactly (by a power of two), so that the direction is as precise as the input.
   if (len < 1e-290) return normalize(scale(a, 2 ** 600), out);
+  // Components so large that |a| overflows to Infinity: scale them down, exactly, likewise.
+  if (len > 1e300) return normalize(scale(a, 2 ** -600), out);
   return writeVec3(a.x / len, a.y / len, a.z / len, out);
 }
 
