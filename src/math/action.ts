@@ -36,7 +36,18 @@ export function fromAxisRotationAngle(axis: Vec3, rotationAngle: number, out?: M
  * kept ("Lemma 3", "Lemma 5"). Throws ZeroLengthError for q = 0.
  */
 export function act(q: Quat, p: Quat): Quat {
-  return Q.multiply(Q.multiply(q, p), Q.inverse(q));
+  Q.assertFiniteQuat('act: q', q);
+  Q.assertFiniteQuat('act: p', p);
+  // q p q⁻¹ is unchanged by q → 2^−j q and linear in p, so both are scaled (exactly) to components
+  // near 1 and the result scaled back: no intermediate product over- or underflows. For the
+  // lecture's inputs j and k are 0 or −1, and scaling by a power of two changes no digit.
+  const j = binaryExponent(q.w, q.x, q.y, q.z);
+  const k = binaryExponent(p.w, p.x, p.y, p.z);
+  const s = Q.scaledBy(q, -j);
+  const r = Q.scaledBy(Q.multiply(Q.multiply(s, Q.scaledBy(p, -k)), Q.inverse(s)), k);
+  if (!Q.isFiniteQuat(r))
+    throw new NonFiniteError(`act: q p q⁻¹ for p = ${Q.describe(p)} overflows the double range`);
+  return r;
 }
 
 /**
@@ -141,7 +152,9 @@ export function toAxisAngle(q: Quat): AxisAngle {
       'toAxisAngle: the zero quaternion is not a rotation (it has no axis)',
     );
   }
-  const halfAngle = Math.atan2(s, q.w);
+  // The angle from q·2^−k (exact), so |v| neither overflows nor loses digits as a subnormal.
+  const u = Q.scaledBy(q, -binaryExponent(q.w, q.x, q.y, q.z));
+  const halfAngle = Math.atan2(Math.hypot(u.x, u.y, u.z), u.w);
   const axis = s === 0 ? V.X_AXIS : V.normalize(Q.vectorPart(q)); // exact for subnormal |v| too
   return { axis, halfAngle, rotationAngle: 2 * halfAngle };
 }
@@ -162,7 +175,27 @@ export function decompose(p: Vec3, axis: Vec3): Decomposition {
   assertFinite('decompose: p', p.x, p.y, p.z);
   const v = V.normalize(axis);
   const along = V.scale(v, V.dot(p, v));
-  return { along, perpendicular: V.subtract(p, along) };
+  const perpendicular = V.subtract(p, along);
+  if (Number.isFinite(V.dot(perpendicular, perpendicular) + V.dot(along, along)))
+    return { along, perpendicular };
+  // |p| near 1.8e308: split p·2^−k (exact; the split is linear) and scale back, or say it overflows.
+  const k = binaryExponent(p.x, p.y, p.z);
+  const d = decompose(V.scale(p, 2 ** -k), v);
+  const big = (a: Vec3): Vec3 => V.vec3(ldexp(a.x, k), ldexp(a.y, k), ldexp(a.z, k));
+  const r = { along: big(d.along), perpendicular: big(d.perpendicular) };
+  const all = [
+    r.along.x,
+    r.along.y,
+    r.along.z,
+    r.perpendicular.x,
+    r.perpendicular.y,
+    r.perpendicular.z,
+  ];
+  if (!all.every(Number.isFinite))
+    throw new NonFiniteError(
+      `decompose: p = (${p.x}, ${p.y}, ${p.z}) splits into parts beyond the double range`,
+    );
+  return r;
 }
 
 /** An orthonormal basis (v, w, n) with n = v × w ("Finding a Basis"). */
@@ -178,8 +211,12 @@ export interface Basis {
  * (or u = 0) that w is zero; the documented fallback is then any unit w perpendicular to v̂.
  * Throws ZeroLengthError for a zero axis.
  */
-export function findBasis(u: Vec3, v: Vec3): Basis {
+export function findBasis(u0: Vec3, v: Vec3): Basis {
   const vHat = V.normalize(v);
+  assertFinite('findBasis: u', u0.x, u0.y, u0.z);
+  // The basis does not change when u is scaled by 2^−k (exact), to components near 1.
+  const k = binaryExponent(u0.x, u0.y, u0.z);
+  const u = V.vec3(ldexp(u0.x, -k), ldexp(u0.y, -k), ldexp(u0.z, -k));
   const perpendicular = decompose(u, vHat).perpendicular;
   // Below this share of |u| the perpendicular part is rounding noise with no direction.
   const degenerate = V.length(perpendicular) <= 1e-12 * V.length(u);

@@ -1,8 +1,8 @@
 // Angles: radians in code, degrees only where the reader sees or types them (STYLE 5). The one
 // place that converts between them; src/widgets/numbers.ts re-exports both for the UI.
 
-/** Degrees → radians: degToRad(90) is exactly π/2, so a slider at 90 reaches gimbal lock exactly. */
+/** Degrees → radians: degToRad(90) is exactly π/2, so a slider at 90 reaches gimbal lock exactly ("Euler Angles"). Plain. */
 export const degToRad = (degrees: number): number => (degrees * Math.PI) / 180;
 
-/** Radians → degrees: radToDeg(π) is exactly 180. */
+/** Radians → degrees: radToDeg(π) is exactly 180 ("Euler Angles"). Plain, not checked. */
 export const radToDeg = (radians: number): number => (radians * 180) / Math.PI;

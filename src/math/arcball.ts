@@ -38,6 +38,7 @@ function rim(x: number, y: number): Vec3 {
 
 /** A quotient n/d (d > 0, both finite) as [mantissa, exponent], n/d = m·2^e, so it cannot overflow. */
 function quotient(n: number, d: number): [number, number] {
+  if (n === 0) return [0, 0]; // 0·2^0: no exponent from the divisor
   const en = binaryExponent(n);
   const ed = binaryExponent(d);
   return [ldexp(n, -en) / ldexp(d, -ed), en - ed];
@@ -126,7 +127,13 @@ export function shoemakeQuat(u: Vec3, v: Vec3, out?: MutableQuat): Quat {
  * Throws ZeroLengthError / NonFiniteError if either input is zero or not finite.
  */
 export function composeDrag(drag: Quat, start: Quat, out?: MutableQuat): Quat {
-  return Q.normalize(Q.multiply(drag, start, out), out);
+  const n = Q.squaredNorm(drag) * Q.squaredNorm(start);
+  if (n > 1e-200 && n < 1e200) return Q.normalize(Q.multiply(drag, start, out), out);
+  // Far from unit: the product's direction from exactly scaled copies (or the named error).
+  Q.assertFiniteQuat('composeDrag: drag', drag);
+  Q.assertFiniteQuat('composeDrag: start', start);
+  const unit = (q: Quat): Quat => Q.scaledBy(q, -binaryExponent(q.w, q.x, q.y, q.z));
+  return Q.normalize(Q.multiply(unit(drag), unit(start)), out);
 }
 
 /**
@@ -136,9 +143,12 @@ export function composeDrag(drag: Quat, start: Quat, out?: MutableQuat): Quat {
  * (z < 0) is flipped to the front. A point on the axis has no projection: then a fixed unit vector
  * perpendicular to the axis is returned (V.anyPerpendicular). Throws ZeroLengthError for a zero axis.
  */
-export function constrainToAxis(p: Vec3, axis: Vec3): Vec3 {
+export function constrainToAxis(p0: Vec3, axis: Vec3): Vec3 {
   const a = V.normalize(axis);
-  assertFinite('constrainToAxis: p', p.x, p.y, p.z);
+  assertFinite('constrainToAxis: p0', p0.x, p0.y, p0.z);
+  // Only p's direction matters: scale it (exactly) to components near 1.
+  const k = binaryExponent(p0.x, p0.y, p0.z);
+  const p = V.vec3(ldexp(p0.x, -k), ldexp(p0.y, -k), ldexp(p0.z, -k));
   let along = V.dot(p, a);
   let x = p.x - along * a.x;
   let y = p.y - along * a.y;
@@ -160,5 +170,7 @@ export function constrainToAxis(p: Vec3, axis: Vec3): Vec3 {
 export function turnAngle(q: Quat): number {
   Q.assertFiniteQuat('turnAngle: q', q);
   const r = Math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
-  return 2 * Math.atan2(r, Math.abs(q.w));
+  if (r > 1e-150 && r < 1e150) return 2 * Math.atan2(r, Math.abs(q.w));
+  const u = Q.scaledBy(q, -binaryExponent(q.w, q.x, q.y, q.z)); // |v| would under- or overflow
+  return 2 * Math.atan2(Math.hypot(u.x, u.y, u.z), Math.abs(u.w));
 }

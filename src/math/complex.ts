@@ -1,6 +1,7 @@
 // Complex numbers a + bi, the 2-D warm-up for quaternions.
 // Slides "Complex Operations" to "Geometric Interpretation".
-import { assertFinite } from './errors';
+import { assertFinite, NonFiniteError } from './errors';
+import { sumOfProducts } from './scaling';
 
 /** A complex number re + im·i, drawn as the point (re, im) ("Spatial Interpretation"). */
 export interface Complex {
@@ -27,16 +28,25 @@ export const add = (p: Complex, q: Complex): Complex => complex(p.re + q.re, p.i
  * (a1 + b1 i)(a2 + b2 i) = (a1a2 − b1b2) + (a1b2 + b1a2)i, using i² = −1 ("Complex Operations").
  * In polar form it multiplies the moduli and adds the arguments ("Polar Multiplication").
  */
-export const multiply = (p: Complex, q: Complex): Complex =>
-  complex(p.re * q.re - p.im * q.im, p.re * q.im + p.im * q.re);
+export function multiply(p: Complex, q: Complex): Complex {
+  const re = p.re * q.re - p.im * q.im;
+  const im = p.re * q.im + p.im * q.re;
+  if (re - re + (im - im) === 0) return complex(re, im);
+  assertFinite('multiply: p and q', p.re, p.im, q.re, q.im);
+  // A product overflowed: sumOfProducts keeps each product as mantissa and exponent.
+  return complex(sumOfProducts(p.re, q.re, -p.im, q.im), sumOfProducts(p.re, q.im, p.im, q.re));
+}
 
 /** (a + bi)* = a − bi, the mirror image in the real axis ("Complex Operations": conjugation). */
 export const conjugate = (p: Complex): Complex => complex(p.re, -p.im);
 
-/** r = √(a² + b²) = √(p p*), the distance from 0 ("Spatial Interpretation"). */
+/** r = √(a² + b²) = √(p p*), the distance from 0 ("Spatial Interpretation"); NonFiniteError beyond 1.8e308. */
 export function modulus(p: Complex): number {
   assertFinite('modulus: components', p.re, p.im);
-  return Math.hypot(p.re, p.im);
+  const r = Math.hypot(p.re, p.im);
+  if (r === Infinity)
+    throw new NonFiniteError(`modulus: |${p.re} + ${p.im}i| overflows the double range`);
+  return r;
 }
 
 /**

@@ -1,6 +1,7 @@
 // The rotation that carries one unit vector onto another along their great circle.
 // Slide "Great Circle Rotation": n = u × v, w = v × n, rotate about n.
 import { assertFinite } from './errors';
+import { cosSinOfProduct } from './exponential';
 import * as Q from './quaternion';
 import type { MutableQuat, Quat } from './quaternion';
 import * as V from './vec3';
@@ -93,7 +94,6 @@ export function greatCirclePoint(u: Vec3, v: Vec3, t: number): Vec3 {
   if (axis === 0) return a; // u = v: the arc is a single point
   const n = V.vec3(q.x / axis, q.y / axis, q.z / axis);
   const p = V.cross(n, a);
-  const c = Math.cos(t * phi);
-  const s = Math.sin(t * phi);
+  const { c, s } = cosSinOfProduct(t, phi); // cos tφ, sin tφ, for any finite t
   return V.vec3(a.x * c + p.x * s, a.y * c + p.y * s, a.z * c + p.z * s);
 }

@@ -2,13 +2,13 @@
 // of matrices) the app compares them to. exp, log, pow, sqrt, nthRoot and nStep live in
 // exponential.ts and are re-exported here.
 // Slides "Spherical Interpolation", "Exponential Solution", "Interpolation Hack", "Keyframe Interpolation".
-import { assertFinite, ZeroLengthError } from './errors';
+import { assertFinite, NonFiniteError, ZeroLengthError } from './errors';
 import { cosSinOfProduct } from './exponential';
 import type { EulerAngles } from './euler';
 import type { Mat3 } from './mat3';
 import * as Q from './quaternion';
 import { writeQuat, type MutableQuat, type Quat } from './quaternion';
-import { binaryExponent, ldexp } from './scaling';
+import { binaryExponent, ldexp, sumOfProducts } from './scaling';
 
 export { exp, log, nStep, nthRoot, pow, sqrt } from './exponential';
 
@@ -41,9 +41,10 @@ export function slerp(q0: Quat, q1: Quat, t: number, path?: SlerpPath, out?: Mut
   // `path` undefined means 'shortest'.
   const n0 = q0.w * q0.w + q0.x * q0.x + q0.y * q0.y + q0.z * q0.z;
   const n1 = q1.w * q1.w + q1.x * q1.x + q1.y * q1.y + q1.z * q1.z;
-  // One test for all that the fast path needs: unit (hence finite) inputs and |t| < 1e300 (so tΩ
-  // is finite); NaN fails every comparison. Anything else goes to slerpCarefully.
-  if (!(Math.abs(n0 - 1) <= UNIT_EPS && Math.abs(n1 - 1) <= UNIT_EPS && Math.abs(t) < 1e300))
+  // One test for all that the fast path needs: unit (hence finite) inputs and |t| ≤ 4 (beyond, the
+  // two weights' separate roundings of (1−t)Ω and tΩ pull the result off the unit sphere); NaN fails
+  // every comparison. Anything else goes to slerpCarefully.
+  if (!(Math.abs(n0 - 1) <= UNIT_EPS && Math.abs(n1 - 1) <= UNIT_EPS && Math.abs(t) <= 4))
     return slerpCarefully(q0, q1, t, path, out);
   const d = Q.dot(q0, q1);
   if (d < 0 && path === 'as-given') return slerpLongArc(q0, q1, t, out);
@@ -60,6 +61,7 @@ export function slerp(q0: Quat, q1: Quat, t: number, path?: SlerpPath, out?: Mut
     // Near q0 = q1, 1 − cos Ω has lost its digits; |q0 − q1| = 2 sin(Ω/2) has not.
     const m = chord(q0, q1, sign);
     if (m === 0) return scaleInto(q0, 1, out); // q0 = q1: every t gives q0
+    if (m < 1e-150) return slerpTinyArc(q0, q1, sign, t, 2 * Math.asin(0.5 * m), out);
     omega = 2 * Math.asin(0.5 * m);
     invSin = 1 / (m * Math.sqrt(1 - 0.25 * m * m)); // 1/sin Ω = 1/(2 sin(Ω/2) cos(Ω/2))
   }
@@ -70,6 +72,23 @@ export function slerp(q0: Quat, q1: Quat, t: number, path?: SlerpPath, out?: Mut
     sign * Math.sin(t * omega) * invSin,
     out,
   );
+}
+
+/**
+ * slerp for Ω < 1e-150, where 1/sin Ω may overflow: sin x = x to the last digit for |x| < 1e-8,
+ * so the weights sin((1−t)Ω)/sin Ω and sin(tΩ)/sin Ω are 1 − t and t, unless t is huge.
+ */
+function slerpTinyArc(
+  q0: Quat,
+  q1: Quat,
+  sign: number,
+  t: number,
+  omega: number,
+  out?: MutableQuat,
+): Quat {
+  const weight = (s: number): number =>
+    Math.abs(s * omega) < 1e-8 ? s : Math.sin(s * omega) / omega;
+  return combine(q0, weight(1 - t), q1, sign * weight(t), out);
 }
 
 /** |a − s·b|, the chord between a and s·b (s = ±1), from differences so no digit is lost. */
@@ -84,7 +103,7 @@ function chord(a: Quat, b: Quat, s: number): number {
 
 /**
  * slerp's cold path: names an input that is not finite, normalizes inputs that are not unit, and
- * for |t| ≥ 1e300 (where tΩ may overflow) evaluates the arc with cosSinOfProduct.
+ * for |t| > 4 evaluates the arc as u0 cos tΩ + e sin tΩ (unit to rounding, for any finite t).
  */
 function slerpCarefully(
   q0: Quat,
@@ -98,11 +117,12 @@ function slerpCarefully(
   assertFinite('slerp: t', t);
   const u0 = unitOrThrow('slerp: q0', q0);
   const u1 = unitOrThrow('slerp: q1', q1);
-  if (Math.abs(t) < 1e300) return slerp(u0, u1, t, path, out);
+  if (Math.abs(t) <= 4) return slerp(u0, u1, t, path, out);
   const d = Q.dot(u0, u1);
   if (d < 0 && path === 'as-given') return slerpLongArc(u0, u1, t, out);
   // The short arc: q(t) = u0 cos tΩ + e sin tΩ, e the unit direction of u1' − (u0·u1')u0, as
-  // slerpLongArc writes it, with u1' = ±u1 on the short side.
+  // slerpLongArc writes it, with u1' = ±u1 on the short side. (For a tiny Ω, e has lost digits
+  // to cancellation, about 1e-16/Ω: extrapolating far along a tiny arc is that ill-conditioned.)
   return slerpLongArc(u0, d < 0 ? Q.scale(u1, -1) : u1, t, out);
 }
 
@@ -159,8 +179,20 @@ function slerpLongArc(q0: Quat, q1: Quat, t: number, out?: MutableQuat): Quat {
   ey -= d * ay;
   ez -= d * az;
   const e2 = ew * ew + ex * ex + ey * ey + ez * ez;
-  if (!(e2 > 0)) return writeQuat(aw * c, ax * c, ay * c, az * c, out); // q1 = q0: no direction
-  const inv = 1 / Math.sqrt(e2);
+  // |e| = sin Ω; for a tiny Ω its square is subnormal or 0, and hypot keeps its digits.
+  let inv = 1 / (e2 > 1e-290 ? Math.sqrt(e2) : Math.hypot(ew, ex, ey, ez));
+  d = aw * ew + ax * ex + ay * ey + az * ez;
+  if (Math.abs(d) * inv > 1e-14) {
+    // Ω at the level of q0's rounding: two passes left a share of e along q0; a third removes it.
+    ew -= d * aw;
+    ex -= d * ax;
+    ey -= d * ay;
+    ez -= d * az;
+    inv = 1 / Math.hypot(ew, ex, ey, ez);
+    d = aw * ew + ax * ex + ay * ey + az * ez;
+  }
+  // q1 = q0 to rounding: what is left of e is noise along q0 (or nothing), not a direction.
+  if (!(e2 > 0) || !(Math.abs(d) * inv <= 1e-8)) return writeQuat(aw, ax, ay, az, out);
   const s = sinAngle * inv;
   return writeQuat(aw * c + ew * s, ax * c + ex * s, ay * c + ey * s, az * c + ez * s, out);
 }
@@ -189,7 +221,7 @@ function slerpAntipodal(
  * Normalized linear interpolation: (1−t)q0 + t q1, normalized. Cheaper than slerp, same path, but
  * uneven speed (the scene's speed plot shows it). Same `path` rule and exact ends as slerp; any
  * finite quaternions and t (not normalized first: for non-unit inputs it is the direction of the
- * chord's point). Throws NonFiniteError for NaN or ±Infinity, ZeroLengthError where the chord
+ * chord's point, and the ends are q0/|q0| and q1/|q1|; always a unit quaternion). Throws NonFiniteError for NaN or ±Infinity, ZeroLengthError where the chord
  * passes through 0 ('as-given', q1 = −q0, t = ½).
  */
 export function nlerp(
@@ -204,8 +236,11 @@ export function nlerp(
   assertFinite('nlerp: t', t);
   // The sign of q0·q1 from scaled copies: the dot product itself may overflow.
   const s = path === 'shortest' && Q.dot(unitScaled(q0), unitScaled(q1)) < 0 ? -1 : 1;
-  if (t === 0) return writeQuat(q0.w, q0.x, q0.y, q0.z, out);
-  if (t === 1) return writeQuat(s * q1.w, s * q1.x, s * q1.y, s * q1.z, out);
+  if (t === 0 || t === 1) {
+    // The ends as given for unit inputs (exact), normalized as everywhere else for the others.
+    const e = unitOrThrow('nlerp: the end', t === 0 ? q0 : q1);
+    return t === 0 ? scaleInto(e, 1, out) : scaleInto(e, s, out);
+  }
   const u = 1 - t;
   const v = s * t;
   let c = Q.quat(
@@ -262,22 +297,39 @@ export function rotationAngleBetween(q0: Quat, q1: Quat): number {
 /**
  * Component-by-component lerp of Euler angles, (1−t)a + t b ("Keyframe Interpolation": the
  * intermediate (n, n, 0)). Exact at t = 0 and t = 1. Its path wanders; slerp's does not.
- * Throws NonFiniteError for NaN or ±Infinity.
+ * Throws NonFiniteError for NaN or ±Infinity, or a result beyond the double range.
  */
 export function lerpEuler(a: EulerAngles, b: EulerAngles, t: number): EulerAngles {
   assertFinite('lerpEuler: the angles and t', a.x, a.y, a.z, b.x, b.y, b.z, t);
   const u = 1 - t;
-  return { x: u * a.x + t * b.x, y: u * a.y + t * b.y, z: u * a.z + t * b.z };
+  const what = `lerpEuler at t = ${t}`;
+  return {
+    x: lerp1(what, u, a.x, t, b.x),
+    y: lerp1(what, u, a.y, t, b.y),
+    z: lerp1(what, u, a.z, t, b.z),
+  };
+}
+
+/**
+ * u·a + t·b; where that overflows, sumOfProducts (only the products overflowed) or NonFiniteError
+ * naming `what` (the result itself is beyond the double range).
+ */
+function lerp1(what: string, u: number, a: number, t: number, b: number): number {
+  const r = u * a + t * b;
+  if (r - r === 0) return r;
+  const s = sumOfProducts(u, a, t, b);
+  if (s - s === 0) return s;
+  throw new NonFiniteError(`${what}: (1 − t)·${a} + t·${b} overflows the double range`);
 }
 
 /**
  * Entry-by-entry lerp of two 3×3 matrices, (1−t)A + tB. Not a rotation in between: the object
  * shears and shrinks (the interpolation scene shows why slerp is used instead). Exact at t = 0, 1.
- * Throws NonFiniteError for NaN or ±Infinity.
+ * Throws NonFiniteError for NaN or ±Infinity, or a result beyond the double range.
  */
 export function lerpMatrix(a: Mat3, b: Mat3, t: number): Mat3 {
   assertFinite('lerpMatrix: the entries and t', ...a, ...b, t);
   const u = 1 - t;
-  const at = (i: number): number => u * a[i]! + t * b[i]!;
+  const at = (i: number): number => lerp1(`lerpMatrix at t = ${t}`, u, a[i]!, t, b[i]!);
   return [at(0), at(1), at(2), at(3), at(4), at(5), at(6), at(7), at(8)];
 }

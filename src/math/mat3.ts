@@ -51,7 +51,7 @@ function write(
   return out;
 }
 
-/** The matrix product a·b (apply b first, then a); `out` may be a or b itself. */
+/** The matrix product a·b (apply b first, then a; "Full Action"); `out` may be a or b itself. Plain, not checked (errors.ts). */
 export function multiply(a: Mat3, b: Mat3, out?: MutableMat3): Mat3 {
   const a11 = a[0], a12 = a[1], a13 = a[2]; // prettier-ignore
   const a21 = a[3], a22 = a[4], a23 = a[5]; // prettier-ignore
@@ -73,19 +73,19 @@ export function multiply(a: Mat3, b: Mat3, out?: MutableMat3): Mat3 {
   );
 }
 
-/** Mᵀ, rows and columns swapped (for a rotation, Mᵀ = M⁻¹); `out` may be m itself. */
+/** Mᵀ, rows and columns swapped (for a rotation, Mᵀ = M⁻¹); `out` may be m itself. Plain, not checked (errors.ts). */
 export function transpose(m: Mat3, out?: MutableMat3): Mat3 {
   const a12 = m[1], a13 = m[2], a21 = m[3], a23 = m[5], a31 = m[6], a32 = m[7]; // prettier-ignore
   return write(m[0], a21, a31, a12, m[4], a32, a13, a23, m[8], out);
 }
 
-/** det M, by expansion along the first row (a rotation has det = 1). */
+/** det M, by expansion along the first row (a rotation has det = 1). Plain, not checked (errors.ts). */
 export const determinant = (m: Mat3): number =>
   m[0] * (m[4] * m[8] - m[5] * m[7]) -
   m[1] * (m[3] * m[8] - m[5] * m[6]) +
   m[2] * (m[3] * m[7] - m[4] * m[6]);
 
-/** M v, the matrix applied to the column vector v; `out` may be v itself. */
+/** M v, the matrix applied to the column vector v ("Quaternion to Matrix"); `out` may be v. Plain, not checked (errors.ts). */
 export function apply(m: Mat3, v: Vec3, out?: MutableVec3): Vec3 {
   const x = v.x;
   const y = v.y;

@@ -42,7 +42,7 @@ function emit(out?: MutableMat4): Mat4 {
   return target;
 }
 
-/** The matrix product a·b (apply b first, then a); `out` may be a or b itself ("Full Action"). */
+/** The matrix product a·b (apply b first, then a); `out` may be a or b itself ("Full Action"). Plain, not checked (errors.ts). */
 export function multiply(a: Mat4, b: Mat4, out?: MutableMat4): Mat4 {
   for (let r = 0; r < 4; r++) {
     for (let c = 0; c < 4; c++) {
@@ -56,13 +56,13 @@ export function multiply(a: Mat4, b: Mat4, out?: MutableMat4): Mat4 {
   return emit(out);
 }
 
-/** Mᵀ, rows and columns swapped; `out` may be m itself. */
+/** Mᵀ, rows and columns swapped; `out` may be m itself ("Right-Multiplication"). Plain, not checked (errors.ts). */
 export function transpose(m: Mat4, out?: MutableMat4): Mat4 {
   for (let r = 0; r < 4; r++) for (let c = 0; c < 4; c++) scratch[4 * c + r] = m[4 * r + c]!;
   return emit(out);
 }
 
-/** det M, by Laplace expansion in 2×2 minors of the top two and bottom two rows. */
+/** det M, by Laplace expansion in 2×2 minors of the top two and bottom two rows. Plain, not checked (errors.ts). */
 export function determinant(m: Mat4): number {
   // Minors of rows 1–2 (s) and rows 3–4 (c), columns (i, j).
   const s0 = m[0] * m[5] - m[4] * m[1];
@@ -80,7 +80,7 @@ export function determinant(m: Mat4): number {
   return s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
 }
 
-/** M p, the matrix applied to the homogeneous column (px, py, pz, pw) ("Quaternion to Matrix"). */
+/** M p, the matrix applied to the homogeneous column (px, py, pz, pw) ("Quaternion to Matrix"). Plain, not checked (errors.ts). */
 export function apply(m: Mat4, p: Vec4): Vec4 {
   const px = p[0];
   const py = p[1];

@@ -10,7 +10,7 @@ import type { MutableQuat, Quat } from './quaternion';
 
 /**
  * L(q), the matrix of p ↦ q p for p = (px, py, pz, pw) ("Left-Multiplication"):
- * rows (w −z y x), (z w −x y), (−y x w z), (−x −y −z w).
+ * rows (w −z y x), (z w −x y), (−y x w z), (−x −y −z w). Plain, not checked (errors.ts).
  */
 export function leftMatrix(q: Quat): Mat4 {
   const { w, x, y, z } = q;
@@ -23,7 +23,7 @@ export function leftMatrix(q: Quat): Mat4 {
   );
 }
 
-/** R(r), the matrix of p ↦ p r for p = (px, py, pz, pw), for any quaternion r. */
+/** R(r), the matrix of p ↦ p r for p = (px, py, pz, pw), any r ("Right-Multiplication"). Plain, not checked. */
 export function rightMatrix(r: Quat): Mat4 {
   const { w, x, y, z } = r;
   // prettier-ignore

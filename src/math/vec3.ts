@@ -34,26 +34,26 @@ export function writeVec3(x: number, y: number, z: number, out?: MutableVec3): V
   return out;
 }
 
-/** a + b. */
+/** a + b ("Notation": vectors add componentwise). Plain, not checked (errors.ts). */
 export const add = (a: Vec3, b: Vec3, out?: MutableVec3): Vec3 =>
   writeVec3(a.x + b.x, a.y + b.y, a.z + b.z, out);
 
-/** a − b. */
+/** a − b ("Notation"). Plain, not checked (errors.ts). */
 export const subtract = (a: Vec3, b: Vec3, out?: MutableVec3): Vec3 =>
   writeVec3(a.x - b.x, a.y - b.y, a.z - b.z, out);
 
-/** s·a. */
+/** s·a ("Notation"). Plain, not checked (errors.ts). */
 export const scale = (a: Vec3, s: number, out?: MutableVec3): Vec3 =>
   writeVec3(a.x * s, a.y * s, a.z * s, out);
 
-/** a·b, the dot product ("Vector Multiplication": the scalar part is −v1·v2). */
+/** a·b, the dot product ("Vector Multiplication": the scalar part is −v1·v2). Plain, not checked (errors.ts). */
 export const dot = (a: Vec3, b: Vec3): number => a.x * b.x + a.y * b.y + a.z * b.z;
 
-/** a × b, the cross product ("Vector Multiplication": the vector part is v1×v2). */
+/** a × b, the cross product ("Vector Multiplication": the vector part is v1×v2). Plain, not checked (errors.ts). */
 export const cross = (a: Vec3, b: Vec3, out?: MutableVec3): Vec3 =>
   writeVec3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x, out);
 
-/** |a|, the Euclidean length. */
+/** |a|, the Euclidean length (Math.hypot: no squares overflow). Plain, not checked (errors.ts). */
 export const length = (a: Vec3): number => Math.hypot(a.x, a.y, a.z);
 
 /**
