@@ -2,7 +2,7 @@
 // angle, presets), and every result the scene shows ("Quaternion Operations" to "Norm & Inverse").
 // All arithmetic comes from src/math; this file only reads input and arranges the results.
 import * as A from '../../math/action';
-import { ZeroLengthError } from '../../math/errors';
+import { NonFiniteError, ZeroLengthError } from '../../math/errors';
 import * as Q from '../../math/quaternion';
 import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
@@ -148,12 +148,17 @@ export interface Results {
 const sameNumber = (a: number, b: number): boolean =>
   Math.abs(a - b) <= 1e-12 * Math.max(1, Math.abs(a), Math.abs(b));
 
-/** The inverse q⁻¹ = q* / N(q) and the check q q⁻¹, or the reason the zero quaternion has none. */
+/** The inverse q⁻¹ = q* / N(q) and the check q q⁻¹, or the reason there is none (q = 0, or q⁻¹ beyond the double range). */
 export function inverseOf(q: Quat): InverseResult {
   try {
     const inverse = Q.inverse(q);
     return { ok: true, inverse, check: Q.multiply(q, inverse) };
   } catch (error) {
+    if (error instanceof NonFiniteError)
+      return {
+        ok: false,
+        reason: `q is so small that q⁻¹ is beyond the largest double (about 1.8e308): ${error.message}.`,
+      };
     if (!(error instanceof ZeroLengthError)) throw error;
     return {
       ok: false,
