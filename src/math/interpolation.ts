@@ -24,6 +24,10 @@ const ANTIPODAL_EPS = 1e-8;
 /** How far N(q) may be from 1 for slerp to take q as unit, as given (isUnit's default). */
 const UNIT_EPS = 1e-12;
 
+/** |N(q) − 1| ≤ UNIT_EPS; false for NaN or ±Infinity (slerp's one test of its inputs). */
+const nearUnit = (q: Quat): boolean =>
+  Math.abs(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z - 1) <= UNIT_EPS;
+
 /**
  * Spherical linear interpolation ("Spherical Interpolation": quaternions rotate on great circles):
  * q0 sin((1−t)Ω)/sin Ω + q1 sin(tΩ)/sin Ω for unit q0, q1 at 4-D angle Ω, so the object turns at
@@ -39,13 +43,15 @@ const UNIT_EPS = 1e-12;
 export function slerp(q0: Quat, q1: Quat, t: number, path?: SlerpPath, out?: MutableQuat): Quat {
   // Kept small, with small helpers, so V8 inlines it and calls with `out` allocate nothing.
   // `path` undefined means 'shortest'.
-  const n0 = q0.w * q0.w + q0.x * q0.x + q0.y * q0.y + q0.z * q0.z;
-  const n1 = q1.w * q1.w + q1.x * q1.x + q1.y * q1.y + q1.z * q1.z;
   // One test for all that the fast path needs: unit (hence finite) inputs and |t| ≤ 4 (beyond, the
   // two weights' separate roundings of (1−t)Ω and tΩ pull the result off the unit sphere); NaN fails
   // every comparison. Anything else goes to slerpCarefully.
-  if (!(Math.abs(n0 - 1) <= UNIT_EPS && Math.abs(n1 - 1) <= UNIT_EPS && Math.abs(t) <= 4))
-    return slerpCarefully(q0, q1, t, path, out);
+  if (nearUnit(q0) && nearUnit(q1) && Math.abs(t) <= 4) return slerpUnit(q0, q1, t, path, out);
+  return slerpCarefully(q0, q1, t, path, out);
+}
+
+/** slerp for unit q0, q1 and |t| ≤ 4: the lecture's formula (a separate function, so each stays small enough to inline). */
+function slerpUnit(q0: Quat, q1: Quat, t: number, path?: SlerpPath, out?: MutableQuat): Quat {
   const d = Q.dot(q0, q1);
   if (d < 0 && path === 'as-given') return slerpLongArc(q0, q1, t, out);
   const sign = d < 0 ? -1 : 1; // −q1 is the same rotation as q1, on the short arc
@@ -61,7 +67,7 @@ export function slerp(q0: Quat, q1: Quat, t: number, path?: SlerpPath, out?: Mut
     // Near q0 = q1, 1 − cos Ω has lost its digits; |q0 − q1| = 2 sin(Ω/2) has not.
     const m = chord(q0, q1, sign);
     if (m === 0) return scaleInto(q0, 1, out); // q0 = q1: every t gives q0
-    if (m < 1e-150) return slerpTinyArc(q0, q1, sign, t, 2 * Math.asin(0.5 * m), out);
+    if (m < 1e-150) return slerpTinyArc(q0, q1, sign, t, m, out);
     omega = 2 * Math.asin(0.5 * m);
     invSin = 1 / (m * Math.sqrt(1 - 0.25 * m * m)); // 1/sin Ω = 1/(2 sin(Ω/2) cos(Ω/2))
   }
@@ -83,9 +89,10 @@ function slerpTinyArc(
   q1: Quat,
   sign: number,
   t: number,
-  omega: number,
+  m: number,
   out?: MutableQuat,
 ): Quat {
+  const omega = 2 * Math.asin(0.5 * m);
   const weight = (s: number): number =>
     Math.abs(s * omega) < 1e-8 ? s : Math.sin(s * omega) / omega;
   return combine(q0, weight(1 - t), q1, sign * weight(t), out);
