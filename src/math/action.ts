@@ -66,25 +66,24 @@ export function rotatePoint(q: Quat, p: Vec3): Vec3 {
  * writing `out`, when q or v holds NaN or ±Infinity or the result is beyond the double range.
  */
 export function rotateVector(q: Quat, v: Vec3, out?: MutableVec3): Vec3 {
-  if (out === undefined) return rotate(q, v, { x: 0, y: 0, z: 0 }, true);
-  return rotate(q, v, out, true);
+  // Into a scratch first, so `out` (which may be v) only ever gets a finite result.
+  const r = rotateVectorUnchecked(q, v, rotateScratch);
+  // Each component on its own (c − c is 0 exactly when c is finite), not their sum, which overflows.
+  if (!(r.x - r.x + (r.y - r.y) + (r.z - r.z) === 0))
+    return rotateCarefully(q, v, out ?? { x: 0, y: 0, z: 0 });
+  return V.writeVec3(r.x, r.y, r.z, out);
 }
 
+/** rotateVector's scratch: where the result waits for its check (not shared with any other function). */
+const rotateScratch: MutableVec3 = { x: 0, y: 0, z: 0 };
+
 /**
- * q v q⁻¹ as in rotateVector, WITHOUT its finite check ("Action of a Quaternion"): the same
- * implementation (rotate) with the check switched off. NaN or ±Infinity in q or v comes out as
- * NaN or ±Infinity, as with three.js's applyQuaternion: for hot loops over values known to be
- * finite; anywhere else use rotateVector. `out` is required (nothing is allocated) and may be v.
+ * q v q⁻¹ as in rotateVector, WITHOUT its finite check ("Action of a Quaternion"): the one
+ * implementation of the fast formula, which rotateVector checks. NaN or ±Infinity in q or v comes
+ * out as NaN or ±Infinity, as with three.js's applyQuaternion: for hot loops over values known to
+ * be finite; anywhere else use rotateVector. `out` is required (nothing is allocated) and may be v.
  */
 export function rotateVectorUnchecked(q: Quat, v: Vec3, out: MutableVec3): Vec3 {
-  return rotate(q, v, out, false);
-}
-
-/**
- * The one implementation of the fast formula: into locals, checked if `checked` (a constant at
- * both call sites), then written once, so `out` (which may be v) only ever gets a finite result.
- */
-function rotate(q: Quat, v: Vec3, out: MutableVec3, checked: boolean): Vec3 {
   const { w: qw, x: qx, y: qy, z: qz } = q;
   const { x: vx, y: vy, z: vz } = v;
   // t = 2 * cross(q.xyz, v)
@@ -92,14 +91,9 @@ function rotate(q: Quat, v: Vec3, out: MutableVec3, checked: boolean): Vec3 {
   const ty = 2 * (qz * vx - qx * vz);
   const tz = 2 * (qx * vy - qy * vx);
   // v + q.w * t + cross(q.xyz, t)
-  const x = vx + qw * tx + qy * tz - qz * ty;
-  const y = vy + qw * ty + qz * tx - qx * tz;
-  const z = vz + qw * tz + qx * ty - qy * tx;
-  // Each component on its own (c − c is 0 exactly when c is finite), not their sum, which overflows.
-  if (checked && !(x - x + (y - y) + (z - z) === 0)) return rotateCarefully(q, v, out);
-  out.x = x;
-  out.y = y;
-  out.z = z;
+  out.x = vx + qw * tx + qy * tz - qz * ty;
+  out.y = vy + qw * ty + qz * tx - qx * tz;
+  out.z = vz + qw * tz + qx * ty - qy * tx;
   return out;
 }
 
@@ -112,11 +106,10 @@ function rotateCarefully(q: Quat, v: Vec3, out: MutableVec3): Vec3 {
   Q.assertFiniteQuat('rotateVector: q', q);
   assertFinite('rotateVector: v', v.x, v.y, v.z);
   const k = binaryExponent(v.x, v.y, v.z);
-  const r = rotate(
+  const r = rotateVectorUnchecked(
     q,
     V.vec3(ldexp(v.x, -k), ldexp(v.y, -k), ldexp(v.z, -k)),
     V.vec3(0, 0, 0),
-    false,
   );
   const x = ldexp(r.x, k);
   const y = ldexp(r.y, k);

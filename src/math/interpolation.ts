@@ -28,6 +28,10 @@ const UNIT_EPS = 1e-12;
 const nearUnit = (q: Quat): boolean =>
   Math.abs(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z - 1) <= UNIT_EPS;
 
+/** slerp's fast path takes unit q0, q1 and |t| ≤ 4 (one small function, so slerp stays small enough to inline). */
+const onFastPath = (q0: Quat, q1: Quat, t: number): boolean =>
+  nearUnit(q0) && nearUnit(q1) && Math.abs(t) <= 4;
+
 /**
  * Spherical linear interpolation ("Spherical Interpolation": quaternions rotate on great circles):
  * q0 sin((1−t)Ω)/sin Ω + q1 sin(tΩ)/sin Ω for unit q0, q1 at 4-D angle Ω, so the object turns at
@@ -46,12 +50,9 @@ export function slerp(q0: Quat, q1: Quat, t: number, path?: SlerpPath, out?: Mut
   // One test for all that the fast path needs: unit (hence finite) inputs and |t| ≤ 4 (beyond, the
   // two weights' separate roundings of (1−t)Ω and tΩ pull the result off the unit sphere); NaN fails
   // every comparison. Anything else goes to slerpCarefully.
-  if (nearUnit(q0) && nearUnit(q1) && Math.abs(t) <= 4) return slerpUnit(q0, q1, t, path, out);
-  return slerpCarefully(q0, q1, t, path, out);
-}
-
-/** slerp for unit q0, q1 and |t| ≤ 4: the lecture's formula (a separate function, so each stays small enough to inline). */
-function slerpUnit(q0: Quat, q1: Quat, t: number, path?: SlerpPath, out?: MutableQuat): Quat {
+  if (!onFastPath(q0, q1, t)) return slerpCarefully(q0, q1, t, path, out);
+  // The lecture's formula, for unit q0, q1 and |t| ≤ 4 (in this one function: split in two, the
+  // double t passed between them was boxed, 16 bytes a call).
   const d = Q.dot(q0, q1);
   if (d < 0 && path === 'as-given') return slerpLongArc(q0, q1, t, out);
   const sign = d < 0 ? -1 : 1; // −q1 is the same rotation as q1, on the short arc

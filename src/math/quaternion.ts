@@ -81,41 +81,34 @@ export const dot = (a: Quat, b: Quat): number => a.w * b.w + a.x * b.x + a.y * b
  * itself overflows, before anything is written to `out`.
  */
 export function multiply(a: Quat, b: Quat, out?: MutableQuat): Quat {
-  if (out === undefined) return hamilton(a, b, { w: 0, x: 0, y: 0, z: 0 }, true);
-  return hamilton(a, b, out, true);
+  // The product goes to a scratch quaternion first, so `out` (which may be a or b) is written only
+  // with a finite result, and the inputs are still there to name in the error.
+  const r = multiplyUnchecked(a, b, scratch);
+  // Each component on its own: c − c is 0 exactly when c is finite, NaN for NaN or ±Infinity.
+  // (Summing the components first would overflow for a finite product near 1.8e308.)
+  if (!(r.w - r.w + (r.x - r.x) + (r.y - r.y) + (r.z - r.z) === 0))
+    return multiplyCarefully(a, b, out ?? { w: 0, x: 0, y: 0, z: 0 });
+  return writeQuat(r.w, r.x, r.y, r.z, out);
 }
+
+/** multiply's scratch: where the product waits for its check (not shared with any other function). */
+const scratch: MutableQuat = { w: 0, x: 0, y: 0, z: 0 };
 
 /**
  * The Hamilton product as in multiply, WITHOUT its finite check ("Quaternion Operations"): the
- * same implementation (hamilton), with the check switched off. NaN or ±Infinity in a or b comes
+ * one implementation of the product, which multiply checks. NaN or ±Infinity in a or b comes
  * out as NaN or ±Infinity, as with three.js's multiplyQuaternions: for hot loops over values
  * known to be finite; anywhere else use multiply. `out` is required (nothing is allocated) and
  * may be a or b itself.
  */
 export function multiplyUnchecked(a: Quat, b: Quat, out: MutableQuat): Quat {
-  return hamilton(a, b, out, false);
-}
-
-/**
- * The one implementation of the product: computed into locals, checked if `checked` (a constant
- * at both call sites, so V8 drops the test from multiplyUnchecked), then written once; so `out`
- * (which may be a or b) is written only with a finite result, and needs no scratch copy.
- */
-function hamilton(a: Quat, b: Quat, out: MutableQuat, checked: boolean): Quat {
   // The slide's names: q1 = a1 + b1 i + c1 j + d1 k, q2 = a2 + b2 i + c2 j + d2 k.
   const { w: a1, x: b1, y: c1, z: d1 } = a;
   const { w: a2, x: b2, y: c2, z: d2 } = b;
-  const w = a1 * a2 - b1 * b2 - c1 * c2 - d1 * d2; // 1
-  const x = a1 * b2 + b1 * a2 + c1 * d2 - d1 * c2; // i
-  const y = a1 * c2 - b1 * d2 + c1 * a2 + d1 * b2; // j
-  const z = a1 * d2 + b1 * c2 - c1 * b2 + d1 * a2; // k
-  // Each component on its own: c − c is 0 exactly when c is finite, NaN for NaN or ±Infinity.
-  // (Summing the components first would overflow for a finite product near 1.8e308.)
-  if (checked && !(w - w + (x - x) + (y - y) + (z - z) === 0)) return multiplyCarefully(a, b, out);
-  out.w = w;
-  out.x = x;
-  out.y = y;
-  out.z = z;
+  out.w = a1 * a2 - b1 * b2 - c1 * c2 - d1 * d2; // 1
+  out.x = a1 * b2 + b1 * a2 + c1 * d2 - d1 * c2; // i
+  out.y = a1 * c2 - b1 * d2 + c1 * a2 + d1 * b2; // j
+  out.z = a1 * d2 + b1 * c2 - c1 * b2 + d1 * a2; // k
   return out;
 }
 
@@ -129,7 +122,7 @@ function multiplyCarefully(a: Quat, b: Quat, out: MutableQuat): Quat {
   assertFiniteQuat('multiply: the second quaternion', b);
   const j = binaryExponent(a.w, a.x, a.y, a.z);
   const k = binaryExponent(b.w, b.x, b.y, b.z);
-  const p = hamilton(scaledBy(a, -j), scaledBy(b, -k), { w: 0, x: 0, y: 0, z: 0 }, false);
+  const p = multiplyUnchecked(scaledBy(a, -j), scaledBy(b, -k), { w: 0, x: 0, y: 0, z: 0 });
   const r = scaledBy(p, j + k);
   if (!isFiniteQuat(r))
     throw new NonFiniteError(
