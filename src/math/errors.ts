@@ -9,7 +9,8 @@
 // PLAIN, NOT CHECKED: ordinary arithmetic, as fast as the peers; NaN or ±Infinity in comes out,
 // and a result beyond ±1.8e308 is ±Infinity (or NaN, e.g. ∞ − ∞ inside a dot product):
 // - quaternion.ts: quat, fromScalar, fromVector, vectorPart, writeQuat, copy, add, subtract,
-//   scale, dot, conjugate, squaredNorm, length, scaledBy, and multiplyUnchecked;
+//   scale, dot, conjugate, squaredNorm, length, scaledBy, multiplyUnchecked, and
+//   normalizeUnchecked;
 // - vec3.ts: vec3, writeVec3, add, subtract, scale, dot, cross, length;
 // - mat3.ts and mat4.ts: mat3, mat4, multiply, transpose, determinant, apply;
 // - rotation-matrix.ts: leftMatrix, rightMatrix, and fromRotationMatrixUnchecked;

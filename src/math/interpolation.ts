@@ -66,11 +66,11 @@ export function slerp(q0: Quat, q1: Quat, t: number, path?: SlerpPath, out?: Mut
     invSin = 1 / Math.sqrt(1 - cos * cos);
   } else {
     // Near q0 = q1, 1 − cos Ω has lost its digits; |q0 − q1| = 2 sin(Ω/2) has not.
-    const m = chord(q0, q1, sign);
-    if (m === 0) return scaleInto(q0, 1, out); // q0 = q1: every t gives q0
-    if (m < 1e-150) return slerpTinyArc(q0, q1, sign, t, m, out);
-    omega = 2 * Math.asin(0.5 * m);
-    invSin = 1 / (m * Math.sqrt(1 - 0.25 * m * m)); // 1/sin Ω = 1/(2 sin(Ω/2) cos(Ω/2))
+    const kind = nearArc(q0, q1, sign);
+    if (kind === SAME_POINT) return scaleInto(q0, 1, out); // q0 = q1: every t gives q0
+    if (kind === TINY_ARC) return slerpTinyArc(q0, q1, sign, t, arc[CHORD], out);
+    omega = arc[OMEGA];
+    invSin = arc[INV_SIN];
   }
   return combine(
     q0,
@@ -99,14 +99,33 @@ function slerpTinyArc(
   return combine(q0, weight(1 - t), q1, sign * weight(t), out);
 }
 
-/** |a − s·b|, the chord between a and s·b (s = ±1), from differences so no digit is lost. */
-function chord(a: Quat, b: Quat, s: number): number {
-  const dw = a.w - s * b.w;
-  const dx = a.x - s * b.x;
-  const dy = a.y - s * b.y;
-  const dz = a.z - s * b.z;
+/** Where nearArc writes Ω, 1/sin Ω and the chord: a double returned from a call not inlined is boxed. */
+const arc = new Float64Array(3);
+const OMEGA = 0;
+const INV_SIN = 1;
+const CHORD = 2;
+/** What nearArc found: Ω and 1/sin Ω written, q0 = s·q1 exactly, or a chord below 1e-150. */
+const ARC_SET = 0;
+const SAME_POINT = 1;
+const TINY_ARC = 2;
+
+/**
+ * Ω and 1/sin Ω for q0 near s·q1 (s = ±1), into `arc`, from the chord m = |q0 − s·q1| = 2 sin(Ω/2),
+ * taken from differences so no digit is lost: Ω = 2 asin(m/2), 1/sin Ω = 1/(2 sin(Ω/2) cos(Ω/2)).
+ */
+function nearArc(q0: Quat, q1: Quat, s: number): number {
+  const dw = q0.w - s * q1.w;
+  const dx = q0.x - s * q1.x;
+  const dy = q0.y - s * q1.y;
+  const dz = q0.z - s * q1.z;
   const m2 = dw * dw + dx * dx + dy * dy + dz * dz;
-  return m2 > 1e-290 ? Math.sqrt(m2) : Math.hypot(dw, dx, dy, dz); // tiny chords: no underflow
+  const m = m2 > 1e-290 ? Math.sqrt(m2) : Math.hypot(dw, dx, dy, dz); // tiny chords: no underflow
+  arc[CHORD] = m;
+  if (m === 0) return SAME_POINT;
+  if (m < 1e-150) return TINY_ARC;
+  arc[OMEGA] = 2 * Math.asin(0.5 * m);
+  arc[INV_SIN] = 1 / (m * Math.sqrt(1 - 0.25 * m * m));
+  return ARC_SET;
 }
 
 /**

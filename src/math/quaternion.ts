@@ -169,14 +169,25 @@ export const assertFiniteQuat = (what: string, q: Quat): void =>
  */
 export function normalize(q: Quat, out?: MutableQuat): Quat {
   if (out === undefined) return normalize(q, { w: 0, x: 0, y: 0, z: 0 }); // as in multiply
+  const n = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+  // Fast path: N(q) comfortably inside the double range, so √N(q) loses nothing.
+  if (!(n > 1e-290 && n < 1e290)) return normalizeCarefully(q, out);
+  return normalizeUnchecked(q, out);
+}
+
+/**
+ * q/|q| as in normalize, WITHOUT its range check ("Lemma 2"): the one implementation of the
+ * formula, which normalize guards. Right for 1e-145 < |q| < 1e145; the zero quaternion gives NaN,
+ * and beyond that range digits or the whole result are lost, as with three.js's normalize: for hot
+ * loops over values known to be in range; anywhere else use normalize. `out` is required and may
+ * be q itself.
+ */
+export function normalizeUnchecked(q: Quat, out: MutableQuat): Quat {
   const w = q.w;
   const x = q.x;
   const y = q.y;
   const z = q.z;
-  const n = w * w + x * x + y * y + z * z;
-  // Fast path: N(q) comfortably inside the double range, so √N(q) loses nothing.
-  if (!(n > 1e-290 && n < 1e290)) return normalizeCarefully(q, out);
-  const s = 1 / Math.sqrt(n);
+  const s = 1 / Math.sqrt(w * w + x * x + y * y + z * z);
   out.w = w * s; // all of q was read above, so out may be q itself
   out.x = x * s;
   out.y = y * s;

@@ -13,6 +13,7 @@ import {
   multiply,
   multiplyUnchecked,
   normalize,
+  normalizeUnchecked,
   quat,
   type MutableQuat,
 } from '../../src/math/quaternion';
@@ -53,6 +54,8 @@ export interface Operation {
 
 /** Why the checked rows have no goal against the peers. */
 const NON_FINITE_CHECK = 'also rejects NaN and ±Infinity (peers do not)';
+/** What normalize does beyond its unchecked form. */
+const RANGE_CHECK = 'also exact for tiny and huge q, rejects zero and NaN (peers do not)';
 
 /**
  * A row of a function that also has an unchecked form (multiply, rotateVector): the checked row
@@ -315,26 +318,33 @@ export function makeOperations(raw: RawInputs): Operation[] {
     };
   };
 
-  const normalizeOp = (): Operation => {
+  /** `checked`: our normalize, which also keeps tiny and huge q exact; else the unchecked form. */
+  const normalizeOp = (checked: boolean): Operation => {
     // In place for all three (three.js has no other form): from the second pass on, the inputs
     // are unit quaternions; no library takes another path for them than for the first pass.
     const ro = o.loose.map((q) => quat(q.w, q.x, q.y, q.z) as MutableQuat),
       rg = g.loose.map((q) => glQuat.clone(q));
     const lh = h.loose.map((q) => q.clone());
     return {
-      name: 'normalize',
+      name: checked ? 'normalize, checked' : 'normalize',
+      ...(checked ? { extraWork: RANGE_CHECK } : {}),
       calls: {
-        ours: 'normalize(q, q)',
+        ours: checked ? 'normalize(q, q)' : 'normalizeUnchecked(q, q)',
         'gl-matrix': 'quat.normalize(q, q)',
         'three.js': 'q.normalize()',
       },
       signFree: false,
       sides: {
         ours: {
-          kernel: () => {
-            for (let i = 0; i < N; i++) normalize(ro[i]!, ro[i]);
-            fold(ro[k]!.x);
-          },
+          kernel: checked
+            ? () => {
+                for (let i = 0; i < N; i++) normalize(ro[i]!, ro[i]);
+                fold(ro[k]!.x);
+              }
+            : () => {
+                for (let i = 0; i < N; i++) normalizeUnchecked(ro[i]!, ro[i]!);
+                fold(ro[k]!.x);
+              },
           result: (i) => qOurs(ro[i]!),
         },
         'gl-matrix': {
@@ -364,6 +374,7 @@ export function makeOperations(raw: RawInputs): Operation[] {
     fromMatrixOp(false),
     fromMatrixOp(true),
     toMatrixOp(),
-    normalizeOp(),
+    normalizeOp(false),
+    normalizeOp(true),
   ];
 }

@@ -288,6 +288,26 @@ describe('add, subtract, scale, dot, normalize', () => {
     Q.normalize(o, o);
     expectClose(o, Q.quat(0, 0.6, 0, 0.8));
   });
+
+  it('normalizeUnchecked is q/|q| in range, normalize adds only its range check; out of range it loses the result, as documented', () => {
+    fc.assert(
+      fc.property(nonZeroQuat, (q) => {
+        fc.pre(Q.squaredNorm(q) > 1e-290 && Q.squaredNorm(q) < 1e290);
+        const out = { w: 0, x: 0, y: 0, z: 0 };
+        expect(Q.normalizeUnchecked(q, out)).toBe(out);
+        expect(out).toEqual(Q.normalize(q));
+        const alias = { ...q };
+        Q.normalizeUnchecked(alias, alias);
+        expect(alias).toEqual(out);
+      }),
+      RUNS,
+    );
+    const out = { w: 0, x: 0, y: 0, z: 0 };
+    Q.normalizeUnchecked(Q.quat(0, 0, 0, 0), out);
+    expect(Number.isNaN(out.w)).toBe(true);
+    Q.normalizeUnchecked(Q.quat(1e200, 0, 0, 0), out); // N(q) overflows: the direction is lost
+    expect(out.w).toBe(0);
+  });
 });
 
 describe('equals and sameRotation', () => {
