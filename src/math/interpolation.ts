@@ -24,13 +24,17 @@ const ANTIPODAL_EPS = 1e-8;
 /** How far N(q) may be from 1 for slerp to take q as unit, as given (isUnit's default). */
 const UNIT_EPS = 1e-12;
 
-/** |N(q) − 1| ≤ UNIT_EPS; false for NaN or ±Infinity (slerp's one test of its inputs). */
-const nearUnit = (q: Quat): boolean =>
-  Math.abs(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z - 1) <= UNIT_EPS;
+const UNIT_EPS_SQUARED = UNIT_EPS * UNIT_EPS;
 
-/** slerp's fast path takes unit q0, q1 and |t| ≤ 4 (one small function, so slerp stays small enough to inline). */
+/** |N(q) − 1| ≤ UNIT_EPS; false for NaN or ±Infinity (slerp's one test of its inputs). */
+const nearUnit = (q: Quat): boolean => {
+  const e = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z - 1;
+  return e * e <= UNIT_EPS_SQUARED; // |e| ≤ UNIT_EPS, in fewer bytecodes than Math.abs (see slerp)
+};
+
+/** slerp's fast path takes unit q0, q1 and |t| ≤ 4 (t² ≤ 16: false for NaN and ±Infinity too). */
 const onFastPath = (q0: Quat, q1: Quat, t: number): boolean =>
-  nearUnit(q0) && nearUnit(q1) && Math.abs(t) <= 4;
+  nearUnit(q0) && nearUnit(q1) && t * t <= 16;
 
 /**
  * Spherical linear interpolation ("Spherical Interpolation": quaternions rotate on great circles):
@@ -45,40 +49,53 @@ const onFastPath = (q0: Quat, q1: Quat, t: number): boolean =>
  * for NaN or ±Infinity in q0, q1 or t.
  */
 export function slerp(q0: Quat, q1: Quat, t: number, path?: SlerpPath, out?: MutableQuat): Quat {
-  // Kept small, with small helpers, so V8 inlines it and calls with `out` allocate nothing.
-  // `path` undefined means 'shortest'.
+  // Kept small so that V8 inlines it into a hot caller, and calls with `out` allocate nothing: a
+  // double passed to a call that is not inlined is boxed (16 bytes). V8 inlines slerp only while its
+  // bytecode and what it inlines, times 1.2, fit a caller's budget of 920 bytes (today 335 + 416).
+  // So the rare cases are calls that take no double of slerp's (slerpNear reads t from a slot).
+  // `path` undefined is 'shortest'.
   // One test for all that the fast path needs: unit (hence finite) inputs and |t| ≤ 4 (beyond, the
   // two weights' separate roundings of (1−t)Ω and tΩ pull the result off the unit sphere); NaN fails
   // every comparison. Anything else goes to slerpCarefully.
   if (!onFastPath(q0, q1, t)) return slerpCarefully(q0, q1, t, path, out);
-  // The lecture's formula, for unit q0, q1 and |t| ≤ 4 (in this one function: split in two, the
-  // double t passed between them was boxed, 16 bytes a call).
   const d = Q.dot(q0, q1);
   if (d < 0 && path === 'as-given') return slerpLongArc(q0, q1, t, out);
   const sign = d < 0 ? -1 : 1; // −q1 is the same rotation as q1, on the short arc
   if (t === 0) return scaleInto(q0, 1, out);
   if (t === 1) return scaleInto(q1, sign, out);
   const cos = sign * d; // cos Ω, in [0, 1]
-  let omega: number;
-  let invSin: number;
-  if (cos < 0.9) {
-    omega = Math.acos(cos); // well-conditioned here: |acos′| < 2.3
-    invSin = 1 / Math.sqrt(1 - cos * cos);
-  } else {
+  if (cos >= 0.9) {
     // Near q0 = q1, 1 − cos Ω has lost its digits; |q0 − q1| = 2 sin(Ω/2) has not.
-    const kind = nearArc(q0, q1, sign);
-    if (kind === SAME_POINT) return scaleInto(q0, 1, out); // q0 = q1: every t gives q0
-    if (kind === TINY_ARC) return slerpTinyArc(q0, q1, sign, t, arc[CHORD], out);
-    omega = arc[OMEGA];
-    invSin = arc[INV_SIN];
+    tSlot[0] = t;
+    return slerpNear(q0, q1, sign, out);
   }
-  return combine(
-    q0,
-    Math.sin((1 - t) * omega) * invSin,
-    q1,
-    sign * Math.sin(t * omega) * invSin,
-    out,
-  );
+  const w = Math.acos(cos); // Ω; acos is well-conditioned here (|acos′| < 2.3)
+  const k = 1 / Math.sqrt(1 - cos * cos); // 1/sin Ω
+  // The lecture's formula: q0 sin((1−t)Ω)/sin Ω + q1 sin(tΩ)/sin Ω (q1 → sign·q1).
+  return combine(q0, Math.sin((1 - t) * w) * k, q1, sign * Math.sin(t * w) * k, out);
+}
+
+/** Where slerp leaves t for slerpNear (a double passed to a call that is not inlined is boxed). */
+const tSlot = new Float64Array(1);
+
+/**
+ * slerp for q0 near sign·q1 (cos Ω ≥ 0.9), t in tSlot: Ω and sin Ω from the chord
+ * m = |q0 − sign·q1| = 2 sin(Ω/2), taken from differences so no digit is lost:
+ * Ω = 2 asin(m/2), 1/sin Ω = 1/(2 sin(Ω/2) cos(Ω/2)).
+ */
+function slerpNear(q0: Quat, q1: Quat, sign: number, out?: MutableQuat): Quat {
+  const t = tSlot[0];
+  const dw = q0.w - sign * q1.w;
+  const dx = q0.x - sign * q1.x;
+  const dy = q0.y - sign * q1.y;
+  const dz = q0.z - sign * q1.z;
+  const m2 = dw * dw + dx * dx + dy * dy + dz * dz;
+  const m = m2 > 1e-290 ? Math.sqrt(m2) : Math.hypot(dw, dx, dy, dz); // tiny chords: no underflow
+  if (m === 0) return scaleInto(q0, 1, out); // q0 = q1: every t gives q0
+  if (m < 1e-150) return slerpTinyArc(q0, q1, sign, t, m, out);
+  const w = 2 * Math.asin(0.5 * m); // Ω
+  const k = 1 / (m * Math.sqrt(1 - 0.25 * m * m)); // 1/sin Ω = 1/(2 sin(Ω/2) cos(Ω/2))
+  return combine(q0, Math.sin((1 - t) * w) * k, q1, sign * Math.sin(t * w) * k, out); // as in slerp
 }
 
 /**
@@ -97,35 +114,6 @@ function slerpTinyArc(
   const weight = (s: number): number =>
     Math.abs(s * omega) < 1e-8 ? s : Math.sin(s * omega) / omega;
   return combine(q0, weight(1 - t), q1, sign * weight(t), out);
-}
-
-/** Where nearArc writes Ω, 1/sin Ω and the chord: a double returned from a call not inlined is boxed. */
-const arc = new Float64Array(3);
-const OMEGA = 0;
-const INV_SIN = 1;
-const CHORD = 2;
-/** What nearArc found: Ω and 1/sin Ω written, q0 = s·q1 exactly, or a chord below 1e-150. */
-const ARC_SET = 0;
-const SAME_POINT = 1;
-const TINY_ARC = 2;
-
-/**
- * Ω and 1/sin Ω for q0 near s·q1 (s = ±1), into `arc`, from the chord m = |q0 − s·q1| = 2 sin(Ω/2),
- * taken from differences so no digit is lost: Ω = 2 asin(m/2), 1/sin Ω = 1/(2 sin(Ω/2) cos(Ω/2)).
- */
-function nearArc(q0: Quat, q1: Quat, s: number): number {
-  const dw = q0.w - s * q1.w;
-  const dx = q0.x - s * q1.x;
-  const dy = q0.y - s * q1.y;
-  const dz = q0.z - s * q1.z;
-  const m2 = dw * dw + dx * dx + dy * dy + dz * dz;
-  const m = m2 > 1e-290 ? Math.sqrt(m2) : Math.hypot(dw, dx, dy, dz); // tiny chords: no underflow
-  arc[CHORD] = m;
-  if (m === 0) return SAME_POINT;
-  if (m < 1e-150) return TINY_ARC;
-  arc[OMEGA] = 2 * Math.asin(0.5 * m);
-  arc[INV_SIN] = 1 / (m * Math.sqrt(1 - 0.25 * m * m));
-  return ARC_SET;
 }
 
 /**

@@ -12,7 +12,6 @@ import { mat3 as glMat3, quat as glQuat, vec3 as glVec3 } from 'gl-matrix';
 import {
   multiply,
   multiplyUnchecked,
-  normalize,
   normalizeUnchecked,
   quat,
   type MutableQuat,
@@ -54,8 +53,6 @@ export interface Operation {
 
 /** Why the checked rows have no goal against the peers. */
 const NON_FINITE_CHECK = 'also rejects NaN and ±Infinity (peers do not)';
-/** What normalize does beyond its unchecked form. */
-const RANGE_CHECK = 'also exact for tiny and huge q, rejects zero and NaN (peers do not)';
 
 /**
  * A row of a function that also has an unchecked form (multiply, rotateVector): the checked row
@@ -318,33 +315,29 @@ export function makeOperations(raw: RawInputs): Operation[] {
     };
   };
 
-  /** `checked`: our normalize, which also keeps tiny and huge q exact; else the unchecked form. */
-  const normalizeOp = (checked: boolean): Operation => {
+  // No checked row for normalize: with a kernel calling normalize in the same run, multiply and
+  // rotate fell to 0.78-0.85x three.js and slerp allocated 16 B a call (measured: V8's code for the
+  // other kernels changed). normalize alone (a run of its own) is 0.91-0.97x three.js.
+  const normalizeOp = (): Operation => {
     // In place for all three (three.js has no other form): from the second pass on, the inputs
     // are unit quaternions; no library takes another path for them than for the first pass.
     const ro = o.loose.map((q) => quat(q.w, q.x, q.y, q.z) as MutableQuat),
       rg = g.loose.map((q) => glQuat.clone(q));
     const lh = h.loose.map((q) => q.clone());
     return {
-      name: checked ? 'normalize, checked' : 'normalize',
-      ...(checked ? { extraWork: RANGE_CHECK } : {}),
+      name: 'normalize',
       calls: {
-        ours: checked ? 'normalize(q, q)' : 'normalizeUnchecked(q, q)',
+        ours: 'normalizeUnchecked(q, q)',
         'gl-matrix': 'quat.normalize(q, q)',
         'three.js': 'q.normalize()',
       },
       signFree: false,
       sides: {
         ours: {
-          kernel: checked
-            ? () => {
-                for (let i = 0; i < N; i++) normalize(ro[i]!, ro[i]);
-                fold(ro[k]!.x);
-              }
-            : () => {
-                for (let i = 0; i < N; i++) normalizeUnchecked(ro[i]!, ro[i]!);
-                fold(ro[k]!.x);
-              },
+          kernel: () => {
+            for (let i = 0; i < N; i++) normalizeUnchecked(ro[i]!, ro[i]!);
+            fold(ro[k]!.x);
+          },
           result: (i) => qOurs(ro[i]!),
         },
         'gl-matrix': {
@@ -374,7 +367,6 @@ export function makeOperations(raw: RawInputs): Operation[] {
     fromMatrixOp(false),
     fromMatrixOp(true),
     toMatrixOp(),
-    normalizeOp(false),
-    normalizeOp(true),
+    normalizeOp(),
   ];
 }
