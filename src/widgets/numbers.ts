@@ -50,7 +50,13 @@ export const formatTuple = (xs: readonly number[], digits = 3): string =>
 
 /** The result of reading a typed number: the value, or why not in plain words. */
 export type Parsed =
-  { readonly ok: true; readonly value: number } | { readonly ok: false; readonly message: string };
+  | { readonly ok: true; readonly value: number }
+  | {
+      readonly ok: false;
+      readonly message: string;
+      /** A well-formed number beyond the double range (1e400): bounded readers name their range. */
+      readonly tooLarge?: true;
+    };
 
 /** Non-decimal forms that Number() would read ("0x10" as 16): named, then refused. */
 const NON_DECIMAL: readonly (readonly [RegExp, string])[] = [
@@ -84,7 +90,11 @@ export function parseDecimal(text: string): Parsed {
   if (!DECIMAL.test(t)) return { ok: false, message: `Type a number (“${shown}” is not a number)` };
   const x = Number(t);
   if (!Number.isFinite(x))
-    return { ok: false, message: `${shown} is too large: it overflows to Infinity` };
+    return {
+      ok: false,
+      message: `${shown} is too large: beyond ±1.8 × 10³⁰⁸, no number can be stored`,
+      tooLarge: true,
+    };
   return { ok: true, value: x === 0 ? 0 : x };
 }
 
@@ -92,12 +102,12 @@ export function parseDecimal(text: string): Parsed {
 export const INPUT_LIMIT = 1e6;
 
 /**
- * Reads a derivation panel's input box: parseDecimal, and a magnitude of at most `limit`
- * ("2e6 is too large: keep it between −1,000,000 and 1,000,000").
+ * Reads a bounded input box (a derivation panel's, the calculator's): parseDecimal, and a magnitude
+ * of at most `limit` ("2e6 is too large: keep it between −1,000,000 and 1,000,000"; 1e400 too).
  */
 export function parseInput(text: string, limit = INPUT_LIMIT): Parsed {
   const parsed = parseDecimal(text);
-  if (parsed.ok && Math.abs(parsed.value) > limit) {
+  if (parsed.ok ? Math.abs(parsed.value) > limit : parsed.tooLarge) {
     return {
       ok: false,
       message: `${text.trim()} is too large: keep it between ${readableNumber(-limit)} and ${readableNumber(limit)}`,
@@ -114,8 +124,8 @@ export function parseDegrees(text: string, min: number, max: number): Parsed {
   const number = text.trim().replace(/°$/, '');
   if (number.trim() === '') return { ok: false, message: 'Type a number of degrees' };
   const parsed = parseDecimal(number);
-  if (!parsed.ok) return parsed;
-  if (parsed.value < min || parsed.value > max) {
+  if (!parsed.ok && !parsed.tooLarge) return parsed;
+  if (!parsed.ok || parsed.value < min || parsed.value > max) {
     return {
       ok: false,
       message: `Use a value from ${formatNumber(min, 0)}° to ${formatNumber(max, 0)}°`,

@@ -23,7 +23,9 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
     expect(await field.inputValue()).toBe('1e400');
     expect(await field.getAttribute('aria-invalid')).toBe('true');
     const message = page.locator('[id="polar-multiplication--input-a2-message"]');
-    expect(await message.textContent()).toBe('1e400 is too large: it overflows to Infinity');
+    expect(await message.textContent()).toBe(
+      '1e400 is too large: keep it between −1,000,000 and 1,000,000',
+    );
     expect(await message.isVisible()).toBe(true);
     const note = page.locator('[id="polar-multiplication"] .inputs-note');
     expect(await note.isVisible()).toBe(true);

@@ -220,7 +220,7 @@ describeInBrowser('part-2 scenes', () => {
     const cases: [string, string, RegExp][] = [
       ['w', '', /Empty/],
       ['x', 'abc', /“abc” is not a number/],
-      ['y', '1e400', /1e400 is too large/],
+      ['y', '1e400', /^1e400 is too large: keep it between −1,000,000 and 1,000,000$/],
       ['z', 'NaN', /NaN/],
     ];
     const inputHeights = () =>
@@ -264,6 +264,22 @@ describeInBrowser('part-2 scenes', () => {
     await frame.locator('[data-quat="q2"]').getByLabel('Axis + angle').check();
     expect(await frame.locator('[data-quat="q2"] .calc-axis-result').innerText()).toMatch(
       /= \(0\.7071, 0, 0, 0\.7071\)/,
+    );
+    // A zero axis: one message for the three axis fields, all three marked, and a status that
+    // does not call the numbers unusable.
+    const q2 = frame.locator('[data-quat="q2"]');
+    for (const f of ['ax', 'ay', 'az']) {
+      await q2.locator(`[data-field="${f}"]`).fill('0');
+      await q2.locator(`[data-field="${f}"]`).press('Enter');
+    }
+    expect(await q2.locator('.calc-error:not(:empty)').allInnerTexts()).toEqual([
+      'The axis (0, 0, 0) has no direction: give it a non-zero component.',
+    ]);
+    for (const f of ['ax', 'ay', 'az'])
+      expect(await q2.locator(`[data-field="${f}"]`).getAttribute('aria-invalid')).toBe('true');
+    expect(await q2.locator('[data-field="angle"]').getAttribute('aria-invalid')).toBeNull();
+    expect(await frame.locator('.calc-status').innerText()).toMatch(
+      /^Not every field can be used .* last good values\.$/,
     );
     await saveScreenshot(page, '#scene-quaternion-calculator', 'ops-calculator-zero-and-axis');
     await done();

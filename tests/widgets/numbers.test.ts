@@ -76,7 +76,7 @@ describe('parseDecimal', () => {
     expect(N.parseDecimal('2e6')).toEqual({ ok: true, value: 2e6 });
     expect(N.parseDecimal('7.')).toEqual({ ok: true, value: 7 });
     expect(N.parseDecimal('0x10')).toEqual(N.parseInput('0x10'));
-    expect(N.parseDecimal('1e400')).toEqual(N.parseInput('1e400'));
+    expect(N.parseDecimal('1e400')).toMatchObject({ ok: false, tooLarge: true });
     expect(N.parseDecimal('1,5')).toEqual({
       ok: false,
       message: 'Type a number with a decimal point (“1,5” has a comma)',
@@ -141,14 +141,24 @@ describe('parseInput', () => {
     expect(N.parseInput('1E3')).toEqual({ ok: true, value: 1000 });
   });
 
-  it('says that a value overflowing to Infinity is too large', () => {
+  it('says that a value beyond the double range is too large, without the word Infinity', () => {
+    expect(N.parseDecimal('1e400')).toEqual({
+      ok: false,
+      message: '1e400 is too large: beyond ±1.8 × 10³⁰⁸, no number can be stored',
+      tooLarge: true,
+    });
+    // A bounded box names its own range, as for any other number beyond it.
     expect(N.parseInput('1e400')).toEqual({
       ok: false,
-      message: '1e400 is too large: it overflows to Infinity',
+      message: '1e400 is too large: keep it between −1,000,000 and 1,000,000',
     });
     expect(N.parseInput('-1e400')).toMatchObject({
       ok: false,
-      message: '-1e400 is too large: it overflows to Infinity',
+      message: '-1e400 is too large: keep it between −1,000,000 and 1,000,000',
+    });
+    expect(N.parseDegrees('1e400', -90, 90)).toEqual({
+      ok: false,
+      message: 'Use a value from −90° to 90°',
     });
   });
 

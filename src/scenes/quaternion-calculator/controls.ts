@@ -15,6 +15,9 @@ import {
 import type { Quat } from '../../math/quaternion';
 import { elementMaker } from '../../widgets/controls';
 
+/** The axis's three fields, which a zero axis marks together. */
+const AXIS_VECTOR: readonly Field[] = ['ax', 'ay', 'az'];
+
 const LABELS: Record<Field, string> = {
   w: 'w (scalar)',
   x: 'x (i)',
@@ -31,8 +34,8 @@ export interface InputCard {
   readonly element: HTMLElement;
   /** Shows an input: mode, texts (fields being typed in are left alone unless `force`). */
   show(input: QuatInput, force?: boolean): void;
-  /** Shows each field's message ('' clears it). */
-  showErrors(errors: Partial<Record<Field, string>>): void;
+  /** Shows each field's message ('' clears it), and `axis`: one message for the axis fields together (a zero axis). */
+  showErrors(errors: Partial<Record<Field, string>>, axis?: string): void;
   /** Shows the quaternion the axis + angle fields give (or nothing while they are bad). */
   showAxisResult(q: Quat | null): void;
   /** The field element for `f` (tests and focus). */
@@ -138,7 +141,12 @@ export function inputCard(
   const numberBox = group(NUMBER_FIELDS, 'calc-numbers');
   const axisBox = group(AXIS_FIELDS, 'calc-axis');
   const axisResult = el('p', 'calc-axis-result');
-  axisBox.append(axisResult);
+  const axisError = el('p', 'calc-error calc-axis-error');
+  axisError.id = `${id}-axis-error`;
+  axisError.setAttribute('role', 'alert');
+  axisBox.append(axisError, axisResult);
+  for (const f of AXIS_VECTOR)
+    inputs.get(f)?.setAttribute('aria-describedby', `${id}-${f}-error ${axisError.id}`);
   card.append(modes, presets, numberBox, axisBox);
 
   function emit(next: QuatInput, commit: boolean, force = false): void {
@@ -164,13 +172,15 @@ export function inputCard(
   return {
     element: card,
     show,
-    showErrors(list) {
+    showErrors(list, axis = '') {
+      axisError.textContent = axis;
       for (const [f, error] of errors) {
         const message = list[f] ?? '';
         error.textContent = message;
         const field = inputs.get(f);
         if (!field) continue;
-        if (message) field.setAttribute('aria-invalid', 'true');
+        if (message || (axis && AXIS_VECTOR.includes(f)))
+          field.setAttribute('aria-invalid', 'true');
         else field.removeAttribute('aria-invalid');
       }
     },

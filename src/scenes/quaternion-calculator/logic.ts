@@ -7,7 +7,7 @@ import * as Q from '../../math/quaternion';
 import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
-import { degToRad, formatNumber, parseDecimal, type Parsed } from '../../widgets/numbers';
+import { degToRad, formatNumber, parseInput, type Parsed } from '../../widgets/numbers';
 
 /** The largest magnitude a field accepts: products and N(q) then stay far from overflow. */
 export const MAX_MAGNITUDE = 1e6;
@@ -40,32 +40,37 @@ export const PRESETS: Readonly<Record<'1' | 'i' | 'j' | 'k', Quat>> = {
 export type PresetName = keyof typeof PRESETS;
 
 /**
- * Reads one typed number with the page's one grammar (parseDecimal: "2", " -0.5 ", "−3", "+1",
- * "1e-3"; no words, NaN, Infinity, hexadecimal or overflow), then keeps its magnitude within
- * [MIN_MAGNITUDE, MAX_MAGNITUDE] (0 is fine); an empty field says what to type instead.
+ * Reads one typed number with the page's one grammar (parseInput, as the derivation panels: "2",
+ * " -0.5 ", "−3", "+1", "1e-3"; no words, NaN, Infinity or hexadecimal; at most MAX_MAGNITUDE, 1e400
+ * included), and at least MIN_MAGNITUDE unless 0; an empty field says what to type instead.
  */
 export function parseNumber(text: string): Parsed {
   if (text.trim() === '')
     return { ok: false, message: 'Empty: type a number (0 if this part is zero).' };
-  const parsed = parseDecimal(text);
-  if (!parsed.ok) return parsed;
-  const size = Math.abs(parsed.value);
-  if (size > MAX_MAGNITUDE)
-    return { ok: false, message: 'Too large: use a number between −1,000,000 and 1,000,000.' };
-  if (size !== 0 && size < MIN_MAGNITUDE)
-    return { ok: false, message: 'Too small: use 0 or a size of at least 0.000001.' };
+  const parsed = parseInput(text, MAX_MAGNITUDE);
+  if (parsed.ok && parsed.value !== 0 && Math.abs(parsed.value) < MIN_MAGNITUDE)
+    return {
+      ok: false,
+      message: `${text.trim()} is too small: use 0 or a size of at least 0.000001`,
+    };
   return parsed;
 }
 
 /** The result of reading one quaternion's input. */
 export type ReadQuat =
   | { readonly ok: true; readonly q: Quat }
-  | { readonly ok: false; readonly errors: Readonly<Partial<Record<Field, string>>> };
+  | {
+      readonly ok: false;
+      /** Each bad field's own message. */
+      readonly errors: Readonly<Partial<Record<Field, string>>>;
+      /** What is wrong with the axis as a whole (all zero), said once for its three fields. */
+      readonly axis?: string;
+    };
 
 /**
  * Builds the quaternion an input describes: (w, x, y, z), or the unit quaternion turning by the
  * angle (degrees) about the axis, (cos(angle/2), v̂ sin(angle/2)) ("Theorem"). Every bad field gets
- * its message; a zero axis is reported on the axis fields.
+ * its message; a zero axis gets one message for its three fields.
  */
 export function readQuat(input: QuatInput): ReadQuat {
   const fields = input.mode === 'numbers' ? NUMBER_FIELDS : AXIS_FIELDS;
@@ -83,8 +88,8 @@ export function readQuat(input: QuatInput): ReadQuat {
     return { ok: true, q: A.fromAxisRotationAngle(V.vec3(a, b, c), degToRad(d)) };
   } catch (error) {
     if (!(error instanceof ZeroLengthError)) throw error;
-    const message = 'The axis (0, 0, 0) has no direction: give it a non-zero component.';
-    return { ok: false, errors: { ax: message, ay: message, az: message } };
+    const axis = 'The axis (0, 0, 0) has no direction: give it a non-zero component.';
+    return { ok: false, errors: {}, axis };
   }
 }
 

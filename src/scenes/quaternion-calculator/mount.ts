@@ -56,7 +56,7 @@ export function mount(view: SceneView): MountedScene {
     const r = readQuat(input);
     const card = cards[index];
     if (r.ok) card.showErrors({});
-    else if (commit) card.showErrors(r.errors);
+    else if (commit) card.showErrors(r.errors, r.axis);
     card.showAxisResult(input.mode === 'axis-angle' && r.ok ? r.q : null);
     state.set((s) => {
       const nextInputs: [QuatInput, QuatInput] = [...s.inputs];
@@ -135,7 +135,7 @@ export function mount(view: SceneView): MountedScene {
     const bad = s.bad[0] || s.bad[1];
     view.frame.dataset.calcBad = String(bad);
     status.textContent = bad
-      ? 'A field holds no usable number (see its message): the results below are for the last good values.'
+      ? 'Not every field can be used (see the message beside it): the results below are for the last good values.'
       : '';
     status.hidden = !bad;
     writeUrl(s);

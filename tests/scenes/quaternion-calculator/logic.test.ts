@@ -61,7 +61,7 @@ describe('parseNumber', () => {
     expect(messages[4]).toMatch(/NaN/);
     expect(messages[5]).toMatch(/Infinity/);
     expect(messages[6]).toMatch(/Infinity/);
-    expect(messages[7]).toMatch(/1e400 is too large.*overflows/);
+    expect(messages[7]).toBe('1e400 is too large: keep it between −1,000,000 and 1,000,000');
     expect(messages[8]).toMatch(/written in hexadecimal/);
     expect(messages[9]).toMatch(/decimal point/);
     expect(messages[10]).toMatch(/not a number/);
@@ -70,8 +70,12 @@ describe('parseNumber', () => {
   });
 
   it('rejects magnitudes outside [1e-6, 1e6] but accepts 0', () => {
-    expect(message('1000001')).toMatch(/Too large/);
-    expect(message('1e-7')).toMatch(/Too small/);
+    // The same words as the derivation panels' boxes, for 1e400 and for 1000001 alike.
+    expect(message('1000001')).toBe(
+      '1000001 is too large: keep it between −1,000,000 and 1,000,000',
+    );
+    expect(message('-1e400')).toBe('-1e400 is too large: keep it between −1,000,000 and 1,000,000');
+    expect(message('1e-7')).toBe('1e-7 is too small: use 0 or a size of at least 0.000001');
     expect(parseNumber('0')).toEqual({ ok: true, value: 0 });
   });
 
@@ -124,11 +128,11 @@ describe('readQuat', () => {
     expect(Object.keys(r.errors).sort()).toEqual(['x', 'y', 'z']);
   });
 
-  it('says why a zero axis cannot be used, on the axis fields', () => {
+  it('says once why a zero axis cannot be used, for the three axis fields together', () => {
     const r = readQuat(axis('0', '0', '0', '45'));
     if (r.ok) throw new Error('accepted');
-    expect(r.errors.ax).toMatch(/no direction/);
-    expect(r.errors.angle).toBeUndefined();
+    expect(r.axis).toMatch(/no direction/);
+    expect(r.errors).toEqual({});
   });
 
   it('presets and copied values read back to the same quaternion', () => {
