@@ -56,25 +56,40 @@ function openHash(scroll: boolean): string | undefined {
   return element?.closest<HTMLElement>('[data-section]')?.id;
 }
 
+let stopRelanding = (): void => {};
+
+/**
+ * Opens the hash's place, and keeps landing on it: late fonts, and scenes mounting above the
+ * target, move things, so for a few seconds it lands again whenever the page's height changes,
+ * until the reader scrolls, taps or types. (On load, and for every link within the page.)
+ */
+function landOnHash(): string | undefined {
+  stopRelanding();
+  const section = openHash(true);
+  if (!location.hash) return section;
+  const stop = new AbortController();
+  const relander = new ResizeObserver(() => openHash(true));
+  const timer = setTimeout(() => stopRelanding(), 4000);
+  stopRelanding = () => {
+    relander.disconnect();
+    stop.abort();
+    clearTimeout(timer);
+  };
+  relander.observe(document.body);
+  for (const type of ['wheel', 'touchstart', 'keydown', 'pointerdown']) {
+    addEventListener(type, () => stopRelanding(), {
+      once: true,
+      passive: true,
+      signal: stop.signal,
+    });
+  }
+  return section;
+}
+
 if (embedId === null) {
   presenter = createPresenter(document, steppers);
-  const sectionOfHash = openHash(true);
-  // Late fonts, and scenes mounting above the target, move things: for a few seconds, land on the
-  // linked place again whenever the page's height changes, until the reader scrolls or types.
-  if (location.hash) {
-    const stop = new AbortController();
-    const relander = new ResizeObserver(() => openHash(true));
-    const end = () => {
-      relander.disconnect();
-      stop.abort();
-    };
-    relander.observe(document.body);
-    for (const type of ['wheel', 'touchstart', 'keydown', 'pointerdown']) {
-      addEventListener(type, end, { once: true, passive: true, signal: stop.signal });
-    }
-    setTimeout(end, 4000);
-  }
-  addEventListener('hashchange', () => openHash(true));
+  const sectionOfHash = landOnHash();
+  addEventListener('hashchange', () => landOnHash());
   const presentButton = document.querySelector<HTMLButtonElement>('[data-action="present"]');
   if (presentButton) {
     presentButton.hidden = false;
@@ -82,9 +97,14 @@ if (embedId === null) {
   }
   if (new URLSearchParams(location.search).has('present')) presenter.enter(sectionOfHash);
   setUpEmbedSnippets(document);
-  // On a phone the contents start folded, so the lecture is the first thing on screen.
+  // On a phone the contents start folded, so the lecture is the first thing on screen, and fold
+  // again when a link in them is tapped (before the jump, so the jump lands where the link points).
   const toc = document.querySelector<HTMLDetailsElement>('.toc-details');
-  if (toc && matchMedia('(max-width: 1099px)').matches && !location.hash) toc.open = false;
+  const narrow = matchMedia('(max-width: 1099px)');
+  if (toc && narrow.matches && !location.hash) toc.open = false;
+  toc?.addEventListener('click', (event) => {
+    if (narrow.matches && (event.target as Element).closest('a[href^="#"]')) toc.open = false;
+  });
 }
 watchOverflow(document);
 

@@ -75,6 +75,28 @@ describeInBrowser('lecture page', () => {
     });
   });
 
+  it('on a phone the contents start folded, and fold again when a link in them is tapped', async () => {
+    const app = await openApp('', {
+      viewport: { width: 390, height: 844 },
+      hasTouch: true,
+      isMobile: true,
+      waitFor: 'html[data-ready="true"]',
+    });
+    const page = app.page;
+    const details = page.locator('.toc-details');
+    expect(await details.evaluate((d: HTMLDetailsElement) => d.open)).toBe(false);
+    await page.locator('.toc summary').tap();
+    expect(await details.evaluate((d: HTMLDetailsElement) => d.open)).toBe(true);
+    const target = sections[1]!;
+    await page.locator(`.toc a[href="#${target.id}"]`).tap();
+    expect(await details.evaluate((d: HTMLDetailsElement) => d.open)).toBe(false);
+    expect(new URL(page.url()).hash).toBe(`#${target.id}`);
+    // The section it names is on screen, its heading near the top.
+    const top = await pageStill(page, `[id="${target.id}"]`);
+    expect(top).toBeGreaterThanOrEqual(-2);
+    expect(top).toBeLessThan(100);
+  });
+
   it('a deep link to a step opens its derivation at that step', async () => {
     const step = longest.steps[2];
     const app = await openApp(`#${longest.id}-${step.id}`, { waitFor: 'html[data-ready="true"]' });
