@@ -48,6 +48,12 @@ describeInBrowser('scene why-quaternions', () => {
     await page.keyboard.press('ArrowRight');
     await expect.poll(() => frameText(page, ID)).toMatch(/After 50 steps/);
     expect(await frameText(page, ID)).not.toBe(readout);
+    // Before timing, a time cell says what to do, not a placeholder dash.
+    expect(
+      (
+        await page.locator(`${scenes.frameOf(ID)} tr[data-op="compose-quat"] td`).allInnerTexts()
+      )[2],
+    ).toBe('press “Time it”');
     await page.getByRole('button', { name: 'Time it' }).click();
     expect(await page.getAttribute(scenes.frameOf(ID), 'data-timing')).toBe('running');
     // the page answers while timing runs: an evaluate round trip comes back quickly

@@ -15,6 +15,9 @@ import { compareTimings, formatTime, timeCases, timedCases, type Timing } from '
 import '../../widgets/widgets.css';
 import './why-quaternions.css';
 
+/** A time cell before the reader has timed anything: what to do, not a placeholder dash. */
+const NOT_YET_TIMED = 'press “Time it”';
+
 export const kind = 'dom';
 
 interface LabState {
@@ -118,7 +121,7 @@ export function mount(view: SceneView): MountedScene {
     const add = doc.createElement('td');
     add.textContent = String(c.adds);
     const time = doc.createElement('td');
-    time.textContent = c.id === 'rotate-quat-sandwich' ? 'not timed' : '—';
+    time.textContent = c.id === 'rotate-quat-sandwich' ? 'not timed' : NOT_YET_TIMED;
     timeCells.set(c.id, time);
     tr.append(th, mul, add, time);
     body.append(tr);
@@ -197,7 +200,8 @@ export function mount(view: SceneView): MountedScene {
     for (const [id, cell] of timeCells) {
       if (id === 'rotate-quat-sandwich') continue;
       const t = s.timings.find((r) => r.id === id);
-      cell.textContent = t ? formatTime(t.nsPerOp) : s.timing === 'running' ? '…' : '—';
+      cell.textContent = t ? formatTime(t.nsPerOp) : s.timing === 'running' ? '…' : NOT_YET_TIMED;
+      cell.classList.toggle('wq-hint', cell.textContent === NOT_YET_TIMED); // may wrap
     }
     view.frame.dataset.timing = s.timing;
     const by = (id: string) => s.timings.find((r) => r.id === id);
