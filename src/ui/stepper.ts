@@ -69,7 +69,10 @@ export function createStepper(
     if (status) status.textContent = S.statusText(state);
     button('prev')?.setAttribute('aria-disabled', String(S.atStart(state)));
     button('next')?.setAttribute('aria-disabled', String(S.atEnd(state)));
-    button('all')?.setAttribute('aria-disabled', String(S.atEnd(state)));
+    const all = button('all');
+    all?.setAttribute('aria-disabled', String(S.atEnd(state)));
+    // At the end the button says so, rather than only greying out (which reads as broken).
+    if (all) all.textContent = S.atEnd(state) ? 'All shown' : 'Show all';
   }
 
   function renderCheck(i: number): void {

@@ -123,10 +123,16 @@ describeInBrowser('lecture page', () => {
     expect((await panelState(app, longest.id)).current).toBe(1);
     await app.page.keyboard.press(' ');
     expect((await panelState(app, longest.id)).current).toBe(2);
-    await app.page.click(`[id="${longest.id}"] [data-action="all"]`);
+    const all = app.page.locator(`[id="${longest.id}"] [data-action="all"]`);
+    expect(await all.innerText()).toBe('Show all');
+    await all.click();
     expect((await panelState(app, longest.id)).shown).toBe(longest.steps.length);
+    // At the end the button says why it is off, instead of only greying out.
+    expect(await all.innerText()).toBe('All shown');
+    expect(await all.getAttribute('aria-disabled')).toBe('true');
     await app.page.click(`[id="${longest.id}"] [data-action="reset"]`);
     expect(await panelState(app, longest.id)).toMatchObject({ current: 0, shown: 1 });
+    expect(await all.innerText()).toBe('Show all');
   });
 
   it('shows live checks passing, and the slide version of an erratum failing', async () => {
