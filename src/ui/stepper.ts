@@ -205,6 +205,8 @@ export function createStepper(
       if (edge) {
         clearMessages();
         setValues({ ...values, ...edge }, true);
+        // Say what the numbered button set ("Edge case 2: a1 = 0, a2 = −1"), not only on hover.
+        setNote(`${target.title}: values the slide assumes away. The checks below use them.`);
       }
     } else if (action === 'slide-version') {
       const li = target.closest<HTMLLIElement>('li.step');

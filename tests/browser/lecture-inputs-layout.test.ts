@@ -78,6 +78,13 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
     const first = group.locator('button').first();
     expect(await first.getAttribute('aria-label')).toMatch(/^Edge case 1: a1 = /);
     expect(await first.getAttribute('title')).toBe(await first.getAttribute('aria-label'));
+    // Pressed (a tap has no hover to show the title), the note under the inputs says what it set.
+    await first.click();
+    const note = app.page.locator('[id="polar-multiplication"] .inputs-note');
+    expect(await note.isVisible()).toBe(true);
+    expect(await note.textContent()).toBe(
+      `${await first.getAttribute('title')}: values the slide assumes away. The checks below use them.`,
+    );
   });
 
   for (const viewport of [
