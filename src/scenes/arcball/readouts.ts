@@ -34,12 +34,22 @@ export const CONTROLLER_NAMES: Readonly<
 /**
  * The orientation as words: q_total (all drags so far composed with the start pose, scalar first),
  * and the turn it makes from the model's rest pose. Named q_total, not q: q is one drag's quaternion.
+ * Where q_total's own angle 2θ passes 180° (w < 0), the turn from rest is 360° − 2θ about the
+ * opposite axis (−q_total is the same rotation), and the line says both.
  */
 export function describeOrientation(q: Quat): string {
   const { axis, rotationAngle } = toAxisAngle(q);
-  const angle = formatDegrees(rotationAngle);
-  const about = rotationAngle < 1e-9 ? '' : ` about ${formatVec3(axis, 2)}`;
-  return `q_total = ${formatQuat(q, 4)}, turned ${angle} from the rest pose${about}`;
+  const shown = `q_total = ${formatQuat(q, 4)}`;
+  if (rotationAngle < 1e-9) return `${shown}, turned ${formatDegrees(0)} from the rest pose`;
+  if (rotationAngle <= Math.PI)
+    return `${shown}, turned ${formatDegrees(rotationAngle)} from the rest pose about ${formatVec3(axis, 2)}`;
+  const turn = 2 * Math.PI - rotationAngle;
+  const opposite = { x: -axis.x, y: -axis.y, z: -axis.z };
+  return (
+    `${shown}, turned ${formatDegrees(turn)} from the rest pose about ${formatVec3(opposite, 2)}` +
+    ` (q_total’s own angle 2θ is ${formatDegrees(rotationAngle)} about ${formatVec3(axis, 2)}:` +
+    ` the same rotation, since q and −q turn alike)`
+  );
 }
 
 /** One line per shown controller: its name and its orientation. */

@@ -1,5 +1,6 @@
 // Where the arcball scene draws its balls and curves, and the words of its readouts.
 import { describe, expect, it } from 'vitest';
+import { degToRad } from '../../../src/math/angles';
 import * as Q from '../../../src/math/quaternion';
 import * as V from '../../../src/math/vec3';
 import {
@@ -123,6 +124,12 @@ describe('readouts', () => {
     const half = Q.quat(Math.SQRT1_2, 0, Math.SQRT1_2, 0);
     expect(describeOrientation(half)).toBe(
       'q_total = (0.7071, 0.0000, 0.7071, 0.0000), turned 90.0° from the rest pose about (0.00, 1.00, 0.00)',
+    );
+    // w < 0: q_total's own angle is 304°, but the object is 56° from rest, the other way round.
+    const past = Q.quat(Math.cos(degToRad(152)), 0, Math.sin(degToRad(152)), 0);
+    expect(describeOrientation(past)).toBe(
+      'q_total = (−0.8829, 0.0000, 0.4695, 0.0000), turned 56.0° from the rest pose about (0.00, −1.00, 0.00)' +
+        ' (q_total’s own angle 2θ is 304.0° about (0.00, 1.00, 0.00): the same rotation, since q and −q turn alike)',
     );
   });
 });
