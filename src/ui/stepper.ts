@@ -143,7 +143,7 @@ export function createStepper(
     }
     if (bad > 0) {
       setNote(
-        `The checks below still use the last good values (${bad === 1 ? 'one box needs' : `${bad} boxes need`} a number).`,
+        `The checks below still use the last good values (${bad === 1 ? 'one box needs' : `${bad} boxes need`} a usable number; see the message under it).`,
       );
       return null;
     }
@@ -206,7 +206,7 @@ export function createStepper(
         clearMessages();
         setValues({ ...values, ...edge }, true);
         // Say what the numbered button set ("Edge case 2: a1 = 0, a2 = −1"), not only on hover.
-        setNote(`${target.title}: values the slide assumes away. The checks below use them.`);
+        setNote(`${target.title}. The checks below use these values.`);
       }
     } else if (action === 'slide-version') {
       const li = target.closest<HTMLLIElement>('li.step');
@@ -231,7 +231,14 @@ export function createStepper(
     'click',
     (e) => {
       const target = (e.target as HTMLElement).closest<HTMLElement>('[data-action]');
-      if (target && panel.contains(target)) act(target.dataset.action, target);
+      if (!target || !panel.contains(target)) return;
+      // The pressed button stays where it was on screen: Reset after Show all folds away steps
+      // above it, which would otherwise carry it (and the reader's place) a screen or more up.
+      const before = target.getBoundingClientRect().top;
+      act(target.dataset.action, target);
+      const moved = target.getBoundingClientRect().top - before;
+      if (Math.abs(moved) > 1)
+        panel.ownerDocument.defaultView?.scrollBy({ top: moved, behavior: 'instant' });
     },
     listen,
   );

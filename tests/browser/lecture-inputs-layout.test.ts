@@ -83,7 +83,7 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
     const note = app.page.locator('[id="polar-multiplication"] .inputs-note');
     expect(await note.isVisible()).toBe(true);
     expect(await note.textContent()).toBe(
-      `${await first.getAttribute('title')}: values the slide assumes away. The checks below use them.`,
+      `${await first.getAttribute('title')}. The checks below use these values.`,
     );
   });
 

@@ -135,6 +135,20 @@ describeInBrowser('lecture page', () => {
     expect(await all.innerText()).toBe('Show all');
   });
 
+  it('Reset after Show all keeps the reader’s place: the pressed button stays where it was on screen', async () => {
+    const app = await openApp('#matrix-to-quaternion', { waitFor: 'html[data-ready="true"]' });
+    const panel = app.page.locator('[id="matrix-to-quaternion"]');
+    await panel.locator('[data-action="all"]').click();
+    const reset = panel.locator('[data-action="reset"]');
+    await reset.scrollIntoViewIfNeeded();
+    const top = () => reset.evaluate((b) => b.getBoundingClientRect().top);
+    const before = await top();
+    await reset.click();
+    expect(await panelState(app, 'matrix-to-quaternion')).toMatchObject({ current: 0, shown: 1 });
+    // Without the correction the button went 1,962 px up, off the screen.
+    expect(Math.abs((await top()) - before)).toBeLessThanOrEqual(2);
+  });
+
   it('shows live checks passing, and the slide version of an erratum failing', async () => {
     expect(withErratum).toBeDefined();
     const { d, step } = withErratum!;
