@@ -281,6 +281,20 @@ describeInBrowser('part-2 scenes', () => {
     expect(await frame.locator('.calc-status').innerText()).toMatch(
       /^Not every field can be used .* last good values\.$/,
     );
+    // A full 720° turn about x: v₂ = (sin 360°, 0, 0) is rounding noise, and so is every product
+    // of it with v₁ = (1, 0, 0): shown as 0, not as 2.449e−16.
+    for (const [f, v] of [
+      ['ax', '1'],
+      ['angle', '720'],
+    ] as const) {
+      await q2.locator(`[data-field="${f}"]`).fill(v);
+      await q2.locator(`[data-field="${f}"]`).press('Enter');
+    }
+    await q1.getByRole('button', { name: 'Set q₁ to i' }).click();
+    expect(await frame.locator('[data-value="vector-product"] .calc-value').innerText()).toBe(
+      '(0, 0, 0, 0)',
+    );
+    expect(await frame.innerText()).not.toMatch(/\de−1[4-9]/);
     await saveScreenshot(page, '#scene-quaternion-calculator', 'ops-calculator-zero-and-axis');
     await done();
   });

@@ -2,6 +2,7 @@
 // the product built from (w1w2 − v1·v2, v1×v2 + w1v2 + w2v1), conjugate, N(q), inverse, q q⁻¹ and
 // the product of the vector parts. Every value has a Copy button.
 import type { Quat } from '../../math/quaternion';
+import type { Vec3 } from '../../math/vec3';
 import type { SceneView } from '../../host/scene-types';
 import {
   copyText,
@@ -58,10 +59,15 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
       plain = copied;
     };
   };
+  // Rounding noise shows as 0: below 1e-13 of the value's own largest component, or below the
+  // inputs' scale of noise (Results.noise), so a cross product of parallel vectors reads (0, 0, 0).
   let noise = 0;
+  const floorOf = (...components: number[]) => Math.max(noise, relativeNoise(...components));
+  const fq = (q: Quat) => formatQuatValue(q, floorOf(q.w, q.x, q.y, q.z));
+  const fvec = (v: Vec3) => formatVecValue(v, floorOf(v.x, v.y, v.z));
   const quatLine = (parent: HTMLElement, label: string, key: string) => {
     const set = line(parent, label, key);
-    return (q: Quat) => set(formatQuatValue(q), copyText(q));
+    return (q: Quat) => set(fq(q), copyText(q));
   };
 
   const sum = quatLine(section('Sum', 'sum'), 'q₁ + q₂', 'sum');
@@ -90,8 +96,8 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
     pair.append(box);
     return (q: Quat, differs: readonly boolean[]) => {
       plain = copyText(q);
-      box.setAttribute('aria-label', `${label} = ${formatQuatValue(q)}`);
-      const floor = relativeNoise(q.w, q.x, q.y, q.z);
+      box.setAttribute('aria-label', `${label} = ${fq(q)}`);
+      const floor = floorOf(q.w, q.x, q.y, q.z);
       COMPONENTS.forEach((c, i) => {
         const dd = cells[i]!;
         dd.textContent = formatValue(q[c], floor);
@@ -149,8 +155,6 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
     show(r) {
       noise = r.noise;
       const fv = (x: number) => formatValue(x, noise);
-      const fq = (q: Quat) => formatQuatValue(q);
-      const fvec = (v: Parameters<typeof formatVecValue>[0]) => formatVecValue(v);
       sum(r.sum);
       q1q2(r.q1q2, r.differs);
       q2q1(r.q2q1, r.differs);
