@@ -19,8 +19,18 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
     const field = page.locator('[id="polar-multiplication--input-a2"]');
     const check = page.locator('[id="polar-multiplication"] li.step [data-check]').first();
     const before = await check.textContent();
+    const boxes = () =>
+      page.$$eval('[id="polar-multiplication"] .input-field input', (inputs) =>
+        inputs.map((i) => {
+          const r = i.getBoundingClientRect();
+          return `${Math.round(r.left)},${Math.round(r.top)}`;
+        }),
+      );
+    const placesBefore = await boxes();
     await field.fill('1e400');
     expect(await field.inputValue()).toBe('1e400');
+    // The message wraps under its own box: at 1280 px every box stays where it was.
+    expect(await boxes()).toEqual(placesBefore);
     expect(await field.getAttribute('aria-invalid')).toBe('true');
     const message = page.locator('[id="polar-multiplication--input-a2-message"]');
     expect(await message.textContent()).toBe(
