@@ -3,6 +3,7 @@
 // and the DOM they are shown in (buildReadouts). Degrees only here, in the UI.
 import { toAxisAngle } from '../../math/action';
 import * as Q from '../../math/quaternion';
+import * as V from '../../math/vec3';
 import type { Quat } from '../../math/quaternion';
 import { liveNote, readout } from '../../widgets/controls';
 import { formatDegrees, formatNumber, formatQuat, formatVec3 } from '../../widgets/numbers';
@@ -44,9 +45,8 @@ export function describeOrientation(q: Quat): string {
   if (rotationAngle <= Math.PI)
     return `${shown}, turned ${formatDegrees(rotationAngle)} from the rest pose about ${formatVec3(axis, 2)}`;
   const turn = 2 * Math.PI - rotationAngle;
-  const opposite = { x: -axis.x, y: -axis.y, z: -axis.z };
   return (
-    `${shown}, turned ${formatDegrees(turn)} from the rest pose about ${formatVec3(opposite, 2)}` +
+    `${shown}, turned ${formatDegrees(turn)} from the rest pose about ${formatVec3(V.scale(axis, -1), 2)}` +
     ` (q_total’s own angle 2θ is ${formatDegrees(rotationAngle)} about ${formatVec3(axis, 2)}:` +
     ` the same rotation, since q and −q turn alike)`
   );

@@ -200,8 +200,9 @@ export function mount(view: SceneView): MountedScene {
     for (const [id, cell] of timeCells) {
       if (id === 'rotate-quat-sandwich') continue;
       const t = s.timings.find((r) => r.id === id);
-      cell.textContent = t ? formatTime(t.nsPerOp) : s.timing === 'running' ? '…' : NOT_YET_TIMED;
-      cell.classList.toggle('wq-hint', cell.textContent === NOT_YET_TIMED); // may wrap
+      const untimed = !t && s.timing !== 'running';
+      cell.textContent = t ? formatTime(t.nsPerOp) : untimed ? NOT_YET_TIMED : '…';
+      cell.classList.toggle('wq-hint', untimed); // the hint may wrap; times do not
     }
     view.frame.dataset.timing = s.timing;
     const by = (id: string) => s.timings.find((r) => r.id === id);
