@@ -154,9 +154,9 @@ async function cycle(
   const host = await getGl();
   if (typeof host === 'string') throw new Error(`no WebGL: ${host}`);
   const before = host.memory();
-  let during = before;
   const quiet: SlotHost = { reducedMotion: true, request: () => {}, drew: () => {} };
-  for (let i = 0; i < n; i++) {
+  /** Mounts and draws a copy in a scratch frame; returns what disposes it and removes the frame. */
+  const mountCopy = (): (() => void) => {
     const frame = document.createElement('figure');
     frame.className = 'scene-frame scene-scratch';
     document.body.append(frame);
@@ -164,9 +164,18 @@ async function cycle(
     slot.near = true;
     slot.mount(module, (module.kind ?? 'webgl') === 'webgl' ? host : undefined);
     slot.drawFrame(0);
-    if (i === 0) during = host.memory();
-    slot.dispose(disposeGraph);
-    frame.remove();
-  }
+    return () => {
+      slot.dispose(disposeGraph);
+      frame.remove();
+    };
+  };
+  // A first copy stays mounted through the loop, so the shader programs the copies share stay
+  // compiled (compiling them again each time was most of the cycle's cost in software WebGL).
+  // A copy that leaks still shows: its geometries and textures are its own, and a material it
+  // leaks keeps its program alive after the first copy is gone too.
+  const disposeFirst = mountCopy();
+  const during = host.memory();
+  for (let i = 0; i < n; i++) mountCopy()();
+  disposeFirst();
   return { before, during, after: host.memory() };
 }
