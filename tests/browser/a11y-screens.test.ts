@@ -21,11 +21,9 @@ const viewports = [
   { name: '1440x900', viewport: { width: 1440, height: 900 } },
 ] as const;
 
-/** Lays out every section, waits for size observers and animations to settle. */
+/** Waits two frames (size observers run) and until every animation has finished. */
 async function settle(page: Page): Promise<void> {
   await page.evaluate(async () => {
-    for (const s of document.querySelectorAll<HTMLElement>('.lecture-section'))
-      s.style.contentVisibility = 'visible';
     const frame = (): Promise<void> => new Promise((r) => requestAnimationFrame(() => r()));
     await frame();
     await frame();
@@ -53,10 +51,10 @@ describeInBrowser('accessibility and screenshots', () => {
         document.querySelector('details.embed-snippet')?.setAttribute('open', '');
       });
       await settle(app.page);
-      // KaTeX's glyph boxes (.katex-html, aria-hidden; the MathML beside them is what assistive
-      // technology reads) are left out to keep axe's run short; their colour is the text's own,
-      // which the next assertion shows, so axe's check of the surrounding text covers them.
-      expect(await runAxe(app.page, { exclude: ['.katex-html'] })).toEqual([]);
+      // The whole page, KaTeX's glyph boxes included: excluding those 1,383 boxes made axe's run a
+      // third longer (it tests every element against every excluded one).
+      expect(await runAxe(app.page)).toEqual([]);
+      // KaTeX's output takes the colour of the text around it (none of its own to check).
       const ownColour = await app.page.evaluate(
         () =>
           Array.from(document.querySelectorAll<HTMLElement>('.katex')).filter(

@@ -1,10 +1,10 @@
 // Embed mode, shared by the embed browser tests: the ids, what an embedded page shows, and the check
 // that one id renders alone.
 import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, expect } from 'vitest';
+import { expect } from 'vitest';
 import { derivations } from '../../src/derivations/index';
 import { sections } from '../../src/lecture/sections';
-import { baseUrl, openApp, type AppPage } from './harness';
+import { baseUrl, sharedApp, type AppPage } from './harness';
 
 export const sceneIds: string[] = [
   ...new Set(sections.flatMap((s) => (s.scene ? [s.scene.id] : []))),
@@ -63,16 +63,6 @@ export async function expectAlone(
   });
 }
 
-/** One page for the whole file (each id is a navigation in it); at the end it logged no error and fetched nothing off the app's origin. */
-export function sharedEmbedPage(): () => AppPage {
-  let app: AppPage | undefined;
-  beforeAll(async () => {
-    app = await openApp('?embed=none-such', { waitFor: 'html[data-ready="true"]' });
-  });
-  afterAll(async () => {
-    expect(app!.errors).toEqual([]);
-    expect(app!.offOrigin).toEqual([]);
-    await app!.close();
-  });
-  return () => app!;
-}
+/** One page for the whole file (each id is a navigation in it); see sharedApp. */
+export const sharedEmbedPage = (): (() => AppPage) =>
+  sharedApp('?embed=none-such', { waitFor: 'html[data-ready="true"]' });

@@ -1,7 +1,7 @@
 // The browser-test harness: one Chromium per test worker, a fresh context per page (closed after its
 // test at the latest), pages that record console errors and every request that leaves the app's origin.
 import { chromium, type Browser, type BrowserContextOptions, type Page } from 'playwright-core';
-import { afterAll, afterEach, describe, expect, inject, onTestFinished } from 'vitest';
+import { afterAll, afterEach, beforeAll, describe, expect, inject, onTestFinished } from 'vitest';
 import { CHROMIUM_ARGS } from './chromium-args';
 
 /** True when a Chromium was found; under CI=true the global setup fails instead of returning false. */
@@ -95,6 +95,26 @@ export async function openApp(
   await page.goto(new URL(path, baseUrl()).href, { waitUntil: 'load' });
   if (waitFor) await page.waitForSelector(waitFor);
   return app;
+}
+
+/**
+ * One page for the tests of a describe block that only read it (or, last, change it): opened once
+ * before them; after them it must have logged no error and fetched nothing off the app's origin.
+ */
+export function sharedApp(
+  path: string,
+  options: Parameters<typeof openApp>[1] = {},
+): () => AppPage {
+  let app: AppPage | undefined;
+  beforeAll(async () => {
+    app = await openApp(path, options);
+  });
+  afterAll(async () => {
+    expect(app!.errors).toEqual([]);
+    expect(app!.offOrigin).toEqual([]);
+    await app!.close();
+  });
+  return () => app!;
 }
 
 /** The pages the running test opened (what expectCleanPages checks). */

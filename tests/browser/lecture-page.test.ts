@@ -1,13 +1,13 @@
 // The lecture page in Chromium: every registry entry on the page, deep links to steps, keyboard
 // stepping and errata switches (presenter mode: lecture-presenter.test.ts).
-import { expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { derivations } from '../../src/derivations/index';
 import { drawInputs, seededRandom } from '../../src/derivations/random';
 import type { Derivation, Inputs, Step } from '../../src/derivations/types';
 import { checkStep } from '../../src/ui/checks';
 import { SEED } from '../support/close';
 import { sections } from '../../src/lecture/sections';
-import { describeInBrowser, expectCleanPages, openApp, pageStill } from './harness';
+import { describeInBrowser, expectCleanPages, openApp, pageStill, sharedApp } from './harness';
 import { panelState } from './lecture-support';
 
 const longest = [...derivations].sort((a, b) => b.steps.length - a.steps.length)[0];
@@ -28,52 +28,6 @@ function inputsWhereSlideFails(d: Derivation, step: Step): Inputs {
 
 describeInBrowser('lecture page', () => {
   expectCleanPages();
-
-  it('has a section for every registry entry, with its scene frame and derivation panels', async () => {
-    const app = await openApp('', { waitFor: 'html[data-ready="true"]' });
-    const present = await app.page.evaluate(() => ({
-      sections: Array.from(
-        document.querySelectorAll<HTMLElement>('[data-section]'),
-        (e) => e.dataset.section,
-      ),
-      scenes: Array.from(
-        document.querySelectorAll<HTMLElement>('[data-scene]'),
-        (e) => e.dataset.scene,
-      ),
-      panels: Array.from(
-        document.querySelectorAll<HTMLElement>('[data-derivation].enhanced'),
-        (e) => e.dataset.derivation,
-      ),
-      toc: Array.from(document.querySelectorAll<HTMLAnchorElement>('.toc a'), (a) =>
-        a.getAttribute('href'),
-      ),
-    }));
-    expect(present.sections).toEqual(sections.map((s) => s.id));
-    for (const s of sections) {
-      expect(present.toc).toContain(`#${s.id}`);
-      if (s.scene) expect(present.scenes).toContain(s.scene.id);
-      for (const d of s.derivations)
-        if (derivations.some((x) => x.id === d)) expect(present.panels).toContain(d);
-    }
-    // As built (before the scenes mount): each frame names its scene and says what the scene is about.
-    const built = await app.page.evaluate(async () => {
-      const doc = new DOMParser().parseFromString(
-        await (await fetch(location.href)).text(),
-        'text/html',
-      );
-      return Array.from(doc.querySelectorAll('figure.scene-frame'), (f) => ({
-        caption: f.querySelector('figcaption')?.textContent ?? '',
-        placeholder: f.querySelector('.scene-placeholder')?.textContent ?? '',
-      }));
-    });
-    const framed = sections.flatMap((s) => (s.scene ? [s.scene] : []));
-    expect(built.length).toBe(framed.length);
-    built.forEach((frame, k) => {
-      expect(frame.caption).toMatch(/^Scene: \S/);
-      expect(frame.placeholder).toBe(framed[k]!.about);
-      expect(frame.placeholder).not.toMatch(/will live/);
-    });
-  });
 
   it('on a phone the contents start folded, and fold again when a link in them is tapped', async () => {
     const app = await openApp('', {
@@ -171,47 +125,6 @@ describeInBrowser('lecture page', () => {
     expect(lhs).not.toBe(rhs);
   });
 
-  it('every passing check shows both sides equal', async () => {
-    const app = await openApp('', { waitFor: 'html[data-ready="true"]' });
-    const checks = await app.page.evaluate(() =>
-      Array.from(document.querySelectorAll('.check-equal'), (c) =>
-        Array.from(c.querySelectorAll('output'), (o) => o.textContent),
-      ),
-    );
-    expect(checks.length).toBeGreaterThan(0);
-    for (const [l, r] of checks) expect(l).toBe(r);
-    expect(await app.page.locator('.check-differ').count()).toBe(0);
-  });
-
-  it('no page text or label holds a TeX command outside KaTeX output (slide titles read as text)', async () => {
-    const app = await openApp('', { waitFor: 'html[data-ready="true"]' });
-    const found = await app.page.evaluate(() => {
-      const command = /\\[A-Za-z]+/;
-      const hits: string[] = [];
-      const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
-      for (let n = walker.nextNode(); n; n = walker.nextNode()) {
-        const parent = n.parentElement;
-        if (!parent || parent.closest('.katex, script, style')) continue;
-        if (command.test(n.textContent ?? '')) hits.push(`${parent.tagName}: ${n.textContent}`);
-      }
-      for (const el of document.querySelectorAll('[aria-label], [title]')) {
-        if (el.closest('.katex')) continue;
-        for (const name of ['aria-label', 'title']) {
-          const value = el.getAttribute(name) ?? '';
-          if (command.test(value)) hits.push(`${el.tagName}[${name}]: ${value}`);
-        }
-      }
-      return {
-        hits,
-        slides: document.querySelector('#proof-in-a-basis .slides')?.textContent ?? '',
-        from: document.querySelector('[id="action-on-v"] .from-slide')?.textContent ?? '',
-      };
-    });
-    expect(found.hits).toEqual([]);
-    expect(found.slides).toContain('“Action on v⃗”, “Action on w⃗”');
-    expect(found.from).toBe('From the slide “Action on v⃗”');
-  });
-
   it('"What about Theta?": atan2 is the correct version, and the checks agree with the mathematics', async () => {
     const app = await openApp('#what-about-theta', { waitFor: 'html[data-ready="true"]' });
     const page = app.page;
@@ -295,29 +208,122 @@ describeInBrowser('lecture page', () => {
     expect(wide.map((w) => w.id)).not.toContain('matrix-to-quaternion-robust');
   });
 
-  it('every 4-tuple a check prints names its order: (x, y, z, w) for L(q) and R(q⁻¹), (w, x, y, z) for the lemmas', async () => {
-    const app = await openApp('', { waitFor: 'html[data-ready="true"]' });
-    const page = app.page;
-    // The text each check prints (textContent: a section far from view is not laid out, content-visibility).
-    const seen = (selector: string) => page.locator(selector).first().textContent();
-    expect(await seen('[id="left-multiplication-sums"] [data-check]')).toMatch(
-      /left \(x, y, z, w\) = \(/,
-    );
-    expect(await seen('[id="full-action"] li.step [data-check]')).toMatch(
-      /left \(x, y, z, w\) = \(/,
-    );
-    expect(await seen('[id="lemma-2"] li.step [data-check]')).toMatch(/left \(w, x, y, z\) = \(/);
-    await page.evaluate(() =>
-      document.querySelectorAll<HTMLButtonElement>('[data-action="all"]').forEach((b) => b.click()),
-    );
-    const unnamed = await page.evaluate(() =>
-      Array.from(document.querySelectorAll<HTMLElement>('.check'))
-        .filter((c) => {
-          const out = c.querySelector('output.lhs')?.textContent ?? '';
-          return /^\([^,()]+(, [^,()]+){3}\)$/.test(out) && !c.querySelector('.check-order');
-        })
-        .map((c) => c.closest('li.step')?.id ?? ''),
-    );
-    expect(unnamed).toEqual([]);
+  describe('the page as loaded (one page; the last test shows every step)', () => {
+    const loaded = sharedApp('', { waitFor: 'html[data-ready="true"]' });
+
+    it('has a section for every registry entry, with its scene frame and derivation panels', async () => {
+      const app = loaded();
+      const present = await app.page.evaluate(() => ({
+        sections: Array.from(
+          document.querySelectorAll<HTMLElement>('[data-section]'),
+          (e) => e.dataset.section,
+        ),
+        scenes: Array.from(
+          document.querySelectorAll<HTMLElement>('[data-scene]'),
+          (e) => e.dataset.scene,
+        ),
+        panels: Array.from(
+          document.querySelectorAll<HTMLElement>('[data-derivation].enhanced'),
+          (e) => e.dataset.derivation,
+        ),
+        toc: Array.from(document.querySelectorAll<HTMLAnchorElement>('.toc a'), (a) =>
+          a.getAttribute('href'),
+        ),
+      }));
+      expect(present.sections).toEqual(sections.map((s) => s.id));
+      for (const s of sections) {
+        expect(present.toc).toContain(`#${s.id}`);
+        if (s.scene) expect(present.scenes).toContain(s.scene.id);
+        for (const d of s.derivations)
+          if (derivations.some((x) => x.id === d)) expect(present.panels).toContain(d);
+      }
+      // As built (before the scenes mount): each frame names its scene and says what the scene is about.
+      const built = await app.page.evaluate(async () => {
+        const doc = new DOMParser().parseFromString(
+          await (await fetch(location.href)).text(),
+          'text/html',
+        );
+        return Array.from(doc.querySelectorAll('figure.scene-frame'), (f) => ({
+          caption: f.querySelector('figcaption')?.textContent ?? '',
+          placeholder: f.querySelector('.scene-placeholder')?.textContent ?? '',
+        }));
+      });
+      const framed = sections.flatMap((s) => (s.scene ? [s.scene] : []));
+      expect(built.length).toBe(framed.length);
+      built.forEach((frame, k) => {
+        expect(frame.caption).toMatch(/^Scene: \S/);
+        expect(frame.placeholder).toBe(framed[k]!.about);
+        expect(frame.placeholder).not.toMatch(/will live/);
+      });
+    });
+
+    it('every passing check shows both sides equal', async () => {
+      const app = loaded();
+      const checks = await app.page.evaluate(() =>
+        Array.from(document.querySelectorAll('.check-equal'), (c) =>
+          Array.from(c.querySelectorAll('output'), (o) => o.textContent),
+        ),
+      );
+      expect(checks.length).toBeGreaterThan(0);
+      for (const [l, r] of checks) expect(l).toBe(r);
+      expect(await app.page.locator('.check-differ').count()).toBe(0);
+    });
+
+    it('no page text or label holds a TeX command outside KaTeX output (slide titles read as text)', async () => {
+      const app = loaded();
+      const found = await app.page.evaluate(() => {
+        const command = /\\[A-Za-z]+/;
+        const hits: string[] = [];
+        const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+        for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+          const parent = n.parentElement;
+          if (!parent || parent.closest('.katex, script, style')) continue;
+          if (command.test(n.textContent ?? '')) hits.push(`${parent.tagName}: ${n.textContent}`);
+        }
+        for (const el of document.querySelectorAll('[aria-label], [title]')) {
+          if (el.closest('.katex')) continue;
+          for (const name of ['aria-label', 'title']) {
+            const value = el.getAttribute(name) ?? '';
+            if (command.test(value)) hits.push(`${el.tagName}[${name}]: ${value}`);
+          }
+        }
+        return {
+          hits,
+          slides: document.querySelector('#proof-in-a-basis .slides')?.textContent ?? '',
+          from: document.querySelector('[id="action-on-v"] .from-slide')?.textContent ?? '',
+        };
+      });
+      expect(found.hits).toEqual([]);
+      expect(found.slides).toContain('“Action on v⃗”, “Action on w⃗”');
+      expect(found.from).toBe('From the slide “Action on v⃗”');
+    });
+
+    it('every 4-tuple a check prints names its order: (x, y, z, w) for L(q) and R(q⁻¹), (w, x, y, z) for the lemmas', async () => {
+      const app = loaded();
+      const page = app.page;
+      // The text each check prints.
+      const seen = (selector: string) => page.locator(selector).first().textContent();
+      expect(await seen('[id="left-multiplication-sums"] [data-check]')).toMatch(
+        /left \(x, y, z, w\) = \(/,
+      );
+      expect(await seen('[id="full-action"] li.step [data-check]')).toMatch(
+        /left \(x, y, z, w\) = \(/,
+      );
+      expect(await seen('[id="lemma-2"] li.step [data-check]')).toMatch(/left \(w, x, y, z\) = \(/);
+      await page.evaluate(() =>
+        document
+          .querySelectorAll<HTMLButtonElement>('[data-action="all"]')
+          .forEach((b) => b.click()),
+      );
+      const unnamed = await page.evaluate(() =>
+        Array.from(document.querySelectorAll<HTMLElement>('.check'))
+          .filter((c) => {
+            const out = c.querySelector('output.lhs')?.textContent ?? '';
+            return /^\([^,()]+(, [^,()]+){3}\)$/.test(out) && !c.querySelector('.check-order');
+          })
+          .map((c) => c.closest('li.step')?.id ?? ''),
+      );
+      expect(unnamed).toEqual([]);
+    });
   });
 });

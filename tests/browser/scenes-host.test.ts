@@ -19,8 +19,12 @@ describeInBrowser('scene host', { timeout: 180_000 }, () => {
   it('keeps one WebGL context while scrolling through every scene, with no context warning', async () => {
     const app = await openInstrumented('');
     const { page } = app;
-    const height = await page.evaluate(() => document.documentElement.scrollHeight);
-    for (let y = 0; y <= height; y += 700) {
+    const { height, screen } = await page.evaluate(() => ({
+      height: document.documentElement.scrollHeight,
+      screen: window.innerHeight,
+    }));
+    for (let y = 0; y <= height; y += screen) {
+      // A screen at a time: every part of the page passes through the viewport.
       await page.evaluate((top) => window.scrollTo(0, top), y);
       await pageStill(page); // the scenes that came near have loaded
       expect(await glContextCount(page)).toBeLessThanOrEqual(1);
