@@ -3,6 +3,7 @@ import 'katex/dist/katex.min.css';
 import './styles/main.css';
 import './styles/errata.css';
 import './styles/print.css';
+import { setUpContents } from './ui/contents';
 import { enterEmbed, embedIdFrom } from './ui/embed';
 import { setUpEmbedSnippets } from './ui/embed-snippets';
 import { watchOverflow } from './ui/overflow';
@@ -97,14 +98,7 @@ if (embedId === null) {
   }
   if (new URLSearchParams(location.search).has('present')) presenter.enter(sectionOfHash);
   setUpEmbedSnippets(document);
-  // On a phone the contents start folded, so the lecture is the first thing on screen, and fold
-  // again when a link in them is tapped (before the jump, so the jump lands where the link points).
-  const toc = document.querySelector<HTMLDetailsElement>('.toc-details');
-  const narrow = matchMedia('(max-width: 1099px)');
-  if (toc && narrow.matches && !location.hash) toc.open = false;
-  toc?.addEventListener('click', (event) => {
-    if (narrow.matches && (event.target as Element).closest('a[href^="#"]')) toc.open = false;
-  });
+  setUpContents(document, location.hash);
 }
 watchOverflow(document);
 

@@ -39,10 +39,12 @@ function renderToc(parts: readonly Part[], sections: readonly Section[], tex: Te
     })
     .join('');
   const errata = `<li><a href="#${ERRATA_SECTION_ID}">${ERRATA_SECTION_TITLE}</a></li>`;
-  // A <details>, open as built; main.ts folds it on narrow screens so the lecture comes first.
+  // A <details>, open as built; on narrow screens ui/contents.ts folds it so the lecture comes
+  // first, and shows the link back to it once it has scrolled away.
   return (
     `<nav class="toc" id="contents" aria-labelledby="contents-title"><details class="toc-details" open>` +
-    `<summary><h2 id="contents-title">Contents</h2></summary><ol>${items}${errata}</ol></details></nav>`
+    `<summary><h2 id="contents-title">Contents</h2></summary><ol>${items}${errata}</ol></details></nav>` +
+    `<a class="to-contents" href="#contents" hidden><span aria-hidden="true">↑</span>Contents</a>`
   );
 }
 

@@ -51,6 +51,44 @@ describeInBrowser('lecture page', () => {
     expect(top).toBeLessThan(100);
   });
 
+  it('on a phone, deep in the page, a “Contents” link in the corner leads back to the contents, open', async () => {
+    const app = await openApp(`#${sections[sections.length - 1]!.id}`, {
+      viewport: { width: 390, height: 844 },
+      hasTouch: true,
+      isMobile: true,
+      waitFor: 'html[data-ready="true"]',
+    });
+    const page = app.page;
+    const back = page.locator('a.to-contents');
+    await expect.poll(() => back.isVisible()).toBe(true);
+    // In the corner, inside the screen, big enough to tap.
+    const box = (await back.boundingBox())!;
+    expect(box.x + box.width).toBeLessThanOrEqual(390);
+    expect(box.y + box.height).toBeLessThanOrEqual(844);
+    expect(box.height).toBeGreaterThanOrEqual(44);
+    await back.tap();
+    expect(new URL(page.url()).hash).toBe('#contents');
+    const top = await pageStill(page, '#contents');
+    expect(Math.abs(top)).toBeLessThanOrEqual(2);
+    expect(await page.locator('.toc-details').evaluate((d: HTMLDetailsElement) => d.open)).toBe(
+      true,
+    );
+    await expect.poll(() => back.isVisible()).toBe(false); // the contents are on screen
+    // A link in them takes the reader on, and the corner link comes back.
+    await page.locator(`.toc a[href="#${sections[2]!.id}"]`).tap();
+    await pageStill(page, `[id="${sections[2]!.id}"]`);
+    await expect.poll(() => back.isVisible()).toBe(true);
+  });
+
+  it('on a wide screen, with the contents beside the lecture, there is no corner link', async () => {
+    const app = await openApp(`#${sections[sections.length - 1]!.id}`, {
+      waitFor: 'html[data-ready="true"]',
+    });
+    await pageStill(app.page);
+    expect(await app.page.locator('a.to-contents').isVisible()).toBe(false);
+    expect(await app.page.locator('nav.toc').isVisible()).toBe(true);
+  });
+
   it('a deep link to a step opens its derivation at that step', async () => {
     const step = longest.steps[2];
     const app = await openApp(`#${longest.id}-${step.id}`, { waitFor: 'html[data-ready="true"]' });

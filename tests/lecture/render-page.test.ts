@@ -40,6 +40,12 @@ describe('renderPage', () => {
     for (const s of fixtureSections) expect(toc).toContain(`href="#${s.id}"`);
   });
 
+  it('holds a link back to the contents, hidden until the page shows it', () => {
+    const after = page.slice(page.indexOf('</nav>'));
+    expect(after).toMatch(/^<\/nav><a class="to-contents" href="#contents" hidden>/);
+    expect(page).toContain('<nav class="toc" id="contents"');
+  });
+
   it('typesets prose inline, escapes its text and keeps *emphasis*', () => {
     expect(page).toContain(
       'Three turns about <I>x</I>, <I>y</I> and <I>z</I> in <em>some</em> order.',
