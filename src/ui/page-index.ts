@@ -20,7 +20,7 @@ export type LinkTarget =
       readonly index: number;
     };
 
-/** Resolves `#id` (with or without '#'): section, derivation, `<derivation>-<step>`, `scene-<id>`, `part-<id>`. */
+/** Resolves `#id` (with or without '#'): section, derivation, `<derivation>-<step>`, `scene-<id>` or a scene id, `part-<id>`. */
 export function resolveHash(hash: string, index: PageIndex): LinkTarget | null {
   let id = hash.startsWith('#') ? hash.slice(1) : hash;
   try {
@@ -39,6 +39,8 @@ export function resolveHash(hash: string, index: PageIndex): LinkTarget | null {
   }
   if (id.startsWith('scene-') && index.scenes.includes(id.slice(6)))
     return { kind: 'scene', id: id.slice(6) };
+  // A bare scene id, as ?embed= takes it (#arcball lands on the arcball's frame).
+  if (index.scenes.includes(id)) return { kind: 'scene', id };
   if (id.startsWith('part-')) return { kind: 'part', id: id.slice(5) };
   return null;
 }

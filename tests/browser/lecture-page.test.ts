@@ -80,11 +80,11 @@ describeInBrowser('lecture page', () => {
     await expect.poll(() => back.isVisible()).toBe(true);
   });
 
-  it('on a wide screen, with the contents beside the lecture, there is no corner link', async () => {
-    const app = await openApp(`#${sections[sections.length - 1]!.id}`, {
-      waitFor: 'html[data-ready="true"]',
-    });
-    await pageStill(app.page);
+  it('#arcball (a scene id, as ?embed= takes it) lands on its frame; on a wide screen there is no corner link', async () => {
+    const app = await openApp('#arcball', { waitFor: 'html[data-ready="true"]' });
+    const top = await pageStill(app.page, '#scene-arcball');
+    expect(Math.abs(top)).toBeLessThanOrEqual(4);
+    // The contents sit beside the lecture, so the link back to them never shows.
     expect(await app.page.locator('a.to-contents').isVisible()).toBe(false);
     expect(await app.page.locator('nav.toc').isVisible()).toBe(true);
   });

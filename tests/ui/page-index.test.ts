@@ -36,11 +36,12 @@ describe('resolveHash', () => {
     });
   });
 
-  it('finds scene frames and parts; unknown or empty hashes resolve to nothing', () => {
+  it('finds scene frames (by frame id or scene id) and parts; unknown or empty hashes resolve to nothing', () => {
     expect(resolveHash('#scene-complex-plane', index)).toEqual({
       kind: 'scene',
       id: 'complex-plane',
     });
+    expect(resolveHash('#q-and-minus-q', index)).toEqual({ kind: 'scene', id: 'q-and-minus-q' });
     expect(resolveHash('#part-operations', index)).toEqual({ kind: 'part', id: 'operations' });
     expect(resolveHash('#polar-nope', index)).toBeNull();
     expect(resolveHash('', index)).toBeNull();
