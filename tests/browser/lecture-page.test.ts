@@ -26,16 +26,19 @@ function inputsWhereSlideFails(d: Derivation, step: Step): Inputs {
   throw new Error(`no inputs found where the slide version of ${d.id}/${step.id} fails`);
 }
 
+/** A phone, held upright, with touch. */
+const PHONE = {
+  viewport: { width: 390, height: 844 },
+  hasTouch: true,
+  isMobile: true,
+  waitFor: 'html[data-ready="true"]',
+};
+
 describeInBrowser('lecture page', () => {
   expectCleanPages();
 
   it('on a phone the contents start folded, and fold again when a link in them is tapped', async () => {
-    const app = await openApp('', {
-      viewport: { width: 390, height: 844 },
-      hasTouch: true,
-      isMobile: true,
-      waitFor: 'html[data-ready="true"]',
-    });
+    const app = await openApp('', PHONE);
     const page = app.page;
     const details = page.locator('.toc-details');
     expect(await details.evaluate((d: HTMLDetailsElement) => d.open)).toBe(false);
@@ -52,12 +55,7 @@ describeInBrowser('lecture page', () => {
   });
 
   it('on a phone, deep in the page, a “Contents” link in the corner leads back to the contents, open', async () => {
-    const app = await openApp(`#${sections[sections.length - 1]!.id}`, {
-      viewport: { width: 390, height: 844 },
-      hasTouch: true,
-      isMobile: true,
-      waitFor: 'html[data-ready="true"]',
-    });
+    const app = await openApp(`#${sections[sections.length - 1]!.id}`, PHONE);
     const page = app.page;
     const back = page.locator('a.to-contents');
     await expect.poll(() => back.isVisible()).toBe(true);
