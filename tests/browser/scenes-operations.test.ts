@@ -232,8 +232,7 @@ describeInBrowser('part-2 scenes', () => {
     const heightBefore = (await inputHeights())[0]!;
     for (const [f, text, message] of cases) {
       const field = q1.locator(`[data-field="${f}"]`);
-      await field.fill(text);
-      await field.press('Enter');
+      await field.fill(text); // typed, not yet committed: the message shows all the same
       expect(await field.getAttribute('aria-invalid')).toBe('true');
       const error = q1.locator(`#${await field.getAttribute('id')}-error`);
       expect(await error.innerText()).toMatch(message);
@@ -268,10 +267,7 @@ describeInBrowser('part-2 scenes', () => {
     // A zero axis: one message for the three axis fields, all three marked, and a status that
     // does not call the numbers unusable.
     const q2 = frame.locator('[data-quat="q2"]');
-    for (const f of ['ax', 'ay', 'az']) {
-      await q2.locator(`[data-field="${f}"]`).fill('0');
-      await q2.locator(`[data-field="${f}"]`).press('Enter');
-    }
+    for (const f of ['ax', 'ay', 'az']) await q2.locator(`[data-field="${f}"]`).fill('0');
     expect(await q2.locator('.calc-error:not(:empty)').allInnerTexts()).toEqual([
       'The axis (0, 0, 0) has no direction: give it a non-zero component.',
     ]);

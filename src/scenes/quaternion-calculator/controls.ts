@@ -42,8 +42,8 @@ export interface InputCard {
   field(f: Field): HTMLInputElement;
 }
 
-/** What the card reports: the whole input after each edit, and whether to show messages now. */
-export type OnInputChange = (input: QuatInput, commit: boolean) => void;
+/** What the card reports: the whole input after each edit (each keystroke in a field). */
+export type OnInputChange = (input: QuatInput) => void;
 
 let uid = 0;
 
@@ -81,7 +81,7 @@ export function inputCard(
     modes.append(label);
     radios.set(mode, radio);
     view.listen(radio, 'change', () => {
-      if (radio.checked) emit({ ...current, mode }, true);
+      if (radio.checked) emit({ ...current, mode });
     });
   }
 
@@ -94,11 +94,7 @@ export function inputCard(
     b.setAttribute('aria-label', `Set ${name} to ${p}`);
     view.listen(b, 'click', () => {
       const next = inputOf(PRESETS[p]);
-      emit(
-        { mode: 'numbers', text: { ...current.text, ...pick(next.text, NUMBER_FIELDS) } },
-        true,
-        true,
-      );
+      emit({ mode: 'numbers', text: { ...current.text, ...pick(next.text, NUMBER_FIELDS) } }, true);
     });
     presets.append(b);
   }
@@ -128,13 +124,11 @@ export function inputCard(
       box.append(row);
       inputs.set(f, input);
       errors.set(f, error);
-      const read = (commit: boolean) =>
-        emit({ ...current, text: { ...current.text, [f]: input.value } }, commit);
-      view.listen(input, 'input', () => read(false));
-      view.listen(input, 'change', () => read(true));
-      view.listen<KeyboardEvent>(input, 'keydown', (e) => {
-        if (e.key === 'Enter') read(true);
-      });
+      // Read as typed, like the derivation panels' boxes: the message shows as soon as the text
+      // cannot be used, where the status line says to look.
+      view.listen(input, 'input', () =>
+        emit({ ...current, text: { ...current.text, [f]: input.value } }),
+      );
     }
     return box;
   };
@@ -149,11 +143,11 @@ export function inputCard(
     inputs.get(f)?.setAttribute('aria-describedby', `${id}-${f}-error ${axisError.id}`);
   card.append(modes, presets, numberBox, axisBox);
 
-  function emit(next: QuatInput, commit: boolean, force = false): void {
+  function emit(next: QuatInput, force = false): void {
     current = next;
     if (force) show(next, true);
     else showMode(next.mode);
-    onChange(next, commit);
+    onChange(next);
   }
   function showMode(mode: InputMode): void {
     for (const [m, radio] of radios) radio.checked = m === mode;

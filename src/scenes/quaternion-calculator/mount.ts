@@ -52,11 +52,11 @@ export function mount(view: SceneView): MountedScene {
   status.className = 'calc-status';
   status.setAttribute('aria-live', 'polite');
 
-  const onChange = (index: 0 | 1) => (input: QuatInput, commit: boolean) => {
+  const onChange = (index: 0 | 1) => (input: QuatInput) => {
     const r = readQuat(input);
     const card = cards[index];
     if (r.ok) card.showErrors({});
-    else if (commit) card.showErrors(r.errors, r.axis);
+    else card.showErrors(r.errors, r.axis);
     card.showAxisResult(input.mode === 'axis-angle' && r.ok ? r.q : null);
     state.set((s) => {
       const nextInputs: [QuatInput, QuatInput] = [...s.inputs];
