@@ -260,10 +260,18 @@ describeInBrowser('part-2 scenes', () => {
     // Presets and axis + angle.
     await q1.getByRole('button', { name: 'Set q₁ to k' }).click();
     expect(await product()).toBe(`q₁q₂ = ${formatQuatValue(Q.multiply(Q.K, Q.J))}`);
+    // Switching q₂ = j to axis + angle shows j's own axis and angle (not the fields' old values).
     await frame.locator('[data-quat="q2"]').getByLabel('Axis + angle').check();
     expect(await frame.locator('[data-quat="q2"] .calc-axis-result').innerText()).toMatch(
-      /= \(0\.7071, 0, 0, 0\.7071\)/,
+      /= \(0, 0, 1, 0\)$/,
     );
+    const q2Axis = await Promise.all(
+      ['ax', 'ay', 'az', 'angle'].map((f) =>
+        frame.locator(`[data-quat="q2"] [data-field="${f}"]`).inputValue(),
+      ),
+    );
+    expect(q2Axis).toEqual(['0', '1', '0', '180']);
+    expect(await frame.locator('[data-quat="q2"] .calc-mode-note').textContent()).toBe('');
     // A zero axis: one message for the three axis fields, all three marked, and a status that
     // does not call the numbers unusable.
     const q2 = frame.locator('[data-quat="q2"]');
@@ -309,13 +317,13 @@ describeInBrowser('part-2 scenes', () => {
       await q1.locator(`[data-field="${f}"]`).press('Enter');
     }
     const q2 = page.locator('#scene-quaternion-calculator [data-quat="q2"]');
-    await q2.getByLabel('Axis + angle').check();
+    await q2.getByLabel('Axis + angle').check(); // q₂ = j: about (0, 1, 0) by 180°
     await q2.locator('[data-field="angle"]').fill('60');
     await q2.locator('[data-field="angle"]').press('Enter');
     const url = new URL(page.url());
     expect(url.hash).toBe('#quaternion-operations');
     expect(url.searchParams.get('calc-q1')).toBe('0.5,-1,2,0');
-    expect(url.searchParams.get('calc-q2')).toBe('axis:0,0,1,60');
+    expect(url.searchParams.get('calc-q2')).toBe('axis:0,1,0,60');
     const results = await page.locator('#scene-quaternion-calculator .calc-results').innerText();
     // The copied link carries the values and lands on the calculator, not at the top of the page.
     await page.getByRole('button', { name: 'Copy link to these values' }).click();

@@ -7,6 +7,7 @@ import {
   PRESETS,
   formatQuatValue,
   inputOf,
+  switchMode,
   type Field,
   type InputMode,
   type PresetName,
@@ -68,6 +69,9 @@ export function inputCard(
   modes.setAttribute('role', 'radiogroup');
   modes.setAttribute('aria-label', `How to enter ${name}`);
   const radios = new Map<InputMode, HTMLInputElement>();
+  // What a switch of mode did to the quaternion (made it unit, or kept the other mode's values).
+  const modeNote = el('p', 'calc-mode-note');
+  modeNote.setAttribute('aria-live', 'polite');
   for (const [mode, text] of [
     ['numbers', 'Numbers'],
     ['axis-angle', 'Axis + angle'],
@@ -81,7 +85,10 @@ export function inputCard(
     modes.append(label);
     radios.set(mode, radio);
     view.listen(radio, 'change', () => {
-      if (radio.checked) emit({ ...current, mode });
+      if (!radio.checked) return;
+      const switched = switchMode(current, mode, name);
+      emit(switched.input, true);
+      modeNote.textContent = switched.note; // after emit, which clears it
     });
   }
 
@@ -141,10 +148,11 @@ export function inputCard(
   axisBox.append(axisError, axisResult);
   for (const f of AXIS_VECTOR)
     inputs.get(f)?.setAttribute('aria-describedby', `${id}-${f}-error ${axisError.id}`);
-  card.append(modes, presets, numberBox, axisBox);
+  card.append(modes, modeNote, presets, numberBox, axisBox);
 
   function emit(next: QuatInput, force = false): void {
     current = next;
+    modeNote.textContent = '';
     if (force) show(next, true);
     else showMode(next.mode);
     onChange(next);

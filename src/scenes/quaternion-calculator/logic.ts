@@ -7,7 +7,7 @@ import * as Q from '../../math/quaternion';
 import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
-import { degToRad, formatNumber, parseInput, type Parsed } from '../../widgets/numbers';
+import { degToRad, formatNumber, parseInput, radToDeg, type Parsed } from '../../widgets/numbers';
 
 /** The largest magnitude a field accepts: products and N(q) then stay far from overflow. */
 export const MAX_MAGNITUDE = 1e6;
@@ -100,6 +100,59 @@ export function inputOf(q: Quat): QuatInput {
     mode: 'numbers',
     text: { w: t(q.w), x: t(q.x), y: t(q.y), z: t(q.z), ax: '0', ay: '0', az: '1', angle: '90' },
   };
+}
+
+/** An input switched to its other mode, and what the switch did to the quaternion ('' if nothing). */
+export interface ModeSwitch {
+  readonly input: QuatInput;
+  readonly note: string;
+}
+
+/** A number for a field: rounded to 6 decimals (what the fields accept, and enough to read). */
+const fieldText = (x: number): string => formatPlain(Number(x.toFixed(6)) || 0);
+
+/**
+ * Switches an input to `mode` and writes the quaternion it holds into that mode's fields, so both
+ * modes show the same q ("Theorem": q = (cos(angle/2), axis · sin(angle/2))). An axis and an angle
+ * give unit quaternions only, so numbers become q/|q|, and the note says so when |q| ≠ 1. When q
+ * has no vector part (q = ±|q|) any axis will do, and the typed axis stays. When the fields cannot
+ * be read, or q = 0, the other mode keeps its own values, and the note says why.
+ */
+export function switchMode(input: QuatInput, mode: InputMode, name: string): ModeSwitch {
+  if (mode === input.mode) return { input, note: '' };
+  const read = readQuat(input);
+  const keep = (why: string): ModeSwitch => ({
+    input: { ...input, mode },
+    note: `${why}, so the ${mode === 'numbers' ? 'numbers' : 'axis and angle'} keep their own values.`,
+  });
+  if (!read.ok)
+    return keep(`The ${input.mode === 'numbers' ? 'numbers' : 'axis and angle'} could not be read`);
+  const q = read.q;
+  if (mode === 'numbers') {
+    const text = {
+      ...input.text,
+      w: fieldText(q.w),
+      x: fieldText(q.x),
+      y: fieldText(q.y),
+      z: fieldText(q.z),
+    };
+    return { input: { mode, text }, note: '' };
+  }
+  const size = Q.length(q);
+  if (size === 0) return keep(`${name} = 0 has no axis and no angle`);
+  const { axis, rotationAngle } = A.toAxisAngle(q);
+  const noAxis = q.x === 0 && q.y === 0 && q.z === 0;
+  const text = {
+    ...input.text,
+    ...(noAxis ? {} : { ax: fieldText(axis.x), ay: fieldText(axis.y), az: fieldText(axis.z) }),
+    angle: fieldText(radToDeg(rotationAngle)),
+  };
+  // Said when |q| differs from 1 at the 4 decimals shown (not for the fields' own rounding).
+  const note =
+    Math.abs(size - 1) >= 5e-5
+      ? `An axis and an angle make unit quaternions: ${name} is now ${name}/|${name}| (|${name}| was ${formatNumber(size, 4)}).`
+      : '';
+  return { input: { mode, text }, note };
 }
 
 /** The inverse of one quaternion, or why there is none. */

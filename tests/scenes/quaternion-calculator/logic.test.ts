@@ -13,6 +13,7 @@ import {
   inverseOf,
   parseNumber,
   readQuat,
+  switchMode,
   type QuatInput,
 } from '../../../src/scenes/quaternion-calculator/logic';
 import { SEED, expectClose } from '../../support/close';
@@ -144,6 +145,95 @@ describe('readQuat', () => {
         q,
       });
     }
+  });
+});
+
+describe('switchMode', () => {
+  const quatOf = (input: QuatInput): Q.Quat => {
+    const r = readQuat(input);
+    if (!r.ok) throw new Error(`unreadable: ${JSON.stringify(input.text)}`);
+    return r.q;
+  };
+
+  it('numbers → axis + angle shows q/|q|, and says so when |q| is not 1', () => {
+    const { input, note } = switchMode(numbers('1', '2', '3', '4'), 'axis-angle', 'q₁');
+    expect(input.mode).toBe('axis-angle');
+    const q = Q.quat(1, 2, 3, 4);
+    expectClose(quatOf(input), Q.normalize(q), 1e-5);
+    expect(input.text.angle).toBe(
+      String(Number(((2 * Math.atan2(Math.sqrt(29), 1) * 180) / Math.PI).toFixed(6))),
+    );
+    expect(note).toBe(
+      'An axis and an angle make unit quaternions: q₁ is now q₁/|q₁| (|q₁| was 5.4772).',
+    );
+  });
+
+  it('a unit quaternion keeps its value, with nothing to say; axis + angle → numbers gives the four numbers', () => {
+    const there = switchMode(axis('0', '0', '2', '90'), 'numbers', 'q₂');
+    expect(there.note).toBe('');
+    expect([
+      there.input.text.w,
+      there.input.text.x,
+      there.input.text.y,
+      there.input.text.z,
+    ]).toEqual(['0.707107', '0', '0', '0.707107']);
+    const back = switchMode(there.input, 'axis-angle', 'q₂');
+    expect(back.note).toBe(''); // 0.707107² · 2 is 1 at the decimals shown
+    expect([back.input.text.ax, back.input.text.ay, back.input.text.az]).toEqual(['0', '0', '1']);
+    expect(Number(back.input.text.angle)).toBeCloseTo(90, 4);
+  });
+
+  it('q = ±|q| has no vector part: any axis will do, so the typed one stays, with 0° or 360°', () => {
+    const plus = switchMode(numbers('1', '0', '0', '0'), 'axis-angle', 'q₁').input;
+    const minus = switchMode(numbers('-1', '0', '0', '0'), 'axis-angle', 'q₁').input;
+    expect([plus.text.ax, plus.text.ay, plus.text.az, plus.text.angle]).toEqual([
+      '0',
+      '0',
+      '1',
+      '0',
+    ]);
+    expect(minus.text.angle).toBe('360');
+    expectClose(quatOf(minus), Q.quat(-1, 0, 0, 0), 1e-12);
+  });
+
+  it('unreadable fields, or q = 0, leave the other mode its own values, and say why', () => {
+    const bad = switchMode(numbers('abc', '0', '0', '0'), 'axis-angle', 'q₁');
+    expect(bad.input).toEqual({ ...numbers('abc', '0', '0', '0'), mode: 'axis-angle' });
+    expect(bad.note).toBe(
+      'The numbers could not be read, so the axis and angle keep their own values.',
+    );
+    const zero = switchMode(numbers('0', '0', '0', '0'), 'axis-angle', 'q₁');
+    expect(zero.input.text.angle).toBe('90');
+    expect(zero.note).toBe(
+      'q₁ = 0 has no axis and no angle, so the axis and angle keep their own values.',
+    );
+    const badAxis = switchMode(axis('0', '0', '0', '45'), 'numbers', 'q₂');
+    expect(badAxis.note).toMatch(/^The axis and angle could not be read, so the numbers keep/);
+    expect(switchMode(badAxis.input, 'numbers', 'q₂').input).toBe(badAxis.input); // already there
+  });
+
+  it('numbers → axis + angle → numbers comes back to q/|q| (6 decimals), never to −q', () => {
+    const component = fc.double({ min: -100, max: 100, noNaN: true });
+    fc.assert(
+      fc.property(component, component, component, component, (w, x, y, z) => {
+        const q = Q.quat(w, x, y, z);
+        fc.pre(Q.length(q) > 1e-3);
+        const typed = numbers(
+          ...([w, x, y, z].map((c) => String(Number(c.toFixed(6)))) as [
+            string,
+            string,
+            string,
+            string,
+          ]),
+        );
+        const there = switchMode(typed, 'axis-angle', 'q').input;
+        const back = quatOf(switchMode(there, 'numbers', 'q').input);
+        const unit = Q.normalize(quatOf(typed));
+        for (const k of ['w', 'x', 'y', 'z'] as const)
+          expect(Math.abs(back[k] - unit[k])).toBeLessThan(2e-5);
+      }),
+      { seed: SEED, numRuns: 300 },
+    );
   });
 });
 
