@@ -257,6 +257,20 @@ describeInBrowser('part-2 scenes', () => {
     expect(await frame.locator('[data-value="inverse-q1"] .calc-value').innerText()).toBe('none');
     expect(await shownText(page)).not.toMatch(BAD_TEXT);
 
+    // Large inputs: q₁⁻¹ is about 5e−7 (its own scale, not the products' rounding noise).
+    const big = Q.quat(999999, 999999, 3, 4);
+    for (const [f, v] of [
+      ['w', '999999'],
+      ['x', '999999'],
+      ['y', '3'],
+      ['z', '4'],
+    ] as const)
+      await q1.locator(`[data-field="${f}"]`).fill(v);
+    expect(await frame.locator('[data-value="inverse-q1"] .calc-value').innerText()).toBe(
+      formatQuatValue(Q.inverse(big)),
+    );
+    expect(formatQuatValue(Q.inverse(big))).toMatch(/^\(5e−7, −5e−7, −1\.5e−12, −2e−12\)$/);
+
     // Presets and axis + angle.
     await q1.getByRole('button', { name: 'Set q₁ to k' }).click();
     expect(await product()).toBe(`q₁q₂ = ${formatQuatValue(Q.multiply(Q.K, Q.J))}`);

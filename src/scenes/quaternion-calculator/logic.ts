@@ -276,14 +276,15 @@ const MINUS = '\u2212';
 
 /**
  * A number for the results: up to 4 decimals with trailing zeros dropped, a true minus, never "−0";
- * very large or very small values in e-notation ("1.235e−7"); |x| ≤ `noise` (rounding noise) is 0.
+ * very large or very small values in e-notation with 6 significant digits ("1.23457e−7", so that
+ * 999999² and 10¹² read apart); |x| ≤ `noise` (rounding noise) is 0.
  */
 export function formatValue(x: number, noise = 0): string {
   if (!Number.isFinite(x)) return '—'; // never reached with checked input; never prints NaN
   const size = Math.abs(x);
   if (size <= noise) return '0';
   if (size !== 0 && (size >= 1e7 || size < 5e-5)) {
-    const [mantissa = '0', exponent = '0'] = x.toExponential(3).split('e');
+    const [mantissa = '0', exponent = '0'] = x.toExponential(5).split('e');
     const m = mantissa.replace(/\.?0+$/, '').replace('-', MINUS);
     return `${m}e${exponent.replace('+', '').replace('-', MINUS)}`;
   }

@@ -59,8 +59,10 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
       plain = copied;
     };
   };
-  // Rounding noise shows as 0: below 1e-13 of the value's own largest component, or below the
-  // inputs' scale of noise (Results.noise), so a cross product of parallel vectors reads (0, 0, 0).
+  // Rounding noise shows as 0: below 1e-13 of the value's own largest component, or, for what is
+  // computed from both inputs, below their scale of noise (Results.noise), so a cross product of
+  // parallel vectors reads (0, 0, 0). What belongs to one quaternion (q*, N(q), q⁻¹, q q⁻¹, v)
+  // keeps that quaternion's scale: q⁻¹ of q = (999999, 999999, 3, 4) is about 5e−7, no noise.
   let noise = 0;
   const floorOf = (...components: number[]) => Math.max(noise, relativeNoise(...components));
   const fq = (q: Quat) => formatQuatValue(q, floorOf(q.w, q.x, q.y, q.z));
@@ -134,7 +136,7 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
   const singles = ([1, 2] as const).map((n) => {
     const s = section(`q${n === 1 ? '₁' : '₂'}: conjugate, norm, inverse`, `single-q${n}`);
     const sub = n === 1 ? '₁' : '₂';
-    const conj = quatLine(s, `q${sub}*`, `conjugate-q${n}`);
+    const conj = line(s, `q${sub}*`, `conjugate-q${n}`);
     const norm = line(s, `N(q${sub}) = q${sub}q${sub}*`, `norm-q${n}`);
     const inv = line(s, `q${sub}⁻¹ = q${sub}*/N(q${sub})`, `inverse-q${n}`);
     const check = line(s, `q${sub}q${sub}⁻¹`, `check-q${n}`, false);
@@ -174,12 +176,12 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
       partsCheck.textContent = `So q₁q₂ = (${fv(p.scalar)}, ${fvec(p.vector)}), the same as the 16-term product ${fq(r.q1q2)}.`;
       r.single.forEach((s, i) => {
         const view = singles[i]!;
-        view.conj(s.conjugate);
-        view.norm(fv(s.norm), String(s.norm));
+        view.conj(formatQuatValue(s.conjugate), copyText(s.conjugate));
+        view.norm(formatValue(s.norm), String(s.norm));
         view.section.classList.toggle('calc-no-inverse', !s.inverse.ok);
         if (s.inverse.ok) {
-          view.inv(fq(s.inverse.inverse), copyText(s.inverse.inverse));
-          view.check(`${fq(s.inverse.check)} = 1`);
+          view.inv(formatQuatValue(s.inverse.inverse), copyText(s.inverse.inverse));
+          view.check(`${formatQuatValue(s.inverse.check)} = 1`);
           view.reason.textContent = '';
         } else {
           view.inv('none', '');
@@ -187,9 +189,13 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
           view.reason.textContent = s.inverse.reason;
         }
       });
+      // v is part of its q: noise on the scale of q (v₂ of a 720° turn is (2.4e−16, 0, 0), noise).
+      const noiseOf = ({ w, x, y, z }: Quat) => relativeNoise(w, x, y, z);
+      const fv1 = formatVecValue(r.vectors.v1, noiseOf(r.single[0].q));
+      const fv2 = formatVecValue(r.vectors.v2, noiseOf(r.single[1].q));
       vecNote.textContent = r.vectors.bothPure
-        ? `Both are pure quaternions (w = 0): v₁ = ${fvec(r.vectors.v1)}, v₂ = ${fvec(r.vectors.v2)}.`
-        : `Using the vector parts v₁ = ${fvec(r.vectors.v1)}, v₂ = ${fvec(r.vectors.v2)} as pure quaternions (0, v); set w = 0 to make q₁q₂ this product.`;
+        ? `Both are pure quaternions (w = 0): v₁ = ${fv1}, v₂ = ${fv2}.`
+        : `Using the vector parts v₁ = ${fv1}, v₂ = ${fv2} as pure quaternions (0, v); set w = 0 to make q₁q₂ this product.`;
       setVec(r.vectors.product);
     },
   };

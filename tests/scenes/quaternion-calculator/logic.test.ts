@@ -303,6 +303,8 @@ describe('formatting', () => {
     expect(formatValue(-0)).toBe('0');
     expect(formatValue(-0.00000001)).toBe('\u22121e\u22128');
     expect(formatValue(4e12)).toBe('4e12');
+    expect(formatValue(999999 * 999999)).toBe('9.99998e11'); // not "1e12", as 10¹² itself reads
+    expect(formatValue(-1.2345678e-7)).toBe('\u22121.23457e\u22127');
     expect(formatValue(Number.NaN)).not.toMatch(/NaN/);
     expect(formatQuatValue(Q.quat(1, -0, 0.5, 2))).toBe('(1, 0, 0.5, 2)');
   });
