@@ -55,7 +55,7 @@ export const lemma1: Derivation = {
     {
       id: 'w-range',
       tex: '-1 \\leq w \\leq 1',
-      why: '$w^2 \\leq N(q) = 1$; shown: $w$ clamped to $[-1, 1]$ is $w$',
+      why: '$w^2 \\leq N(q) = 1$; the check: clamping $w$ to $[-1, 1]$ leaves it as it is',
       check: (v) => [Math.max(-1, Math.min(1, q(v).w)), q(v).w],
     },
     {
