@@ -59,6 +59,12 @@ describeInBrowser('lecture page', () => {
     const page = app.page;
     const back = page.locator('a.to-contents');
     await expect.poll(() => back.isVisible()).toBe(true);
+    // Out of the way while the reader types in a box (on a phone the keyboard lifts it over them).
+    const field = page.locator('[data-derivation] input').last();
+    await field.focus();
+    expect(await back.isVisible()).toBe(false);
+    await field.blur();
+    expect(await back.isVisible()).toBe(true);
     // In the corner, inside the screen, big enough to tap.
     const box = (await back.boundingBox())!;
     expect(box.x + box.width).toBeLessThanOrEqual(390);
