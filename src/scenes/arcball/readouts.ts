@@ -13,6 +13,7 @@ import {
   CONTROLLERS,
   FINE_BALL_STEP,
   KEY_BALL_STEP,
+  START_ORIENTATION,
   ballStep,
   dragReadout,
   shownControllers,
@@ -34,13 +35,17 @@ export const CONTROLLER_NAMES: Readonly<
 
 /**
  * The orientation as words: q_total (all drags so far composed with the start pose, scalar first),
- * and the turn it makes from the model's rest pose. Named q_total, not q: q is one drag's quaternion.
+ * and the turn it makes from the model's rest pose (the start pose, before any drag, says it is one).
+ * Named q_total, not q: q is one drag's quaternion.
  * Where q_total's own angle 2θ passes 180° (w < 0), the turn from rest is 360° − 2θ about the
  * opposite axis (−q_total is the same rotation), and the line says both.
  */
 export function describeOrientation(q: Quat): string {
   const { axis, rotationAngle } = toAxisAngle(q);
   const shown = `q_total = ${formatQuat(q, 4)}`;
+  // Before any drag (and after Reset) the objects are not at rest: say why they are turned.
+  if (Q.equals(q, START_ORIENTATION))
+    return `${shown}, the start pose: turned ${formatDegrees(rotationAngle)} from the rest pose about ${formatVec3(axis, 2)}, so that three faces show`;
   if (rotationAngle < 1e-9) return `${shown}, turned ${formatDegrees(0)} from the rest pose`;
   if (rotationAngle <= Math.PI)
     return `${shown}, turned ${formatDegrees(rotationAngle)} from the rest pose about ${formatVec3(axis, 2)}`;

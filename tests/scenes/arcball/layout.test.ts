@@ -16,6 +16,7 @@ import {
   beginDrag,
   dragReadout,
   moveDrag,
+  START_ORIENTATION,
   type DragKind,
   type Orientations,
 } from '../../../src/scenes/arcball/logic';
@@ -118,6 +119,10 @@ describe('readouts', () => {
   });
 
   it('read the orientation as a quaternion and an angle', () => {
+    // Before any drag: the tilt the objects start with is named, not left unexplained.
+    expect(describeOrientation(START_ORIENTATION)).toBe(
+      'q_total = (0.9659, 0.1830, −0.1830, 0.0000), the start pose: turned 30.0° from the rest pose about (0.71, −0.71, 0.00), so that three faces show',
+    );
     expect(describeOrientation(Q.IDENTITY)).toBe(
       'q_total = (1.0000, 0.0000, 0.0000, 0.0000), turned 0.0° from the rest pose',
     );
