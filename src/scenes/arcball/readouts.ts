@@ -6,7 +6,13 @@ import * as Q from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Quat } from '../../math/quaternion';
 import { liveNote, readout } from '../../widgets/controls';
-import { formatDegrees, formatNumber, formatQuat, formatVec3 } from '../../widgets/numbers';
+import {
+  degToRad,
+  formatDegrees,
+  formatNumber,
+  formatQuat,
+  formatVec3,
+} from '../../widgets/numbers';
 import type { SceneView } from '../../host/scene-types';
 import { mappingOf, type Pane } from './layout';
 import {
@@ -110,6 +116,9 @@ export function announcement(
 export const formatSpeedUp = (speedUp: number | undefined): string =>
   speedUp === undefined ? '—' : `${formatNumber(speedUp, 2)}×`;
 
+/** A follow turn this far from θ (0.05°, a readout's last digit) is a curved path's, not rounding. */
+const CURVED_TOLERANCE = degToRad(0.05);
+
 /** The θ / "Object turned" table and the speed-up line, as text: the drag in progress, else the last drag. */
 export interface DragTable {
   /** The table's caption: which drag the figures are from. */
@@ -140,10 +149,19 @@ export function dragTable(
       ? 'Last drag (until the next press or Reset)'
       : 'No drag yet: press on a ball and drag';
   const ratio = shown.length === 2 && r ? formatSpeedUp(r.speedUp) : '—';
+  // Why a curved drag gives 1.97×, not 2×: the follow version turns step by step, and its steps
+  // do not add up to the end points' θ; Shoemake's steps q_v q_u⁻¹ telescope to exactly 2θ.
+  const curved =
+    r !== undefined &&
+    shown.includes('follow') &&
+    Math.abs(r.turn.follow - r.ball.follow) > CURVED_TOLERANCE;
+  const why = curved
+    ? ' (the follow-the-cursor object turns step by step, and on a curved path its steps do not add up to θ; Shoemake’s steps q_v q_u⁻¹ telescope, so its object turns exactly 2θ)'
+    : '';
   return {
     caption,
     cells: { follow: cell('follow'), shoemake: cell('shoemake') },
-    speedUp: `2θ speed-up, Shoemake ÷ follow${!live && last ? ' (last drag)' : ''}: ${ratio}`,
+    speedUp: `2θ speed-up, Shoemake ÷ follow${!live && last ? ' (last drag)' : ''}: ${ratio}${why}`,
     readout: r,
   };
 }

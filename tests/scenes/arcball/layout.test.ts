@@ -24,6 +24,7 @@ import {
   announcement,
   describeOrientation,
   dragNote,
+  dragTable,
   formatSpeedUp,
 } from '../../../src/scenes/arcball/readouts';
 import { expectClose } from '../../support/close';
@@ -116,6 +117,28 @@ describe('readouts', () => {
     );
     expect(formatSpeedUp(r.speedUp)).toBe('2.00×');
     expect(formatSpeedUp(undefined)).toBe('—');
+  });
+
+  it('say why a curved drag’s speed-up is not 2×: the follow version’s steps do not add up to θ', () => {
+    const both = ['follow', 'shoemake'] as const;
+    const straight = moveDrag(
+      beginDrag(V.Z_AXIS, IDENTITY_ORIENTATIONS, undefined),
+      V.normalize(V.vec3(1, 0, 1)),
+    );
+    expect(dragTable(dragReadout(straight), undefined, both).speedUp).toBe(
+      '2θ speed-up, Shoemake ÷ follow: 2.00×',
+    );
+    // A bend: up towards +y, then across to +x. θ is the end points' angle, 45°.
+    let bent = beginDrag(V.Z_AXIS, IDENTITY_ORIENTATIONS, undefined);
+    for (const p of [V.vec3(0, 1, 2), V.vec3(1, 1, 2), V.vec3(1, 0, 1)]) bent = moveDrag(bent, p);
+    const r = dragReadout(bent);
+    expect(r.ball.follow).toBeCloseTo(Math.PI / 4, 12);
+    expect(Math.abs(r.turn.follow - r.ball.follow)).toBeGreaterThan(degToRad(0.05));
+    expectClose(r.turn.shoemake, 2 * r.ball.shoemake, 1e-9); // Shoemake's steps telescope
+    const table = dragTable(undefined, r, both);
+    expect(table.speedUp).toMatch(/^2θ speed-up, Shoemake ÷ follow \(last drag\): \d\.\d\d× \(/);
+    expect(table.speedUp).toContain('on a curved path its steps do not add up to θ');
+    expect(table.speedUp).toContain('telescope, so its object turns exactly 2θ');
   });
 
   it('read the orientation as a quaternion and an angle', () => {
