@@ -39,6 +39,13 @@ const Q_TEX = bmatrix([
   ['0', '0', '0', '1'],
 ]);
 
+/** The two off-diagonal entries each of x, y, z comes from (see Q_TEX). */
+const ENTRIES: Readonly<Record<'x' | 'y' | 'z', string>> = {
+  x: '2(yz \\pm wx)',
+  y: '2(xz \\pm wy)',
+  z: '2(xy \\pm wz)',
+};
+
 /** One of x, y, z from an off-diagonal difference over 4w (Erratum 6: the slide has 2w). */
 function component(
   id: 'x' | 'y' | 'z',
@@ -59,7 +66,7 @@ function component(
       number: 6,
       slideTex: `${id} = \\frac{${top}}{\\hl{2w}}`,
       why: `${why(2)}, as the slide does`,
-      note: `the slide divides by $2w$; correct is $${id} = (${top})/(4w)$, since the entries are $2(yz \\pm wx)$ and so on.`,
+      note: `the slide divides by $2w$; correct is $${id} = (${top})/(4w)$, since the entries are $${ENTRIES[id]}$.`,
       check: (v) => [q(v)[id], diff(v) / (2 * wOf(v))],
     },
   };

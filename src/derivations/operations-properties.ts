@@ -56,7 +56,7 @@ export const quaternionProperties: Derivation = {
           note: 'The slide calls $(pq)^* = q^*p^*$ anti-commutativity; correct is that anti-commutativity would mean $pq = -qp$, which fails for most $p$ and $q$: multiplication is non-commutative, and $(pq)^* = q^*p^*$ is the rule for the conjugate of a product.',
           from: (v) => qt(qmul(p(v), q(v))),
           value: (v) => qt(qneg(qmul(q(v), p(v)))),
-          why: 'the slide names this line anti-commutativity',
+          why: 'the slide calls $(pq)^* = q^*p^*$ anti-commutativity, and this is what anti-commutativity would mean',
         },
       },
     ],

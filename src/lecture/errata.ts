@@ -63,12 +63,12 @@ export const errata: readonly SlideErratum[] = [
     number: 6,
     slides: ['Rot. Matrix to Quaternion'],
     has: tex`$a_{32} - a_{23} = (yz + wx) - (yz - wx) = 2wx$, so $x = (a_{32} - a_{23})/(2w)$`,
-    correct: tex`that the entries are $2(yz + wx)$ and $2(yz - wx)$, so $a_{32} - a_{23} = 4wx$ and $x = (a_{32} - a_{23})/(4w)$, and likewise $4w$ for $y$ and $z$.`,
+    correct: tex`that the entries are $2(yz + wx)$ and $2(yz - wx)$, so $a_{32} - a_{23} = 4wx$ and $x = (a_{32} - a_{23})/(4w)$, and likewise $4w$ for $y$ and $z$. Near a 180° turn ($w \to 0$) this divides by almost nothing: robust code first finds the largest of $w, x, y, z$ (Shepperd's method).`,
   },
   {
     number: 7,
     slides: ['2D to 3D'],
-    has: tex`$u'_x = 2.0 - u_x/(0.5w)$ and $u'_y = 2.0 - u_y/(0.5h)$, which map $[0, w]$ to $[2, 0]$`,
+    has: tex`$u'_x = 2.0 - u_x/(0.5w)$ and $u'_y = 2.0 - u_y/(0.5h)$, which map $[0, w]$ and $[0, h]$ to $[2, 0]$`,
     correct: tex`$u'_x = u_x/(0.5w) - 1$ and $u'_y = 1 - u_y/(0.5h)$ (screen $y$ grows downward), and then points outside the unit circle are pushed onto it.`,
   },
   {
@@ -81,7 +81,7 @@ export const errata: readonly SlideErratum[] = [
     number: 9,
     slides: ['Spatial Interpretation', 'What about Theta?'],
     has: tex`$\theta = \arctan(b/a)$, and divides by $a_1a_2$`,
-    correct: tex`$\theta = \operatorname{atan2}(b, a)$, which also works when $a \le 0$, and $\theta_3 = \theta_1 + \theta_2$ holds only up to a multiple of $2\pi$.`,
+    correct: tex`$\theta = \operatorname{atan2}(b, a)$, which also works when $a \le 0$ (the slide's $b/a$ needs $a > 0$, and dividing by $a_1a_2$ needs $a_1a_2 \ne 0$), and $\theta_3 = \theta_1 + \theta_2$ holds only up to a multiple of $2\pi$.`,
   },
 ];
 

@@ -81,7 +81,7 @@ export const actionSections: readonly Section[] = [
     prose: [
       tex`The slide says $(\cos\theta, \sin\theta\,\vec v)$ is the only unit quaternion for its rotation. Not quite: $-q$ gives the same rotation, because the two minus signs in $(-q)p(-q)^{-1}$ cancel (Lemma 2 with $s = -1$). Geometrically, $-q = (\cos(\theta + \pi), \vec v\sin(\theta + \pi))$ turns by $2\theta + 2\pi$, a full extra turn, which changes nothing. So the unit quaternions cover the rotations exactly twice.`,
       tex`Up to that sign, the rotation does fix the quaternion, and products behave: turning by $q_1$ and then by $q_2$ is the single rotation $q_2q_1$, since $q_2(q_1pq_1^{-1})q_2^{-1} = (q_2q_1)p(q_2q_1)^{-1}$, and $N(q_2q_1) = 1$. As with matrices, the later rotation is written on the left.`,
-      tex`In the scene, flip $q$ to $-q$: the object does not move. The sign starts to matter when we interpolate: from $q_0$ to $q_1$ and from $q_0$ to $-q_1$ are the short and the long way round.`,
+      tex`In the scene, flip $q$ to $-q$: the object does not move. The sign starts to matter when we interpolate: from $q_0$ to $q_1$ and from $q_0$ to $-q_1$ are two ways round, one short and one long (the short one ends at whichever of $\pm q_1$ has $q_0 \cdot q_1 \geq 0$).`,
     ],
     formulas: [
       tex`(-q)\,p\,(-q)^{-1} = qpq^{-1}`,

@@ -60,6 +60,19 @@ describe('Rot. Matrix to Quaternion (ERRATA #6)', () => {
     }
   });
 
+  it('each note names the two entries its component comes from, as the matrix has them', () => {
+    const matrixTex = d.steps[0]!.tex;
+    for (const [id, entries] of [
+      ['x', ['2(yz + wx)', '2(yz - wx)']],
+      ['y', ['2(xz + wy)', '2(xz - wy)']],
+      ['z', ['2(xy + wz)', '2(xy - wz)']],
+    ] as const) {
+      for (const e of entries) expect(matrixTex).toContain(e);
+      const pm = entries[0].replace(' + ', ' \\pm ');
+      expect(step('matrix-to-quaternion', id).erratum!.note).toContain(`the entries are $${pm}$.`);
+    }
+  });
+
   it('has edges at and near 180° rotations: the trace formula is skipped at w < 1e-6, the robust step holds', () => {
     const nearHalfTurn = d.edges.filter((e) => Math.abs(e.qw!) < 0.01);
     expect(nearHalfTurn.length).toBeGreaterThanOrEqual(3);
