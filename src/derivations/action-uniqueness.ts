@@ -2,7 +2,7 @@
 // up to its sign (Erratum 4); −q turns by 2θ + 2π, one full turn more. Values are quaternions [w, x, y, z].
 import * as Q from '../math/quaternion';
 import * as V from '../math/vec3';
-import { assume, pair, quatEdge, quatIn, quatInputs, vecIn, withUnitQuat } from './action-common';
+import { pair, quatEdge, quatIn, quatInputs, vecIn, withUnitQuat } from './action-common';
 import { chain, qmul, qneg, qt, WXYZ } from './helpers';
 import type { Derivation, Inputs } from './types';
 
@@ -11,9 +11,14 @@ const p = (v: Inputs): Q.Quat => Q.fromVector(vecIn(v, 'p'));
 const MINUS_ONE = Q.fromScalar(-1);
 /** θ = arccos(w) (clamped against rounding just past ±1). */
 const theta = (v: Inputs): number => Math.acos(Math.max(-1, Math.min(1, q(v).w)));
-/** The axis v = (x, y, z)/sin θ, where sin θ ≠ 0 (Lemma 1). */
-const axis = (v: Inputs): V.Vec3 => V.scale(Q.vectorPart(q(v)), 1 / Math.sin(theta(v)));
-const SIN_NONZERO = assume('\\sin\\theta \\neq 0', (v) => Math.abs(Math.sin(theta(v))) > 1e-9);
+/**
+ * The axis v = (x, y, z)/sin θ, and any unit vector (here the x axis) where sin θ = 0, q = ±1
+ * (Lemma 1 with Erratum 3): −q = (cos(θ + π), v sin(θ + π)) holds for every θ, q = ±1 included.
+ */
+const axis = (v: Inputs): V.Vec3 => {
+  const s = Math.sin(theta(v));
+  return Math.abs(s) > 1e-9 ? V.scale(Q.vectorPart(q(v)), 1 / s) : V.X_AXIS;
+};
 
 /** (−q) p (−q)⁻¹ = q p q⁻¹: q and −q are one rotation ("Uniqueness", with Erratum 4). */
 export const minusQ: Derivation = {
@@ -48,7 +53,6 @@ export const minusQ: Derivation = {
         from: (v) => qt(qneg(q(v))),
         value: (v) =>
           pair(Math.cos(theta(v) + Math.PI), V.scale(axis(v), Math.sin(theta(v) + Math.PI))),
-        assumes: SIN_NONZERO,
         slide: {
           number: 4,
           slideTex: '-q = \\hl{q} \\quad \\text{(“the only unit quaternion”)}',
@@ -64,7 +68,6 @@ export const minusQ: Derivation = {
         from: (v) => 2 * (theta(v) + Math.PI),
         value: (v) => 2 * theta(v),
         compare: 'angle',
-        assumes: SIN_NONZERO,
       },
     ],
   ),
