@@ -10,10 +10,11 @@ const NARROW = '(max-width: 1099px)';
  * corner leads back to them, unfolded.
  */
 export function setUpContents(doc: Document, hash: string): void {
+  const win = doc.defaultView;
   const nav = doc.querySelector<HTMLElement>('nav.toc');
   const toc = nav?.querySelector<HTMLDetailsElement>('.toc-details');
-  if (!nav || !toc) return;
-  const narrow = matchMedia(NARROW);
+  if (!win || !nav || !toc) return;
+  const narrow = win.matchMedia(NARROW);
   if (narrow.matches && !hash) toc.open = false;
   toc.addEventListener('click', (event) => {
     if (narrow.matches && (event.target as Element).closest('a[href^="#"]')) toc.open = false;
@@ -25,7 +26,7 @@ export function setUpContents(doc: Document, hash: string): void {
   });
   // Shown only while the contents are off screen (beside the lecture they never are: main.css
   // also hides the link there).
-  new IntersectionObserver(([entry]) => {
+  new win.IntersectionObserver(([entry]) => {
     back.hidden = entry?.isIntersecting ?? true;
   }).observe(nav);
 }
