@@ -97,6 +97,19 @@ const unitsText = (units: string) => (units === '' ? '' : `·${units}`);
 const factorText = (f: Factor) =>
   `${f.sign < 0 ? MINUS : ''}${f.letter}${f.unit === '1' ? '' : f.unit}`;
 
+/**
+ * What became of a term, as its cell says: "cancels with +bc·k", "left over", "real", or, for a
+ * square such as −c²·j², the rule that made it real ("a square: j² = −1 makes it positive").
+ */
+export function termNote(t: Term, terms: readonly Term[]): string {
+  const partner = t.partner !== undefined ? terms[t.partner] : undefined;
+  if (t.status === 'cancels' && partner) return `cancels with ${partner.simplified}`;
+  if (t.status === 'leftover') return 'left over';
+  if (t.status !== 'square') return 'real';
+  const unit = /·([ijk])²$/.exec(t.written)?.[1];
+  return unit ? `a square: ${unit}² = −1 makes it positive` : 'a square: real';
+}
+
 /** Expands (a + bi + cj [+ dk])(its conjugate) term by term under the mode's rules. */
 export function expand(mode: Mode): Expansion {
   const n = mode === 'four' ? 4 : 3;

@@ -5,7 +5,7 @@
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { createStore } from '../../state/store';
 import { tableAndCycle } from './model';
-import { expand, verdict, type Expansion, type Mode, type Term } from './logic';
+import { expand, termNote, verdict, type Expansion, type Mode, type Term } from './logic';
 import './three-vs-four.css';
 import { elementMaker } from '../../widgets/controls';
 
@@ -63,15 +63,7 @@ export function mount(view: SceneView): MountedScene {
     td.dataset.term = `${t.row}${t.col}`;
     td.append(el('span', 'tvf-written', t.written));
     if (t.simplified !== t.written) td.append(el('span', 'tvf-simplified', `= ${t.simplified}`));
-    const partner = t.partner !== undefined ? terms[t.partner] : undefined;
-    const status =
-      t.status === 'cancels' && partner
-        ? `cancels with ${partner.simplified}`
-        : t.status === 'leftover'
-          ? 'left over'
-          : t.status === 'square'
-            ? 'a square: i² = −1 makes it positive'
-            : 'real';
+    const status = termNote(t, terms);
     td.title = status;
     td.append(el('span', 'tvf-sr', ` (${status})`));
     return td;

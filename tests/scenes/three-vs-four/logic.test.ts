@@ -6,6 +6,7 @@ import {
   UNIT_QUATS,
   asUnit,
   expand,
+  termNote,
   tableEntry,
   unitProduct,
   verdict,
@@ -55,6 +56,29 @@ describe('the expansion', () => {
       expect(p.key).toBe(t.key);
       expect(p.sign).toBe(-t.sign);
     }
+  });
+});
+
+describe('each term’s note', () => {
+  it('names the rule that made it real, with its own unit, and what the others became', () => {
+    const { terms } = expand('four');
+    const note = (written: string) =>
+      termNote(
+        terms.find((t) => t.written === written)!,
+        terms,
+      );
+    expect(note('−b²·i²')).toBe('a square: i² = −1 makes it positive');
+    expect(note('−c²·j²')).toBe('a square: j² = −1 makes it positive');
+    expect(note('−d²·k²')).toBe('a square: k² = −1 makes it positive');
+    const cancelling = terms.find((t) => t.status === 'cancels')!;
+    expect(termNote(cancelling, terms)).toBe(
+      `cancels with ${terms[cancelling.partner!]!.simplified}`,
+    );
+    const left = expand('three').terms;
+    expect(left.filter((t) => t.status === 'leftover').map((t) => termNote(t, left))).toEqual([
+      'left over',
+      'left over',
+    ]);
   });
 });
 
