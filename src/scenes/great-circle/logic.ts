@@ -47,7 +47,10 @@ export interface CircleFigure {
 /** The figure at the state's t. */
 export function figure(s: CircleState): CircleFigure {
   const basis = greatCircleBasis(s.u, s.v);
-  const qArc = rotationBetween(s.u, s.v);
+  // v = −u: any axis ⊥ u turns u onto v; take the basis's n, so that q_arc = (0, n) is the turn
+  // "about n" that the message and the picture show (rotationBetween picks an axis of its own).
+  const antipodal = basis.degenerate && V.dot(s.u, s.v) < 0;
+  const qArc = antipodal ? Q.fromVector(basis.n) : rotationBetween(s.u, s.v);
   const qRoll = fromAxisRotationAngle(s.v, s.roll);
   const q = Q.multiply(qRoll, qArc);
   // Roll about u first (u stays put), then carry along the arc: q_arc q_roll(u) = q_roll(v) q_arc at t = 1.

@@ -3,7 +3,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { rotateVector } from '../../../src/math/action';
-import { sameRotation } from '../../../src/math/quaternion';
+import * as Q from '../../../src/math/quaternion';
 import * as V from '../../../src/math/vec3';
 import * as logic from '../../../src/scenes/great-circle/logic';
 import { SEED, expectClose } from '../../support/close';
@@ -45,7 +45,7 @@ describe('figure', () => {
     );
     const a = logic.figure({ ...logic.START, roll: 0, t: 1 });
     const b = logic.figure({ ...logic.START, roll: Math.PI / 2, t: 1 });
-    expect(sameRotation(a.q, b.q, 1e-6)).toBe(false); // two rotations, both taking u to v
+    expect(Q.sameRotation(a.q, b.q, 1e-6)).toBe(false); // two rotations, both taking u to v
     expect(logic.circleMessage({ ...logic.START, roll: Math.PI / 2 }, b)).toMatch(
       /roll about v is free.*quaternion/,
     );
@@ -91,6 +91,8 @@ describe('figure', () => {
     expect(f.basis.degenerate).toBe(true);
     expectClose(f.uAt, opposite.v, 1e-12);
     expect(logic.circleMessage(opposite, f)).toMatch(/v = −u/);
+    // The half turn is about the n the message names and the picture draws: q_arc = (0, n).
+    expectClose(f.qArc, Q.fromVector(f.basis.n), 0);
     const same = logic.figure({ ...logic.START, v: logic.START.u });
     for (const x of [same.phi, same.q.w, same.uAt.x, same.single.rotationAngle])
       expect(Number.isFinite(x)).toBe(true);
