@@ -47,6 +47,19 @@ export function planeFrame(width: number, height: number): PlaneFrame {
   };
 }
 
+/** Says which points are held on the rim |p| = MAX_R , and why; '' while none is. */
+export function limitNote(p1: Complex, p2: Complex): string {
+  const points: [string, Complex][] = [
+    ['p₁', p1],
+    ['p₂', p2],
+  ];
+  const held = points.flatMap(([name, p]) => (C.modulus(p) >= MAX_R - 1e-9 ? [name] : []));
+  if (held.length === 0) return '';
+  const r = formatNumber(MAX_R, 1);
+  const who = held.length === 2 ? 'p₁ and p₂ stop' : `${held[0]} stops`;
+  return `${who} at modulus ${r}, so that the product, up to ${r}² = ${formatNumber(MAX_R * MAX_R, 2)} from 0, stays in the picture.`;
+}
+
 /** p moved back onto the disc |p| ≤ MAX_R along its own direction. */
 export function clampPoint(p: Complex): Complex {
   const { r, theta } = C.toPolar(p);

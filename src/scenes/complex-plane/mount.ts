@@ -14,6 +14,7 @@ import {
   conjugateLine,
   dragTo,
   keyStep,
+  limitNote,
   planeFrame,
   polarText,
   productCheck,
@@ -99,6 +100,7 @@ export function mount(view: SceneView): MountedScene {
     conjugate: readout(view, view.controls, 'scene-readout cp-line cp-conj'),
   };
   const slideNote = readout(view, view.controls, 'scene-note cp-slide-note');
+  const limitLine = readout(view, view.controls, 'scene-note cp-limit-note');
   const announce = liveNote(view, view.controls);
   announce.classList.add('cp-announce');
 
@@ -163,6 +165,8 @@ export function mount(view: SceneView): MountedScene {
       .join(' ');
     slideNote.textContent = note;
     slideNote.hidden = note === '';
+    limitLine.textContent = limitNote(s.p1, s.p2);
+    limitLine.hidden = limitLine.textContent === '';
     for (const name of ['p1', 'p2'] as const) {
       picture.handles[name].setAttribute(
         'aria-label',

@@ -101,6 +101,18 @@ describe('the product check', () => {
 });
 
 describe('readouts', () => {
+  it('say when a point is held on the rim, and why (the product must stay in the picture)', () => {
+    const inside = C.complex(1.2, 0.5);
+    const rim = logic.dragTo(C.complex(3, 3), false);
+    expect(C.modulus(rim)).toBeCloseTo(logic.MAX_R, 12);
+    expect(logic.limitNote(inside, inside)).toBe('');
+    expect(logic.limitNote(rim, inside)).toBe(
+      'p₁ stops at modulus 1.8, so that the product, up to 1.8² = 3.24 from 0, stays in the picture.',
+    );
+    expect(logic.limitNote(inside, rim)).toMatch(/^p₂ stops at modulus 1\.8, /);
+    expect(logic.limitNote(rim, rim)).toMatch(/^p₁ and p₂ stop at modulus 1\.8, /);
+  });
+
   it('Cartesian and polar text, with a true minus and no −0', () => {
     expect(logic.cartesianText(C.complex(-0.25, -1))).toBe('−0.250 − 1.000i');
     expect(logic.cartesianText(C.complex(1, -0.0001))).toBe('1.000 + 0.000i');
