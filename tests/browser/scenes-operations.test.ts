@@ -170,6 +170,13 @@ describeInBrowser('part-2 scenes', () => {
     expect(Number.isInteger(p2Snapped.re / 0.5) && Number.isInteger(p2Snapped.im / 0.5)).toBe(true);
     expect(await shownText(page)).not.toMatch(BAD_TEXT);
     await saveScreenshot(page, '#scene-complex-plane', 'ops-complex-plane-conjugate');
+    // Inside the rim there is nothing to say; held on it, the scene says where and why.
+    await page.locator('#scene-complex-plane .cp-handle-p1').focus();
+    const limit = page.locator('#scene-complex-plane .cp-limit-note');
+    expect(await limit.isVisible()).toBe(false);
+    for (let i = 0; i < 30 && C.modulus(await pointOf(page, 'p1')) < 1.8 - 1e-9; i++)
+      await page.keyboard.press('ArrowUp');
+    expect(await limit.innerText()).toMatch(/^p₁ stops at modulus 1\.8, so that the product/);
     await done();
   });
 
