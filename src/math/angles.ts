@@ -6,3 +6,7 @@ export const degToRad = (degrees: number): number => (degrees * Math.PI) / 180;
 
 /** Radians → degrees: radToDeg(π) is exactly 180 ("Euler Angles"). Plain, not checked. */
 export const radToDeg = (radians: number): number => (radians * 180) / Math.PI;
+
+/** Wraps radians into (−π, π], as the angle sliders show them ("Cardan Interpolation"). Plain. */
+export const wrapAngle = (a: number): number =>
+  a - 2 * Math.PI * Math.ceil((a - Math.PI) / (2 * Math.PI));

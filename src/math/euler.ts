@@ -7,6 +7,7 @@
 // - extrinsic 'XYZ': turn about the fixed (world) X, then the fixed Y, then the fixed Z.
 //   The matrix is M = Rz(z) · Ry(y) · Rx(x), so extrinsic 'XYZ' is intrinsic 'ZYX'.
 // The lecture's "rotate around global x, y, z" is the extrinsic reading.
+import { wrapAngle } from './angles';
 import { assertFinite } from './errors';
 import { decomposeIntrinsic } from './euler-decompose';
 import type { Mat3 } from './mat3';
@@ -191,4 +192,19 @@ export function matrixToEuler(m: Mat3, order: EulerOrder, frame: EulerFrame): Eu
  */
 export function quatToEuler(q: Quat, order: EulerOrder, frame: EulerFrame): EulerDecomposition {
   return rotationMatrixToEuler(toRotationMatrix(Q.normalize(q)), order, frame);
+}
+
+/**
+ * A pose's second name ("Cardan Interpolation"): with β the angle about the order's middle axis,
+ * (α + π, π − β, γ + π), each wrapped into (−π, π]; the same rotation, in any order and either frame.
+ */
+export function otherName(angles: EulerAngles, order: EulerOrder): EulerAngles {
+  const middle = order[1]!.toLowerCase() as keyof EulerAngles;
+  const out = {
+    x: wrapAngle(angles.x + Math.PI),
+    y: wrapAngle(angles.y + Math.PI),
+    z: wrapAngle(angles.z + Math.PI),
+  };
+  out[middle] = wrapAngle(Math.PI - angles[middle]);
+  return out;
 }

@@ -8,6 +8,7 @@ import {
   eulerToQuat,
   isGimbalLock,
   matrixToEuler,
+  otherName,
   quatToEuler,
 } from '../../src/math/euler';
 import type { EulerAngles, EulerFrame, EulerOrder } from '../../src/math/euler';
@@ -206,5 +207,44 @@ describe('quatToEuler and matrixToEuler', () => {
     const back = quatToEuler(Q.scale(q, 7), 'XZY', 'extrinsic').angles;
     expectClose(back, { x: 0.1, y: 0.2, z: 0.3 });
     expect(M3.determinant(eulerToMatrix(back, 'XZY', 'extrinsic'))).toBeCloseTo(1, 12);
+  });
+});
+
+describe('otherName ("Cardan Interpolation": one pose, two names)', () => {
+  const angle = fc.double({ min: -Math.PI, max: Math.PI, noNaN: true });
+  it('(α + π, π − β, γ + π) about the order’s middle axis is the same rotation, in every order and frame', () => {
+    fc.assert(
+      fc.property(
+        angle,
+        angle,
+        angle,
+        fc.constantFrom(...EULER_ORDERS),
+        fc.constantFrom(...EULER_FRAMES),
+        (x, y, z, order, frame) => {
+          const a = { x, y, z };
+          expectCloseUpToSign(
+            eulerToQuat(otherName(a, order), order, frame),
+            eulerToQuat(a, order, frame),
+            1e-12,
+          );
+        },
+      ),
+      { numRuns: 500, seed: SEED },
+    );
+  });
+
+  it('gives (180°, 0°, 180°) its plainer name, a 180° turn about the middle axis', () => {
+    const d = (deg: number) => (deg * Math.PI) / 180;
+    expectClose(otherName({ x: d(180), y: 0, z: d(180) }, 'XYZ'), { x: 0, y: d(180), z: 0 }, 1e-12);
+    expectClose(
+      otherName({ x: d(30), y: d(40), z: d(50) }, 'XYZ'),
+      { x: d(-150), y: d(140), z: d(-130) },
+      1e-12,
+    );
+    expectClose(
+      otherName({ x: d(30), y: d(40), z: d(50) }, 'YXZ'),
+      { x: d(150), y: d(-140), z: d(-130) },
+      1e-12,
+    );
   });
 });

@@ -1,7 +1,7 @@
 // The cardan-orders scene's logic, with no drawing ("Cardan Angles", "Cardan Interpolation"): two
 // angle triples, each turned in an order the reader picks, give two orientations; they overlap when
 // the rotations are the same, and then the quaternions are equal or opposite (q and −q).
-import { EULER_ORDERS, eulerToMatrix, eulerToQuat } from '../../math/euler';
+import { EULER_ORDERS, eulerToMatrix, eulerToQuat, otherName } from '../../math/euler';
 import type { EulerAngles, EulerFrame, EulerOrder } from '../../math/euler';
 import { rotationAngleBetween } from '../../math/interpolation';
 import type { Mat3 } from '../../math/mat3';
@@ -122,26 +122,10 @@ export function orderNote(name: string, t: Triple, frame: EulerFrame): string {
   return `Triple ${name}: the six orders give ${n} different orientations. The order matters.`;
 }
 
-/** Wraps radians into (−π, π], as the sliders show them. */
-export const wrapAngle = (a: number): number =>
-  a - 2 * Math.PI * Math.ceil((a - Math.PI) / (2 * Math.PI));
-
-/** The triple's key for each axis name, as in the order string. */
-const KEY_OF = { X: 'pitch', Y: 'yaw', Z: 'roll' } as const;
-
-/**
- * The slide's second name of a pose ("Cardan Interpolation"): with β the angle about the order's
- * middle axis, (α + 180°, 180° − β, γ + 180°), wrapped into (−180°, 180°]. Any order, either frame.
- */
-export function otherName(t: Triple, order: EulerOrder): Triple {
-  const middle = KEY_OF[order[1] as 'X'];
-  const out = {
-    pitch: wrapAngle(t.pitch + Math.PI),
-    yaw: wrapAngle(t.yaw + Math.PI),
-    roll: wrapAngle(t.roll + Math.PI),
-  };
-  out[middle] = wrapAngle(Math.PI - t[middle]);
-  return out;
+/** The slide's second name of a triple (see otherName in src/math/euler.ts): the same pose. */
+export function otherTriple(t: Triple, order: EulerOrder): Triple {
+  const { x, y, z } = otherName(toEulerAngles(t), order);
+  return { pitch: x, yaw: y, roll: z };
 }
 
 /** A named starting point for the scene. */
@@ -172,7 +156,7 @@ export const PRESETS: readonly Preset[] = [
     label: 'Two names for one pose',
     state: {
       a: { angles: tripleDeg(30, 40, 50), order: 'XYZ' },
-      b: { angles: otherName(tripleDeg(30, 40, 50), 'XYZ'), order: 'XYZ' },
+      b: { angles: otherTriple(tripleDeg(30, 40, 50), 'XYZ'), order: 'XYZ' },
       frame: 'extrinsic',
     },
   },

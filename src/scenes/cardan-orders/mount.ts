@@ -7,6 +7,7 @@ import { slider, type Slider } from '../../widgets/slider';
 import * as controls from '../../widgets/controls';
 import { formatMatrix } from '../shared/matrix-text';
 import { EULER_ORDERS, type EulerFrame, type EulerOrder } from '../../math/euler';
+import { wrapAngle } from '../../math/angles';
 import { degToRad, formatQuat, radToDeg } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
@@ -17,7 +18,6 @@ import {
   compare,
   comparisonMessage,
   orderNote,
-  wrapAngle,
   type CardanState,
   type Ghost,
   type Triple,

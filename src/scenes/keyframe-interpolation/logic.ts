@@ -1,7 +1,7 @@
 // The keyframe-interpolation scene's logic, with no drawing ("Keyframe Interpolation"): two keyframes
 // given as angles; the Euler path lerps the angles, (1−t)a + t b, the quaternion path slerps between
 // the two orientations. Traces, speeds and readouts come from here.
-import { eulerToQuat, quatToEuler } from '../../math/euler';
+import { eulerToQuat, otherName, quatToEuler } from '../../math/euler';
 import type { EulerAngles, EulerFrame, EulerOrder } from '../../math/euler';
 import { lerpEuler, rotationAngleBetween, slerp } from '../../math/interpolation';
 import type { Quat } from '../../math/quaternion';
@@ -180,6 +180,18 @@ export function pathNote(k: Keyframes, d: PlotData): string {
 const anglesText = (a: EulerAngles) =>
   `(${formatDegrees(a.x)}, ${formatDegrees(a.y)}, ${formatDegrees(a.z)})`;
 
+/**
+ * Slerp's pose as angles, with its plainer second name where it has one ("Cardan Interpolation"):
+ * the readout keeps the middle angle within ±90°, so a plain 180° yaw reads (180°, 0°, 180°).
+ */
+function slerpAnglesText(a: EulerAngles, order: EulerOrder): string {
+  const other = otherName(a, order);
+  const size = (e: EulerAngles) => Math.abs(e.x) + Math.abs(e.y) + Math.abs(e.z);
+  return size(other) < size(a) - 1e-6
+    ? `${anglesText(a)}, which is ${anglesText(other)} by another name (one pose, many names)`
+    : anglesText(a);
+}
+
 /** The two live readout lines at time t: angles, quaternion, distance from the start, speed. */
 export function readoutLines(
   k: Keyframes,
@@ -195,7 +207,7 @@ export function readoutLines(
       `Euler (left): angles ${anglesText(r.eulerAngles)}, q = ${formatQuat(r.eulerQuat, 3)}; ` +
       `${formatDegrees(r.eulerFromStart)} from the start, speed ${speed(d.euler.speed[at]!)}`,
     slerp:
-      `Slerp (right): q = ${formatQuat(r.slerpQuat, 3)}, as angles ${anglesText(r.slerpAngles)}; ` +
+      `Slerp (right): q = ${formatQuat(r.slerpQuat, 3)}, as angles ${slerpAnglesText(r.slerpAngles, k.order)}; ` +
       `${formatDegrees(r.slerpFromStart)} from the start, speed ${speed(d.slerp.speed[at]!)}`,
   };
 }

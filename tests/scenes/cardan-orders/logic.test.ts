@@ -8,10 +8,9 @@ import {
   compare,
   comparisonMessage,
   distinctOrientations,
-  otherName,
+  otherTriple,
   toEulerAngles,
   tripleDeg,
-  wrapAngle,
   type CardanState,
 } from '../../../src/scenes/cardan-orders/logic';
 import { SEED, expectClose, expectCloseUpToSign } from '../../support/close';
@@ -88,7 +87,7 @@ describe('compare', () => {
         (t, order, frame) => {
           const c = compare({
             a: { angles: t, order },
-            b: { angles: otherName(t, order), order },
+            b: { angles: otherTriple(t, order), order },
             frame,
           });
           expect(c.overlap).toBe(true);
@@ -98,8 +97,8 @@ describe('compare', () => {
       { numRuns: 1000, seed: SEED },
     );
     expect(compare(PRESETS[2]!.state).overlap).toBe(true);
-    expectClose(otherName(tripleDeg(30, 40, 50), 'XYZ'), tripleDeg(-150, 140, -130), 1e-12);
-    expectClose(otherName(tripleDeg(30, 40, 50), 'YXZ'), tripleDeg(150, -140, -130), 1e-12);
+    expectClose(otherTriple(tripleDeg(30, 40, 50), 'XYZ'), tripleDeg(-150, 140, -130), 1e-12);
+    expectClose(otherTriple(tripleDeg(30, 40, 50), 'YXZ'), tripleDeg(150, -140, -130), 1e-12);
   });
 
   it('overlap agrees with the quaternions being ±equal (random triples and orders)', () => {
@@ -137,14 +136,5 @@ describe('distinctOrientations', () => {
     expect(distinctOrientations(tripleDeg(0, 0, 0), 'intrinsic')).toBe(1);
     expect(distinctOrientations(tripleDeg(0, 40, 0), 'intrinsic')).toBe(1); // one turn: no order to speak of
     expect(distinctOrientations(tripleDeg(30, 45, 60), 'extrinsic')).toBe(6);
-  });
-});
-
-describe('wrapAngle', () => {
-  it('wraps into (−180°, 180°] and keeps 180°', () => {
-    expectClose(wrapAngle(Math.PI), Math.PI);
-    expectClose(wrapAngle(-Math.PI), Math.PI);
-    expectClose(wrapAngle((210 * Math.PI) / 180), (-150 * Math.PI) / 180);
-    expectClose(wrapAngle(0.3), 0.3);
   });
 });

@@ -14,6 +14,7 @@ import {
   lockTimes,
   paths,
   readingsAt,
+  readoutLines,
   speedData,
   type Keyframes,
 } from '../../../src/scenes/keyframe-interpolation/logic';
@@ -141,5 +142,18 @@ describe('advance', () => {
     expectClose(advance(0, 0.05, 2), 0.1 / DURATION_SECONDS);
     expect(advance(0.99, 0.1, 2)).toBe(1);
     expect(advance(0.5, -1, 1)).toBe(0.5);
+  });
+});
+
+describe('the slerp readout', () => {
+  it('gives slerp’s angles their plainer name where they have one, and only there', () => {
+    // Across ±180°, halfway: a plain 180° turn about the middle axis reads (180°, 0°, 180°).
+    const half = readoutLines(across, 0.5, paths(across), speedData(across)).slerp;
+    expect(half).toContain(
+      'as angles (180.0°, 0.0°, 180.0°), which is (0.0°, 180.0°, 0.0°) by another name (one pose, many names)',
+    );
+    const start = readoutLines(lecture, 0, paths(lecture), speedData(lecture)).slerp;
+    expect(start).toContain('as angles (0.0°, 0.0°, 0.0°);');
+    expect(start).not.toContain('another name');
   });
 });
