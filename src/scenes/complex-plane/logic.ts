@@ -47,7 +47,7 @@ export function planeFrame(width: number, height: number): PlaneFrame {
   };
 }
 
-/** Says which points are held on the rim |p| = MAX_R , and why; '' while none is. */
+/** Says which points are held on the rim |p| = MAX_R, and why; '' while none is. */
 export function limitNote(p1: Complex, p2: Complex): string {
   const points: [string, Complex][] = [
     ['p₁', p1],

@@ -87,8 +87,7 @@ export function inputCard(
     view.listen(radio, 'change', () => {
       if (!radio.checked) return;
       const switched = switchMode(current, mode, name);
-      emit(switched.input, true);
-      modeNote.textContent = switched.note; // after emit, which clears it
+      emit(switched.input, true, switched.note);
     });
   }
 
@@ -150,9 +149,10 @@ export function inputCard(
     inputs.get(f)?.setAttribute('aria-describedby', `${id}-${f}-error ${axisError.id}`);
   card.append(modes, modeNote, presets, numberBox, axisBox);
 
-  function emit(next: QuatInput, force = false): void {
+  /** Takes an edit: shows it (every field when `force`), and the mode note (only a switch has one). */
+  function emit(next: QuatInput, force = false, note = ''): void {
     current = next;
-    modeNote.textContent = '';
+    modeNote.textContent = note;
     if (force) show(next, true);
     else showMode(next.mode);
     onChange(next);

@@ -106,20 +106,21 @@ export function termNote(t: Term, terms: readonly Term[]): string {
   if (t.status === 'cancels' && partner) return `cancels with ${partner.simplified}`;
   if (t.status === 'leftover') return 'left over';
   if (t.status !== 'square') return 'real';
-  const unit = /·([ijk])²$/.exec(t.written)?.[1];
-  return unit ? `a square: ${unit}² = −1 makes it positive` : 'a square: real';
+  return `a square: ${FACTORS[t.row]!.unit}² = −1 makes it positive`;
 }
+
+/** The factors of a + bi + cj + dk, in row (and column) order; the three-unit mode uses the first 3. */
+const FACTORS: readonly Factor[] = [
+  { letter: 'a', unit: '1', sign: 1 },
+  { letter: 'b', unit: 'i', sign: 1 },
+  { letter: 'c', unit: 'j', sign: 1 },
+  { letter: 'd', unit: 'k', sign: 1 },
+];
 
 /** Expands (a + bi + cj [+ dk])(its conjugate) term by term under the mode's rules. */
 export function expand(mode: Mode): Expansion {
   const n = mode === 'four' ? 4 : 3;
-  const all: Factor[] = [
-    { letter: 'a', unit: '1', sign: 1 },
-    { letter: 'b', unit: 'i', sign: 1 },
-    { letter: 'c', unit: 'j', sign: 1 },
-    { letter: 'd', unit: 'k', sign: 1 },
-  ];
-  const left = all.slice(0, n);
+  const left = FACTORS.slice(0, n);
   const right = left.map((f, i) => (i === 0 ? f : { ...f, sign: -1 as const }));
   const raw: Omit<Term, 'status' | 'partner'>[] = [];
   left.forEach((l, row) => {
