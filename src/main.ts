@@ -18,6 +18,7 @@ const embedId = embedIdFrom(location.search);
 if (embedId !== null) enterEmbed(document, embedId);
 
 let presenter: Presenter | undefined;
+const overflow = watchOverflow(document);
 const steppers = new Map<string, Stepper>();
 const byId = new Map(derivations.map((d) => [d.id, d]));
 for (const panel of document.querySelectorAll<HTMLElement>('[data-derivation]')) {
@@ -27,6 +28,7 @@ for (const panel of document.querySelectorAll<HTMLElement>('[data-derivation]'))
     d.id,
     createStepper(panel, d, {
       keysTakenElsewhere: () => presenter?.active() ?? false,
+      onOpen: (step) => overflow.watch(step),
       onUserStep: (s, stepId) => {
         if (!presenter?.active())
           history.replaceState(
@@ -100,7 +102,10 @@ if (embedId === null) {
   setUpEmbedSnippets(document);
   setUpContents(document, location.hash);
 }
-watchOverflow(document);
+// Paper shows every step (src/styles/print.css), so every step's content must be in the page.
+addEventListener('beforeprint', () => {
+  for (const stepper of steppers.values()) stepper.openAll();
+});
 
 // Scenes (three.js, and each scene's file) load only when the page has scene frames.
 if (document.querySelector('figure.scene-frame[data-scene]')) {

@@ -1,5 +1,6 @@
 // Build-time HTML of one derivation panel. Every step is pre-rendered, both in its correct form and,
-// where a slide has a mistake (src/lecture/errata.ts), in the slide's form; the stepper (src/ui/stepper.ts) only toggles.
+// where a slide has a mistake (src/lecture/errata.ts), in the slide's form; the stepper (src/ui/stepper.ts)
+// opens the later steps (kept as text until then, see `deferred`) and toggles.
 import type { Derivation, Step } from '../derivations/types';
 import type { TexRenderer } from '../ui/tex';
 import { erratumName } from './errata';
@@ -83,10 +84,20 @@ function renderWhy(step: Step, tex: TexRenderer): string {
     : why;
 }
 
+/**
+ * A later step's content, kept out of the DOM until the stepper opens the step. A `<noscript>` with
+ * scripting on is one text node (parsing it costs almost nothing, and it is never styled or laid
+ * out); src/ui/stepper.ts parses that text when the step is first shown. With scripting off, the
+ * browser parses it as the page, so every step still reads in order.
+ */
+function deferred(html: string): string {
+  if (/<\/noscript/i.test(html)) throw new Error('A deferred step cannot contain </noscript>.');
+  return `<noscript>${html}</noscript>`;
+}
+
 function renderStep(d: Derivation, step: Step, index: number, tex: TexRenderer): string {
   const id = stepDomId(d.id, step.id);
   const parts = [
-    `<li class="step" id="${escapeHtml(id)}" data-step="${escapeHtml(step.id)}" data-index="${index}">`,
     `<div class="step-head"><span class="step-number">Step ${index + 1}</span>${renderWhy(step, tex)}</div>`,
     `<div class="step-tex" data-version="correct">${tex(step.tex, true)}</div>`,
   ];
@@ -103,8 +114,13 @@ function renderStep(d: Derivation, step: Step, index: number, tex: TexRenderer):
   if (step.assumes) {
     parts.push(`<span class="assumption-tex" hidden>${tex(step.assumes.tex, false)}</span>`);
   }
-  parts.push(`<p class="check" data-check></p>`, `</li>`);
-  return parts.join('');
+  parts.push(`<p class="check" data-check></p>`);
+  const body = parts.join('');
+  // The first step is shown on load; the others wait until the reader steps to them.
+  const attributes = `id="${escapeHtml(id)}" data-step="${escapeHtml(step.id)}" data-index="${index}"`;
+  return index === 0
+    ? `<li class="step" ${attributes}>${body}</li>`
+    : `<li class="step" ${attributes} data-deferred>${deferred(body)}</li>`;
 }
 
 /** The panel of derivation d: title, inputs, every step (correct and slide versions), and the controls. */

@@ -18,8 +18,13 @@ function apply(el: Element, overflows: boolean): void {
   }
 }
 
+/** What watches the formulas: `watch` adds the formulas of content that enters the page later. */
+export interface OverflowWatcher {
+  watch(root: ParentNode): void;
+}
+
 /** Keeps the formulas' tab stops in step with their overflow, now and whenever their size changes. */
-export function watchOverflow(root: ParentNode): ResizeObserver {
+export function watchOverflow(root: ParentNode): OverflowWatcher {
   const observer = new ResizeObserver((entries) => {
     // Read every size first, then write, so the page is laid out once.
     const results = entries.map(
@@ -27,6 +32,9 @@ export function watchOverflow(root: ParentNode): ResizeObserver {
     );
     for (const [el, overflows] of results) apply(el, overflows);
   });
-  for (const el of root.querySelectorAll(SCROLLERS)) observer.observe(el);
-  return observer;
+  const watch = (within: ParentNode): void => {
+    for (const el of within.querySelectorAll(SCROLLERS)) observer.observe(el);
+  };
+  watch(root);
+  return { watch };
 }

@@ -15,6 +15,8 @@ export interface Stepper {
   state(): S.StepperState;
   /** Shows step `index` (clamped); `fromUser` makes the URL follow. */
   show(index: number, fromUser?: boolean): void;
+  /** Puts every step's content in the page, shown or not (print shows every step). */
+  openAll(): void;
   dispose(): void;
 }
 
@@ -24,6 +26,8 @@ export interface StepperOptions {
   onUserStep?: (stepper: Stepper, stepId: string) => void;
   /** True while presenter mode owns the arrow keys. */
   keysTakenElsewhere?: () => boolean;
+  /** Called when a later step's content enters the page (its formulas can now be watched). */
+  onOpen?: (step: HTMLElement) => void;
 }
 
 /** A stable seed per derivation id, so the first values are the same on every load. */
@@ -56,9 +60,23 @@ export function createStepper(
   const button = (action: string): HTMLButtonElement | null =>
     panel.querySelector<HTMLButtonElement>(`.stepper-controls [data-action="${action}"]`);
 
+  /**
+   * A later step arrives as the text of its `<noscript>` (src/lecture/render-derivation.ts); the
+   * first time it is needed, that text becomes the step's content, and its check is computed.
+   */
+  function open(i: number): void {
+    const li = steps[i];
+    if (!li?.hasAttribute('data-deferred')) return;
+    li.innerHTML = li.querySelector(':scope > noscript')?.textContent ?? '';
+    li.removeAttribute('data-deferred');
+    renderCheck(i);
+    options.onOpen?.(li);
+  }
+
   function renderSteps(): void {
     steps.forEach((li, i) => {
       const shown = S.isShown(state, i);
+      if (shown) open(i);
       // Only a step the reader reveals fades in (never on load, never under reduced motion: see CSS).
       li.classList.toggle('just-shown', shown && li.hidden && panel.classList.contains('enhanced'));
       li.hidden = !shown;
@@ -101,6 +119,7 @@ export function createStepper(
     }
   }
 
+  /** The checks of the steps in the page (a step still deferred gets its check when it opens). */
   function renderChecks(): void {
     steps.forEach((_li, i) => renderCheck(i));
   }
@@ -189,6 +208,7 @@ export function createStepper(
       if (fromUser && state !== before)
         options.onUserStep?.(stepper, d.steps[state.current]?.id ?? '');
     },
+    openAll: () => steps.forEach((_li, i) => open(i)),
     dispose: () => abort.abort(),
   };
 

@@ -8,7 +8,7 @@ import { checkStep } from '../../src/ui/checks';
 import { SEED } from '../support/close';
 import { sections } from '../../src/lecture/sections';
 import { describeInBrowser, expectCleanPages, openApp, pageStill, sharedApp } from './harness';
-import { panelState } from './lecture-support';
+import { openEveryStep, panelState } from './lecture-support';
 
 const longest = [...derivations].sort((a, b) => b.steps.length - a.steps.length)[0];
 const erratumSteps = derivations.flatMap((d) =>
@@ -301,6 +301,7 @@ describeInBrowser('lecture page', () => {
 
     it('every passing check shows both sides equal', async () => {
       const app = loaded();
+      await openEveryStep(app.page);
       const checks = await app.page.evaluate(() =>
         Array.from(document.querySelectorAll('.check-equal'), (c) =>
           Array.from(c.querySelectorAll('output'), (o) => o.textContent),
@@ -313,6 +314,7 @@ describeInBrowser('lecture page', () => {
 
     it('no page text or label holds a TeX command outside KaTeX output (slide titles read as text)', async () => {
       const app = loaded();
+      await openEveryStep(app.page);
       const found = await app.page.evaluate(() => {
         const command = /\\[A-Za-z]+/;
         const hits: string[] = [];
@@ -338,6 +340,23 @@ describeInBrowser('lecture page', () => {
       expect(found.hits).toEqual([]);
       expect(found.slides).toContain('“Action on v⃗”, “Action on w⃗”');
       expect(found.from).toBe('From the slide “Action on v⃗”');
+    });
+
+    it('on paper every step of every derivation shows, each with its correct formula', async () => {
+      const page = loaded().page;
+      expect(await openEveryStep(page)).toBe(0); // the tests above opened them, as printing does
+      await page.emulateMedia({ media: 'print' });
+      const printed = await page.evaluate(() =>
+        Array.from(document.querySelectorAll<HTMLElement>('.derivation li.step'))
+          .filter((li) => {
+            const correct = li.querySelector('.step-tex[data-version="correct"]');
+            return (correct?.getBoundingClientRect().height ?? 0) > 0;
+          })
+          .map((li) => li.id),
+      );
+      await page.emulateMedia({ media: 'screen' });
+      const every = derivations.flatMap((d) => d.steps.map((s) => `${d.id}-${s.id}`));
+      expect(printed.sort()).toEqual(every.sort());
     });
 
     it('every 4-tuple a check prints names its order: (x, y, z, w) for L(q) and R(q⁻¹), (w, x, y, z) for the lemmas', async () => {

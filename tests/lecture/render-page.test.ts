@@ -165,6 +165,26 @@ describe('renderDerivation', () => {
     expect(html).toContain('<span class="why"><I>i^2 = -1</I></span>');
   });
 
+  it('puts the first step in the page and keeps each later one whole in its <noscript>', () => {
+    const steps = html.split('<li class="step" ').slice(1);
+    expect(steps.length).toBe(fixtureDerivation.steps.length);
+    expect(steps[0]).not.toContain('data-deferred');
+    expect(steps[0]).not.toContain('<noscript>');
+    expect(steps[0]).toContain('Step 1</span>');
+    steps.slice(1).forEach((li, k) => {
+      // With scripting off the browser reads the <noscript> as the page: the whole step is inside it.
+      expect(li).toMatch(/ data-deferred><noscript><div class="step-head">/);
+      expect(li).toContain(`Step ${k + 2}</span>`);
+      expect(li).toMatch(/<p class="check" data-check><\/p><\/noscript><\/li>/);
+    });
+  });
+
+  it('refuses a formula that would end a deferred step early', () => {
+    const closing: typeof fakeTex = (tex, display) =>
+      tex === fixtureDerivation.steps[1]!.tex ? '</noscript>' : fakeTex(tex, display);
+    expect(() => renderDerivation(fixtureDerivation, closing)).toThrow(/noscript/);
+  });
+
   it('pre-renders the slide version of an erratum step, hidden, with its note and switch', () => {
     expect(html).toContain('data-version="slide" hidden><D>= (a_1^2 + b_1^2) + 2a_1b_1 i</D>');
     expect(html).toContain(
