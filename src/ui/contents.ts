@@ -1,4 +1,7 @@
-/** The table of contents on narrow screens (below 1100 px, where it sits above the lecture). */
+/**
+ * The table of contents: it marks the section the reader is in, and on narrow screens (below
+ * 1100 px, where it sits above the lecture) it folds away and has a way back.
+ */
 
 /** Where the contents stop sitting beside the lecture (main.css's breakpoint). */
 const NARROW = '(max-width: 1099px)';
@@ -14,6 +17,7 @@ export function setUpContents(doc: Document, hash: string): void {
   const nav = doc.querySelector<HTMLElement>('nav.toc');
   const toc = nav?.querySelector<HTMLDetailsElement>('.toc-details');
   if (!win || !nav || !toc) return;
+  markCurrentSection(doc, nav);
   const narrow = win.matchMedia(NARROW);
   if (narrow.matches && !hash) toc.open = false;
   toc.addEventListener('click', (event) => {
@@ -29,4 +33,56 @@ export function setUpContents(doc: Document, hash: string): void {
   new win.IntersectionObserver(([entry]) => {
     back.hidden = entry?.isIntersecting ?? true;
   }).observe(nav);
+}
+
+/** How far down the screen the reading line sits: the section across it is the one being read. */
+const READING_LINE = 0.3;
+
+/**
+ * Marks the contents' link to the section that crosses the reading line (aria-current; main.css
+ * sets it bold on a tint, so not by colour alone). Between two sections, in a part's heading, the
+ * mark stays where it was; above the first section there is none. Beside the lecture, the
+ * contents scroll to keep the mark in sight.
+ */
+function markCurrentSection(doc: Document, nav: HTMLElement): void {
+  const win = doc.defaultView;
+  if (!win) return;
+  const links = new Map<string, HTMLAnchorElement>();
+  for (const a of nav.querySelectorAll<HTMLAnchorElement>('a[href^="#"]'))
+    links.set(decodeURIComponent(a.hash.slice(1)), a);
+  const sections = Array.from(
+    doc.querySelectorAll<HTMLElement>('[data-section], [data-appendix]'),
+  ).filter((s) => links.has(s.id));
+  let current: HTMLAnchorElement | undefined;
+  const unmark = (): void => {
+    current?.removeAttribute('aria-current');
+    current = undefined;
+  };
+  const mark = (id: string): void => {
+    const link = links.get(id);
+    if (!link || link === current) return;
+    unmark();
+    link.setAttribute('aria-current', 'location');
+    current = link;
+    // Only the contents' own box scrolls (never the page), and only when it scrolls at all.
+    if (nav.scrollHeight > nav.clientHeight) {
+      const box = nav.getBoundingClientRect();
+      const at = link.getBoundingClientRect();
+      if (at.top < box.top || at.bottom > box.bottom)
+        nav.scrollTop += at.top - box.top - box.height / 2;
+    }
+  };
+  const band = `-${READING_LINE * 100}% 0px -${(1 - READING_LINE) * 100 - 1}% 0px`;
+  const observer = new win.IntersectionObserver(
+    (entries) => {
+      const crossing = entries.filter((e) => e.isIntersecting);
+      const last = crossing[crossing.length - 1];
+      if (last) mark(last.target.id);
+      // Above the first section (the page's opening) no section is being read yet.
+      else if ((sections[0]?.getBoundingClientRect().top ?? 0) > win.innerHeight * READING_LINE)
+        unmark();
+    },
+    { rootMargin: band },
+  );
+  for (const section of sections) observer.observe(section);
 }

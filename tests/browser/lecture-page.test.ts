@@ -91,6 +91,29 @@ describeInBrowser('lecture page', () => {
     // The contents sit beside the lecture, so the link back to them never shows.
     expect(await app.page.locator('a.to-contents').isVisible()).toBe(false);
     expect(await app.page.locator('nav.toc').isVisible()).toBe(true);
+    // The contents mark the section being read, one at a time, and follow the reader.
+    const marked = () =>
+      app.page.evaluate(() =>
+        Array.from(document.querySelectorAll('.toc [aria-current="location"]'), (a) =>
+          a.getAttribute('href'),
+        ),
+      );
+    const arcballSection = sections.find((s) => s.scene?.id === 'arcball')!;
+    await expect.poll(marked).toEqual([`#${arcballSection.id}`]);
+    // Three screens up (a wheel, as a reader scrolls: it also ends the landing on #arcball).
+    await app.page.mouse.move(640, 450);
+    await app.page.mouse.wheel(0, -2700);
+    await pageStill(app.page);
+    const crossing = await app.page.evaluate(() => {
+      const line = innerHeight * 0.3;
+      const hit = Array.from(document.querySelectorAll<HTMLElement>('[data-section]')).find((s) => {
+        const r = s.getBoundingClientRect();
+        return r.top <= line && r.bottom > line;
+      });
+      return hit?.id ?? '';
+    });
+    expect(crossing).not.toBe(arcballSection.id);
+    await expect.poll(marked).toEqual([`#${crossing}`]);
   });
 
   it('a deep link to a step opens its derivation at that step', async () => {
