@@ -155,18 +155,33 @@ export function liveNote(view: SceneView, parent: HTMLElement): HTMLElement {
   return p;
 }
 
-/** Gives the picture its accessible name and a visible keyboard hint (what the arrows do). */
-export function describeViewport(view: SceneView, label: string, hint: string): void {
-  const doc = view.frame.ownerDocument;
+/** How a picture is worked: by dragging (mouse, touch or pen), and by keys once it has focus. */
+export interface SceneHintText {
+  readonly drag: string;
+  readonly keys: string;
+}
+
+/**
+ * The hint under a picture: what a drag does, then what the keys do. The keys' part hides on
+ * devices with no fine pointer (phones, tablets without a keyboard: widgets.css), where it reads as
+ * an instruction the reader cannot follow.
+ */
+export function sceneHint(doc: Document, hint: SceneHintText): HTMLParagraphElement {
+  const el = elementMaker(doc);
+  const p = el('p', 'scene-hint');
+  p.append(el('span', 'hint-drag', hint.drag), ' ', el('span', 'hint-keys', hint.keys));
+  return p;
+}
+
+/** Gives the picture its accessible name and the hint of what dragging and the keys do. */
+export function describeViewport(view: SceneView, label: string, hint: SceneHintText): void {
   const id = nextId(`${view.id}-hint`);
   view.viewport.setAttribute('role', 'application');
   view.viewport.setAttribute('aria-roledescription', 'interactive picture');
   view.viewport.setAttribute('aria-label', label);
   view.viewport.setAttribute('aria-describedby', id);
-  const p = doc.createElement('p');
+  const p = sceneHint(view.frame.ownerDocument, hint);
   p.id = id;
-  p.className = 'scene-hint';
-  p.textContent = hint;
   view.controls.prepend(p);
 }
 

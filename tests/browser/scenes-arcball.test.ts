@@ -200,6 +200,9 @@ describeInBrowser('arcball scene', () => {
   it('a drag that leaves the picture keeps going on the rim; the arrow keys turn through the 2θ math', async () => {
     app = await openArcball();
     const { page } = app;
+    // With a mouse, the hint says what the keys do as well as what a drag does.
+    expect(await page.locator(`${FRAME} .scene-hint .hint-drag`).isVisible()).toBe(true);
+    expect(await page.locator(`${FRAME} .scene-hint .hint-keys`).isVisible()).toBe(true);
     const p = (await panes(page)).follow!;
     await page.mouse.move(p.cx, p.cy);
     await page.mouse.down();
@@ -234,6 +237,9 @@ describeInBrowser('arcball scene', () => {
       deviceScaleFactor: 2,
     });
     const { page } = app;
+    // A phone has no keys to press: its hint says only what a drag does.
+    expect(await page.locator(`${FRAME} .scene-hint .hint-drag`).isVisible()).toBe(true);
+    expect(await page.locator(`${FRAME} .scene-hint .hint-keys`).isHidden()).toBe(true);
     await page
       .locator(FRAME)
       .evaluate((f) => f.querySelector('.scene-viewport')!.scrollIntoView({ block: 'center' }));

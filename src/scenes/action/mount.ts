@@ -64,12 +64,10 @@ export function mount(view: SceneView): MountedScene {
   applyPose(camera, POSE);
   const labels = createLabels(view.viewport, 'action-labels');
 
-  describeViewport(
-    view,
-    'The axis v, the point p and its image p′ = q p q⁻¹',
-    'Drag the picture to move the axis v. Or focus it and use the arrow keys: ←/→ turn v about the ' +
-      'vertical, ↑/↓ tilt it (Alt: 1° steps). The θ slider sets q = (cos θ, v sin θ).',
-  );
+  describeViewport(view, 'The axis v, the point p and its image p′ = q p q⁻¹', {
+    drag: 'Drag the picture to move the axis v. The θ slider sets q = (cos θ, v sin θ).',
+    keys: 'Or focus it and use the arrow keys: ←/→ turn v about the vertical, ↑/↓ tilt it (Alt: 1° steps).',
+  });
   const theta = slider(view, view.controls, {
     beside: 'degrees',
     label: 'θ (half the turn)',

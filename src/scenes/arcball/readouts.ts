@@ -5,7 +5,7 @@ import { toAxisAngle } from '../../math/action';
 import * as Q from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Quat } from '../../math/quaternion';
-import { liveNote, readout } from '../../widgets/controls';
+import { liveNote, readout, type SceneHintText } from '../../widgets/controls';
 import {
   degToRad,
   formatDegrees,
@@ -68,11 +68,14 @@ export function orientationLines(o: Orientations, shown: readonly ControllerId[]
   return shown.map((c) => `${CONTROLLER_NAMES[c].name}: ${describeOrientation(o[c])}.`);
 }
 
-/** The keyboard hint: an arrow is a drag of θ on the ball, and Shoemake's object turns 2θ. */
-export const keyHint = (): string =>
-  'Drag on a ball (mouse, touch or pen). Or focus the picture and press the arrow keys: each is a drag of ' +
-  `${formatDegrees(KEY_BALL_STEP)} on the ball (Shift: ${formatDegrees(FINE_BALL_STEP)}), so Shoemake’s object turns ` +
-  `${formatDegrees(2 * KEY_BALL_STEP, 0)} (${formatDegrees(2 * FINE_BALL_STEP, 0)}).`;
+/** The picture's hint: drag on a ball; an arrow key is a drag of θ on the ball, and Shoemake's object turns 2θ. */
+export const keyHint = (): SceneHintText => ({
+  drag: 'Drag on a ball (mouse, touch or pen).',
+  keys:
+    'Or focus the picture and press the arrow keys: each is a drag of ' +
+    `${formatDegrees(KEY_BALL_STEP)} on the ball (Shift: ${formatDegrees(FINE_BALL_STEP)}), so Shoemake’s object turns ` +
+    `${formatDegrees(2 * KEY_BALL_STEP, 0)} (${formatDegrees(2 * FINE_BALL_STEP, 0)}).`,
+});
 
 /** The note after one arrow press (Shift: the fine step). */
 export const keyNote = (fine: boolean): string =>

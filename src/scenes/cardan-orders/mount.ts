@@ -59,8 +59,12 @@ export function mount(view: SceneView): MountedScene {
   controls.describeViewport(
     view,
     'Two ghost aeroplanes, A see-through and B an orange outline, on the x (red), y (green) and z (blue) axes',
-    'The objects overlap when the two triples give the same orientation. Drag the picture, or focus it ' +
-      'and use the arrow keys, to look from another side (Shift for small steps).',
+    {
+      drag:
+        'The objects overlap when the two triples give the same orientation. Drag the picture to look ' +
+        'from another side.',
+      keys: 'Or focus it and use the arrow keys (Shift for small steps).',
+    },
   );
 
   const presets = controls.buttonRow(view);

@@ -3,7 +3,7 @@
 // r3 = r1 r2 and θ3 = θ1 + θ2, drawn as arcs; p1* mirrors p1 and p1 p1* = r1². "× i" turns a point
 // by 90°. Shift snaps to the grid; each point takes focus and moves with the arrow keys.
 import * as C from '../../math/complex';
-import { button, liveNote, readout, buttonRow } from '../../widgets/controls';
+import { button, liveNote, readout, buttonRow, sceneHint } from '../../widgets/controls';
 import type { Complex } from '../../math/complex';
 import { onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
@@ -56,11 +56,12 @@ export function mount(view: SceneView): MountedScene {
   view.viewport.classList.add('cp-viewport');
 
   // Controls: which constructions show, × i, reset; the readouts.
-  const hint = doc.createElement('p');
-  hint.className = 'scene-hint';
-  hint.textContent =
-    'Drag p₁ or p₂ (hold Shift to snap to the grid). Or press Tab to focus a point and move it with the arrow keys: Shift jumps to the next grid line, Alt moves in small steps.';
-  view.controls.append(hint);
+  view.controls.append(
+    sceneHint(doc, {
+      drag: 'Drag p₁ or p₂ (hold Shift to snap to the grid).',
+      keys: 'Or press Tab to focus a point and move it with the arrow keys: Shift jumps to the next grid line, Alt moves in small steps.',
+    }),
+  );
   const toggles = doc.createElement('fieldset');
   toggles.className = 'cp-toggles';
   const legend = doc.createElement('legend');

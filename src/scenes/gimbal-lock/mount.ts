@@ -82,12 +82,10 @@ export function mount(view: SceneView): MountedScene {
   const note = liveNote(view, view.controls);
   const angles = readout(view, view.controls);
   const quaternion = readout(view, view.controls);
-  describeViewport(
-    view,
-    'Aeroplane in a three-ring gimbal',
-    'Drag the picture: left–right turns yaw, up–down turns pitch. Or focus it and use the arrow keys: ' +
-      '←/→ yaw, ↑/↓ pitch, Shift+←/→ roll (Alt for 1° steps).',
-  );
+  describeViewport(view, 'Aeroplane in a three-ring gimbal', {
+    drag: 'Drag the picture: left–right turns yaw, up–down turns pitch.',
+    keys: 'Or focus it and use the arrow keys: ←/→ yaw, ↑/↓ pitch, Shift+←/→ roll (Alt for 1° steps).',
+  });
 
   // Input changes state only; drawing follows from the state (view.watch invalidates).
   const nudge = (key: keyof GimbalAngles, deltaDeg: number) => {

@@ -77,8 +77,10 @@ export function mount(view: SceneView): MountedScene {
   controls.describeViewport(
     view,
     'Unit sphere with the vectors u (blue) and v (orange), n = u × v (purple), w = v × n (green), and the great circle',
-    'Drag the blue or orange dot to move u or v (drag elsewhere to turn the view). Keys, with the picture ' +
-      'focused: arrows move v, Shift+arrows move u, Alt+arrows turn the view.',
+    {
+      drag: 'Drag the blue or orange dot to move u or v (drag elsewhere to turn the view).',
+      keys: 'Keys, with the picture focused: arrows move v, Shift+arrows move u, Alt+arrows turn the view.',
+    },
   );
 
   const animation = animationSlot(view);

@@ -58,8 +58,12 @@ export function mount(view: SceneView): MountedScene {
   describeViewport(
     view,
     'An aeroplane moving between two orientations; small ghost copies show the n equal steps r on the great circle',
-    'Drag the picture, or focus it and use the arrows (Shift: 1°), to turn the chosen keyframe. ' +
-      '+/− change n, PageUp/PageDown move t, Home/End jump to the ends, Space plays.',
+    {
+      drag: 'Drag the picture to turn the chosen keyframe.',
+      keys:
+        'Or focus it and use the arrows (Shift: 1°) to turn it; +/− change n, PageUp/PageDown move t, ' +
+        'Home/End jump to the ends, Space plays.',
+    },
   );
   const playback = timelinePlayback(
     view,

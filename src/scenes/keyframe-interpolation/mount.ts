@@ -94,8 +94,10 @@ export function mount(view: SceneView): MountedScene {
   controls.describeViewport(
     view,
     'Two aeroplanes on one timeline: left, Euler angles lerped; right, quaternion slerp; nose and wingtip paths traced on a sphere round each',
-    'Drag the picture left or right to scrub the timeline; or focus it and use ←/→ (Shift for small steps), ' +
-      'Home/End, and Space to play or pause. Red: the nose’s path; green: the right wingtip’s.',
+    {
+      drag: 'Drag the picture left or right to scrub the timeline. Red: the nose’s path; green: the right wingtip’s.',
+      keys: 'Or focus it and use ←/→ (Shift for small steps), Home/End, and Space to play or pause.',
+    },
   );
 
   // Presets.

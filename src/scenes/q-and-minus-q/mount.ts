@@ -51,12 +51,12 @@ export function mount(view: SceneView): MountedScene {
   const camera = new PerspectiveCamera(radToDeg(POSE.fov), 4 / 3, 0.1, 50);
   applyPose(camera, POSE);
 
-  describeViewport(
-    view,
-    'An aeroplane turned by q or −q',
-    'Switch q to −q: the aeroplane stays put. Drag left–right, or focus the picture and press ←/→, ' +
-      'to move slerp from q to −q: the aeroplane turns a full 360° (grey outline: where it started).',
-  );
+  describeViewport(view, 'An aeroplane turned by q or −q', {
+    drag:
+      'Switch q to −q: the aeroplane stays put. Drag left–right to move slerp from q to −q: the ' +
+      'aeroplane turns a full 360° (grey outline: where it started).',
+    keys: 'Or focus the picture and press ←/→ to move slerp.',
+  });
   const theta = slider(view, view.controls, {
     beside: 'degrees',
     label: 'θ of q',

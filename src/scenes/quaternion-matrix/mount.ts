@@ -66,12 +66,10 @@ export function mount(view: SceneView): MountedScene {
   const camera = new PerspectiveCamera(radToDeg(POSE.fov), 4 / 3, 0.1, 50);
   applyPose(camera, POSE);
 
-  describeViewport(
-    view,
-    'An aeroplane turned by q; the blue arrow is q’s axis',
-    'Drag the picture to turn the aeroplane (left–right about the vertical, up–down about the horizontal), ' +
-      'or focus it and use the arrow keys (5° steps).',
-  );
+  describeViewport(view, 'An aeroplane turned by q; the blue arrow is q’s axis', {
+    drag: 'Drag the picture to turn the aeroplane (left–right about the vertical, up–down about the horizontal).',
+    keys: 'Or focus it and use the arrow keys (5° steps).',
+  });
   const toward = slider(view, view.controls, {
     label: 'Toward 180°',
     min: 0,

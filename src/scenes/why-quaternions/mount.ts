@@ -65,7 +65,10 @@ export function mount(view: SceneView): MountedScene {
   controls.describeViewport(
     view,
     'Drift plot: |q| − 1 of the composed quaternion and the orthogonality error of the composed matrix, against the number of steps, log scale',
-    'Drag across the plot, or focus it and use ←/→ (Shift: bigger steps), Home/End, to read the errors after any number of steps.',
+    {
+      drag: 'Drag across the plot to read the errors after any number of steps.',
+      keys: 'Or focus it and use ←/→ (Shift: bigger steps) and Home/End.',
+    },
   );
 
   // The plot, in the viewport.

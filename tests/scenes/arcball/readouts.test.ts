@@ -69,10 +69,12 @@ describe('arcball table: press → move → release', () => {
 
 describe('arcball key step texts', () => {
   it('say the one key step: 7.5° on the ball (Shift 0.5°), Shoemake 15° (1°)', () => {
-    expect(keyHint()).toBe(
-      'Drag on a ball (mouse, touch or pen). Or focus the picture and press the arrow keys: each is a drag of ' +
+    expect(keyHint()).toEqual({
+      drag: 'Drag on a ball (mouse, touch or pen).',
+      keys:
+        'Or focus the picture and press the arrow keys: each is a drag of ' +
         '7.5° on the ball (Shift: 0.5°), so Shoemake’s object turns 15° (1°).',
-    );
+    });
     expect(keyNote(false)).toBe('Arrow key: a drag of θ = 7.5° on the ball.');
     expect(keyNote(true)).toBe('Arrow key: a drag of θ = 0.5° on the ball.');
   });
