@@ -80,7 +80,8 @@ const pictureTop = (page: Page) =>
   );
 /** Waits until the picture stays put (a smooth scroll or late layout above it has ended). */
 const stillPicture = (page: Page): Promise<number> => pageStill(page, `${FRAME} .scene-viewport`);
-const readDegrees = (text: string) => Number(text.replace('°', '').replace('\u2212', '-'));
+/** The degrees a cell starts with ("179.5° (step by step)" reads 179.5). */
+const readDegrees = (text: string) => Number(/^[−-]?[\d.]+/.exec(text)?.[0].replace('−', '-'));
 
 async function openArcball(
   path = '?embed=arcball',

@@ -142,9 +142,18 @@ export function dragTable(
   shown: readonly ControllerId[],
 ): DragTable {
   const r = live ?? last;
+  // Why a curved drag gives 1.97×, not 2×: the follow version turns step by step, and its steps
+  // do not add up to the end points' θ; Shoemake's steps q_v q_u⁻¹ telescope to exactly 2θ.
+  const curved =
+    r !== undefined &&
+    shown.includes('follow') &&
+    Math.abs(r.turn.follow - r.ball.follow) > CURVED_TOLERANCE;
+  // The row says so too, where the reader compares its two figures.
   const cell = (c: ControllerId) => ({
     ball: r ? formatDegrees(r.ball[c]) : '—',
-    turn: r ? formatDegrees(r.turn[c]) : '—',
+    turn: r
+      ? `${formatDegrees(r.turn[c])}${c === 'follow' && curved ? ' (step by step)' : ''}`
+      : '—',
   });
   const caption = live
     ? 'This drag (live)'
@@ -152,12 +161,6 @@ export function dragTable(
       ? 'Last drag (until the next press or Reset)'
       : 'No drag yet: press on a ball and drag';
   const ratio = shown.length === 2 && r ? formatSpeedUp(r.speedUp) : '—';
-  // Why a curved drag gives 1.97×, not 2×: the follow version turns step by step, and its steps
-  // do not add up to the end points' θ; Shoemake's steps q_v q_u⁻¹ telescope to exactly 2θ.
-  const curved =
-    r !== undefined &&
-    shown.includes('follow') &&
-    Math.abs(r.turn.follow - r.ball.follow) > CURVED_TOLERANCE;
   const why = curved
     ? ' (the follow-the-cursor object turns step by step, and on a curved path its steps do not add up to θ; Shoemake’s steps q_v q_u⁻¹ telescope, so its object turns exactly 2θ)'
     : '';

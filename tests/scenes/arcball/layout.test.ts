@@ -139,6 +139,10 @@ describe('readouts', () => {
     expect(table.speedUp).toMatch(/^2θ speed-up, Shoemake ÷ follow \(last drag\): \d\.\d\d× \(/);
     expect(table.speedUp).toContain('on a curved path its steps do not add up to θ');
     expect(table.speedUp).toContain('telescope, so its object turns exactly 2θ');
+    // The follow row says it too; Shoemake's row, and a straight drag's, need no note.
+    expect(table.cells.follow.turn).toMatch(/^\d+\.\d° \(step by step\)$/);
+    expect(table.cells.shoemake.turn).toMatch(/^\d+\.\d°$/);
+    expect(dragTable(dragReadout(straight), undefined, both).cells.follow.turn).toBe('45.0°');
   });
 
   it('read the orientation as a quaternion and an angle', () => {
