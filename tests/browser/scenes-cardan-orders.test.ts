@@ -23,7 +23,7 @@ describeInBrowser('scene cardan-orders', () => {
   });
 
   it('typing a different roll for B separates the ghosts; switching orders of the same triple too', async () => {
-    const { app, page } = await scenes.openScene(ID);
+    const { app, page } = await scenes.openScene(ID, `?embed=${ID}`); // the scene alone: what it shows, not the page
     await check.typeInto(page, 'Roll B in degrees', '150');
     await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-overlap')).toBe('false');
     expect(await check.frameText(page, ID)).toMatch(/a turn of 30\.0° takes A onto B/);

@@ -7,6 +7,11 @@ import * as scenes from './scenes-support';
 import { rendersAlone } from './scene-checks';
 
 const FRAME = '#scene-gimbal-lock';
+/**
+ * The scene alone (embed mode), for what happens inside it: a fifth of the page's cost to load and
+ * half of it per frame. Drags, keys, focus and the page's own text are tested on the whole page.
+ */
+const ALONE = '?embed=gimbal-lock';
 
 /** The value of the named slider (Yaw, Pitch, Roll), in degrees. */
 const slider = (page: Page, name: string): Promise<number> =>
@@ -68,7 +73,7 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
   });
 
   it('a touch drag turns the scene too (pointer events from a touchscreen)', async () => {
-    const { page } = await scenes.openScene('gimbal-lock', '', { hasTouch: true });
+    const { page } = await scenes.openScene('gimbal-lock', ALONE, { hasTouch: true });
     const box = (await page.locator(`${FRAME} .scene-viewport`).boundingBox())!;
     const cdp = await page.context().newCDPSession(page);
     const at = (dx: number) => [
@@ -98,7 +103,7 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
   });
 
   it('at pitch 90° shows the lock: rings highlighted, the message, and yaw +10° = roll −10°', async () => {
-    const { page } = await scenes.openScene('gimbal-lock');
+    const { page } = await scenes.openScene('gimbal-lock', ALONE);
     await typeAngle(page, 'Pitch', 90);
     await expect.poll(() => page.getAttribute(FRAME, 'data-gimbal-lock')).toBe('true');
     const note = page.locator(`${FRAME} .scene-note`);
@@ -132,7 +137,7 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
   });
 
   it('the button plays into the lock, then the scene goes idle', async () => {
-    const { page, frames } = await scenes.openScene('gimbal-lock');
+    const { page, frames } = await scenes.openScene('gimbal-lock', ALONE);
     await page.getByRole('button', { name: 'Play into gimbal lock' }).click();
     await expect
       .poll(() => page.getAttribute(FRAME, 'data-gimbal-lock'), { timeout: 20_000 })
@@ -143,7 +148,9 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
   });
 
   it('with reduced motion the button jumps straight into the lock', async () => {
-    const { page, frames } = await scenes.openScene('gimbal-lock', '', { reducedMotion: 'reduce' });
+    const { page, frames } = await scenes.openScene('gimbal-lock', ALONE, {
+      reducedMotion: 'reduce',
+    });
     await page.getByRole('button', { name: 'Play into gimbal lock' }).click();
     await expect.poll(() => page.getAttribute(FRAME, 'data-gimbal-lock')).toBe('true');
     expect((await scenes.settle(page, 'gimbal-lock')) - frames).toBeLessThanOrEqual(2);

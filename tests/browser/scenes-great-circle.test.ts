@@ -52,7 +52,7 @@ describeInBrowser('scene great-circle', () => {
   });
 
   it('the roll slider: u still lands on v, and the message says why two vectors are not enough', async () => {
-    const { app, page } = await scenes.openScene(ID);
+    const { app, page } = await scenes.openScene(ID, `?embed=${ID}`); // the scene alone: what it shows, not the page
     // Halfway along (the start), without roll: the readout says the turn so far, half of the whole.
     const [, sofar, whole] =
       /now, at 50%: q_t = \(.+\), turned (\d+\.\d)° of (\d+\.\d)°/.exec(
