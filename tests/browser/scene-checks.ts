@@ -12,6 +12,7 @@ import {
   saveScreenshot,
   settle,
   showScene,
+  SCENES,
 } from './scenes-support';
 
 /** Plot text is 12 px; the viewBox follows the plot's width in whole pixels, so it may draw a hair smaller. */
@@ -47,7 +48,7 @@ export const frameText = (page: Page, id: string) => page.locator(frameOf(id)).i
 
 /** Types into the textbox with this accessible name and presses Enter. */
 export async function typeInto(page: Page, name: string, value: string): Promise<void> {
-  const field = page.getByRole('textbox', { name, exact: true });
+  const field = page.locator(SCENES).getByRole('textbox', { name, exact: true });
   await field.fill(value);
   await field.press('Enter');
 }

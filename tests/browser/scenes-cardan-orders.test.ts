@@ -27,13 +27,20 @@ describeInBrowser('scene cardan-orders', () => {
     await check.typeInto(page, 'Roll B in degrees', '150');
     await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-overlap')).toBe('false');
     expect(await check.frameText(page, ID)).toMatch(/a turn of 30\.0° takes A onto B/);
-    await page.getByRole('button', { name: 'Same three angles, two orders' }).click();
+    await page
+      .locator(scenes.SCENES)
+      .getByRole('button', { name: 'Same three angles, two orders' })
+      .click();
     await expect
       .poll(() => check.frameText(page, ID))
       .toMatch(/A turns in order XYZ, B in order ZYX/);
     await scenes.settle(page, ID);
     await scenes.saveScreenshot(page, scenes.frameOf(ID), 'scenes-cardan-orders-two-orders');
-    await page.getByLabel('Order', { exact: true }).nth(1).selectOption('XYZ');
+    await page
+      .locator(scenes.SCENES)
+      .getByLabel('Order', { exact: true })
+      .nth(1)
+      .selectOption('XYZ');
     await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-relation')).toBe('equal');
     expect(app.errors).toEqual([]);
   });

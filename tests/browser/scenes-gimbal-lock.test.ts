@@ -23,7 +23,7 @@ const slider = (page: Page, name: string): Promise<number> =>
 
 /** Types degrees into the named field and presses Enter. */
 async function typeAngle(page: Page, name: string, degrees: number): Promise<void> {
-  const field = page.getByRole('textbox', { name: `${name} in degrees` });
+  const field = page.locator(scenes.SCENES).getByRole('textbox', { name: `${name} in degrees` });
   await field.fill(String(degrees));
   await field.press('Enter');
 }
@@ -138,7 +138,10 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
 
   it('the button plays into the lock, then the scene goes idle', async () => {
     const { page, frames } = await scenes.openScene('gimbal-lock', ALONE);
-    await page.getByRole('button', { name: 'Play into gimbal lock' }).click();
+    await page
+      .locator(scenes.SCENES)
+      .getByRole('button', { name: 'Play into gimbal lock' })
+      .click();
     await expect
       .poll(() => page.getAttribute(FRAME, 'data-gimbal-lock'), { timeout: 20_000 })
       .toBe('true');
@@ -151,14 +154,17 @@ describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {
     const { page, frames } = await scenes.openScene('gimbal-lock', ALONE, {
       reducedMotion: 'reduce',
     });
-    await page.getByRole('button', { name: 'Play into gimbal lock' }).click();
+    await page
+      .locator(scenes.SCENES)
+      .getByRole('button', { name: 'Play into gimbal lock' })
+      .click();
     await expect.poll(() => page.getAttribute(FRAME, 'data-gimbal-lock')).toBe('true');
     expect((await scenes.settle(page, 'gimbal-lock')) - frames).toBeLessThanOrEqual(2);
   });
 
   it('a typed value out of range or not a number gets a message, and the angle stays', async () => {
     const { page } = await scenes.openScene('gimbal-lock');
-    const field = page.getByRole('textbox', { name: 'Pitch in degrees' });
+    const field = page.locator(scenes.SCENES).getByRole('textbox', { name: 'Pitch in degrees' });
     for (const bad of ['120', 'abc', '1e400']) {
       await field.fill(bad);
       await field.press('Enter');

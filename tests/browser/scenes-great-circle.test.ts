@@ -64,10 +64,10 @@ describeInBrowser('scene great-circle', () => {
     const text = await check.frameText(page, ID);
     expect(text).toMatch(/roll about v is free: many rotations take u to v/);
     expect(text).toMatch(/\|q u q⁻¹ − v\| = 0\.000000: at 100%, u lands on v/);
-    await page.getByRole('button', { name: 'Turn u onto v' }).click();
+    await page.locator(scenes.SCENES).getByRole('button', { name: 'Turn u onto v' }).click();
     await scenes.settle(page, ID);
     await scenes.saveScreenshot(page, scenes.frameOf(ID), 'scenes-great-circle-roll');
-    await page.getByRole('button', { name: 'Make v = −u' }).click();
+    await page.locator(scenes.SCENES).getByRole('button', { name: 'Make v = −u' }).click();
     await expect.poll(() => check.frameText(page, ID)).toMatch(/v = −u: u × v = 0/);
     expect(await check.frameText(page, ID)).not.toMatch(/NaN|undefined|Infinity/);
     expect(app.errors).toEqual([]);

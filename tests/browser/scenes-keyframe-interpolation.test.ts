@@ -38,9 +38,15 @@ describeInBrowser('scene keyframe-interpolation', () => {
     expect(await tOf(page)).toBeCloseTo(0.9, 6);
     await check.typeInto(page, 'Roll end in degrees', '90');
     await expect.poll(() => check.frameText(page, ID)).toMatch(/Pitch end|Roll end/);
-    await page.getByRole('button', { name: /Through gimbal lock/ }).click();
+    await page
+      .locator(scenes.SCENES)
+      .getByRole('button', { name: /Through gimbal lock/ })
+      .click();
     await expect.poll(() => check.frameText(page, ID)).toMatch(/Slerp turns 30\.0° in all/);
-    await page.getByLabel('Plot', { exact: true }).selectOption('from-start');
+    await page
+      .locator(scenes.SCENES)
+      .getByLabel('Plot', { exact: true })
+      .selectOption('from-start');
     await scenes.settle(page, ID);
     await scenes.saveScreenshot(page, scenes.frameOf(ID), 'scenes-keyframe-interpolation-lock');
     expect(await check.frameText(page, ID)).not.toMatch(/NaN|undefined/);
@@ -49,7 +55,7 @@ describeInBrowser('scene keyframe-interpolation', () => {
 
   it('plays (Space on the picture, or the button), pauses, and PRINTS the frame times while playing', async () => {
     const { app, page } = await scenes.openScene(ID);
-    await page.getByLabel('Speed', { exact: true }).selectOption('0.25'); // 16 s for the whole path
+    await page.locator(scenes.SCENES).getByLabel('Speed', { exact: true }).selectOption('0.25'); // 16 s for the whole path
     await page.locator(`${scenes.frameOf(ID)} .scene-viewport`).focus();
     await page.keyboard.press('Home');
     const before = (await scenes.sceneStats(page)).scenes[ID]!.frames;
@@ -83,7 +89,7 @@ describeInBrowser('scene keyframe-interpolation', () => {
         `p95 ${pick(0.95).toFixed(1)} ms over ${sorted.length} frames; scene drew ${sample.frames} frames in ${sample.ms.toFixed(0)} ms`,
     );
     expect(sample.frames).toBeGreaterThan(3);
-    await page.getByRole('button', { name: 'Pause' }).click();
+    await page.locator(scenes.SCENES).getByRole('button', { name: 'Pause' }).click();
     await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-playing')).toBe('false');
     const paused = await scenes.settle(page, ID);
     expect(paused).toBeGreaterThan(before);

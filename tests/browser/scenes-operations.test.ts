@@ -8,7 +8,7 @@ import * as Q from '../../src/math/quaternion';
 import { cartesianText } from '../../src/scenes/complex-plane/logic';
 import { formatQuatValue } from '../../src/scenes/quaternion-calculator/logic';
 import { describeInBrowser, openApp, runAxe, type AppPage } from './harness';
-import { overlappingPairs, saveScreenshot } from './scenes-support';
+import { overlappingPairs, saveScreenshot, SCENES } from './scenes-support';
 
 const IDS = ['complex-plane', 'three-vs-four', 'quaternion-calculator'] as const;
 const BAD_TEXT = /NaN|Infinity|undefined/;
@@ -347,7 +347,7 @@ describeInBrowser('part-2 scenes', () => {
     expect(url.searchParams.get('calc-q2')).toBe('axis:0,1,0,60');
     const results = await page.locator('#scene-quaternion-calculator .calc-results').innerText();
     // The copied link carries the values and lands on the calculator, not at the top of the page.
-    await page.getByRole('button', { name: 'Copy link to these values' }).click();
+    await page.locator(SCENES).getByRole('button', { name: 'Copy link to these values' }).click();
     const note = page.locator('#scene-quaternion-calculator .calc-copy-note');
     await expect
       .poll(() => note.innerText())

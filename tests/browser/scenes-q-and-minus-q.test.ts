@@ -28,7 +28,7 @@ describeInBrowser('scene q-and-minus-q', () => {
   it('switching q to −q leaves the pixels identical, at t = 0 and mid-slerp', async () => {
     const app = await embedAlone(ID);
     const { page } = app;
-    const toggle = page.getByRole('button', { name: 'Use −q instead of q' });
+    const toggle = page.locator(scenes.SCENES).getByRole('button', { name: 'Use −q instead of q' });
     for (const presses of [0, 6]) {
       await page.locator(`${scenes.frameOf(ID)} .scene-viewport`).focus();
       for (let i = 0; i < presses; i++) await page.keyboard.press('ArrowRight');
@@ -53,13 +53,13 @@ describeInBrowser('scene q-and-minus-q', () => {
   it('slerp from q to −q turns the aeroplane a full 360°', async () => {
     const app = await embedAlone(ID);
     const { page } = app;
-    await page.getByRole('slider', { name: 'slerp t' }).fill('0.5');
+    await page.locator(scenes.SCENES).getByRole('slider', { name: 'slerp t' }).fill('0.5');
     await expect
       .poll(async () => Number(await page.getAttribute(scenes.frameOf(ID), 'data-turn-deg')))
       .toBeCloseTo(180, 6);
     await scenes.settle(page, ID);
     await scenes.saveScreenshot(page, scenes.frameOf(ID), 'scenes-q-and-minus-q-half');
-    await page.getByRole('slider', { name: 'slerp t' }).fill('1');
+    await page.locator(scenes.SCENES).getByRole('slider', { name: 'slerp t' }).fill('1');
     await expect
       .poll(async () => Number(await page.getAttribute(scenes.frameOf(ID), 'data-turn-deg')))
       .toBeCloseTo(360, 6);
@@ -88,8 +88,11 @@ describeInBrowser('scene q-and-minus-q', () => {
           .locator(`${scenes.frameOf(ID)} .scene-controls`)
           .evaluate((e) => e.scrollWidth - e.clientWidth),
       ).toBeLessThanOrEqual(0);
-      await page.getByRole('button', { name: 'Use −q instead of q' }).click();
-      await page.getByRole('slider', { name: 'slerp t' }).fill('0.37');
+      await page
+        .locator(scenes.SCENES)
+        .getByRole('button', { name: 'Use −q instead of q' })
+        .click();
+      await page.locator(scenes.SCENES).getByRole('slider', { name: 'slerp t' }).fill('0.37');
       await scenes.settle(page, ID);
       expect(await overflowingRight(page, ID)).toEqual([]);
       await scenes.saveScreenshot(

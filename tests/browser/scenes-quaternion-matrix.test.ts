@@ -8,7 +8,7 @@ import * as Q from '../../src/math/quaternion';
 import { readFile } from 'node:fs/promises';
 import { fromRotationMatrix, leftMatrix, rightInverseMatrix } from '../../src/math/rotation-matrix';
 import { describeInBrowser } from './harness';
-import { frameOf, saveScreenshot, settle } from './scenes-support';
+import { frameOf, saveScreenshot, settle, SCENES } from './scenes-support';
 import { embedAlone, aloneAt360 } from './scene-checks';
 
 describeInBrowser('scene quaternion-matrix', () => {
@@ -81,7 +81,7 @@ describeInBrowser('scene quaternion-matrix', () => {
   it('toward 180° the trace formula refuses with a message (never NaN); the robust method still recovers q', async () => {
     const app = await embedAlone(ID);
     const { page } = app;
-    const slider = page.getByRole('slider', { name: 'Toward 180°' });
+    const slider = page.locator(SCENES).getByRole('slider', { name: 'Toward 180°' });
     await page
       .locator(`${frameOf(ID)} table[data-matrix="L"] td`)
       .first()

@@ -53,6 +53,13 @@ export async function openScene(
   return { app, page: app.page, frames: await settle(app.page, id) };
 }
 
+/**
+ * Every scene frame: the scope for finding a scene's controls by role or label. Playwright's role
+ * engine reads every element in its scope, and the whole page holds some 50,000 (about 200 ms a
+ * query there, 5 ms inside the frames).
+ */
+export const SCENES = '.scene-frame';
+
 /** The frame of scene `id`. */
 export const frameOf = (id: string): string => `#scene-${id}`;
 

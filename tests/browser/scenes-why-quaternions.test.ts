@@ -54,7 +54,7 @@ describeInBrowser('scene why-quaternions', () => {
         await page.locator(`${scenes.frameOf(ID)} tr[data-op="compose-quat"] td`).allInnerTexts()
       )[2],
     ).toBe('press “Time it”');
-    await page.getByRole('button', { name: 'Time it' }).click();
+    await page.locator(scenes.SCENES).getByRole('button', { name: 'Time it' }).click();
     expect(await page.getAttribute(scenes.frameOf(ID), 'data-timing')).toBe('running');
     // the page answers while timing runs: an evaluate round trip comes back quickly
     const t0 = Date.now();
