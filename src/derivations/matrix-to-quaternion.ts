@@ -86,6 +86,7 @@ export const matrixToQuaternion: Derivation = {
       tex: `\\text{Let } R = ${A_TEX} = ${Q_TEX}`,
       why: 'the matrix of the Full Action, $L(q)R(q^{-1})$, for a unit $q$',
       check: (v) => [[...R(v)], [...unitForm(q(v))]],
+      matrix: 4,
     },
     ...chain(trace1, [
       {

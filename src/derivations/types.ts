@@ -61,6 +61,8 @@ export interface Step {
   readonly erratum?: Erratum;
   /** Names of a tuple value's components in order, e.g. ['x', 'y', 'z', 'w']; overrides the derivation's. */
   readonly components?: readonly string[];
+  /** When both sides are n×n matrices (n² entries by rows, as src/math stores them): n. The check prints them as matrices. */
+  readonly matrix?: number;
 }
 
 /** A derivation from one slide (or a run of slides), step by step. */

@@ -17,6 +17,12 @@ export type CheckResult =
       readonly rhs: string;
       /** The order of a tuple's components, e.g. "(x, y, z, w)", or '' when not a named tuple. */
       readonly order: string;
+      /** Where the sides differ: the components' names ("x", or "a₃₂" in a matrix), else "entry 3". */
+      readonly differ: readonly string[];
+      /** The same, said after "fails its check": " in x and z", " in 9 of 16 entries", or ''. */
+      readonly where: string;
+      /** A step whose sides are n×n matrices: n and each side's entries by rows, as shown; else absent. */
+      readonly matrix?: { readonly size: number; readonly lhs: string[]; readonly rhs: string[] };
     }
   | { readonly status: 'assumption' }
   | { readonly status: 'error'; readonly message: string };
@@ -61,6 +67,46 @@ function displayed(lhs: Value, rhs: Value, compare: Comparison, agree: boolean):
   return [formatValue(lhs), formatValue(rhs)];
 }
 
+const SUBSCRIPT = '₀₁₂₃₄₅₆₇₈₉';
+const subscript = (n: number): string => [...String(n)].map((d) => SUBSCRIPT[Number(d)]).join('');
+
+/** The name of entry `i` of an n×n matrix stored by rows, as the slides write it: a₁₁ … aₙₙ. */
+export function matrixEntryName(i: number, size: number): string {
+  return `a${subscript(Math.floor(i / size) + 1)}${subscript((i % size) + 1)}`;
+}
+
+/**
+ * Where two values differ, by name: the components' `names` when they name every one, a matrix
+ * entry's a_rc when the step is an n×n matrix (`size`), else "entry k" counted from 1.
+ */
+export function differingParts(
+  lhs: Value,
+  rhs: Value,
+  compare: Comparison,
+  names: readonly string[] | undefined,
+  size = 0,
+): string[] {
+  if (typeof lhs === 'number' || typeof rhs === 'number' || lhs.length !== rhs.length) return [];
+  const named = names !== undefined && names.length === lhs.length;
+  return lhs.flatMap((a, i) =>
+    closeNumbers(a, rhs[i]!, compare)
+      ? []
+      : [size > 0 ? matrixEntryName(i, size) : named ? names[i]! : `entry ${i + 1}`],
+  );
+}
+
+/** What a failing check adds after "fails its check": " in x and z", " in 9 of 16 entries", or ''. */
+export function differingText(differ: readonly string[], total: number): string {
+  if (differ.length === 0) return '';
+  if (differ.length > 4) return ` in ${differ.length} of ${total} entries`;
+  const list = (parts: readonly string[]): string =>
+    parts.length === 1 ? parts[0]! : `${parts.slice(0, -1).join(', ')} and ${parts.at(-1)!}`;
+  const counted = differ.map((d) => /^entry (\d+)$/.exec(d)?.[1]);
+  if (counted.every((n) => n !== undefined))
+    return ` in ${differ.length === 1 ? 'entry' : 'entries'} ${list(counted)}`;
+  return ` in ${list(differ)}`;
+}
+
 /** "(x, y, z, w)" when `names` names every component of the tuple `v`, else ''. */
 export function tupleOrder(v: Value, names: readonly string[] | undefined): string {
   return typeof v !== 'number' && names && names.length === v.length ? `(${names.join(', ')})` : '';
@@ -86,8 +132,23 @@ export function checkStep(
     const [lhs, rhs] = check(v);
     const agree = valuesAgree(lhs, rhs, compare);
     const [l, r] = displayed(lhs, rhs, compare, agree);
-    const order = tupleOrder(lhs, step.components ?? components);
-    return { status: agree ? 'equal' : 'differ', lhs: l, rhs: r, order };
+    const names = step.components ?? components;
+    const size = step.matrix ?? 0;
+    const differ = agree ? [] : differingParts(lhs, rhs, compare, names, size);
+    const result = {
+      status: agree ? ('equal' as const) : ('differ' as const),
+      lhs: l,
+      rhs: r,
+      order: size > 0 ? '' : tupleOrder(lhs, names),
+      differ,
+      where: differingText(differ, typeof lhs === 'number' ? 1 : lhs.length),
+    };
+    if (size === 0 || typeof lhs === 'number' || typeof rhs === 'number') return result;
+    const entries = (side: readonly number[]): string[] => side.map((x) => formatValue(x));
+    return {
+      ...result,
+      matrix: { size, lhs: entries(lhs), rhs: entries(agree ? lhs : rhs) },
+    };
   } catch (error) {
     return { status: 'error', message: error instanceof Error ? error.message : String(error) };
   }

@@ -2,10 +2,25 @@
 // Show all, Reset, the keyboard (→, ← and space), the step number and live numeric checks.
 import { drawInputs, seededRandom } from '../derivations/random';
 import type { Derivation, Inputs } from '../derivations/types';
-import { checkStep } from './checks';
+import { checkStep, matrixEntryName } from './checks';
 import { parseInput } from '../widgets/numbers';
 import { describeNormalization } from './normalization';
 import * as S from './stepper-state';
+
+/**
+ * One side of a matrix check, drawn as the matrix ("Rot. Matrix to Quaternion" prints 16 entries a
+ * side): `cells` by rows; the entries named in `differ` (a₁₂ …) are marked.
+ */
+function matrixHtml(size: number, cells: readonly string[], differ: readonly string[]): string {
+  const cell = (text: string, i: number): string =>
+    differ.includes(matrixEntryName(i, size))
+      ? `<span class="differs" title="${matrixEntryName(i, size)} differs">${text}</span>`
+      : `<span>${text}</span>`;
+  return (
+    `<span class="visually-hidden">the ${size}×${size} matrix, by rows: </span>` +
+    `<span class="check-matrix" data-size="${size}">${cells.map(cell).join('')}</span>`
+  );
+}
 
 /** A live panel, as main.ts, deep links and presenter mode drive it. */
 export interface Stepper {
@@ -110,12 +125,17 @@ export function createStepper(
     } else {
       const mod = step.compare === 'angle' ? ' (mod 2π)' : '';
       const ok = result.status === 'equal';
+      const m = result.matrix;
+      const side = (text: string, cells: readonly string[] | undefined): string =>
+        m && cells ? matrixHtml(m.size, cells, result.differ) : text;
+      out.classList.toggle('check-matrices', m !== undefined);
       out.innerHTML =
         `<span class="check-mark" aria-hidden="true">${ok ? '✓' : '✗'}</span> ` +
         `<span class="visually-hidden">${ok ? 'Check passes:' : 'Check fails:'} </span>` +
         `left${result.order ? ` <span class="check-order">${result.order}</span> =` : ''} ` +
-        `<output class="lhs">${result.lhs}</output> ${ok ? '=' : '≠'} right <output class="rhs">${result.rhs}</output>${mod}` +
-        (ok ? '' : ` — ${who.toLowerCase()} fails its check`);
+        `<output class="lhs">${side(result.lhs, m?.lhs)}</output> ${ok ? '=' : '≠'} ` +
+        `right <output class="rhs">${side(result.rhs, m?.rhs)}</output>${mod}` +
+        (ok ? '' : ` — ${who.toLowerCase()} fails its check${result.where}`);
     }
   }
 

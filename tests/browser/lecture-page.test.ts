@@ -273,6 +273,42 @@ describeInBrowser('lecture page', () => {
     expect(wide.map((w) => w.id)).not.toContain('matrix-to-quaternion-robust');
   });
 
+  it('a check of two matrices prints each as a matrix; a failing slide version says where its sides differ', async () => {
+    const app = await openApp('#matrix-to-quaternion-matrix', {
+      waitFor: 'html[data-ready="true"]',
+    });
+    const page = app.page;
+    /** Types the values into panel d's fields, as a reader would, and applies them. */
+    const enter = async (d: Derivation, v: Inputs): Promise<void> => {
+      for (const [name, x] of Object.entries(v))
+        await page.locator(`[id="${d.id}"] input[name="${name}"]`).fill(String(x));
+      await page.locator(`[id="${d.id}"] input`).last().dispatchEvent('change');
+    };
+    const m2q = derivations.find((d) => d.id === 'matrix-to-quaternion')!;
+    const v = drawInputs(m2q, seededRandom(SEED));
+    await enter(m2q, v);
+    const expected = checkStep(m2q.steps[0]!, v, false, m2q.components);
+    if (expected.status !== 'equal' || !expected.matrix) throw new Error('R = R should pass');
+    const cells = await page
+      .locator('[id="matrix-to-quaternion-matrix"] .check-matrix')
+      .evaluateAll((ms) => ms.map((m) => Array.from(m.children, (c) => c.textContent)));
+    expect(cells).toEqual([expected.matrix.lhs, expected.matrix.rhs]); // 4×4 a side, by rows
+    expect(cells[0]).toHaveLength(16);
+    // The slide's sign slip in the vector product: the line names the component that comes out wrong.
+    const { d, step } = erratumSteps.find(
+      (e) => e.d.id === 'vector-multiplication' && e.step.id === 'simplify',
+    )!;
+    const w = inputsWhereSlideFails(d, step);
+    await enter(d, w);
+    await page.locator(`[id="${d.id}"] [data-action="all"]`).click();
+    const li = page.locator(`[id="${d.id}-${step.id}"]`);
+    await li.locator('[data-action="slide-version"]').click();
+    const slide = checkStep(step, w, true, d.components);
+    if (slide.status !== 'differ') throw new Error('the slide version should fail');
+    expect(slide.where).toMatch(/^ in [wxyz]/);
+    expect(await li.locator('.check').innerText()).toContain(`fails its check${slide.where}`);
+  });
+
   describe('the page as loaded (one page; the last test shows every step)', () => {
     const loaded = sharedApp('', { waitFor: 'html[data-ready="true"]' });
 

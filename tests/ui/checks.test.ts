@@ -4,7 +4,9 @@ import type { Step } from '../../src/derivations/types';
 import {
   angleDifference,
   checkStep,
+  differingText,
   formatValue,
+  matrixEntryName,
   tupleOrder,
   valuesAgree,
 } from '../../src/ui/checks';
@@ -85,6 +87,51 @@ describe('checks', () => {
     // Names that do not fit the tuple (or a plain number) name nothing.
     expect(tupleOrder([1, 2, 3], ['w', 'x', 'y', 'z'])).toBe('');
     expect(tupleOrder(1, ['w'])).toBe('');
+  });
+
+  it('a failing check says where its sides differ, by the components’ names', () => {
+    const quad: Step = {
+      id: 'p',
+      tex: 'p',
+      why: 'p',
+      check: () => [
+        [1, 2, 3, 4],
+        [1, -2, 3, 4.5],
+      ],
+    };
+    expect(checkStep(quad, {}, false, ['w', 'x', 'y', 'z'])).toMatchObject({
+      status: 'differ',
+      differ: ['x', 'z'],
+      where: ' in x and z',
+    });
+    // Unnamed components are counted from 1; equal sides name nothing.
+    expect(checkStep(quad, {})).toMatchObject({ differ: ['entry 2', 'entry 4'] });
+    expect(checkStep(expand, { a1: 0.7, b1: -1.3 })).toMatchObject({ differ: [], where: '' });
+    expect(differingText(['x', 'y', 'z'], 4)).toBe(' in x, y and z');
+    expect(differingText(['entry 1', 'entry 3'], 3)).toBe(' in entries 1 and 3');
+    expect(differingText(['entry 2'], 3)).toBe(' in entry 2');
+    expect(differingText(['a', 'b', 'c', 'd', 'e'], 16)).toBe(' in 5 of 16 entries');
+  });
+
+  it('a matrix step gives its entries by rows, names a differing entry a_rc, and no tuple order', () => {
+    const identity = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+    const m: Step = {
+      id: 'm',
+      tex: 'm',
+      why: 'm',
+      matrix: 3,
+      check: () => [identity, identity.map((x, i) => (i === 7 ? 0.5 : x))],
+    };
+    const r = checkStep(m, {}, false, ['w', 'x', 'y', 'z']);
+    expect(r).toMatchObject({ status: 'differ', order: '', differ: ['a₃₂'], where: ' in a₃₂' });
+    if (r.status !== 'differ') return;
+    expect(r.matrix).toEqual({
+      size: 3,
+      lhs: identity.map((x) => formatValue(x)),
+      rhs: identity.map((x, i) => formatValue(i === 7 ? 0.5 : x)),
+    });
+    expect(matrixEntryName(0, 4)).toBe('a₁₁');
+    expect(matrixEntryName(11, 4)).toBe('a₃₄');
   });
 
   it('reports a throwing check as an error with its message', () => {
