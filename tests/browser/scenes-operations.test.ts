@@ -324,6 +324,43 @@ describeInBrowser('part-2 scenes', () => {
     await done();
   });
 
+  it('calculator on a phone: while the reader types in q₁, both products stay on screen, in (w, x, y, z)', async () => {
+    const page = await open('#quaternion-calculator', {
+      viewport: { width: 390, height: 600 },
+      isMobile: true,
+      hasTouch: true,
+    });
+    await mounted(page, 'quaternion-calculator');
+    const frame = page.locator('#scene-quaternion-calculator');
+    const x1 = frame.locator('[data-quat="q1"] [data-field="x"]');
+    await x1.scrollIntoViewIfNeeded();
+    await x1.fill('2'); // q₁ = 2i, q₂ = j: q₁q₂ = 2k, q₂q₁ = −2k
+    const live = frame.locator('.calc-live');
+    await expect
+      .poll(() => live.innerText())
+      .toBe(
+        `q₁q₂ = ${formatQuatValue(Q.multiply(Q.quat(0, 2, 0, 0), Q.J))} · ` +
+          `q₂q₁ = ${formatQuatValue(Q.multiply(Q.J, Q.quat(0, 2, 0, 0)))}, as (w, x, y, z)`,
+      );
+    // The products themselves start below the screen; the line sits inside it, under the field.
+    const inView = (selector: string) =>
+      page.locator(selector).evaluate((e) => {
+        const r = e.getBoundingClientRect();
+        return { top: Math.round(r.top), bottom: Math.round(r.bottom), height: innerHeight };
+      });
+    const line = await inView('#scene-quaternion-calculator .calc-live');
+    expect(line.bottom).toBeLessThanOrEqual(line.height);
+    expect(line.top).toBeGreaterThan((await x1.boundingBox())!.y);
+    const products = await inView('#scene-quaternion-calculator [data-value="q1q2"]');
+    expect(products.top).toBeGreaterThan(products.height);
+    expect(await frame.locator('.calc-order').innerText()).toContain('(w, x, y, z)');
+    await page.screenshot({ path: 'test-results/screenshots/ops-calculator-phone-typing.png' });
+    // A wide screen has the results right under the fields: no extra line there.
+    await page.setViewportSize({ width: 1280, height: 900 });
+    expect(await live.isVisible()).toBe(false);
+    await done();
+  });
+
   it('calculator: the state survives a round trip through the URL, and the page’s hash is kept', async () => {
     let page = await open('#quaternion-operations');
     await mounted(page, 'quaternion-calculator');

@@ -106,9 +106,8 @@ export function mount(view: SceneView): MountedScene {
       : '';
   view.listen(linkButton, 'click', () => copy(linkHere(), 'the link'));
   share.append(linkButton, copyNote);
-  view.viewport.append(cards[0].element, cards[1].element, share);
-
   const panel = resultsPanel(view, copy);
+  view.viewport.append(cards[0].element, cards[1].element, share, panel.live);
   view.controls.append(status, panel.element);
 
   // The URL follows the good input (the hash, the page's deep link, is kept).

@@ -17,8 +17,17 @@ import { elementMaker } from '../../widgets/controls';
 /** The results panel, as the scene drives it. */
 export interface ResultsPanel {
   readonly element: HTMLElement;
+  /**
+   * The two products in one line, for the inputs' side: on a phone the results start far below
+   * the fields, so this line stays at the foot of the screen while the reader types (the CSS).
+   */
+  readonly live: HTMLElement;
   show(results: Results): void;
 }
+
+/** How every quaternion in the results prints (the lecture's order). */
+export const ORDER_NOTE =
+  'Quaternions print as (w, x, y, z): the scalar part first, as on the slides.';
 
 /** Copies `text`; the promise says whether it worked (clipboards can be refused). */
 export type CopyFn = (text: string, what: string) => void;
@@ -30,6 +39,10 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
   const doc = view.frame.ownerDocument;
   const el = elementMaker(doc);
   const root = el('div', 'calc-results');
+  root.append(el('p', 'calc-hint calc-order', ORDER_NOTE));
+  // The same numbers as the products below, so screen readers hear them there, once.
+  const live = el('p', 'calc-live');
+  live.setAttribute('aria-hidden', 'true');
   const section = (title: string, key: string) => {
     const s = el('section', 'calc-section');
     s.dataset.result = key;
@@ -154,9 +167,11 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
 
   return {
     element: root,
+    live,
     show(r) {
       noise = r.noise;
       const fv = (x: number) => formatValue(x, noise);
+      live.textContent = `q₁q₂ = ${fq(r.q1q2)} · q₂q₁ = ${fq(r.q2q1)}, as (w, x, y, z)`;
       sum(r.sum);
       q1q2(r.q1q2, r.differs);
       q2q1(r.q2q1, r.differs);
