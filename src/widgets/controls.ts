@@ -185,12 +185,27 @@ export function describeViewport(view: SceneView, label: string, hint: SceneHint
   view.controls.prepend(p);
 }
 
-/** A caption over one side of the picture (decorative: the readouts say the same to screen readers). */
-export function caption(view: SceneView, text: string, side: 'left' | 'right'): HTMLElement {
-  const p = view.frame.ownerDocument.createElement('p');
+/**
+ * A caption over one side of the picture (decorative: the readouts say the same to screen readers).
+ * On a phone the `short` text stands in, on one line, so that it stays clear of the picture.
+ */
+export function caption(
+  view: SceneView,
+  text: string,
+  side: 'left' | 'right',
+  short = text,
+): HTMLElement {
+  const doc = view.frame.ownerDocument;
+  const p = doc.createElement('p');
   p.className = 'scene-caption';
   p.style[side] = '0.5rem';
-  p.textContent = text;
+  const full = doc.createElement('span');
+  full.className = 'caption-full';
+  full.textContent = text;
+  const brief = doc.createElement('span');
+  brief.className = 'caption-short';
+  brief.textContent = short;
+  p.append(full, brief);
   p.setAttribute('aria-hidden', 'true');
   view.viewport.append(p);
   return p;

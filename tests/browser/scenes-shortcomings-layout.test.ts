@@ -38,6 +38,18 @@ describeInBrowser('part-1 scene layout', () => {
         const apart =
           a!.right <= b!.left || b!.right <= a!.left || a!.bottom <= b!.top || b!.bottom <= a!.top;
         expect(apart).toBe(true);
+        // Each caption and the timeline's "t = 0.50" keep to one line (two would cover the spheres).
+        const lines = await app.page
+          .locator(
+            `${frameOf('keyframe-interpolation')} :is(.scene-caption, .scene-timeline output)`,
+          )
+          .evaluateAll((els) =>
+            els.map(
+              (e) => e.getBoundingClientRect().height / parseFloat(getComputedStyle(e).fontSize),
+            ),
+          );
+        expect(lines).toHaveLength(3);
+        for (const ems of lines) expect(ems).toBeLessThan(1.9);
       }
     });
   }

@@ -89,8 +89,8 @@ export function mount(view: SceneView): MountedScene {
   setPosition(model.euler.root, V.scale(right, -SPACING)); // Euler on the left of the picture
   setPosition(model.slerp.root, V.scale(right, SPACING));
 
-  controls.caption(view, 'Euler angles, lerped', 'left');
-  controls.caption(view, 'Quaternion slerp', 'right');
+  controls.caption(view, 'Euler angles, lerped', 'left', 'Euler lerp');
+  controls.caption(view, 'Quaternion slerp', 'right', 'Slerp');
   controls.describeViewport(
     view,
     'Two aeroplanes on one timeline: left, Euler angles lerped; right, quaternion slerp; nose and wingtip paths traced on a sphere round each',
