@@ -39,6 +39,7 @@ export const polarMultiplication: Derivation = {
           value: (v) => ct(productByParts(v)),
         },
       ],
+      'p₁p₂',
     ),
     ...chain(
       (v) => C.modulus(p3(v)),
@@ -131,8 +132,10 @@ export const polarMultiplication: Derivation = {
           tex: '= \\hl{r_1r_2}',
           why: '$r = \\sqrt{a^2 + b^2}$ for $p_1$ and $p_2$',
           value: (v) => C.modulus(p1(v)) * C.modulus(p2(v)),
+          name: 'r₁r₂',
         },
       ],
+      'r₃',
     ),
   ],
   edges: [edge(NAMES, {}), ...edges],

@@ -32,21 +32,36 @@ export interface ChainLine {
   readonly assumes?: Assumption;
   readonly slide?: SlideLine;
   readonly components?: readonly string[];
+  /** What this line's value is called in the checks (plain text, e.g. 'r₁r₂'); else "this line". */
+  readonly name?: string;
+  /** What `from` is called, when the line has one; else "the claim". */
+  readonly fromName?: string;
 }
 
 /**
  * The steps of a chain start = line₀ = line₁ = …: step 0 compares `start` (the claim's left side,
- * computed with src/math) with line₀; step k compares line k−1 with line k, or `from` with line k
- * where a line starts a new claim. So each step checks exactly the equality it adds.
+ * computed with src/math, called `startName` in the checks) with line₀; step k compares line k−1
+ * with line k, or `from` with line k where a line starts a new claim. So each step checks exactly
+ * the equality it adds, and its check line says which two: "the line before = this line".
  */
-export function chain(start: LineValue, lines: readonly ChainLine[]): Step[] {
+export function chain(
+  start: LineValue,
+  lines: readonly ChainLine[],
+  startName = 'computed directly',
+): Step[] {
   return lines.map((line, k) => {
     const left = line.from ?? (k === 0 ? start : lines[k - 1]!.value);
+    const leftName = line.from
+      ? (line.fromName ?? 'the claim')
+      : k === 0
+        ? startName
+        : (lines[k - 1]!.name ?? 'the line before');
     const step: { -readonly [K in keyof Step]: Step[K] } = {
       id: line.id,
       tex: line.tex,
       why: line.why,
       check: (v) => [left(v), line.value(v)],
+      sides: [leftName, line.name ?? 'this line'],
     };
     if (line.compare) step.compare = line.compare;
     if (line.assumes) step.assumes = line.assumes;

@@ -87,6 +87,7 @@ export const matrixToQuaternion: Derivation = {
       why: 'the matrix of the Full Action, $L(q)R(q^{-1})$, for a unit $q$',
       check: (v) => [[...R(v)], [...unitForm(q(v))]],
       matrix: 4,
+      sides: ['L(q)R(q⁻¹)', 'the matrix in w, x, y, z'],
     },
     ...chain(trace1, [
       {

@@ -61,6 +61,11 @@ export interface Step {
   readonly erratum?: Erratum;
   /** Names of a tuple value's components in order, e.g. ['x', 'y', 'z', 'w']; overrides the derivation's. */
   readonly components?: readonly string[];
+  /**
+   * What the check's two sides are, as its line names them (plain text): ['r₃', 'this line'],
+   * ['the line before', 'r₁r₂']. Without it the line says "left" and "right".
+   */
+  readonly sides?: readonly [string, string];
   /** When both sides are n×n matrices (n² entries by rows, as src/math stores them): n. The check prints them as matrices. */
   readonly matrix?: number;
 }

@@ -126,15 +126,18 @@ export function createStepper(
       const mod = step.compare === 'angle' ? ' (mod 2π)' : '';
       const ok = result.status === 'equal';
       const m = result.matrix;
+      // The sides by name ("the line before", "r₁r₂"); the slide's version replaces the right one.
+      const [leftName, ownRight] = step.sides ?? ['left', 'right'];
+      const rightName = slide ? 'the slide’s line' : ownRight;
       const side = (text: string, cells: readonly string[] | undefined): string =>
         m && cells ? matrixHtml(m.size, cells, result.differ) : text;
       out.classList.toggle('check-matrices', m !== undefined);
       out.innerHTML =
         `<span class="check-mark" aria-hidden="true">${ok ? '✓' : '✗'}</span> ` +
         `<span class="visually-hidden">${ok ? 'Check passes:' : 'Check fails:'} </span>` +
-        `left${result.order ? ` <span class="check-order">${result.order}</span> =` : ''} ` +
+        `${leftName}${result.order ? ` <span class="check-order">${result.order}</span> =` : ''} ` +
         `<output class="lhs">${side(result.lhs, m?.lhs)}</output> ${ok ? '=' : '≠'} ` +
-        `right <output class="rhs">${side(result.rhs, m?.rhs)}</output>${mod}` +
+        `${rightName} <output class="rhs">${side(result.rhs, m?.rhs)}</output>${mod}` +
         (ok ? '' : ` — ${who.toLowerCase()} fails its check${result.where}`);
     }
   }

@@ -151,6 +151,17 @@ describe.each(derivations.map((d) => [d.id, d] as const))('derivation %s', (_id,
     expect(failures.slice(0, 5), `${failures.length} failures`).toEqual([]);
   });
 
+  it('a check names its sides in plain words, and a line that continues names the line before', () => {
+    const continues = /^\s*(\\begin\{aligned\}\s*)?&?\s*=/;
+    d.steps.forEach((step, k) => {
+      for (const name of step.sides ?? []) expect(name, step.id).toMatch(/^[^\\$]+$/);
+      const before = d.steps[k - 1];
+      if (!step.sides || !before?.sides || !continues.test(step.tex)) return;
+      const [, previous] = before.sides;
+      expect(step.sides[0], step.id).toBe(previous === 'this line' ? 'the line before' : previous);
+    });
+  });
+
   it('every step holds at every edge value where its assumption holds', () => {
     const failures: string[] = [];
     for (const v of d.edges) {
@@ -214,6 +225,17 @@ describe.each(derivations.map((d) => [d.id, d] as const))('derivation %s', (_id,
 });
 
 // The edges are where the slides assume things away; they must really be tested, not skipped.
+describe('check lines that say what they compare', () => {
+  it('"Polar Multiplication" checks r₃ against the first line, and the last line as r₁r₂', () => {
+    const polar = derivations.find((x) => x.id === 'polar-multiplication')!;
+    const sides = (id: string) => polar.steps.find((st) => st.id === id)!.sides;
+    expect(sides('product')).toEqual(['p₁p₂', 'this line']);
+    expect(sides('r3')).toEqual(['r₃', 'this line']);
+    expect(sides('expand')).toEqual(['the line before', 'this line']);
+    expect(sides('r1r2')).toEqual(['the line before', 'r₁r₂']);
+  });
+});
+
 describe('edge values the slides assume away', () => {
   const byId = new Map(derivations.map((d) => [d.id, d]));
   const stepOf = (d: string, s: string): Step => byId.get(d)!.steps.find((x) => x.id === s)!;
