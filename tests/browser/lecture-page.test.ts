@@ -421,15 +421,17 @@ describeInBrowser('lecture page', () => {
     it('every 4-tuple a check prints names its order: (x, y, z, w) for L(q) and R(q⁻¹), (w, x, y, z) for the lemmas', async () => {
       const app = loaded();
       const page = app.page;
-      // The text each check prints.
+      // The text each check prints: the left side's name ("the line before", "left"), then the order.
       const seen = (selector: string) => page.locator(selector).first().textContent();
       expect(await seen('[id="left-multiplication-sums"] [data-check]')).toMatch(
-        /left \(x, y, z, w\) = \(/,
+        /passes: [^(]+ \(x, y, z, w\) = \(/,
       );
       expect(await seen('[id="full-action"] li.step [data-check]')).toMatch(
-        /left \(x, y, z, w\) = \(/,
+        /passes: [^(]+ \(x, y, z, w\) = \(/,
       );
-      expect(await seen('[id="lemma-2"] li.step [data-check]')).toMatch(/left \(w, x, y, z\) = \(/);
+      expect(await seen('[id="lemma-2"] li.step [data-check]')).toMatch(
+        /passes: [^(]+ \(w, x, y, z\) = \(/,
+      );
       await page.evaluate(() =>
         document
           .querySelectorAll<HTMLButtonElement>('[data-action="all"]')
