@@ -105,6 +105,7 @@ export const lemma1: Derivation = {
         },
         { id: 'q', tex: '= \\hl{q}', why: 'that is $q$', value: (v) => qt(q(v)) },
       ],
+      '(cos θ, v sin θ)',
     ),
   ],
   edges: Q_EDGES,
@@ -191,6 +192,7 @@ export const lemma3: Derivation = {
       },
       { id: 'cancel', tex: '= s', why: '$qq^{-1} = 1$', value: (v) => qt(scalar(v)) },
     ],
+    'qsq⁻¹',
   ),
   edges: [
     { ...quatEdge('q', 1, 0, 0, 0), s: 2 },

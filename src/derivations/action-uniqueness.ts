@@ -70,6 +70,7 @@ export const minusQ: Derivation = {
         compare: 'angle',
       },
     ],
+    '(−q)p(−q)⁻¹',
   ),
   edges: [
     { ...quatEdge('q', 1, 0, 0, 0), px: 1, py: 2, pz: -1 },

@@ -41,6 +41,7 @@ export const complexMultiplication: Derivation = {
         value: (v) => ct(productByParts(v)),
       },
     ],
+    '(a₁ + b₁i)(a₂ + b₂i)',
   ),
   edges: [
     edge(NAMES2, {}),
@@ -100,6 +101,7 @@ export const complexConjugation: Derivation = {
         },
       },
     ],
+    '(a + bi)*',
   ),
   edges: [edge(['a', 'b'], {}), edge(['a', 'b'], { a: 2 }), edge(['a', 'b'], { b: -1.5 })],
 };

@@ -186,6 +186,7 @@ export const whatAboutTheta: Derivation = {
             '$\\theta_3 = \\theta_1 + \\theta_2$ holds modulo $2\\pi$.',
           // The slide's angles of p1, p2, p3 against the points' true angles: they differ by π where a < 0.
           from: (v) => [p1(v), p2(v), p3(v)].map(theta),
+          fromName: 'the angles of p₁, p₂, p₃',
           value: (v) => [p1(v), p2(v), p3(v)].map(slideTheta),
         },
       },
@@ -279,6 +280,7 @@ export const whatAboutTheta: Derivation = {
         },
       },
     ],
+    'θ₃',
   ),
   edges,
 };

@@ -16,6 +16,8 @@ export interface SlideLine {
   readonly value: LineValue;
   /** The left side to compare with, when it is not the step's own (e.g. a tuple of several angles). */
   readonly from?: LineValue;
+  /** What `from` is called in the check line. */
+  readonly fromName?: string;
   /** The reason as the slide's line has it, where the line's own `why` does not fit it. */
   readonly why?: string;
 }
@@ -75,6 +77,7 @@ export function chain(
         check: (v) => [(s.from ?? left)(v), s.value(v)],
       };
       if (s.why) erratum.why = s.why;
+      if (s.from) erratum.sides = [s.fromName ?? 'the correct values', 'the slide’s line'];
       step.erratum = erratum;
     }
     return step;

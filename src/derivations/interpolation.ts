@@ -143,6 +143,7 @@ export const interpolationHack: Derivation = {
           value: (v) => qt(q(v)),
         },
       ],
+      'rⁿ',
     ),
     {
       id: 'n-copies',

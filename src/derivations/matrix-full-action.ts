@@ -106,6 +106,7 @@ export const fullAction: Derivation = {
         value: (v) => [...M4.apply(unitForm(q(v)), pVec(v))],
       },
     ],
+    'qpq⁻¹',
   ),
   edges: [
     { ...quatEdge('q', 1, 0, 0, 0), px: 1, py: 2, pz: 3, pw: 1 },

@@ -136,6 +136,7 @@ export const leftMultiplication: Derivation = {
         value: (v) => [...M4.apply(entries(L_MATRIX, v), pVec(v))],
       },
     ],
+    'qp',
   ),
   edges: [
     { ...quatEdge('q', 1, 0, 0, 0), px: 1, py: 2, pz: 3, pw: 1 },
@@ -279,6 +280,7 @@ export const rightMultiplication: Derivation = {
         value: (v) => [...M4.apply(entries(R_MATRIX, v), pVec(v))],
       },
     ],
+    'pq⁻¹',
   ),
   edges: [
     { ...quatEdge('q', 1, 0, 0, 0), px: 1, py: 2, pz: 3, pw: 1 },

@@ -61,6 +61,7 @@ function component(
     tex: `${id} = \\frac{${top}}{4w}`,
     why: why(4),
     check: (v) => [q(v)[id], diff(v) / (4 * wOf(v))],
+    sides: [`${id} of q`, 'this line'],
     assumes: W_NONZERO,
     erratum: {
       number: 6,
@@ -89,32 +90,36 @@ export const matrixToQuaternion: Derivation = {
       matrix: 4,
       sides: ['L(q)R(q⁻¹)', 'the matrix in w, x, y, z'],
     },
-    ...chain(trace1, [
-      {
-        id: 'trace',
-        tex: 'a_{11} + a_{22} + a_{33} + 1 = 1 - 2(y^2 + z^2) + 1 - 2(x^2 + z^2) + 1 - 2(x^2 + y^2) + 1',
-        why: 'read the diagonal of $R$',
-        value: (v) => {
-          const { x, y, z } = q(v);
-          return 1 - 2 * (y * y + z * z) + 1 - 2 * (x * x + z * z) + 1 - 2 * (x * x + y * y) + 1;
+    ...chain(
+      trace1,
+      [
+        {
+          id: 'trace',
+          tex: 'a_{11} + a_{22} + a_{33} + 1 = 1 - 2(y^2 + z^2) + 1 - 2(x^2 + z^2) + 1 - 2(x^2 + y^2) + 1',
+          why: 'read the diagonal of $R$',
+          value: (v) => {
+            const { x, y, z } = q(v);
+            return 1 - 2 * (y * y + z * z) + 1 - 2 * (x * x + z * z) + 1 - 2 * (x * x + y * y) + 1;
+          },
         },
-      },
-      {
-        id: 'collect',
-        tex: '= \\hl{4(1 - x^2 - y^2 - z^2)}',
-        why: 'each square appears twice',
-        value: (v) => {
-          const { x, y, z } = q(v);
-          return 4 * (1 - x * x - y * y - z * z);
+        {
+          id: 'collect',
+          tex: '= \\hl{4(1 - x^2 - y^2 - z^2)}',
+          why: 'each square appears twice',
+          value: (v) => {
+            const { x, y, z } = q(v);
+            return 4 * (1 - x * x - y * y - z * z);
+          },
         },
-      },
-      {
-        id: 'four-w-squared',
-        tex: '= 4(\\hl{w^2})',
-        why: '$w^2 + x^2 + y^2 + z^2 = 1$',
-        value: (v) => 4 * q(v).w ** 2,
-      },
-    ]),
+        {
+          id: 'four-w-squared',
+          tex: '= 4(\\hl{w^2})',
+          why: '$w^2 + x^2 + y^2 + z^2 = 1$',
+          value: (v) => 4 * q(v).w ** 2,
+        },
+      ],
+      'a₁₁ + a₂₂ + a₃₃ + 1',
+    ),
     {
       id: 'w',
       tex: 'w = \\frac{1}{2} \\sqrt{a_{11} + a_{22} + a_{33} + 1}',
@@ -155,6 +160,7 @@ export const matrixToQuaternion: Derivation = {
           },
         },
       ],
+      'a₃₂ − a₂₃',
     ),
     component('x', [3, 2, 2, 3]),
     component('y', [1, 3, 3, 1]),

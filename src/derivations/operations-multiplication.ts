@@ -70,6 +70,7 @@ export const quaternionMultiplication: Derivation = {
         ],
       },
     ],
+    'q₁q₂',
   ),
   edges: [
     edge(Q_NAMES, {}),
@@ -178,6 +179,7 @@ export const vectorMultiplication: Derivation = {
         },
       },
     ],
+    'v₁v₂',
   ),
   edges: [
     edge(V_NAMES, {}),
@@ -275,6 +277,7 @@ export const moreMultiplication: Derivation = {
           ),
       },
     ],
+    'q₁q₂',
   ),
   edges: [
     edge(M_NAMES, {}),

@@ -102,6 +102,7 @@ export const normAndInverse: Derivation = {
         value: () => qt(Q.IDENTITY),
       },
     ],
+    'N(q)',
   ),
   edges: [
     edge(NAMES, { pw: 1, px: 2 }), // q = 0: no inverse

@@ -60,6 +60,7 @@ export const quaternionProperties: Derivation = {
         },
       },
     ],
+    'sq',
   ),
   edges: [
     // Perpendicular pure quaternions, such as i and j, are the one case where pq = −qp does hold.

@@ -73,6 +73,7 @@ export const extendingTo3d: Derivation = {
           const p = word(num(v, 'a'), num(v, 'b'), 0);
           return wmul(p, wconj(p));
         },
+        fromName: '(a + bi)(a + bi)*',
         value: (v) => wscale(W1, C.modulus(C.complex(num(v, 'a'), num(v, 'b'))) ** 2),
       },
       {
@@ -80,6 +81,7 @@ export const extendingTo3d: Derivation = {
         tex: '(a + bi + cj)(a + bi + cj)^* = (a + bi + cj)\\hl{(a - bi - cj)}',
         why: 'does it work for three? Conjugate by flipping $i$ and $j$ (numbers: coefficients of $1, i, j, ij, ji$)',
         from: (v) => wmul(three(v), wconj(three(v))),
+        fromName: '(a + bi + cj)(a + bi + cj)*',
         value: (v) => {
           const { a, b, c } = v;
           return wmul(
@@ -271,6 +273,7 @@ export const fourthCoordinate: Derivation = {
         value: () => qt(ZERO),
       },
     ],
+    '(bi)(cj)',
   ),
   edges: [
     edge(['b', 'c'], { b: 1, c: 1 }), // the units' own lines: ij = k, …
@@ -350,6 +353,7 @@ export const withQuaternions: Derivation = {
         },
       },
     ],
+    'qq*',
   ),
   edges: [
     edge(ABCD, {}),

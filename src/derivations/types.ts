@@ -44,6 +44,8 @@ export interface Erratum {
    * values ('edges'), for a case the slide assumes away, such as sin θ = 0.
    */
   readonly failsAt?: 'edges';
+  /** What the slide version's two sides are, where its left is not the step's own (see Step.sides). */
+  readonly sides?: readonly [string, string];
 }
 
 /** One line of a derivation. */

@@ -127,8 +127,8 @@ export function createStepper(
       const ok = result.status === 'equal';
       const m = result.matrix;
       // The sides by name ("the line before", "r₁r₂"); the slide's version replaces the right one.
-      const [leftName, ownRight] = step.sides ?? ['left', 'right'];
-      const rightName = slide ? 'the slide’s line' : ownRight;
+      const [leftName, rightName] = (slide ? step.erratum?.sides : undefined) ??
+        (slide ? [step.sides?.[0] ?? 'left', 'the slide’s line'] : step.sides) ?? ['left', 'right'];
       const side = (text: string, cells: readonly string[] | undefined): string =>
         m && cells ? matrixHtml(m.size, cells, result.differ) : text;
       out.classList.toggle('check-matrices', m !== undefined);

@@ -234,6 +234,13 @@ describe('check lines that say what they compare', () => {
     expect(sides('expand')).toEqual(['the line before', 'this line']);
     expect(sides('r1r2')).toEqual(['the line before', 'r₁r₂']);
   });
+
+  it('a slide version with a left side of its own names it: the three angles against the slide’s line', () => {
+    const theta = derivations.find((x) => x.id === 'what-about-theta')!;
+    const start = theta.steps.find((st) => st.id === 'start')!;
+    expect(start.sides).toEqual(['θ₃', 'this line']);
+    expect(start.erratum?.sides).toEqual(['the angles of p₁, p₂, p₃', 'the slide’s line']);
+  });
 });
 
 describe('edge values the slides assume away', () => {
