@@ -14,6 +14,14 @@ import { fixtureDerivation } from '../lecture/fixtures';
 
 const [, expand, iSquared, ratio] = fixtureDerivation.steps;
 
+/** A step whose check always gives these two sides. */
+const stepOf = (lhs: number[], rhs: number[]): Step => ({
+  id: 'p',
+  tex: 'p',
+  why: 'p',
+  check: () => [lhs, rhs],
+});
+
 describe('checks', () => {
   it('formats at four decimals with a true minus sign and no negative zero', () => {
     expect(formatValue(1.23456)).toBe('1.2346');
@@ -66,15 +74,7 @@ describe('checks', () => {
   });
 
   it('names the order of a tuple’s components, from the step or else the derivation', () => {
-    const quad: Step = {
-      id: 'p',
-      tex: 'p',
-      why: 'p',
-      check: () => [
-        [1, 2, 3, 4],
-        [1, 2, 3, 4],
-      ],
-    };
+    const quad = stepOf([1, 2, 3, 4], [1, 2, 3, 4]);
     expect(checkStep(quad, {})).toMatchObject({ status: 'equal', order: '' });
     expect(checkStep(quad, {}, false, ['x', 'y', 'z', 'w'])).toMatchObject({
       order: '(x, y, z, w)',
@@ -90,15 +90,7 @@ describe('checks', () => {
   });
 
   it('a failing check says where its sides differ, by the components’ names', () => {
-    const quad: Step = {
-      id: 'p',
-      tex: 'p',
-      why: 'p',
-      check: () => [
-        [1, 2, 3, 4],
-        [1, -2, 3, 4.5],
-      ],
-    };
+    const quad = stepOf([1, 2, 3, 4], [1, -2, 3, 4.5]);
     expect(checkStep(quad, {}, false, ['w', 'x', 'y', 'z'])).toMatchObject({
       status: 'differ',
       differ: ['x', 'z'],
