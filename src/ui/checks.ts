@@ -21,8 +21,16 @@ export type CheckResult =
       readonly differ: readonly string[];
       /** The same, said after "fails its check": " in x and z", " in 9 of 16 entries", or ''. */
       readonly where: string;
-      /** A step whose sides are n×n matrices: n and each side's entries by rows, as shown; else absent. */
-      readonly matrix?: { readonly size: number; readonly lhs: string[]; readonly rhs: string[] };
+      /** What the two sides are called: the step's (or its slide version's) names, else left and right. */
+      readonly sides: readonly [string, string];
+      /** A step whose sides are n×n matrices: n, each side's entries by rows as shown, and their names. */
+      readonly matrix?: {
+        readonly size: number;
+        readonly lhs: string[];
+        readonly rhs: string[];
+        /** Per entry: its name (a₁₂) where the sides differ there, else ''. */
+        readonly differs: string[];
+      };
     }
   | { readonly status: 'assumption' }
   | { readonly status: 'error'; readonly message: string };
@@ -71,7 +79,7 @@ const SUBSCRIPT = '₀₁₂₃₄₅₆₇₈₉';
 const subscript = (n: number): string => [...String(n)].map((d) => SUBSCRIPT[Number(d)]).join('');
 
 /** The name of entry `i` of an n×n matrix stored by rows, as the slides write it: a₁₁ … aₙₙ. */
-export function matrixEntryName(i: number, size: number): string {
+function matrixEntryName(i: number, size: number): string {
   return `a${subscript(Math.floor(i / size) + 1)}${subscript((i % size) + 1)}`;
 }
 
@@ -79,7 +87,7 @@ export function matrixEntryName(i: number, size: number): string {
  * Where two values differ, by name: the components' `names` when they name every one, a matrix
  * entry's a_rc when the step is an n×n matrix (`size`), else "entry k" counted from 1.
  */
-export function differingParts(
+function differingParts(
   lhs: Value,
   rhs: Value,
   compare: Comparison,
@@ -96,7 +104,7 @@ export function differingParts(
 }
 
 /** What a failing check adds after "fails its check": " in x and z", " in 9 of 16 entries", or ''. */
-export function differingText(differ: readonly string[], total: number): string {
+function differingText(differ: readonly string[], total: number): string {
   if (differ.length === 0) return '';
   if (differ.length > 4) return ` in ${differ.length} of ${total} entries`;
   const list = (parts: readonly string[]): string =>
@@ -135,6 +143,9 @@ export function checkStep(
     const names = step.components ?? components;
     const size = step.matrix ?? 0;
     const differ = agree ? [] : differingParts(lhs, rhs, compare, names, size);
+    const sides: readonly [string, string] = useSlide
+      ? (step.erratum?.sides ?? [step.sides?.[0] ?? 'left', 'the slide’s line'])
+      : (step.sides ?? ['left', 'right']);
     const result = {
       status: agree ? ('equal' as const) : ('differ' as const),
       lhs: l,
@@ -142,12 +153,16 @@ export function checkStep(
       order: size > 0 ? '' : tupleOrder(lhs, names),
       differ,
       where: differingText(differ, typeof lhs === 'number' ? 1 : lhs.length),
+      sides,
     };
     if (size === 0 || typeof lhs === 'number' || typeof rhs === 'number') return result;
     const entries = (side: readonly number[]): string[] => side.map((x) => formatValue(x));
+    const differs = lhs
+      .map((_x, i) => matrixEntryName(i, size))
+      .map((n) => (differ.includes(n) ? n : ''));
     return {
       ...result,
-      matrix: { size, lhs: entries(lhs), rhs: entries(agree ? lhs : rhs) },
+      matrix: { size, lhs: entries(lhs), rhs: entries(agree ? lhs : rhs), differs },
     };
   } catch (error) {
     return { status: 'error', message: error instanceof Error ? error.message : String(error) };

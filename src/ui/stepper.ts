@@ -2,19 +2,19 @@
 // Show all, Reset, the keyboard (→, ← and space), the step number and live numeric checks.
 import { drawInputs, seededRandom } from '../derivations/random';
 import type { Derivation, Inputs } from '../derivations/types';
-import { checkStep, matrixEntryName } from './checks';
+import { checkStep } from './checks';
 import { parseInput } from '../widgets/numbers';
 import { describeNormalization } from './normalization';
 import * as S from './stepper-state';
 
 /**
  * One side of a matrix check, drawn as the matrix ("Rot. Matrix to Quaternion" prints 16 entries a
- * side): `cells` by rows; the entries named in `differ` (a₁₂ …) are marked.
+ * side): `cells` by rows; an entry with a name in `differs` (a₁₂ …) is marked.
  */
-function matrixHtml(size: number, cells: readonly string[], differ: readonly string[]): string {
+function matrixHtml(size: number, cells: readonly string[], differs: readonly string[]): string {
   const cell = (text: string, i: number): string =>
-    differ.includes(matrixEntryName(i, size))
-      ? `<span class="differs" title="${matrixEntryName(i, size)} differs">${text}</span>`
+    differs[i]
+      ? `<span class="differs" title="${differs[i]} differs">${text}</span>`
       : `<span>${text}</span>`;
   return (
     `<span class="visually-hidden">the ${size}×${size} matrix, by rows: </span>` +
@@ -126,12 +126,9 @@ export function createStepper(
       const mod = step.compare === 'angle' ? ' (mod 2π)' : '';
       const ok = result.status === 'equal';
       const m = result.matrix;
-      // The sides by name ("the line before", "r₁r₂"); the slide's version replaces the right one.
-      const [leftName, rightName] = (slide ? step.erratum?.sides : undefined) ??
-        (slide ? [step.sides?.[0] ?? 'left', 'the slide’s line'] : step.sides) ?? ['left', 'right'];
+      const [leftName, rightName] = result.sides; // "the line before", "r₁r₂", …
       const side = (text: string, cells: readonly string[] | undefined): string =>
-        m && cells ? matrixHtml(m.size, cells, result.differ) : text;
-      out.classList.toggle('check-matrices', m !== undefined);
+        m && cells ? matrixHtml(m.size, cells, m.differs) : text;
       out.innerHTML =
         `<span class="check-mark" aria-hidden="true">${ok ? '✓' : '✗'}</span> ` +
         `<span class="visually-hidden">${ok ? 'Check passes:' : 'Check fails:'} </span>` +

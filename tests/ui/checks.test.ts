@@ -4,9 +4,7 @@ import type { Step } from '../../src/derivations/types';
 import {
   angleDifference,
   checkStep,
-  differingText,
   formatValue,
-  matrixEntryName,
   tupleOrder,
   valuesAgree,
 } from '../../src/ui/checks';
@@ -60,6 +58,9 @@ describe('checks', () => {
     const r = checkStep(iSquared, v, true);
     expect(r.status).toBe('differ');
     if (r.status === 'differ') expect(r.lhs).not.toBe(r.rhs);
+    // The slide's version is named as such; a step without names says left and right.
+    expect(r).toMatchObject({ sides: [iSquared.sides?.[0] ?? 'left', 'the slide’s line'] });
+    expect(checkStep(stepOf([1], [1]), {})).toMatchObject({ sides: ['left', 'right'] });
   });
 
   it('says the assumption fails instead of checking', () => {
@@ -99,10 +100,14 @@ describe('checks', () => {
     // Unnamed components are counted from 1; equal sides name nothing.
     expect(checkStep(quad, {})).toMatchObject({ differ: ['entry 2', 'entry 4'] });
     expect(checkStep(expand, { a1: 0.7, b1: -1.3 })).toMatchObject({ differ: [], where: '' });
-    expect(differingText(['x', 'y', 'z'], 4)).toBe(' in x, y and z');
-    expect(differingText(['entry 1', 'entry 3'], 3)).toBe(' in entries 1 and 3');
-    expect(differingText(['entry 2'], 3)).toBe(' in entry 2');
-    expect(differingText(['a', 'b', 'c', 'd', 'e'], 16)).toBe(' in 5 of 16 entries');
+    const where = (lhs: number[], rhs: number[], names?: string[]) => {
+      const r = checkStep(stepOf(lhs, rhs), {}, false, names);
+      return r.status === 'differ' ? r.where : r.status;
+    };
+    expect(where([1, 2, 3, 4], [1, 0, 0, 0], ['w', 'x', 'y', 'z'])).toBe(' in x, y and z');
+    expect(where([1, 2, 3], [0, 2, 0])).toBe(' in entries 1 and 3');
+    expect(where([1, 2, 3], [1, 0, 3])).toBe(' in entry 2');
+    expect(where([1, 2, 3, 4, 5, 6], [0, 0, 0, 0, 0, 6])).toBe(' in 5 of 6 entries');
   });
 
   it('a matrix step gives its entries by rows, names a differing entry a_rc, and no tuple order', () => {
@@ -121,9 +126,20 @@ describe('checks', () => {
       size: 3,
       lhs: identity.map((x) => formatValue(x)),
       rhs: identity.map((x, i) => formatValue(i === 7 ? 0.5 : x)),
+      differs: identity.map((_x, i) => (i === 7 ? 'a₃₂' : '')),
     });
-    expect(matrixEntryName(0, 4)).toBe('a₁₁');
-    expect(matrixEntryName(11, 4)).toBe('a₃₄');
+    // A 4×4 entry by row and column: a₃₄ is the twelfth.
+    const m4 = checkStep(
+      {
+        ...stepOf(
+          Array(16).fill(0),
+          Array.from({ length: 16 }, (_x, i) => (i === 11 ? 1 : 0)),
+        ),
+        matrix: 4,
+      },
+      {},
+    );
+    expect(m4).toMatchObject({ differ: ['a₃₄'] });
   });
 
   it('reports a throwing check as an error with its message', () => {

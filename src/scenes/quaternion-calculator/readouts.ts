@@ -26,8 +26,7 @@ export interface ResultsPanel {
 }
 
 /** How every quaternion in the results prints (the lecture's order). */
-export const ORDER_NOTE =
-  'Quaternions print as (w, x, y, z): the scalar part first, as on the slides.';
+const ORDER_NOTE = 'Quaternions print as (w, x, y, z): the scalar part first, as on the slides.';
 
 /** Copies `text`; the promise says whether it worked (clipboards can be refused). */
 export type CopyFn = (text: string, what: string) => void;
