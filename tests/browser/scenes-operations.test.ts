@@ -85,7 +85,9 @@ describeInBrowser('part-2 scenes', () => {
     expect(ids.length).toBeGreaterThanOrEqual(13);
     for (const id of ids) {
       await mounted(page, id);
-      const covered = await page.evaluate(async (frame) => {
+      // Layout reads after an instant scroll are synchronous: no frame is awaited, so a renderer
+      // that is slow to paint (two test files share two cores) cannot stall the loop.
+      const covered = await page.evaluate((frame) => {
         const f = document.querySelector<HTMLElement>(frame)!;
         const picture = f.querySelector<HTMLElement>('.scene-viewport')!;
         const parts = [...f.querySelectorAll<HTMLElement>('.scene-controls > *')];
@@ -93,7 +95,6 @@ describeInBrowser('part-2 scenes', () => {
         const top = f.getBoundingClientRect().top + window.scrollY;
         for (let y = top - 100; y < top + f.offsetHeight - 200; y += 150) {
           window.scrollTo({ top: y, behavior: 'instant' });
-          await new Promise(requestAnimationFrame);
           const p = picture.getBoundingClientRect();
           for (const c of parts) {
             const r = c.getBoundingClientRect();
