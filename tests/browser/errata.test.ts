@@ -4,7 +4,7 @@ import { expect, it } from 'vitest';
 import { derivations } from '../../src/derivations/index';
 import { slideTitleText } from '../../src/lecture/html';
 import { errata, stepsShowing } from '../../src/lecture/errata';
-import { describeInBrowser, openApp, type AppPage } from './harness';
+import { describeInBrowser, openApp, type AppPage, type OpenOptions } from './harness';
 
 /** Every link of the Errata section: erratum number, derivation, step and its index in the panel. */
 const links = errata.flatMap((e) =>
@@ -19,7 +19,7 @@ const links = errata.flatMap((e) =>
 /** Opens the app at `path`, runs `check`, then asserts the page logged no error and fetched nothing elsewhere. */
 async function withApp(
   path: string,
-  options: Parameters<typeof openApp>[1],
+  options: OpenOptions,
   check: (app: AppPage) => Promise<void>,
 ): Promise<void> {
   const app = await openApp(path, { waitFor: 'html[data-ready="true"]', ...options });
@@ -67,7 +67,7 @@ describeInBrowser('Errata section', () => {
   it('each link opens its derivation at the step, where the slide’s version fails its check', async () => {
     // The scenes are not what is tested here: without WebGL they show their message and cost nothing
     // as the links scroll past them (the software renderer would draw every one on the way).
-    const options: Parameters<typeof openApp>[1] = {
+    const options: OpenOptions = {
       reducedMotion: 'reduce',
       chromiumArgs: ['--disable-webgl', '--disable-webgl2'],
     };

@@ -1,6 +1,13 @@
 // The browser-test harness: one Chromium per test worker, a fresh context per page (closed after its
 // test at the latest), pages that record console errors and every request that leaves the app's origin.
-import { chromium, type Browser, type BrowserContextOptions, type Page } from 'playwright-core';
+import {
+  chromium,
+  type Browser,
+  type BrowserContextOptions,
+  type ConsoleMessage,
+  type Page,
+  type Request,
+} from 'playwright-core';
 import { afterAll, afterEach, beforeAll, describe, expect, inject, onTestFinished } from 'vitest';
 import { CHROMIUM_ARGS } from './chromium-args';
 
@@ -38,6 +45,7 @@ export async function getBrowser(extraArgs: string[] = []): Promise<Browser> {
 afterAll(async () => {
   await browser?.close(); // disconnects: closes this file's contexts, the worker's browser stays
   browser = undefined;
+  idlePages = new Map();
 });
 
 /** A page of the app with what it logged and fetched. */
@@ -49,35 +57,95 @@ export interface AppPage {
   warnings: string[];
   /** Every request whose origin is not the app's. */
   offOrigin: string[];
-  /** Closes the page's context (again: nothing); a page left open is closed after its test. */
+  /** Lets the page go (again: nothing); a page left open is let go after its test. */
   close(): Promise<void>;
 }
 
-/** Opens `path` (relative to the app, e.g. `?embed=x#y`) in a fresh context and waits for load. */
-export async function openApp(
-  path = '',
-  options: BrowserContextOptions & { chromiumArgs?: string[]; waitFor?: string } = {},
-): Promise<AppPage> {
-  const { chromiumArgs = [], waitFor, ...contextOptions } = options;
-  const b = await getBrowser(chromiumArgs);
-  const context = await b.newContext({ viewport: { width: 1280, height: 900 }, ...contextOptions });
+/** What `openApp` takes: a context's options, plus how to open and when the page is ready. */
+export type OpenOptions = BrowserContextOptions & {
+  /** Extra Chromium flags: the page gets a browser of its own (never reused). */
+  chromiumArgs?: string[];
+  /** A selector to wait for after load. */
+  waitFor?: string;
+  /** A script that runs in the page before the app's own, on every load. */
+  initScript?: string;
+};
+
+const VIEWPORT = { width: 1280, height: 900 };
+
+/**
+ * Pages this file's tests have let go, by what they were opened with. The next test that asks for
+ * the same options navigates one (a new document, in the renderer process that is already up):
+ * about 0.7 machine CPU-s for an embedded scene instead of 1.8, and 2.8 instead of 4.4 for the
+ * whole page, measured here. The app keeps nothing between documents (no storage, no cookies).
+ */
+let idlePages = new Map<string, Page[]>();
+
+/** Returns a finished page to a blank, un-emulated state, as a fresh page of its context would be. */
+async function blank(page: Page, options: BrowserContextOptions): Promise<void> {
+  await page.goto('about:blank');
+  await page.emulateMedia({
+    media: null,
+    colorScheme: options.colorScheme ?? 'light',
+    reducedMotion: options.reducedMotion ?? 'no-preference',
+    forcedColors: options.forcedColors ?? 'none',
+  });
+  const viewport = options.viewport ?? VIEWPORT;
+  const now = page.viewportSize();
+  if (now?.width !== viewport.width || now.height !== viewport.height)
+    await page.setViewportSize(viewport);
+  await page.mouse.up();
+  for (const key of ['Shift', 'Control', 'Alt', 'Meta']) await page.keyboard.up(key);
+}
+
+/** A page for `options`: one this file let go, or a new one in a fresh context. */
+async function pageFor(
+  key: string,
+  options: BrowserContextOptions,
+  initScript: string | undefined,
+): Promise<Page> {
+  const idle = idlePages.get(key)?.pop();
+  if (idle && !idle.isClosed()) return idle;
+  const context = await (await getBrowser()).newContext({ viewport: VIEWPORT, ...options });
   // Two test files share the 2-core machine: a wait may take longer than playwright's default 30 s.
   context.setDefaultTimeout(90_000);
   const page = await context.newPage();
+  if (initScript) await page.addInitScript(initScript);
+  return page;
+}
+
+/**
+ * Opens `path` (relative to the app, e.g. `?embed=x#y`) in a new document and waits for load: in
+ * a page of its own context, which later tests of this file with the same options reuse.
+ */
+export async function openApp(path = '', options: OpenOptions = {}): Promise<AppPage> {
+  const { chromiumArgs = [], waitFor, initScript, ...contextOptions } = options;
+  const own = chromiumArgs.length > 0 ? await getBrowser(chromiumArgs) : undefined;
+  const key = JSON.stringify([contextOptions, initScript ?? '']);
+  let page: Page;
+  if (own) {
+    const context = await own.newContext({ viewport: VIEWPORT, ...contextOptions });
+    context.setDefaultTimeout(90_000);
+    page = await context.newPage();
+    if (initScript) await page.addInitScript(initScript);
+  } else page = await pageFor(key, contextOptions, initScript);
   const origin = new URL(baseUrl()).origin;
   const errors: string[] = [];
   const warnings: string[] = [];
   const offOrigin: string[] = [];
-  page.on('console', (msg) => {
+  const onConsole = (msg: ConsoleMessage): void => {
     if (msg.type() === 'error') errors.push(msg.text());
     if (msg.type() === 'warning') warnings.push(msg.text());
-  });
-  page.on('pageerror', (err) => errors.push(`pageerror: ${err.message}`));
-  page.on('request', (req) => {
+  };
+  const onPageError = (err: Error): void => void errors.push(`pageerror: ${err.message}`);
+  const onRequest = (req: Request): void => {
     const url = req.url();
     if (url.startsWith('data:') || url.startsWith('blob:') || url === 'about:blank') return;
     if (new URL(url).origin !== origin) offOrigin.push(url);
-  });
+  };
+  page.on('console', onConsole);
+  page.on('pageerror', onPageError);
+  page.on('request', onRequest);
   let closed = false;
   const app: AppPage = {
     page,
@@ -87,8 +155,16 @@ export async function openApp(
     close: async () => {
       if (closed) return;
       closed = true;
-      await context.close();
-      if (chromiumArgs.length > 0) await b.close();
+      page.off('console', onConsole);
+      page.off('pageerror', onPageError);
+      page.off('request', onRequest);
+      if (own) return own.close();
+      try {
+        await blank(page, contextOptions);
+      } catch {
+        return page.context().close(); // crashed or closed: nothing to reuse
+      }
+      idlePages.set(key, [...(idlePages.get(key) ?? []), page]);
     },
   };
   closeAfterTest(app);
@@ -101,10 +177,7 @@ export async function openApp(
  * One page for the tests of a describe block that only read it (or, last, change it): opened once
  * before them; after them it must have logged no error and fetched nothing off the app's origin.
  */
-export function sharedApp(
-  path: string,
-  options: Parameters<typeof openApp>[1] = {},
-): () => AppPage {
+export function sharedApp(path: string, options: OpenOptions = {}): () => AppPage {
   let app: AppPage | undefined;
   beforeAll(async () => {
     app = await openApp(path, options);

@@ -16,6 +16,7 @@ import {
   pageStill,
   saveScreenshot as saveWindowScreenshot,
   type AppPage,
+  type OpenOptions,
 } from './harness';
 import { saveScreenshot, settle, showScene } from './scenes-support';
 
@@ -83,10 +84,7 @@ const stillPicture = (page: Page): Promise<number> => pageStill(page, `${FRAME} 
 /** The degrees a cell starts with ("179.5° (step by step)" reads 179.5). */
 const readDegrees = (text: string) => Number(/^[−-]?[\d.]+/.exec(text)?.[0].replace('−', '-'));
 
-async function openArcball(
-  path = '?embed=arcball',
-  options: Parameters<typeof openApp>[1] = {},
-): Promise<AppPage> {
+async function openArcball(path = '?embed=arcball', options: OpenOptions = {}): Promise<AppPage> {
   const app = await openApp(path, options);
   await showScene(app.page, 'arcball');
   return app;

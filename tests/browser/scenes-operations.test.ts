@@ -7,7 +7,7 @@ import * as C from '../../src/math/complex';
 import * as Q from '../../src/math/quaternion';
 import { cartesianText } from '../../src/scenes/complex-plane/logic';
 import { formatQuatValue } from '../../src/scenes/quaternion-calculator/logic';
-import { describeInBrowser, openApp, runAxe, type AppPage } from './harness';
+import { describeInBrowser, openApp, runAxe, type AppPage, type OpenOptions } from './harness';
 import { overlappingPairs, saveScreenshot, SCENES } from './scenes-support';
 
 const IDS = ['complex-plane', 'three-vs-four', 'quaternion-calculator'] as const;
@@ -42,7 +42,7 @@ const productReadout = (page: Page) => page.locator('#scene-complex-plane .cp-pr
 
 describeInBrowser('part-2 scenes', () => {
   let app: AppPage | undefined;
-  const open = async (path: string, options: Parameters<typeof openApp>[1] = {}) => {
+  const open = async (path: string, options: OpenOptions = {}) => {
     await app?.close();
     app = await openApp(path, options);
     return app.page;

@@ -3,7 +3,7 @@
 import { mkdir } from 'node:fs/promises';
 import type { Page } from 'playwright-core';
 import { expect } from 'vitest';
-import { baseUrl, openApp, type AppPage } from './harness';
+import { openApp, type AppPage, type OpenOptions } from './harness';
 import type { SceneStats } from '../../src/host/stats';
 
 /**
@@ -29,14 +29,8 @@ const INSTRUMENT = `(() => {
 })();`;
 
 /** Opens the app with the instrumentation in place from the first script on. */
-export async function openInstrumented(
-  path: string,
-  options: Parameters<typeof openApp>[1] = {},
-): Promise<AppPage> {
-  const app = await openApp('about:blank', options); // a blank first page: the app loads once
-  await app.page.addInitScript(INSTRUMENT);
-  await app.page.goto(new URL(path, baseUrl()).href, { waitUntil: 'load' });
-  return app;
+export async function openInstrumented(path: string, options: OpenOptions = {}): Promise<AppPage> {
+  return openApp(path, { ...options, initScript: INSTRUMENT });
 }
 
 /**
@@ -46,7 +40,7 @@ export async function openInstrumented(
 export async function openScene(
   id: string,
   path = '',
-  options: Parameters<typeof openApp>[1] = {},
+  options: OpenOptions = {},
 ): Promise<{ app: AppPage; page: Page; frames: number }> {
   const app = await openInstrumented(path, options);
   await showScene(app.page, id);
