@@ -223,7 +223,12 @@ export function expectCleanPages(): void {
  */
 export function pageStill(page: Page, selector?: string): Promise<number> {
   return page.evaluate(async (sel) => {
-    const nextFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
+    // The next frame, or a second without one: a stalled renderer then meets the deadline below.
+    const nextFrame = () =>
+      new Promise<void>((resolve) => {
+        requestAnimationFrame(() => resolve());
+        setTimeout(resolve, 1000);
+      });
     const measure = () =>
       `${document.documentElement.scrollHeight} ${sel ? document.querySelector(sel)!.getBoundingClientRect().top : NaN}`;
     const loading = () =>

@@ -85,7 +85,12 @@ export async function showScene(page: Page, id: string): Promise<void> {
  */
 export function settle(page: Page, id: string): Promise<number> {
   return page.evaluate(async (sceneId) => {
-    const nextFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
+    // The next frame, or a second without one: a stalled renderer then meets the deadline below.
+    const nextFrame = () =>
+      new Promise<void>((resolve) => {
+        requestAnimationFrame(() => resolve());
+        setTimeout(resolve, 1000);
+      });
     const deadline = performance.now() + 60_000;
     let frames = -1;
     for (let quiet = 0; quiet < 2;) {
