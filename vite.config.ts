@@ -60,6 +60,9 @@ export default defineConfig({
           include: ['tests/browser/**/*.test.ts'],
           environment: 'node',
           globalSetup: ['tests/browser/global-setup.ts'],
+          // A worker's files share its modules: one connection to its Chromium and one pool of
+          // pages for all of them (tests/browser/harness.ts), not a new one per file.
+          isolate: false,
           testTimeout: 240_000,
           hookTimeout: 120_000,
         },

@@ -23,8 +23,9 @@ export const baseUrl = (): string => inject('baseUrl');
 let browser: Browser | undefined;
 
 /**
- * The Chromium for this file: with no extra flags, this worker's browser started by the global
- * setup (connecting takes milliseconds); with extra flags, a browser of its own, never downloaded.
+ * The Chromium for this worker's files: with no extra flags, the worker's browser started by the
+ * global setup (connected once; the connection lasts as long as the worker, and the global teardown
+ * closes the browser); with extra flags, a browser of its own, never downloaded.
  */
 export async function getBrowser(extraArgs: string[] = []): Promise<Browser> {
   if (extraArgs.length > 0) {
@@ -41,12 +42,6 @@ export async function getBrowser(extraArgs: string[] = []): Promise<Browser> {
   }
   return browser;
 }
-
-afterAll(async () => {
-  await browser?.close(); // disconnects: closes this file's contexts, the worker's browser stays
-  browser = undefined;
-  idlePages = new Map();
-});
 
 /** A page of the app with what it logged and fetched. */
 export interface AppPage {
@@ -74,12 +69,21 @@ export type OpenOptions = BrowserContextOptions & {
 const VIEWPORT = { width: 1280, height: 900 };
 
 /**
- * Pages this file's tests have let go, by what they were opened with. The next test that asks for
- * the same options navigates one (a new document, in the renderer process that is already up):
- * about 0.7 machine CPU-s for an embedded scene instead of 1.8, and 2.8 instead of 4.4 for the
+ * Pages that tests have let go, by what they were opened with, oldest first. The next test that
+ * asks for the same options navigates one (a new document, in the renderer process that is already
+ * up): about 0.7 machine CPU-s for an embedded scene instead of 1.8, and 2.8 instead of 4.4 for the
  * whole page, measured here. The app keeps nothing between documents (no storage, no cookies).
+ * The browser files share a worker's modules (`isolate: false`), so this pool, like the
+ * connection, serves every file the worker runs; past MAX_IDLE pages the oldest one is closed.
  */
-let idlePages = new Map<string, Page[]>();
+const idlePages: { key: string; page: Page }[] = [];
+const MAX_IDLE = 4;
+
+/** Keeps `page` for a later test with the same options, closing the oldest idle page past the cap. */
+async function keep(key: string, page: Page): Promise<void> {
+  idlePages.push({ key, page });
+  if (idlePages.length > MAX_IDLE) await idlePages.shift()!.page.context().close();
+}
 
 /** Returns a finished page to a blank, un-emulated state, as a fresh page of its context would be. */
 async function blank(page: Page, options: BrowserContextOptions): Promise<void> {
@@ -104,7 +108,8 @@ async function pageFor(
   options: BrowserContextOptions,
   initScript: string | undefined,
 ): Promise<Page> {
-  const idle = idlePages.get(key)?.pop();
+  const i = idlePages.map((p) => p.key).lastIndexOf(key);
+  const idle = i >= 0 ? idlePages.splice(i, 1)[0]!.page : undefined;
   if (idle && !idle.isClosed()) return idle;
   const context = await (await getBrowser()).newContext({ viewport: VIEWPORT, ...options });
   // Two test files share the 2-core machine: a wait may take longer than playwright's default 30 s.
@@ -164,7 +169,7 @@ export async function openApp(path = '', options: OpenOptions = {}): Promise<App
       } catch {
         return page.context().close(); // crashed or closed: nothing to reuse
       }
-      idlePages.set(key, [...(idlePages.get(key) ?? []), page]);
+      await keep(key, page);
     },
   };
   closeAfterTest(app);
