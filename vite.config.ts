@@ -1,6 +1,7 @@
 // Vite builds the static app; vitest runs two projects: pure unit tests, and browser tests in Chromium.
 // The plugin `lecture-page` renders the lecture (registry + derivations, typeset with KaTeX) into
 // index.html at dev and build time, so the browser receives finished HTML and no KaTeX JavaScript.
+import { createHash } from 'node:crypto';
 import { availableParallelism } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { runnerImport, type Plugin } from 'vite';
@@ -32,9 +33,47 @@ function lecturePage(): Plugin {
   };
 }
 
+/**
+ * The built page's Content-Security-Policy. Scripts come only from the page's own origin, plus the
+ * inline scripts the build itself wrote (allowed by their hashes, so one injected at run time never
+ * runs). Inline style attributes stay allowed: KaTeX positions every glyph with them. Fonts may be
+ * data: URIs (Vite inlines the smallest KaTeX font). Not in dev: Vite's dev server injects styles.
+ */
+export function contentSecurityPolicy(html: string): string {
+  const hashes = [...html.matchAll(/<script>([\s\S]*?)<\/script>/g)].map(
+    ([, body]) => `'sha256-${createHash('sha256').update(body!).digest('base64')}'`,
+  );
+  return [
+    "default-src 'self'",
+    ['script-src', "'self'", ...hashes].join(' '),
+    "style-src 'self' 'unsafe-inline'",
+    "font-src 'self' data:",
+    "object-src 'none'",
+    "base-uri 'self'",
+    "form-action 'self'",
+  ].join('; ');
+}
+
+/** Puts the policy first in the built page's head, before anything it governs. */
+function lockedDown(): Plugin {
+  return {
+    name: 'content-security-policy',
+    apply: 'build',
+    transformIndexHtml: {
+      order: 'post',
+      handler: (html) =>
+        html.replace(
+          /<head>/,
+          () =>
+            `<head>\n    <meta http-equiv="Content-Security-Policy" content="${contentSecurityPolicy(html)}" />`,
+        ),
+    },
+  };
+}
+
 export default defineConfig({
   base: './',
-  plugins: [lecturePage()],
+  plugins: [lecturePage(), lockedDown()],
   build: {
     outDir: 'dist',
     target: 'es2022',

@@ -1,5 +1,6 @@
 // The browser-test harness: one Chromium per test worker, a fresh context per page (closed after its
 // test at the latest), pages that record console errors and every request that leaves the app's origin.
+import { readFile } from 'node:fs/promises';
 import {
   chromium,
   type Browser,
@@ -269,12 +270,17 @@ export interface AxeViolation {
   nodes: string[];
 }
 
+let axeSource: string | undefined;
+
 /** Runs axe-core (injected from node_modules, never fetched) for WCAG 2.1 A and AA on the page. */
 export async function runAxe(
   page: Page,
   scope: { include?: string; exclude?: string[] } = {},
 ): Promise<AxeViolation[]> {
-  await page.addScriptTag({ path: 'node_modules/axe-core/axe.min.js' });
+  // Evaluated through the DevTools protocol, which the page's script-src does not govern; a script
+  // tag (addScriptTag) would be inline, and the page's Content-Security-Policy refuses it.
+  axeSource ??= await readFile('node_modules/axe-core/axe.min.js', 'utf8');
+  await page.evaluate(`${axeSource}\n;void 0`);
   return page.evaluate(
     async ({ include, exclude }) => {
       type AxeResult = {
