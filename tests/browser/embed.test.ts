@@ -20,11 +20,17 @@ describeInBrowser('embed mode', () => {
 
   it('posts its height to the parent in the documented shape', async () => {
     const id = derivationIds[0];
-    // The parent page: any page of the same server, its content replaced by an iframe.
+    // The parent page: any page of the same server, its content replaced by an iframe. The
+    // listener goes in through the DevTools protocol: the page's policy refuses inline scripts.
     await shared().page.goto(new URL('?embed=none-such', baseUrl()).href);
-    await shared().page.setContent(
-      `<script>window.messages = []; addEventListener('message', (e) => messages.push(e.data));</script>` +
-        `<iframe title="embed" style="width:360px;height:200px" src="${new URL(`?embed=${id}`, baseUrl()).href}"></iframe>`,
+    await shared().page.evaluate(
+      (src) => {
+        const w = window as unknown as { messages: unknown[] };
+        w.messages = [];
+        addEventListener('message', (e) => w.messages.push(e.data));
+        document.body.innerHTML = `<iframe title="embed" style="width:360px;height:200px" src="${src}"></iframe>`;
+      },
+      new URL(`?embed=${id}`, baseUrl()).href,
     );
     await shared().page.waitForFunction(
       () => (window as unknown as { messages: unknown[] }).messages.length > 0,
