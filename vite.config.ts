@@ -39,7 +39,7 @@ function lecturePage(): Plugin {
  * runs). Inline style attributes stay allowed: KaTeX positions every glyph with them. Fonts may be
  * data: URIs (Vite inlines the smallest KaTeX font). Not in dev: Vite's dev server injects styles.
  */
-export function contentSecurityPolicy(html: string): string {
+function contentSecurityPolicy(html: string): string {
   const hashes = [...html.matchAll(/<script>([\s\S]*?)<\/script>/g)].map(
     ([, body]) => `'sha256-${createHash('sha256').update(body!).digest('base64')}'`,
   );

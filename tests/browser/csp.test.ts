@@ -3,6 +3,7 @@
 // hostile addresses show their text as text. Chromium logs every violation as a console error, so
 // every browser test that expects no errors also holds the page to the policy: the full scroll in
 // scenes-host, presenter mode in lecture-presenter, each embed in embed-panels and embed.
+import type { Page } from 'playwright-core';
 import { expect, it } from 'vitest';
 import { describeInBrowser, openApp } from './harness';
 
@@ -16,7 +17,7 @@ const RECORD_VIOLATIONS = `(() => {
 /** Markup that runs a script if it is ever parsed as HTML. */
 const HOSTILE = '<img src=x onerror="window.__pwned=1">';
 
-const violations = (page: import('playwright-core').Page): Promise<string[]> =>
+const violations = (page: Page): Promise<string[]> =>
   page.evaluate(() => (window as unknown as { __violations: string[] }).__violations);
 
 describeInBrowser('content security policy', () => {

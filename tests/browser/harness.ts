@@ -1,5 +1,6 @@
-// The browser-test harness: one Chromium per test worker, a fresh context per page (closed after its
-// test at the latest), pages that record console errors and every request that leaves the app's origin.
+// The browser-test harness: one Chromium per test worker, each page in a context of its own and reused
+// by later tests with the same options (blanked in between), pages that record console errors and
+// every request that leaves the app's origin.
 import { readFile } from 'node:fs/promises';
 import {
   chromium,
@@ -103,16 +104,13 @@ async function blank(page: Page, options: BrowserContextOptions): Promise<void> 
   for (const key of ['Shift', 'Control', 'Alt', 'Meta']) await page.keyboard.up(key);
 }
 
-/** A page for `options`: one this file let go, or a new one in a fresh context. */
-async function pageFor(
-  key: string,
+/** A new page in a fresh context of browser `b`, with `initScript` in place. */
+async function newPage(
+  b: Browser,
   options: BrowserContextOptions,
   initScript: string | undefined,
 ): Promise<Page> {
-  const i = idlePages.map((p) => p.key).lastIndexOf(key);
-  const idle = i >= 0 ? idlePages.splice(i, 1)[0]!.page : undefined;
-  if (idle && !idle.isClosed()) return idle;
-  const context = await (await getBrowser()).newContext({ viewport: VIEWPORT, ...options });
+  const context = await b.newContext({ viewport: VIEWPORT, ...options });
   // Two test files share the 2-core machine: a wait may take longer than playwright's default 30 s.
   context.setDefaultTimeout(90_000);
   const page = await context.newPage();
@@ -120,21 +118,24 @@ async function pageFor(
   return page;
 }
 
+/** The idle page kept under `key`, if there is one still open (taken out of the pool). */
+function idlePage(key: string): Page | undefined {
+  const i = idlePages.map((p) => p.key).lastIndexOf(key);
+  const page = i >= 0 ? idlePages.splice(i, 1)[0]!.page : undefined;
+  return page && !page.isClosed() ? page : undefined;
+}
+
 /**
  * Opens `path` (relative to the app, e.g. `?embed=x#y`) in a new document and waits for load: in
- * a page of its own context, which later tests of this file with the same options reuse.
+ * a page of its own context, which later tests with the same options reuse.
  */
 export async function openApp(path = '', options: OpenOptions = {}): Promise<AppPage> {
   const { chromiumArgs = [], waitFor, initScript, ...contextOptions } = options;
   const own = chromiumArgs.length > 0 ? await getBrowser(chromiumArgs) : undefined;
   const key = JSON.stringify([contextOptions, initScript ?? '']);
-  let page: Page;
-  if (own) {
-    const context = await own.newContext({ viewport: VIEWPORT, ...contextOptions });
-    context.setDefaultTimeout(90_000);
-    page = await context.newPage();
-    if (initScript) await page.addInitScript(initScript);
-  } else page = await pageFor(key, contextOptions, initScript);
+  const page = own
+    ? await newPage(own, contextOptions, initScript)
+    : (idlePage(key) ?? (await newPage(await getBrowser(), contextOptions, initScript)));
   const origin = new URL(baseUrl()).origin;
   const errors: string[] = [];
   const warnings: string[] = [];
