@@ -57,6 +57,12 @@ describeInBrowser('content security policy', () => {
     expect(seen).toEqual({ pwned: 0, images: 0 });
     expect(await violations(app.page)).toEqual([]);
     expect(app.errors).toEqual([]);
+    if (path.startsWith('?calc-q1=')) {
+      // The calculator says which part of the link it could not read, quoting it as text.
+      expect(
+        await app.page.locator('#scene-quaternion-calculator .calc-link-note').innerText(),
+      ).toContain(`“calc-q1=${HOSTILE}” cannot be read`);
+    }
     if (path.startsWith('?embed=')) {
       // The message names the id as the reader typed it, as text.
       expect(await app.page.locator('.embed-error h1').innerText()).toBe(

@@ -9,7 +9,7 @@ import { createStore } from '../../state/store';
 import { inputCard } from './controls';
 import { computeResults, inputOf, readQuat, type QuatInput } from './logic';
 import { resultsPanel } from './readouts';
-import { readUrlState, writeUrlState } from './url-state';
+import { readUrlState, unreadableLinkNote, writeUrlState } from './url-state';
 import * as Q from '../../math/quaternion';
 import './quaternion-calculator.css';
 
@@ -52,7 +52,15 @@ export function mount(view: SceneView): MountedScene {
   status.className = 'calc-status';
   status.setAttribute('aria-live', 'polite');
 
+  // A link whose values cannot be read says so above the inputs, until the reader types.
+  const linkNote = doc.createElement('p');
+  linkNote.className = 'calc-link-note';
+  linkNote.setAttribute('role', 'status');
+  linkNote.textContent = unreadableLinkNote(win?.location.search ?? '', START);
+  linkNote.hidden = linkNote.textContent === '';
+
   const onChange = (index: 0 | 1) => (input: QuatInput) => {
+    linkNote.hidden = true;
     const r = readQuat(input);
     const card = cards[index];
     if (r.ok) card.showErrors({});
@@ -107,7 +115,7 @@ export function mount(view: SceneView): MountedScene {
   view.listen(linkButton, 'click', () => copy(linkHere(), 'the link'));
   share.append(linkButton, copyNote);
   const panel = resultsPanel(view, copy);
-  view.viewport.append(cards[0].element, cards[1].element, share, panel.live);
+  view.viewport.append(linkNote, cards[0].element, cards[1].element, share, panel.live);
   view.controls.append(status, panel.element);
 
   // The URL follows the good input (the hash, the page's deep link, is kept).

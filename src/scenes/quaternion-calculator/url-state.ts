@@ -48,6 +48,30 @@ export function readUrlState(
 }
 
 /**
+ * What the reader is told when a link holds a calculator parameter that does not describe a
+ * quaternion (a typo, a cut-off link, markup): which one, what it held (as text), what the
+ * calculator reads, and that it starts from its own values. '' when every parameter is readable.
+ */
+export function unreadableLinkNote(
+  search: string,
+  fallback: readonly [QuatInput, QuatInput],
+): string {
+  const params = new URLSearchParams(search);
+  const read = readUrlState(search, fallback);
+  const unread = URL_KEYS.flatMap((key, i) => {
+    const value = params.get(key);
+    return value !== null && read[i] === null ? [`${key}=${value}`] : [];
+  });
+  if (unread.length === 0) return '';
+  const quoted = unread.map((u) => `“${u}”`).join(' and ');
+  return (
+    `The link’s ${quoted} cannot be read: the calculator takes four numbers w,x,y,z ` +
+    `(calc-q1=1,0,0,0) or an axis and an angle in degrees (calc-q2=axis:0,0,1,90). ` +
+    `It starts from its own values instead.`
+  );
+}
+
+/**
  * The query string with the calculator's parameters set to `inputs` (or removed where an input is
  * null), every other parameter kept in order. Commas stay readable. Returns '' or '?…'.
  */

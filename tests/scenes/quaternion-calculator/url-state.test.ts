@@ -9,6 +9,7 @@ import {
   decodeInput,
   encodeInput,
   readUrlState,
+  unreadableLinkNote,
   writeUrlState,
 } from '../../../src/scenes/quaternion-calculator/url-state';
 import { SEED } from '../../support/close';
@@ -83,6 +84,19 @@ describe('calculator URL state', () => {
         expect(encodeInput(back!)).toBe(encodeInput(input));
       }),
       { numRuns: 1000, seed: SEED },
+    );
+  });
+
+  it('a link it cannot read is named, as it was written, with what the calculator takes', () => {
+    expect(unreadableLinkNote('?calc-q1=1,2,3,4&calc-q2=axis:0,0,1,90', START)).toBe('');
+    expect(unreadableLinkNote('?embed=quaternion-calculator', START)).toBe('');
+    const note = unreadableLinkNote('?calc-q1=1,2,3&calc-q2=<b>x</b>', START);
+    expect(note).toContain('“calc-q1=1,2,3” and “calc-q2=<b>x</b>” cannot be read');
+    expect(note).toContain('four numbers w,x,y,z');
+    expect(note).toContain('It starts from its own values instead.');
+    // A zero axis is no rotation: read as written, it is refused too.
+    expect(unreadableLinkNote('?calc-q2=axis:0,0,0,90', START)).toContain(
+      '“calc-q2=axis:0,0,0,90”',
     );
   });
 
