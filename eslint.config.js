@@ -44,4 +44,32 @@ export default tseslint.config(
       ],
     },
   },
+  {
+    // Lessons are data and generators, like the derivations; they may also format numbers.
+    files: ['src/lessons/**/*.ts'],
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            { group: ['three', 'three/*', 'katex', 'katex/*'], message: 'Lessons are pure data.' },
+            {
+              group: [
+                '**/ui/**',
+                '**/host/**',
+                '**/widgets/**',
+                '!**/widgets/numbers',
+                '**/scenes/*/**',
+              ],
+              message: 'Lessons import src/math, src/derivations and the number formatter only.',
+            },
+          ],
+        },
+      ],
+      'no-restricted-globals': [
+        'error',
+        ...domGlobals.map((name) => ({ name, message: 'No DOM in lessons.' })),
+      ],
+    },
+  },
 );

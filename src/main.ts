@@ -2,10 +2,12 @@
 import 'katex/dist/katex.min.css';
 import './styles/main.css';
 import './styles/errata.css';
+import './styles/lessons.css';
 import './styles/print.css';
 import { setUpContents } from './ui/contents';
 import { enterEmbed, embedIdFrom } from './ui/embed';
 import { setUpEmbedSnippets } from './ui/embed-snippets';
+import { setUpLessons } from './ui/lessons/index';
 import { watchOverflow } from './ui/overflow';
 import { readPageIndex, resolveHash } from './ui/page-index';
 import { createPresenter, type Presenter } from './ui/presenter';
@@ -16,6 +18,8 @@ import { derivations } from './derivations/index';
 
 const embedId = embedIdFrom(location.search);
 if (embedId !== null) enterEmbed(document, embedId);
+
+setUpLessons(document);
 
 let presenter: Presenter | undefined;
 const overflow = watchOverflow(document);
@@ -51,8 +55,8 @@ function openHash(scroll: boolean): string | undefined {
       ? `${target.derivation}-${target.step}`
       : target.kind === 'scene'
         ? `scene-${target.id}`
-        : target.kind === 'part'
-          ? `part-${target.id}`
+        : target.kind === 'part' || target.kind === 'predict' || target.kind === 'quiz'
+          ? `${target.kind}-${target.id}`
           : target.id;
   const element = document.getElementById(domId);
   if (scroll) element?.scrollIntoView({ block: 'start', behavior: 'instant' });

@@ -142,3 +142,15 @@ export function proseToText(text: string): string {
     )
     .join('');
 }
+
+/**
+ * Content kept out of the DOM until it is needed (a later derivation step, a lesson's feedback): a
+ * `<noscript>` with scripting on is one text node (parsing it costs almost nothing, and it is never
+ * styled or laid out); src/ui/deferred.ts parses that text when the content is first shown. With
+ * scripting off, the browser parses it as the page, so everything still reads in order. The
+ * element around it carries `data-deferred`.
+ */
+export function deferred(html: string): string {
+  if (/<\/noscript/i.test(html)) throw new Error('Deferred content cannot contain </noscript>.');
+  return `<noscript>${html}</noscript>`;
+}

@@ -4,7 +4,7 @@
 import type { Derivation, Step } from '../derivations/types';
 import type { TexRenderer } from '../ui/tex';
 import { erratumName } from './errata';
-import { escapeHtml, proseToText, renderInline, slideTitleText } from './html';
+import { deferred, escapeHtml, proseToText, renderInline, slideTitleText } from './html';
 
 /** DOM id (and deep link) of a derivation step: `<derivation id>-<step id>`. */
 export function stepDomId(derivationId: string, stepId: string): string {
@@ -82,17 +82,6 @@ function renderWhy(step: Step, tex: TexRenderer): string {
   return slideWhy
     ? `${why}<span class="why" data-version="slide" hidden>${renderInline(slideWhy, tex)}</span>`
     : why;
-}
-
-/**
- * A later step's content, kept out of the DOM until the stepper opens the step. A `<noscript>` with
- * scripting on is one text node (parsing it costs almost nothing, and it is never styled or laid
- * out); src/ui/stepper.ts parses that text when the step is first shown. With scripting off, the
- * browser parses it as the page, so every step still reads in order.
- */
-function deferred(html: string): string {
-  if (/<\/noscript/i.test(html)) throw new Error('A deferred step cannot contain </noscript>.');
-  return `<noscript>${html}</noscript>`;
 }
 
 function renderStep(d: Derivation, step: Step, index: number, tex: TexRenderer): string {

@@ -8,6 +8,13 @@ import { escapeHtml, renderDisplay, renderInline, slideTitleText } from './html'
 import { renderDerivation } from './render-derivation';
 import { renderEmbed } from './render-embed';
 import {
+  renderCheckpoint,
+  renderExercise,
+  renderSelfTest,
+  type LessonContext,
+} from './render-lessons';
+import type { Checkpoint, ExerciseKind, SelfTest } from '../lessons/types';
+import {
   ERRATA_SECTION_ID,
   ERRATA_SECTION_TITLE,
   renderErrataSection,
@@ -21,7 +28,18 @@ export interface PageInput {
   readonly derivations: readonly Derivation[];
   readonly errata: readonly SlideErratum[];
   readonly tex: TexRenderer;
+  /** The checkpoints, exercises and self-tests (src/lessons); none when absent. */
+  readonly lessons?: Lessons;
 }
+
+/** The lessons the page carries (src/lessons/index.ts). */
+export interface Lessons {
+  readonly checkpoints: readonly Checkpoint[];
+  readonly exercises: readonly ExerciseKind[];
+  readonly selfTests: readonly SelfTest[];
+}
+
+const NO_LESSONS: Lessons = { checkpoints: [], exercises: [], selfTests: [] };
 
 /** DOM id of a scene frame: `scene-<scene id>`. */
 export function sceneDomId(sceneId: string): string {
@@ -76,8 +94,11 @@ function renderSection(
   byId: ReadonlyMap<string, Derivation>,
   notes: readonly SlideErratum[],
   seenScenes: Set<string>,
-  tex: TexRenderer,
+  lessons: Lessons,
+  context: LessonContext,
 ): string {
+  const tex = context.tex;
+  const firstFrame = section.scene !== undefined && !seenScenes.has(section.scene.id);
   const id = escapeHtml(section.id);
   const prose = section.prose.map((p) => `<p>${renderInline(p, tex)}</p>`).join('');
   const formulas = section.formulas.map((f) => renderDisplay(f, tex)).join('');
@@ -100,15 +121,28 @@ function renderSection(
     (formulas ? `<div class="formulas">${formulas}</div>` : '') +
     errata +
     renderSceneFrame(section, seenScenes) +
+    (firstFrame
+      ? lessons.checkpoints
+          .filter((c) => c.scene === section.scene?.id)
+          .map((c) => renderCheckpoint(c, context))
+          .join('')
+      : '') +
     panels +
+    lessons.exercises
+      .filter((k) => k.section === section.id)
+      .map((k) => renderExercise(k, context))
+      .join('') +
     renderEmbed(section.id, section.title, embeddableParts(section)) +
     `</section>`
   );
 }
 
 /** The page body: header with the agenda and the Present button, contents, the three parts, the errata, footer. */
-export function renderPage({ parts, sections, derivations, errata, tex }: PageInput): string {
+export function renderPage(input: PageInput): string {
+  const { parts, sections, derivations, errata, tex } = input;
+  const lessons = input.lessons ?? NO_LESSONS;
   const byId = new Map(derivations.map((d) => [d.id, d]));
+  const context: LessonContext = { derivations: byId, sections, tex };
   const notesOf = (s: Section) => errata.filter((e) => sectionNoting(e, sections) === s);
   const seenScenes = new Set<string>();
   const agenda = parts
@@ -118,11 +152,15 @@ export function renderPage({ parts, sections, derivations, errata, tex }: PageIn
     .map((part) => {
       const inner = sections
         .filter((s) => s.part === part.id)
-        .map((s) => renderSection(s, byId, notesOf(s), seenScenes, tex))
+        .map((s) => renderSection(s, byId, notesOf(s), seenScenes, lessons, context))
+        .join('');
+      const selfTests = lessons.selfTests
+        .filter((t) => t.part === part.id)
+        .map((t) => renderSelfTest(t, context))
         .join('');
       return (
         `<section class="part" id="part-${escapeHtml(part.id)}" aria-labelledby="part-${escapeHtml(part.id)}--title">` +
-        `<h2 id="part-${escapeHtml(part.id)}--title">${escapeHtml(part.title)}</h2>${inner}</section>`
+        `<h2 id="part-${escapeHtml(part.id)}--title">${escapeHtml(part.title)}</h2>${inner}${selfTests}</section>`
       );
     })
     .join('');

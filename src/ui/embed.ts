@@ -36,6 +36,8 @@ function unknownIdMessage(id: string, doc: Document): string {
     list('Scenes', ids.scenes) +
     list('Derivations', ids.derivations) +
     list('Sections', ids.sections) +
+    list('Checkpoints', ids.checkpoints) +
+    list('Self-tests', ids.quizzes) +
     `</div>`
   );
 }
@@ -55,7 +57,11 @@ export function enterEmbed(doc: Document, id: string): HTMLElement {
         ? `[data-scene="${CSS.escape(target.id)}"]`
         : target.kind === 'derivation'
           ? `[data-derivation="${CSS.escape(target.id)}"]`
-          : `[data-section="${CSS.escape(target.id)}"], [data-appendix="${CSS.escape(target.id)}"]`;
+          : target.kind === 'predict'
+            ? `[data-predict="${CSS.escape(target.id)}"]`
+            : target.kind === 'quiz'
+              ? `[data-quiz="${CSS.escape(target.id)}"]`
+              : `[data-section="${CSS.escape(target.id)}"], [data-appendix="${CSS.escape(target.id)}"]`;
     const element = doc.querySelector<HTMLElement>(selector);
     if (element) root.append(element);
     root.dataset.embedKind = target.kind;

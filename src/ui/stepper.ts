@@ -1,6 +1,7 @@
 // The derivation stepper: enhances one pre-rendered [data-derivation] panel with Next, Previous,
 // Show all, Reset, the keyboard (→, ← and space), the step number and live numeric checks.
 import { drawInputs, seededRandom } from '../derivations/random';
+import { openDeferred } from './deferred';
 import type { Derivation, Inputs } from '../derivations/types';
 import { checkStep } from './checks';
 import { parseInput } from '../widgets/numbers';
@@ -81,9 +82,7 @@ export function createStepper(
    */
   function open(i: number): void {
     const li = steps[i];
-    if (!li?.hasAttribute('data-deferred')) return;
-    li.innerHTML = li.querySelector(':scope > noscript')?.textContent ?? '';
-    li.removeAttribute('data-deferred');
+    if (!li || !openDeferred(li)) return;
     renderCheck(i);
     options.onOpen?.(li);
   }

@@ -133,3 +133,40 @@ export function parseDegrees(text: string, min: number, max: number): Parsed {
   }
   return parsed;
 }
+
+/** The result of reading several typed numbers: the values, or why not in plain words. */
+export type ParsedList =
+  | { readonly ok: true; readonly values: readonly number[] }
+  | { readonly ok: false; readonly message: string };
+
+/**
+ * Reads `size` typed numbers (an exercise's answer): "1, −2, 0.5, 3", with or without parentheses
+ * or brackets, separated by commas, semicolons or spaces; each through parseDecimal, and a "°"
+ * after a number allowed. One number is read whole, so "0,5" gets parseDecimal's comma message.
+ */
+export function parseNumbers(text: string, size: number): ParsedList {
+  const inner = text
+    .trim()
+    .replace(/^[([]\s*/, '')
+    .replace(/\s*[)\]]$/, '');
+  const pieces = size === 1 ? [inner] : inner.split(/\s*[,;]\s*|\s+/).filter((p) => p !== '');
+  if (inner === '')
+    return { ok: false, message: size === 1 ? 'Type a number' : `Type ${size} numbers` };
+  if (pieces.length !== size) {
+    return {
+      ok: false,
+      message: `Type ${size} numbers separated by commas (this has ${pieces.length})`,
+    };
+  }
+  const values: number[] = [];
+  for (const [i, piece] of pieces.entries()) {
+    const parsed = parseDecimal(piece.replace(/°$/, ''));
+    if (!parsed.ok)
+      return {
+        ok: false,
+        message: size === 1 ? parsed.message : `Number ${i + 1}: ${parsed.message}`,
+      };
+    values.push(parsed.value);
+  }
+  return { ok: true, values };
+}

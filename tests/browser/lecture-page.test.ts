@@ -7,6 +7,7 @@ import type { Derivation, Inputs, Step } from '../../src/derivations/types';
 import { checkStep } from '../../src/ui/checks';
 import { SEED } from '../support/close';
 import { sections } from '../../src/lecture/sections';
+import { checkpoints, selfTests } from '../../src/lessons/index';
 import { describeInBrowser, expectCleanPages, openApp, pageStill, sharedApp } from './harness';
 import { openEveryStep, panelState } from './lecture-support';
 
@@ -416,6 +417,32 @@ describeInBrowser('lecture page', () => {
       await page.emulateMedia({ media: 'screen' });
       const every = derivations.flatMap((d) => d.steps.map((s) => `${d.id}-${s.id}`));
       expect(printed.sort()).toEqual(every.sort());
+    });
+
+    it('carries a checkpoint after every scene and a self-test ending each part; #predict-<id> and #quiz-<part> land on them', async () => {
+      const page = loaded().page;
+      const found = await page.evaluate(() => ({
+        predict: Array.from(
+          document.querySelectorAll<HTMLElement>('[data-predict]'),
+          (el) =>
+            el.previousElementSibling?.getAttribute('data-scene') ??
+            el.previousElementSibling?.className,
+        ),
+        quiz: Array.from(document.querySelectorAll<HTMLElement>('[data-quiz]'), (el) => [
+          el.dataset.quiz,
+          el.parentElement?.id,
+          el.nextElementSibling,
+        ]),
+      }));
+      expect(found.predict).toEqual(checkpoints.map((c) => c.scene));
+      expect(found.quiz).toEqual(selfTests.map((t) => [t.part, `part-${t.part}`, null]));
+      for (const hash of ['#predict-arcball-double', '#quiz-operations']) {
+        await page.evaluate((h) => (location.hash = h), hash);
+        await page.waitForFunction((h) => {
+          const top = document.getElementById(h.slice(1))!.getBoundingClientRect().top;
+          return top > -2 && top < 40; // at the top, past its scroll margin
+        }, hash);
+      }
     });
 
     it('every 4-tuple a check prints names its order: (x, y, z, w) for L(q) and R(q⁻¹), (w, x, y, z) for the lemmas', async () => {

@@ -4,6 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { derivations } from '../../src/derivations/index';
 import { ERRATA_SECTION_ID } from '../../src/lecture/render-errata';
 import { sections } from '../../src/lecture/sections';
+import { checkpoints, selfTests } from '../../src/lessons/index';
 
 const readme = readFileSync(new URL('../../README.md', import.meta.url), 'utf8');
 
@@ -19,5 +20,7 @@ describe('README.md', () => {
     expect(listed('Scenes')).toEqual(sections.flatMap((s) => (s.scene ? [s.scene.id] : [])));
     expect(listed('Derivations')).toEqual(derivations.map((d) => d.id));
     expect(listed('Sections')).toEqual([...sections.map((s) => s.id), ERRATA_SECTION_ID]);
+    expect(listed('Checkpoints')).toEqual(checkpoints.map((c) => `predict-${c.id}`));
+    expect(listed('Self-tests')).toEqual(selfTests.map((t) => `quiz-${t.part}`));
   });
 });

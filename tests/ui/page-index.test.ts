@@ -9,6 +9,8 @@ const index: PageIndex = {
     ['polar-multiplication-r3', ['r3', 'done']],
   ]),
   scenes: ['complex-plane', 'q-and-minus-q'],
+  checkpoints: ['sandwich-angle'],
+  quizzes: ['rotations'],
 };
 
 describe('resolveHash', () => {
@@ -66,6 +68,29 @@ describe('resolveEmbed', () => {
       sections: ['polar-multiplication', 'uniqueness'],
       derivations: ['polar', 'polar-multiplication-r3'],
       scenes: ['complex-plane', 'q-and-minus-q'],
+      checkpoints: ['predict-sandwich-angle'],
+      quizzes: ['quiz-rotations'],
     });
+  });
+});
+
+describe('checkpoints and self-tests', () => {
+  it('deep-link and embed by their prefixed ids', () => {
+    expect(resolveHash('#predict-sandwich-angle', index)).toEqual({
+      kind: 'predict',
+      id: 'sandwich-angle',
+    });
+    expect(resolveHash('#quiz-rotations', index)).toEqual({ kind: 'quiz', id: 'rotations' });
+    expect(resolveEmbed('predict-sandwich-angle', index)).toEqual({
+      kind: 'predict',
+      id: 'sandwich-angle',
+    });
+    expect(resolveEmbed('quiz-rotations', index)).toEqual({ kind: 'quiz', id: 'rotations' });
+  });
+
+  it('do not resolve without their prefix, or for ids the page lacks', () => {
+    expect(resolveHash('#sandwich-angle', index)).toBeNull();
+    expect(resolveEmbed('quiz-operations', index)).toBeNull();
+    expect(resolveEmbed('predict-', index)).toBeNull();
   });
 });

@@ -181,3 +181,29 @@ describe('parseInput', () => {
     for (const x of [1e6, 1e9, 123456.5]) expect(N.readableNumber(x)).not.toMatch(/e/i);
   });
 });
+
+describe('parseNumbers', () => {
+  it('reads a list as a reader types it: commas, spaces, parentheses, true minus signs, degrees', () => {
+    expect(N.parseNumbers('1, −2, 0.5, 3', 4)).toEqual({ ok: true, values: [1, -2, 0.5, 3] });
+    expect(N.parseNumbers('(1 0 0 1)', 4)).toEqual({ ok: true, values: [1, 0, 0, 1] });
+    expect(N.parseNumbers('[0.5; -0.5]', 2)).toEqual({ ok: true, values: [0.5, -0.5] });
+    expect(N.parseNumbers(' 90° ', 1)).toEqual({ ok: true, values: [90] });
+  });
+
+  it('says what is wrong: nothing typed, too few numbers, which number is not one', () => {
+    expect(N.parseNumbers('', 4)).toEqual({ ok: false, message: 'Type 4 numbers' });
+    expect(N.parseNumbers('  ', 1)).toEqual({ ok: false, message: 'Type a number' });
+    expect(N.parseNumbers('1, 2', 4)).toEqual({
+      ok: false,
+      message: 'Type 4 numbers separated by commas (this has 2)',
+    });
+    expect(N.parseNumbers('1, x, 3', 3)).toEqual({
+      ok: false,
+      message: 'Number 2: Type a number (“x” is not a number)',
+    });
+    expect(N.parseNumbers('0,5', 1)).toEqual({
+      ok: false,
+      message: 'Type a number with a decimal point (“0,5” has a comma)',
+    });
+  });
+});

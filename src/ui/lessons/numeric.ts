@@ -1,0 +1,96 @@
+// A numeric question rendered at build time: reads what the reader typed (the one parser,
+// src/widgets/numbers.ts), grades it against the exercise drawn from its seed (src/lessons/grade.ts),
+// and says why, at the field.
+import { gradeAnswer, type Verdict } from '../../lessons/grade';
+import { exerciseAt, exerciseKind } from '../../lessons/index';
+import type { ExerciseInstance } from '../../lessons/types';
+import { parseNumbers } from '../../widgets/numbers';
+
+/** The outcome of checking a numeric answer. */
+export type NumericOutcome =
+  Verdict | { readonly kind: 'unreadable'; readonly message: string } | { readonly kind: 'empty' };
+
+/** One numeric question on the page. */
+export interface NumericQuestion {
+  readonly input: HTMLInputElement;
+  /** The exercise it asks now. */
+  exercise(): ExerciseInstance;
+  /** Grades the typed text and shows the verdict (with the worked answer when `explain`). */
+  check(explain: boolean): NumericOutcome;
+  /** Draws the exercise of `seed` and clears the field and the verdict. */
+  redraw(seed: number): void;
+  /** Hides the verdict and the worked answer. */
+  clear(): void;
+}
+
+const VERDICT_TEXT: Record<'right' | 'wrong' | 'mistake', string> = {
+  right: '✓ Right.',
+  wrong: '✗ Not yet.',
+  mistake: '✗ Not yet.',
+};
+
+/** Wires the `.numeric-question` element `root`. */
+export function numericQuestion(root: HTMLElement): NumericQuestion {
+  const kind = exerciseKind(root.dataset.numeric ?? '');
+  let seed = Number(root.dataset.seed);
+  let current = exerciseAt(kind, seed);
+  const input = root.querySelector<HTMLInputElement>('input')!;
+  const feedback = root.querySelector<HTMLElement>('.answer-feedback')!;
+  const worked = root.querySelector<HTMLElement>('.worked')!;
+
+  const clear = (): void => {
+    feedback.textContent = '';
+    delete root.dataset.verdict;
+    worked.hidden = true;
+    input.removeAttribute('aria-invalid');
+  };
+  input.addEventListener('input', () => {
+    if (root.dataset.verdict === 'unreadable') clear();
+  });
+
+  return {
+    input,
+    exercise: () => current,
+    check(explain) {
+      clear();
+      if (input.value.trim() === '') {
+        if (explain) {
+          feedback.textContent = 'Not answered.';
+          root.dataset.verdict = 'wrong';
+          worked.hidden = false;
+        }
+        return { kind: 'empty' };
+      }
+      const parsed = parseNumbers(input.value, current.size);
+      if (!parsed.ok) {
+        feedback.textContent = `${parsed.message}.`;
+        root.dataset.verdict = 'unreadable';
+        input.setAttribute('aria-invalid', 'true');
+        return { kind: 'unreadable', message: parsed.message };
+      }
+      const verdict = gradeAnswer(current, parsed.values);
+      const why =
+        verdict.kind === 'mistake'
+          ? ` ${verdict.mistake.feedback}`
+          : verdict.kind === 'wrong'
+            ? explain
+              ? ''
+              : ' Check your working against the hint, then try again.'
+            : '';
+      feedback.textContent = `${VERDICT_TEXT[verdict.kind]}${why}`;
+      root.dataset.verdict = verdict.kind === 'right' ? 'right' : 'wrong';
+      worked.hidden = !(explain || verdict.kind === 'right');
+      return verdict;
+    },
+    redraw(next) {
+      seed = next;
+      root.dataset.seed = String(seed);
+      current = exerciseAt(kind, seed);
+      root.querySelector('.given')!.textContent = current.given;
+      root.querySelector('.worked-text')!.textContent = current.worked;
+      input.value = '';
+      clear();
+    },
+    clear,
+  };
+}
