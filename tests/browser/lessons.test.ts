@@ -106,6 +106,34 @@ describeInBrowser('lessons', () => {
     expect(await status.getAttribute('role')).toBe('status');
   });
 
+  it('a self-test is answered by keyboard alone: Tab reaches every question once, in order, then Check and Reset', async () => {
+    const page = shared().page;
+    const test = selfTests.find((t) => t.part === 'rotations')!;
+    await embed(page, 'quiz-rotations');
+    await page.evaluate((key) => localStorage.removeItem(key), storageKey('rotations'));
+    const reached: string[] = [];
+    for (let i = 0; i < test.items.length + 2; i++) {
+      await page.keyboard.press('Tab');
+      const focused = await page.evaluate(() => {
+        const el = document.activeElement as HTMLInputElement | HTMLButtonElement;
+        return (
+          el.closest<HTMLElement>('.quiz-item')?.dataset.item ?? el.dataset.action ?? el.tagName
+        );
+      });
+      reached.push(focused);
+      const item = test.items.find((x) => x.id === focused);
+      if (item?.kind === 'choice') await page.keyboard.press('Space'); // picks the focused choice
+      if (item?.kind === 'number') await page.keyboard.type('1');
+    }
+    expect(reached).toEqual([...test.items.map((x) => x.id), 'score', 'reset']);
+    await page.keyboard.press('Shift+Tab');
+    await page.keyboard.press('Enter'); // Check my answers
+    expect(await page.locator('.quiz-score').innerText()).toMatch(/^You got \d of 8 right\./);
+    await page.keyboard.press('Tab');
+    await page.keyboard.press('Enter'); // Reset my answers
+    expect(await page.locator('.quiz-score').innerText()).toBe('Your answers are cleared.');
+  });
+
   it.each(selfTests.map((t) => [t.part, t] as const))(
     'the %s self-test scores, explains every answer, keeps the answers in this browser, and resets',
     async (part, test) => {
@@ -167,6 +195,15 @@ describeInBrowser('lessons', () => {
         (await page.evaluate((key) => localStorage.getItem(key), storageKey(part)))!,
       );
       expect(Object.keys(saved.choices).length + Object.keys(saved.numbers).length).toBe(n);
+
+      // A wrong answer can be changed and checked again.
+      const first = root.locator(`[data-item="${firstChoice.id}"]`);
+      const rightPick =
+        firstChoice.kind === 'choice' ? firstChoice.choices.findIndex((c) => c.correct) + 1 : 0;
+      await first.locator(`li[data-choice="${rightPick}"] label`).click();
+      expect(await first.locator('.choice-feedback:visible').count()).toBe(0);
+      await root.locator('[data-action="score"]').click();
+      expect(await score.innerText()).toContain(`You got ${n - 1} of ${n} right.`);
 
       await root.locator('[data-action="reset"]').click();
       expect(await score.innerText()).toBe('Your answers are cleared.');

@@ -41,9 +41,15 @@ export function choiceText(question: Element, n: number): string {
 
 /**
  * Shows the feedback of the picked choice and of the right one (`picked` null: the right one
- * only), or hides all feedback (`show` false). Radios are locked while feedback shows.
+ * only), or hides all feedback (`show` false). With `lock`, the radios are locked while feedback
+ * shows (a checkpoint's committed prediction); a self-test leaves them free to change.
  */
-export function showChoiceFeedback(question: Element, picked: number | null, show = true): void {
+export function showChoiceFeedback(
+  question: Element,
+  picked: number | null,
+  show = true,
+  lock = show,
+): void {
   const right = rightChoice(question);
   for (const li of choicesOf(question)) {
     const n = Number(li.dataset.choice);
@@ -64,6 +70,6 @@ export function showChoiceFeedback(question: Element, picked: number | null, sho
     if (state) li.dataset.state = state;
     else delete li.dataset.state;
     const input = li.querySelector<HTMLInputElement>('input');
-    if (input) input.disabled = show;
+    if (input) input.disabled = lock;
   }
 }

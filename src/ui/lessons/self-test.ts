@@ -76,7 +76,7 @@ export function setUpSelfTest(root: HTMLElement): void {
       item.root.querySelector<HTMLElement>('.lesson-proof')!.hidden = false;
       if (item.kind === 'choice') {
         const picked = pickedChoice(item.question);
-        showChoiceFeedback(item.question, picked);
+        showChoiceFeedback(item.question, picked, true, false);
         if (picked === rightChoice(item.question)) right += 1;
         item.root.dataset.verdict = picked === rightChoice(item.question) ? 'right' : 'wrong';
       } else {
@@ -116,7 +116,16 @@ export function setUpSelfTest(root: HTMLElement): void {
   }
   if (saved.scored) showScore();
 
-  root.addEventListener('change', save);
+  root.addEventListener('change', (event) => {
+    // A changed answer's old verdict no longer holds: it waits for the next check.
+    const li = (event.target as HTMLElement).closest<HTMLElement>('.quiz-item');
+    const item = items.find((i) => i.root === li);
+    if (item?.kind === 'choice' && item.root.dataset.verdict) {
+      showChoiceFeedback(item.question, null, false);
+      delete item.root.dataset.verdict;
+    }
+    save();
+  });
   root.addEventListener('input', save);
   root.addEventListener('keydown', (event) => {
     if (event.key === 'Enter' && (event.target as HTMLElement).matches('input[type="text"]')) {
