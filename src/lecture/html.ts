@@ -106,11 +106,18 @@ function script(body: string, table: Readonly<Record<string, string>>, mark: str
 }
 
 /**
- * TeX as readable plain text: `\vec{v}` → v⃗, `\theta_3` → θ₃, `q^{-1}` → q⁻¹, `\cdot` → ·; any other
+ * TeX as readable plain text: `\vec{v}` → v⃗, `\theta_3` → θ₃, `q^{-1}` → q⁻¹, `\cdot` → ·, `30^\circ` → 30°; any other
  * command loses its backslash (`\operatorname{atan2}` → atan2). Never leaves a backslash.
  */
 export function texToText(tex: string): string {
   return tex
+    .replace(/\^\{?\\circ\}?/g, '°')
+    .replace(/\\sqrt\s*\{([^{}]*)\}/g, '√($1)')
+    .replace(/([A-Za-z0-9}])\\(sin|cos|tan)\b\s*/g, '$1 $2 ')
+    .replace(/\\(sin|cos|tan)\b\s*/g, '$1 ')
+    .replace(/\\[td]?frac\s*\{([^{}]*)\}\s*\{([^{}]*)\}|\\tfrac(\d)(\d)/g, (_m, a, b, c, d) =>
+      c ? `${c}/${d}` : `(${a})/(${b})`,
+    )
     .replace(
       /\\vec\s*\{([^{}]*)\}|\\vec\s+([A-Za-z])/g,
       (_m, a: string | undefined, b: string | undefined) => `${a ?? b}\u20D7`,

@@ -322,7 +322,7 @@ export const selfTests: readonly SelfTest[] = [
         question: tex`Which way of reading $q$ back from a rotation matrix fails near $180^\circ$?`,
         choices: [
           {
-            text: tex`$w = \tfrac12\sqrt{1 + \operatorname{tr} R}$, then divide by $4w$`,
+            text: tex`The trace formula for $w$, then divide by $4w$`,
             correct: true,
             feedback: tex`Near $180^\circ$, $w \to 0$ and dividing by $4w$ blows up (Erratum 6).`,
           },

@@ -58,6 +58,7 @@ describeInBrowser('lessons', () => {
       await root.locator('[data-action="check"]').click();
       expect(await status.innerText(), c.id).toContain(`Not quite: you chose ${wrong}:`);
       expect(await status.innerText(), c.id).toContain(`The answer is ${right}:`);
+      expect(await status.innerText(), c.id).not.toMatch(/[\\^{}$]/); // plain text, never TeX
       expect(await shownFeedback(root), c.id).toEqual([`${wrong}:wrong`, `${right}:answer`].sort());
       const wrongFeedback = normalized(
         await root.locator(`li[data-choice="${wrong}"] .choice-feedback`).innerText(),

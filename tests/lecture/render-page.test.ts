@@ -288,6 +288,8 @@ describe('texToText', () => {
       '(−v⃗₁ · v⃗₂, v⃗₁ × v⃗₂)',
     );
     expect(texToText('q^{-1}')).toBe('q⁻¹');
+    expect(texToText('(\\cos 45^\\circ, \\vec n\\sin 45^\\circ)')).toBe('(cos 45°, n⃗ sin 45°)');
+    expect(texToText('\\sqrt{2}, \\tfrac12, \\frac{a}{b}')).toBe('√(2), 1/2, (a)/(b)');
     expect(texToText('\\operatorname{atan2}(b, a)')).toBe('atan2(b, a)');
     expect(proseToText('Angles add: $\\theta_3 = \\theta_1 + \\theta_2$')).toBe(
       'Angles add: θ₃ = θ₁ + θ₂',

@@ -33,10 +33,10 @@ export function rightChoice(question: Element): number {
   return Number(question.querySelector<HTMLElement>('li.choice[data-correct]')?.dataset.choice);
 }
 
-/** The text of choice n, for announcements ("3: 60°"). */
+/** The text of choice n, for announcements ("3: 60°"): its radio's plain-text name (KaTeX's text would repeat itself). */
 export function choiceText(question: Element, n: number): string {
-  const label = question.querySelector(`li.choice[data-choice="${n}"] label`);
-  return `${n}: ${(label?.textContent ?? '').replace(/^\d/, '').trim()}`;
+  const input = question.querySelector(`li.choice[data-choice="${n}"] input`);
+  return input?.getAttribute('aria-label') ?? String(n);
 }
 
 /**
