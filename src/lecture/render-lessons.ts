@@ -1,4 +1,4 @@
-// Build-time HTML of the lessons (src/lessons): a checkpoint after its scene's frame, the exercises
+// Build-time HTML of the lessons (src/lessons): a checkpoint before its scene's frame, the exercises
 // of a section, and the self-test that ends each part. Every choice's feedback and every reveal is
 // typeset here and deferred (src/lecture/html.ts `deferred`: kept as text until first shown, so
 // the page's DOM grows only by the questions); src/ui/lessons shows them. The markup contract other code relies on:
@@ -118,7 +118,7 @@ export function renderCheckpoint(c: Checkpoint, context: LessonContext): string 
   const tex = context.tex;
   return (
     `<aside class="checkpoint lesson" id="${id}" data-predict="${escapeHtml(c.id)}" aria-labelledby="${id}--title">` +
-    `<h4 class="lesson-title" id="${id}--title"><span class="lesson-kind">Predict</span> Before you try it in the scene</h4>` +
+    `<h4 class="lesson-title" id="${id}--title"><span class="lesson-kind">Predict</span> first, then try it in the scene below</h4>` +
     renderChoices(c, tex) +
     `<div class="lesson-actions"><button type="button" data-action="check">Check my prediction</button>` +
     `<button type="button" class="button-quiet" data-action="reveal">Skip: show the answer</button></div>` +
@@ -156,6 +156,7 @@ export function renderSelfTest(test: SelfTest, context: LessonContext): string {
       const body =
         item.kind === 'choice'
           ? renderChoices(item, context.tex, i + 1) +
+            `<p class="not-answered" hidden>Not answered: the answer is marked above.</p>` +
             renderProof(item.proof, 'Shown in', context, true)
           : renderNumeric(`${id}-${item.id}`, exerciseKind(item.exercise), item.seed, i + 1) +
             renderProof(exerciseKind(item.exercise).hint, 'Shown in', context, true);

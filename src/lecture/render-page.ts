@@ -120,13 +120,14 @@ function renderSection(
     `<div class="prose">${prose}</div>` +
     (formulas ? `<div class="formulas">${formulas}</div>` : '') +
     errata +
-    renderSceneFrame(section, seenScenes) +
+    // The checkpoint comes first: the reader predicts before the scene can give it away.
     (firstFrame
       ? lessons.checkpoints
           .filter((c) => c.scene === section.scene?.id)
           .map((c) => renderCheckpoint(c, context))
           .join('')
       : '') +
+    renderSceneFrame(section, seenScenes) +
     panels +
     lessons.exercises
       .filter((k) => k.section === section.id)

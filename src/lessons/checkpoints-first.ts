@@ -15,7 +15,7 @@ export const shortcomingsCheckpoints: readonly Checkpoint[] = [
       {
         text: 'The first and the last',
         correct: true,
-        feedback: tex`The middle turn swings the first axis onto the last: $R(\alpha, 90^\circ, \gamma) = R_y(90^\circ)R_x(\alpha - \gamma)$, so only $\alpha - \gamma$ still matters.`,
+        feedback: tex`The middle turn swings the first axis onto the last, so only the difference of the first and last angles still matters (their sum, at $-90^\circ$).`,
       },
       {
         text: 'The first and the middle',
@@ -32,7 +32,7 @@ export const shortcomingsCheckpoints: readonly Checkpoint[] = [
     ],
     reveal: tex`At $90^\circ$ the first and the last rings line up, and the aeroplane can no longer turn in one direction at all.`,
     tryIt:
-      'Set the middle angle to 90° and drag the first and the last: they turn the aeroplane the same way.',
+      'Set Pitch, the middle angle, to 90°: Yaw and Roll now turn the aeroplane about one axis (yaw +30° gives the pose of roll −30°).',
     proof: { section: 'euler-angles' },
   },
   {
@@ -55,7 +55,8 @@ export const shortcomingsCheckpoints: readonly Checkpoint[] = [
       },
     ],
     reveal: tex`Two different angle triples, one orientation: angles are names, and one pose has several.`,
-    tryIt: 'Set pitch 180° and yaw 180°, then compare with roll 180° alone.',
+    tryIt:
+      'Press the preset “Slide: (180°, 180°, 0) against (0, 0, 180°)”: the two aeroplanes end in one pose.',
     proof: { section: 'cardan-angles' },
   },
   {
@@ -78,7 +79,8 @@ export const shortcomingsCheckpoints: readonly Checkpoint[] = [
       },
     ],
     reveal: tex`Slerp turns $180^\circ$ about one fixed axis; the Euler path turns $255^\circ$ and wanders.`,
-    tryIt: 'Play both paths and read how far each has turned at the end.',
+    tryIt:
+      'Play both paths, then read the sentence under the plot: how far each turns in all to reach the same pose.',
     proof: { section: 'keyframes' },
   },
   {
@@ -111,28 +113,29 @@ export const operationsCheckpoints: readonly Checkpoint[] = [
   {
     id: 'complex-product-place',
     scene: 'complex-plane',
-    question: tex`$p_1$ has length $2$ at $30^\circ$, $p_2$ length $2$ at $60^\circ$. Where is $p_1p_2$?`,
+    question: tex`$p_1$ has length $1.5$ at $30^\circ$, $p_2$ length $1.2$ at $60^\circ$. Where is $p_1p_2$?`,
     choices: [
       {
-        text: tex`Length $4$ at $90^\circ$`,
+        text: tex`Length $1.8$ at $90^\circ$`,
         correct: true,
         feedback: tex`Lengths multiply and angles add: $r_3 = r_1r_2$, $\theta_3 = \theta_1 + \theta_2$.`,
       },
       {
-        text: tex`Length $2$ at $90^\circ$`,
-        feedback: tex`The angles add, but the lengths multiply too: $r_3 = 2 \cdot 2$.`,
+        text: tex`Length $2.7$ at $90^\circ$`,
+        feedback: tex`The angles add, but the lengths multiply, not add: $r_3 = 1.5 \cdot 1.2$.`,
       },
       {
-        text: tex`Length $4$ at $1800^\circ$`,
+        text: tex`Length $1.8$ at $1800^\circ$`,
         feedback: tex`The lengths multiply, but the angles add, not multiply.`,
       },
       {
-        text: tex`Length $4$ at $45^\circ$`,
+        text: tex`Length $1.8$ at $45^\circ$`,
         feedback: tex`The angles add; $45^\circ$ is their average.`,
       },
     ],
     reveal: tex`Multiplying by $p_2$ scales by $r_2$ and turns by $\theta_2$: that is why complex numbers rotate the plane.`,
-    tryIt: 'Drag p₁ and p₂ and watch the product’s length and angle.',
+    tryIt:
+      'Drag p₁ to length 1.5 at 30° and p₂ to 1.2 at 60°, and read the product’s length and angle.',
     proof: { derivation: 'polar-multiplication', step: 'r1r2' },
   },
   {
@@ -157,7 +160,7 @@ export const operationsCheckpoints: readonly Checkpoint[] = [
       },
     ],
     reveal: tex`$ji = -ij$ is exactly what makes the cross terms cancel, leaving $r^2$ alone.`,
-    tryIt: 'Compare the leftover term with three coordinates and with four.',
+    tryIt: 'Switch between the three ways of multiplying and watch which terms are left over.',
     proof: { derivation: 'fourth-coordinate', step: 'ji' },
   },
   {
@@ -181,7 +184,7 @@ export const operationsCheckpoints: readonly Checkpoint[] = [
       },
     ],
     reveal: tex`The two products differ by twice the cross product of the vector parts; they agree only when those are parallel.`,
-    tryIt: 'Type 0,1,0,0 and 0,0,1,0 into the calculator and compare q₁q₂ with q₂q₁.',
+    tryIt: 'Press the preset i for q₁ and j for q₂, and compare the two products q₁q₂ and q₂q₁.',
     proof: { derivation: 'quaternion-properties', step: 'commutator' },
   },
 ];

@@ -38,7 +38,7 @@ export const rotationsCheckpoints: readonly Checkpoint[] = [
       {
         text: tex`Yes: it turns the opposite way`,
         mistake: 'sign-of-q',
-        feedback: tex`The inverse $q^{-1}$ turns the opposite way. $-q$ flips the axis *and* adds $180^\circ$ to $\theta$, and the two effects cancel.`,
+        feedback: tex`The inverse $q^{-1}$ turns the opposite way. $-q$ keeps the axis and adds $180^\circ$ to $\theta$, so it turns $360^\circ$ further: the same place.`,
       },
       {
         text: tex`No: $(-q)p(-q)^{-1} = qpq^{-1}$`,
@@ -51,7 +51,7 @@ export const rotationsCheckpoints: readonly Checkpoint[] = [
       },
     ],
     reveal: tex`$q$ and $-q$ give one rotation: every rotation has exactly two unit quaternions.`,
-    tryIt: 'Flip q to −q and watch the aeroplane: it does not move.',
+    tryIt: 'Press “Use −q instead of q” and watch the aeroplane: it does not move.',
     proof: { derivation: 'minus-q', step: 'extra-turn' },
   },
   {
@@ -61,7 +61,7 @@ export const rotationsCheckpoints: readonly Checkpoint[] = [
     choices: [
       {
         text: 'The quaternion',
-        feedback: tex`A drifted quaternion is only a little too long; $qpq^{-1}$ still rotates, and dividing by $\sqrt{N(q)}$ fixes the length.`,
+        feedback: tex`A drifted quaternion is only a little off unit length; $qpq^{-1}$ still rotates, and dividing by $\sqrt{N(q)}$ fixes the length.`,
       },
       {
         text: 'The matrix',
@@ -74,7 +74,8 @@ export const rotationsCheckpoints: readonly Checkpoint[] = [
       },
     ],
     reveal: tex`Both drift, but $q/\sqrt{N(q)}$ is a rotation again, while the matrix needs a Gram–Schmidt pass.`,
-    tryIt: 'Run the composition and compare the two drift readouts.',
+    tryIt:
+      'Pick float32 and 20 000 steps, compare |q| − 1 with the matrix’s orthogonality error, then tick Repair after every step.',
     proof: { derivation: 'lemma-2', step: 'cancel' },
   },
   {
@@ -99,7 +100,8 @@ export const rotationsCheckpoints: readonly Checkpoint[] = [
       },
     ],
     reveal: tex`Always ask where $w$ is: the lecture and this page write it first; many libraries store it last.`,
-    tryIt: 'Set q to (0.707, 0, 0, 0.707) and read its matrix: a quarter turn about z.',
+    tryIt:
+      'The scene’s 4 × 4 matrices act on p = (pₓ, p_y, p_z, p_w), w last as the matrix slides write it: find w in them.',
     proof: { derivation: 'full-action', step: 'unit' },
   },
   {
@@ -123,7 +125,8 @@ export const rotationsCheckpoints: readonly Checkpoint[] = [
       },
     ],
     reveal: tex`Slerp picks whichever of $\pm q_1$ has $q_0 \cdot q_1 \ge 0$; the other sign turns the long way round.`,
-    tryIt: 'Flip the sign of q₁ and watch the path go the long way round.',
+    tryIt:
+      'Switch Way round between the two signs of q₁: the one with q₀ · q₁ < 0 goes the long way.',
     proof: { section: 'spherical-interpolation' },
   },
   {
@@ -148,7 +151,7 @@ export const rotationsCheckpoints: readonly Checkpoint[] = [
       },
     ],
     reveal: tex`The object turns $60^\circ$ for a $30^\circ$ drag, and a closed loop of the cursor brings it back exactly.`,
-    tryIt: 'Drag 30° across the ball in Shoemake mode and read the turn angle.',
+    tryIt: 'Focus the ball and press → once: a 7.5° step on the ball turns Shoemake’s object 15°.',
     proof: { derivation: 'arcball-version', step: 'twice' },
   },
 ];

@@ -21,6 +21,17 @@ export function rounded(x: number, digits = 3): number {
 /** A number as an exercise shows it: at most 3 decimals, a true minus sign. */
 export const shown = (x: number): string => formatShort(x, 3);
 
+/** A factor in a product, bracketed when negative: "3", "(−2)". */
+export const factor = (x: number): string => (x < 0 ? `(${shown(x)})` : shown(x));
+
+/** a + b·unit as people write it: "1 − 4i", "−2 + i", "3", "−j" (no "+ −", no "1i"). */
+export function shownSum(a: number, b: number, unit: string): string {
+  const term = (x: number) => `${Math.abs(x) === 1 ? '' : shown(Math.abs(x))}${unit}`;
+  if (b === 0) return shown(a);
+  if (a === 0) return `${b < 0 ? '−' : ''}${term(b)}`;
+  return `${shown(a)} ${b < 0 ? '−' : '+'} ${term(b)}`;
+}
+
 /** Numbers in parentheses, as an exercise shows them: "(1, −0.5, 0, 2)". */
 export const shownTuple = (xs: readonly number[]): string => `(${xs.map(shown).join(', ')})`;
 

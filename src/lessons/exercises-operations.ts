@@ -6,7 +6,7 @@ import { degToRad } from '../math/angles';
 import * as Q from '../math/quaternion';
 import type { Quat } from '../math/quaternion';
 import * as V from '../math/vec3';
-import { drawDistinct, integer, pick, rounded, shown, shownTuple } from './draw';
+import { drawDistinct, factor, integer, pick, rounded, shown, shownSum, shownTuple } from './draw';
 import type { ExerciseKind, ExerciseMistake } from './types';
 
 /** A quaternion as the lecture writes it, scalar first. */
@@ -46,7 +46,7 @@ export const complexProduct: ExerciseKind = {
       ];
       const p = C.multiply(C.complex(a1, b1), C.complex(a2, b2));
       return {
-        given: `p₁ = ${shown(a1)} + ${shown(b1)}i, p₂ = ${shown(a2)} + ${shown(b2)}i.`,
+        given: `p₁ = ${shownSum(a1, b1, 'i')}, p₂ = ${shownSum(a2, b2, 'i')}.`,
         ask: 'p₁p₂ as (real part, imaginary part)',
         size: 2,
         answers: [[p.re, p.im]],
@@ -58,7 +58,7 @@ export const complexProduct: ExerciseKind = {
             feedback: 'The real part has b₁b₂i² = −b₁b₂: with i² = −1 it is subtracted, not added.',
           },
         ],
-        worked: `(${shown(a1)}·${shown(a2)} − ${shown(b1)}·${shown(b2)}) + (${shown(a1)}·${shown(b2)} + ${shown(b1)}·${shown(a2)})i = ${shown(p.re)} + ${shown(p.im)}i.`,
+        worked: `(${factor(a1)}·${factor(a2)} − ${factor(b1)}·${factor(b2)}) + (${factor(a1)}·${factor(b2)} + ${factor(b1)}·${factor(a2)})i = ${shownSum(p.re, p.im, 'i')}.`,
       };
     }),
 };
@@ -115,7 +115,7 @@ export const unitProduct: ExerciseKind = {
       const [s, t] = [pick(random, [-3, -2, -1, 1, 2, 3]), pick(random, [-2, -1, 1, 2, 3])];
       const q = Q.multiply(Q.scale(a.q, s), Q.scale(b.q, t));
       return {
-        given: `(${shown(s)}${a.name}) · (${shown(t)}${b.name})`,
+        given: `(${shownSum(0, s, a.name)}) · (${shownSum(0, t, b.name)})`,
         ask: 'the product as (w, x, y, z)',
         size: 4,
         answers: [wxyz(q)],
@@ -128,7 +128,7 @@ export const unitProduct: ExerciseKind = {
           },
           wLast(q),
         ],
-        worked: `${shown(s)} · ${shown(t)} = ${shown(s * t)}, and ${a.name}${b.name} = ${shownTuple(wxyz(Q.multiply(a.q, b.q)))}, so the product is ${shownTuple(wxyz(q))}.`,
+        worked: `${factor(s)} · ${factor(t)} = ${shown(s * t)}, and ${a.name}${b.name} = ${shownTuple(wxyz(Q.multiply(a.q, b.q)))}, so the product is ${shownTuple(wxyz(q))}.`,
       };
     }),
 };

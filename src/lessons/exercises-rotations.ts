@@ -54,7 +54,7 @@ export const rotationAngle: ExerciseKind = {
       const turn = rotationDegrees(q);
       return {
         given: `q = ${shownTuple(wxyz(q))}, a unit quaternion written (w, x, y, z).`,
-        ask: 'the angle q p q⁻¹ turns by, in degrees (0° to 360°), about the axis (x, y, z)',
+        ask: 'the angle q p q⁻¹ turns by, in degrees (0° to 360°), about the axis along q’s vector part (x, y, z)',
         size: 1,
         answers: [[turn]],
         tolerance: 0.5,
@@ -179,6 +179,18 @@ export const matrixEntry: ExerciseKind = {
         [3, 2],
       ] as const);
       const entry = (r: number, c: number) => m[3 * (r - 1) + (c - 1)]!;
+      // The Full Action's off-diagonal entries: 2(ab ± wc), each with its own pair.
+      const formulas: Record<string, [string, string, string, 1 | -1]> = {
+        '12': ['x', 'y', 'z', -1],
+        '13': ['x', 'z', 'y', 1],
+        '21': ['x', 'y', 'z', 1],
+        '23': ['y', 'z', 'x', -1],
+        '31': ['x', 'z', 'y', -1],
+        '32': ['y', 'z', 'x', 1],
+      };
+      const [a, b, c, sign] = formulas[`${row}${column}`]!;
+      const value = (name: string) => shown(q[name as 'x' | 'y' | 'z']);
+      const formula = `2(${a}${b} ${sign > 0 ? '+' : '−'} w${c}) = 2(${value(a)}·${value(b)} ${sign > 0 ? '+' : '−'} ${shown(q.w)}·${value(c)})`;
       const sub = '₀₁₂₃';
       const name = `a${sub[row]}${sub[column]}`;
       const transposed: ExerciseMistake = {
@@ -193,7 +205,7 @@ export const matrixEntry: ExerciseKind = {
         answers: [[entry(row, column)]],
         tolerance: 0.01,
         mistakes: [transposed],
-        worked: `${name} = ${shown(entry(row, column))} (the Full Action’s matrix, row ${row}, column ${column}).`,
+        worked: `${name} = ${formula} = ${shown(entry(row, column))}.`,
       };
     }),
 };

@@ -49,7 +49,7 @@ export const gimbalLockAngle: ExerciseKind = {
               'α + γ is what is left at β = −90°. At +90° the first and last turns are about the same axis in opposite senses, so only their difference counts.',
           },
         ],
-        worked: `At β = 90° only α − γ matters: δ = ${shown(alpha)}° − ${shown(gamma)}° = ${shown(delta)}°.`,
+        worked: `At β = 90° only α − γ matters: δ = ${shown(alpha)}° − ${gamma < 0 ? `(${shown(gamma)}°)` : `${shown(gamma)}°`} = ${shown(delta)}°.`,
       };
     }),
 };

@@ -153,9 +153,11 @@ export function parseNumbers(text: string, size: number): ParsedList {
   if (inner === '')
     return { ok: false, message: size === 1 ? 'Type a number' : `Type ${size} numbers` };
   if (pieces.length !== size) {
+    // "0,5, 1,5": decimal commas read as separators.
+    const commas = /\d,\d/.test(inner) ? '; write decimals with a point, as in 0.5' : '';
     return {
       ok: false,
-      message: `Type ${size} numbers separated by commas (this has ${pieces.length})`,
+      message: `Type ${size} numbers separated by commas (this has ${pieces.length}${commas})`,
     };
   }
   const values: number[] = [];

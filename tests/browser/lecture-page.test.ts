@@ -419,14 +419,13 @@ describeInBrowser('lecture page', () => {
       expect(printed.sort()).toEqual(every.sort());
     });
 
-    it('carries a checkpoint after every scene and a self-test ending each part; #predict-<id> and #quiz-<part> land on them', async () => {
+    it('carries a checkpoint before every scene and a self-test ending each part; #predict-<id> and #quiz-<part> land on them', async () => {
       const page = loaded().page;
       const found = await page.evaluate(() => ({
         predict: Array.from(
           document.querySelectorAll<HTMLElement>('[data-predict]'),
           (el) =>
-            el.previousElementSibling?.getAttribute('data-scene') ??
-            el.previousElementSibling?.className,
+            el.nextElementSibling?.getAttribute('data-scene') ?? el.nextElementSibling?.className,
         ),
         quiz: Array.from(document.querySelectorAll<HTMLElement>('[data-quiz]'), (el) => [
           el.dataset.quiz,

@@ -127,9 +127,21 @@ describeInBrowser('lessons', () => {
       if (item?.kind === 'number') await page.keyboard.type('1');
     }
     expect(reached).toEqual([...test.items.map((x) => x.id), 'score', 'reset']);
+    // Leave the first question unanswered: after the check it says so.
+    await page
+      .locator('[data-quiz] .quiz-item')
+      .first()
+      .locator('input:checked')
+      .evaluate((r) => {
+        (r as HTMLInputElement).checked = false;
+        r.dispatchEvent(new Event('change', { bubbles: true }));
+      });
     await page.keyboard.press('Shift+Tab');
     await page.keyboard.press('Enter'); // Check my answers
     expect(await page.locator('.quiz-score').innerText()).toMatch(/^You got \d of 8 right\./);
+    expect(await page.locator('.quiz-item').first().locator('.not-answered').innerText()).toBe(
+      'Not answered: the answer is marked above.',
+    );
     await page.keyboard.press('Tab');
     await page.keyboard.press('Enter'); // Reset my answers
     expect(await page.locator('.quiz-score').innerText()).toBe('Your answers are cleared.');

@@ -22,14 +22,14 @@ const page = renderPage({
 });
 
 describe('lessons on the page', () => {
-  it('puts each checkpoint right after its scene’s first frame', () => {
+  it('puts each checkpoint right before its scene’s first frame, so it is asked first', () => {
     for (const c of checkpoints) {
-      const frame = page.indexOf(`id="scene-${c.scene}"`);
+      const frame = page.indexOf(`<figure class="scene-frame" id="scene-${c.scene}"`);
       const checkpoint = page.indexOf(`id="predict-${c.id}" data-predict="${c.id}"`);
-      expect(frame, c.scene).toBeGreaterThan(0);
-      expect(checkpoint, c.id).toBeGreaterThan(frame);
-      // Nothing but the frame's own end lies between them: no other figure, panel or section.
-      expect(page.slice(frame, checkpoint)).not.toMatch(/<section|data-derivation=/);
+      expect(checkpoint, c.id).toBeGreaterThan(0);
+      expect(frame, c.scene).toBeGreaterThan(checkpoint);
+      // Only the checkpoint itself lies between them: no other figure, panel or section.
+      expect(page.slice(checkpoint, frame)).not.toMatch(/<section|<figure|data-derivation=/);
     }
   });
 

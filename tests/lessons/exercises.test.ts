@@ -14,6 +14,18 @@ const DEG = 180 / Math.PI;
 const numbersIn = (text: string): number[] =>
   [...text.replace(/\u2212/g, '-').matchAll(/-?\d+(\.\d+)?/g)].map((m) => Number(m[0]));
 
+/** A complex number as the page writes it ("1 − 4i", "−i", "3", "2i"): [real, imaginary]. */
+function complexOf(text: string): [number, number] {
+  const t = text.replace(/\u2212/g, '-').replace(/\s/g, '');
+  const m = /^(?:([+-]?\d+)(?!\d*i))?(?:([+-])?(\d*)i)?$/.exec(t);
+  if (!m || t === '') throw new Error(`not a complex number: "${text}"`);
+  const im =
+    m[2] === undefined && m[3] === undefined && !t.endsWith('i')
+      ? 0
+      : Number(`${m[2] ?? ''}${m[3] || '1'}`);
+  return [Number(m[1] ?? 0), im];
+}
+
 /** three.js stores (x, y, z, w); the lecture writes (w, x, y, z). */
 const three = ([w, x, y, z]: number[]): Quaternion => new Quaternion(x, y, z, w);
 const wxyz = (q: Quaternion): number[] => [q.w, q.x, q.y, q.z];
@@ -55,7 +67,10 @@ const ORACLES: Record<string, (e: ExerciseInstance) => number[]> = {
     return [vector(n.slice(0, 3)).angleTo(vector(n.slice(3, 6))) * DEG];
   },
   'complex-product': (e) => {
-    const [a1, b1, a2, b2] = numbersIn(e.given);
+    const [[a1, b1], [a2, b2]] = e.given
+      .replace(/^p₁ = |\.$/g, '')
+      .split(', p₂ = ')
+      .map(complexOf);
     // As 2×2 matrices [[a, −b], [b, a]]: the first column of the product.
     return [a1! * a2! + -b1! * b2!, b1! * a2! + a1! * b2!];
   },
@@ -66,11 +81,13 @@ const ORACLES: Record<string, (e: ExerciseInstance) => number[]> = {
     return [p.length(), (((Math.atan2(p.y, p.x) * DEG) % 360) + 360) % 360];
   },
   'unit-product': (e) => {
-    const [s, t] = numbersIn(e.given);
-    const [a, b] = [...e.given.matchAll(/\d([ijk])\)/g)].map((m) => m[1]!);
-    const unit = (name: string, k: number) =>
-      three([0, ...'ijk'.split('').map((u) => (u === name ? k : 0))]);
-    return wxyz(new Quaternion().multiplyQuaternions(unit(a!, s!), unit(b!, t!)));
+    const [a, b] = [...e.given.matchAll(/\(([^)]*)\)/g)].map((m) => {
+      const [re, im] = complexOf(m[1]!.replace(/[jk]/, 'i'));
+      const name = /[ijk]/.exec(m[1]!)![0];
+      expect(re).toBe(0);
+      return three([0, ...'ijk'.split('').map((u) => (u === name ? im : 0))]);
+    });
+    return wxyz(new Quaternion().multiplyQuaternions(a!, b!));
   },
   'quaternion-product': (e) => {
     const n = numbersIn(e.given);
@@ -194,6 +211,21 @@ describe.each(exerciseKinds.map((k) => [k.id, k] as const))('exercise %s', (id, 
           mistake: m,
         });
       }
+    }
+  });
+});
+
+describe('worked answers', () => {
+  it('the matrix entry’s formula, with the shown numbers filled in, gives the entry', () => {
+    for (let seed = 0; seed < SEEDS; seed++) {
+      const e = exerciseAt(
+        exerciseKinds.find((k) => k.id === 'matrix-entry')!,
+        seed,
+      );
+      const [, , a, b, w, c, result] = numbersIn(e.worked);
+      const sign = e.worked.includes(' + w') ? 1 : -1;
+      expect(Math.abs(2 * (a! * b! + sign * w! * c!) - result!), e.worked).toBeLessThan(0.01);
+      expect(Math.abs(result! - e.answers[0]![0]!)).toBeLessThan(0.001);
     }
   });
 });

@@ -197,6 +197,11 @@ describe('parseNumbers', () => {
       ok: false,
       message: 'Type 4 numbers separated by commas (this has 2)',
     });
+    expect(N.parseNumbers('0,5, 1,5', 2)).toEqual({
+      ok: false,
+      message:
+        'Type 2 numbers separated by commas (this has 4; write decimals with a point, as in 0.5)',
+    });
     expect(N.parseNumbers('1, x, 3', 3)).toEqual({
       ok: false,
       message: 'Number 2: Type a number (“x” is not a number)',

@@ -77,6 +77,7 @@ export function setUpSelfTest(root: HTMLElement): void {
       if (item.kind === 'choice') {
         const picked = pickedChoice(item.question);
         showChoiceFeedback(item.question, picked, true, false);
+        item.root.querySelector<HTMLElement>('.not-answered')!.hidden = picked !== null;
         if (picked === rightChoice(item.question)) right += 1;
         item.root.dataset.verdict = picked === rightChoice(item.question) ? 'right' : 'wrong';
       } else {
@@ -100,6 +101,7 @@ export function setUpSelfTest(root: HTMLElement): void {
       if (item.kind === 'choice') {
         showChoiceFeedback(item.question, null, false);
         pickChoice(item.question, null);
+        item.root.querySelector<HTMLElement>('.not-answered')!.hidden = true;
       } else {
         item.question.input.value = '';
         item.question.clear();
@@ -122,6 +124,7 @@ export function setUpSelfTest(root: HTMLElement): void {
     const item = items.find((i) => i.root === li);
     if (item?.kind === 'choice' && item.root.dataset.verdict) {
       showChoiceFeedback(item.question, null, false);
+      item.root.querySelector<HTMLElement>('.not-answered')!.hidden = true;
       delete item.root.dataset.verdict;
     }
     save();
