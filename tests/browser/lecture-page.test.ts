@@ -381,7 +381,8 @@ describeInBrowser('lecture page', () => {
         const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
         for (let n = walker.nextNode(); n; n = walker.nextNode()) {
           const parent = n.parentElement;
-          if (!parent || parent.closest('.katex, script, style')) continue;
+          // A <noscript> holds deferred markup (a lesson's feedback), parsed when first shown.
+          if (!parent || parent.closest('.katex, script, style, noscript')) continue;
           if (command.test(n.textContent ?? '')) hits.push(`${parent.tagName}: ${n.textContent}`);
         }
         for (const el of document.querySelectorAll('[aria-label], [title]')) {
