@@ -1,7 +1,10 @@
 // Presenter mode: one section at a time, full screen, large type. P or the Present button turns it
-// on; PageDown/PageUp and the arrows step the section's derivations, then move between sections;
-// Home/End jump to the first/last section; Esc leaves. The URL (?present#<place>) follows, so a
-// reload keeps the place.
+// on; PageDown/PageUp and the arrows step the section's derivations, then reveal its checkpoint (a
+// poll: the room answers the question first), then move between sections; Home/End jump to the
+// first/last section; B or . blanks the screen; Esc leaves. While a scene has focus its arrow keys
+// are the scene's alone (PageDown/PageUp, a clicker's keys, stay with the deck). The URL
+// (?present#<place>) follows, so a reload keeps the place.
+import { REVEAL_EVENT } from './lessons/checkpoint';
 import { presenterMove, presenterPositionText } from './presenter-state';
 import type { Stepper } from './stepper';
 
@@ -92,6 +95,13 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       panels.map((p) => p.state().current),
       dir,
     );
+    const poll = section.querySelector<HTMLElement>('[data-predict]:not([data-outcome])');
+    if (m.kind !== 'step' && dir === 1 && poll) {
+      // The poll's reveal: the room has answered; this press shows the answer.
+      poll.dispatchEvent(new CustomEvent(REVEAL_EVENT));
+      poll.scrollIntoView({ block: 'nearest' });
+      return;
+    }
     if (m.kind === 'step') {
       const panel = panels[m.panel];
       panel.show(m.index);
@@ -143,7 +153,7 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       if (current < 0) return;
       const section = sections[current];
       current = -1;
-      doc.body.classList.remove('presenter');
+      doc.body.classList.remove('presenter', 'presenter-blank');
       sections.forEach((s) => s.classList.remove('presenting'));
       bar?.remove();
       bar = null;
@@ -183,7 +193,11 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
         if (e.key === 'p' || e.key === 'P') presenter.enter();
         return;
       }
+      // A focused scene owns its arrow keys: a live keyboard demo must not turn the slide.
+      if (e.key.startsWith('Arrow') && target.closest?.('figure.scene-frame')) return;
       if (e.key === 'Escape') presenter.leave();
+      else if (e.key === 'b' || e.key === 'B' || e.key === '.')
+        doc.body.classList.toggle('presenter-blank');
       else if (FORWARD.has(e.key) && !(e.key === ' ' && target.closest?.('button, summary, a')))
         move(1);
       else if (BACKWARD.has(e.key)) move(-1);

@@ -24,6 +24,12 @@ describeInBrowser('presenter mode', () => {
     expect(await page.evaluate(() => document.body.classList.contains('presenter'))).toBe(true);
     expect(await shown()).toEqual([sections[0].id]);
     expect(page.url()).toContain('?present');
+    // The first section's checkpoint is a poll: the room answers, the next press reveals.
+    const poll = page.locator(`#${sections[0].id} [data-predict]`);
+    expect(await poll.getAttribute('data-outcome')).toBeNull();
+    await page.keyboard.press('PageDown');
+    expect(await shown()).toEqual([sections[0].id]);
+    expect(await poll.getAttribute('data-outcome')).toBe('revealed');
     await page.keyboard.press('PageDown');
     expect(await shown()).toEqual([sections[1].id]);
     // Walk to the longest derivation's section and step through it with PageDown.
@@ -48,6 +54,46 @@ describeInBrowser('presenter mode', () => {
     expect(await page.evaluate(() => document.body.classList.contains('presenter'))).toBe(false);
     expect(page.url()).not.toContain('present');
     expect((await shown()).length).toBe(sections.length);
+  });
+
+  it('a focused scene keeps its arrow keys (the slide stays), PageDown still moves on, and B blanks the screen', async () => {
+    const app = await openApp('?present', { waitFor: 'html[data-ready="true"]' });
+    const page = app.page;
+    const section = sections.find((s) => s.scene?.id === 'gimbal-lock')!;
+    const frame = `#scene-gimbal-lock`;
+    await page.waitForSelector(`${frame} .scene-angle input[type=range]`);
+    const yaw = () =>
+      page
+        .locator(`${frame} .scene-angle`, { hasText: 'Yaw' })
+        .locator('input[type=range]')
+        .inputValue();
+    const before = await yaw();
+    await page.locator(`${frame} .scene-viewport`).focus();
+    for (const key of [
+      'ArrowRight',
+      'ArrowRight',
+      'ArrowDown',
+      'ArrowLeft',
+      'ArrowUp',
+      'ArrowRight',
+    ])
+      await page.keyboard.press(key);
+    await expect.poll(yaw).not.toBe(before);
+    expect(page.url()).toContain(`#${section.id}`);
+    expect(
+      await page.locator(`#${section.id}`).evaluate((el) => el.classList.contains('presenting')),
+    ).toBe(true);
+    await page.keyboard.press('b');
+    expect(
+      await page.evaluate(() => getComputedStyle(document.body, '::after').backgroundColor),
+    ).toBe('rgb(0, 0, 0)');
+    await page.keyboard.press('b');
+    expect(await page.evaluate(() => document.body.classList.contains('presenter-blank'))).toBe(
+      false,
+    );
+    await page.keyboard.press('PageDown'); // the poll
+    await page.keyboard.press('PageDown');
+    expect(page.url()).not.toContain(`#${section.id}`);
   });
 
   it('the Present button starts presenter mode too', async () => {
