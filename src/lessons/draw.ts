@@ -21,6 +21,14 @@ export function rounded(x: number, digits = 3): number {
 /** A number as an exercise shows it: at most 3 decimals, a true minus sign. */
 export const shown = (x: number): string => formatShort(x, 3);
 
+/** A quaternion's components as the lecture writes them, scalar first: [w, x, y, z]. */
+export const wxyz = (q: { w: number; x: number; y: number; z: number }): number[] => [
+  q.w,
+  q.x,
+  q.y,
+  q.z,
+];
+
 /** A factor in a product, bracketed when negative: "3", "(−2)". */
 export const factor = (x: number): string => (x < 0 ? `(${shown(x)})` : shown(x));
 

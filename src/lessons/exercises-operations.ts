@@ -6,11 +6,18 @@ import { degToRad } from '../math/angles';
 import * as Q from '../math/quaternion';
 import type { Quat } from '../math/quaternion';
 import * as V from '../math/vec3';
-import { drawDistinct, factor, integer, pick, rounded, shown, shownSum, shownTuple } from './draw';
+import {
+  drawDistinct,
+  factor,
+  integer,
+  pick,
+  rounded,
+  shown,
+  shownSum,
+  shownTuple,
+  wxyz,
+} from './draw';
 import type { ExerciseKind, ExerciseMistake } from './types';
-
-/** A quaternion as the lecture writes it, scalar first. */
-const wxyz = (q: Quat): number[] => [q.w, q.x, q.y, q.z];
 
 /** A whole-number quaternion with components in [−2, 2] and a vector part that is not zero. */
 function smallQuat(random: () => number): Quat {

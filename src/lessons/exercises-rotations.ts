@@ -6,10 +6,8 @@ import * as Q from '../math/quaternion';
 import type { Quat } from '../math/quaternion';
 import { toRotationMatrix } from '../math/rotation-matrix';
 import * as V from '../math/vec3';
-import { drawDistinct, integer, pick, rounded, shown, shownTuple } from './draw';
+import { drawDistinct, integer, pick, rounded, shown, shownTuple, wxyz } from './draw';
 import type { ExerciseKind, ExerciseMistake } from './types';
-
-const wxyz = (q: Quat): number[] => [q.w, q.x, q.y, q.z];
 
 /** A unit axis from a few whole-number directions, so its components stay readable. */
 function axis(random: () => number): V.Vec3 {
