@@ -1,4 +1,4 @@
-// Build-time HTML of the lessons (src/lessons): a checkpoint before its scene's frame, the exercises
+// Build-time HTML of the lessons (src/lessons): a checkpoint opening its scene's section, the exercises
 // of a section, and the self-test that ends each part. Every choice's feedback and every reveal is
 // typeset here and deferred (src/lecture/html.ts `deferred`: kept as text until first shown, so
 // the page's DOM grows only by the questions); src/ui/lessons shows them. The markup contract other code relies on:
@@ -118,7 +118,7 @@ export function renderCheckpoint(c: Checkpoint, context: LessonContext): string 
   const tex = context.tex;
   return (
     `<aside class="checkpoint lesson" id="${id}" data-predict="${escapeHtml(c.id)}" aria-labelledby="${id}--title">` +
-    `<h4 class="lesson-title" id="${id}--title"><span class="lesson-kind">Predict</span> first, then try it in the scene below</h4>` +
+    `<h4 class="lesson-title" id="${id}--title"><span class="lesson-kind">Predict</span> first, then read on and try it in the scene</h4>` +
     renderChoices(c, tex) +
     `<div class="lesson-actions"><button type="button" data-action="check">Check my prediction</button>` +
     `<button type="button" class="button-quiet" data-action="reveal">Skip: show the answer</button></div>` +

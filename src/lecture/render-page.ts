@@ -99,6 +99,12 @@ function renderSection(
 ): string {
   const tex = context.tex;
   const firstFrame = section.scene !== undefined && !seenScenes.has(section.scene.id);
+  const checkpoints = firstFrame
+    ? lessons.checkpoints
+        .filter((c) => c.scene === section.scene?.id)
+        .map((c) => renderCheckpoint(c, context))
+        .join('')
+    : '';
   const id = escapeHtml(section.id);
   const prose = section.prose.map((p) => `<p>${renderInline(p, tex)}</p>`).join('');
   const formulas = section.formulas.map((f) => renderDisplay(f, tex)).join('');
@@ -117,16 +123,12 @@ function renderSection(
     `<section class="lecture-section" id="${id}" data-section="${id}" aria-labelledby="${id}--title">` +
     `<header class="section-head"><h3 id="${id}--title">${renderInline(section.title, tex)}</h3>` +
     `<p class="slides">Slides: ${slides}</p></header>` +
+    // The checkpoint comes first, before the prose and the scene: the reader predicts, then reads
+    // and tries it (Crouch et al. 2004: predicting first is what makes a demonstration teach).
+    checkpoints +
     `<div class="prose">${prose}</div>` +
     (formulas ? `<div class="formulas">${formulas}</div>` : '') +
     errata +
-    // The checkpoint comes first: the reader predicts before the scene can give it away.
-    (firstFrame
-      ? lessons.checkpoints
-          .filter((c) => c.scene === section.scene?.id)
-          .map((c) => renderCheckpoint(c, context))
-          .join('')
-      : '') +
     renderSceneFrame(section, seenScenes) +
     panels +
     lessons.exercises

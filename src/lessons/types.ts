@@ -41,7 +41,7 @@ export interface ChoiceQuestion {
 
 /** A predict-then-see checkpoint beside a scene: commit to an answer, then see and read why. */
 export interface Checkpoint extends ChoiceQuestion {
-  /** The scene it belongs to; the checkpoint sits right before that scene's frame, so it is asked first. */
+  /** The scene it belongs to; the checkpoint opens that scene's section, so it is asked before the prose and the scene. */
   readonly scene: SceneId;
   /** One or two sentences: what the scene shows, and why. */
   readonly reveal: string;

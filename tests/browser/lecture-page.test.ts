@@ -420,13 +420,17 @@ describeInBrowser('lecture page', () => {
       expect(printed.sort()).toEqual(every.sort());
     });
 
-    it('carries a checkpoint before every scene and a self-test ending each part; #predict-<id> and #quiz-<part> land on them', async () => {
+    it('opens the section of every scene with a checkpoint, and a self-test ending each part; #predict-<id> and #quiz-<part> land on them', async () => {
       const page = loaded().page;
       const found = await page.evaluate(() => ({
         predict: Array.from(
           document.querySelectorAll<HTMLElement>('[data-predict]'),
           (el) =>
-            el.nextElementSibling?.getAttribute('data-scene') ?? el.nextElementSibling?.className,
+            el.previousElementSibling?.matches('.section-head') &&
+            el
+              .closest('[data-section]')!
+              .querySelector('figure.scene-frame')!
+              .getAttribute('data-scene'),
         ),
         quiz: Array.from(document.querySelectorAll<HTMLElement>('[data-quiz]'), (el) => [
           el.dataset.quiz,

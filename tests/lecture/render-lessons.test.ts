@@ -22,14 +22,16 @@ const page = renderPage({
 });
 
 describe('lessons on the page', () => {
-  it('puts each checkpoint right before its scene’s first frame, so it is asked first', () => {
+  it('opens each scene’s section with its checkpoint, before the prose and the scene', () => {
     for (const c of checkpoints) {
       const frame = page.indexOf(`<figure class="scene-frame" id="scene-${c.scene}"`);
       const checkpoint = page.indexOf(`id="predict-${c.id}" data-predict="${c.id}"`);
+      const head = page.lastIndexOf('</header>', checkpoint);
       expect(checkpoint, c.id).toBeGreaterThan(0);
       expect(frame, c.scene).toBeGreaterThan(checkpoint);
-      // Only the checkpoint itself lies between them: no other figure, panel or section.
-      expect(page.slice(checkpoint, frame)).not.toMatch(/<section|<figure|data-derivation=/);
+      // Right after the section's header: no prose, formula or figure before it.
+      expect(page.slice(head, checkpoint)).toBe('</header><aside class="checkpoint lesson" ');
+      expect(page.slice(checkpoint, frame)).not.toMatch(/<section class="lecture-section"|<figure/);
     }
   });
 
