@@ -78,6 +78,17 @@ export default defineConfig({
     outDir: 'dist',
     target: 'es2022',
     reportCompressedSize: true,
+    rollupOptions: {
+      // embed.js, for course pages (src/course/embed.ts): at a fixed name, importing nothing.
+      input: {
+        index: fileURLToPath(new URL('./index.html', import.meta.url)),
+        embed: fileURLToPath(new URL('./src/course/embed.ts', import.meta.url)),
+      },
+      output: {
+        entryFileNames: (chunk) =>
+          chunk.name === 'embed' ? 'embed.js' : 'assets/[name]-[hash].js',
+      },
+    },
   },
   test: {
     // Two workers even on a 2-core machine: the browser files spend much of their time waiting.

@@ -1,5 +1,6 @@
-// Build-time HTML of a section's Embed button: the iframe snippet that shows the section alone
-// (`index.html?embed=<id>`), and the ids of what inside it embeds alone too.
+// Build-time HTML of a section's Embed button: two snippets that show the section alone, one line
+// with embed.js (src/course/embed.ts) and a plain iframe with its height listener, and the ids of
+// what inside it embeds alone too.
 import { escapeHtml } from './html';
 
 /** The iframe snippet for embed id `id` at `src`, with a listener that sizes the frame from its height messages. */
@@ -13,15 +14,39 @@ export function embedSnippet(src: string, id: string, title: string): string {
   );
 }
 
+/** The one-line snippet: embed.js at `script`, and the element `name` (quaternion-section, …) for `id`. */
+export function elementSnippet(script: string, name: string, id: string): string {
+  return `<script src="${script}" async></script>\n<${name} id="${id}"></${name}>`;
+}
+
+/** One snippet with its label and Copy button. */
+function snippetBlock(label: string, title: string, code: string, rows: number): string {
+  return (
+    `<p>${label}</p>` +
+    `<textarea readonly rows="${rows}" aria-label="${escapeHtml(`${label} ${title}`)}">${escapeHtml(code)}</textarea>` +
+    `<button type="button" data-action="copy-embed">Copy</button>`
+  );
+}
+
 /** The Embed details of the section `id` (titled `title`); `others` names what inside it embeds alone ("scene <code>x</code>"). */
 export function renderEmbed(id: string, title: string, others: readonly string[] = []): string {
-  const snippet = escapeHtml(embedSnippet(`index.html?embed=${id}`, id, title));
   return (
     `<details class="embed-snippet" data-embed-for="${escapeHtml(id)}"><summary>Embed</summary>` +
-    `<p>Copy this into a course page to show this section alone:</p>` +
-    `<textarea readonly rows="6" aria-label="Embed code for ${escapeHtml(title)}">${snippet}</textarea>` +
-    `<button type="button" data-action="copy-embed">Copy</button>` +
-    (others.length ? `<p>Also embeddable alone: ${others.join(', ')}.</p>` : '') +
+    snippetBlock(
+      'One line in a course page, with embed.js:',
+      title,
+      elementSnippet('embed.js', 'quaternion-section', id),
+      2,
+    ) +
+    snippetBlock(
+      'Or an iframe, without loading our script:',
+      title,
+      embedSnippet(`index.html?embed=${id}`, id, title),
+      6,
+    ) +
+    (others.length
+      ? `<p>Also embeddable alone (as <code>&lt;quaternion-scene&gt;</code> or <code>&lt;quaternion-derivation&gt;</code>): ${others.join(', ')}.</p>`
+      : '') +
     `</details>`
   );
 }

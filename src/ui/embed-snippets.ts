@@ -1,21 +1,26 @@
-// The Embed button of each section: fills its snippet with this page's absolute address, and copies it.
+// The Embed button of each section: fills its snippets with this page's absolute address (the
+// iframe's index.html, the element's embed.js beside it), and copies each.
 
-/** Points every section's iframe snippet at this page and wires its Copy button. */
+/** Points every section's snippets at this page and wires their Copy buttons. */
 export function setUpEmbedSnippets(doc: Document): void {
   const page = `${doc.location.origin}${doc.location.pathname}`;
+  const script = new URL('embed.js', page).href;
   for (const details of doc.querySelectorAll<HTMLDetailsElement>('details.embed-snippet')) {
-    const area = details.querySelector('textarea');
-    if (area) area.value = area.value.replace(/src="index\.html\?/, `src="${page}?`);
-    const copy = details.querySelector<HTMLButtonElement>('[data-action="copy-embed"]');
-    copy?.addEventListener('click', async () => {
-      if (!area) return;
-      area.select();
-      try {
-        await navigator.clipboard.writeText(area.value);
-        copy.textContent = 'Copied';
-      } catch {
-        copy.textContent = 'Selected: press Ctrl+C to copy';
-      }
-    });
+    for (const area of details.querySelectorAll('textarea')) {
+      area.value = area.value
+        .replace(/src="index\.html\?/, `src="${page}?`)
+        .replace(/src="embed\.js"/, `src="${script}"`);
+      const copy = area.nextElementSibling;
+      if (!(copy instanceof HTMLButtonElement) || copy.dataset.action !== 'copy-embed') continue;
+      copy.addEventListener('click', async () => {
+        area.select();
+        try {
+          await navigator.clipboard.writeText(area.value);
+          copy.textContent = 'Copied';
+        } catch {
+          copy.textContent = 'Selected: press Ctrl+C to copy';
+        }
+      });
+    }
   }
 }
