@@ -10,7 +10,7 @@ export const shortcomingsCheckpoints: readonly Checkpoint[] = [
   {
     id: 'gimbal-lock-pair',
     scene: 'gimbal-lock',
-    question: tex`The middle angle is at $90^\circ$. Which two of the three angles now turn the aeroplane about the same axis?`,
+    question: tex`An aeroplane is posed by three turns in a row, each about its own axis (the scene below: yaw, then pitch, then roll). Set the middle angle to $90^\circ$. Which two of the three angles now turn the aeroplane about the same axis?`,
     choices: [
       {
         text: 'The first and the last',
@@ -30,7 +30,7 @@ export const shortcomingsCheckpoints: readonly Checkpoint[] = [
         feedback: tex`That is what goes wrong. At $\pm 90^\circ$ one direction of turning is simply gone.`,
       },
     ],
-    reveal: tex`At $90^\circ$ the first and the last rings line up, and the aeroplane can no longer turn in one direction at all.`,
+    reveal: tex`At $90^\circ$ the first and the last *axes* line up (so the outer and middle rings share a plane, which is why they light up), and the aeroplane can no longer turn in one direction at all.`,
     tryIt:
       'Set Pitch, the middle angle, to 90°: Yaw and Roll now turn the aeroplane about one axis (yaw +30° gives the pose of roll −30°).',
     proof: { section: 'euler-angles' },
@@ -69,7 +69,7 @@ export const shortcomingsCheckpoints: readonly Checkpoint[] = [
         feedback: tex`The Euler path wanders: it turns $255^\circ$ in all, about an axis that keeps moving.`,
       },
       {
-        text: 'One steady quaternion turn (slerp)',
+        text: 'One steady turn about a single axis (what quaternions give)',
         correct: true,
         feedback: tex`The end pose is a roll of $180^\circ$, so one steady turn about $z$ gets there in $180^\circ$, the least any path can.`,
       },
@@ -86,7 +86,7 @@ export const shortcomingsCheckpoints: readonly Checkpoint[] = [
   {
     id: 'great-circle-roll',
     scene: 'great-circle',
-    question: tex`A rotation has three degrees of freedom. How many of them does "turn $\vec u$ onto $\vec v$" fix?`,
+    question: tex`A rotation has three degrees of freedom. How many of them does "turn a direction $\vec u$ onto a direction $\vec v$" fix?`,
     choices: [
       {
         text: 'All three',
@@ -135,28 +135,27 @@ export const operationsCheckpoints: readonly Checkpoint[] = [
     ],
     reveal: tex`Multiplying by $p_2$ scales by $r_2$ and turns by $\theta_2$: that is why complex numbers rotate the plane.`,
     tryIt:
-      'Drag p₁ to length 1.5 at 30° and p₂ to 1.2 at 60°, and read the product’s length and angle.',
+      'Drag p₁ to about length 1.5 at 30° and p₂ to about 1.2 at 60°, and read the product’s length and angle.',
     proof: { derivation: 'polar-multiplication', step: 'r1r2' },
   },
   {
     id: 'ij-and-ji',
     scene: 'three-vs-four',
-    question: tex`With $i^2 = j^2 = -1$ and the new unit $k$, what are $ij$ and $ji$?`,
+    question: tex`Multiplying $a + bi + cj$ by $a - bi - cj$ leaves $-bc(ij + ji)$ over. Hamilton names a new unit $k = ij$. What must $ji$ be for the leftover to vanish?`,
     choices: [
       {
-        text: tex`$ij = k$ and $ji = -k$`,
+        text: tex`$ji = -k$`,
         correct: true,
-        feedback: tex`Hamilton's rule, and the lecture's: $ij = k = -ji$. The opposite signs are what cancel the leftover $-bc(ij + ji)$.`,
+        feedback: tex`Then $ij + ji = k - k = 0$ and the leftover vanishes: reversing two different units flips the sign, $ji = -ij$.`,
       },
       {
-        text: tex`$ij = -k$ and $ji = k$`,
+        text: tex`$ji = k$`,
         mistake: 'ij-sign',
-        feedback: tex`That is the order reversed. Some texts (the JPL convention) use it, but the lecture and this page follow Hamilton: going round $i \to j \to k$ gives $+$, so $ij = k$.`,
+        feedback: tex`That is the sign slip: it makes $ij = ji$, and leaves $-bc(ij + ji) = -2bck$ over. Reversing the order flips the sign, so $ji = -k$ (and $ij = k$, not $-k$).`,
       },
       {
-        text: tex`$ij = ji = k$`,
-        mistake: 'commutes',
-        feedback: tex`Then $bcij + bcji = 2bck$ would be left over, and the product with the conjugate would not be the squared length.`,
+        text: tex`$ji = -1$`,
+        feedback: tex`$-1$ is what $i^2$ and $j^2$ are. Then $ij + ji = k - 1$, which is not $0$.`,
       },
     ],
     reveal: tex`$ji = -ij$ is exactly what makes the cross terms cancel, leaving $r^2$ alone.`,

@@ -75,7 +75,7 @@ export const rotationsCheckpoints: readonly Checkpoint[] = [
     ],
     reveal: tex`Both drift, but $q/\sqrt{N(q)}$ is a rotation again, while the matrix needs a Gram–Schmidt pass.`,
     tryIt:
-      'Pick float32 and 20 000 steps, compare |q| − 1 with the matrix’s orthogonality error, then tick Repair after every step.',
+      'Pick float32 and 20 000 steps: the matrix’s orthogonality error |MᵀM − I| is stretch and shear, while q p q⁻¹ divides |q| out entirely, so |q| − 1 never bends the object. Then tick Repair after every step.',
     proof: { derivation: 'lemma-2', step: 'cancel' },
   },
   {
@@ -84,12 +84,12 @@ export const rotationsCheckpoints: readonly Checkpoint[] = [
     question: tex`three.js prints a quaternion as $[0, 0, 0.707, 0.707]$, stored $(x, y, z, w)$. As the lecture writes it, $(w, x, y, z)$, which rotation is it?`,
     choices: [
       {
-        text: tex`$90^\circ$ about $z$: $(0.707, 0, 0, 0.707)$`,
+        text: tex`$90^\circ$ about $z$`,
         correct: true,
         feedback: tex`$w = 0.707 = \cos 45^\circ$ and the vector part is $(0, 0, 0.707)$: a turn of $2 \cdot 45^\circ$ about $z$.`,
       },
       {
-        text: tex`$180^\circ$ about $(0, 1, 1)/\sqrt 2$: $(0, 0, 0.707, 0.707)$`,
+        text: tex`$180^\circ$ about $(0, 1, 1)/\sqrt 2$`,
         mistake: 'w-last',
         feedback: tex`That reads the stored numbers as if $w$ came first. three.js and gl-matrix store $w$ last; the lecture writes it first.`,
       },
@@ -101,21 +101,21 @@ export const rotationsCheckpoints: readonly Checkpoint[] = [
     ],
     reveal: tex`Always ask where $w$ is: the lecture and this page write it first; many libraries store it last.`,
     tryIt:
-      'The scene’s 4 × 4 matrices act on p = (pₓ, p_y, p_z, p_w), w last as the matrix slides write it: find w in them.',
+      'The scene’s 4 × 4 matrices act on points written (x, y, z, w), w last, as the matrix slides write them: L(q) has w all along its diagonal.',
     proof: { derivation: 'full-action', step: 'unit' },
   },
   {
     id: 'slerp-sign',
     scene: 'interpolation',
-    question: tex`$q_0 \cdot q_1 < 0$. Which way does slerp go the short way round?`,
+    question: tex`Slerp walks from $q_0$ towards $q_1$, and here $q_0 \cdot q_1 < 0$. To go the short way round, which end should it aim at?`,
     choices: [
       {
-        text: tex`From $q_0$ to $q_1$, as given`,
+        text: tex`$q_1$, as given`,
         mistake: 'long-way',
         feedback: tex`With $q_0 \cdot q_1 < 0$ they are more than $90^\circ$ apart on the 4-D sphere: the object turns more than $180^\circ$, the long way.`,
       },
       {
-        text: tex`From $q_0$ to $-q_1$`,
+        text: tex`$-q_1$`,
         correct: true,
         feedback: tex`$-q_1$ is the same pose and $q_0 \cdot (-q_1) > 0$: that arc is the short one.`,
       },
@@ -132,7 +132,7 @@ export const rotationsCheckpoints: readonly Checkpoint[] = [
   {
     id: 'arcball-double',
     scene: 'arcball',
-    question: tex`You drag $30^\circ$ across the ball. How far does Shoemake's $q = q_vq_u^{-1}$ turn the object?`,
+    question: tex`The cursor moves from $\vec u$ to $\vec v$ on the ball, $30^\circ$ apart. Shoemake's arcball turns the object by the quaternion $q = q_vq_u^{-1}$, with $q_u = (0, \vec u)$ and $q_v = (0, \vec v)$. How far does the object turn?`,
     choices: [
       {
         text: tex`$15^\circ$`,

@@ -61,7 +61,7 @@ export const rotationAngle: ExerciseKind = {
           {
             answer: [turn / 2],
             mistake: 'theta-for-2theta',
-            feedback: `That is θ = arccos w, the angle written in q. The sandwich turns by twice it: 2θ = ${shown(turn)}°.`,
+            feedback: `That is θ = arccos w, the angle written in q. The sandwich turns by twice it: 2θ ≈ ${shown(rounded(turn, 1))}°.`,
           },
           {
             answer: [2 * radToDeg(Math.atan2(Math.hypot(q.w, q.x, q.y), q.z))],
@@ -70,7 +70,7 @@ export const rotationAngle: ExerciseKind = {
               'You read the last number as w. Here q is written (w, x, y, z): w comes first.',
           },
         ],
-        worked: `θ = arccos(${shown(q.w)}) = ${shown(turn / 2)}°, so q turns by 2θ = ${shown(turn)}°.`,
+        worked: `θ = arccos(${shown(q.w)}) ≈ ${shown(rounded(turn / 2, 1))}°, so q turns by 2θ ≈ ${shown(rounded(turn, 1))}°.`,
       };
     }),
 };

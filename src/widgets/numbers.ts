@@ -149,7 +149,9 @@ export function parseNumbers(text: string, size: number): ParsedList {
     .trim()
     .replace(/^[([]\s*/, '')
     .replace(/\s*[)\]]$/, '');
-  const pieces = size === 1 ? [inner] : inner.split(/\s*[,;]\s*|\s+/).filter((p) => p !== '');
+  // With commas (or semicolons) they alone separate, so "cos 45, 0" is two pieces, the first not a number.
+  const separator = /[,;]/.test(inner) ? /\s*[,;]\s*/ : /\s+/;
+  const pieces = size === 1 ? [inner] : inner.split(separator).filter((p) => p !== '');
   if (inner === '')
     return { ok: false, message: size === 1 ? 'Type a number' : `Type ${size} numbers` };
   if (pieces.length !== size) {

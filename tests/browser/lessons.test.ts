@@ -56,8 +56,8 @@ describeInBrowser('lessons', () => {
 
       await root.locator(`li[data-choice="${wrong}"] label`).click();
       await root.locator('[data-action="check"]').click();
-      expect(await status.innerText(), c.id).toContain(`Not quite: you chose ${wrong}:`);
-      expect(await status.innerText(), c.id).toContain(`The answer is ${right}:`);
+      expect(await status.innerText(), c.id).toContain(`Not quite: you chose ${wrong} (`);
+      expect(await status.innerText(), c.id).toContain(`The answer is ${right} (`);
       expect(await status.innerText(), c.id).not.toMatch(/[\\^{}$]/); // plain text, never TeX
       expect(await shownFeedback(root), c.id).toEqual([`${wrong}:wrong`, `${right}:answer`].sort());
       const wrongFeedback = normalized(
@@ -77,7 +77,7 @@ describeInBrowser('lessons', () => {
       expect(await root.locator('input:checked').count()).toBe(0);
       await root.locator(`li[data-choice="${right}"] label`).click();
       await root.locator('[data-action="check"]').click();
-      expect(await status.innerText(), c.id).toMatch(new RegExp(`^Right: ${right}: .+\\.$`));
+      expect(await status.innerText(), c.id).toMatch(new RegExp(`^Right: ${right} \\(.+\\)\\.$`));
       expect(await shownFeedback(root)).toEqual([`${right}:right`]);
       const rightFeedback = root.locator(`li[data-choice="${right}"] .choice-feedback`);
       expect(normalized(await rightFeedback.innerText())).toContain('✓ Right.');
@@ -87,7 +87,7 @@ describeInBrowser('lessons', () => {
       if (c === checkpoints[0]) await root.locator('[data-action="reveal"]').click();
       else await root.evaluate((el) => el.dispatchEvent(new CustomEvent('quaternions:reveal')));
       expect(await shownFeedback(root), c.id).toEqual([`${right}:answer`]);
-      expect(await status.innerText()).toContain(`The answer is ${right}:`);
+      expect(await status.innerText()).toContain(`The answer is ${right} (`);
       expect(await root.locator('[data-reveal]').isVisible()).toBe(true);
       expect(await runAxe(page), c.id).toEqual([]);
     }
@@ -103,7 +103,7 @@ describeInBrowser('lessons', () => {
     await page.keyboard.press('Tab'); // Check my prediction
     await page.keyboard.press('Enter');
     const status = page.locator('.lesson-status');
-    expect(await status.innerText()).toMatch(/^Right: 3: 60/);
+    expect(await status.innerText()).toMatch(/^Right: 3 \(60°\)\.$/);
     expect(await status.getAttribute('role')).toBe('status');
   });
 

@@ -59,7 +59,7 @@ describe('lessons on the page', () => {
     ]);
     expect(html.match(/data-correct/g)).toHaveLength(1);
     expect(html).toContain('data-mistake="ij-sign"');
-    expect(html).toContain('aria-label="2: ij = −k and ji = k"');
+    expect(html).toContain('aria-label="2: ji = k"');
     expect(() =>
       renderChoices(
         { ...c, choices: c.choices.map((x) => ({ ...x, correct: true as const })) },

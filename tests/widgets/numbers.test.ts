@@ -202,6 +202,10 @@ describe('parseNumbers', () => {
       message:
         'Type 2 numbers separated by commas (this has 4; write decimals with a point, as in 0.5)',
     });
+    expect(N.parseNumbers('cos 45, 0, 0, sin 45', 4)).toEqual({
+      ok: false,
+      message: 'Number 1: Type a number (“cos 45” is not a number)',
+    });
     expect(N.parseNumbers('1, x, 3', 3)).toEqual({
       ok: false,
       message: 'Number 2: Type a number (“x” is not a number)',

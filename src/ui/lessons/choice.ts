@@ -33,10 +33,12 @@ export function rightChoice(question: Element): number {
   return Number(question.querySelector<HTMLElement>('li.choice[data-correct]')?.dataset.choice);
 }
 
-/** The text of choice n, for announcements ("3: 60°"): its radio's plain-text name (KaTeX's text would repeat itself). */
+/** Choice n for announcements, "3 (60°)": its number and its radio's plain-text name (KaTeX's text would repeat itself). */
 export function choiceText(question: Element, n: number): string {
-  const input = question.querySelector(`li.choice[data-choice="${n}"] input`);
-  return input?.getAttribute('aria-label') ?? String(n);
+  const name = question
+    .querySelector(`li.choice[data-choice="${n}"] input`)
+    ?.getAttribute('aria-label');
+  return name ? `${n} (${name.replace(/^\d+: /, '')})` : String(n);
 }
 
 /**

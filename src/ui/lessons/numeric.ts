@@ -29,6 +29,13 @@ const VERDICT_TEXT: Record<'right' | 'wrong' | 'mistake', string> = {
   mistake: '✗ Not yet.',
 };
 
+/** The verdict's words, in bold; the explanation after them stays in the text's own weight. */
+function verdictWords(text: string): HTMLElement {
+  const strong = document.createElement('strong');
+  strong.textContent = text;
+  return strong;
+}
+
 /** Wires the `.numeric-question` element `root`. */
 export function numericQuestion(root: HTMLElement): NumericQuestion {
   const kind = exerciseKind(root.dataset.numeric ?? '');
@@ -77,7 +84,7 @@ export function numericQuestion(root: HTMLElement): NumericQuestion {
               ? ''
               : ' Check your working against the hint, then try again.'
             : '';
-      feedback.textContent = `${VERDICT_TEXT[verdict.kind]}${why}`;
+      feedback.replaceChildren(verdictWords(VERDICT_TEXT[verdict.kind]), why);
       root.dataset.verdict = verdict.kind === 'right' ? 'right' : 'wrong';
       worked.hidden = !(explain || verdict.kind === 'right');
       return verdict;
