@@ -61,6 +61,8 @@ describeInBrowser('presenter mode', () => {
     const page = app.page;
     const section = sections.find((s) => s.scene?.id === 'gimbal-lock')!;
     const frame = `#scene-gimbal-lock`;
+    // The slide is taller than the screen (issue 17): scroll to its scene, as the lecturer does today.
+    await page.locator(frame).scrollIntoViewIfNeeded();
     await page.waitForSelector(`${frame} .scene-angle input[type=range]`);
     const yaw = () =>
       page
