@@ -9,16 +9,15 @@ import { choiceText, pickedChoice, pickChoice, rightChoice, showChoiceFeedback }
 /** The event that reveals a checkpoint's answer when dispatched on its [data-predict] element. */
 export const REVEAL_EVENT = 'quaternions:reveal';
 
-/** Wires the checkpoint `root` ([data-predict]); returns a function that removes its listeners. */
-export function setUpCheckpoint(root: HTMLElement): () => void {
+/** Wires the checkpoint `root` ([data-predict]); it lives as long as the page. */
+export function setUpCheckpoint(root: HTMLElement): void {
   const question = root.querySelector<HTMLElement>('.choice-question')!;
   const status = root.querySelector<HTMLElement>('.lesson-status')!;
   const reveal = root.querySelector<HTMLElement>('[data-reveal]')!;
   const checkButton = root.querySelector<HTMLButtonElement>('[data-action="check"]')!;
   const skipButton = root.querySelector<HTMLButtonElement>('[data-action="reveal"]')!;
-  const stop = new AbortController();
   const on = (target: EventTarget, type: string, handler: () => void) =>
-    target.addEventListener(type, handler, { signal: stop.signal });
+    target.addEventListener(type, handler);
 
   const show = (picked: number | null): void => {
     const right = rightChoice(question);
@@ -60,5 +59,4 @@ export function setUpCheckpoint(root: HTMLElement): () => void {
   on(question, 'change', () => {
     if (status.textContent?.startsWith('Choose')) status.textContent = '';
   });
-  return () => stop.abort();
 }

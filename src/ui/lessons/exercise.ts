@@ -10,13 +10,10 @@ export function setUpExercise(root: HTMLElement): void {
   const question = numericQuestion(root.querySelector<HTMLElement>('.numeric-question')!);
   let misses = 0;
   const check = (): void => {
-    const outcome = question.check(false);
-    if (outcome.kind === 'wrong' || outcome.kind === 'mistake') {
-      misses += 1;
-      if (misses >= 2) question.check(true);
-    } else if (outcome.kind === 'empty') {
-      root.querySelector('.answer-feedback')!.textContent = 'Type your answer first.';
-    }
+    // After a miss, a second answer also shows the working (an empty field is only asked for).
+    const typed = question.input.value.trim() !== '';
+    const outcome = question.check(typed && misses > 0);
+    if (outcome.kind === 'wrong' || outcome.kind === 'mistake') misses += 1;
   };
   root.querySelector('[data-action="check"]')!.addEventListener('click', check);
   question.input.addEventListener('keydown', (event) => {

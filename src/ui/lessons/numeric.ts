@@ -13,8 +13,6 @@ export type NumericOutcome =
 /** One numeric question on the page. */
 export interface NumericQuestion {
   readonly input: HTMLInputElement;
-  /** The exercise it asks now. */
-  exercise(): ExerciseInstance;
   /** Grades the typed text and shows the verdict (with the worked answer when `explain`). */
   check(explain: boolean): NumericOutcome;
   /** Draws the exercise of `seed` and clears the field and the verdict. */
@@ -39,8 +37,10 @@ function verdictWords(text: string): HTMLElement {
 /** Wires the `.numeric-question` element `root`. */
 export function numericQuestion(root: HTMLElement): NumericQuestion {
   const kind = exerciseKind(root.dataset.numeric ?? '');
-  let seed = Number(root.dataset.seed);
-  let current = exerciseAt(kind, seed);
+  // Drawn on the first check, not at start-up: the page's numbers are already in its HTML.
+  let current: ExerciseInstance | undefined;
+  const exercise = (): ExerciseInstance =>
+    (current ??= exerciseAt(kind, Number(root.dataset.seed)));
   const input = root.querySelector<HTMLInputElement>('input')!;
   const feedback = root.querySelector<HTMLElement>('.answer-feedback')!;
   const worked = root.querySelector<HTMLElement>('.worked')!;
@@ -57,25 +57,24 @@ export function numericQuestion(root: HTMLElement): NumericQuestion {
 
   return {
     input,
-    exercise: () => current,
     check(explain) {
       clear();
       if (input.value.trim() === '') {
+        feedback.textContent = explain ? 'Not answered.' : 'Type your answer first.';
         if (explain) {
-          feedback.textContent = 'Not answered.';
           root.dataset.verdict = 'wrong';
           worked.hidden = false;
         }
         return { kind: 'empty' };
       }
-      const parsed = parseNumbers(input.value, current.size);
+      const parsed = parseNumbers(input.value, exercise().size);
       if (!parsed.ok) {
         feedback.textContent = `${parsed.message}.`;
         root.dataset.verdict = 'unreadable';
         input.setAttribute('aria-invalid', 'true');
         return { kind: 'unreadable', message: parsed.message };
       }
-      const verdict = gradeAnswer(current, parsed.values);
+      const verdict = gradeAnswer(exercise(), parsed.values);
       const why =
         verdict.kind === 'mistake'
           ? ` ${verdict.mistake.feedback}`
@@ -89,8 +88,7 @@ export function numericQuestion(root: HTMLElement): NumericQuestion {
       worked.hidden = !(explain || verdict.kind === 'right');
       return verdict;
     },
-    redraw(next) {
-      seed = next;
+    redraw(seed) {
       root.dataset.seed = String(seed);
       current = exerciseAt(kind, seed);
       root.querySelector('.given')!.textContent = current.given;

@@ -14,7 +14,8 @@ export type Loaded =
   | { readonly ok: true; readonly answers: SavedAnswers | null }
   | { readonly ok: false; readonly message: string };
 
-const EMPTY: SavedAnswers = { choices: {}, numbers: {}, scored: false };
+/** No answers yet. */
+export const NO_ANSWERS: SavedAnswers = { choices: {}, numbers: {}, scored: false };
 const UNAVAILABLE =
   'This browser does not let the page keep your answers, so they last until you leave it.';
 
@@ -68,6 +69,3 @@ export function saveAnswers(part: string, answers: SavedAnswers | null): string 
     return UNAVAILABLE;
   }
 }
-
-/** No answers yet. */
-export const NO_ANSWERS = EMPTY;
