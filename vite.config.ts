@@ -37,7 +37,8 @@ function lecturePage(): Plugin {
  * The built page's Content-Security-Policy. Scripts come only from the page's own origin, plus the
  * inline scripts the build itself wrote (allowed by their hashes, so one injected at run time never
  * runs). Inline style attributes stay allowed: KaTeX positions every glyph with them. Fonts may be
- * data: URIs (Vite inlines the smallest KaTeX font). Not in dev: Vite's dev server injects styles.
+ * data: URIs (Vite inlines the smallest KaTeX font). Images may be blob: URLs: Save picture decodes a
+ * scene's SVG overlay through one (src/host/picture). Not in dev: Vite's dev server injects styles.
  */
 function contentSecurityPolicy(html: string): string {
   const hashes = [...html.matchAll(/<script>([\s\S]*?)<\/script>/g)].map(
@@ -48,6 +49,7 @@ function contentSecurityPolicy(html: string): string {
     ['script-src', "'self'", ...hashes].join(' '),
     "style-src 'self' 'unsafe-inline'",
     "font-src 'self' data:",
+    "img-src 'self' blob:",
     "object-src 'none'",
     "base-uri 'self'",
     "form-action 'self'",

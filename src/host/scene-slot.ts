@@ -4,6 +4,7 @@ import type { AnimationTick, MountedScene, SceneKind, SceneModule, SceneView } f
 import type { FrameClient } from './frame-scheduler';
 import type { GlHost } from './gl-host';
 import type { Store } from '../state/store';
+import { addSaveButton, type PictureSource } from './picture/save-picture';
 
 /** What a slot needs from the page-wide host. */
 export interface SlotHost {
@@ -18,7 +19,7 @@ export interface SlotHost {
 const pixelRatio = (): number => Math.min(2, window.devicePixelRatio || 1);
 
 /** A frame's runtime: lifecycle state, the view given to its scene, and the frame counts. */
-export class SceneSlot implements FrameClient {
+export class SceneSlot implements FrameClient, PictureSource {
   readonly viewport: HTMLElement;
   readonly controls: HTMLElement;
   readonly canvas: HTMLCanvasElement;
@@ -79,6 +80,7 @@ export class SceneSlot implements FrameClient {
     this.viewport.tabIndex = 0; // the picture takes focus, so its arrow keys work
     if (this.kind !== 'webgl') this.canvas.remove();
     this.mounted = module.mount(this.createView());
+    this.cleanups.push(addSaveButton(this));
     // Forget any size read before the mount, so the new scene always gets its first resize().
     this.width = 0;
     this.height = 0;
@@ -100,6 +102,11 @@ export class SceneSlot implements FrameClient {
     this.frame.classList.toggle('scene-fault', text !== undefined);
     this.canvas.hidden = text !== undefined;
     if (text === undefined) this.invalidate();
+  }
+
+  /** What Save picture and print show: a webgl scene's viewport; a dom scene's viewport and controls. */
+  get picture(): HTMLElement {
+    return this.kind === 'webgl' ? this.viewport : this.body;
   }
 
   /** True for a webgl scene (it depends on the shared context). */
@@ -145,6 +152,19 @@ export class SceneSlot implements FrameClient {
       this.gl.draw(mounted.scene, mounted.camera, this.canvas);
     this.frames++;
     this.host.drew(this);
+  }
+
+  /** The picture drawn again at `scale`× its size on the page, into a new canvas (webgl scenes that can draw). */
+  renderAt(scale: number): { canvas: HTMLCanvasElement; picture: HTMLCanvasElement } | undefined {
+    const mounted = this.mounted;
+    if (!this.gl || !mounted?.scene || !mounted.camera || this.fault !== undefined)
+      return undefined;
+    const picture = this.frame.ownerDocument.createElement('canvas');
+    picture.width = Math.max(1, Math.round(this.width * scale));
+    picture.height = Math.max(1, Math.round(this.height * scale));
+    mounted.update?.();
+    this.gl.draw(mounted.scene, mounted.camera, picture);
+    return { canvas: this.canvas, picture };
   }
 
   /** Disposes the scene, everything registered through its view, and (for webgl) its whole graph. */

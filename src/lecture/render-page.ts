@@ -74,7 +74,7 @@ function renderSceneFrame(section: Section, seen: Set<string>): string {
   const id = first ? sceneDomId(scene.id) : `${sceneDomId(scene.id)}--${section.id}`;
   const title = escapeHtml(scene.title);
   return (
-    `<figure class="scene-frame" id="${escapeHtml(id)}" data-scene="${escapeHtml(scene.id)}">` +
+    `<figure class="scene-frame" id="${escapeHtml(id)}" data-scene="${escapeHtml(scene.id)}" data-title="${title}">` +
     `<figcaption>Scene: ${title}</figcaption>` +
     `<p class="scene-placeholder scene-about">${escapeHtml(scene.about)}</p>` +
     `</figure>`
