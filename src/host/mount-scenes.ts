@@ -4,11 +4,15 @@
 import { disposeObjectTree } from './dispose';
 import { FrameScheduler } from './frame-scheduler';
 import type { GlFault, GlHost } from './gl-host';
+import { holdForPrint, releaseAfterPrint } from './print-scenes';
 import { CONTEXT_LOST_MESSAGE, NO_WEBGL_MESSAGE, sceneFailedMessage } from './messages';
 import { SceneSlot, type SlotHost } from './scene-slot';
-import type { MountedScene, SceneCatalog } from './scene-types';
+import type { MountedScene, SceneCatalog, SceneModule } from './scene-types';
 import { createStats, type GpuCounts, type SceneState } from './stats';
 import './scenes.css';
+
+/** The renderer's module (loaded on first need). */
+type GlHostCode = typeof import('./gl-host');
 
 /** How far outside the viewport a scene counts as near (loaded, updated, drawn). */
 const NEAR_MARGIN = '50% 0px';
@@ -27,7 +31,6 @@ export function mountScenes(root: ParentNode, catalog: SceneCatalog): { dispose(
   );
   const reducedMotion = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
   const slots: SceneSlot[] = [];
-  let gl: Promise<GlHost | GlFault> | undefined;
   let disposed = false;
 
   const slotHost: SlotHost = {
@@ -39,49 +42,77 @@ export function mountScenes(root: ParentNode, catalog: SceneCatalog): { dispose(
     },
   };
 
-  /** The shared renderer, created on first need; its faults reach every webgl scene. */
-  function getGl(): Promise<GlHost | GlFault> {
-    gl ??= import('./gl-host').then(({ createGlHost }) => {
-      const host = createGlHost();
-      if (typeof host === 'string') {
-        stats.webgl = 'unavailable';
-        return host;
-      }
-      stats.contexts++;
-      stats.webgl = 'ok';
-      host.onFault((fault) => {
-        stats.webgl = fault ?? 'ok';
-        for (const slot of slots) {
-          if (slot.isMounted && slot.usesWebGL)
-            slot.setFault(fault ? CONTEXT_LOST_MESSAGE : undefined);
-        }
-        scheduler.request();
-      });
+  // The shared renderer: its code loads on first need, and the renderer is created once that code
+  // is here, synchronously (printing mounts every scene in one task; see holdForPrint below).
+  let glCode: Promise<GlHostCode> | undefined;
+  let glLoaded: GlHostCode | undefined;
+  let glHost: GlHost | GlFault | undefined;
+  const loadGlCode = (): Promise<GlHostCode> =>
+    (glCode ??= import('./gl-host').then((code) => (glLoaded = code)));
+
+  /** The shared renderer, created now if it is not yet; its faults reach every webgl scene. */
+  function glNow(code: GlHostCode): GlHost | GlFault {
+    if (glHost !== undefined) return glHost;
+    const host = (glHost = code.createGlHost());
+    if (typeof host === 'string') {
+      stats.webgl = 'unavailable';
       return host;
+    }
+    stats.contexts++;
+    stats.webgl = 'ok';
+    host.onFault((fault) => {
+      stats.webgl = fault ?? 'ok';
+      for (const slot of slots) {
+        if (slot.isMounted && slot.usesWebGL)
+          slot.setFault(fault ? CONTEXT_LOST_MESSAGE : undefined);
+      }
+      scheduler.request();
     });
-    return gl;
+    return host;
+  }
+
+  // Each scene's code, by id: loaded when its frame comes near, or earlier while the page is idle.
+  const modules = new Map<string, Promise<SceneModule>>();
+  const loaded = new Map<string, SceneModule>();
+  function loadModule(id: string): Promise<SceneModule> {
+    const load = catalog[id];
+    if (!load) return Promise.reject(new Error(`no scene ${id}`));
+    let module = modules.get(id);
+    if (!module) {
+      module = load().then((m) => (loaded.set(id, m), m));
+      module.catch(() => modules.delete(id)); // a failed load is tried again next time
+      modules.set(id, module);
+    }
+    return module;
   }
 
   const disposeGraph = (m: MountedScene) => {
     if (m.scene) disposeObjectTree(m.scene);
   };
 
+  /** Mounts `module` into `slot` with the renderer `host` (undefined for a dom scene). */
+  function mountWith(slot: SceneSlot, module: SceneModule, host: GlHost | GlFault | undefined) {
+    const setState = (state: SceneState) => record(slot.id, slot.frame, { state });
+    if (typeof host === 'string') {
+      slot.setFault(NO_WEBGL_MESSAGE);
+      return setState('no-webgl');
+    }
+    slot.mount(module, host);
+    if (host?.lost) slot.setFault(CONTEXT_LOST_MESSAGE);
+    setState('mounted');
+  }
+
+  const isWebGL = (module: SceneModule): boolean => (module.kind ?? 'webgl') === 'webgl';
+
   async function start(slot: SceneSlot): Promise<void> {
     const setState = (state: SceneState) => record(slot.id, slot.frame, { state });
-    const load = catalog[slot.id];
-    if (!load) return setState('unknown-scene'); // not written yet: the page's placeholder stays
+    if (!catalog[slot.id]) return setState('unknown-scene'); // not written yet: the page's placeholder stays
     setState('loading');
     try {
-      const module = await load();
-      const host = (module.kind ?? 'webgl') === 'webgl' ? await getGl() : undefined;
-      if (disposed) return;
-      if (typeof host === 'string') {
-        slot.setFault(NO_WEBGL_MESSAGE);
-        return setState('no-webgl');
-      }
-      slot.mount(module, host);
-      if (host?.lost) slot.setFault(CONTEXT_LOST_MESSAGE);
-      setState('mounted');
+      const module = await loadModule(slot.id);
+      const host = isWebGL(module) ? glNow(await loadGlCode()) : undefined;
+      if (disposed || slot.isMounted) return;
+      mountWith(slot, module, host);
     } catch (error) {
       console.error(`scene ${slot.id}:`, error);
       slot.setFault(sceneFailedMessage(error instanceof Error ? error.message : String(error)));
@@ -123,11 +154,45 @@ export function mountScenes(root: ParentNode, catalog: SceneCatalog): { dispose(
     resizes.observe(slot.viewport);
   }
 
-  if (params.has('debug')) stats.cycle = (id, n) => cycle(id, n, catalog, getGl, disposeGraph);
+  /**
+   * Printing cannot wait for code to load: while the page is idle, every scene's code (and the
+   * renderer's, if a scene needs it) loads, so that beforeprint can mount and draw them all at once.
+   */
+  const ids = [...new Set(slots.map((slot) => slot.id))].filter((id) => catalog[id]);
+  whenIdle(() => {
+    Promise.all(ids.map(loadModule))
+      .then((all) => (all.some(isWebGL) ? loadGlCode() : undefined))
+      .then(() => (stats.printReady = true))
+      .catch((error: unknown) => console.warn('Scenes could not load ahead of printing:', error));
+  });
+
+  /** Mounts, in this task, every scene whose code is here (the paper shows each one's picture). */
+  const onBeforePrint = () => {
+    for (const slot of slots) {
+      const module = loaded.get(slot.id);
+      if (slot.isMounted || slot.fault !== undefined || !module) continue;
+      if (isWebGL(module) && !glLoaded) continue;
+      started.add(slot);
+      mountWith(slot, module, isWebGL(module) && glLoaded ? glNow(glLoaded) : undefined);
+    }
+    holdForPrint(slots);
+  };
+  const onAfterPrint = () => {
+    releaseAfterPrint(slots);
+    scheduler.request();
+  };
+  window.addEventListener('beforeprint', onBeforePrint);
+  window.addEventListener('afterprint', onAfterPrint);
+
+  if (params.has('debug'))
+    stats.cycle = (id, n) =>
+      cycle(id, n, loadModule, async () => glNow(await loadGlCode()), disposeGraph);
 
   return {
     dispose() {
       disposed = true;
+      window.removeEventListener('beforeprint', onBeforePrint);
+      window.removeEventListener('afterprint', onAfterPrint);
       visibility.disconnect();
       resizes.disconnect();
       scheduler.stop();
@@ -135,7 +200,7 @@ export function mountScenes(root: ParentNode, catalog: SceneCatalog): { dispose(
         scheduler.remove(slot);
         slot.dispose(disposeGraph);
       }
-      void gl?.then((host) => typeof host !== 'string' && host.dispose());
+      if (glHost && typeof glHost !== 'string') glHost.dispose();
     },
   };
 }
@@ -144,13 +209,11 @@ export function mountScenes(root: ParentNode, catalog: SceneCatalog): { dispose(
 async function cycle(
   id: string,
   n: number,
-  catalog: SceneCatalog,
+  loadModule: (id: string) => Promise<SceneModule>,
   getGl: () => Promise<GlHost | GlFault>,
   disposeGraph: (m: MountedScene) => void,
 ): Promise<{ before: GpuCounts; during: GpuCounts; after: GpuCounts }> {
-  const load = catalog[id];
-  if (!load) throw new Error(`no scene ${id}`);
-  const module = await load();
+  const module = await loadModule(id);
   const host = await getGl();
   if (typeof host === 'string') throw new Error(`no WebGL: ${host}`);
   const before = host.memory();
@@ -178,4 +241,10 @@ async function cycle(
   for (let i = 0; i < n; i++) mountCopy()();
   disposeFirst();
   return { before, during, after: host.memory() };
+}
+
+/** Runs `task` when the page is idle (or after a few seconds where the browser cannot say). */
+function whenIdle(task: () => void): void {
+  if ('requestIdleCallback' in window) window.requestIdleCallback(task, { timeout: 10_000 });
+  else setTimeout(task, 3000);
 }

@@ -121,11 +121,16 @@ export class SceneSlot implements FrameClient, PictureSource {
     if (width === this.width && height === this.height) return;
     this.width = width;
     this.height = height;
-    const ratio = pixelRatio();
-    this.canvas.width = Math.max(1, Math.round(width * ratio));
-    this.canvas.height = Math.max(1, Math.round(height * ratio));
+    this.setResolution();
     if (this.mounted?.camera && this.gl) this.gl.fitCamera(this.mounted.camera, width, height);
     this.mounted?.resize?.(width, height);
+    this.invalidate();
+  }
+
+  /** Sizes the canvas at `ratio` device pixels per CSS pixel (clearing it) and asks for a draw. */
+  setResolution(ratio = pixelRatio()): void {
+    this.canvas.width = Math.max(1, Math.round(this.width * ratio));
+    this.canvas.height = Math.max(1, Math.round(this.height * ratio));
     this.invalidate();
   }
 

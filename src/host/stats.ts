@@ -22,6 +22,8 @@ export interface SceneStats {
   /** True while the host's loop has a frame pending; false once every scene is idle. */
   readonly pending: boolean;
   scenes: Record<string, SceneCounts>;
+  /** True once every scene's code has loaded while the page was idle: printing can then draw them all. */
+  printReady: boolean;
   /** The ids the catalog can load. */
   catalog: string[];
   /** Only with ?debug: mounts, draws and disposes scene `id` n times; GPU counts before, while the first is mounted, after. */
@@ -64,6 +66,7 @@ export function createStats(
       return pending();
     },
     scenes: {},
+    printReady: false,
     catalog,
   };
   window.__sceneStats = stats;

@@ -64,8 +64,9 @@ describe('renderPage', () => {
   });
 
   it('gives each scene a labelled frame that says what the scene is about', () => {
+    // data-title: what Save picture writes at the top of the picture, and into the file.
     expect(page).toContain(
-      '<figure class="scene-frame" id="scene-gimbal-lock" data-scene="gimbal-lock">',
+      '<figure class="scene-frame" id="scene-gimbal-lock" data-scene="gimbal-lock" data-title="Euler angles and gimbal lock">',
     );
     expect(page).toContain('<figcaption>Scene: Euler angles and gimbal lock</figcaption>');
     expect(page).toMatch(
