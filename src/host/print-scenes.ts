@@ -6,10 +6,11 @@
 import type { SceneSlot } from './scene-slot';
 
 /**
- * The largest a scene's picture prints, in CSS pixels: 16.9 × 10.6 cm, under half of an A4 or
- * Letter page's printable height, so a page holds at most two pictures.
+ * The largest a scene's picture prints, in CSS pixels: 15.9 × 10.6 cm. As wide as a scene frame's
+ * inside on A4 or Letter with the handout's margins, and under half of the page's printable
+ * height, so a page holds at most two pictures.
  */
-export const PRINT_BOX = { width: 640, height: 400 } as const;
+export const PRINT_BOX = { width: 600, height: 400 } as const;
 
 /** Device pixels per CSS pixel of a printed picture: sharper than most screens' pictures. */
 const PRINT_RATIO = 2;

@@ -33,6 +33,7 @@ describeInBrowser('printed handout', { timeout: 300_000 }, () => {
   let pages: PdfPage[] = [];
   let frames: FrameShown[] = [];
   let derivations: DerivationShown[] = [];
+  let overflows: string[] = [];
 
   beforeAll(async () => {
     const { page } = app();
@@ -51,9 +52,29 @@ describeInBrowser('printed handout', { timeout: 300_000 }, () => {
         readout: (f.querySelector('.scene-readout') as HTMLElement | null)?.innerText ?? '',
       })),
     );
-    // The printed layout, measured at the printable width (the steps are all in the page now).
+    // The printed layout, measured at the printable width (the steps are all in the page now),
+    // with the pictures held as beforeprint holds them: at their size on this 1280 px screen.
+    await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
     await page.setViewportSize({ width: PRINTABLE.width, height: PRINTABLE.height });
     await page.emulateMedia({ media: 'print' });
+    overflows = await page.$$eval('figure.scene-frame[data-scene]', (all) =>
+      all.flatMap((f) => {
+        const viewport = f.querySelector<HTMLElement>('.scene-viewport');
+        if (!viewport?.style.getPropertyValue('--print-width')) return [];
+        const inside = f.getBoundingClientRect();
+        const picture = viewport.getBoundingClientRect();
+        const held = parseFloat(viewport.style.getPropertyValue('--print-width'));
+        const zoom = parseFloat(viewport.style.getPropertyValue('--print-zoom'));
+        const over = Math.round(picture.right - (inside.right - 1));
+        // Held: the labels over the picture were placed for the size it was drawn at.
+        const off = Math.abs(picture.width - held * zoom);
+        return [
+          ...(over > 0 ? [`${f.id}: ${over} px past the frame`] : []),
+          ...(off > 1 ? [`${f.id}: ${picture.width} px wide, not its held ${held} × ${zoom}`] : []),
+        ];
+      }),
+    );
+    await page.evaluate(() => window.dispatchEvent(new Event('afterprint')));
     derivations = await page.$$eval('section.derivation', (all) =>
       all.map((d) => ({
         id: d.id,
@@ -115,6 +136,10 @@ describeInBrowser('printed handout', { timeout: 300_000 }, () => {
         });
       }
     }
+  });
+
+  it('prints each picture at the size it was drawn, zoomed to fit inside its frame', () => {
+    expect(overflows).toEqual([]);
   });
 
   it('prints at most one scene picture per half page', () => {
