@@ -55,6 +55,26 @@ export const appliedSections: readonly Section[] = [
     derivations: ['matrix-to-quaternion'],
   },
   {
+    id: 'the-3-sphere',
+    title: 'Slerp on the 3-sphere, seen in 3-D',
+    part: 'rotations',
+    slides: ['Spherical Interpolation'],
+    prose: [
+      tex`Unit quaternions are the points of a sphere in four dimensions, $S^3$. We cannot draw it, but we can flatten it into space the way a map flattens the globe: the stereographic projection draws $q = (w, \vec v)$ at $\vec v/(1 + w)$, seen from the pole $-1$. It keeps angles, and every circle of $S^3$ lands as a circle, or as a straight line when it passes through the pole.`,
+      tex`On this map a steady turn about one axis is a great circle through $1$ and $-1$: a straight line through the centre. Slerp runs along a great circle from $q_0$ to $q_1$, the short way or the long way round, and $-q$ sits on the far side of the pole from $q$. An arcball drag traces a path too, and a closed loop of the cursor brings $q$ back to its start.`,
+    ],
+    formulas: [
+      tex`\vec p = \frac{\vec v}{1 + w}, \qquad w = \frac{1 - |\vec p|^2}{1 + |\vec p|^2}, \quad \vec v = \frac{2\vec p}{1 + |\vec p|^2}`,
+    ],
+    scene: {
+      id: 'hypersphere',
+      title: 'The 3-sphere of unit quaternions, projected into space',
+      about:
+        'The unit quaternions, flattened into space from the pole −1: q and −q, the great circle of one axis, slerp the short and the long way, and an arcball drag’s path.',
+    },
+    derivations: [],
+  },
+  {
     id: 'spherical-interpolation',
     title: 'Spherical interpolation',
     part: 'rotations',

@@ -97,6 +97,47 @@ export const actionSections: readonly Section[] = [
     derivations: ['minus-q'],
   },
   {
+    id: 'the-belt-trick',
+    title: 'The belt trick: 360° is not no turn, 720° is',
+    part: 'rotations',
+    slides: ['Uniqueness'],
+    prose: [
+      tex`Hold one end of a belt fixed and turn the buckle once, by $360^\circ$, about the belt's length. The buckle is back where it began, yet the belt is twisted, and no way of moving the belt with the buckle held still takes the twist out. Turn it once more, to $720^\circ$, and now the belt can be untangled: the two twists undo each other as the belt swings round the buckle.`,
+      tex`Quaternions keep exactly this count. Turning about $\vec n$ by $\alpha$ follows $q(\alpha) = (\cos\frac{\alpha}{2}, \vec n\sin\frac{\alpha}{2})$, so $360^\circ$ ends at $q = -1$ and $720^\circ$ at $q = +1$. The same rotation, two quaternions: the path has not come home in $S^3$ until it reaches $+1$. In the scene, each cross-section of the ribbon is drawn at the orientation the path had on its way, from $1$ at the fixed end to $q$ at the object.`,
+    ],
+    formulas: [
+      tex`q(360^\circ) = (\cos 180^\circ,\ \vec n\sin 180^\circ) = -1, \qquad q(720^\circ) = (\cos 360^\circ,\ \vec n\sin 360^\circ) = +1`,
+      tex`L_u(s) = q_{\vec n}(360^\circ s)\;q_{\vec m(u)}(360^\circ s), \qquad \vec m(0) = \vec n,\ \ \vec m(1) = -\vec n`,
+    ],
+    scene: {
+      id: 'belt-trick',
+      title: 'The belt trick: a ribbon from a fixed frame to the object',
+      about:
+        'A ribbon joins a fixed frame to the object, each of its cross-sections turned as the path went. After 360° it stays twisted whatever you do; after 720° it untangles.',
+    },
+    derivations: [],
+  },
+  {
+    id: 'ball-of-rotations',
+    title: 'The ball of rotations: a loop you cannot shrink',
+    part: 'rotations',
+    slides: ['Uniqueness'],
+    prose: [
+      tex`Draw every rotation as one point: a turn by $\theta$ about the unit axis $\vec n$ is the point $\theta\vec n$, in a ball of radius $\pi$. The centre is no turn. A turn by $\pi$ about $\vec n$ and one by $\pi$ about $-\vec n$ are the same rotation, so the two ends of every diameter on the surface are one point.`,
+      tex`A $360^\circ$ turn runs from the centre out to the surface, comes back in at the opposite point, and returns to the centre: a loop that crosses the surface once. However you slide it, it keeps an odd number of crossings, so it never shrinks to the centre. A $720^\circ$ turn crosses twice, and two crossings can be slid together until they cancel: that loop shrinks to a point, which is the belt untangling.`,
+    ],
+    formulas: [
+      tex`q = \left(\cos\frac{\theta}{2},\ \vec n\sin\frac{\theta}{2}\right) \ \longmapsto\ \theta\vec n, \quad 0 \le \theta \le \pi, \qquad \pi\vec n \sim -\pi\vec n`,
+    ],
+    scene: {
+      id: 'rotation-ball',
+      title: 'The ball of rotations, where opposite points of the surface are one',
+      about:
+        'Every rotation as a point θn of a ball of radius π. Trace the path: a 360° turn jumps through the surface once and cannot be shrunk; a 720° turn can.',
+    },
+    derivations: [],
+  },
+  {
     id: 'quaternions-versus-matrices',
     title: 'Why quaternions: cheaper and steadier than matrices',
     part: 'rotations',

@@ -55,6 +55,54 @@ export const rotationsCheckpoints: readonly Checkpoint[] = [
     proof: { derivation: 'minus-q', step: 'extra-turn' },
   },
   {
+    id: 'belt-360',
+    scene: 'belt-trick',
+    question: tex`A ribbon joins a fixed frame to an object. Turn the object by $360^\circ$ about the ribbon's length: it is back where it started, but the ribbon is twisted once. Holding the object still, can you move the ribbon so it lies flat again?`,
+    choices: [
+      {
+        text: 'Yes: the object is back where it began, so the twist can be undone',
+        mistake: 'sign-of-q',
+        feedback: tex`The object is back, but the path is not: turning by $360^\circ$ takes $q$ from $1$ to $-1$. The ribbon's cross-sections run from $1$ to $-1$, and sliding them about keeps that, while a flat ribbon is $1$ all along.`,
+      },
+      {
+        text: 'No, and a second 360° turn only makes it worse',
+        feedback: tex`Twice round is the surprise: $720^\circ$ takes $q$ from $1$ through $-1$ back to $1$, and that ribbon does come flat.`,
+      },
+      {
+        text: tex`No; but after $720^\circ$ it can`,
+        correct: true,
+        feedback: tex`$360^\circ$ ends at $q = -1$, $720^\circ$ at $q = +1$. Only a path that ends at $+1$ can be slid to no path at all.`,
+      },
+    ],
+    reveal: tex`After $360^\circ$ the ribbon cannot be flattened with the object held; after $720^\circ$ it can, because $q(720^\circ) = +1$.`,
+    tryIt: 'Press 360° and try Untangle; then press 720° and play the untangling.',
+    proof: { section: 'the-belt-trick' },
+  },
+  {
+    id: 'ball-antipodes',
+    scene: 'rotation-ball',
+    question: tex`Each rotation is drawn as the point $\theta\vec n$ of a ball of radius $\pi$: a turn by $\theta$ about $\vec n$. Which two points are the same rotation?`,
+    choices: [
+      {
+        text: tex`$\theta\vec n$ and $-\theta\vec n$, for any $\theta$`,
+        feedback: tex`$-\theta\vec n$ turns by $\theta$ the other way round: the inverse rotation, a different one unless $\theta = \pi$.`,
+      },
+      {
+        text: tex`$\pi\vec n$ and $-\pi\vec n$, on the surface`,
+        correct: true,
+        feedback: tex`A half turn clockwise and a half turn anticlockwise end in the same place. So opposite points of the surface are one rotation, and a path that reaches the surface comes back in on the other side.`,
+      },
+      {
+        text: tex`The centre and the surface`,
+        mistake: 'half-angle',
+        feedback: tex`The surface is a turn by $\pi$, half a turn; no turn ($0$, the centre) is only reached again at $2\pi$, which here is the same as $0$ on the way back in.`,
+      },
+    ],
+    reveal: tex`$\pi\vec n$ and $-\pi\vec n$ are the same rotation: a $360^\circ$ turn runs to the surface and jumps to the opposite point.`,
+    tryIt: 'Press 360° and find the marked jump; then press 720° and shrink the loop.',
+    proof: { section: 'ball-of-rotations' },
+  },
+  {
     id: 'drift-shear',
     scene: 'why-quaternions',
     question: tex`Thousands of small rotations are composed in floating point, as a quaternion and as a matrix. Which one ends up *shearing* the object?`,
@@ -103,6 +151,31 @@ export const rotationsCheckpoints: readonly Checkpoint[] = [
     tryIt:
       'The scene’s 4 × 4 matrices act on points written (x, y, z, w), w last, as the matrix slides write them: L(q) has w all along its diagonal.',
     proof: { derivation: 'full-action', step: 'unit' },
+  },
+  {
+    id: 'projection-line',
+    scene: 'hypersphere',
+    question: tex`Unit quaternions are flattened into space from the pole $-1$: $q = (w, \vec v)$ is drawn at $\vec v/(1 + w)$. A steady turn about one axis, $q(\alpha) = (\cos\frac{\alpha}{2}, \vec n\sin\frac{\alpha}{2})$, is a great circle of $S^3$. What does it look like on the map?`,
+    choices: [
+      {
+        text: 'A circle around the centre',
+        feedback: tex`Most great circles do land as circles, but this one passes through $-1$, the pole the map is drawn from, and a circle through the pole goes off to infinity: a straight line.`,
+      },
+      {
+        text: tex`A straight line through the centre, along $\vec n$`,
+        correct: true,
+        feedback: tex`Every point is $\vec n\sin\frac{\alpha}{2}/(1 + \cos\frac{\alpha}{2}) = \vec n\tan\frac{\alpha}{4}$: the line along $\vec n$, from the centre ($\alpha = 0$) out to infinity at $\alpha = 360^\circ$ ($q = -1$), and back in from the other side.`,
+      },
+      {
+        text: tex`A single point: it is one rotation axis`,
+        mistake: 'sign-of-q',
+        feedback: tex`The axis stays, but $q$ moves: its $w$ runs from $1$ down to $-1$ and back, so its point on the map moves too.`,
+      },
+    ],
+    reveal: tex`The turn about $\vec n$ is the straight line along $\vec n$: $\vec p = \vec n\tan\frac{\alpha}{4}$. Great circles through the pole are lines; all the others are circles.`,
+    tryIt:
+      'Choose the turn path and play it: q runs out along a line, off the map at 360°, and back.',
+    proof: { section: 'the-3-sphere' },
   },
   {
     id: 'slerp-sign',

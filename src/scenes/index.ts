@@ -15,8 +15,11 @@ export const sceneCatalog = {
   arcball: () => import('./arcball/mount'),
   action: () => import('./action/mount'),
   'q-and-minus-q': () => import('./q-and-minus-q/mount'),
+  'belt-trick': () => import('./belt-trick/mount'),
+  'rotation-ball': () => import('./rotation-ball/mount'),
   'quaternion-matrix': () => import('./quaternion-matrix/mount'),
   interpolation: () => import('./interpolation/mount'),
+  hypersphere: () => import('./hypersphere/mount'),
   'why-quaternions': () => import('./why-quaternions/mount'),
 } as const satisfies SceneCatalog;
 

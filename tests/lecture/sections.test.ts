@@ -64,7 +64,7 @@ describe('slide registry (src/lecture/sections.ts)', () => {
     expect(missing, 'slides without a section').toEqual([]);
   });
 
-  it('lists at least one slide per section, and shares a slide only between neighbours', () => {
+  it('lists at least one slide per section, and shares a slide only across neighbouring sections', () => {
     for (const s of sections) expect(s.slides.length, s.id).toBeGreaterThan(0);
     const owners = new Map<string, number[]>();
     sections.forEach((s, i) =>
@@ -72,10 +72,11 @@ describe('slide registry (src/lecture/sections.ts)', () => {
     );
     for (const [title, idx] of owners) {
       if (title === 'Geometric Interpretation') continue; // two different slides of that name
-      expect(
-        idx.at(-1)! - idx[0]!,
-        `"${title}" is split across distant sections`,
-      ).toBeLessThanOrEqual(1);
+      // A slide may run across neighbouring sections (Uniqueness: q and −q, the belt, the ball,
+      // the cost), never across distant ones.
+      expect(idx, `"${title}" is split across distant sections`).toEqual(
+        idx.map((_, k) => idx[0]! + k),
+      );
     }
   });
 

@@ -16,10 +16,12 @@ import {
 import * as EU from '../../src/math/euler';
 import * as X from '../../src/math/exponential';
 import * as G from '../../src/math/great-circle';
+import * as H from '../../src/math/hypersphere';
 import * as I from '../../src/math/interpolation';
 import * as Q from '../../src/math/quaternion';
 import type { Quat } from '../../src/math/quaternion';
 import * as M3 from '../../src/math/mat3';
+import * as P from '../../src/math/quaternion-path';
 import * as R from '../../src/math/rotation-matrix';
 import { ldexp } from '../../src/math/scaling';
 import * as V from '../../src/math/vec3';
@@ -48,6 +50,7 @@ const vec = fc.tuple(component, component, component).map(([x, y, z]) => V.vec3(
 const mat = fc.array(component, { minLength: 9, maxLength: 9 }) as unknown as fc.Arbitrary<
   [number, number, number, number, number, number, number, number, number]
 >;
+const pole = fc.constantFrom(1, -1);
 const smallInt = fc.integer({ min: -9, max: 9 });
 /** A quaternion with small integer components (not all zero): its products and N(q) are exact. */
 const intQuat = fc
@@ -147,6 +150,16 @@ const checks: [string, fc.Arbitrary<unknown[]>, (...args: never[]) => unknown][]
   ['fromRotationMatrixTrace', fc.tuple(mat), (m: never) => R.fromRotationMatrixTrace(m)],
   ['vec3 normalize', fc.tuple(vec), (v: Vec3) => V.normalize(v)],
   ['anyPerpendicular', fc.tuple(vec), V.anyPerpendicular],
+  ['stereographic', fc.tuple(quat, pole), H.stereographic],
+  ['fromStereographic', fc.tuple(vec, pole), H.fromStereographic],
+  ['toRotationVector', fc.tuple(quat), H.toRotationVector],
+  ['fromRotationVector', fc.tuple(vec), H.fromRotationVector],
+  [
+    'pathAt turn',
+    fc.tuple(vec, finite, finite),
+    (axis: Vec3, degrees: number, s: number) => P.pathAt({ kind: 'turn', axis, degrees }, s),
+  ],
+  ['untangleLoop', fc.tuple(vec, vec, finite, finite), P.untangleLoop],
 ];
 
 describe('the promise of errors.ts: finite input → finite output or a named error', () => {

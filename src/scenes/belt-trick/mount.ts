@@ -1,0 +1,126 @@
+// Scene "belt-trick" ("Uniqueness"): a ribbon joins a fixed frame to the object, each cross-section
+// turned as the shared path went (logic.ts). After 360° the ribbon stays twisted and "Untangle"
+// cannot help, since the path ends at q = −1; after 720° (q = +1) it untangles with the object held.
+import { PerspectiveCamera } from 'three';
+import type { MountedScene, SceneView } from '../../host/scene-types';
+import * as V from '../../math/vec3';
+import { createStore } from '../../state/store';
+import {
+  button,
+  buttonRow,
+  describeViewport,
+  group,
+  liveNote,
+  readout,
+} from '../../widgets/controls';
+import { degToRad, formatNumber, formatQuat, radToDeg } from '../../widgets/numbers';
+import { animationSlot } from '../../widgets/playback';
+import { slider } from '../../widgets/slider';
+import type { OrbitPose } from '../shared/orbit-camera';
+import { PATH_HINT, pathControls } from '../shared/path-controls';
+import { PATH_START, endSign, pathEnd, turnedDegrees } from '../shared/path-state';
+import { applyPose } from '../shared/three-adapter';
+import {
+  largestTwistDegrees,
+  ribbonEdges,
+  ribbonFrames,
+  untangling,
+  type BeltState,
+} from './logic';
+import { buildBelt } from './model';
+
+export const kind = 'webgl';
+
+/** Where the scene starts: the shared path's start, nothing untangled. */
+const START: BeltState = { ...PATH_START, untangle: 0 };
+
+/** Seen from the front, a little above and to the right: the ribbon's twists face the camera. */
+const POSE: OrbitPose = {
+  yaw: degToRad(20),
+  elevation: degToRad(24),
+  distance: 6.4,
+  target: V.ZERO3,
+  fov: degToRad(32),
+};
+
+/** Seconds the untangling takes when played. */
+const UNTANGLE_SECONDS = 5;
+
+/** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
+export function mount(view: SceneView): MountedScene {
+  const state = createStore<BeltState>(START);
+  const model = buildBelt();
+  const camera = new PerspectiveCamera(radToDeg(POSE.fov), 4 / 3, 0.1, 50);
+  applyPose(camera, POSE);
+
+  describeViewport(view, 'A ribbon from a fixed frame to a turning object', PATH_HINT);
+  const path = pathControls(view, state);
+
+  const untangleGroup = group(view, view.controls, 'Untangle');
+  const animation = animationSlot(view);
+  const amount = slider(view, untangleGroup, {
+    label: 'Untangle',
+    min: 0,
+    max: 100,
+    onInput: (p) => {
+      animation.stop();
+      state.set({ untangle: p / 100 });
+    },
+  });
+  const untangleButtons = buttonRow(view, untangleGroup);
+  const play = button(view, untangleButtons, 'Play the untangling', () => {
+    if (!untangling(state.get()).possible) return;
+    if (view.reducedMotion) return void state.set({ untangle: 1 });
+    state.set({ untangle: 0 });
+    animation.play((dt) => {
+      const u = Math.min(1, state.get().untangle + dt / UNTANGLE_SECONDS);
+      state.set({ untangle: u });
+      state.flush();
+      return u < 1;
+    });
+  });
+  const note = liveNote(view, view.controls);
+  const qLine = readout(view, view.controls);
+  const turnLine = readout(view, view.controls);
+
+  // Any change of the path starts the ribbon tangled again: the untangling belongs to one path.
+  let lastPath = '';
+  const showState = (s: BeltState) => {
+    const key = `${s.mode} ${s.axis} ${s.degrees} ${s.way} ${s.t} ${s.drag.length}`;
+    if (key !== lastPath) {
+      lastPath = key;
+      if (s.untangle !== 0) {
+        animation.stop();
+        state.set({ untangle: 0 });
+      }
+    }
+    path.show(s);
+    const can = untangling(s);
+    amount.show(Math.round(s.untangle * 100), `${Math.round(s.untangle * 100)}%`);
+    amount.input.disabled = !can.possible;
+    play.disabled = !can.possible;
+    if (note.textContent !== can.why) note.textContent = can.why;
+    const q = pathEnd(s);
+    const sign = endSign(s);
+    qLine.textContent = `q(t) = ${formatQuat(q, 4)}${sign ? `  = ${sign}` : '  (neither +1 nor −1)'}`;
+    const twist = largestTwistDegrees(ribbonFrames(s));
+    turnLine.textContent = `turned so far ${formatNumber(turnedDegrees(s), 1)}°; the ribbon’s most-turned cross-section: ${formatNumber(twist, 1)}°`;
+    view.frame.dataset.sign = sign ?? 'neither';
+    view.frame.dataset.untangle = can.possible ? 'possible' : 'impossible';
+    view.frame.dataset.flat = String(twist < 1e-3);
+  };
+  view.watch(state, showState);
+
+  return {
+    scene: model.scene,
+    camera,
+    update() {
+      const s = state.get();
+      const { left, right } = ribbonEdges(ribbonFrames(s));
+      model.update(left, right, pathEnd(s));
+    },
+    dispose() {
+      animation.stop();
+    },
+  };
+}

@@ -1,0 +1,61 @@
+// The belt-trick scene in the real Chromium: one context, idle at zero frames, axe-clean; 360°
+// leaves the ribbon twisted with "Untangle" refused and saying why (q = −1); 720° untangles it to
+// flat while the object stays at q = +1; and it fits a phone.
+import { expect, it } from 'vitest';
+import { describeInBrowser } from './harness';
+import { aloneAt360, embedAlone, frameText, typeInto } from './scene-checks';
+import * as scenes from './scenes-support';
+
+const ID = 'belt-trick';
+
+describeInBrowser('scene belt-trick', () => {
+  it('after 360° refuses to untangle and says why; after 720° untangles to flat, the object held', async () => {
+    const app = await embedAlone(ID);
+    const { page } = app;
+    const frame = page.locator(scenes.frameOf(ID));
+    await typeInto(page, 'Turned in degrees', '360');
+    await expect.poll(() => frame.getAttribute('data-sign')).toBe('−1');
+    expect(await frame.getAttribute('data-untangle')).toBe('impossible');
+    expect(await frame.getByRole('slider', { name: 'Untangle' }).isDisabled()).toBe(true);
+    expect(await frameText(page, ID)).toMatch(/path ends at −1/);
+    const twisted = await scenes.canvasPixels(page, ID);
+
+    await typeInto(page, 'Turned in degrees', '720');
+    await expect.poll(() => frame.getAttribute('data-untangle')).toBe('possible');
+    expect(await frame.getAttribute('data-flat')).toBe('false');
+    await scenes.settle(page, ID);
+    expect((await scenes.canvasPixels(page, ID)).hash).not.toBe(twisted.hash); // two twists now
+    await frame.getByRole('slider', { name: 'Untangle' }).fill('100');
+    await expect.poll(() => frame.getAttribute('data-flat')).toBe('true');
+    expect(await frame.getAttribute('data-sign')).toBe('+1'); // the object never moved
+    expect(await frameText(page, ID)).toMatch(/Untangled: the ribbon is flat/);
+    await scenes.settle(page, ID);
+    await scenes.saveScreenshot(page, scenes.frameOf(ID), 'scenes-belt-trick-untangled');
+    expect(app.errors).toEqual([]);
+  });
+
+  it('an arcball drag on the picture continues the path from where it was', async () => {
+    const app = await embedAlone(ID);
+    const { page } = app;
+    const frame = page.locator(scenes.frameOf(ID));
+    await typeInto(page, 'Turned in degrees', '360');
+    const box = (await frame.locator('.scene-viewport').boundingBox())!;
+    await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.5);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width * 0.7, box.y + box.height * 0.45, { steps: 8 });
+    await page.mouse.up();
+    await expect
+      .poll(() => frame.getByRole('combobox', { name: 'Path' }).inputValue())
+      .toBe('drag');
+    expect(await frame.getAttribute('data-sign')).toBe('neither');
+    // The ribbon still starts from the 360° turn: its readout counts that turn, and then some.
+    const turned = Number((await frameText(page, ID)).match(/turned so far ([\d.]+)°/)![1]);
+    expect(turned).toBeGreaterThan(360);
+    expect(app.errors).toEqual([]);
+  });
+
+  it('fits a phone', async () => {
+    const app = await aloneAt360(ID, 'scenes-belt-trick-360');
+    expect(app.errors).toEqual([]);
+  });
+});
