@@ -14,9 +14,10 @@ import { createStore } from '../../state/store';
 import { cameraAxes, placeCamera, type OrbitPose } from '../shared/orbit-camera';
 import { applyPose } from '../shared/three-adapter';
 import { buildControls, type ControlsState } from './controls';
-import { MAX_STEPS, PRESETS, framingDistance, turnKey, type Keys } from './logic';
+import { MAX_STEPS, PRESETS, framingDistance, signedEnd, turnKey, type Keys } from './logic';
 import { GHOST_BOUND, buildInterpolationScene, pictureDrawer } from './model';
 import { buildReadouts } from './readouts';
+import { s3Link } from '../shared/s3-link';
 import '../../widgets/widgets.css';
 import './interpolation.css';
 
@@ -82,6 +83,7 @@ export function mount(view: SceneView): MountedScene {
     arc: (arc) => state.set({ arc }),
   });
   const readouts = buildReadouts(view);
+  const onS3 = s3Link(view); // the hypersphere scene, on slerp from q₀ to q₁ the chosen way round
 
   // Input on the picture.
   const turnBy = (dx: number, dy: number) =>
@@ -117,6 +119,7 @@ export function mount(view: SceneView): MountedScene {
   const show = (s: InterpolationState) => {
     controls.show(s);
     readouts.show(s);
+    onS3.show(s.keys.start, signedEnd(s.keys, s.arc));
   };
   view.watch(state, show);
 

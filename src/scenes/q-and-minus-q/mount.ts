@@ -18,6 +18,7 @@ import type { OrbitPose } from '../shared/orbit-camera';
 import { buildPolyline } from '../shared/shapes';
 import { PLAY_SECONDS, matricesOfBoth, negate, playAt, qFor, shownQuat, turnSoFar } from './logic';
 import { tracePath } from '../shared/sphere-trace';
+import { s3Link } from '../shared/s3-link';
 import './q-and-minus-q.css';
 
 export const kind = 'webgl';
@@ -104,6 +105,7 @@ export function mount(view: SceneView): MountedScene {
   note.textContent =
     'The slide calls q “the only” unit quaternion for its rotation. Not so (Erratum 4): −q gives the same ' +
     'rotation, since (−q) p (−q)⁻¹ = q p q⁻¹. Each rotation has exactly two unit quaternions, q and −q.';
+  const onS3 = s3Link(view); // the hypersphere scene, on the slerp from the shown ±q to its negative
 
   const nudgeT = (dt: number) => {
     stop();
@@ -127,6 +129,7 @@ export function mount(view: SceneView): MountedScene {
       : 'M(s) and M(−s) differ (should not happen)';
     turnLine.textContent = `turned from q so far: ${formatDegrees(turnSoFar(q, s.t))} (= 360° × t along the long arc)`;
     view.frame.dataset.sign = String(s.sign);
+    onS3.show(s.sign === 1 ? q : negate(q), s.sign === 1 ? negate(q) : q);
     view.frame.dataset.turnDeg = String(radToDeg(turnSoFar(q, s.t)));
   };
   view.watch(state, show);
