@@ -98,7 +98,7 @@ export const actionSections: readonly Section[] = [
   },
   {
     id: 'the-belt-trick',
-    title: 'The belt trick: 360° is not no turn, 720° is',
+    title: 'The belt trick: one turn, and two',
     part: 'rotations',
     slides: ['Uniqueness'],
     prose: [

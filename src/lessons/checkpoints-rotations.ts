@@ -155,7 +155,7 @@ export const rotationsCheckpoints: readonly Checkpoint[] = [
   {
     id: 'projection-line',
     scene: 'hypersphere',
-    question: tex`Unit quaternions are flattened into space from the pole $-1$: $q = (w, \vec v)$ is drawn at $\vec v/(1 + w)$. A steady turn about one axis, $q(\alpha) = (\cos\frac{\alpha}{2}, \vec n\sin\frac{\alpha}{2})$, is a great circle of $S^3$. What does it look like on the map?`,
+    question: tex`The 4-D sphere of unit quaternions is drawn in space like a map of the globe, seen from the point $-1$: $1$ sits at the centre, and $-1$ is infinitely far away in every direction. A steady turn about one axis takes $q$ from $1$ to $-1$ (at $360^\circ$) and back to $1$ (at $720^\circ$). What does that path look like on the map?`,
     choices: [
       {
         text: 'A circle around the centre',

@@ -68,16 +68,25 @@ export function samplePath(spec: PathSpec, n: number): Quat[] {
  * trick): L_u(s) = q_n(360° s) · q_m(360° s), where m turns from n̂ (u = 0) through `perpendicular`
  * to −n̂ (u = 1). At u = 0 it is the 720° turn, q_n(720° s); at u = 1 the two factors cancel and
  * it is 1 all along. Every loop of the family starts and ends at 1, since q_n(360°) = q_m(360°) = −1.
- * No such family exists for a 360° turn: it ends at −1, and every path from 1 near it does too.
+ * With `turns` = 1 the same recipe starts from the 360° turn, q_n(180° s) · q_m(180° s): it too ends
+ * flat, but its far end q_n(180°) q_m(180°) = n̂m̂ leaves −1 on the way (the object has to turn, up
+ * to 180°), because no family holds it: a 360° turn ends at −1, and every path near it does too.
  * u and s are held to [0, 1]. `perpendicular` must be perpendicular to `axis`; throws
  * ZeroLengthError for a zero axis, NonFiniteError for NaN or ±Infinity.
  */
-export function untangleLoop(axis: Vec3, perpendicular: Vec3, u: number, s: number): Quat {
+export function untangleLoop(
+  axis: Vec3,
+  perpendicular: Vec3,
+  u: number,
+  s: number,
+  turns: 1 | 2 = 2,
+): Quat {
   assertFinite('untangleLoop: u, s', u, s);
   const n = V.normalize(axis);
   const p = V.normalize(perpendicular);
   const a = Math.PI * Math.min(1, Math.max(0, u));
   const m = V.add(V.scale(n, Math.cos(a)), V.scale(p, Math.sin(a)));
-  const turn = 2 * Math.PI * Math.min(1, Math.max(0, s)); // held, as u is (and 2πs cannot overflow)
+  // Each factor turns by 180° × turns × s: held, as u is (and the angle cannot overflow).
+  const turn = turns * Math.PI * Math.min(1, Math.max(0, s));
   return Q.multiply(fromAxisRotationAngle(n, turn), fromAxisRotationAngle(m, turn));
 }

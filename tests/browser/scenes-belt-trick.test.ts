@@ -1,6 +1,6 @@
-// The belt-trick scene in the real Chromium: one context, idle at zero frames, axe-clean; 360°
-// leaves the ribbon twisted with "Untangle" refused and saying why (q = −1); 720° untangles it to
-// flat while the object stays at q = +1; and it fits a phone.
+// The belt-trick scene in the real Chromium: one context, idle at zero frames, axe-clean; after 360°
+// "Untangle" flattens the ribbon only by turning the object, and says why (q = −1); after 720° it
+// untangles it to flat while the object stays at q = +1; and it fits a phone.
 import { expect, it } from 'vitest';
 import { describeInBrowser } from './harness';
 import { aloneAt360, embedAlone, frameText, typeInto } from './scene-checks';
@@ -9,25 +9,33 @@ import * as scenes from './scenes-support';
 const ID = 'belt-trick';
 
 describeInBrowser('scene belt-trick', () => {
-  it('after 360° refuses to untangle and says why; after 720° untangles to flat, the object held', async () => {
+  it('after 360° flattens only by turning the object, and says why; after 720° untangles to flat, the object held', async () => {
     const app = await embedAlone(ID);
     const { page } = app;
     const frame = page.locator(scenes.frameOf(ID));
+    const untangle = frame.getByRole('slider', { name: 'Untangle' });
     await typeInto(page, 'Turned in degrees', '360');
     await expect.poll(() => frame.getAttribute('data-sign')).toBe('−1');
-    expect(await frame.getAttribute('data-untangle')).toBe('impossible');
-    expect(await frame.getByRole('slider', { name: 'Untangle' }).isDisabled()).toBe(true);
+    expect(await frame.getAttribute('data-untangle')).toBe('object-turns');
     expect(await frameText(page, ID)).toMatch(/path ends at −1/);
     const twisted = await scenes.canvasPixels(page, ID);
+    await untangle.fill('50');
+    await expect.poll(() => frame.getAttribute('data-object-held')).toBe('false');
+    expect(await frameText(page, ID)).toMatch(/only because the object turns: it is 180° away/);
 
     await typeInto(page, 'Turned in degrees', '720');
-    await expect.poll(() => frame.getAttribute('data-untangle')).toBe('possible');
+    await expect.poll(() => frame.getAttribute('data-untangle')).toBe('held');
     expect(await frame.getAttribute('data-flat')).toBe('false');
+    expect(await frame.getAttribute('data-object-held')).toBe('true');
     await scenes.settle(page, ID);
     expect((await scenes.canvasPixels(page, ID)).hash).not.toBe(twisted.hash); // two twists now
-    await frame.getByRole('slider', { name: 'Untangle' }).fill('100');
+    await untangle.fill('60');
+    await expect.poll(() => frame.getAttribute('data-flat')).toBe('false');
+    expect(await frame.getAttribute('data-object-held')).toBe('true'); // never moves
+    await untangle.fill('100');
     await expect.poll(() => frame.getAttribute('data-flat')).toBe('true');
-    expect(await frame.getAttribute('data-sign')).toBe('+1'); // the object never moved
+    expect(await frame.getAttribute('data-object-held')).toBe('true');
+    expect(await frame.getAttribute('data-sign')).toBe('+1');
     expect(await frameText(page, ID)).toMatch(/Untangled: the ribbon is flat/);
     await scenes.settle(page, ID);
     await scenes.saveScreenshot(page, scenes.frameOf(ID), 'scenes-belt-trick-untangled');

@@ -1,13 +1,22 @@
 // The belt trick, computed ("Uniqueness": q and −q). A ribbon runs from a fixed frame to the
 // object; the cross-section a fraction s along it is turned by the orientation the shared path had
 // a fraction s of the way: 1 at the fixed end, q(t) at the object. Untangling a 720° turn moves
-// the ribbon through the loops L_u of src/math/quaternion-path.ts, the object held still. Pure.
+// the ribbon through the loops L_u of src/math/quaternion-path.ts, the object held still; the same
+// recipe on a 360° turn flattens the ribbon only by turning the object on the way. Pure.
 import { rotateVector } from '../../math/action';
 import type { Quat } from '../../math/quaternion';
+import { rotationAngleBetween } from '../../math/interpolation';
 import { samplePath, untangleLoop } from '../../math/quaternion-path';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
-import { AXES, MAX_DEGREES, endSign, pathSpec, type PathState } from '../shared/path-state';
+import {
+  AXES,
+  MAX_DEGREES,
+  endSign,
+  pathEnd,
+  pathSpec,
+  type PathState,
+} from '../shared/path-state';
 
 /** Cross-sections along the ribbon (the ribbon is drawn through them). */
 export const RIBBON_SECTIONS = 96;
@@ -31,23 +40,34 @@ export function swingDirection(axis: Vec3): Vec3 {
   return V.length(c) > 0.1 ? V.normalize(c) : V.Y_AXIS;
 }
 
-/** True when the path is the turn the scene can untangle: 720° about one axis. */
-export const isFullDoubleTurn = (s: PathState): boolean =>
-  s.mode === 'turn' && Math.abs(s.degrees - MAX_DEGREES) < 1e-9;
+/** The turns the untangling starts from: 2 for the 720° turn, 1 for the 360° one, else none. */
+export function untangleTurns(s: PathState): 1 | 2 | undefined {
+  if (s.mode !== 'turn') return undefined;
+  if (Math.abs(s.degrees - MAX_DEGREES) < 1e-9) return 2;
+  if (Math.abs(s.degrees - MAX_DEGREES / 2) < 1e-9) return 1;
+  return undefined;
+}
 
 /**
  * The ribbon's frames, from the fixed end (s = 0) to the object (s = 1): the path's history, or,
- * while a 720° turn is being untangled, the loop L_u. Both begin at 1 and end at the path's q(t).
+ * while a 360° or 720° turn is being untangled, the loop L_u. The first frame is always 1; the last
+ * is the path's q(t), except while a 360° turn is untangled: then the object has to turn.
  */
 export function ribbonFrames(s: BeltState, sections = RIBBON_SECTIONS): Quat[] {
-  if (isFullDoubleTurn(s) && s.untangle > 0) {
+  const turns = untangleTurns(s);
+  if (turns && s.untangle > 0) {
     const axis = AXES[s.axis];
     const swing = swingDirection(axis);
     return Array.from({ length: sections + 1 }, (_, i) =>
-      untangleLoop(axis, swing, s.untangle, i / sections),
+      untangleLoop(axis, swing, s.untangle, i / sections, turns),
     );
   }
   return samplePath(pathSpec(s), sections);
+}
+
+/** How far the object is turned from where the path left it, in degrees (0 while it is held). */
+export function objectTurnDegrees(s: BeltState): number {
+  return (rotationAngleBetween(ribbonFrames(s, 1)[1]!, pathEnd(s)) * 180) / Math.PI;
 }
 
 /** The two edges of the ribbon, through each frame's turned width direction (0, 0, ±W/2). */
@@ -71,41 +91,51 @@ export function largestTwistDegrees(frames: readonly Quat[]): number {
   return (most * 180) / Math.PI;
 }
 
-/** Whether the untangling can run now, and why not in words. */
+/** What Untangle does for this path: nothing, flatten with the object held, or only by turning it. */
+export type UntangleKind = 'held' | 'object-turns' | 'none';
+
+/** Whether the untangling can run now, how, and what to say about it. */
 export interface Untangling {
-  readonly possible: boolean;
+  readonly kind: UntangleKind;
   readonly why: string;
 }
 
-/** What the untangle control can do for this path. */
+/** What the untangle control can do for this path, and the words for where it has got to. */
 export function untangling(s: BeltState): Untangling {
-  const sign = endSign(s);
-  if (isFullDoubleTurn(s)) {
+  const turns = untangleTurns(s);
+  if (turns === 2) {
     return {
-      possible: true,
+      kind: 'held',
       why:
         s.untangle >= 1
           ? 'Untangled: the ribbon is flat, and the object never moved. Two turns of 360° are no turn at all, as a path: q went 1 → −1 → 1.'
-          : 'q(t) = +1: the path has come home in S³. Move "Untangle": the ribbon swings round the object, which stays put, and flattens.',
+          : 'q(t) = +1: the path has come home. Move "Untangle": the ribbon swings round while the object stays put, and it comes flat.',
     };
   }
-  if (sign === '−1') {
+  if (turns === 1) {
+    const turned = objectTurnDegrees(s);
     return {
-      possible: false,
-      why: 'q(t) = −1. The object is back where it started, but the path ends at −1: every ribbon joining the fixed frame (1) to this object ends at −1 too, and a flat ribbon is 1 all along. So nothing that keeps the object still can flatten it. Turn on to 720°.',
+      kind: 'object-turns',
+      why:
+        s.untangle <= 0
+          ? 'q(t) = −1: the object is back where it started, but the path ends at −1. Try "Untangle" and watch the object.'
+          : s.untangle >= 1
+            ? 'Flat, but only because the object turned up to 180° and back on the way. Held still, a 360° twist stays: the path ends at −1, and a flat ribbon is +1 all along. Try 720°.'
+            : `The ribbon comes flat only because the object turns: it is ${turned.toFixed(0)}° away from where it was. Held still, a 360° twist stays.`,
     };
   }
+  const sign = endSign(s);
   if (sign === '+1' && s.mode === 'turn') {
-    return { possible: false, why: 'No turn yet: the ribbon is flat. Turn the object.' };
+    return { kind: 'none', why: 'No turn yet: the ribbon is flat. Turn the object.' };
   }
   if (sign === '+1') {
     return {
-      possible: false,
-      why: 'q(t) = +1: this ribbon could be flattened, since its path ends at +1. The scene’s untangling follows a turn of 720°: choose that path to watch it.',
+      kind: 'none',
+      why: 'q(t) = +1: this ribbon could be flattened, since its path ends at +1. The scene untangles a turn of 720°: choose “A turn about one axis” and press 720° to watch it.',
     };
   }
   return {
-    possible: false,
-    why: 'The object is not back where it started. Turn to 360° (q = −1) or 720° (q = +1) and try to untangle.',
+    kind: 'none',
+    why: 'The object is not back where it started. Press 360° (q = −1) or 720° (q = +1), then try Untangle.',
   };
 }

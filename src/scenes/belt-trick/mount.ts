@@ -1,6 +1,6 @@
 // Scene "belt-trick" ("Uniqueness"): a ribbon joins a fixed frame to the object, each cross-section
-// turned as the shared path went (logic.ts). After 360° the ribbon stays twisted and "Untangle"
-// cannot help, since the path ends at q = −1; after 720° (q = +1) it untangles with the object held.
+// turned as the shared path went (logic.ts). After 720° (q = +1) "Untangle" flattens the ribbon with
+// the object held; after 360° (q = −1) it flattens it only by turning the object on the way.
 import { PerspectiveCamera } from 'three';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import * as V from '../../math/vec3';
@@ -22,6 +22,7 @@ import { PATH_START, endSign, pathEnd, turnedDegrees } from '../shared/path-stat
 import { applyPose } from '../shared/three-adapter';
 import {
   largestTwistDegrees,
+  objectTurnDegrees,
   ribbonEdges,
   ribbonFrames,
   untangling,
@@ -38,8 +39,8 @@ const START: BeltState = { ...PATH_START, untangle: 0 };
 const POSE: OrbitPose = {
   yaw: degToRad(20),
   elevation: degToRad(24),
-  distance: 6.4,
-  target: V.ZERO3,
+  distance: 6.9,
+  target: V.vec3(0.2, 0, 0), // the object's block sticks out to the right of the ribbon's end
   fov: degToRad(32),
 };
 
@@ -69,7 +70,7 @@ export function mount(view: SceneView): MountedScene {
   });
   const untangleButtons = buttonRow(view, untangleGroup);
   const play = button(view, untangleButtons, 'Play the untangling', () => {
-    if (!untangling(state.get()).possible) return;
+    if (untangling(state.get()).kind === 'none') return;
     if (view.reducedMotion) return void state.set({ untangle: 1 });
     state.set({ untangle: 0 });
     animation.play((dt) => {
@@ -97,17 +98,26 @@ export function mount(view: SceneView): MountedScene {
     path.show(s);
     const can = untangling(s);
     amount.show(Math.round(s.untangle * 100), `${Math.round(s.untangle * 100)}%`);
-    amount.input.disabled = !can.possible;
-    play.disabled = !can.possible;
+    amount.input.disabled = can.kind === 'none';
+    play.disabled = can.kind === 'none';
     if (note.textContent !== can.why) note.textContent = can.why;
     const q = pathEnd(s);
     const sign = endSign(s);
     qLine.textContent = `q(t) = ${formatQuat(q, 4)}${sign ? `  = ${sign}` : '  (neither +1 nor −1)'}`;
     const twist = largestTwistDegrees(ribbonFrames(s));
-    turnLine.textContent = `turned so far ${formatNumber(turnedDegrees(s), 1)}°; the ribbon’s most-turned cross-section: ${formatNumber(twist, 1)}°`;
+    const moved = objectTurnDegrees(s);
+    turnLine.textContent =
+      `turned so far ${formatNumber(turnedDegrees(s), 1)}°; ` +
+      (twist < 1e-3
+        ? 'the ribbon is flat'
+        : `the ribbon twists up to ${formatNumber(twist, 1)}° along its length`) +
+      (moved > 1e-6
+        ? `; the object is ${formatNumber(moved, 1)}° off its place`
+        : '; the object is held in place');
     view.frame.dataset.sign = sign ?? 'neither';
-    view.frame.dataset.untangle = can.possible ? 'possible' : 'impossible';
+    view.frame.dataset.untangle = can.kind;
     view.frame.dataset.flat = String(twist < 1e-3);
+    view.frame.dataset.objectHeld = String(moved < 1e-6);
   };
   view.watch(state, showState);
 
@@ -116,8 +126,9 @@ export function mount(view: SceneView): MountedScene {
     camera,
     update() {
       const s = state.get();
-      const { left, right } = ribbonEdges(ribbonFrames(s));
-      model.update(left, right, pathEnd(s));
+      const frames = ribbonFrames(s);
+      const { left, right } = ribbonEdges(frames);
+      model.update(left, right, frames.at(-1)!); // the object is where the ribbon's far end is
     },
     dispose() {
       animation.stop();

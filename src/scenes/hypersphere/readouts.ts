@@ -63,18 +63,28 @@ export function hypersphereWords(s: HypersphereState, f: S3Figure): HypersphereW
   let note: string;
   if (s.mode === 'turn') {
     const axis = AXES[s.axis];
+    const at = endSign(s);
+    const where =
+      s.degrees > 0 && at === '−1' && s.pole === -1
+        ? ' At 360° q has run off the map to −1, the point at infinity: the red −q at the centre is the other quaternion of the same rotation, not q come home. Turn on: q comes back in from the other side and reaches 1 again at 720°.'
+        : s.degrees > 0 && at === '+1'
+          ? ' At 720° q is back at 1: out along the line, through infinity (−1) and back in from the other side, a closed loop.'
+          : '';
     note =
-      `Turns about ${AXIS_WORDS[s.axis]}: (cos α/2, n sin α/2) runs on the great circle through 1 and −1, ` +
-      `so from either pole it is a straight line through the centre, along ${formatVec3(axis, 2)}.`;
+      `Turns about ${AXIS_WORDS[s.axis]} run on the great circle through 1 and −1: ` +
+      `from either pole a straight line through the centre, along ${formatVec3(axis, 2)}.${where}`;
   } else if (s.mode === 'slerp') {
     const d = Q.dot(s.from, s.to);
     const other = s.way === 'short' ? 'long' : 'short';
     const endsAt = (to: boolean) => (to ? 'q₁' : '−q₁');
     const taken = f.ends?.endIsTo ?? true;
     note =
-      `Slerp from q₀ (q₀·q₁ = ${formatNumber(d, 3)}), the ${s.way} way to ${endsAt(taken)} (strong orange); ` +
-      `the ${other} way to ${endsAt(!taken)} is faint. q₁ and −q₁ are one rotation, opposite points of S³: ` +
-      `the two ways make half of one great circle, from one through q₀ to the other.`;
+      Math.abs(d) > 1 - 1e-9
+        ? `q₁ = ${d > 0 ? 'q₀' : '−q₀'}: the same rotation as q₀. The short way is no path at all; the long way ` +
+          'goes half round S³ to the opposite point, and any half great circle from q₀ gets there: slerp turns about q₀’s own axis, a full 360° turn of the object.'
+        : `Slerp from q₀ (q₀·q₁ = ${formatNumber(d, 3)}), the ${s.way} way to ${endsAt(taken)} (strong orange); ` +
+          `the ${other} way to ${endsAt(!taken)} is faint. q₁ and −q₁ are one rotation, opposite points of S³: ` +
+          `the two ways make half of one great circle, from one through q₀ to the other.`;
   } else {
     const loop = loopState(s, f.q);
     const gap = s.dragFrom ? distance4(f.q, s.dragFrom) : 0;

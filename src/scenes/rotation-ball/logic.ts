@@ -138,7 +138,8 @@ export function shrinkFamily(s: BallState): { loop: BallTrace; ghosts: BallTrace
   const axis = AXES[s.axis];
   return {
     loop: shrinkLoop(axis, s.u),
-    ghosts: GHOST_US.filter((g) => g < s.u - 0.02).map((g) => shrinkLoop(axis, g)),
+    // Done shrinking, the point stands alone: no ghosts of the loops it came from.
+    ghosts: s.u >= 1 ? [] : GHOST_US.filter((g) => g < s.u - 0.02).map((g) => shrinkLoop(axis, g)),
   };
 }
 
@@ -243,10 +244,10 @@ export function ballMessage(
   if (sign === '−1')
     return `This loop ends at q = −1, the same rotation as +1, and crosses the surface ${times(n)}. Sliding a loop moves its crossings, but they come and go only in pairs: the count stays odd, so this loop can never shrink to the centre. Turn on to 720°.`;
   if (sign === '+1' && turned < 1e-6)
-    return 'No turn yet: the path is the centre point. Turn to 360° or 720° (the buttons above), or press Play.';
+    return `No turn yet: the path is the centre point. Turn to 360° or 720° ${s.mode === 'turn' ? '(the buttons above)' : '(choose “A turn about one axis” above)'}, or press Play.`;
   if (sign === '+1')
     return `This loop ends at q = +1 and crosses the surface ${times(n)}, an even number: its crossings can cancel in pairs, so it shrinks to a point. (The shrinking is drawn for the 720° turn.)`;
-  return 'This path ends at a rotation other than no turn, so it is not a loop yet. Turn to 360° (q = −1) or to 720° (q = +1) to close it, then see whether it shrinks.';
+  return `This path ends at a rotation other than no turn, so it is not a loop yet. Turn to 360° (q = −1) or to 720° (q = +1) to close it${s.mode === 'turn' ? '' : ' (choose “A turn about one axis” above)'}, then see whether it shrinks.`;
 }
 
 /**

@@ -16,7 +16,7 @@ import { ballMessage, shrinkable, type BallPicture, type BallState } from './log
 
 /** What each sign of the end says. */
 const SIGN_TEXT = {
-  '+1': 'q = +1: back at no turn, on the sheet it started on',
+  '+1': 'q = +1: back at no turn, where the path started in S³',
   '−1': 'q = −1: the same rotation as +1, but not back at +1',
   neither: 'q is neither +1 nor −1: not back at no turn',
 } as const;
@@ -45,16 +45,16 @@ export function ballReadouts(view: SceneView, parent: HTMLElement): BallReadouts
       const axis = theta > 1e-9 ? formatVec3(V.scale(r, 1 / theta)) : 'any (no turn)';
       quat.textContent =
         `q(t) = ${formatQuat(q, 4)}\n` +
-        `θn̂ = ${formatVec3(r)} (radians)\n` +
+        `θn̂ = ${formatVec3(r)} (θ in radians, so |θn̂| ≤ π)\n` +
         `θ = ${formatDegrees(theta)} about n̂ = ${axis}`;
       counts.textContent =
         `turned so far: ${formatNumber(turned, 1)}°\n` +
-        `surface crossings so far: ${crossings} (${crossings % 2 === 0 ? 'even' : 'odd'})\n` +
+        `the path crosses the surface: ${crossings} (${crossings % 2 === 0 ? 'even' : 'odd'})\n` +
         `${SIGN_TEXT[sign ?? 'neither']}\n` +
         `shrinkable to a point: ${answer}`;
       const k = pic.shown.jumps.length;
       loop.textContent = pic.shrinking
-        ? `shrink u = ${formatNumber(s.u, 2)}: the loop L_u has ${k} crossing${k === 1 ? '' : 's'}` +
+        ? `shrunk by u = ${formatNumber(s.u, 2)}: the shrinking loop crosses it ${k} time${k === 1 ? '' : 's'}` +
           ` and reaches θ = ${formatDegrees(pic.shown.reach)}` +
           (pic.shown.reach < 1e-9 ? ': a single point' : '')
         : 'shrink: only the 720° loop (press 720°)';

@@ -4,7 +4,8 @@
 import { describe, expect, it } from 'vitest';
 import * as Q from '../../../src/math/quaternion';
 import {
-  isFullDoubleTurn,
+  objectTurnDegrees,
+  untangleTurns,
   largestTwistDegrees,
   ribbonEdges,
   ribbonFrames,
@@ -23,9 +24,9 @@ const belt = (patch: Partial<BeltState>): BeltState => ({ ...PATH_START, untangl
 const AXES: AxisName[] = ['x', 'y', 'z', 'diagonal'];
 
 describe('ribbonFrames', () => {
-  it('holds the fixed end at 1 and the object end at the path’s q(t), for every path and untangling', () => {
+  it('holds the fixed end at 1 and the object end at the path’s q(t), for every path, and while a 720° turn untangles', () => {
     for (const axis of AXES) {
-      for (const degrees of [0, 90, 360, 500, 720]) {
+      for (const degrees of [0, 90, 500, 720]) {
         for (const untangle of [0, 0.3, 1]) {
           const s = belt({ axis, degrees, untangle });
           const frames = ribbonFrames(s);
@@ -57,15 +58,33 @@ describe('ribbonFrames', () => {
 });
 
 describe('untangling', () => {
-  it('refuses after 360°, saying the path ends at −1', () => {
-    const u = untangling(belt({ degrees: 360 }));
-    expect(u.possible).toBe(false);
-    expect(u.why).toMatch(/q\(t\) = −1/);
+  it('after 360° flattens the ribbon only by turning the object, up to 180°, and says why', () => {
+    expect(untangling(belt({ degrees: 360 })).kind).toBe('object-turns');
+    expect(untangling(belt({ degrees: 360 })).why).toMatch(/q\(t\) = −1/);
+    const turned = [0, 0.25, 0.5, 0.75, 1].map((u) =>
+      objectTurnDegrees(belt({ degrees: 360, untangle: u })),
+    );
+    expect(turned[0]).toBeCloseTo(0, 9);
+    expect(turned[2]).toBeCloseTo(180, 9); // halfway the object is turned right round
+    expect(turned[4]).toBeCloseTo(0, 6); // and back at the end, the ribbon flat
+    expect(Math.max(...turned)).toBeCloseTo(180, 9);
+    expect(untangling(belt({ degrees: 360, untangle: 0.5 })).why).toMatch(
+      /object turns: it is 180°/,
+    );
+    expect(largestTwistDegrees(ribbonFrames(belt({ degrees: 360, untangle: 1 })))).toBeLessThan(
+      1e-4,
+    );
   });
 
-  it('works after 720° (q = +1), and only for the full double turn', () => {
-    expect(untangling(belt({ degrees: 720 })).possible).toBe(true);
-    expect(isFullDoubleTurn(belt({ degrees: 719 }))).toBe(false);
+  it('after 720° (q = +1) flattens it with the object held all along', () => {
+    expect(untangling(belt({ degrees: 720 })).kind).toBe('held');
+    for (let k = 0; k <= 20; k++)
+      expect(objectTurnDegrees(belt({ degrees: 720, untangle: k / 20 }))).toBeLessThan(1e-6);
+  });
+
+  it('offers nothing for other paths, and says what to do', () => {
+    expect(untangleTurns(belt({ degrees: 719 }))).toBeUndefined();
+    expect(untangling(belt({ degrees: 540 })).kind).toBe('none');
     expect(untangling(belt({ degrees: 540 })).why).toMatch(/not back where it started/);
     expect(untangling(belt({ degrees: 0 })).why).toMatch(/flat/);
   });
