@@ -21,7 +21,7 @@ describeInBrowser('scene rotation-ball', () => {
     await rendersAlone(app, ID, 'scenes-rotation-ball');
     const controls = page.locator(scenes.SCENES);
     const shrink = controls.getByRole('slider', { name: 'Shrink the loop' });
-    expect(await shrink.isDisabled()).toBe(true); // no 720° loop yet
+    expect(await shrink.isDisabled()).toBe(true); // no 360° or 720° loop yet
     expect(await frameText(page, ID)).toMatch(/No turn yet/);
 
     await controls.getByRole('button', { name: '360°', exact: true }).click();
@@ -36,6 +36,10 @@ describeInBrowser('scene rotation-ball', () => {
     expect(await page.locator(`${FRAME} [data-label^="jump-"]:not([hidden])`).count()).toBe(2);
     const frames360 = await scenes.settle(page, ID);
     const pixels360 = await scenes.canvasPixels(page, ID);
+    // Trying to shrink it: the loop gets smaller only by letting its end leave no turn.
+    await shrink.fill('50');
+    await expect.poll(() => frameText(page, ID)).toMatch(/the end is now 180° from no turn/);
+    await shrink.fill('0');
 
     await controls.getByRole('button', { name: '720°', exact: true }).click();
     await expect.poll(attribute(page, 'crossings')).toBe('2');

@@ -111,35 +111,62 @@ const pathSamples = (s: PathState): number =>
 export const tracePath = (s: PathState): BallTrace =>
   traceInBall(samplePath(pathSpec(s), pathSamples(s)));
 
-/** True when the path is the 720° turn, whose loop the scene shrinks. */
-export const isTwoFullTurns = (s: PathState): boolean =>
-  s.mode === 'turn' && s.degrees === MAX_DEGREES;
+/** The turns the shrinking starts from: 2 at the 720° turn, 1 at the 360° turn, else none. */
+export function shrinkTurns(s: PathState): 1 | 2 | undefined {
+  if (s.mode !== 'turn') return undefined;
+  if (s.degrees === MAX_DEGREES) return 2;
+  if (s.degrees === MAX_DEGREES / 2) return 1;
+  return undefined;
+}
+
+/** True when the path is the 720° turn, whose loop shrinks with both ends held at no turn. */
+export const isTwoFullTurns = (s: PathState): boolean => shrinkTurns(s) === 2;
 
 /** The direction the loop swings through as it shrinks: perpendicular to the turn's axis. */
 export const swingAxis = (axis: Vec3): Vec3 => V.anyPerpendicular(axis);
 
 /**
- * The loop L_u of the family that shrinks the 720° turn about `axis` (src/math untangleLoop: at
- * u = 0 the 720° turn itself, at u = 1 the single point 0), traced through the ball.
+ * The loop L_u of the family that shrinks the turn about `axis` (src/math untangleLoop), traced
+ * through the ball. From the 720° turn (turns = 2) it ends at the single point 0 with both ends
+ * held there; from the 360° turn (turns = 1) it reaches 0 only by letting its end go on the way.
  */
-export function shrinkLoop(axis: Vec3, u: number, samples = LOOP_SAMPLES): BallTrace {
+export function shrinkLoop(
+  axis: Vec3,
+  u: number,
+  samples = LOOP_SAMPLES,
+  turns: 1 | 2 = 2,
+): BallTrace {
   const m = swingAxis(axis);
   const quats = Array.from({ length: samples + 1 }, (_, i) =>
-    untangleLoop(axis, m, u, i / samples),
+    untangleLoop(axis, m, u, i / samples, turns),
   );
   return traceInBall(quats);
+}
+
+/** How far the end of the 360° loop L_u has moved from no turn, in degrees (up to 180°). */
+export function loopEndDegrees(axis: Vec3, u: number, turns: 1 | 2): number {
+  const end = untangleLoop(axis, swingAxis(axis), u, 1, turns);
+  return (V.length(ballPoint(end)) * 180) / Math.PI;
 }
 
 /** The earlier loops of the family drawn faintly behind the current one. */
 export const GHOST_US: readonly number[] = [0, 0.25, 0.5, 0.75];
 
 /** The family's loops shown for shrink u: the current one, and the ghosts before it. */
-export function shrinkFamily(s: BallState): { loop: BallTrace; ghosts: BallTrace[] } {
+export function shrinkFamily(
+  s: BallState,
+  turns: 1 | 2 = 2,
+): { loop: BallTrace; ghosts: BallTrace[] } {
   const axis = AXES[s.axis];
   return {
-    loop: shrinkLoop(axis, s.u),
+    loop: shrinkLoop(axis, s.u, LOOP_SAMPLES, turns),
     // Done shrinking, the point stands alone: no ghosts of the loops it came from.
-    ghosts: s.u >= 1 ? [] : GHOST_US.filter((g) => g < s.u - 0.02).map((g) => shrinkLoop(axis, g)),
+    ghosts:
+      s.u >= 1
+        ? []
+        : GHOST_US.filter((g) => g < s.u - 0.02).map((g) =>
+            shrinkLoop(axis, g, LOOP_SAMPLES, turns),
+          ),
   };
 }
 
@@ -208,8 +235,12 @@ export const times = (n: number): string =>
 export interface BallPicture {
   /** The shared path, traced: its jumps are the crossings so far. */
   readonly path: BallTrace;
-  /** True at the 720° turn, where the loop L_u of the shrinking family stands in for the path. */
+  /** True at the 360° and 720° turns, where the loop L_u of the shrinking family stands in for the path. */
   readonly shrinking: boolean;
+  /** The turns the family starts from (1: 360°, 2: 720°), while shrinking. */
+  readonly turns?: 1 | 2;
+  /** While shrinking: how far the loop's end has moved from no turn, in degrees (0 for 720°). */
+  readonly endMoved: number;
   /** The loop drawn strongly: L_u at the 720° turn, else the path. */
   readonly shown: BallTrace;
   readonly ghosts: readonly BallTrace[];
@@ -218,9 +249,11 @@ export interface BallPicture {
 /** The picture of state s ("Uniqueness"). */
 export function ballPicture(s: BallState): BallPicture {
   const path = tracePath(s);
-  if (!isTwoFullTurns(s)) return { path, shrinking: false, shown: path, ghosts: [] };
-  const { loop, ghosts } = shrinkFamily(s);
-  return { path, shrinking: true, shown: loop, ghosts };
+  const turns = shrinkTurns(s);
+  if (!turns) return { path, shrinking: false, shown: path, ghosts: [], endMoved: 0 };
+  const { loop, ghosts } = shrinkFamily(s, turns);
+  const endMoved = turns === 1 ? loopEndDegrees(AXES[s.axis], s.u, 1) : 0;
+  return { path, shrinking: true, turns, shown: loop, ghosts, endMoved };
 }
 
 /** The live note: why this loop can or cannot shrink, or what to do to make one. */
@@ -231,6 +264,13 @@ export function ballMessage(
   turned: number,
 ): string {
   const n = pic.path.jumps.length;
+  if (pic.shrinking && pic.turns === 1) {
+    if (s.u <= 0)
+      return `This loop ends at q = −1, the same rotation as +1, and crosses the surface once. Sliding a loop moves its crossings, but they come and go only in pairs: the count stays odd, so with both ends held at no turn this loop can never shrink. Try “Shrink the loop” and watch its end.`;
+    if (s.u >= 1)
+      return 'It reached the centre, but only because its end let go on the way (up to 180° from no turn). A loop held at no turn at both ends, crossing once, cannot: its one crossing has no partner to cancel with. Try 720°.';
+    return `The loop shrinks only by letting go of its end: the end is now ${formatNumber(pic.endMoved, 0)}° from no turn. Held at the centre at both ends, a 360° loop cannot shrink.`;
+  }
   if (pic.shrinking) {
     const k = pic.shown.jumps.length;
     if (s.u >= 1)

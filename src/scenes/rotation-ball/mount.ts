@@ -23,6 +23,7 @@ import {
   PATH_SAMPLES,
   ballPicture,
   isTwoFullTurns,
+  shrinkTurns,
   jumpArc,
   jumpLabels,
   lineOffsets,
@@ -66,8 +67,8 @@ export function mount(view: SceneView): MountedScene {
   );
   const path = pathControls(view, store);
 
-  // The shrinking family, for the 720° loop: a slider for u and a Play.
-  const shrinkGroup = group(view, view.controls, 'Shrink the 720° loop');
+  // The shrinking family, for the 720° loop (and the 360° one, which cannot): a slider and a Play.
+  const shrinkGroup = group(view, view.controls, 'Shrink the loop');
   const shrink = animationSlot(view);
   const u = slider(view, shrinkGroup, {
     label: 'Shrink the loop',
@@ -108,7 +109,7 @@ export function mount(view: SceneView): MountedScene {
   view.watch(store, (s) => {
     const p = pictureOf(s);
     path.show(s);
-    const active = isTwoFullTurns(s);
+    const active = shrinkTurns(s) !== undefined;
     u.input.disabled = !active;
     u.show(Math.round(s.u * 100), formatNumber(s.u, 2));
     readouts.show(s, p);

@@ -56,8 +56,9 @@ export function ballReadouts(view: SceneView, parent: HTMLElement): BallReadouts
       loop.textContent = pic.shrinking
         ? `shrunk by u = ${formatNumber(s.u, 2)}: the shrinking loop crosses it ${k} time${k === 1 ? '' : 's'}` +
           ` and reaches θ = ${formatDegrees(pic.shown.reach)}` +
-          (pic.shown.reach < 1e-9 ? ': a single point' : '')
-        : 'shrink: only the 720° loop (press 720°)';
+          (pic.shown.reach < 1e-9 ? ': a single point' : '') +
+          (pic.turns === 1 ? `; its end is ${formatNumber(pic.endMoved, 1)}° from no turn` : '')
+        : 'shrink: press 360° or 720° first';
       const message = ballMessage(s, pic, sign, turned);
       if (message !== lastMessage) note.textContent = lastMessage = message;
       note.classList.toggle('scene-note-alert', sign === '−1');

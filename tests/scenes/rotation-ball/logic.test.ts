@@ -162,16 +162,30 @@ describe('the shrinking family of the 720° loop', () => {
     expect(loop.reach).toBeCloseTo(Math.PI, 9);
   });
 
-  it('ballPicture draws the family only at the 720° turn, ghosts for the earlier u', () => {
+  it('ballPicture draws the family at the 720° turn (and the 360° one), ghosts for the earlier u', () => {
     const at720 = logic.ballPicture(state({ degrees: 720, u: 0.6 }));
     expect(at720.shrinking).toBe(true);
     expect(at720.path.jumps.length).toBe(2);
     expect(at720.shown.jumps.length).toBe(0);
     expect(at720.ghosts.length).toBe(3);
-    const at360 = logic.ballPicture(state({ degrees: 360, u: 0.6 }));
-    expect(at360.shrinking).toBe(false);
-    expect(at360.shown).toBe(at360.path);
-    expect(at360.ghosts).toEqual([]);
+    expect(at720.endMoved).toBe(0);
+    const at300 = logic.ballPicture(state({ degrees: 300, u: 0.6 }));
+    expect(at300.shrinking).toBe(false);
+    expect(at300.shown).toBe(at300.path);
+    expect(at300.ghosts).toEqual([]);
+  });
+
+  it('the 360° loop shrinks only by letting its end go, up to 180° from no turn, and says so', () => {
+    const ends = [0, 0.25, 0.5, 0.75, 1].map(
+      (u) => logic.ballPicture(state({ degrees: 360, u })).endMoved,
+    );
+    expect(ends[0]).toBeCloseTo(0, 9);
+    expect(ends[2]).toBeCloseTo(180, 9);
+    expect(ends[4]).toBeCloseTo(0, 6);
+    const s = state({ degrees: 360, u: 0.5 });
+    expect(logic.ballMessage(s, logic.ballPicture(s), '−1', 360)).toMatch(
+      /only by letting go of its end: the end is now 180° from no turn/,
+    );
   });
 });
 
