@@ -123,3 +123,77 @@ describeInBrowser('presenter mode', () => {
     await page.keyboard.press('Escape');
   });
 });
+
+/** Font sizes in the presenting section against its prose, and the fields that cut off their value. */
+async function projectorType(page: import('playwright-core').Page) {
+  return page.evaluate(() => {
+    const section = document.querySelector<HTMLElement>('.lecture-section.presenting')!;
+    const px = (el: Element) => parseFloat(getComputedStyle(el).fontSize);
+    const prose = px(section.querySelector(':scope > .prose > p')!);
+    const smallest: Record<string, number> = {};
+    const kinds = {
+      readout: '.scene-readout',
+      label: '.picture-label:not([hidden])',
+      field:
+        '.scene-controls input:not([type="range"]):not([type="checkbox"]):not([type="radio"]), .input-field input, .scene-controls select',
+      button: '.scene-controls button, .stepper-controls button',
+      title: '.derivation-head h4, .scene-frame figcaption',
+    };
+    for (const [kind, selector] of Object.entries(kinds)) {
+      const shown = [...section.querySelectorAll(selector)].filter(
+        (e) => e.getClientRects().length,
+      );
+      if (shown.length) smallest[kind] = Math.min(...shown.map(px)) / prose;
+    }
+    const cut = [
+      ...section.querySelectorAll<HTMLInputElement>(
+        'input:not([type="range"]):not([type="checkbox"]):not([type="radio"])',
+      ),
+    ]
+      .filter((i) => i.getClientRects().length && i.scrollWidth > i.clientWidth + 1)
+      .map((i) => `${i.id || i.name}: "${i.value}"`);
+    return { prose, smallest, cut };
+  });
+}
+
+describeInBrowser('presenter mode: projector type', () => {
+  it('readouts, labels, fields, buttons and titles are at least 60% of the prose, and no field cuts off its value, at 1920×1080 and 1024×768', async () => {
+    const app = await openApp('?present#rotation-claim', {
+      waitFor: 'html[data-ready="true"]',
+      viewport: { width: 1920, height: 1080 },
+    });
+    const page = app.page;
+    const sizes = [
+      { width: 1920, height: 1080 },
+      { width: 1024, height: 768 },
+    ];
+    // A scene with labels over its picture (the sandwich), then a section of derivation panels.
+    await page.locator('#scene-action').scrollIntoViewIfNeeded();
+    await page.waitForFunction(() => (window.__sceneStats?.scenes.action?.frames ?? 0) > 0);
+    for (const size of sizes) {
+      await page.setViewportSize(size);
+      const m = await projectorType(page);
+      expect(Object.keys(m.smallest).sort()).toEqual(['field', 'label', 'readout', 'title']);
+      for (const [kind, ratio] of Object.entries(m.smallest))
+        expect({ size, kind, atLeast60: ratio >= 0.6 }).toEqual({ size, kind, atLeast60: true });
+      expect({ size, cut: m.cut }).toEqual({ size, cut: [] });
+    }
+    await page.keyboard.press('PageDown'); // the checkpoint's reveal
+    await page.keyboard.press('PageDown'); // the next section: the lemmas' panels
+    await expect
+      .poll(() => page.evaluate(() => document.querySelector('.lecture-section.presenting')?.id))
+      .toBe('lemmas-and-theorem');
+    for (const size of sizes) {
+      await page.setViewportSize(size);
+      const m = await projectorType(page);
+      for (const kind of ['field', 'button', 'title'])
+        expect({ size, kind, atLeast60: (m.smallest[kind] ?? 0) >= 0.6 }).toEqual({
+          size,
+          kind,
+          atLeast60: true,
+        });
+      expect({ size, cut: m.cut }).toEqual({ size, cut: [] });
+    }
+    expect(app.errors).toEqual([]);
+  });
+});
