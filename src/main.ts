@@ -11,6 +11,7 @@ import { setUpLessons } from './ui/lessons/index';
 import { watchOverflow } from './ui/overflow';
 import { readPageIndex, resolveHash } from './ui/page-index';
 import { createPresenter, type Presenter } from './ui/presenter';
+import { setUpPresenterNotes } from './ui/presenter-notes';
 import { createStepper, type Stepper } from './ui/stepper';
 
 // The derivations' check functions (their TeX is already on the page, typeset at build time).
@@ -93,7 +94,10 @@ function landOnHash(): string | undefined {
   return section;
 }
 
-if (embedId === null) {
+const notesWindow =
+  embedId === null && new URLSearchParams(location.search).get('present') === 'notes';
+if (notesWindow) setUpPresenterNotes(document);
+if (embedId === null && !notesWindow) {
   presenter = createPresenter(document, steppers);
   const sectionOfHash = landOnHash();
   addEventListener('hashchange', () => landOnHash());

@@ -3,8 +3,10 @@
 // poll: the room answers the question first), then move between sections; Home/End jump to the
 // first/last section; B or . blanks the screen; Esc leaves. While a scene has focus its arrow keys
 // are the scene's alone (PageDown/PageUp, a clicker's keys, stay with the deck). The URL
-// (?present#<place>) follows, so a reload keeps the place.
+// (?present#<place>) follows, so a reload keeps the place; the speaker notes window (Notes window,
+// ?present=notes: presenter-notes.ts) follows too, and moves the deck.
 import { REVEAL_EVENT } from './lessons/checkpoint';
+import { isPresenterMessage, openPresenterChannel } from './presenter-channel';
 import { presenterMove, presenterPositionText } from './presenter-state';
 import type { Stepper } from './stepper';
 
@@ -26,6 +28,13 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
   const listen = { signal: abort.signal };
   let current = -1;
   let bar: HTMLElement | null = null;
+  // The speaker notes window (?present=notes) follows over this channel, and can move the deck.
+  const channel = openPresenterChannel();
+  const tellNotes = (): void => {
+    const section = sections[current];
+    if (section)
+      channel?.postMessage({ kind: 'place', section: section.id, place: placeOf(section) });
+  };
 
   const panelsOf = (section: HTMLElement): Stepper[] =>
     Array.from(section.querySelectorAll<HTMLElement>('[data-derivation]'))
@@ -84,6 +93,7 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
     updatePosition();
     reserveBarSpace();
     writeUrl(placeOf(section));
+    tellNotes();
   }
 
   function move(dir: 1 | -1): void {
@@ -108,6 +118,7 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       panel.element.querySelector('li.step.current')?.scrollIntoView({ block: 'nearest' });
       updatePosition();
       writeUrl(placeOf(section));
+      tellNotes();
     } else if (current + m.delta >= 0 && current + m.delta < sections.length) {
       showSection(current + m.delta);
     }
@@ -122,6 +133,7 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       '<button type="button" data-present="prev">Previous</button>' +
       '<span class="presenter-position" role="status"></span>' +
       '<button type="button" data-present="next">Next</button>' +
+      '<button type="button" data-present="notes">Notes window</button>' +
       '<button type="button" data-present="leave">Leave (Esc)</button>';
     el.addEventListener('click', (e) => {
       const action = (e.target as HTMLElement).closest<HTMLElement>('[data-present]')?.dataset
@@ -129,6 +141,12 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       if (action === 'next') move(1);
       else if (action === 'prev') move(-1);
       else if (action === 'leave') presenter.leave();
+      else if (action === 'notes') {
+        const url = new URL(doc.location.href);
+        url.searchParams.set('present', 'notes');
+        url.hash = '';
+        doc.defaultView?.open(url.href, 'quaternions-notes', 'popup,width=900,height=700');
+      }
     });
     return el;
   }
@@ -180,8 +198,26 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
           .catch(() => undefined);
       }
     },
-    dispose: () => abort.abort(),
+    dispose: () => {
+      abort.abort();
+      channel?.close();
+    },
   };
+
+  channel?.addEventListener(
+    'message',
+    (e) => {
+      if (!isPresenterMessage(e.data) || !presenter.active()) return;
+      if (e.data.kind === 'hello') tellNotes();
+      else if (e.data.kind === 'command') {
+        const c = e.data.command;
+        if (c === 'next') move(1);
+        else if (c === 'previous') move(-1);
+        else showSection(c === 'first' ? 0 : sections.length - 1);
+      }
+    },
+    listen,
+  );
 
   doc.addEventListener(
     'keydown',

@@ -197,3 +197,41 @@ describeInBrowser('presenter mode: projector type', () => {
     expect(app.errors).toEqual([]);
   });
 });
+
+describeInBrowser('presenter mode: speaker notes', () => {
+  it('the notes window (?present=notes) shows the section’s prose and the next title, follows the deck, and its keys move the deck', async () => {
+    const app = await openApp(`?present#${sections[0].id}`, { waitFor: 'html[data-ready="true"]' });
+    const deck = app.page;
+    const notes = await deck.context().newPage();
+    try {
+      await notes.goto(new URL('?present=notes', deck.url()).href, { waitUntil: 'load' });
+      const shownIn = (page: typeof deck) =>
+        page.evaluate(() => document.querySelector('.lecture-section.presenting')?.id);
+      const noted = () =>
+        notes.evaluate(() => document.querySelector<HTMLElement>('.notes-view')?.dataset.section);
+      // On opening, the notes ask the deck where it is.
+      await expect.poll(noted).toBe(sections[0].id);
+      const view = notes.locator('.notes-view');
+      expect(await view.locator('.notes-title').innerText()).toBe(sections[0].title);
+      expect(await view.locator('.notes-next').innerText()).toBe(`Next: ${sections[1].title}`);
+      expect(await view.locator('.notes-prose p').count()).toBe(sections[0].prose.length);
+      expect(
+        await notes.evaluate(() => document.querySelector('.layout')?.getClientRects().length),
+      ).toBe(0);
+      // The deck moves (a poll's reveal, then the next section): the notes follow.
+      await deck.keyboard.press('PageDown');
+      await deck.keyboard.press('PageDown');
+      await expect.poll(noted).toBe(sections[1].id);
+      // A key pressed in the notes window moves the deck.
+      await notes.keyboard.press('PageUp');
+      await expect.poll(() => shownIn(deck)).toBe(sections[0].id);
+      await expect.poll(noted).toBe(sections[0].id);
+      await notes.locator('.notes-actions').getByRole('button', { name: 'Next' }).click();
+      await notes.locator('.notes-actions').getByRole('button', { name: 'Next' }).click();
+      await expect.poll(() => shownIn(deck)).toBe(sections[1].id);
+    } finally {
+      await notes.close();
+    }
+    expect(app.errors).toEqual([]);
+  });
+});

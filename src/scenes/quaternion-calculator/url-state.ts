@@ -4,6 +4,7 @@
 //   calc-q1=1,2,3,4          numbers w, x, y, z
 //   calc-q2=axis:0,0,1,90    axis x, y, z and the turn angle in degrees
 import { AXIS_FIELDS, NUMBER_FIELDS, readQuat, type Field, type QuatInput } from './logic';
+import { querySegments, segmentKey } from '../../state/query';
 
 /** The query parameters the calculator owns, for q1 and q2. */
 export const URL_KEYS = ['calc-q1', 'calc-q2'] as const;
@@ -81,17 +82,8 @@ export function writeUrlState(
 ): string {
   // The other parameters stay byte for byte as they were ("?present" stays "?present").
   const own = new Set<string>(URL_KEYS);
-  const keyOf = (segment: string) => {
-    try {
-      return decodeURIComponent(segment.split('=')[0]!.replace(/\+/g, ' '));
-    } catch {
-      return segment;
-    }
-  };
-  const rest = search
-    .replace(/^\?/, '')
-    .split('&')
-    .filter((segment) => segment !== '' && !own.has(keyOf(segment)))
+  const rest = querySegments(search)
+    .filter((segment) => !own.has(segmentKey(segment)))
     .join('&');
   const mine = inputs
     .map((input, i) =>

@@ -6,6 +6,7 @@
 import * as Q from '../../math/quaternion';
 import type { Quat } from '../../math/quaternion';
 import { INPUT_LIMIT, formatShort, parseNumbers, readableNumber } from '../../widgets/numbers';
+import { querySegments, segmentKey } from '../../state/query';
 
 /** The query parameter the scene owns. */
 export const URL_KEY = 's3';
@@ -81,20 +82,10 @@ export const encodeUrlState = (from: Quat, to: Quat): string =>
 
 /** The query's segments other than `s3` and `embed`, byte for byte as they were. */
 function otherSegments(search: string): { rest: string[]; embed: boolean } {
-  const keyOf = (segment: string) => {
-    try {
-      return decodeURIComponent(segment.split('=')[0]!.replace(/\+/g, ' '));
-    } catch {
-      return segment;
-    }
-  };
-  const segments = search
-    .replace(/^\?/, '')
-    .split('&')
-    .filter((s) => s !== '');
+  const segments = querySegments(search);
   return {
-    rest: segments.filter((s) => keyOf(s) !== URL_KEY && keyOf(s) !== 'embed'),
-    embed: segments.some((s) => keyOf(s) === 'embed'),
+    rest: segments.filter((s) => segmentKey(s) !== URL_KEY && segmentKey(s) !== 'embed'),
+    embed: segments.some((s) => segmentKey(s) === 'embed'),
   };
 }
 
