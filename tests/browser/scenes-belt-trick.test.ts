@@ -22,6 +22,13 @@ describeInBrowser('scene belt-trick', () => {
     await untangle.fill('50');
     await expect.poll(() => frame.getAttribute('data-object-held')).toBe('false');
     expect(await frameText(page, ID)).toMatch(/only because the object turns: it is 180° away/);
+    // All the way: flat, because the object went round once more, to +1 (360° + 360° = 720°).
+    await untangle.fill('100');
+    await expect.poll(() => frame.getAttribute('data-flat')).toBe('true');
+    expect(await frameText(page, ID)).toMatch(
+      /the object’s q = \(1\.0000, 0\.0000, 0\.0000, 0\.0000\)  = \+1/,
+    );
+    expect(await frameText(page, ID)).toMatch(/360° \+ 360° = 720°/);
 
     await typeInto(page, 'Turned in degrees', '720');
     await expect.poll(() => frame.getAttribute('data-untangle')).toBe('held');

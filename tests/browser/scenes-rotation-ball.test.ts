@@ -39,10 +39,12 @@ describeInBrowser('scene rotation-ball', () => {
     // Trying to shrink it: the loop gets smaller only by letting its end leave no turn.
     await shrink.fill('50');
     await expect.poll(() => frameText(page, ID)).toMatch(/the end is now 180° from no turn/);
-    await shrink.fill('0');
+    await shrink.fill('100');
+    await expect.poll(() => frameText(page, ID)).toMatch(/360° \+ 360° = 720°/);
 
     await controls.getByRole('button', { name: '720°', exact: true }).click();
     await expect.poll(attribute(page, 'crossings')).toBe('2');
+    expect(await shrink.inputValue()).toBe('0'); // a new loop starts unshrunk
     expect(await page.getAttribute(FRAME, 'data-shrinkable')).toBe('true');
     expect(await page.getAttribute(FRAME, 'data-end-sign')).toBe('+1');
     expect(await frameText(page, ID)).toMatch(/the path crosses the surface: 2 \(even\)/);

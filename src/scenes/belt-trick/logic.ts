@@ -65,9 +65,12 @@ export function ribbonFrames(s: BeltState, sections = RIBBON_SECTIONS): Quat[] {
   return samplePath(pathSpec(s), sections);
 }
 
+/** The object's orientation: the ribbon's far end (the path's q(t), unless it had to turn). */
+export const objectQuat = (s: BeltState): Quat => ribbonFrames(s, 1)[1]!;
+
 /** How far the object is turned from where the path left it, in degrees (0 while it is held). */
 export function objectTurnDegrees(s: BeltState): number {
-  return (rotationAngleBetween(ribbonFrames(s, 1)[1]!, pathEnd(s)) * 180) / Math.PI;
+  return (rotationAngleBetween(objectQuat(s), pathEnd(s)) * 180) / Math.PI;
 }
 
 /** The two edges of the ribbon, through each frame's turned width direction (0, 0, ±W/2). */
@@ -120,8 +123,8 @@ export function untangling(s: BeltState): Untangling {
         s.untangle <= 0
           ? 'q(t) = −1: the object is back where it started, but the path ends at −1. Try "Untangle" and watch the object.'
           : s.untangle >= 1
-            ? 'Flat, but only because the object turned up to 180° and back on the way. Held still, a 360° twist stays: the path ends at −1, and a flat ribbon is +1 all along. Try 720°.'
-            : `The ribbon comes flat only because the object turns: it is ${turned.toFixed(0)}° away from where it was. Held still, a 360° twist stays.`,
+            ? 'Flat, but only because the object went round a second time on the way: its q ran from −1 on to +1. So 360° + 360° = 720°, the turn that does untangle. Held still, a 360° twist stays.'
+            : `The ribbon comes flat only because the object turns: it is ${turned.toFixed(0)}° away from where it was, on its way round a second time. Held still, a 360° twist stays.`,
     };
   }
   const sign = endSign(s);

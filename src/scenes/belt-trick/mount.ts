@@ -18,10 +18,11 @@ import { animationSlot } from '../../widgets/playback';
 import { slider } from '../../widgets/slider';
 import type { OrbitPose } from '../shared/orbit-camera';
 import { PATH_HINT, pathControls } from '../shared/path-controls';
-import { PATH_START, endSign, pathEnd, turnedDegrees } from '../shared/path-state';
+import { PATH_START, endSign, turnedDegrees } from '../shared/path-state';
 import { applyPose } from '../shared/three-adapter';
 import {
   largestTwistDegrees,
+  objectQuat,
   objectTurnDegrees,
   ribbonEdges,
   ribbonFrames,
@@ -101,16 +102,16 @@ export function mount(view: SceneView): MountedScene {
     amount.input.disabled = can.kind === 'none';
     play.disabled = can.kind === 'none';
     if (note.textContent !== can.why) note.textContent = can.why;
-    const q = pathEnd(s);
     const sign = endSign(s);
-    qLine.textContent = `q(t) = ${formatQuat(q, 4)}${sign ? `  = ${sign}` : '  (neither +1 nor −1)'}`;
+    const object = objectQuat(s);
+    const round = Math.hypot(object.x, object.y, object.z) < 1e-6;
+    const objectSign = round ? (object.w > 0 ? '+1' : '−1') : undefined;
+    qLine.textContent = `the object’s q = ${formatQuat(object, 4)}${objectSign ? `  = ${objectSign}` : '  (neither +1 nor −1)'}`;
     const twist = largestTwistDegrees(ribbonFrames(s));
     const moved = objectTurnDegrees(s);
     turnLine.textContent =
       `turned so far ${formatNumber(turnedDegrees(s), 1)}°; ` +
-      (twist < 1e-3
-        ? 'the ribbon is flat'
-        : `the ribbon twists up to ${formatNumber(twist, 1)}° along its length`) +
+      (twist < 1e-3 ? 'the ribbon is flat' : 'the ribbon is twisted') +
       (moved > 1e-6
         ? `; the object is ${formatNumber(moved, 1)}° off its place`
         : '; the object is held in place');

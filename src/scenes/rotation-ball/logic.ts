@@ -268,8 +268,8 @@ export function ballMessage(
     if (s.u <= 0)
       return `This loop ends at q = −1, the same rotation as +1, and crosses the surface once. Sliding a loop moves its crossings, but they come and go only in pairs: the count stays odd, so with both ends held at no turn this loop can never shrink. Try “Shrink the loop” and watch its end.`;
     if (s.u >= 1)
-      return 'It reached the centre, but only because its end let go on the way (up to 180° from no turn). A loop held at no turn at both ends, crossing once, cannot: its one crossing has no partner to cancel with. Try 720°.';
-    return `The loop shrinks only by letting go of its end: the end is now ${formatNumber(pic.endMoved, 0)}° from no turn. Held at the centre at both ends, a 360° loop cannot shrink.`;
+      return 'It reached the centre, but only because its end let go and went round a second time (q from −1 on to +1): 360° + 360° = 720°, the loop that does shrink. Held at no turn at both ends, a loop crossing once cannot: its one crossing has no partner to cancel with.';
+    return `The loop shrinks only by letting go of its end: the end is now ${formatNumber(pic.endMoved, 0)}° from no turn, and its one crossing slides off that free end. Held at the centre at both ends, a 360° loop cannot shrink.`;
   }
   if (pic.shrinking) {
     const k = pic.shown.jumps.length;

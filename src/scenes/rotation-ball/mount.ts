@@ -106,7 +106,18 @@ export function mount(view: SceneView): MountedScene {
     return pic;
   };
 
+  // A new path starts its loop unshrunk: the shrinking belongs to one loop.
+  let lastPath = '';
   view.watch(store, (s) => {
+    const key = `${s.mode} ${s.axis} ${s.degrees} ${s.way} ${s.t} ${s.drag.length}`;
+    if (key !== lastPath) {
+      const first = lastPath === '';
+      lastPath = key;
+      if (!first && s.u !== 0) {
+        shrink.stop();
+        store.set({ u: 0 });
+      }
+    }
     const p = pictureOf(s);
     path.show(s);
     const active = shrinkTurns(s) !== undefined;
