@@ -138,7 +138,10 @@ export function mount(view: SceneView): MountedScene {
         p.ghosts,
         jumps.map((j) => jumpArc(j, back, up, ARC_POINTS)),
       );
-      model.setNow(p.path.end);
+      // While a 360° loop is being shrunk its end lets go: the dot follows the end, where it went.
+      const freeEnd = p.turns === 1 && s.u > 0;
+      const now = freeEnd ? p.shown.end : p.path.end;
+      model.setNow(now);
 
       const width = view.viewport.clientWidth;
       const height = view.viewport.clientHeight;
@@ -151,7 +154,7 @@ export function mount(view: SceneView): MountedScene {
       put('y', 'y', V.scale(V.Y_AXIS, axisEnd), 'lbl-axis', 12, 0);
       put('z', 'z', V.scale(V.Z_AXIS, axisEnd), 'lbl-axis', -10, 8);
       put('centre', 'no turn', V.ZERO3, 'lbl-centre', -30, 16);
-      put('now', 'q(t)', toScene(p.path.end), 'lbl-now', 22, -14);
+      put('now', freeEnd ? 'the loop’s end' : 'q(t)', toScene(now), 'lbl-now', 22, -14);
       const marks = jumpLabels(jumps);
       for (let i = 0; i < 2 * MAX_MARKED; i++) {
         const mark = marks[i];
