@@ -73,8 +73,11 @@ describeInBrowser('lecture page', () => {
     expect(box.height).toBeGreaterThanOrEqual(44);
     await back.tap();
     expect(new URL(page.url()).hash).toBe('#contents');
-    const top = await pageStill(page, '#contents');
-    expect(Math.abs(top)).toBeLessThanOrEqual(2);
+    // It lands on the contents. One CI run, under load, measured 90 px off at the first still
+    // moment; the page lands again while its height changes (main.ts landOnHash), so wait for it.
+    await expect
+      .poll(async () => Math.abs(await pageStill(page, '#contents')), { timeout: 20_000 })
+      .toBeLessThanOrEqual(2);
     expect(await page.locator('.toc-details').evaluate((d: HTMLDetailsElement) => d.open)).toBe(
       true,
     );
