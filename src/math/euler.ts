@@ -1,7 +1,10 @@
-// Euler and Cardan angles: three turns about coordinate axes, in a stated order and frame.
-// Slides "Euler Angles", "Cardan Angles" and "Keyframe Interpolation".
+// Euler and Cardan angles with the angles NAMED BY AXIS, {x, y, z}: the six Tait–Bryan orders,
+// each axis turned about once. Slides "Euler Angles", "Cardan Angles" and "Keyframe Interpolation".
+// Each function here names the angles and calls its positional twin in euler-sequence.ts (all 12
+// sequences, proper Euler 'ZXZ' included, angles[n] about seq[n]): one implementation of the math.
+// This file also re-exports that module, so every Euler name is imported from here.
 //
-// Two conventions, both with the order spelled out (it is always a required argument):
+// The frames (see euler-sequence.ts), with the order spelled out (always a required argument):
 // - intrinsic 'XYZ': turn about X, then about the NEW (body) Y, then about the new Z.
 //   The matrix is M = Rx(x) · Ry(y) · Rz(z). three.js's Euler orders are intrinsic.
 // - extrinsic 'XYZ': turn about the fixed (world) X, then the fixed Y, then the fixed Z.
@@ -9,18 +12,42 @@
 // The lecture's "rotate around global x, y, z" is the extrinsic reading.
 import { wrapAngle } from './angles';
 import { assertFinite } from './errors';
-import { decomposeIntrinsic } from './euler-decompose';
+import {
+  EULER_ORDERS,
+  EULER_SEQUENCES,
+  isEulerSequence,
+  isSequenceGimbalLock,
+  matrixToSequence,
+  quatToSequence,
+  sequenceToMatrix,
+  sequenceToQuat,
+} from './euler-sequence';
+import type { EulerFrame, EulerOrder, EulerTriple, SequenceDecomposition } from './euler-sequence';
 import type { Mat3 } from './mat3';
-import * as M3 from './mat3';
-import * as Q from './quaternion';
 import type { Quat } from './quaternion';
-import { assertRotation, toRotationMatrix } from './rotation-matrix';
 
-/** The six orders of three distinct axes ("Cardan Angles": rotation about x, y, z in a fixed order). */
-export type EulerOrder = 'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX';
-
-/** Whether each turn is about the turned (body) axes or the fixed (world) axes. */
-export type EulerFrame = 'intrinsic' | 'extrinsic';
+// The positional API of all 12 sequences, and the names both files share (documented there).
+export {
+  EULER_FRAMES,
+  EULER_ORDERS,
+  EULER_SEQUENCES,
+  GIMBAL_LOCK_EPSILON,
+  isEulerSequence,
+  isProperEuler,
+  isSequenceGimbalLock,
+  matrixToSequence,
+  quatToSequence,
+  sequenceToMatrix,
+  sequenceToQuat,
+} from './euler-sequence';
+export type {
+  EulerFrame,
+  EulerOrder,
+  EulerSequence,
+  EulerTriple,
+  ProperEulerOrder,
+  SequenceDecomposition,
+} from './euler-sequence';
 
 /**
  * Angles in radians about each axis, whatever the order: pitch = x, yaw = y, roll = z in the UI
@@ -39,74 +66,48 @@ export interface EulerDecomposition {
   readonly gimbalLock: boolean;
 }
 
-/** Every order, for loops in the UI and the tests. */
-export const EULER_ORDERS: readonly EulerOrder[] = Object.freeze([
-  'XYZ',
-  'XZY',
-  'YXZ',
-  'YZX',
-  'ZXY',
-  'ZYX',
-]);
-
-/** Both frames, for loops in the UI and the tests. */
-export const EULER_FRAMES: readonly EulerFrame[] = Object.freeze(['intrinsic', 'extrinsic']);
-
-/**
- * The lock threshold: when |cos(middle angle)| is below this, the first and last axes line up
- * ("Euler Angles": gimbal lock) and only the sum (or difference) of the first and last angles is
- * defined. It is this small so that setting one of them to 0 moves the rotation by < 1e-12; a
- * scene that wants to warn earlier passes its own eps to isGimbalLock.
- */
-export const GIMBAL_LOCK_EPSILON = 1e-12;
-
 /** An angle's name in EulerAngles, which is also its axis. */
 type Axis = 'x' | 'y' | 'z';
 const AXIS_OF = { X: 'x', Y: 'y', Z: 'z' } as const;
-const INDEX_OF = { X: 0, Y: 1, Z: 2 } as const;
 
-/** Throws RangeError for an order or frame that is not one of the 12 conventions (e.g. from a URL). */
-function assertConvention(order: EulerOrder, frame: EulerFrame): void {
-  if (!EULER_ORDERS.includes(order))
+/**
+ * Throws RangeError unless `order` is one of the six Tait–Bryan orders: axis-named angles cannot
+ * hold a proper Euler sequence's two angles about one axis (use the positional sequence* API).
+ */
+function assertOrder(order: EulerOrder): void {
+  if (EULER_ORDERS.includes(order)) return;
+  if (isEulerSequence(order))
     throw new RangeError(
-      `unknown Euler order ${String(order)}; use one of ${EULER_ORDERS.join(', ')}`,
+      `Euler order ${order} turns about ${order[0]} twice, so its angles cannot be named by axis; ` +
+        `use sequenceToQuat, sequenceToMatrix, quatToSequence or matrixToSequence`,
     );
-  if (!EULER_FRAMES.includes(frame))
-    throw new RangeError(`unknown Euler frame ${String(frame)}; use 'intrinsic' or 'extrinsic'`);
+  throw new RangeError(
+    `unknown Euler order ${String(order)}; use one of ${EULER_SEQUENCES.join(', ')} ` +
+      `(axis-named angles: ${EULER_ORDERS.join(', ')})`,
+  );
 }
 
-/** The three axes of `order` in application order of the INTRINSIC reading of (order, frame). */
-function intrinsicAxes(order: EulerOrder, frame: EulerFrame): readonly [Axis, Axis, Axis] {
-  assertConvention(order, frame);
-  const o = frame === 'intrinsic' ? order : (`${order[2]}${order[1]}${order[0]}` as EulerOrder);
-  return [AXIS_OF[o[0] as 'X'], AXIS_OF[o[1] as 'X'], AXIS_OF[o[2] as 'X']];
+/** The axis names of `order`, in written order. */
+function axesOf(order: EulerOrder): readonly [Axis, Axis, Axis] {
+  assertOrder(order);
+  return [AXIS_OF[order[0] as 'X'], AXIS_OF[order[1] as 'X'], AXIS_OF[order[2] as 'X']];
 }
 
-/** The axis indices (0 = x, 1 = y, 2 = z) of the intrinsic reading of (order, frame). */
-function intrinsicIndices(order: EulerOrder, frame: EulerFrame): readonly [number, number, number] {
-  assertConvention(order, frame);
-  const o = frame === 'intrinsic' ? order : `${order[2]}${order[1]}${order[0]}`;
-  return [INDEX_OF[o[0] as 'X'], INDEX_OF[o[1] as 'X'], INDEX_OF[o[2] as 'X']];
+/** Axis-named angles as the positional triple of `order`: angles about order[0], [1], [2]. */
+function positional(what: string, angles: EulerAngles, order: EulerOrder): EulerTriple {
+  assertFinite(what, angles.x, angles.y, angles.z);
+  const [a, b, c] = axesOf(order);
+  return [angles[a], angles[b], angles[c]];
 }
 
-/** The quaternion of a turn by `angle` about one coordinate axis: (cos angle/2, e sin angle/2). */
-function axisQuat(axis: Axis, angle: number): Quat {
-  const c = Math.cos(angle / 2);
-  const s = Math.sin(angle / 2);
-  return axis === 'x' ? Q.quat(c, s, 0, 0) : axis === 'y' ? Q.quat(c, 0, s, 0) : Q.quat(c, 0, 0, s);
-}
-
-/** The 3×3 matrix (row-major) of a turn by `angle` about one coordinate axis ("Euler Angles"). */
-function axisMatrix(axis: Axis, angle: number): Mat3 {
-  const c = Math.cos(angle);
-  const s = Math.sin(angle);
-  if (axis === 'x') return [1, 0, 0, 0, c, -s, 0, s, c];
-  if (axis === 'y') return [c, 0, s, 0, 1, 0, -s, 0, c];
-  return [c, -s, 0, s, c, 0, 0, 0, 1];
-}
-
-function assertFiniteAngles(what: string, a: EulerAngles): void {
-  assertFinite(what, a.x, a.y, a.z);
+/** A positional decomposition of `order` back under the axis names. */
+function named(order: EulerOrder, d: SequenceDecomposition): EulerDecomposition {
+  const [a, b, c] = axesOf(order);
+  const out = { x: 0, y: 0, z: 0 };
+  out[a] = d.angles[0];
+  out[b] = d.angles[1];
+  out[c] = d.angles[2];
+  return { angles: out, gimbalLock: d.gimbalLock };
 }
 
 /**
@@ -114,9 +115,7 @@ function assertFiniteAngles(what: string, a: EulerAngles): void {
  * extrinsic gives qc·qb·qa, where qa = (cos a/2, e_a sin a/2). Throws NonFiniteError for NaN angles.
  */
 export function eulerToQuat(angles: EulerAngles, order: EulerOrder, frame: EulerFrame): Quat {
-  assertFiniteAngles('eulerToQuat: angles', angles);
-  const [qa, qb, qc] = intrinsicAxes(order, frame).map((e) => axisQuat(e, angles[e]));
-  return Q.multiply(Q.multiply(qa, qb), qc);
+  return sequenceToQuat(positional('eulerToQuat: angles', angles, order), order, frame);
 }
 
 /**
@@ -124,9 +123,7 @@ export function eulerToQuat(angles: EulerAngles, order: EulerOrder, frame: Euler
  * extrinsic 'XYZ' is Rz·Ry·Rx. Row-major, acting on column vectors. Throws NonFiniteError for NaN.
  */
 export function eulerToMatrix(angles: EulerAngles, order: EulerOrder, frame: EulerFrame): Mat3 {
-  assertFiniteAngles('eulerToMatrix: angles', angles);
-  const [ma, mb, mc] = intrinsicAxes(order, frame).map((e) => axisMatrix(e, angles[e]));
-  return M3.multiply(M3.multiply(ma, mb), mc);
+  return sequenceToMatrix(positional('eulerToMatrix: angles', angles, order), order, frame);
 }
 
 /**
@@ -137,41 +134,17 @@ export function isGimbalLock(
   angles: EulerAngles,
   order: EulerOrder,
   frame: EulerFrame,
-  eps = GIMBAL_LOCK_EPSILON,
+  eps?: number,
 ): boolean {
-  assertFiniteAngles('isGimbalLock: angles', angles);
-  assertConvention(order, frame);
-  return Math.abs(Math.cos(angles[AXIS_OF[order[1] as 'X']])) < eps;
+  const triple = positional('isGimbalLock: angles', angles, order);
+  assertFrameName(frame);
+  return isSequenceGimbalLock(triple, order, eps);
 }
 
-/** Puts three angles (a about order's intrinsic first axis, …) back under their axis names. */
-function named(
-  order: EulerOrder,
-  frame: EulerFrame,
-  first: number,
-  middle: number,
-  last: number,
-): EulerAngles {
-  const [a, b, c] = intrinsicAxes(order, frame);
-  const out = { x: 0, y: 0, z: 0 };
-  out[a] = first;
-  out[b] = middle;
-  out[c] = last;
-  return out;
-}
-
-/** matrixToEuler without the rotation check, for a matrix known to be a rotation ("Cardan Angles"). */
-function rotationMatrixToEuler(m: Mat3, order: EulerOrder, frame: EulerFrame): EulerDecomposition {
-  const [i, j, k] = intrinsicIndices(order, frame);
-  const d = decomposeIntrinsic(
-    m,
-    i,
-    j,
-    k,
-    GIMBAL_LOCK_EPSILON,
-    frame === 'intrinsic' ? 'last' : 'first',
-  );
-  return { angles: named(order, frame, d.first, d.middle, d.last), gimbalLock: d.gimbalLock };
+/** Throws RangeError for a frame that is not 'intrinsic' or 'extrinsic' (isGimbalLock's check). */
+function assertFrameName(frame: EulerFrame): void {
+  if (frame !== 'intrinsic' && frame !== 'extrinsic')
+    throw new RangeError(`unknown Euler frame ${String(frame)}; use 'intrinsic' or 'extrinsic'`);
 }
 
 /**
@@ -182,8 +155,8 @@ function rotationMatrixToEuler(m: Mat3, order: EulerOrder, frame: EulerFrame): E
  * Throws NotARotationError (rotation-matrix.ts's assertRotation) for a matrix that is not a rotation.
  */
 export function matrixToEuler(m: Mat3, order: EulerOrder, frame: EulerFrame): EulerDecomposition {
-  assertRotation(m);
-  return rotationMatrixToEuler(m, order, frame);
+  assertOrder(order);
+  return named(order, matrixToSequence(m, order, frame));
 }
 
 /**
@@ -191,7 +164,8 @@ export function matrixToEuler(m: Mat3, order: EulerOrder, frame: EulerFrame): Eu
  * give the same angles. q is normalized first; ZeroLengthError / NonFiniteError for 0 or NaN.
  */
 export function quatToEuler(q: Quat, order: EulerOrder, frame: EulerFrame): EulerDecomposition {
-  return rotationMatrixToEuler(toRotationMatrix(Q.normalize(q)), order, frame);
+  assertOrder(order);
+  return named(order, quatToSequence(q, order, frame));
 }
 
 /**
