@@ -94,7 +94,10 @@ function assertSequence(seq: EulerSequence, frame?: EulerFrame): void {
 }
 
 /** The axis indices (0 = x, 1 = y, 2 = z) of seq's INTRINSIC reading: reversed when extrinsic. */
-function intrinsicIndices(seq: EulerSequence, frame: EulerFrame): readonly [number, number, number] {
+function intrinsicIndices(
+  seq: EulerSequence,
+  frame: EulerFrame,
+): readonly [number, number, number] {
   assertSequence(seq, frame);
   const [a, b, c] = [INDEX_OF[seq[0] as 'X'], INDEX_OF[seq[1] as 'X'], INDEX_OF[seq[2] as 'X']];
   return frame === 'intrinsic' ? [a, b, c] : [c, b, a];
