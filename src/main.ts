@@ -13,9 +13,14 @@ import { readPageIndex, resolveHash } from './ui/page-index';
 import { createPresenter, type Presenter } from './ui/presenter';
 import { setUpPresenterNotes } from './ui/presenter-notes';
 import { createStepper, type Stepper } from './ui/stepper';
+import { keepQuatOrder } from './ui/quat-order-setting';
+import { quatOrderSwitch } from './widgets/quat-order-switch';
 
 // The derivations' check functions (their TeX is already on the page, typeset at build time).
 import { derivations } from './derivations/index';
+
+// Before any readout is written: the page-wide quaternion order, from the address or storage.
+keepQuatOrder(window);
 
 const embedId = embedIdFrom(location.search);
 if (embedId !== null) enterEmbed(document, embedId);
@@ -109,6 +114,8 @@ if (embedId === null && !notesWindow) {
   if (new URLSearchParams(location.search).has('present')) presenter.enter(sectionOfHash);
   setUpEmbedSnippets(document);
   setUpContents(document, location.hash);
+  const contentsList = document.querySelector<HTMLElement>('nav.toc .toc-details ol');
+  if (contentsList) contentsList.before(quatOrderSwitch(contentsList.parentElement!).element);
 }
 // Paper shows every step (src/styles/print.css), so every step's content must be in the page.
 addEventListener('beforeprint', () => {

@@ -4,6 +4,7 @@ import type { AnimationTick, MountedScene, SceneKind, SceneModule, SceneView } f
 import type { FrameClient } from './frame-scheduler';
 import type { GlHost } from './gl-host';
 import type { Store } from '../state/store';
+import { quatOrder } from '../state/quaternion-order';
 import { addSaveButton, type PictureSource } from './picture/save-picture';
 
 /** What a slot needs from the page-wide host. */
@@ -216,7 +217,12 @@ export class SceneSlot implements FrameClient, PictureSource {
           listener?.(state);
           this.invalidate();
         });
-        this.cleanups.push(off);
+        // The page-wide quaternion order (the one formatter reads it) re-shows every readout.
+        const offOrder = quatOrder.subscribe(() => {
+          listener?.(store.get());
+          this.invalidate();
+        });
+        this.cleanups.push(off, offOrder);
         listener?.(store.get()); // the controls show the state from the start, not from its first change
       },
       onDispose: (cleanup) => {

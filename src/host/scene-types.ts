@@ -65,7 +65,8 @@ export interface SceneView {
   ): void;
   /**
    * Subscribes to a store: calls `listener` (if any) with the current state at once, then after
-   * each batch of changes, and invalidates on each change.
+   * each batch of changes, and invalidates on each change; also again when the page-wide quaternion
+   * order changes (src/state/quaternion-order.ts), so readouts written by formatQuat follow it.
    */
   watch<T extends object>(store: Store<T>, listener?: (state: Readonly<T>) => void): void;
   /** Runs `cleanup` on dispose, after the scene's own dispose. */

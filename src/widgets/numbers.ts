@@ -2,6 +2,7 @@
 // no "−0", "∞" and never "Infinity" or "NaN") and parsing of what the reader types (decimal only).
 // Angles are radians in code and degrees here, in the UI; the conversion itself lives in src/math.
 import { radToDeg } from '../math/angles';
+import { quatOrder, type QuatOrder } from '../state/quaternion-order';
 
 /** Degrees ⇄ radians for the scenes' sliders and fields (the one conversion, src/math/angles.ts). */
 export { degToRad, radToDeg } from '../math/angles';
@@ -36,9 +37,29 @@ export function readableNumber(x: number): string {
 export const formatDegrees = (radians: number, digits = 1): string =>
   `${formatNumber(radToDeg(radians), digits)}°`;
 
-/** A quaternion as the lecture writes it, scalar first: "(w, x, y, z)". */
+/**
+ * A quaternion's four shown components, each tagged with its name, in the page's order
+ * (src/state/quaternion-order.ts): "(w 0.949, x 0.200, y 0.231, z 0.080)" as the lecture writes it
+ * ("Notation"), or "(x 0.200, y 0.231, z 0.080, w 0.949)" as three.js, Unity and ROS store it.
+ * The tags keep the order readable in a screenshot or a copied line, away from the switch.
+ */
+export function orderedQuat(
+  shown: { w: string; x: string; y: string; z: string },
+  order: QuatOrder = quatOrder.get().order,
+): string {
+  const names =
+    order === 'wxyz' ? (['w', 'x', 'y', 'z'] as const) : (['x', 'y', 'z', 'w'] as const);
+  return `(${names.map((n) => `${n} ${shown[n]}`).join(', ')})`;
+}
+
+/** A quaternion readout in the page's order, each component named: "(w 0.949, x 0.200, …)". */
 export const formatQuat = (q: { w: number; x: number; y: number; z: number }, digits = 3): string =>
-  formatTuple([q.w, q.x, q.y, q.z], digits);
+  orderedQuat({
+    w: formatNumber(q.w, digits),
+    x: formatNumber(q.x, digits),
+    y: formatNumber(q.y, digits),
+    z: formatNumber(q.z, digits),
+  });
 
 /** A vector "(x, y, z)". */
 export const formatVec3 = (v: { x: number; y: number; z: number }, digits = 3): string =>

@@ -74,7 +74,7 @@ const VIEWPORT = { width: 1280, height: 900 };
  * Pages that tests have let go, by what they were opened with, oldest first. The next test that
  * asks for the same options navigates one (a new document, in the renderer process that is already
  * up): about 0.7 machine CPU-s for an embedded scene instead of 1.8, and 2.8 instead of 4.4 for the
- * whole page, measured here. The app keeps nothing between documents (no storage, no cookies).
+ * whole page, measured here. Nothing is kept between documents: blank() clears the origin's storage.
  * The browser files share a worker's modules (`isolate: false`), so this pool, like the
  * connection, serves every file the worker runs; past MAX_IDLE pages the oldest one is closed.
  */
@@ -89,6 +89,14 @@ async function keep(key: string, page: Page): Promise<void> {
 
 /** Returns a finished page to a blank, un-emulated state, as a fresh page of its context would be. */
 async function blank(page: Page, options: BrowserContextOptions): Promise<void> {
+  // What the app kept in this origin's storage (self-test answers, the quaternion order) goes too.
+  await page.evaluate(() => {
+    try {
+      localStorage.clear();
+    } catch {
+      // An about:blank or sandboxed page has no storage to clear.
+    }
+  });
   await page.goto('about:blank');
   await page.emulateMedia({
     media: null,

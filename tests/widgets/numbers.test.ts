@@ -3,6 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import * as M from '../../src/math/angles';
 import * as N from '../../src/widgets/numbers';
+import { quatOrder } from '../../src/state/quaternion-order';
 
 describe('formatNumber', () => {
   it('uses a true minus and never shows −0', () => {
@@ -36,9 +37,17 @@ describe('angles', () => {
     expect(N.degToRad).toBe(M.degToRad);
     expect(N.radToDeg).toBe(M.radToDeg);
   });
-  it('formats radians as degrees and quaternions scalar first', () => {
+  it('formats radians as degrees, and quaternions named, in the page-wide order', () => {
     expect(N.formatDegrees(Math.PI / 2)).toBe('90.0°');
-    expect(N.formatQuat({ w: 1, x: 0, y: -0.5, z: 0 }, 2)).toBe('(1.00, 0.00, \u22120.50, 0.00)');
+    const q = { w: 1, x: 0, y: -0.5, z: 0 };
+    expect(N.formatQuat(q, 2)).toBe('(w 1.00, x 0.00, y \u22120.50, z 0.00)');
+    quatOrder.set({ order: 'xyzw' });
+    try {
+      expect(N.formatQuat(q, 2)).toBe('(x 0.00, y \u22120.50, z 0.00, w 1.00)');
+    } finally {
+      quatOrder.set({ order: 'wxyz' });
+    }
+    expect(N.orderedQuat({ w: 'a', x: 'b', y: 'c', z: 'd' }, 'xyzw')).toBe('(x b, y c, z d, w a)');
   });
 });
 

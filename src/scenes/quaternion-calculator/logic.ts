@@ -7,7 +7,14 @@ import * as Q from '../../math/quaternion';
 import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
-import { degToRad, formatNumber, parseInput, radToDeg, type Parsed } from '../../widgets/numbers';
+import {
+  degToRad,
+  formatNumber,
+  orderedQuat,
+  parseInput,
+  radToDeg,
+  type Parsed,
+} from '../../widgets/numbers';
 
 /** The largest magnitude a field accepts: products and N(q) then stay far from overflow. */
 export const MAX_MAGNITUDE = 1e6;
@@ -296,9 +303,14 @@ export function formatValue(x: number, noise = 0): string {
 export const relativeNoise = (...components: number[]): number =>
   1e-13 * Math.max(...components.map(Math.abs));
 
-/** A quaternion for the results, scalar first: "(w, x, y, z)"; rounding noise shows as 0. */
+/** A quaternion for the results, named and in the page's order ("(w 1, x 0.5, …)"); rounding noise shows as 0. */
 export const formatQuatValue = (q: Quat, noise = relativeNoise(q.w, q.x, q.y, q.z)): string =>
-  `(${[q.w, q.x, q.y, q.z].map((c) => formatValue(c, noise)).join(', ')})`;
+  orderedQuat({
+    w: formatValue(q.w, noise),
+    x: formatValue(q.x, noise),
+    y: formatValue(q.y, noise),
+    z: formatValue(q.z, noise),
+  });
 
 /** A vector for the results: "(x, y, z)". */
 export const formatVecValue = (v: Vec3, noise = relativeNoise(v.x, v.y, v.z)): string =>

@@ -1,6 +1,8 @@
 // Where self-test answers are kept: this browser's localStorage, and nowhere else. Storage can be
 // off (private windows, sandboxed iframes) or hold something unreadable; both are said, not hidden.
 
+import { localStore } from '../local-storage';
+
 /** A self-test's saved answers: the choice picked or the text typed, by item id. */
 export interface SavedAnswers {
   readonly choices: Readonly<Record<string, number>>;
@@ -22,13 +24,7 @@ const UNAVAILABLE =
 /** The storage key of a part's self-test. */
 export const storageKey = (part: string): string => `quaternions:self-test:${part}`;
 
-function storage(): Storage | null {
-  try {
-    return window.localStorage;
-  } catch {
-    return null;
-  }
-}
+const storage = localStore;
 
 /** Reads the saved answers of a part (null when none are saved). */
 export function loadAnswers(part: string): Loaded {

@@ -148,19 +148,19 @@ describe('readouts', () => {
   it('read the orientation as a quaternion and an angle', () => {
     // Before any drag: the tilt the objects start with is named, not left unexplained.
     expect(describeOrientation(START_ORIENTATION)).toBe(
-      'q_total = (0.9659, 0.1830, −0.1830, 0.0000), the start pose: turned 30.0° from the rest pose about (0.71, −0.71, 0.00), so that three faces show',
+      'q_total = (w 0.9659, x 0.1830, y −0.1830, z 0.0000), the start pose: turned 30.0° from the rest pose about (0.71, −0.71, 0.00), so that three faces show',
     );
     expect(describeOrientation(Q.IDENTITY)).toBe(
-      'q_total = (1.0000, 0.0000, 0.0000, 0.0000), turned 0.0° from the rest pose',
+      'q_total = (w 1.0000, x 0.0000, y 0.0000, z 0.0000), turned 0.0° from the rest pose',
     );
     const half = Q.quat(Math.SQRT1_2, 0, Math.SQRT1_2, 0);
     expect(describeOrientation(half)).toBe(
-      'q_total = (0.7071, 0.0000, 0.7071, 0.0000), turned 90.0° from the rest pose about (0.00, 1.00, 0.00)',
+      'q_total = (w 0.7071, x 0.0000, y 0.7071, z 0.0000), turned 90.0° from the rest pose about (0.00, 1.00, 0.00)',
     );
     // w < 0: q_total's own angle is 304°, but the object is 56° from rest, the other way round.
     const past = Q.quat(Math.cos(degToRad(152)), 0, Math.sin(degToRad(152)), 0);
     expect(describeOrientation(past)).toBe(
-      'q_total = (−0.8829, 0.0000, 0.4695, 0.0000), turned 56.0° from the rest pose about (0.00, −1.00, 0.00)' +
+      'q_total = (w −0.8829, x 0.0000, y 0.4695, z 0.0000), turned 56.0° from the rest pose about (0.00, −1.00, 0.00)' +
         ' (q_total’s own angle 2θ is 304.0° about (0.00, 1.00, 0.00): the same rotation, since q and −q turn alike)',
     );
   });

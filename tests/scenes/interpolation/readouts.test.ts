@@ -10,17 +10,17 @@ const keys = PRESETS[0]!.keys;
 const EXPECTED = {
   short: {
     dot: 'q₀·q₁ = 0.500',
-    keys: 'q₀ = (1.000, 0.000, 0.000, 0.000), q₁ = (0.500, 0.000, 0.830, 0.249) (q₀·q₁ = 0.500); the whole turn q₁q₀⁻¹ has θ = 60.0°, so it turns by 2θ = 120.0°.',
-    step: 'r = (cos θ/n, v sin θ/n) = (0.985, 0.000, 0.166, 0.050): each of the 6 steps turns by 2θ/n = 20.0°.',
-    pose: 'slerp at t = 0.50: q = (0.866, 0.000, 0.479, 0.144); det M = 1.000, orthogonality error max|MᵀM − I| = 0.000',
+    keys: 'q₀ = (w 1.000, x 0.000, y 0.000, z 0.000), q₁ = (w 0.500, x 0.000, y 0.830, z 0.249) (q₀·q₁ = 0.500); the whole turn q₁q₀⁻¹ has θ = 60.0°, so it turns by 2θ = 120.0°.',
+    step: 'r = (cos θ/n, v sin θ/n) = (w 0.985, x 0.000, y 0.166, z 0.050): each of the 6 steps turns by 2θ/n = 20.0°.',
+    pose: 'slerp at t = 0.50: q = (w 0.866, x 0.000, y 0.479, z 0.144); det M = 1.000, orthogonality error max|MᵀM − I| = 0.000',
     spacing:
       'slerp from t = k/n to (k+1)/n turns between 20.0° and 20.0°; the n steps r: all 20.0°.',
   },
   long: {
     dot: 'q₀·q₁ = −0.500',
-    keys: 'q₀ = (1.000, 0.000, 0.000, 0.000), q₁ = (−0.500, 0.000, −0.830, −0.249) (q₀·q₁ = −0.500); the whole turn q₁q₀⁻¹ has θ = 120.0°, so it turns by 2θ = 240.0°.',
-    step: 'r = (cos θ/n, v sin θ/n) = (0.940, 0.000, −0.328, −0.098): each of the 6 steps turns by 2θ/n = 40.0°.',
-    pose: 'slerp at t = 0.50: q = (0.500, 0.000, −0.830, −0.249); det M = 1.000, orthogonality error max|MᵀM − I| = 0.000',
+    keys: 'q₀ = (w 1.000, x 0.000, y 0.000, z 0.000), q₁ = (w −0.500, x 0.000, y −0.830, z −0.249) (q₀·q₁ = −0.500); the whole turn q₁q₀⁻¹ has θ = 120.0°, so it turns by 2θ = 240.0°.',
+    step: 'r = (cos θ/n, v sin θ/n) = (w 0.940, x 0.000, y −0.328, z −0.098): each of the 6 steps turns by 2θ/n = 40.0°.',
+    pose: 'slerp at t = 0.50: q = (w 0.500, x 0.000, y −0.830, z −0.249); det M = 1.000, orthogonality error max|MᵀM − I| = 0.000',
     spacing:
       'slerp from t = k/n to (k+1)/n turns between 40.0° and 40.0°; the n steps r: all 40.0°.',
   },

@@ -306,15 +306,15 @@ describe('formatting', () => {
     expect(formatValue(999999 * 999999)).toBe('9.99998e11'); // not "1e12", as 10¹² itself reads
     expect(formatValue(-1.2345678e-7)).toBe('\u22121.23457e\u22127');
     expect(formatValue(Number.NaN)).not.toMatch(/NaN/);
-    expect(formatQuatValue(Q.quat(1, -0, 0.5, 2))).toBe('(1, 0, 0.5, 2)');
+    expect(formatQuatValue(Q.quat(1, -0, 0.5, 2))).toBe('(w 1, x 0, y 0.5, z 2)');
   });
 
   it('shows rounding noise as 0 (q q⁻¹ reads (1, 0, 0, 0)) but keeps small true values', () => {
-    expect(formatQuatValue(Q.quat(1, 0, 0, -2.776e-17))).toBe('(1, 0, 0, 0)');
+    expect(formatQuatValue(Q.quat(1, 0, 0, -2.776e-17))).toBe('(w 1, x 0, y 0, z 0)');
     const r = computeResults(Q.quat(1, 2, 3, 4), Q.quat(0.1, 0.2, 0.3, 0.7));
     for (const s of r.single)
-      if (s.inverse.ok) expect(formatQuatValue(s.inverse.check)).toBe('(1, 0, 0, 0)');
-    expect(formatQuatValue(Q.quat(1e-6, 0, 0, 0))).toBe('(1e\u22126, 0, 0, 0)');
+      if (s.inverse.ok) expect(formatQuatValue(s.inverse.check)).toBe('(w 1, x 0, y 0, z 0)');
+    expect(formatQuatValue(Q.quat(1e-6, 0, 0, 0))).toBe('(w 1e\u22126, x 0, y 0, z 0)');
     expect(formatValue(3.5e-18, r.noise)).toBe('0');
   });
 
