@@ -162,7 +162,7 @@ describe('writeQuat and readQuat', () => {
     },
   );
 
-  it('every one of the 64 conventions: the rotation the tool builds is the lecture’s q', () => {
+  it('every one of the 32 conventions: the rotation the tool builds is the lecture’s q', () => {
     fc.assert(
       fc.property(unitQuat, fc.constantFrom(...ALL), (q, c) => {
         const m = ruleMatrix(asQuat(writeQuat(q, { ...c, order: 'wxyz' })), c.rule);

@@ -22,6 +22,7 @@ import type {
   ProperEulerOrder,
 } from '../../src/math/euler';
 import { NonFiniteError, NotARotationError, ZeroLengthError } from '../../src/math/errors';
+import * as M3 from '../../src/math/mat3';
 import * as Q from '../../src/math/quaternion';
 import { toRotationMatrix } from '../../src/math/rotation-matrix';
 import { EPS, SEED, expectClose, expectCloseUpToSign } from '../support/close';
@@ -166,6 +167,25 @@ describe('quatToSequence and matrixToSequence', () => {
         expect(back.angles[2]).toBe(0);
         expectCloseUpToSign(sequenceToQuat(back.angles, seq, frame), q);
         expect(isSequenceGimbalLock(a, seq)).toBe(true);
+      }
+    },
+  );
+
+  it.each(CONVENTIONS)(
+    'near lock, a matrix with rounding in every entry still round trips to 1e-12 (%s, %s)',
+    (seq, frame) => {
+      // M = A (Aᵀ M0) for a generic rotation A: every entry of M carries an absolute error of
+      // about 1e-16, so the outer angles read from M's shrinking entries alone would be off by
+      // 1e-16 / sin β; euler-decompose.ts's second step absorbs that error.
+      const A = toRotationMatrix(Q.normalize(Q.quat(0.3, -0.5, 0.7, 0.4)));
+      const lock = isProperEuler(seq) ? 0 : PI / 2;
+      for (const d of [1e-4, 1e-7, 1e-9, 1e-11]) {
+        const a: EulerTriple = [2.1, lock - d, -0.7];
+        const m0 = sequenceToMatrix(a, seq, frame);
+        const m = M3.multiply(A, M3.multiply(M3.transpose(A), m0));
+        const back = matrixToSequence(m, seq, frame);
+        expect(back.gimbalLock).toBe(false);
+        expectClose(sequenceToMatrix(back.angles, seq, frame), m);
       }
     },
   );
