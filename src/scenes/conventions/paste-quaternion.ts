@@ -180,7 +180,7 @@ export const QUATERNION_SYNTAX: readonly Recogniser<Recognised>[] = [
   },
   {
     // ROS YAML (rostopic echo / ros2 topic echo): x: 0.0 … w: 1.0 on lines, maybe under "orientation:".
-    head: /^\s*w\s*:/m,
+    head: /^\s*[xyzw]\s*:/m,
     read(text) {
       const all = entries(text, 0, text.length);
       const n = numbersOf(text, section(all, 'orientation'), ['x', 'y', 'z', 'w'], text.length);

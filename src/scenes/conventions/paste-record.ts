@@ -34,6 +34,9 @@ function pieces(text: string, from: number, to: number): Slot[] {
   return out;
 }
 
+/** A value without the brackets that close its record ("1.5708)" in Blender's printout), if it opens none. */
+const closersOff = (v: string): string => (/[([{<]/.test(v) ? v : v.replace(/[)\]}>\s]+$/, ''));
+
 /** The "key: value" entries of text[from, to); pieces without a key are skipped. */
 export function entries(text: string, from: number, to: number): Entry[] {
   const out: Entry[] = [];
@@ -47,7 +50,7 @@ export function entries(text: string, from: number, to: number): Entry[] {
       head: m[0].trim(),
       keyAt,
       column: keyAt - lineStart,
-      value: trimSlot({ text: p.text.slice(m[0].length), at: p.at + m[0].length }),
+      value: trimSlot({ text: closersOff(p.text.slice(m[0].length)), at: p.at + m[0].length }),
     });
   }
   return out;

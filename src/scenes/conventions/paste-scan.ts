@@ -174,7 +174,7 @@ export function trailingNotes(text: string, end: number): string[] {
   const rest = text
     .slice(end)
     .replace(/\/\/.*$|#.*$/gm, '')
-    .replace(/^[\s;,)>]+|[\s;]+$/g, '');
+    .replace(/^[\s;,)>\]}]+|[\s;]+$/g, '');
   if (rest === '') return [];
   const shown = rest.length > 24 ? `${rest.slice(0, 24)}…` : rest;
   return [`Ignored “${shown}” after the rotation.`];
