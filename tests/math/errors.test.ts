@@ -7,6 +7,7 @@ import { describe, expect, it } from 'vitest';
 import * as A from '../../src/math/action';
 import * as B from '../../src/math/arcball';
 import * as C from '../../src/math/complex';
+import * as CV from '../../src/math/conventions';
 import {
   IllConditionedError,
   NonFiniteError,
@@ -57,6 +58,13 @@ const intQuat = fc
   .tuple(smallInt, smallInt, smallInt, smallInt)
   .filter((c) => c.some((v) => v !== 0))
   .map(([w, x, y, z]) => Q.quat(w, x, y, z));
+/** A convention that changes everything: xyzw, JPL, passive, the ROS frame. */
+const JPL_ROS: CV.QuatConvention = {
+  order: 'xyzw',
+  rule: 'jpl',
+  sense: 'passive',
+  frame: ['-z', '-x', '+y'],
+};
 const exponent = fc.integer({ min: -1000, max: 1000 });
 
 /** Every number in a result (numbers, booleans, arrays, nested records). */
@@ -143,6 +151,30 @@ const checks: [string, fc.Arbitrary<unknown[]>, (...args: never[]) => unknown][]
   ['isGimbalLock', fc.tuple(vec), (a: Vec3) => EU.isGimbalLock(a, 'XYZ', 'intrinsic')],
   ['quatToEuler', fc.tuple(quat), (q: Quat) => EU.quatToEuler(q, 'YXZ', 'intrinsic')],
   ['matrixToEuler', fc.tuple(mat), (m: never) => EU.matrixToEuler(m, 'XYZ', 'extrinsic')],
+  [
+    'sequenceToQuat',
+    fc.tuple(vec),
+    (a: Vec3) => EU.sequenceToQuat([a.x, a.y, a.z], 'ZXZ', 'intrinsic'),
+  ],
+  [
+    'sequenceToMatrix',
+    fc.tuple(vec),
+    (a: Vec3) => EU.sequenceToMatrix([a.x, a.y, a.z], 'YZY', 'extrinsic'),
+  ],
+  [
+    'isSequenceGimbalLock',
+    fc.tuple(vec),
+    (a: Vec3) => EU.isSequenceGimbalLock([a.x, a.y, a.z], 'XYX'),
+  ],
+  ['quatToSequence', fc.tuple(quat), (q: Quat) => EU.quatToSequence(q, 'ZYZ', 'extrinsic')],
+  ['matrixToSequence', fc.tuple(mat), (m: never) => EU.matrixToSequence(m, 'XZX', 'intrinsic')],
+  ['conventions writeQuat', fc.tuple(quat), (q: Quat) => CV.writeQuat(q, JPL_ROS)],
+  ['conventions readQuat', fc.tuple(quat), (q: Quat) => CV.readQuat([q.w, q.x, q.y, q.z], JPL_ROS)],
+  ['vectorToFrame', fc.tuple(vec), (v: Vec3) => CV.vectorToFrame(v, JPL_ROS.frame)],
+  ['vectorFromFrame', fc.tuple(vec), (v: Vec3) => CV.vectorFromFrame(v, JPL_ROS.frame)],
+  ['matrixToFrame', fc.tuple(mat), (m: never) => CV.matrixToFrame(m, JPL_ROS.frame)],
+  ['matrixFromFrame', fc.tuple(mat), (m: never) => CV.matrixFromFrame(m, JPL_ROS.frame)],
+  ['productByRule', fc.tuple(quat, quat), (a: Quat, b: Quat) => CV.productByRule(a, b, 'jpl')],
   ['toRotationMatrix', fc.tuple(quat), (q: Quat) => R.toRotationMatrix(q)],
   ['toRotationMatrix4', fc.tuple(quat), R.toRotationMatrix4],
   ['rightInverseMatrix', fc.tuple(quat), R.rightInverseMatrix],
