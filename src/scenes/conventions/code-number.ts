@@ -99,7 +99,8 @@ function numeral(c: Cursor): number {
   run.lastIndex = start;
   const word = (run.exec(c.text) ?? [''])[0].replace(/\u2212/g, '-');
   const plain = parseDecimal(word);
-  const stripped = SUFFIX.test(word) && !/^0x/i.test(word) ? parseDecimal(word.slice(0, -1)) : plain;
+  const stripped =
+    SUFFIX.test(word) && !/^0x/i.test(word) ? parseDecimal(word.slice(0, -1)) : plain;
   const parsed = plain.ok ? plain : stripped;
   if (parsed.ok) {
     c.pos = start + word.length;
@@ -150,7 +151,8 @@ function atom(c: Cursor): number {
     skipSpace(c);
     if (c.text[c.pos] !== ')') throw new Stop(c.pos, '“)”');
     c.pos++;
-    if (f === Math.sqrt && x < 0) throw new Stop(start, 'a number', 'the square root of a negative');
+    if (f === Math.sqrt && x < 0)
+      throw new Stop(start, 'a number', 'the square root of a negative');
     return finite(f(x), start);
   }
   throw new Stop(start, 'a number');
@@ -212,7 +214,8 @@ export function readCodeNumber(text: string): CodeNumber {
       c.pos++;
       skipSpace(c);
     }
-    if (c.pos < text.length) throw new Stop(c.pos, c.pos === 0 ? 'a number' : 'the end of the number');
+    if (c.pos < text.length)
+      throw new Stop(c.pos, c.pos === 0 ? 'a number' : 'the end of the number');
     return { ok: true, value: finite(value, 0), degrees };
   } catch (error) {
     if (!(error instanceof Stop)) throw error;

@@ -32,8 +32,17 @@ type Four = readonly [number, number, number, number];
 /** The tools written out, with how each writes its four numbers (given in the tool's own order). */
 const WRITERS: readonly { id: ToolId; label: string; write: (n: Four) => string }[] = [
   { id: 'threejs', label: 'three.js', write: (n) => `new THREE.Quaternion(${list(n)})` },
-  { id: 'unity', label: 'Unity (C#)', write: (n) => `new Quaternion(${n.map((x) => `${codeNumber(x)}f`).join(', ')})` },
-  { id: 'ros', label: 'ROS (YAML)', write: ([x, y, z, w]) => `x: ${codeNumber(x)}\ny: ${codeNumber(y)}\nz: ${codeNumber(z)}\nw: ${codeNumber(w)}` },
+  {
+    id: 'unity',
+    label: 'Unity (C#)',
+    write: (n) => `new Quaternion(${n.map((x) => `${codeNumber(x)}f`).join(', ')})`,
+  },
+  {
+    id: 'ros',
+    label: 'ROS (YAML)',
+    write: ([x, y, z, w]) =>
+      `x: ${codeNumber(x)}\ny: ${codeNumber(y)}\nz: ${codeNumber(z)}\nw: ${codeNumber(w)}`,
+  },
   { id: 'eigen', label: 'Eigen (C++)', write: (n) => `Eigen::Quaterniond(${list(n)})` },
   { id: 'scipy', label: 'SciPy', write: (n) => `Rotation.from_quat([${list(n)}])` },
   { id: 'matlab', label: 'MATLAB', write: (n) => `quaternion(${list(n)})` },
@@ -61,7 +70,9 @@ export function copyOut(q: Quat, options: CopyOptions): CopyLine[] {
 
 /** Every line of copyOut in one block for the one-click copy: each under its label, a blank line between. */
 export function copyAllText(q: Quat, options: CopyOptions): string {
-  const axes = options.convertAxes ? "each in its tool's own axes" : "all in the lecture's axes (x right, y up, z toward you)";
+  const axes = options.convertAxes
+    ? "each in its tool's own axes"
+    : "all in the lecture's axes (x right, y up, z toward you)";
   const blocks = copyOut(q, options).map((l) => `${l.label}:\n${l.text}`);
   return [`The same rotation, ${axes}:`, ...blocks].join('\n\n');
 }

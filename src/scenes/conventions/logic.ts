@@ -54,7 +54,12 @@ export interface EulerText {
 }
 
 /** The rotation q (in some frame's numbers, w first) as Euler angles of `seq` in `frame`, in `unit`. */
-export function eulerText(q: Quat, seq: EulerSequence, frame: EulerFrame, unit: AngleUnit): EulerText {
+export function eulerText(
+  q: Quat,
+  seq: EulerSequence,
+  frame: EulerFrame,
+  unit: AngleUnit,
+): EulerText {
   const d = quatToSequence(q, seq, frame);
   const text = d.angles.map((a, i) => `${seq[i]} ${formatAngle(a, unit)}`).join(', ');
   if (!d.gimbalLock) return { text, gimbalLock: false, lockNote: null };
@@ -72,7 +77,12 @@ export function eulerText(q: Quat, seq: EulerSequence, frame: EulerFrame, unit: 
 /** The rotation as a tool's own numbers, w first, in its axes (what its Euler formula reads). */
 function inToolAxes(q: Quat, t: Tool, convertAxes: boolean): Quat {
   const c = conventionOf(t, convertAxes);
-  const [w, x, y, z] = writeQuat(q, { order: 'wxyz', rule: 'hamilton', sense: 'active', frame: c.frame });
+  const [w, x, y, z] = writeQuat(q, {
+    order: 'wxyz',
+    rule: 'hamilton',
+    sense: 'active',
+    frame: c.frame,
+  });
   return Q.quat(w, x, y, z);
 }
 
@@ -167,3 +177,31 @@ export function checkRow(id: ToolId): CheckRow {
   };
 }
 
+/** How a tool's numbers become the lecture's: for a position, and for a quaternion (in the tool's order). */
+export interface FrameFormulas {
+  /** "(x, y, z) → (x, y, −z)": the tool's coordinates, then the same point in the lecture's. */
+  readonly position: string;
+  /** "(x, y, z, w) → (−x, −y, z, w)": the vector part moves as a pseudovector, det P · Pᵀ v. */
+  readonly quaternion: string;
+}
+
+/** The formulas that carry tool `id`'s numbers into the lecture's axes ("Notation", with axes). */
+export function frameFormulas(id: ToolId): FrameFormulas {
+  const t = tool(id);
+  const names = ['x', 'y', 'z'] as const;
+  // Lecture component j is (the sign of) the tool component i whose axis lies along lecture axis j.
+  const lectureFrom = (flip: number): string[] =>
+    names.map((_, j) => {
+      const i = t.quat.frame.findIndex((a) => a[1] === names[j]);
+      const sign = (t.quat.frame[i]![0] === '-' ? -1 : 1) * flip;
+      return `${sign < 0 ? '−' : ''}${names[i]!}`;
+    });
+  const det = handedness(t.quat.frame) === 'left' ? -1 : 1;
+  const v = lectureFrom(det);
+  const wFirst = t.quat.order === 'wxyz';
+  const tuple = (xs: readonly string[]) => `(${(wFirst ? ['w', ...xs] : [...xs, 'w']).join(', ')})`;
+  return {
+    position: `(x, y, z) → (${lectureFrom(1).join(', ')})`,
+    quaternion: `${tuple(names)} → ${tuple(v)}`,
+  };
+}

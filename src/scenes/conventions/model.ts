@@ -98,8 +98,22 @@ export function buildConventionsModel(viewport: HTMLElement): ConventionsModel {
         put(`t${i}`, NAMES[i]!, tip(TOOL_AXES_AT, toolDir), AXIS_CLASSES[i]!, width, height);
       }
       const below = V.vec3(0, -0.75, 0);
-      put('lname', 'the lecture, three.js: right-handed', V.add(LECTURE_AXES_AT, below), 'lbl-frame', width, height);
-      put('tname', `${p.toolName}: ${p.toolHanded}-handed`, V.add(TOOL_AXES_AT, below), 'lbl-frame', width, height);
+      put(
+        'lname',
+        'the lecture, three.js: right-handed',
+        V.add(LECTURE_AXES_AT, below),
+        'lbl-frame',
+        width,
+        height,
+      );
+      put(
+        'tname',
+        `${p.toolName}: ${p.toolHanded}-handed`,
+        V.add(TOOL_AXES_AT, below),
+        'lbl-frame',
+        width,
+        height,
+      );
     },
     dispose() {
       labels.element.remove();

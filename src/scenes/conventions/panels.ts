@@ -1,7 +1,12 @@
 // The conventions scene's folded panels: copy the rotation into every tool, compare two tools side
 // by side, the Euler angles in any of the 12 sequences, and the three checks that fix a convention.
 // Each is built once; `show` writes the current rotation into it.
-import { EULER_SEQUENCES, isProperEuler, type EulerFrame, type EulerSequence } from '../../math/euler';
+import {
+  EULER_SEQUENCES,
+  isProperEuler,
+  type EulerFrame,
+  type EulerSequence,
+} from '../../math/euler';
 import type { Quat } from '../../math/quaternion';
 import type { SceneView } from '../../host/scene-types';
 import { writeClipboard } from '../../widgets/clipboard';
@@ -52,7 +57,12 @@ export function buildPanels(view: SceneView, parent: HTMLElement, act: PanelsAct
   const axesRow = el('label', 'conventions-check');
   const axesBox = el('input');
   axesBox.type = 'checkbox';
-  axesRow.append(axesBox, doc.createTextNode(' Turn it into each tool’s own axes (Unity, ROS and Blender differ from three.js)'));
+  axesRow.append(
+    axesBox,
+    doc.createTextNode(
+      ' Turn it into each tool’s own axes (Unity, ROS and Blender differ from three.js)',
+    ),
+  );
   view.listen(axesBox, 'change', () => act.set({ convertAxes: axesBox.checked }));
   const copyNote = el('p', 'scene-note conventions-copy-note');
   copyNote.setAttribute('aria-live', 'polite');
@@ -100,7 +110,9 @@ export function buildPanels(view: SceneView, parent: HTMLElement, act: PanelsAct
   const seqOptions = EULER_SEQUENCES.map(
     (s) => [s, `${s}${isProperEuler(s) ? ' (proper Euler)' : ' (Tait–Bryan)'}`] as const,
   );
-  const pickSeq = selectControl(view, eulerPickers, 'Order', seqOptions, (s) => act.set({ sequence: s }));
+  const pickSeq = selectControl(view, eulerPickers, 'Order', seqOptions, (s) =>
+    act.set({ sequence: s }),
+  );
   const pickFrame = selectControl(
     view,
     eulerPickers,
@@ -148,7 +160,13 @@ export function buildPanels(view: SceneView, parent: HTMLElement, act: PanelsAct
     const tr = el('tr');
     const th = el('th', '', r.name);
     th.scope = 'row';
-    tr.append(th, el('td', '', r.ij), el('td', '', r.xAfter), el('td', '', r.turn), el('td', '', r.sense));
+    tr.append(
+      th,
+      el('td', '', r.ij),
+      el('td', '', r.xAfter),
+      el('td', '', r.turn),
+      el('td', '', r.sense),
+    );
     checks.tBodies[0]!.append(tr);
   }
   checksBody.append(checks);
@@ -167,7 +185,10 @@ export function buildPanels(view: SceneView, parent: HTMLElement, act: PanelsAct
       );
       pickA.show(v.toolA);
       pickB.show(v.toolB);
-      const [a, b] = [toolColumn(v.q, v.toolA, v.convertAxes), toolColumn(v.q, v.toolB, v.convertAxes)];
+      const [a, b] = [
+        toolColumn(v.q, v.toolA, v.convertAxes),
+        toolColumn(v.q, v.toolB, v.convertAxes),
+      ];
       thA.textContent = a.name;
       thB.textContent = b.name;
       COLUMN_ROWS.forEach(([key], i) => {

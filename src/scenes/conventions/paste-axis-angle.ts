@@ -46,7 +46,8 @@ function vectorIn(text: string, s: Slot, forms: string): Vec3 {
   const unity = /^Vector3\.(up|down|right|left|forward|back)$/.exec(t.text);
   if (unity) return UNITY_DIRECTIONS[unity[1]!]!;
   const unit = /^(?:Eigen::)?Vector3[df]::Unit([XYZ])\(\s*\)$/.exec(t.text);
-  if (unit) return { x: unit[1] === 'X' ? 1 : 0, y: unit[1] === 'Y' ? 1 : 0, z: unit[1] === 'Z' ? 1 : 0 };
+  if (unit)
+    return { x: unit[1] === 'X' ? 1 : 0, y: unit[1] === 'Y' ? 1 : 0, z: unit[1] === 'Z' ? 1 : 0 };
   const made = /^(?:new\s+(?:THREE\.)?Vector3|(?:Eigen::)?Vector3[df])\s*\(/.exec(t.text);
   if (made) return bracketVector(text, t.at + made[0].length - 1).v;
   if (/^[[(]/.test(t.text)) return bracketVector(text, t.at).v;
@@ -54,7 +55,15 @@ function vectorIn(text: string, s: Slot, forms: string): Vec3 {
 }
 
 /** The turn in tool `id`'s axes (null: the lecture's), failing at `at` for a zero axis. */
-function turn(text: string, at: number, axis: Vec3, angle: number, id: ToolId | null, label: string, notes: string[]): Recognised {
+function turn(
+  text: string,
+  at: number,
+  axis: Vec3,
+  angle: number,
+  id: ToolId | null,
+  label: string,
+  notes: string[],
+): Recognised {
   if (axis.x === 0 && axis.y === 0 && axis.z === 0)
     fail(text, at, 'a non-zero axis', '', 'the axis (0, 0, 0) has no direction');
   return recognisedRotation(fromAxisRotationAngle(axis, angle), id, label, 'axis-angle', notes);
@@ -72,7 +81,8 @@ function call(
   forms: string,
 ): Recognised {
   const { args, end } = splitArgs(text, open);
-  if (args.length !== 2) fail(text, args[2]?.at ?? end - 1, `an axis and an angle (${label})`, m[0]);
+  if (args.length !== 2)
+    fail(text, args[2]?.at ?? end - 1, `an axis and an angle (${label})`, m[0]);
   const [axisSlot, angleSlot] = axisFirst ? [args[0]!, args[1]!] : [args[1]!, args[0]!];
   const angle = readAngle(text, angleSlot, axisFirst ? ',' : m[0], unit);
   const axis = vectorIn(text, axisSlot, forms);
@@ -84,23 +94,59 @@ export const AXIS_ANGLE_SYNTAX: readonly Recogniser<Recognised>[] = [
   {
     head: /\.setFromAxisAngle\s*\(/,
     read: (text, m) =>
-      call(text, m, m.index + m[0].length - 1, 'threejs', 'three.js setFromAxisAngle(axis, angle), radians', true, 'radians', 'new THREE.Vector3(x, y, z)'),
+      call(
+        text,
+        m,
+        m.index + m[0].length - 1,
+        'threejs',
+        'three.js setFromAxisAngle(axis, angle), radians',
+        true,
+        'radians',
+        'new THREE.Vector3(x, y, z)',
+      ),
   },
   {
     head: /\bQuaternion\.AngleAxis\s*\(/,
     read: (text, m) =>
-      call(text, m, m.index + m[0].length - 1, 'unity', 'Unity Quaternion.AngleAxis(angle, axis), degrees', false, 'degrees', 'Vector3.up (or right, forward, …) or new Vector3(x, y, z)'),
+      call(
+        text,
+        m,
+        m.index + m[0].length - 1,
+        'unity',
+        'Unity Quaternion.AngleAxis(angle, axis), degrees',
+        false,
+        'degrees',
+        'Vector3.up (or right, forward, …) or new Vector3(x, y, z)',
+      ),
   },
   {
     head: /\b(?:Eigen::)?AngleAxis(?:[df]|\s*<[^>]*>)(?:\s+[A-Za-z_]\w*)?\s*\(/,
     read: (text, m) =>
-      call(text, m, m.index + m[0].length - 1, 'eigen', 'Eigen AngleAxis(angle, axis), radians', false, 'radians', 'Vector3d::UnitZ() or Vector3d(x, y, z)'),
+      call(
+        text,
+        m,
+        m.index + m[0].length - 1,
+        'eigen',
+        'Eigen AngleAxis(angle, axis), radians',
+        false,
+        'radians',
+        'Vector3d::UnitZ() or Vector3d(x, y, z)',
+      ),
   },
   {
     // Blender: Quaternion((x, y, z), angle), the angle in radians.
     head: /\bQuaternion\s*\(\s*[([][^()[\]]*[)\]]\s*,/,
     read(text, m) {
-      return call(text, m, text.indexOf('(', m.index), 'blender', 'Blender Quaternion((x, y, z), angle), radians', true, 'radians', '(x, y, z)');
+      return call(
+        text,
+        m,
+        text.indexOf('(', m.index),
+        'blender',
+        'Blender Quaternion((x, y, z), angle), radians',
+        true,
+        'radians',
+        '(x, y, z)',
+      );
     },
   },
   {
@@ -115,8 +161,23 @@ export const AXIS_ANGLE_SYNTAX: readonly Recogniser<Recognised>[] = [
       const length = Math.hypot(v.x, v.y, v.z);
       const angle = degrees ? (length * Math.PI) / 180 : length;
       const notes = trailingNotes(text, end);
-      if (length === 0) return recognisedRotation(Q.IDENTITY, 'scipy', 'SciPy Rotation.from_rotvec', 'axis-angle', notes);
-      return turn(text, list.at, v, angle, 'scipy', `SciPy Rotation.from_rotvec, ${degrees ? 'degrees' : 'radians'}`, notes);
+      if (length === 0)
+        return recognisedRotation(
+          Q.IDENTITY,
+          'scipy',
+          'SciPy Rotation.from_rotvec',
+          'axis-angle',
+          notes,
+        );
+      return turn(
+        text,
+        list.at,
+        v,
+        angle,
+        'scipy',
+        `SciPy Rotation.from_rotvec, ${degrees ? 'degrees' : 'radians'}`,
+        notes,
+      );
     },
   },
   {
@@ -131,11 +192,14 @@ function readWords(text: string): Recognised {
   const axisWord = /\baxis\b\s*[:=]?\s*/i.exec(text)!;
   const angleWord = /\bangle\b\s*[:=]?\s*/i.exec(text)!;
   const axisAt = axisWord.index + axisWord[0].length;
-  if (!/[[(]/.test(text[axisAt] ?? '')) fail(text, axisAt, 'an axis in brackets, (x, y, z)', axisWord[0]);
+  if (!/[[(]/.test(text[axisAt] ?? ''))
+    fail(text, axisAt, 'an axis in brackets, (x, y, z)', axisWord[0]);
   const { v, end: axisEnd } = bracketVector(text, axisAt);
   const angleAt = angleWord.index + angleWord[0].length;
   const stop = angleWord.index < axisWord.index ? axisWord.index : text.length;
-  const raw = /^[^\s,;]+(?:\s*[*/]\s*[^\s,;]+)*(?:\s*(?:°|deg\b|degrees\b|rad\b|radians\b))?/i.exec(text.slice(angleAt, stop).trimEnd());
+  const raw = /^[^\s,;]+(?:\s*[*/]\s*[^\s,;]+)*(?:\s*(?:°|deg\b|degrees\b|rad\b|radians\b))?/i.exec(
+    text.slice(angleAt, stop).trimEnd(),
+  );
   const piece = raw?.[0] ?? '';
   const unitWord = /\s*(deg|degrees|rad|radians)$/i.exec(piece);
   const numberText = unitWord ? piece.slice(0, unitWord.index) : piece;
@@ -143,8 +207,18 @@ function readWords(text: string): Recognised {
   const degrees = r.degrees || (unitWord !== null && /^deg/i.test(unitWord[1]!));
   const notes: string[] = [];
   if (!degrees && unitWord === null && Math.abs(r.value) > 2 * Math.PI)
-    notes.push(`The angle ${formatShort(r.value)} has no “°”, so it is read in radians; write ${formatShort(r.value)}° for degrees.`);
+    notes.push(
+      `The angle ${formatShort(r.value)} has no “°”, so it is read in radians; write ${formatShort(r.value)}° for degrees.`,
+    );
   const angle = degrees ? (r.value * Math.PI) / 180 : r.value;
   notes.push(...trailingNotes(text, Math.max(axisEnd, angleAt + piece.length)));
-  return turn(text, axisAt, v, angle, null, `Axis and angle, ${degrees ? 'degrees' : 'radians'}`, notes);
+  return turn(
+    text,
+    axisAt,
+    v,
+    angle,
+    null,
+    `Axis and angle, ${degrees ? 'degrees' : 'radians'}`,
+    notes,
+  );
 }

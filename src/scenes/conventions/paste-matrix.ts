@@ -6,11 +6,22 @@ import type { Mat3 } from '../../math/mat3';
 import { assertRotation, fromRotationMatrix } from '../../math/rotation-matrix';
 import { formatShort } from '../../widgets/numbers';
 import { recognisedRotation, type Recognised } from './paste-result';
-import { callArgs, fail, readPlain, splitArgs, splitList, trailingNotes, trimSlot, type Recogniser, type Slot } from './paste-scan';
+import {
+  callArgs,
+  fail,
+  readPlain,
+  splitArgs,
+  splitList,
+  trailingNotes,
+  trimSlot,
+  type Recogniser,
+  type Slot,
+} from './paste-scan';
 import type { ToolId } from './tools';
 
 /** The note every row-major matrix carries. */
-export const ROW_MAJOR = 'Read as row-major (rows as written) acting on column vectors, v′ = M v; its transpose would be the inverse turn.';
+export const ROW_MAJOR =
+  'Read as row-major (rows as written) acting on column vectors, v′ = M v; its transpose would be the inverse turn.';
 
 /** The rotation of a 3×3 row-major matrix, or a failure at `at` that names its defect. */
 export function matrixRotation(
@@ -31,7 +42,8 @@ export function matrixRotation(
 }
 
 /** |a − b| ≤ 1e-9 for each pair: the 0 0 0 1 of a 4×4's last row or column. */
-const near = (a: readonly number[], b: readonly number[]): boolean => a.every((x, i) => Math.abs(x - b[i]!) <= 1e-9);
+const near = (a: readonly number[], b: readonly number[]): boolean =>
+  a.every((x, i) => Math.abs(x - b[i]!) <= 1e-9);
 
 /**
  * A 4×4 given row by row: the last row 0 0 0 1 (translation in the last column, ignored with a
@@ -59,9 +71,14 @@ export function matrix4Rotation(
   } else if (near(col(3), unit)) {
     m = [n[0]!, n[4]!, n[8]!, n[1]!, n[5]!, n[9]!, n[2]!, n[6]!, n[10]!];
     t = row(3).slice(0, 3);
-    all.push('Its last column is 0 0 0 1, so it is written transposed (column-major, or for row vectors): read transposed.');
+    all.push(
+      'Its last column is 0 0 0 1, so it is written transposed (column-major, or for row vectors): read transposed.',
+    );
   } else return fail(text, at, 'a 4×4 transform whose last row (or last column) is 0 0 0 1');
-  if (t.some((x) => x !== 0)) all.push(`Its translation (${t.map((x) => formatShort(x)).join(', ')}) is ignored: only the rotation is read.`);
+  if (t.some((x) => x !== 0))
+    all.push(
+      `Its translation (${t.map((x) => formatShort(x)).join(', ')}) is ignored: only the rotation is read.`,
+    );
   return matrixRotation(text, at, m, id, label, all);
 }
 
@@ -75,7 +92,8 @@ function nestedRows(text: string, open: number, size: number): { n: number[]; en
     if (!r.text.startsWith('[')) fail(text, r.at, 'a row “[a, b, c]”');
     const cells = splitArgs(text, r.at).args;
     const slots: Slot[] = cells.length === 1 ? splitList(cells[0]!) : cells;
-    if (slots.length !== size) fail(text, slots[size]?.at ?? r.at + r.text.length - 1, `${size} numbers in the row`);
+    if (slots.length !== size)
+      fail(text, slots[size]?.at ?? r.at + r.text.length - 1, `${size} numbers in the row`);
     for (const s of slots) n.push(readPlain(text, s, ''));
   }
   return { n, end };
@@ -92,13 +110,34 @@ export const MATRIX_SYNTAX: readonly Recogniser<Recognised>[] = [
       const cm = 'three.js elements are column-major: element 4c + r is row r, column c.';
       if (e.length === 16) {
         const rowMajor = [0, 1, 2, 3].flatMap((r) => [0, 1, 2, 3].map((c) => e[4 * c + r]!));
-        return matrix4Rotation(text, m.index, rowMajor, 'threejs', 'three.js Matrix4 elements (column-major)', [cm, ...trailingNotes(text, end)], false);
+        return matrix4Rotation(
+          text,
+          m.index,
+          rowMajor,
+          'threejs',
+          'three.js Matrix4 elements (column-major)',
+          [cm, ...trailingNotes(text, end)],
+          false,
+        );
       }
       if (e.length === 9) {
         const rm: Mat3 = [e[0]!, e[3]!, e[6]!, e[1]!, e[4]!, e[7]!, e[2]!, e[5]!, e[8]!];
-        return matrixRotation(text, m.index, rm, 'threejs', 'three.js Matrix3 elements (column-major)', [cm.replace('4c', '3c'), ...trailingNotes(text, end)]);
+        return matrixRotation(
+          text,
+          m.index,
+          rm,
+          'threejs',
+          'three.js Matrix3 elements (column-major)',
+          [cm.replace('4c', '3c'), ...trailingNotes(text, end)],
+        );
       }
-      return fail(text, args[0]?.at ?? end, '9 (Matrix3) or 16 (Matrix4) elements', '', `got ${e.length}`);
+      return fail(
+        text,
+        args[0]?.at ?? end,
+        '9 (Matrix3) or 16 (Matrix4) elements',
+        '',
+        `got ${e.length}`,
+      );
     },
   },
   {
@@ -107,8 +146,14 @@ export const MATRIX_SYNTAX: readonly Recogniser<Recognised>[] = [
     read(text, m) {
       const open = m.index + m[0].length - 1;
       const { n, end } = nestedRows(text, open, 3);
-      return matrixRotation(text, open, n as unknown as Mat3, 'scipy', 'SciPy Rotation.from_matrix (rows)', [ROW_MAJOR, ...trailingNotes(text, end)]);
+      return matrixRotation(
+        text,
+        open,
+        n as unknown as Mat3,
+        'scipy',
+        'SciPy Rotation.from_matrix (rows)',
+        [ROW_MAJOR, ...trailingNotes(text, end)],
+      );
     },
   },
 ];
-

@@ -43,7 +43,11 @@ export function failureExcerpt(text: string, at: number): { line: string; marker
 export function pastePanel(view: SceneView, parent: HTMLElement, act: PasteActions): PastePanel {
   const el = elementMaker(view.frame.ownerDocument);
   const id = nextId('conventions-paste');
-  const label = el('label', 'conventions-paste-label', 'Paste a rotation from your code or console');
+  const label = el(
+    'label',
+    'conventions-paste-label',
+    'Paste a rotation from your code or console',
+  );
   label.htmlFor = id;
   const box = el('textarea', 'conventions-paste');
   box.id = id;
@@ -85,20 +89,31 @@ export function pastePanel(view: SceneView, parent: HTMLElement, act: PasteActio
 
   const recognised = (r: Recognised, v: PasteView): HTMLElement[] => {
     const who = r.format.toolId === null ? '' : ` (${tool(r.format.toolId).name})`;
-    const also = r.alsoFrom.length ? `; ${r.alsoFrom.map((t) => tool(t).name).join(' and ')} write it the same way` : '';
+    const also = r.alsoFrom.length
+      ? `; ${r.alsoFrom.map((t) => tool(t).name).join(' and ')} write it the same way`
+      : '';
     const out = [line('conventions-found', `Recognised: ${r.format.label}${who}${also}.`)];
     if (r.notUnit && !v.normalised) {
       const ask = el('div', 'conventions-ask');
       ask.append(
-        line('', `These numbers have length |q| = ${formatShort(r.length, 6)}, not 1, so they are not a rotation as written. A rotation needs a unit quaternion: divide by |q|?`),
+        line(
+          '',
+          `These numbers have length |q| = ${formatShort(r.length, 6)}, not 1, so they are not a rotation as written. A rotation needs a unit quaternion: divide by |q|?`,
+        ),
       );
       action(ask, 'Normalise it (q / |q|)', act.normalise);
       out.push(ask);
       return out;
     }
-    out.push(line('conventions-rotation', `It is ${r.description}: q = ${formatQuat(r.q, 4)} in the lecture’s convention.`));
+    out.push(
+      line(
+        'conventions-rotation',
+        `It is ${r.description}: q = ${formatQuat(r.q, 4)} in the lecture’s convention.`,
+      ),
+    );
     for (const n of r.notes) out.push(line('conventions-note', n));
-    if (r.notUnit) out.push(line('conventions-note', `Normalised from |q| = ${formatShort(r.length, 6)}.`));
+    if (r.notUnit)
+      out.push(line('conventions-note', `Normalised from |q| = ${formatShort(r.length, 6)}.`));
     return out;
   };
 
@@ -106,8 +121,13 @@ export function pastePanel(view: SceneView, parent: HTMLElement, act: PasteActio
     const card = el('div', `conventions-reading${v.pick === i ? ' is-picked' : ''}`);
     card.append(el('h4', '', `Read as ${r.label}${a.likely === i ? ' (the likelier)' : ''}`));
     card.append(line('', `${r.description}: q = ${formatQuat(r.q, 4)}`));
-    if (r.notUnit) card.append(line('conventions-note', `|q| = ${formatShort(r.length, 6)}, shown normalised.`));
-    const b = action(card, v.pick === i ? 'Shown in the picture' : `My tool writes ${r.label}`, () => act.pick(i));
+    if (r.notUnit)
+      card.append(line('conventions-note', `|q| = ${formatShort(r.length, 6)}, shown normalised.`));
+    const b = action(
+      card,
+      v.pick === i ? 'Shown in the picture' : `My tool writes ${r.label}`,
+      () => act.pick(i),
+    );
     b.disabled = v.pick === i;
     return card;
   };
@@ -115,7 +135,12 @@ export function pastePanel(view: SceneView, parent: HTMLElement, act: PasteActio
   const ambiguous = (a: Ambiguous, v: PasteView): HTMLElement[] => {
     const out = [
       line('conventions-found', `Four bare numbers: w could be first or last. ${a.hint}`),
-      line('conventions-ask-line', v.pick === null ? 'Which does your tool print? Decide first, then look at the picture.' : ''),
+      line(
+        'conventions-ask-line',
+        v.pick === null
+          ? 'Which does your tool print? Decide first, then look at the picture.'
+          : '',
+      ),
     ];
     const cards = el('div', 'conventions-readings');
     cards.append(readingCard(a.readings[0], 0, a, v), readingCard(a.readings[1], 1, a, v));
@@ -144,7 +169,11 @@ export function pastePanel(view: SceneView, parent: HTMLElement, act: PasteActio
       if (box.value !== v.text) box.value = v.text;
       const r = v.result;
       box.setAttribute('aria-invalid', String(!r.ok));
-      const parts = !r.ok ? failed(r, v.text) : r.kind === 'recognised' ? recognised(r, v) : ambiguous(r, v);
+      const parts = !r.ok
+        ? failed(r, v.text)
+        : r.kind === 'recognised'
+          ? recognised(r, v)
+          : ambiguous(r, v);
       result.replaceChildren(...parts);
     },
   };

@@ -20,7 +20,13 @@ import type { ToolId } from './tools';
 type Four = [number, number, number, number];
 
 /** Four numbers from four slots (`what` names them in messages), failing on a wrong count. */
-function four(text: string, slots: readonly Slot[], what: string, end: number, after: string): Four {
+function four(
+  text: string,
+  slots: readonly Slot[],
+  what: string,
+  end: number,
+  after: string,
+): Four {
   expectCount(text, slots, 4, what, end);
   return slots.map((s, i) => readPlain(text, s, i === 0 ? after : '')) as Four;
 }
@@ -62,7 +68,14 @@ export const QUATERNION_SYNTAX: readonly Recogniser<Recognised>[] = [
     read(text, m) {
       const { from, to } = braces(text, m.index);
       const n = numbersOf(text, entries(text, from, to), ['_x', '_y', '_z', '_w'], to);
-      return result(text, from, n as Four, 'threejs', 'three.js Quaternion in the console {_x, _y, _z, _w}', to + 1);
+      return result(
+        text,
+        from,
+        n as Four,
+        'threejs',
+        'three.js Quaternion in the console {_x, _y, _z, _w}',
+        to + 1,
+      );
     },
   },
   {
@@ -70,8 +83,21 @@ export const QUATERNION_SYNTAX: readonly Recogniser<Recognised>[] = [
     head: /<Quaternion\s*\(/,
     read(text, m) {
       const { end } = callArgs(text, m);
-      const n = numbersOf(text, entries(text, m.index + m[0].length, end - 1), ['w', 'x', 'y', 'z'], end - 1, '=');
-      return result(text, m.index, n as Four, 'blender', 'Blender Quaternion printout (w, x, y, z)', end);
+      const n = numbersOf(
+        text,
+        entries(text, m.index + m[0].length, end - 1),
+        ['w', 'x', 'y', 'z'],
+        end - 1,
+        '=',
+      );
+      return result(
+        text,
+        m.index,
+        n as Four,
+        'blender',
+        'Blender Quaternion printout (w, x, y, z)',
+        end,
+      );
     },
   },
   {
@@ -80,8 +106,21 @@ export const QUATERNION_SYNTAX: readonly Recogniser<Recognised>[] = [
     read(text, m) {
       const open = text.indexOf('(', m.index);
       const { end } = splitArgs(text, open);
-      const n = numbersOf(text, entries(text, open + 1, end - 1), ['x', 'y', 'z', 'w'], end - 1, '=');
-      return result(text, m.index, n as Four, 'ros', 'ROS geometry_msgs Quaternion(x=, y=, z=, w=)', end);
+      const n = numbersOf(
+        text,
+        entries(text, open + 1, end - 1),
+        ['x', 'y', 'z', 'w'],
+        end - 1,
+        '=',
+      );
+      return result(
+        text,
+        m.index,
+        n as Four,
+        'ros',
+        'ROS geometry_msgs Quaternion(x=, y=, z=, w=)',
+        end,
+      );
     },
   },
   {
@@ -100,7 +139,9 @@ export const QUATERNION_SYNTAX: readonly Recogniser<Recognised>[] = [
       const n = four(text, args, 'x, y, z, w', end, m[0]);
       if (args.some((a) => /\d[fF]$/.test(a.text)))
         return result(text, m.index, n, 'unity', 'Unity Quaternion (x, y, z, w), C# floats', end);
-      return result(text, m.index, n, 'threejs', 'three.js or Unity Quaternion (x, y, z, w)', end, ['unity']);
+      return result(text, m.index, n, 'threejs', 'three.js or Unity Quaternion (x, y, z, w)', end, [
+        'unity',
+      ]);
     },
   },
   {
@@ -109,7 +150,8 @@ export const QUATERNION_SYNTAX: readonly Recogniser<Recognised>[] = [
     read(text, m) {
       const { args, end } = callArgs(text, m);
       const n = four(text, args, 'w, x, y, z', end, m[0]);
-      const label = 'Eigen Quaternion (w, x, y, z): the constructor takes w first, coeffs() stores it last';
+      const label =
+        'Eigen Quaternion (w, x, y, z): the constructor takes w first, coeffs() stores it last';
       return result(text, m.index, n, 'eigen', label, end);
     },
   },
@@ -135,7 +177,10 @@ export const QUATERNION_SYNTAX: readonly Recogniser<Recognised>[] = [
     head: /\bquaternion\s*\(/,
     read(text, m) {
       const { args, end } = callArgs(text, m);
-      const slots = args.length === 1 && /^\[/.test(args[0]!.text) ? innerList(text, args[0]!, 'w x y z').slots : args;
+      const slots =
+        args.length === 1 && /^\[/.test(args[0]!.text)
+          ? innerList(text, args[0]!, 'w x y z').slots
+          : args;
       const n = four(text, slots, 'w, x, y, z', end, m[0]);
       return result(text, m.index, n, 'matlab', 'MATLAB quaternion(w, x, y, z)', end);
     },
@@ -146,7 +191,12 @@ export const QUATERNION_SYNTAX: readonly Recogniser<Recognised>[] = [
     read(text, m) {
       const open = text.indexOf('(', m.index);
       const { args, end } = splitArgs(text, open);
-      if (args.length > 1) fail(text, args[1]!.at, 'one tuple (w, x, y, z); an axis and angle go in Quaternion((x, y, z), angle)');
+      if (args.length > 1)
+        fail(
+          text,
+          args[1]!.at,
+          'one tuple (w, x, y, z); an axis and angle go in Quaternion((x, y, z), angle)',
+        );
       const list = innerList(text, args[0]!, 'w, x, y, z');
       const n = four(text, list.slots, 'w, x, y, z', list.end, '(');
       return result(text, m.index, n, 'blender', 'Blender Quaternion((w, x, y, z))', end);
@@ -166,11 +216,19 @@ export const QUATERNION_SYNTAX: readonly Recogniser<Recognised>[] = [
     head: /\(\s*([wxyz])\s*,\s*([wxyz])\s*,\s*([wxyz])\s*,\s*([wxyz])\s*\)\s*[=:]\s*[([]/,
     read(text, m) {
       const names = m.slice(1, 5).join('');
-      if (names !== 'wxyz' && names !== 'xyzw') fail(text, m.index, '(w, x, y, z) = or (x, y, z, w) =');
+      if (names !== 'wxyz' && names !== 'xyzw')
+        fail(text, m.index, '(w, x, y, z) = or (x, y, z, w) =');
       const { args, end } = callArgs(text, m);
       const n = four(text, args, names.split('').join(', '), end, '=');
       const xyzw: Four = names === 'wxyz' ? [n[1], n[2], n[3], n[0]] : n;
-      return recognisedNumbers(text, m.index, [xyzw[3], xyzw[0], xyzw[1], xyzw[2]], 'lecture', `Labelled (${names.split('').join(', ')})`, trailingNotes(text, end));
+      return recognisedNumbers(
+        text,
+        m.index,
+        [xyzw[3], xyzw[0], xyzw[1], xyzw[2]],
+        'lecture',
+        `Labelled (${names.split('').join(', ')})`,
+        trailingNotes(text, end),
+      );
     },
   },
   {
@@ -203,11 +261,18 @@ function readMatlabDisplay(text: string): Recognised {
     const unit = m[3] === '' ? '1' : m[3]!;
     const numberAt = piece.at + piece.text.indexOf(m[2]!, m[1]!.length);
     if (m[2] === '') fail(text, numberAt, 'a number in the term', m[1]);
-    if (parts[unit] !== undefined) fail(text, piece.at, `one ${unit === '1' ? 'real' : unit} term, not two`);
+    if (parts[unit] !== undefined)
+      fail(text, piece.at, `one ${unit === '1' ? 'real' : unit} term, not two`);
     const value = readPlain(text, { text: m[2]!, at: numberAt }, m[1]!);
     parts[unit] = m[1] === '-' || m[1] === '\u2212' ? -value || 0 : value;
   }
   const [w = 0, x = 0, y = 0, z = 0] = ['1', 'i', 'j', 'k'].map((k) => parts[k]);
   const at = text.length - text.trimStart().length;
-  return recognisedNumbers(text, at, [w, x, y, z], 'matlab', 'MATLAB quaternion display w + xi + yj + zk');
+  return recognisedNumbers(
+    text,
+    at,
+    [w, x, y, z],
+    'matlab',
+    'MATLAB quaternion display w + xi + yj + zk',
+  );
 }

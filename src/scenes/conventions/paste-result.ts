@@ -122,13 +122,17 @@ export function describeRotation(q: Quat): Rotation {
   const p = q.w < 0 ? Q.scale(q, -1) : q;
   const { axis, rotationAngle } = A.toAxisAngle(p);
   const angleDegrees = radToDeg(rotationAngle);
-  const single = AXIS_NAMES.find((_, i) => [axis.x, axis.y, axis.z].every((c, j) => j === i || Math.abs(c) < 1e-9));
+  const single = AXIS_NAMES.find((_, i) =>
+    [axis.x, axis.y, axis.z].every((c, j) => j === i || Math.abs(c) < 1e-9),
+  );
   const direction =
     single === undefined
       ? `(${formatShort(axis.x, 3)}, ${formatShort(axis.y, 3)}, ${formatShort(axis.z, 3)})`
       : `${axis[single] < 0 ? '−' : ''}${single}`;
   const description =
-    angleDegrees < 1e-9 ? 'the identity (no turn)' : `${formatShort(angleDegrees, 3)}° about ${direction}`;
+    angleDegrees < 1e-9
+      ? 'the identity (no turn)'
+      : `${formatShort(angleDegrees, 3)}° about ${direction}`;
   return { q, axis, angleDegrees, description };
 }
 
@@ -151,7 +155,13 @@ export function readNumbers(
   const raw = readQuat(n, c);
   const length = robustLength(raw);
   if (length === 0)
-    fail(text, at, 'a non-zero quaternion', '', 'all four numbers are 0: the zero quaternion is no rotation');
+    fail(
+      text,
+      at,
+      'a non-zero quaternion',
+      '',
+      'all four numbers are 0: the zero quaternion is no rotation',
+    );
   if (!Number.isFinite(length))
     fail(text, at, 'a quaternion of finite length', '', 'its length is beyond ±1.8 × 10³⁰⁸');
   const asWritten = Q.normalize(readQuat(n, { ...c, frame: LECTURE_FRAME }));
@@ -181,7 +191,9 @@ export function recognisedNumbers(
   const { rotation, asWritten, size } = readNumbers(text, at, n, convention);
   const all = [frameNote(id), ...notes].filter((s): s is string => s !== null);
   if (size.notUnit)
-    all.push(`|q| = ${formatShort(size.length, 6)}, not 1: shown normalised (q/|q|); normalise it in your tool too.`);
+    all.push(
+      `|q| = ${formatShort(size.length, 6)}, not 1: shown normalised (q/|q|); normalise it in your tool too.`,
+    );
   return {
     ok: true,
     kind: 'recognised',

@@ -90,7 +90,11 @@ export function splitArgs(text: string, open: number): { args: Slot[]; end: numb
 }
 
 /** Reads a slot as one number in code (readCodeNumber); a "°" is refused unless `degreesOk`. */
-export function readNumber(text: string, s: Slot, after: string): { value: number; degrees: boolean } {
+export function readNumber(
+  text: string,
+  s: Slot,
+  after: string,
+): { value: number; degrees: boolean } {
   const t = trimSlot(s);
   const r = readCodeNumber(t.text);
   if (!r.ok) fail(text, t.at + r.at, r.expected, r.at === 0 ? after : '', r.reason ?? '');
@@ -105,7 +109,12 @@ export function readPlain(text: string, s: Slot, after: string): number {
 }
 
 /** Reads a slot as an angle in radians: a "°" converts from degrees, else `unit` decides. */
-export function readAngle(text: string, s: Slot, after: string, unit: 'degrees' | 'radians'): number {
+export function readAngle(
+  text: string,
+  s: Slot,
+  after: string,
+  unit: 'degrees' | 'radians',
+): number {
   const r = readNumber(text, s, after);
   return r.degrees || unit === 'degrees' ? degToRad(r.value) : r.value;
 }
@@ -151,10 +160,20 @@ export function quoted(s: Slot): string | null {
 }
 
 /** Reads `count` numbers from slots, failing at the first missing or extra one. */
-export function expectCount(text: string, slots: readonly Slot[], count: number, what: string, end: number): void {
+export function expectCount(
+  text: string,
+  slots: readonly Slot[],
+  count: number,
+  what: string,
+  end: number,
+): void {
   if (slots.length === count) return;
   if (slots.length < count)
-    fail(text, slots.length === 0 ? end : end - 1, `${count} numbers for ${what} (got ${slots.length})`);
+    fail(
+      text,
+      slots.length === 0 ? end : end - 1,
+      `${count} numbers for ${what} (got ${slots.length})`,
+    );
   fail(text, slots[count]!.at, `${count} numbers for ${what}, not ${slots.length}`);
 }
 

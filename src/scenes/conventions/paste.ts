@@ -23,7 +23,12 @@ const SYNTAX: readonly Recogniser<Recognised>[] = [
 /** The longest paste read: far more than any rotation's text, so a stray paste stays fast. */
 export const MAX_PASTE = 20000;
 
-const failure = (message: string, at: number, expected: string): PasteFailure => ({ ok: false, message, at, expected });
+const failure = (message: string, at: number, expected: string): PasteFailure => ({
+  ok: false,
+  message,
+  at,
+  expected,
+});
 
 /**
  * Reads a pasted rotation: the first syntax whose head matches reads it (its errors say where it
@@ -32,9 +37,17 @@ const failure = (message: string, at: number, expected: string): PasteFailure =>
  */
 export function parsePaste(text: string): PasteResult {
   if (text.trim() === '')
-    return failure("Expected a rotation: paste a quaternion, Euler angles, an axis and angle or a matrix, in any tool's syntax", 0, 'a rotation');
+    return failure(
+      "Expected a rotation: paste a quaternion, Euler angles, an axis and angle or a matrix, in any tool's syntax",
+      0,
+      'a rotation',
+    );
   if (text.length > MAX_PASTE)
-    return failure(`Expected at most ${MAX_PASTE} characters; this paste has ${text.length}`, MAX_PASTE, 'a shorter paste');
+    return failure(
+      `Expected at most ${MAX_PASTE} characters; this paste has ${text.length}`,
+      MAX_PASTE,
+      'a shorter paste',
+    );
   try {
     for (const s of SYNTAX) {
       const m = s.head.exec(text);
@@ -44,7 +57,11 @@ export function parsePaste(text: string): PasteResult {
   } catch (error) {
     if (error instanceof PasteError) return failure(error.message, error.at, error.expected);
     // src/math's named errors, should a reader let one through: said, not thrown.
-    if (error instanceof ZeroLengthError || error instanceof NonFiniteError || error instanceof NotARotationError)
+    if (
+      error instanceof ZeroLengthError ||
+      error instanceof NonFiniteError ||
+      error instanceof NotARotationError
+    )
       return failure(`Expected a rotation: ${error.message}`, 0, 'a rotation');
     throw error;
   }

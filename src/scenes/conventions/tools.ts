@@ -62,7 +62,7 @@ const hamilton = (order: 'wxyz' | 'xyzw', frame: AxisFrame = LECTURE_FRAME): Qua
 export const TOOLS: readonly Tool[] = Object.freeze([
   {
     id: 'threejs',
-    axes: "x right, y up, z toward the viewer",
+    axes: 'x right, y up, z toward the viewer',
     name: 'three.js',
     quat: hamilton('xyzw'),
     quatSyntax: 'new THREE.Quaternion(x, y, z, w)',
@@ -77,7 +77,7 @@ export const TOOLS: readonly Tool[] = Object.freeze([
   },
   {
     id: 'unity',
-    axes: "x right, y up, z into the screen",
+    axes: 'x right, y up, z into the screen',
     name: 'Unity',
     quat: hamilton('xyzw', UNITY_FRAME),
     quatSyntax: 'new Quaternion(x, y, z, w)',
@@ -92,7 +92,7 @@ export const TOOLS: readonly Tool[] = Object.freeze([
   },
   {
     id: 'ros',
-    axes: "x forward, y left, z up, REP 103",
+    axes: 'x forward, y left, z up, REP 103',
     name: 'ROS',
     quat: hamilton('xyzw', ROS_FRAME),
     quatSyntax: 'x: …\ny: …\nz: …\nw: …',
@@ -153,7 +153,7 @@ export const TOOLS: readonly Tool[] = Object.freeze([
   },
   {
     id: 'gltf',
-    axes: "x right, y up, z toward the viewer",
+    axes: 'x right, y up, z toward the viewer',
     name: 'glTF',
     quat: hamilton('xyzw'),
     quatSyntax: '"rotation": [x, y, z, w]',
@@ -162,7 +162,7 @@ export const TOOLS: readonly Tool[] = Object.freeze([
   },
   {
     id: 'blender',
-    axes: "x right, y away from the viewer, z up",
+    axes: 'x right, y away from the viewer, z up',
     name: 'Blender',
     quat: hamilton('wxyz', BLENDER_FRAME),
     quatSyntax: 'Quaternion((w, x, y, z))',
@@ -186,12 +186,12 @@ export const TOOLS: readonly Tool[] = Object.freeze([
   },
   {
     id: 'lecture',
-    axes: "x right, y up, z toward the viewer",
+    axes: 'x right, y up, z toward the viewer',
     name: 'the lecture',
     quat: LECTURE_CONVENTION,
     quatSyntax: '(w, x, y, z)',
     euler: null,
-    note: 'The lecture writes q = (w, x, y, z) = w + xi + yj + zk, Hamilton product, active (q p q⁻¹ turns the point), in three.js\'s axes.',
+    note: "The lecture writes q = (w, x, y, z) = w + xi + yj + zk, Hamilton product, active (q p q⁻¹ turns the point), in three.js's axes.",
   },
 ] satisfies Tool[]);
 

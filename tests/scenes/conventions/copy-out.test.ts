@@ -14,20 +14,36 @@ const unitQuat = fc
 describe('copyOut', () => {
   it('writes every tool, in its syntax', () => {
     const lines = copyOut(Q.quat(0.5, 0.5, 0.5, 0.5), { convertAxes: false });
-    expect(lines.map((l) => l.toolId)).toEqual(['threejs', 'unity', 'ros', 'eigen', 'scipy', 'matlab', 'gltf', 'blender', 'lecture']);
+    expect(lines.map((l) => l.toolId)).toEqual([
+      'threejs',
+      'unity',
+      'ros',
+      'eigen',
+      'scipy',
+      'matlab',
+      'gltf',
+      'blender',
+      'lecture',
+    ]);
     expect(lines[1]!.text).toBe('new Quaternion(0.5f, 0.5f, 0.5f, 0.5f)');
     expect(lines[2]!.text).toBe('x: 0.5\ny: 0.5\nz: 0.5\nw: 0.5');
   });
 
-  it('keeps the lecture axes (order only) or converts to each tool\'s', () => {
+  it("keeps the lecture axes (order only) or converts to each tool's", () => {
     const q = Q.quat(Math.SQRT1_2, 0, Math.SQRT1_2, 0); // 90° about the lecture's y (up)
     const kept = copyOut(q, { convertAxes: false });
     const converted = copyOut(q, { convertAxes: true });
-    expect(kept.find((l) => l.toolId === 'unity')!.text).toBe('new Quaternion(0f, 0.707106781186548f, 0f, 0.707106781186548f)');
+    expect(kept.find((l) => l.toolId === 'unity')!.text).toBe(
+      'new Quaternion(0f, 0.707106781186548f, 0f, 0.707106781186548f)',
+    );
     // Unity (left-handed) turns about its up the other way: (w, x, y, z) → (w, −x, −y, z).
-    expect(converted.find((l) => l.toolId === 'unity')!.text).toBe('new Quaternion(0f, -0.707106781186548f, 0f, 0.707106781186548f)');
+    expect(converted.find((l) => l.toolId === 'unity')!.text).toBe(
+      'new Quaternion(0f, -0.707106781186548f, 0f, 0.707106781186548f)',
+    );
     // ROS's up is its z.
-    expect(converted.find((l) => l.toolId === 'ros')!.text).toBe('x: 0\ny: 0\nz: 0.707106781186548\nw: 0.707106781186548');
+    expect(converted.find((l) => l.toolId === 'ros')!.text).toBe(
+      'x: 0\ny: 0\nz: 0.707106781186548\nw: 0.707106781186548',
+    );
   });
 
   it('never writes -0, NaN or Infinity', () => {
@@ -44,7 +60,8 @@ describe('copyOut', () => {
         fc.property(unitQuat, (q) => {
           for (const line of copyOut(q, { convertAxes })) {
             const r = parsePaste(line.text);
-            if (!r.ok || r.kind !== 'recognised') throw new Error(`${line.text}: ${JSON.stringify(r)}`);
+            if (!r.ok || r.kind !== 'recognised')
+              throw new Error(`${line.text}: ${JSON.stringify(r)}`);
             expect(r.format.toolId).toBe(line.toolId);
             // Converted: read in the tool's frame, it comes back to q. Kept: the numbers are q's, in the tool's order.
             expectCloseUpToSign(convertAxes ? r.q : r.asWritten, q, 1e-12);
@@ -58,7 +75,8 @@ describe('copyOut', () => {
 
   it('copyAllText labels every line in one block', () => {
     const text = copyAllText(Q.IDENTITY, { convertAxes: true });
-    for (const l of copyOut(Q.IDENTITY, { convertAxes: true })) expect(text).toContain(`${l.label}:\n${l.text}`);
+    for (const l of copyOut(Q.IDENTITY, { convertAxes: true }))
+      expect(text).toContain(`${l.label}:\n${l.text}`);
     expect(text.split('\n')[0]).toMatch(/each in its tool's own axes/);
   });
 });

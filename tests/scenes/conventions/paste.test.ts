@@ -17,11 +17,14 @@ describe('parsePaste: recognised syntax', () => {
     });
   }
 
-  it('says when a tool\'s axes are not the lecture\'s, and which hand they are', () => {
+  it("says when a tool's axes are not the lecture's, and which hand they are", () => {
     const unity = parsePaste('new Quaternion(0f, 0.7071f, 0f, 0.7071f)');
     const ros = parsePaste('x: 0\ny: 0\nz: 0\nw: 1');
-    if (!unity.ok || unity.kind !== 'recognised' || !ros.ok || ros.kind !== 'recognised') throw new Error('not read');
-    expect(unity.notes.join(' ')).toMatch(/Unity's axes are left-handed.*lecture's right-handed frame/);
+    if (!unity.ok || unity.kind !== 'recognised' || !ros.ok || ros.kind !== 'recognised')
+      throw new Error('not read');
+    expect(unity.notes.join(' ')).toMatch(
+      /Unity's axes are left-handed.*lecture's right-handed frame/,
+    );
     expect(ros.notes.join(' ')).toMatch(/ROS's axes are right-handed \(x forward, y left, z up/);
     // asWritten keeps the tool's own axes: Unity's (0, 0.7071, 0, 0.7071) is 90° about its y.
     expectCloseUpToSign(unity.asWritten, turn('y', 90), 1e-4);
@@ -30,7 +33,8 @@ describe('parsePaste: recognised syntax', () => {
   it('names both tools for new Quaternion(…) without f, and Unity alone with f', () => {
     const both = parsePaste('new Quaternion(0, 0, 0, 1)');
     const unity = parsePaste('new Quaternion(0f, 0f, 0f, 1f)');
-    if (!both.ok || both.kind !== 'recognised' || !unity.ok || unity.kind !== 'recognised') throw new Error('not read');
+    if (!both.ok || both.kind !== 'recognised' || !unity.ok || unity.kind !== 'recognised')
+      throw new Error('not read');
     expect(both.format.label).toMatch(/three\.js or Unity/);
     expect(both.alsoFrom).toEqual(['unity']);
     expect(unity.format.toolId).toBe('unity');
@@ -40,7 +44,12 @@ describe('parsePaste: recognised syntax', () => {
     const r = parsePaste('Quaternion.Euler(30, 45, 0)');
     if (!r.ok || r.kind !== 'recognised') throw new Error('not read');
     expect(r.format.form).toBe('euler');
-    expect(r.euler).toEqual({ sequence: 'ZXY', frame: 'extrinsic', unit: 'degrees', angles: [0, 30, 45] });
+    expect(r.euler).toEqual({
+      sequence: 'ZXY',
+      frame: 'extrinsic',
+      unit: 'degrees',
+      angles: [0, 30, 45],
+    });
     const s = parsePaste("R.from_euler('ZYZ', [10, 20, 30], degrees=True)");
     if (!s.ok || s.kind !== 'recognised') throw new Error('not read');
     expect(s.euler).toMatchObject({ sequence: 'ZYZ', frame: 'intrinsic', unit: 'degrees' });
@@ -49,7 +58,8 @@ describe('parsePaste: recognised syntax', () => {
   it('flags a quaternion far from unit with its length, and does not flag one near unit', () => {
     const far = parsePaste('new THREE.Quaternion(0, 0, 0, 2)');
     const near = parsePaste('new THREE.Quaternion(0, 0.7071, 0, 0.7071)');
-    if (!far.ok || far.kind !== 'recognised' || !near.ok || near.kind !== 'recognised') throw new Error('not read');
+    if (!far.ok || far.kind !== 'recognised' || !near.ok || near.kind !== 'recognised')
+      throw new Error('not read');
     expect(far.notUnit).toBe(true);
     expect(far.length).toBe(2);
     expect(far.q).toEqual(Q.IDENTITY);
@@ -60,7 +70,8 @@ describe('parsePaste: recognised syntax', () => {
   it('notes a 4×4 translation, text it ignored, and the row-major reading', () => {
     const r = parsePaste('0 0 1 5\n0 1 0 6\n-1 0 0 7\n0 0 0 1');
     const t = parsePaste('new THREE.Quaternion(0, 0, 0, 1).multiply(other)');
-    if (!r.ok || r.kind !== 'recognised' || !t.ok || t.kind !== 'recognised') throw new Error('not read');
+    if (!r.ok || r.kind !== 'recognised' || !t.ok || t.kind !== 'recognised')
+      throw new Error('not read');
     expect(r.notes.join(' ')).toMatch(/translation \(5, 6, 7\) is ignored/);
     expect(r.notes.join(' ')).toMatch(/row-major/);
     expect(t.notes.join(' ')).toMatch(/Ignored “\.multiply\(other\)”/);
@@ -77,7 +88,9 @@ describe('parsePaste: four bare numbers', () => {
       expect(r.readings.map((x) => x.order)).toEqual(['wxyz', 'xyzw']);
       expect(r.likely).toBe(f.likely);
       expect(r.sources[0] ?? null).toBe(f.source);
-      expect(r.fingerprint.identity).toMatch(/\(1, 0, 0, 0\) means w first, \(0, 0, 0, 1\) means w last/);
+      expect(r.fingerprint.identity).toMatch(
+        /\(1, 0, 0, 0\) means w first, \(0, 0, 0, 1\) means w last/,
+      );
     });
   }
 
@@ -85,8 +98,12 @@ describe('parsePaste: four bare numbers', () => {
     const r = parsePaste('(0.00000, 0.70711, 0.00000, 0.70711)');
     if (!r.ok || r.kind !== 'ambiguous') throw new Error('not ambiguous');
     expect(r.hint).toMatch(/Unity's Debug\.Log prints \(x, y, z, w\) with 5 decimals/);
-    expect(r.fingerprint.verdict).toMatch(/^Read w last it is 90° about y; read w first it is 180°/);
-    expect(r.fingerprint.cosine).toMatch(/the last number \(0\.7071\) is cos\(θ\/2\) of 90° about y/);
+    expect(r.fingerprint.verdict).toMatch(
+      /^Read w last it is 90° about y; read w first it is 180°/,
+    );
+    expect(r.fingerprint.cosine).toMatch(
+      /the last number \(0\.7071\) is cos\(θ\/2\) of 90° about y/,
+    );
     expect(r.readings[1].shape).toBe('single-axis');
   });
 
@@ -101,7 +118,9 @@ describe('parsePaste: four bare numbers', () => {
     const r = parsePaste('0.7071, 0, 0, 0.7071');
     if (!r.ok || r.kind !== 'ambiguous') throw new Error('not ambiguous');
     expect(r.fingerprint.verdict).toBeNull();
-    expect(r.fingerprint.cosine).toMatch(/first number .* 90° about z; read w last, the last number .* 90° about x/);
+    expect(r.fingerprint.cosine).toMatch(
+      /first number .* 90° about z; read w last, the last number .* 90° about x/,
+    );
   });
 });
 
