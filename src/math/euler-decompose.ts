@@ -2,7 +2,8 @@
 // orientation, many representations). Used by euler-sequence.ts; kept apart so each file stays
 // readable.
 //
-// Tait–Bryan (three distinct axes, "Cardan Angles"). For an intrinsic order with axis indices (i, j, k) and angles (α, β, γ), M = Ri(α) Rj(β) Rk(γ).
+// Tait–Bryan (three distinct axes, "Cardan Angles"). For an intrinsic order with axis indices
+// (i, j, k) and angles (α, β, γ), M = Ri(α) Rj(β) Rk(γ).
 // Let e = +1 when (i, j, k) is cyclic (XYZ, YZX, ZXY) and −1 otherwise. Then row i of M is
 //   M[i][i] = cos β cos γ,   M[i][j] = −e cos β sin γ,   M[i][k] = e sin β,
 // so β = atan2(e M[i][k], √(M[i][i]² + M[i][j]²)) and γ = atan2(−e M[i][j], M[i][i]).
