@@ -55,6 +55,28 @@ export const appliedSections: readonly Section[] = [
     derivations: ['matrix-to-quaternion'],
   },
   {
+    id: 'conventions-in-code',
+    title: 'Other tools write the same quaternion differently',
+    part: 'rotations',
+    slides: ['Finding x, y, z:'],
+    prose: [
+      tex`Leave this page for code and the first quaternion you meet may not look like the lecture's. Paste one into the scene: it names the tool whose syntax it recognised and turns the aeroplane by it. The slides write $q = (w, x, y, z)$; three.js, Unity, ROS, glTF and SciPy store $(x, y, z, w)$, and Eigen takes $w$ first in its constructor but stores it last. Four bare numbers cannot say which end $w$ is on, so the scene reads them both ways and asks you to decide: for a turn about one axis, the number that is $\cos\frac{\theta}{2}$ is $w$, and the identity prints as $(1, 0, 0, 0)$ or $(0, 0, 0, 1)$.`,
+      tex`Three more things differ between tools. The product rule: Hamilton's $ij = k$ (the lecture) or JPL's $ij = -k$, which multiplies in the opposite order. The sense: an active $q$ moves points, $p' = qpq^{-1}$, while a passive one re-expresses them in turned axes, which is the inverse turn $q^*$. And the axes: Unity's $z$ points into the screen, a left-handed frame, and ROS and Blender put $z$ up. A mirror keeps $w$ and flips the vector part as a pseudovector, so moving a quaternion from Unity to three.js negates $x$ and $y$, not $z$. The folded tables hold the checks that tell these apart and the same rotation written for every tool.`,
+    ],
+    formulas: [
+      tex`q = (w, x, y, z) \;\;\text{(the lecture, Eigen, MATLAB, Blender)} \qquad q = [x, y, z, w] \;\;\text{(three.js, Unity, ROS, glTF, SciPy)}`,
+      tex`\text{JPL: } ij = -k, \quad q_1 \otimes q_2 = q_2 q_1 \qquad \text{passive: } R = M^{\mathsf T}, \quad q \mapsto q^*`,
+      tex`\text{Unity} \to \text{three.js:} \quad (x, y, z) \mapsto (x, y, -z), \qquad (x, y, z, w) \mapsto (-x, -y, z, w)`,
+    ],
+    scene: {
+      id: 'conventions',
+      title: 'Every convention, read and written',
+      about:
+        'Paste a quaternion, Euler angles, an axis and angle or a matrix from three.js, Unity, ROS, Eigen, SciPy, MATLAB, glTF or Blender and see which rotation it is. Copy it out again in every tool’s syntax, or compare two tools side by side.',
+    },
+    derivations: [],
+  },
+  {
     id: 'the-3-sphere',
     title: 'Slerp on the 3-sphere, seen in 3-D',
     part: 'rotations',

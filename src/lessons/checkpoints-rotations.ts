@@ -153,6 +153,31 @@ export const rotationsCheckpoints: readonly Checkpoint[] = [
     proof: { derivation: 'full-action', step: 'unit' },
   },
   {
+    id: 'unity-to-threejs',
+    scene: 'conventions',
+    question: tex`Unity's $z$ points into the screen (a left-handed frame); three.js's points toward you. A Unity object's rotation prints as $(x, y, z, w) = (0, 0, 0.383, 0.924)$: $45^\circ$ about its $z$. The same turn, written for three.js, is…`,
+    choices: [
+      {
+        text: tex`$(0, 0, -0.383, 0.924)$`,
+        feedback: tex`The axis does flip, to $-z$ in three.js's terms, but a mirror also reverses which way is positive: the same turn is $-45^\circ$ about $-z$, which is $+45^\circ$ about $+z$. The vector part moves as $(-x, -y, z)$, so $z$ keeps its sign.`,
+      },
+      {
+        text: tex`$(0, 0, 0.383, 0.924)$`,
+        correct: true,
+        feedback: tex`A mirror keeps $w$ and sends the vector part to $\det P \cdot P\vec v = (-x, -y, z)$. With $x = y = 0$ nothing changes: the axis flips and so does the sense of turning, and the two cancel.`,
+      },
+      {
+        text: tex`$(0.924, 0, 0, 0.383)$`,
+        mistake: 'w-last',
+        feedback: tex`That moves $w$ to the front, as the lecture writes it. three.js stores $(x, y, z, w)$ just as Unity does: only the mirror differs.`,
+      },
+    ],
+    reveal: tex`Unity to three.js: $(x, y, z) \mapsto (x, y, -z)$ for a point, $(x, y, z, w) \mapsto (-x, -y, z, w)$ for a quaternion.`,
+    tryIt:
+      'Paste new Quaternion(0f, 0f, 0.383f, 0.924f): the scene reads it as Unity’s, draws Unity’s axes beside the lecture’s, and copies it out for three.js.',
+    proof: { section: 'conventions-in-code' },
+  },
+  {
     id: 'projection-line',
     scene: 'hypersphere',
     question: tex`The 4-D sphere of unit quaternions is drawn in space like a map of the globe, seen from the point $-1$: $1$ sits at the centre, and $-1$ is infinitely far away in every direction. A steady turn about one axis takes $q$ from $1$ to $-1$ (at $360^\circ$) and back to $1$ (at $720^\circ$). What does that path look like on the map?`,

@@ -18,6 +18,7 @@ export const sceneCatalog = {
   'belt-trick': () => import('./belt-trick/mount'),
   'rotation-ball': () => import('./rotation-ball/mount'),
   'quaternion-matrix': () => import('./quaternion-matrix/mount'),
+  conventions: () => import('./conventions/mount'),
   interpolation: () => import('./interpolation/mount'),
   hypersphere: () => import('./hypersphere/mount'),
   'why-quaternions': () => import('./why-quaternions/mount'),

@@ -1,6 +1,8 @@
 // The Embed button of each section: fills its snippets with this page's absolute address (the
 // iframe's index.html, the element's embed.js beside it), and copies each.
 
+import { writeClipboard } from '../widgets/clipboard';
+
 /** Points every section's snippets at this page and wires their Copy buttons. */
 export function setUpEmbedSnippets(doc: Document): void {
   const page = `${doc.location.origin}${doc.location.pathname}`;
@@ -14,12 +16,9 @@ export function setUpEmbedSnippets(doc: Document): void {
       if (!(copy instanceof HTMLButtonElement) || copy.dataset.action !== 'copy-embed') continue;
       copy.addEventListener('click', async () => {
         area.select();
-        try {
-          await navigator.clipboard.writeText(area.value);
-          copy.textContent = 'Copied';
-        } catch {
-          copy.textContent = 'Selected: press Ctrl+C to copy';
-        }
+        copy.textContent = (await writeClipboard(doc, area.value))
+          ? 'Copied'
+          : 'Selected: press Ctrl+C to copy';
       });
     }
   }

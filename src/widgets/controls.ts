@@ -210,3 +210,26 @@ export function caption(
   view.viewport.append(p);
   return p;
 }
+
+/**
+ * A folded part of a scene's controls (<details class="scene-more">): its summary always shows,
+ * its body only when the reader opens it. Returns the body to fill.
+ */
+export function disclosure(
+  view: SceneView,
+  parent: HTMLElement,
+  summary: string,
+  open = false,
+): HTMLElement {
+  const doc = view.frame.ownerDocument;
+  const details = doc.createElement('details');
+  details.className = 'scene-more';
+  details.open = open;
+  const s = doc.createElement('summary');
+  s.textContent = summary;
+  const body = doc.createElement('div');
+  body.className = 'scene-more-body';
+  details.append(s, body);
+  parent.append(details);
+  return body;
+}

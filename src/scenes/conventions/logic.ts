@@ -24,7 +24,7 @@ import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
 import { formatNumber, radToDeg } from '../../widgets/numbers';
-import { tool, type Tool, type ToolId } from './tools';
+import { tool, type EulerConvention, type Tool, type ToolId } from './tools';
 
 /** Degrees or radians, as a tool's Euler angles are written. */
 export type AngleUnit = 'degrees' | 'radians';
@@ -86,6 +86,24 @@ function inToolAxes(q: Quat, t: Tool, convertAxes: boolean): Quat {
   return Q.quat(w, x, y, z);
 }
 
+/**
+ * A tool's Euler angles as its call takes them: named tools (three.js, Unity, Blender) take x, y, z
+ * whatever the order they are applied in, so they are listed by axis, with the order said after.
+ */
+function toolEuler(qTool: Quat, e: EulerConvention): string {
+  const d = quatToSequence(qTool, e.sequence, e.frame);
+  const turns = `${e.frame} ${e.sequence}, ${e.unit}`;
+  if (e.angles === 'positional') {
+    const list = d.angles.map((a, i) => `${e.sequence[i]} ${formatAngle(a, e.unit)}`).join(', ');
+    return `${e.syntax}: ${list} (${turns})`;
+  }
+  const byAxis = (['X', 'Y', 'Z'] as const).map((axis) => {
+    const a = d.angles[e.sequence.indexOf(axis)]!;
+    return `${axis.toLowerCase()} ${formatAngle(a, e.unit)}`;
+  });
+  return `${e.syntax}: ${byAxis.join(', ')} (applied as ${turns})`;
+}
+
 /** One column of the side-by-side comparison: how tool `id` writes and reads this rotation. */
 export interface ToolColumn {
   readonly id: ToolId;
@@ -105,9 +123,7 @@ export function toolColumn(q: Quat, id: ToolId, convertAxes: boolean): ToolColum
   const t = tool(id);
   const frame = conventionOf(t, convertAxes).frame;
   const e = t.euler;
-  const euler = e
-    ? `${e.syntax}: ${eulerText(inToolAxes(q, t, convertAxes), e.sequence, e.frame, e.unit).text} (${e.frame}, ${e.unit})`
-    : 'no Euler angles';
+  const euler = e ? toolEuler(inToolAxes(q, t, convertAxes), e) : 'no Euler angles';
   return {
     id,
     name: t.name,

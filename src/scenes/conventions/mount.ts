@@ -6,6 +6,7 @@
 import { PerspectiveCamera } from 'three';
 import { handedness } from '../../math/conventions';
 import type { EulerFrame, EulerSequence } from '../../math/euler';
+import * as Q from '../../math/quaternion';
 import type { Quat } from '../../math/quaternion';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { createStore } from '../../state/store';
@@ -21,6 +22,7 @@ import { parsePaste, type PasteResult, type Rotation } from './paste';
 import { describeRotation } from './paste-result';
 import { pastePanel } from './paste-panel';
 import { tool, type ToolId } from './tools';
+import '../shared/labels.css';
 import './conventions.css';
 
 export const kind = 'webgl';
@@ -88,15 +90,19 @@ export function mount(view: SceneView): MountedScene {
   });
 
   const el = elementMaker(view.frame.ownerDocument);
-  const frameLine = readout(view, view.controls, 'scene-readout conventions-frame');
   const paste = pastePanel(view, view.controls, {
     setText: (text) => update({ text, pick: null, normalised: false }),
     pick: (pick) => update({ pick }),
     normalise: () => update({ normalised: true }),
   });
   const shownLine = readout(view, view.controls, 'scene-readout conventions-shown');
+  const frameLine = readout(view, view.controls, 'scene-readout conventions-frame');
   const panels = buildPanels(view, view.controls, { set: (patch) => update(patch) });
-  const orderBody = disclosure(view, view.controls, 'Show every quaternion on the page w first or w last');
+  const orderBody = disclosure(
+    view,
+    view.controls,
+    'Show every quaternion on the page w first or w last',
+  );
   orderBody.append(
     el(
       'p',
@@ -110,14 +116,22 @@ export function mount(view: SceneView): MountedScene {
   view.watch(state, (s) => {
     const result = parse(s.text);
     paste.show({ text: s.text, result, pick: s.pick, normalised: s.normalised });
-    shownLine.textContent = `In the picture: ${s.shown.description}; q = ${formatQuat(s.shown.q, 4)} (the lecture’s axes).`;
+    // Said again only when the picture still holds an earlier rotation (a failed or undecided paste).
+    const agreed = agreedRotation(result, s.pick, s.normalised);
+    shownLine.hidden = agreed !== null && Q.equals(agreed.q, s.shown.q);
+    shownLine.textContent = `The picture still shows the last rotation read: ${s.shown.description}; q = ${formatQuat(s.shown.q, 4)}.`;
     const t = tool(pictureTool(result, s.toolA));
     const f = frameFormulas(t.id);
     frameLine.textContent =
       `${t.name}: ${t.axes}, ${handedness(t.quat.frame)}-handed. Into the lecture’s axes: ` +
       `position ${f.position}, quaternion ${f.quaternion}.`;
     panels.show({ ...s, q: s.shown.q });
-    view.frame.dataset.shownQ = JSON.stringify([s.shown.q.w, s.shown.q.x, s.shown.q.y, s.shown.q.z]);
+    view.frame.dataset.shownQ = JSON.stringify([
+      s.shown.q.w,
+      s.shown.q.x,
+      s.shown.q.y,
+      s.shown.q.z,
+    ]);
   });
 
   return {

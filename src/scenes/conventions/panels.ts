@@ -52,8 +52,13 @@ export function buildPanels(view: SceneView, parent: HTMLElement, act: PanelsAct
   const doc = view.frame.ownerDocument;
   const el = elementMaker(doc);
 
-  // 1. Copy out, one click for every tool.
-  const copyBody = disclosure(view, parent, 'Copy it into every tool', true);
+  // 1. Copy out: the one click stays in sight; the lines it copies, and their axes, fold away.
+  const copyButtons = buttonRow(view, parent);
+  const copyNote = el('p', 'scene-note conventions-copy-note');
+  copyNote.setAttribute('aria-live', 'polite');
+  copyNote.hidden = true;
+  parent.append(copyNote);
+  const copyBody = disclosure(view, parent, 'What it copies: the line for each tool');
   const axesRow = el('label', 'conventions-check');
   const axesBox = el('input');
   axesBox.type = 'checkbox';
@@ -64,20 +69,19 @@ export function buildPanels(view: SceneView, parent: HTMLElement, act: PanelsAct
     ),
   );
   view.listen(axesBox, 'change', () => act.set({ convertAxes: axesBox.checked }));
-  const copyNote = el('p', 'scene-note conventions-copy-note');
-  copyNote.setAttribute('aria-live', 'polite');
   let current: PanelsView | undefined;
   const copy = async (text: string, what: string) => {
-    copyNote.textContent = (await writeClipboard(doc, text))
+    const copied = await writeClipboard(doc, text);
+    copyNote.hidden = false;
+    copyNote.textContent = copied
       ? `Copied ${what}.`
-      : `The clipboard refused; select the text below and copy it.`;
+      : 'The clipboard refused: open “What it copies” below, select the lines and copy them.';
   };
-  const copyButtons = buttonRow(view, copyBody);
-  button(view, copyButtons, 'Copy for every tool', () => {
+  button(view, copyButtons, 'Copy it for every tool', () => {
     if (current) void copy(copyAllText(current.q, current), 'the rotation in every tool’s syntax');
   });
   const copyList = el('dl', 'conventions-copy-list');
-  copyBody.append(axesRow, copyNote, copyList);
+  copyBody.append(axesRow, copyList);
 
   // 2. Two tools side by side.
   const compareBody = disclosure(view, parent, 'Compare two tools side by side');

@@ -88,7 +88,8 @@ export function pastePanel(view: SceneView, parent: HTMLElement, act: PasteActio
   };
 
   const recognised = (r: Recognised, v: PasteView): HTMLElement[] => {
-    const who = r.format.toolId === null ? '' : ` (${tool(r.format.toolId).name})`;
+    const name = r.format.toolId === null ? '' : tool(r.format.toolId).name;
+    const who = name === '' || r.format.label.startsWith(name) ? '' : ` (${name})`;
     const also = r.alsoFrom.length
       ? `; ${r.alsoFrom.map((t) => tool(t).name).join(' and ')} write it the same way`
       : '';

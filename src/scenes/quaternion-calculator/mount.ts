@@ -4,6 +4,7 @@
 // and the last good results stay. The state lives in the query (calc-q1, calc-q2), so a link
 // reproduces it. Logic: quaternion-calculator-logic.ts; URL: quaternion-calculator-url.ts.
 import type { Quat } from '../../math/quaternion';
+import { writeClipboard } from '../../widgets/clipboard';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { createStore } from '../../state/store';
 import { inputCard } from './controls';
@@ -94,12 +95,11 @@ export function mount(view: SceneView): MountedScene {
       copyNote.textContent = `${what}: nothing to copy.`;
       return;
     }
-    const done = () => (copyNote.textContent = `Copied ${what}: ${text}`);
-    const failed = () =>
-      (copyNote.textContent = `Could not reach the clipboard; select and copy this: ${text}`);
-    const clipboard = win?.navigator.clipboard;
-    if (clipboard) clipboard.writeText(text).then(done, failed);
-    else failed();
+    void writeClipboard(doc, text).then((copied) => {
+      copyNote.textContent = copied
+        ? `Copied ${what}: ${text}`
+        : `Could not reach the clipboard; select and copy this: ${text}`;
+    });
   };
   const share = doc.createElement('div');
   share.className = 'calc-share';
