@@ -1,20 +1,27 @@
 // Bare numbers, with nothing to say whose they are: four are a quaternion in one of two orders (both
-// read, the likely source named from the text's shape), nine or sixteen a matrix.
-import { LECTURE_CONVENTION } from '../../math/conventions';
-import type { ComponentOrder } from '../../math/conventions';
+// read, the likely source named from the text's shape; recognised when both are one rotation), nine
+// or sixteen a matrix (printed digits allowed their rounding).
+import { LECTURE_CONVENTION, handedness } from '../../math/conventions';
+import type { ComponentOrder, QuatConvention } from '../../math/conventions';
 import type { Mat3 } from '../../math/mat3';
+import * as Q from '../../math/quaternion';
+import type { Quat } from '../../math/quaternion';
 import { formatShort } from '../../widgets/numbers';
 import { readCodeNumber } from './code-number';
-import { ROW_MAJOR, matrix4Rotation, matrixRotation } from './paste-matrix';
+import { ROW_MAJOR, decimalsWritten, matrix4Rotation, matrixRotation } from './paste-matrix';
 import {
+  describeRotation,
+  frameNote,
   readNumbers,
+  recognisedNumbers,
   shapeOf,
   type Ambiguous,
   type Reading,
   type Recognised,
+  type ToolReading,
 } from './paste-result';
-import { fail, readPlain, type Slot } from './paste-scan';
-import type { ToolId } from './tools';
+import { decimalComma, decimalCommaReason, fail, readPlain, type Slot } from './paste-scan';
+import { tool, type ToolId } from './tools';
 
 /** The number slots of a text: split at spaces, commas, semicolons and brackets ("Math.PI / 2" kept). */
 export function numberSlots(text: string): Slot[] {
@@ -30,8 +37,10 @@ export function numberSlots(text: string): Slot[] {
 }
 
 /** Where four bare numbers likely came from, judged by their shape, and the reading it suggests. */
-interface Source {
+export interface Source {
   readonly hint: string;
+  /** The order the source writes, as a clause: "Unity's Debug.Log prints (x, y, z, w)"; '' for none. */
+  readonly says: string;
   readonly sources: readonly ToolId[];
   readonly likely: 0 | 1 | null;
 }
@@ -46,6 +55,7 @@ export function sourceOf(text: string, slots: readonly Slot[]): Source {
   )
     return {
       hint: "A numpy array: SciPy's as_quat() is (x, y, z, w), unless scalar_first=True.",
+      says: "SciPy's as_quat() is (x, y, z, w)",
       sources: ['scipy'],
       likely: 1,
     };
@@ -55,11 +65,17 @@ export function sourceOf(text: string, slots: readonly Slot[]): Source {
       : decimals.every((d) => d === 1)
         ? ' with 1 decimal (older versions)'
         : '';
-    return { hint: `Unity's Debug.Log prints (x, y, z, w)${how}.`, sources: ['unity'], likely: 1 };
+    return {
+      hint: `Unity's Debug.Log prints (x, y, z, w)${how}.`,
+      says: "Unity's Debug.Log prints (x, y, z, w)",
+      sources: ['unity'],
+      likely: 1,
+    };
   }
   if (/^\[.*\]$/s.test(t))
     return {
       hint: 'three.js\'s toArray() and glTF\'s "rotation" are [x, y, z, w].',
+      says: 'three.js\'s toArray() and glTF\'s "rotation" are [x, y, z, w]',
       sources: ['threejs', 'gltf'],
       likely: 1,
     };
@@ -67,77 +83,90 @@ export function sourceOf(text: string, slots: readonly Slot[]): Source {
   if (lines.length === 4 && lines.every((l) => numberSlots(l).length === 1))
     return {
       hint: "One number a line, as Eigen's cout << q.coeffs() prints: coeffs() is (x, y, z, w), although the constructor takes w first.",
+      says: "Eigen's coeffs() is (x, y, z, w)",
       sources: ['eigen'],
       likely: 1,
     };
   if (lines.length === 1 && !/[,;]/.test(t))
     return {
       hint: "A row of numbers, as MATLAB prints compact(q) or eul2quat's result: MATLAB puts w first.",
+      says: 'MATLAB puts w first',
       sources: ['matlab'],
       likely: 0,
     };
   return {
     hint: 'Nothing in the text says the order: check how your tool prints the identity.',
+    says: '',
     sources: [],
     likely: null,
   };
 }
 
-/** One reading of the four numbers, in the lecture's axes. */
+/** One reading of the four numbers in convention `c` (the lecture's, in `order`, by default). */
 function reading(
   text: string,
   at: number,
   n: readonly [number, number, number, number],
   order: ComponentOrder,
-): Reading {
-  const { rotation, size } = readNumbers(text, at, n, { ...LECTURE_CONVENTION, order });
-  return {
-    ...rotation,
-    ...size,
-    order,
-    label: order === 'wxyz' ? '(w, x, y, z)' : '(x, y, z, w)',
-    shape: shapeOf(rotation.q),
-  };
+  c: QuatConvention = { ...LECTURE_CONVENTION, order },
+  label = order === 'wxyz' ? '(w, x, y, z)' : '(x, y, z, w)',
+): { reading: Reading; asWritten: Quat } {
+  const { rotation, size, asWritten } = readNumbers(text, at, n, c);
+  return { reading: { ...rotation, ...size, order, label, shape: shapeOf(rotation.q) }, asWritten };
 }
 
-const RANK = { identity: 2, 'single-axis': 1 } as const;
-const rank = (r: Reading): number => (r.shape === null ? 0 : RANK[r.shape]);
+/**
+ * The likely source's own reading when its axes are not the lecture's (Unity's), and the sentence
+ * that says the readings shown are in the lecture's axes and what the numbers are in the tool's;
+ * null for a source in the lecture's axes, or none.
+ */
+function toolReadingOf(
+  text: string,
+  at: number,
+  n: readonly [number, number, number, number],
+  sources: readonly ToolId[],
+  shown: string,
+): { toolReading: ToolReading; sentence: string } | null {
+  const id = sources[0];
+  if (id === undefined || frameNote(id) === null) return null;
+  const t = tool(id);
+  const order = t.quat.order === 'wxyz' ? '(w, x, y, z)' : '(x, y, z, w)';
+  const r = reading(text, at, n, t.quat.order, t.quat, `${order} in ${t.name}'s axes`);
+  const hand = handedness(t.quat.frame) === 'left' ? 'left-handed' : 'right-handed';
+  const own = describeRotation(r.asWritten).description;
+  const sentence = `${shown} in the lecture's axes (x right, y up, z toward you). ${t.name}'s axes are ${hand} (${t.axes}): read as ${t.name}'s ${order}, these numbers are ${own} in ${t.name}'s axes, which is ${r.reading.description} in the lecture's, as they read pasted as ${t.quatSyntax}.`;
+  return { toolReading: { toolId: id, reading: r.reading, asWritten: r.asWritten }, sentence };
+}
 
-/** Four numbers, read both ways. */
+/** Four numbers, read both ways; the same rotation both ways is recognised, with nothing to pick. */
 function ambiguous(
   text: string,
   slots: readonly Slot[],
   n: readonly [number, number, number, number],
-): Ambiguous {
+): Ambiguous | Recognised {
+  const at = slots[0]!.at;
   const readings = [
-    reading(text, slots[0]!.at, n, 'wxyz'),
-    reading(text, slots[0]!.at, n, 'xyzw'),
+    reading(text, at, n, 'wxyz').reading,
+    reading(text, at, n, 'xyzw').reading,
   ] as const;
-  const [first, last] = readings;
-  const cos = (r: Reading, which: string, value: number) =>
-    r.shape === 'single-axis'
-      ? `read ${which}, the ${which === 'w first' ? 'first' : 'last'} number (${formatShort(value)}) is cos(θ/2) of ${r.description}`
-      : null;
-  const parts = [cos(first, 'w first', n[0]), cos(last, 'w last', n[3])].filter((s) => s !== null);
-  const cosine =
-    parts.length > 0
-      ? `${parts.join('; ')}.`.replace(/^r/, 'R')
-      : `Neither reading is a turn about one axis: w first gives ${first.description}, w last ${last.description}.`;
-  const verdict =
-    rank(first) === rank(last)
-      ? null
-      : (() => {
-          const [simple, other] = rank(first) > rank(last) ? [first, last] : [last, first];
-          const name = (r: Reading) => (r === first ? 'w first' : 'w last');
-          return `Read ${name(simple)} it is ${simple.description}; read ${name(other)} it is ${other.description}. The simpler reading is the likelier one.`;
-        })();
   const source = sourceOf(text, slots);
+  if (Q.sameRotation(readings[0].q, readings[1].q)) {
+    const frame = toolReadingOf(text, at, n, source.sources, 'It is shown');
+    const notes = [
+      ...(source.sources.length > 0 ? [source.hint] : []),
+      'Read w first (w, x, y, z) or w last (x, y, z, w), these numbers are the same rotation: there is nothing to decide.',
+      ...(frame === null ? [] : [frame.sentence]),
+    ];
+    return recognisedNumbers(text, at, n, null, SAME_BOTH_WAYS, notes);
+  }
+  const frame = toolReadingOf(text, at, n, source.sources, 'Both readings are');
+  const { likely, verdict, cosine } = judge(readings, source);
   return {
     ok: true,
     kind: 'ambiguous',
     readings,
-    likely: source.likely,
-    hint: source.hint,
+    likely,
+    hint: frame === null ? source.hint : `${source.hint} ${frame.sentence}`,
     sources: source.sources,
     fingerprint: {
       identity:
@@ -145,12 +174,65 @@ function ambiguous(
       cosine,
       verdict,
     },
+    ...(frame === null ? {} : { toolReading: frame.toolReading }),
   };
 }
 
+/** The label of four bare numbers that are one rotation whichever way they are read. */
+export const SAME_BOTH_WAYS = 'Four bare numbers: the same rotation read w first or w last';
+
+const RANK = { identity: 2, 'single-axis': 1 } as const;
+const rank = (r: Reading): number => (r.shape === null ? 0 : RANK[r.shape]);
+const NAMES = ['w first', 'w last'] as const;
+
 /**
- * Bare numbers: 4 (a quaternion, ambiguous), 9 (a 3×3 matrix, rows as written) or 16 (a 4×4). A
- * numpy "array(…)" wrapper and its dtype are allowed. Any other count fails, saying what it could be.
+ * The likelier reading, the verdict and the cosine line, which never disagree. The simpler shape
+ * (the identity, then a turn about one axis) and the source's order each point to a reading; when
+ * both point, or only one does, that is the likelier; when they point apart, likely is null and the
+ * verdict says both. The cosine line explains both readings, the likelier first.
+ */
+function judge(
+  readings: readonly [Reading, Reading],
+  source: Source,
+): { likely: 0 | 1 | null; verdict: string | null; cosine: string } {
+  const simple =
+    rank(readings[0]) === rank(readings[1]) ? null : rank(readings[0]) > rank(readings[1]) ? 0 : 1;
+  const likely =
+    simple === null
+      ? source.likely
+      : source.likely === null || source.likely === simple
+        ? simple
+        : null;
+  let verdict: string | null = null;
+  if (simple !== null) {
+    const other = simple === 0 ? 1 : 0;
+    const s = readings[simple];
+    const o = readings[other];
+    verdict =
+      likely === null
+        ? `${source.says}, but read that way this is ${o.description}; read ${NAMES[simple]} it is ${s.description}. The text's shape and the numbers disagree: check how your tool prints the identity.`
+        : `Read ${NAMES[simple]} it is ${s.description}; read ${NAMES[other]} it is ${o.description}. The simpler reading is the likelier one.`;
+  }
+  const cos = (i: 0 | 1): string => {
+    const r = readings[i];
+    const w = r.q.w;
+    const number = `the ${i === 0 ? 'first' : 'last'} number${r.notUnit ? ' over |q|' : ''} (${formatShort(w)})`;
+    const sign =
+      w < 0
+        ? `−cos(θ/2) of ${r.description} (−q is the same rotation)`
+        : `cos(θ/2) of ${r.description}`;
+    return `read ${NAMES[i]}, ${number} is ${sign}`;
+  };
+  const order: readonly (0 | 1)[] = likely === 1 ? [1, 0] : [0, 1];
+  const cosine = `${order.map(cos).join('; ')}.`.replace(/^r/, 'R');
+  return { likely, verdict, cosine };
+}
+
+/**
+ * Bare numbers: 4 (a quaternion, ambiguous unless both orders are one rotation), 9 (a 3×3 matrix,
+ * rows as written) or 16 (a 4×4). A numpy "array(…)" wrapper and its dtype are allowed. An empty
+ * slot ("0.7071,, 0") fails where it is; any other count fails, saying what it could be (and naming
+ * a decimal comma when there is one).
  */
 export function parseBare(text: string): Recognised | Ambiguous {
   const inner = text
@@ -166,19 +248,36 @@ export function parseBare(text: string): Recognised | Ambiguous {
       first.at,
       "a rotation (a quaternion, Euler angles, an axis and angle, or a matrix, in any tool's syntax)",
     );
+  // "0.7071,, 0": an empty slot between two commas, where a number was lost.
+  const gap = /,\s*(?=,)/.exec(inner);
+  if (gap !== null) fail(text, gap.index + gap[0].length, 'a number between the commas');
   const n = slots.map((s) => readPlain(text, s, ''));
   if (n.length === 4)
     return ambiguous(text, slots, n as unknown as [number, number, number, number]);
+  const decimals = decimalsWritten(slots);
   if (n.length === 9)
-    return matrixRotation(text, slots[0]!.at, n as unknown as Mat3, null, 'A 3×3 rotation matrix', [
-      ROW_MAJOR,
-    ]);
-  if (n.length === 16) return matrix4Rotation(text, slots[0]!.at, n, null, 'A 4×4 transform', []);
+    return matrixRotation(
+      text,
+      slots[0]!.at,
+      n as unknown as Mat3,
+      null,
+      'A 3×3 rotation matrix',
+      [ROW_MAJOR],
+      decimals,
+    );
+  if (n.length === 16)
+    return matrix4Rotation(text, slots[0]!.at, n, null, 'A 4×4 transform', [], true, decimals);
+  const comma = decimalComma(inner);
   const at =
-    n.length === 0 ? text.length - text.trimStart().length : slots[Math.min(n.length, 4) - 1]!.at;
+    comma !== null
+      ? comma.at
+      : n.length === 0
+        ? text.length - text.trimStart().length
+        : slots[Math.min(n.length, 4) - 1]!.at;
   const what =
     n.length === 3
       ? "three numbers could be Euler angles in any of 12 sequences, or a rotation vector: paste them in their tool's syntax, e.g. new THREE.Euler(a, b, c, 'XYZ') or R.from_rotvec([…])"
       : `${n.length} number${n.length === 1 ? '' : 's'}: 4 make a quaternion, 9 a 3×3 matrix, 16 a 4×4 one`;
-  return fail(text, at, 'a quaternion, Euler angles, an axis and angle, or a matrix', '', what);
+  const why = comma === null ? what : `${what}; ${decimalCommaReason(comma.numeral)}`;
+  return fail(text, at, 'a quaternion, Euler angles, an axis and angle, or a matrix', '', why);
 }

@@ -212,7 +212,7 @@ export const QUATERNION_SYNTAX: readonly Recogniser<Recognised>[] = [
     },
   },
   {
-    // The lecture's labelled tuple (what copy-out writes): (w, x, y, z) = (…), or (x, y, z, w) = (…).
+    // The lecture's labelled tuple (what copy-out writes): (w, x, y, z) = (…); or (x, y, z, w) = (…).
     head: /\(\s*([wxyz])\s*,\s*([wxyz])\s*,\s*([wxyz])\s*,\s*([wxyz])\s*\)\s*[=:]\s*[([]/,
     read(text, m) {
       const names = m.slice(1, 5).join('');
@@ -221,12 +221,13 @@ export const QUATERNION_SYNTAX: readonly Recogniser<Recognised>[] = [
       const { args, end } = callArgs(text, m);
       const n = four(text, args, names.split('').join(', '), end, '=');
       const xyzw: Four = names === 'wxyz' ? [n[1], n[2], n[3], n[0]] : n;
+      // The lecture writes w first; the w-last tuple is nobody's in particular: no tool is claimed.
       return recognisedNumbers(
         text,
         m.index,
         [xyzw[3], xyzw[0], xyzw[1], xyzw[2]],
-        'lecture',
-        `Labelled (${names.split('').join(', ')})`,
+        names === 'wxyz' ? 'lecture' : null,
+        names === 'wxyz' ? 'Labelled (w, x, y, z)' : 'Labelled (x, y, z, w), the order written out',
         trailingNotes(text, end),
       );
     },
@@ -247,8 +248,21 @@ export const QUATERNION_SYNTAX: readonly Recogniser<Recognised>[] = [
   },
 ];
 
-/** Reads MATLAB's "a + bi + cj + dk" display: terms split at their signs, each "i", "j", "k" or none. */
-function readMatlabDisplay(text: string): Recognised {
+/**
+ * MATLAB's header above the display, as copied with it: "q = quaternion", "ans = " then
+ * "quaternion" on its own line, "1×1 quaternion array".
+ */
+const MATLAB_HEADER =
+  /^\s*(?:[A-Za-z_]\w*\s*=\s*)?(?:1\s*[×x]\s*1\s+)?quaternion(?:\s+array)?[ \t]*(?=\r?\n)/;
+
+/**
+ * Reads MATLAB's "a + bi + cj + dk" display, with or without its header ("q = quaternion", blanked
+ * so offsets stay): terms split at their signs, each "i", "j", "k" or none.
+ */
+function readMatlabDisplay(pasted: string): Recognised {
+  const header = MATLAB_HEADER.exec(pasted);
+  const text =
+    header === null ? pasted : ' '.repeat(header[0].length) + pasted.slice(header[0].length);
   const parts: Record<string, number> = {};
   const cuts = [0];
   for (let i = 1; i < text.length; i++)
@@ -269,7 +283,7 @@ function readMatlabDisplay(text: string): Recognised {
   const [w = 0, x = 0, y = 0, z = 0] = ['1', 'i', 'j', 'k'].map((k) => parts[k]);
   const at = text.length - text.trimStart().length;
   return recognisedNumbers(
-    text,
+    pasted,
     at,
     [w, x, y, z],
     'matlab',

@@ -47,6 +47,8 @@ export interface EulerRead {
 /** The numbers' own size: |q| of what was written, and whether it is off unit by > UNIT_TOLERANCE. */
 export interface Size {
   readonly length: number;
+  /** |q| as the scene writes it (formatMagnitude): "1.5", "1.00e−200", never "0" for a non-zero one. */
+  readonly lengthText: string;
   readonly notUnit: boolean;
 }
 
@@ -63,7 +65,7 @@ export interface Recognised extends Rotation, Size {
   readonly euler?: EulerRead;
 }
 
-/** One reading of four bare numbers, in the lecture's axes. */
+/** One reading of four bare numbers, in the lecture's axes (or, as a toolReading, in a tool's). */
 export interface Reading extends Rotation, Size {
   readonly order: ComponentOrder;
   /** "(w, x, y, z)" or "(x, y, z, w)". */
@@ -88,12 +90,34 @@ export interface Ambiguous {
   readonly kind: 'ambiguous';
   /** [w first (w, x, y, z), w last (x, y, z, w)]. */
   readonly readings: readonly [Reading, Reading];
-  /** The index of the reading the shape of the text suggests, or null when it says nothing. */
+  /**
+   * The likelier reading: the one the text's shape suggests, or the simpler one (the identity, a
+   * turn about one axis) when the shape says nothing; null when neither says, or when they disagree
+   * (the verdict then says both).
+   */
   readonly likely: 0 | 1 | null;
-  /** The shape's likely source, e.g. "Unity's Debug.Log prints (x, y, z, w) with 5 decimals". */
+  /**
+   * The shape's likely source, e.g. "Unity's Debug.Log prints (x, y, z, w) with 5 decimals"; for a
+   * source whose axes are not the lecture's, also what the numbers are in its axes (toolReading).
+   */
   readonly hint: string;
   readonly sources: readonly ToolId[];
   readonly fingerprint: Fingerprint;
+  /**
+   * When the likely source is a tool whose axes are not the lecture's (Unity): its own reading of
+   * the numbers (its order, in its axes), `reading` shown in the lecture's axes as the same numbers
+   * pasted as that tool's code would be, and `asWritten` kept in the tool's own axes.
+   */
+  readonly toolReading?: ToolReading;
+}
+
+/** Four bare numbers read as one tool reads them, in its order and its axes. */
+export interface ToolReading {
+  readonly toolId: ToolId;
+  /** In the lecture's axes, as Recognised.q would be for the same numbers in the tool's code. */
+  readonly reading: Reading;
+  /** The same rotation in the tool's own axes (only order and rule changed), as Recognised.asWritten. */
+  readonly asWritten: Quat;
 }
 
 /** A paste that could not be read: what was expected, and where reading stopped. */
@@ -113,6 +137,19 @@ export type PasteResult = Recognised | Ambiguous | PasteFailure;
 function robustLength(q: Quat): number {
   const k = binaryExponent(q.w, q.x, q.y, q.z);
   return ldexp(Q.length(Q.scaledBy(q, -k)), k);
+}
+
+const MINUS = '\u2212';
+
+/**
+ * A size for messages that is never shown as 0 unless it is 0: formatShort (6 decimals) between
+ * 1e-4 and 1e6, else 3 significant digits in e-notation with a true minus ("1.00e−200", "2.50e12").
+ */
+export function formatMagnitude(x: number): string {
+  const size = Math.abs(x);
+  if (size === 0 || !Number.isFinite(x) || (size >= 1e-4 && size < 1e6)) return formatShort(x, 6);
+  const [mantissa = '0', exponent = '0'] = x.toExponential(2).split('e');
+  return `${mantissa.replace('-', MINUS)}e${exponent.replace('+', '').replace('-', MINUS)}`;
 }
 
 const AXIS_NAMES = ['x', 'y', 'z'] as const;
@@ -166,7 +203,8 @@ export function readNumbers(
     fail(text, at, 'a quaternion of finite length', '', 'its length is beyond ±1.8 × 10³⁰⁸');
   const asWritten = Q.normalize(readQuat(n, { ...c, frame: LECTURE_FRAME }));
   const rotation = describeRotation(Q.normalize(raw));
-  return { rotation, asWritten, size: { length, notUnit: Math.abs(length - 1) > UNIT_TOLERANCE } };
+  const notUnit = Math.abs(length - 1) > UNIT_TOLERANCE;
+  return { rotation, asWritten, size: { length, lengthText: formatMagnitude(length), notUnit } };
 }
 
 /** The note for a tool whose axes are not the lecture's, or null ("Unity's axes are left-handed…"). */
@@ -177,22 +215,25 @@ export function frameNote(id: ToolId): string | null {
   return `${t.name}'s axes are ${hand} (${t.axes}); shown here in the lecture's right-handed frame (x right, y up, z toward you).`;
 }
 
-/** Four numbers pasted in tool `id`'s syntax, as a recognised result. */
+/**
+ * Four numbers pasted in tool `id`'s syntax, as a recognised result; `id` null reads them in the
+ * lecture's convention and claims no tool.
+ */
 export function recognisedNumbers(
   text: string,
   at: number,
   n: readonly [number, number, number, number],
-  id: ToolId,
+  id: ToolId | null,
   label: string,
   notes: readonly string[] = [],
   alsoFrom: readonly ToolId[] = [],
-  convention: QuatConvention = tool(id).quat,
+  convention: QuatConvention = id === null ? LECTURE_CONVENTION : tool(id).quat,
 ): Recognised {
   const { rotation, asWritten, size } = readNumbers(text, at, n, convention);
-  const all = [frameNote(id), ...notes].filter((s): s is string => s !== null);
+  const all = [id === null ? null : frameNote(id), ...notes].filter((s): s is string => s !== null);
   if (size.notUnit)
     all.push(
-      `|q| = ${formatShort(size.length, 6)}, not 1: shown normalised (q/|q|); normalise it in your tool too.`,
+      `|q| = ${size.lengthText}, not 1: shown normalised (q/|q|); normalise it in your tool too.`,
     );
   return {
     ok: true,
@@ -228,6 +269,7 @@ export function recognisedRotation(
     format: { toolId: id, label, form },
     ...describeRotation(q),
     length: 1,
+    lengthText: '1',
     notUnit: false,
     asWritten: u,
     notes: all,

@@ -127,7 +127,8 @@ export function readAngle(
 export function splitList(s: Slot): Slot[] {
   const t = trimSlot(s);
   if (t.text === '') return [];
-  const separator = /[,;]/.test(t.text) ? /[,;\n]/g : /\s+/g;
+  // One comma or semicolon and the spaces and line breaks around it are one separator (";⏎" too).
+  const separator = /[,;]/.test(t.text) ? /\s*[,;]\s*|\s*\n\s*/g : /\s+/g;
   const pieces: Slot[] = [];
   let start = 0;
   for (const m of t.text.matchAll(separator)) {
@@ -159,7 +160,53 @@ export function quoted(s: Slot): string | null {
   return m ? m[2]! : null;
 }
 
-/** Reads `count` numbers from slots, failing at the first missing or extra one. */
+/**
+ * What a wrong count says when the text has a decimal comma, in parseNumbers's words
+ * (src/widgets/numbers.ts): "“0,7071” looks like a decimal comma; write decimals with a point, as
+ * in 0.7071".
+ */
+export const decimalCommaReason = (numeral: string): string =>
+  `“${numeral}” looks like a decimal comma; write decimals with a point, as in 0.7071`;
+
+/**
+ * The first decimal comma in text[from, to): a comma between two digits ("0,7071"), with its
+ * numeral, or null. Only asked when the count is wrong: "0,0,0,1" is four numbers.
+ */
+export function decimalComma(
+  text: string,
+  from = 0,
+  to = text.length,
+): { at: number; numeral: string } | null {
+  const re = /\d+,\d+/g;
+  re.lastIndex = from;
+  const m = re.exec(text);
+  return m === null || m.index + m[0].length > to ? null : { at: m.index, numeral: m[0] };
+}
+
+/**
+ * Fails at the first empty slot ("0.7071,, 0": "Expected a number between the commas at
+ * character 8"), pointing at the separator after the gap; does nothing when every slot has text.
+ */
+export function expectNoGap(text: string, slots: readonly Slot[]): void {
+  const gap = slots.find((s) => s.text.trim() === '');
+  if (gap === undefined) return;
+  const at = trimSlot(gap).at;
+  const before = text.slice(0, at).trimEnd().slice(-1);
+  const after = text[at] ?? '';
+  const names: Readonly<Record<string, string>> = { ',': 'commas', ';': 'semicolons' };
+  fail(
+    text,
+    at,
+    before === after && names[after] !== undefined
+      ? `a number between the ${names[after]}`
+      : `a number after “${before}”`,
+  );
+}
+
+/**
+ * Reads `count` numbers from slots, failing at an empty slot, or at the first missing or extra
+ * one (at the first decimal comma when the text has one: "0,7071" is two numbers here).
+ */
 export function expectCount(
   text: string,
   slots: readonly Slot[],
@@ -167,14 +214,16 @@ export function expectCount(
   what: string,
   end: number,
 ): void {
+  expectNoGap(text, slots);
   if (slots.length === count) return;
-  if (slots.length < count)
-    fail(
-      text,
-      slots.length === 0 ? end : end - 1,
-      `${count} numbers for ${what} (got ${slots.length})`,
-    );
-  fail(text, slots[count]!.at, `${count} numbers for ${what}, not ${slots.length}`);
+  const comma = decimalComma(text, slots[0]?.at ?? end, end);
+  const expected =
+    slots.length < count
+      ? `${count} numbers for ${what} (got ${slots.length})`
+      : `${count} numbers for ${what}, not ${slots.length}`;
+  if (comma !== null) fail(text, comma.at, expected, '', decimalCommaReason(comma.numeral));
+  if (slots.length < count) fail(text, slots.length === 0 ? end : end - 1, expected);
+  fail(text, slots[count]!.at, expected);
 }
 
 /** A recogniser: a head that marks the syntax, and the reader of the whole paste once it matched. */

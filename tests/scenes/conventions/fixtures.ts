@@ -363,6 +363,70 @@ export const FIXTURES: readonly Fixture[] = [
     q: Q.quat(0.5, 0.5, 0.5, 0.5),
     eps: 1e-12,
   },
+  {
+    // w last is nobody's in particular: not claimed as the lecture's.
+    name: 'labelled tuple, w last',
+    text: '(x, y, z, w) = (0, 0.7071, 0, 0.7071)',
+    toolId: null,
+    q: turn('y', 90),
+    eps: P4,
+  },
+  {
+    name: 'MATLAB display with its header',
+    text: 'q = quaternion\n\n     0.7071 +      0i + 0.7071j +      0k',
+    toolId: 'matlab',
+    q: turn('y', 90),
+    eps: P4,
+  },
+  {
+    name: 'MATLAB display, ans = and the header on its own line',
+    text: 'ans = \n\n  quaternion\n\n     0.7071 + 0.7071i +      0j +      0k\n',
+    toolId: 'matlab',
+    q: turn('x', 90),
+    eps: P4,
+  },
+  {
+    name: 'MATLAB column with semicolons and line breaks',
+    text: 'R.from_quat([0.5; 0.5;\n 0.5; 0.5])',
+    toolId: 'scipy',
+    q: Q.quat(0.5, 0.5, 0.5, 0.5),
+    eps: 1e-12,
+  },
+  {
+    name: '3×3 printed to 4 decimals',
+    text: '0.7071 0 0.7071\n0 1 0\n-0.7071 0 0.7071',
+    toolId: null,
+    q: turn('y', 45),
+    eps: P4,
+  },
+  {
+    name: '3×3 printed to 5 decimals (numpy)',
+    text: '[[ 0.70711  0.       0.70711]\n [ 0.       1.       0.     ]\n [-0.70711  0.       0.70711]]',
+    toolId: null,
+    q: turn('y', 45),
+    eps: 1e-5,
+  },
+  {
+    name: '3×3 printed to 6 decimals, e-notation',
+    text: '7.071068e-01 -7.071068e-01 0\n7.071068e-01 7.071068e-01 0\n0 0 1',
+    toolId: null,
+    q: turn('z', 45),
+    eps: 1e-6,
+  },
+  {
+    name: 'SciPy from_matrix printed to 4 decimals',
+    text: 'R.from_matrix([[0.7071, -0.7071, 0], [0.7071, 0.7071, 0], [0, 0, 1]])',
+    toolId: 'scipy',
+    q: turn('z', 45),
+    eps: P4,
+  },
+  {
+    name: '4×4 printed to 4 decimals',
+    text: '0.7071 0 0.7071 1\n0 1 0 2\n-0.7071 0 0.7071 3\n0 0 0 1',
+    toolId: null,
+    q: turn('y', 45),
+    eps: P4,
+  },
 ];
 
 /** Four bare numbers: both readings, and the source the shape suggests (null: none). */
@@ -436,6 +500,24 @@ export const BARE_FIXTURES: readonly BareFixture[] = [
     likely: 0,
     source: 'matlab',
   },
+  {
+    // Unity's parentheses say w last, the numbers say the identity w first: unknown, not either.
+    name: 'parentheses, the identity w first',
+    text: '(1, 0, 0, 0)',
+    wFirst: Q.IDENTITY,
+    wLast: Q.I,
+    likely: null,
+    source: 'unity',
+  },
+  {
+    // Nothing in the text: the simpler reading (the identity, w first) is the likelier.
+    name: 'plain commas, the identity w first',
+    text: '1, 0, 0, 0',
+    wFirst: Q.IDENTITY,
+    wLast: Q.I,
+    likely: 0,
+    source: null,
+  },
 ];
 
 /** Pastes that must fail: where (offset) and a piece of the message. */
@@ -464,4 +546,37 @@ export const BAD_PASTES: readonly { text: string; at: number; message: RegExp }[
   { text: "new THREE.Euler(0, 0, 0, 'XYX')", at: 25, message: /three different axes/ },
   { text: 'Quaternion.Euler(30, 45)', at: 23, message: /3 numbers for three angles/ },
   { text: '1 0 0 1\n0 1 0 1\n0 0 1 1\n1 1 1 1', at: 0, message: /0 0 0 1/ },
+  // Printed digits: 2 decimals are too few (|MᵀM − I| = 8.2e-3 > 1e-3); 6 decimals written claim
+  // 1e-5, which 0.707100 misses; a printed reflection stays refused.
+  { text: '0.71 0 0.71\n0 1 0\n-0.71 0 0.71', at: 0, message: /not orthonormal.*tolerance 0\.001/ },
+  {
+    text: '0.707100 0 0.707100\n0 1 0\n-0.707100 0 0.707100',
+    at: 0,
+    message: /not orthonormal \(max \|MᵀM − I\| = 1\.92e-5\); tolerance 0\.00001/,
+  },
+  { text: '0.7071 0 0.7071\n0 1 0\n0.7071 0 -0.7071', at: 0, message: /a reflection/ },
+  // Decimal commas: the count is wrong, and the message says why.
+  {
+    text: '0,7071, 0, 0,7071, 0',
+    at: 0,
+    message:
+      /6 numbers: 4 make a quaternion.*; “0,7071” looks like a decimal comma; write decimals with a point, as in 0\.7071/,
+  },
+  {
+    text: 'new THREE.Quaternion(0,7071, 0, 0,7071, 0)',
+    at: 21,
+    message: /4 numbers for x, y, z, w, not 6 .*write decimals with a point, as in 0\.7071/,
+  },
+  // An empty slot is pointed at, not counted.
+  {
+    text: '0.7071,, 0, 0.7071',
+    at: 7,
+    message: /^Expected a number between the commas at character 8; found “,”/,
+  },
+  {
+    text: 'new THREE.Quaternion(0, 0.7071,, 0, 0.7071)',
+    at: 31,
+    message: /^Expected a number between the commas at character 32/,
+  },
+  { text: 'new THREE.Quaternion(0, 0, 0, 1,)', at: 32, message: /^Expected a number after “,”/ },
 ];

@@ -14,12 +14,24 @@ function numbers(value: unknown, out: number[] = []): number[] {
   return out;
 }
 
+/** Every { length, lengthText } in a result, however deep: a non-zero length is never written 0. */
+function sizes(value: unknown, out: { length: number; lengthText: string }[] = []) {
+  if (value !== null && typeof value === 'object') {
+    if ('lengthText' in value) out.push(value as { length: number; lengthText: string });
+    for (const v of Object.values(value)) sizes(v, out);
+  }
+  return out;
+}
+
 /** parsePaste's promise for one text: no throw, every number finite, failures placed and explained. */
 function check(text: string): void {
   const r = parsePaste(text);
   const bad = numbers(r).filter((x) => !Number.isFinite(x));
   if (bad.length > 0)
     throw new Error(`${JSON.stringify(text)} gave ${bad.join(', ')}: ${JSON.stringify(r)}`);
+  for (const s of sizes(r))
+    if (s.length !== 0 && /^[−-]?0$/.test(s.lengthText))
+      throw new Error(`${JSON.stringify(text)}: |q| = ${s.length} written ${s.lengthText}`);
   if (!r.ok) {
     expect(r.message).toMatch(/^Expected /);
     expect(r.at).toBeGreaterThanOrEqual(0);

@@ -2,9 +2,25 @@
 // forms read both ways, and every bad paste told what was expected and where reading stopped.
 import { describe, expect, it } from 'vitest';
 import * as Q from '../../../src/math/quaternion';
-import { parsePaste } from '../../../src/scenes/conventions/paste';
+import { parsePaste, type Ambiguous, type Recognised } from '../../../src/scenes/conventions/paste';
+import { SAME_BOTH_WAYS } from '../../../src/scenes/conventions/paste-bare';
+import { formatMagnitude } from '../../../src/scenes/conventions/paste-result';
 import { expectCloseUpToSign } from '../../support/close';
 import { BAD_PASTES, BARE_FIXTURES, FIXTURES, turn } from './fixtures';
+
+/** The paste, recognised (else the test fails with what it was). */
+function recognised(text: string): Recognised {
+  const r = parsePaste(text);
+  if (!r.ok || r.kind !== 'recognised') throw new Error(`not recognised: ${JSON.stringify(r)}`);
+  return r;
+}
+
+/** The paste, read both ways (else the test fails with what it was). */
+function ambiguous(text: string): Ambiguous {
+  const r = parsePaste(text);
+  if (!r.ok || r.kind !== 'ambiguous') throw new Error(`not ambiguous: ${JSON.stringify(r)}`);
+  return r;
+}
 
 describe('parsePaste: recognised syntax', () => {
   for (const f of FIXTURES) {
@@ -78,6 +94,45 @@ describe('parsePaste: recognised syntax', () => {
   });
 });
 
+describe('parsePaste: printed matrices and sizes', () => {
+  it('reads a matrix printed to 4 decimals as the nearest rotation, and says so', () => {
+    const r = recognised('0.7071 0 0.7071\n0 1 0\n-0.7071 0 0.7071');
+    expect(r.description).toBe('45° about y');
+    expect(Q.isUnit(r.q)).toBe(true);
+    expect(r.notes).toContain(
+      'Printed to 4 decimals: |MᵀM − I| = 1.92e−5, read as the nearest rotation.',
+    );
+    // An exact matrix carries no such note.
+    expect(recognised('0 -1 0\n1 0 0\n0 0 1').notes.join(' ')).not.toMatch(/Printed/);
+  });
+
+  it('writes tiny and huge lengths in e-notation, never as 0', () => {
+    const tiny = recognised('new THREE.Quaternion(1e-200, 0, 0, 1e-200)');
+    expect(tiny.notUnit).toBe(true);
+    expect(tiny.lengthText).toBe('1.41e−200');
+    expect(tiny.notes.join(' ')).toMatch(/\|q\| = 1\.41e−200, not 1/);
+    expect(tiny.notes.join(' ')).not.toMatch(/\|q\| = 0\b/);
+    expect(recognised('new THREE.Quaternion(0, 0, 0, 3e200)').lengthText).toBe('3.00e200');
+    expect(ambiguous('1e-200, 0, 0, 1e-200').readings[0].lengthText).toBe('1.41e−200');
+    expect(recognised('new THREE.Quaternion(0, 0, 0, 2)').lengthText).toBe('2');
+  });
+
+  it('formatMagnitude: formatShort from 1e-4 to 1e6, else 3 significant digits and a true minus', () => {
+    const cases: [number, string][] = [
+      [0, '0'],
+      [1.5, '1.5'],
+      [0.999990409954, '0.99999'],
+      [1e-4, '0.0001'],
+      [9.99e-5, '9.99e−5'],
+      [-2.5e-7, '−2.50e−7'],
+      [999999, '999999'],
+      [1e6, '1.00e6'],
+      [5e-324, '4.94e−324'],
+    ];
+    for (const [x, text] of cases) expect(formatMagnitude(x)).toBe(text);
+  });
+});
+
 describe('parsePaste: four bare numbers', () => {
   for (const f of BARE_FIXTURES) {
     it(`${f.name}: ${f.text.replace(/\n/g, '⏎')}`, () => {
@@ -121,6 +176,89 @@ describe('parsePaste: four bare numbers', () => {
     expect(r.fingerprint.cosine).toMatch(
       /first number .* 90° about z; read w last, the last number .* 90° about x/,
     );
+  });
+});
+
+describe('parsePaste: bare numbers, likely, verdict and frames', () => {
+  const NAMES = ['w first', 'w last'] as const;
+
+  it('never has likely and the verdict disagree; the cosine line leads with the likely reading', () => {
+    const texts = [
+      ...BARE_FIXTURES.map((f) => f.text),
+      '(1, 0, 0, 0)',
+      '[1, 0, 0, 0]',
+      '1 0 0 0',
+      '0 0 0 1',
+      '(0.7071, 0.7071, 0, 0)',
+      '0.1, 0.2, 0.3, 0.9',
+    ];
+    for (const text of texts) {
+      const r = ambiguous(text);
+      const { verdict, cosine } = r.fingerprint;
+      if (r.likely !== null) {
+        expect(cosine.startsWith(`Read ${NAMES[r.likely]}`), text).toBe(true);
+        if (verdict !== null)
+          expect(verdict.startsWith(`Read ${NAMES[r.likely]}`), text).toBe(true);
+      }
+      if (verdict?.includes('likelier')) expect(r.likely, text).not.toBeNull();
+      // Both readings are explained, neither alone.
+      expect(cosine, text).toMatch(/Read w (first|last), .*; read w (first|last), /);
+    }
+  });
+
+  it('says both when the source and the simpler reading point apart, and leaves likely unknown', () => {
+    const r = ambiguous('(1, 0, 0, 0)');
+    expect(r.likely).toBeNull();
+    expect(r.fingerprint.verdict).toMatch(
+      /^Unity's Debug\.Log prints \(x, y, z, w\), but read that way this is 180° about x; read w first it is the identity/,
+    );
+    expect(r.fingerprint.verdict).not.toMatch(/likelier/);
+    expect(r.fingerprint.cosine).toMatch(/the first number \(1\) is cos\(θ\/2\) of the identity/);
+  });
+
+  it('reads numbers that are the same rotation both ways as recognised, with nothing to pick', () => {
+    for (const text of [
+      '(0.5, 0.5, 0.5, 0.5)',
+      '0.5 0.5 0.5 0.5',
+      '[-0.5, 0.5, -0.5, 0.5]',
+      '1, 1, 1, 1',
+    ]) {
+      const r = recognised(text);
+      expect(r.format).toEqual({ toolId: null, label: SAME_BOTH_WAYS, form: 'quaternion' });
+      expect(r.notes.join(' ')).toMatch(/the same rotation: there is nothing to decide/);
+      expectCloseUpToSign(
+        r.q,
+        Q.normalize(
+          Q.quat(...(text.match(/-?[\d.]+/g)!.map(Number) as [number, number, number, number])),
+        ),
+        1e-12,
+      );
+    }
+    expect(recognised('1, 1, 1, 1')).toMatchObject({ notUnit: true, length: 2 });
+  });
+
+  it("gives Unity's own reading of Debug.Log's numbers, as its code would paste", () => {
+    const log = ambiguous('(0.00000, 0.70711, 0.00000, 0.70711)');
+    const code = recognised('new Quaternion(0f, 0.7071f, 0f, 0.7071f)');
+    if (log.toolReading === undefined) throw new Error('no toolReading');
+    expect(log.toolReading.toolId).toBe('unity');
+    expectCloseUpToSign(log.toolReading.reading.q, code.q, 1e-4);
+    expectCloseUpToSign(log.toolReading.asWritten, code.asWritten, 1e-4);
+    expect(log.toolReading.reading.description).toBe('90° about −y');
+    expect(log.readings[1].description).toBe('90° about y');
+    expect(log.hint).toMatch(
+      /Both readings are in the lecture's axes .*90° about y in Unity's axes, which is 90° about −y in the lecture's/,
+    );
+    // A source in the lecture's axes has none.
+    expect(ambiguous('[0, 0, 0, 1]').toolReading).toBeUndefined();
+    expect(ambiguous('0.7071, 0, 0, 0.7071').toolReading).toBeUndefined();
+  });
+
+  it('claims no tool for the w-last labelled tuple, and the lecture for w first', () => {
+    const last = recognised('(x, y, z, w) = (0, 0.7071, 0, 0.7071)');
+    expect(last.format.toolId).toBeNull();
+    expect(last.format.label).not.toMatch(/lecture/);
+    expect(recognised('(w, x, y, z) = (0.7071, 0, 0.7071, 0)').format.toolId).toBe('lecture');
   });
 });
 
