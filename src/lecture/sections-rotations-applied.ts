@@ -64,7 +64,8 @@ export const appliedSections: readonly Section[] = [
       tex`Three more things differ between tools. The product rule: Hamilton's $ij = k$ (the lecture) or JPL's $ij = -k$, which multiplies in the opposite order. The sense: an active $q$ moves points, $p' = qpq^{-1}$, while a passive one re-expresses them in turned axes, which is the inverse turn $q^*$. And the axes: Unity's $z$ points into the screen, a left-handed frame, and ROS and Blender put $z$ up. A mirror keeps $w$ and flips the vector part as a pseudovector, so moving a quaternion from Unity to three.js negates $x$ and $y$, not $z$. The folded tables hold the checks that tell these apart and the same rotation written for every tool.`,
     ],
     formulas: [
-      tex`q = (w, x, y, z) \;\;\text{(the lecture, Eigen, MATLAB, Blender)} \qquad q = [x, y, z, w] \;\;\text{(three.js, Unity, ROS, glTF, SciPy)}`,
+      tex`q = (w, x, y, z) \;\;\text{(the lecture, Eigen, MATLAB, Blender)}`,
+      tex`q = [x, y, z, w] \;\;\text{(three.js, Unity, ROS, glTF, SciPy)}`,
       tex`\text{JPL: } ij = -k, \quad q_1 \otimes q_2 = q_2 q_1 \qquad \text{passive: } R = M^{\mathsf T}, \quad q \mapsto q^*`,
       tex`\text{Unity} \to \text{three.js:} \quad (x, y, z) \mapsto (x, y, -z), \qquad (x, y, z, w) \mapsto (-x, -y, z, w)`,
     ],

@@ -52,6 +52,13 @@ export function orderedQuat(
   return `(${names.map((n) => `${n} ${shown[n]}`).join(', ')})`;
 }
 
+/** A quaternion written as (scalar, vector) in symbols, in the page's order: "(cos θ, v sin θ)" or "(v sin θ, cos θ)". */
+export const orderedParts = (
+  scalar: string,
+  vector: string,
+  order: QuatOrder = quatOrder.get().order,
+): string => (order === 'wxyz' ? `(${scalar}, ${vector})` : `(${vector}, ${scalar})`);
+
 /** A quaternion readout in the page's order, each component named: "(w 0.949, x 0.200, …)". */
 export const formatQuat = (q: { w: number; x: number; y: number; z: number }, digits = 3): string =>
   orderedQuat({

@@ -49,7 +49,11 @@ describeInBrowser('printed handout', { timeout: 300_000 }, () => {
         kind: (f as HTMLElement).dataset.sceneKind ?? '',
         state: (f as HTMLElement).dataset.sceneState ?? '',
         frames: Number((f as HTMLElement).dataset.frames ?? 0),
-        readout: (f.querySelector('.scene-readout') as HTMLElement | null)?.innerText ?? '',
+        // The first readout on show (a hidden one is not printed).
+        readout:
+          [...f.querySelectorAll<HTMLElement>('.scene-readout')].find(
+            (r) => r.getClientRects().length > 0,
+          )?.innerText ?? '',
       })),
     );
     // The printed layout, measured at the printable width (the steps are all in the page now),

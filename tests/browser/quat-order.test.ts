@@ -35,6 +35,7 @@ describeInBrowser('the page-wide quaternion order', { timeout: 240_000 }, () => 
         'arcball',
         'belt-trick',
         'cardan-orders',
+        'conventions',
         'gimbal-lock',
         'great-circle',
         'hypersphere',

@@ -26,7 +26,7 @@ describeInBrowser('scene belt-trick', () => {
     await untangle.fill('100');
     await expect.poll(() => frame.getAttribute('data-flat')).toBe('true');
     expect(await frameText(page, ID)).toMatch(
-      /the object’s q = \(1\.0000, 0\.0000, 0\.0000, 0\.0000\) {2}= \+1/,
+      /the object’s q = \(w 1\.0000, x 0\.0000, y 0\.0000, z 0\.0000\) {2}= \+1/,
     );
     expect(await frameText(page, ID)).toMatch(/360° \+ 360° = 720°/);
 

@@ -18,8 +18,10 @@ describeInBrowser('scene cardan-orders', () => {
     expect(await page.getAttribute(scenes.frameOf(ID), 'data-overlap')).toBe('true');
     const text = await check.frameText(page, ID);
     expect(text).toMatch(/equal up to sign/);
-    expect(text).toMatch(/q_A = \(0\.000, 0\.000, 0\.000, −1\.000\)/);
-    expect(text).toMatch(/q_B = \(0\.000, 0\.000, 0\.000, 1\.000\)\s+q_B = −q_A: equal up to sign/);
+    expect(text).toMatch(/q_A = \(w 0\.000, x 0\.000, y 0\.000, z −1\.000\)/);
+    expect(text).toMatch(
+      /q_B = \(w 0\.000, x 0\.000, y 0\.000, z 1\.000\)\s+q_B = −q_A: equal up to sign/,
+    );
   });
 
   it('typing a different roll for B separates the ghosts; switching orders of the same triple too', async () => {

@@ -66,7 +66,10 @@ describeInBrowser('the conventions scene', { timeout: 240_000 }, () => {
       const before = await shownQ(page);
       await paste(page, b.text);
       const readings = frame(page).locator('.conventions-reading');
-      await expect.poll(() => readings.count(), { message: b.name }).toBe(2);
+      // Both orders; and where the shape names a tool with other axes (Unity), its own reading too.
+      const parsed = parsePaste(b.text);
+      const toolReading = parsed.ok && parsed.kind === 'ambiguous' ? parsed.toolReading : undefined;
+      await expect.poll(() => readings.count(), { message: b.name }).toBe(toolReading ? 3 : 2);
       // Nothing changes in the picture until the reader commits.
       expect(Q.equals(await shownQ(page), before), b.name).toBe(true);
       expect(await resultText(page), b.name).toMatch(/Which does your tool print\?/);
@@ -74,6 +77,16 @@ describeInBrowser('the conventions scene', { timeout: 240_000 }, () => {
       await expectShown(page, b.wLast, 1e-4, `${b.name}, w last`);
       await frame(page).getByRole('button', { name: 'My tool writes (w, x, y, z)' }).click();
       await expectShown(page, b.wFirst, 1e-4, `${b.name}, w first`);
+      if (toolReading) {
+        const name = tool(toolReading.toolId).name;
+        await frame(page)
+          .getByRole('button', { name: `It came from ${name}` })
+          .click();
+        await expectShown(page, toolReading.reading.q, 1e-12, `${b.name}, in ${name}’s axes`);
+        expect(await frame(page).locator('.conventions-frame').innerText()).toMatch(
+          new RegExp(`^${name}: .*-handed`),
+        );
+      }
     }
   });
 

@@ -32,7 +32,15 @@ async function typeAngle(page: Page, name: string, degrees: number): Promise<voi
 async function readQuat(page: Page): Promise<number[]> {
   const text = await page.locator(`${FRAME} .scene-readout`, { hasText: 'q =' }).innerText();
   const inner = text.slice(text.lastIndexOf('(') + 1, text.lastIndexOf(')'));
-  return inner.split(',').map((s) => Number(s.trim().replace('\u2212', '-')));
+  // "w 0.9490, x 0.1996, …": each component after its name.
+  return inner.split(',').map((s) =>
+    Number(
+      s
+        .trim()
+        .replace(/^[wxyz] /, '')
+        .replace('\u2212', '-'),
+    ),
+  );
 }
 
 describeInBrowser('scene gimbal-lock', { timeout: 180_000 }, () => {

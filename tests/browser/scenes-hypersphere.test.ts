@@ -67,7 +67,7 @@ describeInBrowser('scene hypersphere', () => {
     await followLink(page, 'q-and-minus-q');
     expect(await data(page, 'mode')).toBe('slerp');
     const text = await frameText(page, ID);
-    expect(text).toMatch(/q₀ = \(−0\.766, [^)]*\), q₁ = \(0\.766, /);
+    expect(text).toMatch(/q₀ = \(w −0\.766, [^)]*\), q₁ = \(w 0\.766, /);
     expect(text).not.toMatch(BAD_TEXT);
     expect(await page.locator(scenes.frameOf(ID)).locator('.s3-link-note').isHidden()).toBe(true);
     expect(app.errors).toEqual([]);

@@ -18,10 +18,10 @@ describeInBrowser('scene keyframe-interpolation', () => {
     await check.drawsAndIdles(app, ID, 'scenes-keyframe-interpolation');
     const text = await check.frameText(app.page, ID);
     expect(text).toMatch(
-      /Euler \(left\): angles \(90\.0°, 90\.0°, 0\.0°\), q = \(0\.500, 0\.500, 0\.500, −0\.500\); 120\.0° from the start/,
+      /Euler \(left\): angles \(90\.0°, 90\.0°, 0\.0°\), q = \(w 0\.500, x 0\.500, y 0\.500, z −0\.500\); 120\.0° from the start/,
     );
     expect(text).toMatch(
-      /Slerp \(right\): q = \(0\.707, 0\.000, 0\.000, −0\.707\).*90\.0° from the start, speed 45\.0°\/s/,
+      /Slerp \(right\): q = \(w 0\.707, x 0\.000, y 0\.000, z −0\.707\).*90\.0° from the start, speed 45\.0°\/s/,
     );
     expect(text).toMatch(/gimbal lock at t = 0\.50/);
   });

@@ -277,7 +277,7 @@ describeInBrowser('part-2 scenes', () => {
     expect(await frame.locator('[data-value="inverse-q1"] .calc-value').innerText()).toBe(
       formatQuatValue(Q.inverse(big)),
     );
-    expect(formatQuatValue(Q.inverse(big))).toMatch(/^\(5e−7, −5e−7, −1\.5e−12, −2e−12\)$/);
+    expect(formatQuatValue(Q.inverse(big))).toMatch(/^\(w 5e−7, x −5e−7, y −1\.5e−12, z −2e−12\)$/);
 
     // Presets and axis + angle.
     await q1.getByRole('button', { name: 'Set q₁ to k' }).click();
@@ -285,7 +285,7 @@ describeInBrowser('part-2 scenes', () => {
     // Switching q₂ = j to axis + angle shows j's own axis and angle (not the fields' old values).
     await frame.locator('[data-quat="q2"]').getByLabel('Axis + angle').check();
     expect(await frame.locator('[data-quat="q2"] .calc-axis-result').innerText()).toMatch(
-      /= \(0, 0, 1, 0\)$/,
+      /= \(w 0, x 0, y 1, z 0\)$/
     );
     const q2Axis = await Promise.all(
       ['ax', 'ay', 'az', 'angle'].map((f) =>
@@ -318,7 +318,7 @@ describeInBrowser('part-2 scenes', () => {
     }
     await q1.getByRole('button', { name: 'Set q₁ to i' }).click();
     expect(await frame.locator('[data-value="vector-product"] .calc-value').innerText()).toBe(
-      '(0, 0, 0, 0)',
+      '(w 0, x 0, y 0, z 0)',
     );
     expect(await frame.innerText()).not.toMatch(/\de−1[4-9]/);
     await saveScreenshot(page, '#scene-quaternion-calculator', 'ops-calculator-zero-and-axis');
@@ -341,7 +341,7 @@ describeInBrowser('part-2 scenes', () => {
       .poll(() => live.innerText())
       .toBe(
         `q₁q₂ = ${formatQuatValue(Q.multiply(Q.quat(0, 2, 0, 0), Q.J))} · ` +
-          `q₂q₁ = ${formatQuatValue(Q.multiply(Q.J, Q.quat(0, 2, 0, 0)))}, as (w, x, y, z)`,
+          `q₂q₁ = ${formatQuatValue(Q.multiply(Q.J, Q.quat(0, 2, 0, 0)))}`,
       );
     // The products themselves start below the screen; the line sits inside it, under the field.
     const inView = (selector: string) =>

@@ -58,7 +58,9 @@ describeInBrowser('scene quaternion-matrix', () => {
     >[0];
     const r = fromRotationMatrix(m);
     expect(await page.locator(`${frameOf(ID)} [data-method="robust"]`).innerText()).toContain(
-      [r.w, r.x, r.y, r.z].map((c) => (c < 0 ? '−' : '') + Math.abs(c).toFixed(6)).join(', '),
+      (['w', 'x', 'y', 'z'] as const)
+        .map((n) => `${n} ${r[n] < 0 ? '−' : ''}${Math.abs(r[n]).toFixed(6)}`)
+        .join(', '),
     );
     await page
       .locator(`${frameOf(ID)} table[data-matrix="LR"] td`)

@@ -7,7 +7,14 @@ import { slider } from '../../widgets/slider';
 import { describeViewport, readout } from '../../widgets/controls';
 import { applyPose } from '../shared/three-adapter';
 import * as V from '../../math/vec3';
-import { degToRad, formatDegrees, formatQuat, formatVec3, radToDeg } from '../../widgets/numbers';
+import {
+  degToRad,
+  formatDegrees,
+  formatQuat,
+  formatVec3,
+  orderedParts,
+  radToDeg,
+} from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { createStore } from '../../state/store';
@@ -108,7 +115,7 @@ export function mount(view: SceneView): MountedScene {
     const pic = actionPicture(axisFromAngles(s.axis), s.halfAngle, P);
     theta.show(Math.round(radToDeg(s.halfAngle) * 10) / 10);
     turnLine.textContent = `θ = ${formatDegrees(s.halfAngle)}  →  p turns by 2θ = ${formatDegrees(pic.measuredTurn)} (measured from w to w′)`;
-    qLine.textContent = `v = ${formatVec3(pic.axis)}   q = (cos θ, v sin θ) = ${formatQuat(pic.q, 3)}`;
+    qLine.textContent = `v = ${formatVec3(pic.axis)}   q = ${orderedParts('cos θ', 'v sin θ')} = ${formatQuat(pic.q, 3)}`;
     pointsLine.textContent = `p = ${formatVec3(P)}   p′ = q p q⁻¹ = ${formatVec3(pic.image)}`;
     splitLine.textContent = `along v: (p·v)v = ${formatVec3(pic.along)} (stays)   across: w = ${formatVec3(pic.perpendicular)}, |w′| − |w| = ${Math.abs(pic.lengthChange) < 5e-13 ? '0' : pic.lengthChange.toExponential(1)}`;
     caption.textContent = s.highlight

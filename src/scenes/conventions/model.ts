@@ -22,8 +22,8 @@ export const CONVENTIONS_POSE: OrbitPose = {
 };
 
 /** Where the two small sets of axes stand, left and right of the aeroplane, and their length. */
-const LECTURE_AXES_AT = V.vec3(-2.7, -1.3, 0);
-const TOOL_AXES_AT = V.vec3(2.7, -1.3, 0);
+const LECTURE_AXES_AT = V.vec3(-2.4, -1.3, 0);
+const TOOL_AXES_AT = V.vec3(2.3, -1.3, 0);
 const AXIS_LENGTH = 0.9;
 const AXIS_COLOURS = [0xc62828, 0x2e7d32, 0x1f4fd1] as const;
 const AXIS_CLASSES = ['lbl-x', 'lbl-y', 'lbl-z'] as const;
@@ -43,7 +43,7 @@ export interface ConventionsPicture {
 /** The scene graph and the labels over it; `place` draws a picture, `dispose` frees the labels. */
 export interface ConventionsModel {
   readonly scene: THREE.Scene;
-  place(p: ConventionsPicture, width: number, height: number): void;
+  place(p: ConventionsPicture, pose: OrbitPose, width: number, height: number): void;
   dispose(): void;
 }
 
@@ -67,52 +67,35 @@ export function buildConventionsModel(viewport: HTMLElement): ConventionsModel {
   const toolAxes = buildAxes(scene);
   const labels: Labels = createLabels(viewport, 'conventions-labels');
 
-  const put = (
-    key: string,
-    text: string,
-    at: Vec3,
-    cls: string,
-    width: number,
-    height: number,
-  ): void => {
-    labels.label(key, text, cls);
-    labels.place(key, at, CONVENTIONS_POSE, width, height);
-  };
-
   return {
     scene,
-    place(p, width, height) {
+    place(p, pose, width, height) {
+      const put = (key: string, text: string, at: Vec3, cls: string): void => {
+        labels.label(key, text, cls);
+        labels.place(key, at, pose, width, height);
+      };
       setOrientation(plane, p.q);
       const turned = p.angleDegrees > 0.05;
       axisArrow.set(V.scale(p.axis, -1.9), V.scale(p.axis, 1.9));
       axisArrow.group.visible = turned;
       labels.label('axis', `axis, ${p.angleDegrees.toFixed(1)}°`, 'lbl-turn').hidden = !turned;
-      if (turned) labels.place('axis', V.scale(p.axis, 2.15), CONVENTIONS_POSE, width, height);
+      if (turned) labels.place('axis', V.scale(p.axis, 2.2), pose, width, height, 0, -14);
       for (let i = 0; i < 3; i++) {
         const lectureDir = V.scale(BASIS[i]!, AXIS_LENGTH);
         lectureAxes[i]!.set(LECTURE_AXES_AT, V.add(LECTURE_AXES_AT, lectureDir));
         const toolDir = V.scale(vectorFromFrame(BASIS[i]!, p.toolFrame), AXIS_LENGTH);
         toolAxes[i]!.set(TOOL_AXES_AT, V.add(TOOL_AXES_AT, toolDir));
         const tip = (at: Vec3, d: Vec3) => V.add(at, V.scale(d, 1.25));
-        put(`l${i}`, NAMES[i]!, tip(LECTURE_AXES_AT, lectureDir), AXIS_CLASSES[i]!, width, height);
-        put(`t${i}`, NAMES[i]!, tip(TOOL_AXES_AT, toolDir), AXIS_CLASSES[i]!, width, height);
+        put(`l${i}`, NAMES[i]!, tip(LECTURE_AXES_AT, lectureDir), AXIS_CLASSES[i]!);
+        put(`t${i}`, NAMES[i]!, tip(TOOL_AXES_AT, toolDir), AXIS_CLASSES[i]!);
       }
       const below = V.vec3(0, -0.75, 0);
-      put(
-        'lname',
-        'the lecture, three.js: right-handed',
-        V.add(LECTURE_AXES_AT, below),
-        'lbl-frame',
-        width,
-        height,
-      );
+      put('lname', 'lecture: right-handed', V.add(LECTURE_AXES_AT, below), 'lbl-frame');
       put(
         'tname',
         `${p.toolName}: ${p.toolHanded}-handed`,
         V.add(TOOL_AXES_AT, below),
         'lbl-frame',
-        width,
-        height,
       );
     },
     dispose() {

@@ -1,18 +1,26 @@
-// Scene "conventions" (a Rosetta stone, after "Notation" and "Rot. Matrix to Quaternion"): paste a
-// rotation from three.js, Unity, ROS, Eigen, SciPy, MATLAB, glTF or Blender; the scene says whose
-// syntax it recognised and shows the rotation, on the aeroplane, beside the lecture's axes and the
-// tool's. Four bare numbers are read both ways until the reader says which their tool prints.
-// Folded below: copy it into every tool, two tools side by side, all 12 Euler orders, three checks.
+// Scene "conventions" (a Rosetta stone, after "Rot. Matrix to Quaternion"): paste a rotation from
+// three.js, Unity, ROS, Eigen, SciPy, MATLAB, glTF or Blender; the scene says whose syntax it
+// recognised and shows the rotation on the aeroplane, beside the lecture's axes and the tool's.
+// Four bare numbers are read both ways until the reader says which their tool prints. Drag the
+// picture to look round it. Folded below: the lines it copies, two tools side by side, all 12
+// Euler orders, the three checks, and the page-wide order.
 import { PerspectiveCamera } from 'three';
 import { handedness } from '../../math/conventions';
 import type { EulerFrame, EulerSequence } from '../../math/euler';
 import * as Q from '../../math/quaternion';
-import type { Quat } from '../../math/quaternion';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { createStore } from '../../state/store';
-import { describeViewport, disclosure, elementMaker, readout } from '../../widgets/controls';
-import { formatQuat, radToDeg } from '../../widgets/numbers';
+import {
+  caption,
+  describeViewport,
+  disclosure,
+  elementMaker,
+  readout,
+} from '../../widgets/controls';
+import { degToRad, formatQuat, radToDeg } from '../../widgets/numbers';
+import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import { quatOrderSwitch } from '../../widgets/quat-order-switch';
+import { orbitBy, type OrbitPose } from '../shared/orbit-camera';
 import { applyPose } from '../shared/three-adapter';
 import { EXAMPLES } from './examples';
 import { frameFormulas, type AngleUnit } from './logic';
@@ -20,7 +28,7 @@ import { buildConventionsModel, CONVENTIONS_POSE } from './model';
 import { buildPanels } from './panels';
 import { parsePaste, type PasteResult, type Rotation } from './paste';
 import { describeRotation } from './paste-result';
-import { pastePanel } from './paste-panel';
+import { pastePanel, type Pick } from './paste-panel';
 import { tool, type ToolId } from './tools';
 import '../shared/labels.css';
 import './conventions.css';
@@ -30,9 +38,13 @@ export const layout = 'below';
 
 interface ConventionsState {
   text: string;
+  /** What the reader typed before an example replaced it (null: the box holds their own text). */
+  ownText: string | null;
   /** The rotation on show (lecture convention): the last paste that was read, and agreed to. */
   shown: Rotation;
-  pick: 0 | 1 | null;
+  /** The tool whose syntax gave `shown` (null: a bare form, read in the lecture's axes). */
+  shownTool: ToolId | null;
+  pick: Pick | null;
   normalised: boolean;
   convertAxes: boolean;
   toolA: ToolId;
@@ -40,19 +52,28 @@ interface ConventionsState {
   sequence: EulerSequence;
   frame: EulerFrame;
   unit: AngleUnit;
+  pose: OrbitPose;
 }
 
 /** The rotation a parse gives, once the reader has agreed where they must; null to keep the last. */
-function agreedRotation(r: PasteResult, pick: 0 | 1 | null, normalised: boolean): Rotation | null {
+function agreedRotation(r: PasteResult, pick: Pick | null, normalised: boolean): Rotation | null {
   if (!r.ok) return null;
-  if (r.kind === 'ambiguous') return pick === null ? null : r.readings[pick];
+  if (r.kind === 'ambiguous') {
+    if (pick === 'tool') return r.toolReading?.reading ?? null;
+    return pick === null ? null : r.readings[pick];
+  }
   return r.notUnit && !normalised ? null : r;
 }
 
-/** The tool whose axes the picture stands beside the lecture's: the paste's, else the left column's. */
-function pictureTool(r: PasteResult, toolA: ToolId): ToolId {
-  return r.ok && r.kind === 'recognised' && r.format.toolId !== null ? r.format.toolId : toolA;
+/** The tool whose axes a parse (with the reader's pick) was read in; null for the lecture's. */
+function toolOf(r: PasteResult, pick: Pick | null): ToolId | null {
+  if (!r.ok) return null;
+  if (r.kind === 'ambiguous') return pick === 'tool' ? (r.toolReading?.toolId ?? null) : null;
+  return r.format.toolId;
 }
+
+const DRAG_DEG_PER_PX = 0.4;
+const KEY_STEP_DEG = 5;
 
 /** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
@@ -60,7 +81,9 @@ export function mount(view: SceneView): MountedScene {
   const firstParse = parsePaste(first);
   const state = createStore<ConventionsState>({
     text: first,
-    shown: agreedRotation(firstParse, null, false) ?? describeRotation({ w: 1, x: 0, y: 0, z: 0 }),
+    ownText: null,
+    shown: agreedRotation(firstParse, null, false) ?? describeRotation(Q.IDENTITY),
+    shownTool: toolOf(firstParse, null),
     pick: null,
     normalised: false,
     convertAxes: true,
@@ -69,6 +92,7 @@ export function mount(view: SceneView): MountedScene {
     sequence: 'XYZ',
     frame: 'intrinsic',
     unit: 'degrees',
+    pose: CONVENTIONS_POSE,
   });
   let parsed: { text: string; result: PasteResult } = { text: first, result: firstParse };
   const parse = (text: string): PasteResult => {
@@ -77,21 +101,37 @@ export function mount(view: SceneView): MountedScene {
   };
   const update = (patch: Partial<ConventionsState>) => {
     const next = { ...state.get(), ...patch };
-    const shown = agreedRotation(parse(next.text), next.pick, next.normalised);
-    state.set({ ...patch, ...(shown ? { shown } : {}) });
+    const result = parse(next.text);
+    const shown = agreedRotation(result, next.pick, next.normalised);
+    state.set({ ...patch, ...(shown ? { shown, shownTool: toolOf(result, next.pick) } : {}) });
   };
 
   const model = buildConventionsModel(view.viewport);
   const camera = new PerspectiveCamera(radToDeg(CONVENTIONS_POSE.fov), 4 / 3, 0.1, 50);
-  applyPose(camera, CONVENTIONS_POSE);
   describeViewport(view, 'An aeroplane turned by the pasted rotation, between two sets of axes', {
-    drag: 'Paste or pick a rotation below: the aeroplane turns by it (grey outline: at rest).',
-    keys: 'Left, the lecture’s axes; right, the axes of the tool it came from.',
+    drag: 'Drag to look round it. Left, the lecture’s axes; right, the axes of the tool the rotation came from.',
+    keys: 'Or focus the picture and use the arrow keys.',
   });
+  const onPicture = caption(view, '', 'left');
+  const nudge = (dYaw: number, dElevation: number) =>
+    state.set((s) => ({ pose: orbitBy(s.pose, degToRad(dYaw), degToRad(dElevation)) }));
+  onDrag(view, { move: (dx, dy) => nudge(-dx * DRAG_DEG_PER_PX, dy * DRAG_DEG_PER_PX) });
+  onArrowKeys(view, ({ dx, dy }) => nudge(-dx * KEY_STEP_DEG, -dy * KEY_STEP_DEG));
 
   const el = elementMaker(view.frame.ownerDocument);
   const paste = pastePanel(view, view.controls, {
-    setText: (text) => update({ text, pick: null, normalised: false }),
+    setText: (text, from) =>
+      update({
+        text,
+        pick: null,
+        normalised: false,
+        // An example keeps what the reader had typed, once, for "Back to what you pasted".
+        ownText: from === 'reader' ? null : (state.get().ownText ?? ownOrNull(state.get().text)),
+      }),
+    restoreOwn: () => {
+      const own = state.get().ownText;
+      if (own !== null) update({ text: own, ownText: null, pick: null, normalised: false });
+    },
     pick: (pick) => update({ pick }),
     normalise: () => update({ normalised: true }),
   });
@@ -113,19 +153,34 @@ export function mount(view: SceneView): MountedScene {
   const order = quatOrderSwitch(orderBody);
   view.onDispose(() => order.dispose());
 
+  /** The text the reader had, unless it was an example (nothing of theirs to go back to). */
+  function ownOrNull(text: string): string | null {
+    return text.trim() === '' || EXAMPLES.some((e) => e.text === text) ? null : text;
+  }
+
   view.watch(state, (s) => {
     const result = parse(s.text);
-    paste.show({ text: s.text, result, pick: s.pick, normalised: s.normalised });
+    paste.show({
+      text: s.text,
+      result,
+      pick: s.pick,
+      normalised: s.normalised,
+      ownText: s.ownText,
+    });
     // Said again only when the picture still holds an earlier rotation (a failed or undecided paste).
     const agreed = agreedRotation(result, s.pick, s.normalised);
-    shownLine.hidden = agreed !== null && Q.equals(agreed.q, s.shown.q);
+    const stale = agreed === null || !Q.equals(agreed.q, s.shown.q);
+    shownLine.hidden = !stale;
     shownLine.textContent = `The picture still shows the last rotation read: ${s.shown.description}; q = ${formatQuat(s.shown.q, 4)}.`;
-    const t = tool(pictureTool(result, s.toolA));
+    onPicture.textContent = s.shown.description;
+    const t = tool(s.shownTool ?? 'lecture');
     const f = frameFormulas(t.id);
     frameLine.textContent =
-      `${t.name}: ${t.axes}, ${handedness(t.quat.frame)}-handed. Into the lecture’s axes: ` +
-      `position ${f.position}, quaternion ${f.quaternion}.`;
-    panels.show({ ...s, q: s.shown.q });
+      s.shownTool === null
+        ? 'Read in the lecture’s axes: x right, y up, z toward you, right-handed.'
+        : `${t.name}: ${t.axes}, ${handedness(t.quat.frame)}-handed. Into the lecture’s axes: ` +
+          `position ${f.position}, quaternion ${f.quaternion}.`;
+    panels.show({ ...s, q: s.shown.q, stale });
     view.frame.dataset.shownQ = JSON.stringify([
       s.shown.q.w,
       s.shown.q.x,
@@ -139,17 +194,18 @@ export function mount(view: SceneView): MountedScene {
     camera,
     update() {
       const s = state.get();
-      const t = tool(pictureTool(parse(s.text), s.toolA));
-      const q: Quat = s.shown.q;
+      const t = tool(s.shownTool ?? 'lecture');
+      applyPose(camera, s.pose);
       model.place(
         {
-          q,
+          q: s.shown.q,
           axis: s.shown.axis,
           angleDegrees: s.shown.angleDegrees,
           toolName: t.name,
           toolFrame: t.quat.frame,
           toolHanded: handedness(t.quat.frame),
         },
+        s.pose,
         view.viewport.clientWidth,
         view.viewport.clientHeight,
       );

@@ -24,6 +24,8 @@ export interface PanelsView {
   readonly sequence: EulerSequence;
   readonly frame: EulerFrame;
   readonly unit: AngleUnit;
+  /** True while the box holds no agreed rotation: what is copied is the last one read. */
+  readonly stale: boolean;
 }
 
 /** What the panels ask of the scene. */
@@ -78,7 +80,11 @@ export function buildPanels(view: SceneView, parent: HTMLElement, act: PanelsAct
       : 'The clipboard refused: open “What it copies” below, select the lines and copy them.';
   };
   button(view, copyButtons, 'Copy it for every tool', () => {
-    if (current) void copy(copyAllText(current.q, current), 'the rotation in every tool’s syntax');
+    if (!current) return;
+    const what = current.stale
+      ? 'the last rotation read (not the box’s text, which holds none yet)'
+      : 'the rotation in every tool’s syntax';
+    void copy(copyAllText(current.q, current), what);
   });
   const copyList = el('dl', 'conventions-copy-list');
   copyBody.append(axesRow, copyList);
@@ -152,7 +158,7 @@ export function buildPanels(view: SceneView, parent: HTMLElement, act: PanelsAct
   );
   const checks = el('table', 'conventions-checks');
   const checksHead = el('tr');
-  for (const h of ['', 'i·j', '90° about z, applied to x̂', 'seen from its +z', 'sense']) {
+  for (const h of ['', 'i·j', '90° about its z, applied to its x̂', 'q moves']) {
     const th = el('th', '', h);
     th.scope = 'col';
     checksHead.append(th);
@@ -164,13 +170,9 @@ export function buildPanels(view: SceneView, parent: HTMLElement, act: PanelsAct
     const tr = el('tr');
     const th = el('th', '', r.name);
     th.scope = 'row';
-    tr.append(
-      th,
-      el('td', '', r.ij),
-      el('td', '', r.xAfter),
-      el('td', '', r.turn),
-      el('td', '', r.sense),
-    );
+    const moves = r.sense === 'active' ? 'the point (active)' : 'the axes (passive)';
+    const turned = `${r.xAfter}, ${r.turn} seen from its +z`;
+    tr.append(th, el('td', '', r.ij), el('td', '', turned), el('td', '', moves));
     checks.tBodies[0]!.append(tr);
   }
   checksBody.append(checks);

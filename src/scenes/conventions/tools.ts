@@ -190,7 +190,14 @@ export const TOOLS: readonly Tool[] = Object.freeze([
     name: 'the lecture',
     quat: LECTURE_CONVENTION,
     quatSyntax: '(w, x, y, z)',
-    euler: null,
+    euler: {
+      // "Euler Angles": rotate around the global x, then y, then z (the fixed axes).
+      sequence: 'XYZ',
+      frame: 'extrinsic',
+      unit: 'degrees',
+      angles: 'positional',
+      syntax: 'R = R_z(γ) R_y(β) R_x(α)',
+    },
     note: "The lecture writes q = (w, x, y, z) = w + xi + yj + zk, Hamilton product, active (q p q⁻¹ turns the point), in three.js's axes.",
   },
 ] satisfies Tool[]);

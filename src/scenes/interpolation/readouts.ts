@@ -3,7 +3,7 @@
 // plot; and the frame's data attributes. Numbers come from logic.ts and src/math; this file words them.
 import { dot } from '../../math/quaternion';
 import { group, liveNote, readout } from '../../widgets/controls';
-import { formatDegrees, formatNumber, formatQuat } from '../../widgets/numbers';
+import { formatDegrees, formatNumber, formatQuat, orderedParts } from '../../widgets/numbers';
 import type { SceneView } from '../../host/scene-types';
 import {
   EULER_ORDER,
@@ -54,7 +54,7 @@ export function interpolationReadouts(
   const turns = method === 'matrix' ? [] : stepTurns(method, keys, arc, n);
   return {
     keys: `q₀ = ${formatQuat(keys.start)}, q₁ = ${formatQuat(q1)} (q₀·q₁ = ${formatNumber(dot(keys.start, q1), 3)}); the whole turn q₁q₀⁻¹ has θ = ${formatDegrees(st.halfAngle)}, so it turns by 2θ = ${formatDegrees(2 * st.halfAngle)}.`,
-    step: `r = (cos θ/n, v sin θ/n) = ${formatQuat(st.r)}: each of the ${n} steps turns by 2θ/n = ${formatDegrees(st.stepRotation)}.`,
+    step: `r = ${orderedParts('cos θ/n', 'v sin θ/n')} = ${formatQuat(st.r)}: each of the ${n} steps turns by 2θ/n = ${formatDegrees(st.stepRotation)}.`,
     pose:
       (pose.q ? `${at}q = ${formatQuat(pose.q)}; ` : at) +
       `det M = ${formatNumber(pose.determinant, 3)}, orthogonality error max|MᵀM − I| = ${formatNumber(pose.orthogonality, 3)}` +

@@ -15,6 +15,7 @@ import {
 } from './logic';
 import type { Quat } from '../../math/quaternion';
 import { elementMaker } from '../../widgets/controls';
+import { orderedParts } from '../../widgets/numbers';
 
 /** The axis's three fields, which a zero axis marks together. */
 const AXIS_VECTOR: readonly Field[] = ['ax', 'ay', 'az'];
@@ -188,7 +189,7 @@ export function inputCard(
     },
     showAxisResult(q) {
       axisResult.textContent = q
-        ? `${name} = (cos(angle/2), axis · sin(angle/2)) = ${formatQuatValue(q)}`
+        ? `${name} = ${orderedParts('cos(angle/2)', 'axis · sin(angle/2)')} = ${formatQuatValue(q)}`
         : '';
     },
     field: (f) => inputs.get(f)!,

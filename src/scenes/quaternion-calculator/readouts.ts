@@ -25,8 +25,9 @@ export interface ResultsPanel {
   show(results: Results): void;
 }
 
-/** How every quaternion in the results prints (the lecture's order). */
-const ORDER_NOTE = 'Quaternions print as (w, x, y, z): the scalar part first, as on the slides.';
+/** How every quaternion in the results prints: each part named, in the page-wide order. */
+const ORDER_NOTE =
+  'Each part of a quaternion is named. The scalar part w comes first, (w, x, y, z), as on the slides, unless the page is switched to (x, y, z, w).';
 
 /** Copies `text`; the promise says whether it worked (clipboards can be refused). */
 export type CopyFn = (text: string, what: string) => void;
@@ -170,7 +171,7 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
     show(r) {
       noise = r.noise;
       const fv = (x: number) => formatValue(x, noise);
-      live.textContent = `q₁q₂ = ${fq(r.q1q2)} · q₂q₁ = ${fq(r.q2q1)}, as (w, x, y, z)`;
+      live.textContent = `q₁q₂ = ${fq(r.q1q2)} · q₂q₁ = ${fq(r.q2q1)}`;
       sum(r.sum);
       q1q2(r.q1q2, r.differs);
       q2q1(r.q2q1, r.differs);
