@@ -285,7 +285,7 @@ describeInBrowser('part-2 scenes', () => {
     // Switching q₂ = j to axis + angle shows j's own axis and angle (not the fields' old values).
     await frame.locator('[data-quat="q2"]').getByLabel('Axis + angle').check();
     expect(await frame.locator('[data-quat="q2"] .calc-axis-result').innerText()).toMatch(
-      /= \(w 0, x 0, y 1, z 0\)$/
+      /= \(w 0, x 0, y 1, z 0\)$/,
     );
     const q2Axis = await Promise.all(
       ['ax', 'ay', 'az', 'angle'].map((f) =>
