@@ -30,6 +30,7 @@ import { parsePaste, type PasteResult, type Rotation } from './paste';
 import { describeRotation } from './paste-result';
 import { pastePanel, type Pick } from './paste-panel';
 import { tool, type ToolId } from './tools';
+import '../../widgets/widgets.css';
 import '../shared/labels.css';
 import './conventions.css';
 
