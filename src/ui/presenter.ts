@@ -1,8 +1,9 @@
 // Presenter mode: one section at a time, full screen, large type. P or the Present button turns it
 // on; PageDown/PageUp and the arrows step the section's derivations, then reveal its checkpoint (a
 // poll: the room answers the question first), then move between sections; Home/End jump to the
-// first/last section; B or . blanks the screen; Esc leaves. While a scene has focus its arrow keys
-// are the scene's alone (PageDown/PageUp, a clicker's keys, stay with the deck). The URL
+// first/last section; B or . blanks the screen; Esc leaves. While a scene has focus its arrows,
+// Space, Home and End are the scene's alone, and the bar says how to leave it (Tab); PageDown and
+// PageUp, a clicker's keys, stay with the deck. The URL
 // (?present#<place>) follows, so a reload keeps the place; the speaker notes window (Notes window,
 // ?present=notes: presenter-notes.ts) follows too, and moves the deck.
 import { REVEAL_EVENT } from './lessons/checkpoint';
@@ -20,6 +21,8 @@ export interface Presenter {
 
 const FORWARD = new Set(['PageDown', 'ArrowRight', 'ArrowDown', ' ']);
 const BACKWARD = new Set(['PageUp', 'ArrowLeft', 'ArrowUp']);
+/** The keys a focused scene keeps for itself. */
+const SCENE_KEYS = new Set(['ArrowRight', 'ArrowLeft', 'ArrowUp', 'ArrowDown', ' ', 'Home', 'End']);
 
 /** Sets up presenter mode over the page's sections and their steppers. */
 export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Stepper>): Presenter {
@@ -132,6 +135,7 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
     el.innerHTML =
       '<button type="button" data-present="prev">Previous</button>' +
       '<span class="presenter-position" role="status"></span>' +
+      '<span class="presenter-scene-hint" hidden>The scene has the arrow keys: Tab leaves it, PageDown moves on</span>' +
       '<button type="button" data-present="next">Next</button>' +
       '<button type="button" data-present="notes">Notes window</button>' +
       '<button type="button" data-present="leave">Leave (Esc)</button>';
@@ -229,8 +233,9 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
         if (e.key === 'p' || e.key === 'P') presenter.enter();
         return;
       }
-      // A focused scene owns its arrow keys: a live keyboard demo must not turn the slide.
-      if (e.key.startsWith('Arrow') && target.closest?.('figure.scene-frame')) return;
+      // A focused scene owns its keys (arrows, Space to play, Home/End to jump): a live keyboard
+      // demo must not turn the slide. PageDown/PageUp (a clicker's), B and Esc stay with the deck.
+      if (SCENE_KEYS.has(e.key) && target.closest?.('figure.scene-frame')) return;
       if (e.key === 'Escape') presenter.leave();
       else if (e.key === 'b' || e.key === 'B' || e.key === '.')
         doc.body.classList.toggle('presenter-blank');
@@ -244,6 +249,15 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
     },
     listen,
   );
+  // While a scene has focus, the bar says that its keys are the scene's, and how to leave it.
+  const showSceneHint = (): void => {
+    const hint = bar?.querySelector<HTMLElement>('.presenter-scene-hint');
+    if (!hint) return;
+    const inScene = (doc.activeElement as HTMLElement | null)?.closest?.('figure.scene-frame');
+    hint.hidden = !inScene;
+  };
+  doc.addEventListener('focusin', showSceneHint, listen);
+  doc.addEventListener('focusout', () => queueMicrotask(showSceneHint), listen);
   doc.addEventListener(
     'fullscreenchange',
     () => {
