@@ -16,6 +16,8 @@ type GlHostCode = typeof import('./gl-host');
 
 /** How far outside the viewport a scene counts as near (loaded, updated, drawn). */
 const NEAR_MARGIN = '50% 0px';
+/** Beyond this (two screens above or below), a mounted scene is released: freed, its state kept. */
+const FAR_MARGIN = '200% 0px';
 
 /** Mounts every `figure.scene-frame[data-scene]` under root from `catalog` (main.ts passes src/scenes/index.ts); dispose() tears all of it down. */
 export function mountScenes(root: ParentNode, catalog: SceneCatalog): { dispose(): void } {
@@ -60,6 +62,7 @@ export function mountScenes(root: ParentNode, catalog: SceneCatalog): { dispose(
     }
     stats.contexts++;
     stats.webgl = 'ok';
+    stats.gpu = () => host.memory();
     host.onFault((fault) => {
       stats.webgl = fault ?? 'ok';
       for (const slot of slots) {
@@ -138,6 +141,21 @@ export function mountScenes(root: ParentNode, catalog: SceneCatalog): { dispose(
     },
     { rootMargin: NEAR_MARGIN },
   );
+  // Far scenes are released (freed, their stores kept) and mount again when they come near; not
+  // while the page prints, which shows every scene (they are released again once scrolled far).
+  let printing = false;
+  const reach = new IntersectionObserver(
+    (entries) => {
+      for (const entry of entries) {
+        const slot = bySlotFrame.get(entry.target);
+        if (!slot || entry.isIntersecting || printing || !slot.isMounted) continue;
+        slot.release(disposeGraph);
+        started.delete(slot);
+        record(slot.id, slot.frame, { state: 'released' });
+      }
+    },
+    { rootMargin: FAR_MARGIN },
+  );
   const resizes = new ResizeObserver((entries) => {
     for (const entry of entries) bySlotFrame.get(entry.target)?.measure();
   });
@@ -151,6 +169,7 @@ export function mountScenes(root: ParentNode, catalog: SceneCatalog): { dispose(
     bySlotFrame.set(slot.viewport, slot);
     record(id, frame, { frames: 0, state: 'waiting', near: false });
     visibility.observe(frame);
+    reach.observe(frame);
     resizes.observe(slot.viewport);
   }
 
@@ -168,6 +187,7 @@ export function mountScenes(root: ParentNode, catalog: SceneCatalog): { dispose(
 
   /** Mounts, in this task, every scene whose code is here (the paper shows each one's picture). */
   const onBeforePrint = () => {
+    printing = true;
     for (const slot of slots) {
       const module = loaded.get(slot.id);
       if (slot.isMounted || slot.fault !== undefined || !module) continue;
@@ -178,6 +198,7 @@ export function mountScenes(root: ParentNode, catalog: SceneCatalog): { dispose(
     holdForPrint(slots);
   };
   const onAfterPrint = () => {
+    printing = false;
     releaseAfterPrint(slots);
     scheduler.request();
   };
@@ -194,6 +215,7 @@ export function mountScenes(root: ParentNode, catalog: SceneCatalog): { dispose(
       window.removeEventListener('beforeprint', onBeforePrint);
       window.removeEventListener('afterprint', onAfterPrint);
       visibility.disconnect();
+      reach.disconnect();
       resizes.disconnect();
       scheduler.stop();
       for (const slot of slots) {

@@ -3,7 +3,7 @@
 import type { AnimationTick, MountedScene, SceneKind, SceneModule, SceneView } from './scene-types';
 import type { FrameClient } from './frame-scheduler';
 import type { GlHost } from './gl-host';
-import type { Store } from '../state/store';
+import { createStore, type Store } from '../state/store';
 import { quatOrder } from '../state/quaternion-order';
 import { addSaveButton, type PictureSource } from './picture/save-picture';
 
@@ -40,6 +40,8 @@ export class SceneSlot implements FrameClient, PictureSource {
   frames = 0;
   /** Set while the picture cannot be drawn (no WebGL, context lost); the message is showing. */
   fault: string | undefined;
+  /** The scene's stores (view.keep), in the order it asked for them: they outlive a release. */
+  private readonly kept: Store<object>[] = [];
 
   constructor(
     readonly id: string,
@@ -87,6 +89,7 @@ export class SceneSlot implements FrameClient, PictureSource {
     this.height = 0;
     this.measure();
     this.invalidate();
+    this.frame.style.removeProperty('min-height'); // held while released, if it was
   }
 
   /** Hides the frame's description of the scene (shown before it mounts): the scene or its message takes its place. */
@@ -174,7 +177,7 @@ export class SceneSlot implements FrameClient, PictureSource {
   }
 
   /** Disposes the scene, everything registered through its view, and (for webgl) its whole graph. */
-  dispose(disposeGraph: (m: MountedScene) => void): void {
+  private unmount(disposeGraph: (m: MountedScene) => void): void {
     const mounted = this.mounted;
     this.mounted = undefined;
     this.animations.clear();
@@ -185,6 +188,25 @@ export class SceneSlot implements FrameClient, PictureSource {
     const cleanups = this.cleanups;
     this.cleanups = [];
     for (const cleanup of cleanups.reverse()) cleanup();
+  }
+
+  /**
+   * Frees a scene far from the viewport (its graph, listeners, controls) but keeps its stores, its
+   * last picture on the canvas and its frame's height, so that it mounts again as it was, and the
+   * page does not move under the reader meanwhile.
+   */
+  release(disposeGraph: (m: MountedScene) => void): void {
+    if (!this.mounted) return;
+    this.frame.style.minHeight = `${this.frame.offsetHeight}px`;
+    this.unmount(disposeGraph);
+    for (const child of [...this.viewport.children])
+      if (child !== this.canvas && child !== this.message) child.remove();
+    this.controls.replaceChildren();
+  }
+
+  /** Disposes the scene for good: the frame goes back to how the page wrote it. */
+  dispose(disposeGraph: (m: MountedScene) => void): void {
+    this.unmount(disposeGraph);
     // The frame goes back to how the page wrote it.
     this.body.remove();
     this.frame.querySelector('.scene-placeholder')?.removeAttribute('hidden');
@@ -193,6 +215,7 @@ export class SceneSlot implements FrameClient, PictureSource {
 
   /** The view the scene sees: its only way to ask for frames and to listen. */
   private createView(): SceneView {
+    let asked = 0;
     return {
       id: this.id,
       frame: this.frame,
@@ -224,6 +247,10 @@ export class SceneSlot implements FrameClient, PictureSource {
         });
         this.cleanups.push(off, offOrder);
         listener?.(store.get()); // the controls show the state from the start, not from its first change
+      },
+      keep: <T extends object>(initial: T): Store<T> => {
+        const i = asked++;
+        return (this.kept[i] ??= createStore(initial)) as Store<T>;
       },
       onDispose: (cleanup) => {
         this.cleanups.push(cleanup);

@@ -6,12 +6,14 @@
 //   resize(w, h)  the viewport's CSS size changed (a PerspectiveCamera's aspect is already set)
 //   update()      before each draw: copy the state into the drawn objects (never changes state)
 //   dispose()     free what the host cannot see (the host then frees the whole `scene` graph and
-//                 every listener, subscription and animation registered through `view`)
+//                 every listener, subscription and animation registered through `view`). The host
+//                 disposes a scene that is far from the viewport and mounts it again when it comes
+//                 back; what it kept with view.keep() is as the reader left it.
 //
 // A whole scene file, registered in src/scenes/index.ts as `'spin': () => import('./spin/mount')`:
 //   export const kind = 'webgl';
 //   export function mount(view: SceneView): MountedScene {
-//     const state = createStore({ angle: 0 });                       // src/state/store.ts
+//     const state = view.keep({ angle: 0 });                // a store that outlives a remount
 //     const scene = new Scene();
 //     const box = new Mesh(new BoxGeometry(), new MeshLambertMaterial());
 //     scene.add(box, new HemisphereLight(0xffffff, 0x444444, 3));
@@ -69,6 +71,12 @@ export interface SceneView {
    * order changes (src/state/quaternion-order.ts), so readouts written by formatQuat follow it.
    */
   watch<T extends object>(store: Store<T>, listener?: (state: Readonly<T>) => void): void;
+  /**
+   * The scene's state: a store made from `initial` the first time the scene asks, and the SAME store
+   * when the scene mounts again after the host freed it far from the viewport (the n-th call of a
+   * mount gets the n-th store), so the reader finds it as they left it.
+   */
+  keep<T extends object>(initial: T): Store<T>;
   /** Runs `cleanup` on dispose, after the scene's own dispose. */
   onDispose(cleanup: () => void): void;
 }

@@ -2,7 +2,14 @@
 
 /** Where a frame's scene is in its life. */
 export type SceneState =
-  'waiting' | 'loading' | 'mounted' | 'no-webgl' | 'failed' | 'unknown-scene';
+  | 'waiting'
+  | 'loading'
+  | 'mounted'
+  /** Freed far from the viewport, its stores kept; it mounts again when it comes near. */
+  | 'released'
+  | 'no-webgl'
+  | 'failed'
+  | 'unknown-scene';
 
 /** One scene's counts. */
 export interface SceneCounts {
@@ -26,6 +33,8 @@ export interface SceneStats {
   printReady: boolean;
   /** The ids the catalog can load. */
   catalog: string[];
+  /** The shared renderer's live GPU objects (zeros before it exists). */
+  gpu(): GpuCounts;
   /** Only with ?debug: mounts, draws and disposes scene `id` n times; GPU counts before, while the first is mounted, after. */
   cycle?: (
     id: string,
@@ -68,6 +77,7 @@ export function createStats(
     scenes: {},
     printReady: false,
     catalog,
+    gpu: () => ({ geometries: 0, textures: 0, programs: 0 }),
   };
   window.__sceneStats = stats;
   return {

@@ -17,7 +17,6 @@ import {
 } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
-import { createStore } from '../../state/store';
 import {
   actionPicture,
   axisFromAngles,
@@ -65,7 +64,7 @@ const FINE_STEP = degToRad(1);
 
 /** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
-  const state = createStore<ActionState>(START);
+  const state = view.keep<ActionState>(START);
   const model: ActionModel = buildActionModel();
   const camera = new PerspectiveCamera(radToDeg(POSE.fov), 4 / 3, 0.1, 50);
   applyPose(camera, POSE);

@@ -9,7 +9,6 @@ import { onArrowKeys, onDrag, type DragPoint } from '../../widgets/picture-input
 import { animationSlot } from '../../widgets/playback';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { setOrientation } from '../shared/three-adapter';
-import { createStore } from '../../state/store';
 import { buildControls } from './controls';
 import { layoutPanes, mappingOf, paneAt, type Pane } from './layout';
 import {
@@ -62,7 +61,7 @@ const RESET_NOTE = 'Reset: both objects are back in the start pose.';
 
 /** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
-  const state = createStore<ArcballState>({
+  const state = view.keep<ArcballState>({
     orientations: START_ORIENTATIONS,
     mode: 'both',
     constraint: 'none',

@@ -4,7 +4,6 @@
 import { PerspectiveCamera } from 'three';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import * as V from '../../math/vec3';
-import { createStore } from '../../state/store';
 import {
   button,
   buttonRow,
@@ -50,7 +49,7 @@ const UNTANGLE_SECONDS = 5;
 
 /** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
-  const state = createStore<BeltState>(START);
+  const state = view.keep<BeltState>(START);
   const model = buildBelt();
   const camera = new PerspectiveCamera(radToDeg(POSE.fov), 4 / 3, 0.1, 50);
   applyPose(camera, POSE);

@@ -12,7 +12,6 @@ import { degToRad, formatQuat, radToDeg } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { setOrientation, applyPose } from '../shared/three-adapter';
-import { createStore } from '../../state/store';
 import {
   PRESETS,
   compare,
@@ -50,8 +49,8 @@ const round1 = (radians: number) => Math.round(radToDeg(radians) * 10) / 10;
 
 /** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
-  const state = createStore<CardanState>(PRESETS[0]!.state);
-  const camera = createStore<{ pose: OrbitPose }>({ pose: START_VIEW });
+  const state = view.keep<CardanState>(PRESETS[0]!.state);
+  const camera = view.keep<{ pose: OrbitPose }>({ pose: START_VIEW });
   const model = buildCardan();
   const cam = new PerspectiveCamera(30, 4 / 3, 0.1, 100);
   const doc = view.frame.ownerDocument;

@@ -7,7 +7,6 @@ import { button, liveNote, readout, buttonRow, sceneHint } from '../../widgets/c
 import type { Complex } from '../../math/complex';
 import { onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
-import { createStore } from '../../state/store';
 import { buildPlane, type PlanePicture } from './model';
 import {
   cartesianText,
@@ -49,7 +48,7 @@ const PICK_RADIUS = 28;
 /** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
   const doc = view.frame.ownerDocument;
-  const state = createStore<PlaneState>({ ...START, sum: true, product: true, conjugate: false });
+  const state = view.keep<PlaneState>({ ...START, sum: true, product: true, conjugate: false });
   let frame: PlaneFrame = planeFrame(400, 300);
   const picture: PlanePicture = buildPlane(doc);
   view.viewport.append(picture.svg);

@@ -9,7 +9,6 @@ import { handedness } from '../../math/conventions';
 import type { EulerFrame, EulerSequence } from '../../math/euler';
 import * as Q from '../../math/quaternion';
 import type { MountedScene, SceneView } from '../../host/scene-types';
-import { createStore } from '../../state/store';
 import {
   caption,
   describeViewport,
@@ -80,7 +79,7 @@ const KEY_STEP_DEG = 5;
 export function mount(view: SceneView): MountedScene {
   const first = EXAMPLES[0]!.text;
   const firstParse = parsePaste(first);
-  const state = createStore<ConventionsState>({
+  const state = view.keep<ConventionsState>({
     text: first,
     ownText: null,
     shown: agreedRotation(firstParse, null, false) ?? describeRotation(Q.IDENTITY),

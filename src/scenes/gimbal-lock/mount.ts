@@ -4,7 +4,6 @@
 import { PerspectiveCamera } from 'three';
 import { slider } from '../../widgets/slider';
 import { button, describeViewport, liveNote, readout, buttonRow } from '../../widgets/controls';
-import { createStore } from '../../state/store';
 import { degToRad, formatDegrees, formatQuat, radToDeg } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import { animationSlot } from '../../widgets/playback';
@@ -38,7 +37,7 @@ const wrapDeg = (deg: number) => deg - 360 * Math.ceil((deg - 180) / 360);
 
 /** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
-  const state = createStore<GimbalAngles>(START);
+  const state = view.keep<GimbalAngles>(START);
   const model = buildGimbal();
   const camera = new PerspectiveCamera(28, 4 / 3, 0.1, 100);
   camera.position.set(5.4, 7.2, -7.6); // front-right, above: the nose, the top and both wings show

@@ -21,7 +21,6 @@ import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import { animationSlot } from '../../widgets/playback';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { setOrientation, setPosition, applyPose } from '../shared/three-adapter';
-import { createStore } from '../../state/store';
 import { NOSE_TIP } from '../shared/aeroplane';
 import {
   START,
@@ -57,8 +56,8 @@ const REACH = 28;
 
 /** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
-  const state = createStore<CircleState>(START);
-  const camera = createStore<{ pose: OrbitPose }>({ pose: START_VIEW });
+  const state = view.keep<CircleState>(START);
+  const camera = view.keep<{ pose: OrbitPose }>({ pose: START_VIEW });
   const model = buildCircleScene(SAMPLES + 1);
   const cam = new PerspectiveCamera(32, 4 / 3, 0.1, 100);
   const doc = view.frame.ownerDocument;

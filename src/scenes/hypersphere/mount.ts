@@ -9,7 +9,6 @@ import * as Q from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
 import type { MountedScene, SceneView } from '../../host/scene-types';
-import { createStore } from '../../state/store';
 import { describeViewport, readout, selectControl } from '../../widgets/controls';
 import { degToRad, radToDeg } from '../../widgets/numbers';
 import { onDrag } from '../../widgets/picture-input';
@@ -49,7 +48,7 @@ export const START: HypersphereState = {
 export function mount(view: SceneView): MountedScene {
   const win = view.frame.ownerDocument.defaultView;
   const link = readUrlState(win?.location.search ?? '');
-  const store = createStore<HypersphereState>(
+  const store = view.keep<HypersphereState>(
     link.kind === 'ok'
       ? {
           ...START,

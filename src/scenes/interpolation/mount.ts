@@ -10,7 +10,6 @@ import { degToRad } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import { timelinePlayback } from '../../widgets/playback';
 import type { MountedScene, SceneView } from '../../host/scene-types';
-import { createStore } from '../../state/store';
 import { cameraAxes, placeCamera, type OrbitPose } from '../shared/orbit-camera';
 import { applyPose } from '../shared/three-adapter';
 import { buildControls, type ControlsState } from './controls';
@@ -42,7 +41,7 @@ const PLAY_SECONDS = 4;
 
 /** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
-  const state = createStore<InterpolationState>({
+  const state = view.keep<InterpolationState>({
     keys: PRESETS[0]!.keys,
     n: 6,
     t: 0.5,

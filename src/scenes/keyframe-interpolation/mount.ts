@@ -10,7 +10,6 @@ import { degToRad, formatNumber, radToDeg } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { setPosition, applyPose } from '../shared/three-adapter';
-import { createStore } from '../../state/store';
 import { NOSE_TIP, RIGHT_WINGTIP } from '../shared/aeroplane';
 import {
   DURATION_SECONDS,
@@ -75,7 +74,7 @@ const ORDERS = EULER_ORDERS.map(
 
 /** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
-  const state = createStore<KeyframeState>({
+  const state = view.keep<KeyframeState>({
     keys: PRESETS[0]!.keys,
     t: 0.5,
     playing: false,

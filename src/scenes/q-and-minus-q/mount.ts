@@ -12,7 +12,6 @@ import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import { animationSlot } from '../../widgets/playback';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { setOrientation, applyPose } from '../shared/three-adapter';
-import { createStore } from '../../state/store';
 import { NOSE_TIP, buildAeroplane, buildAeroplaneOutline } from '../shared/aeroplane';
 import type { OrbitPose } from '../shared/orbit-camera';
 import { buildPolyline } from '../shared/shapes';
@@ -43,7 +42,7 @@ const TRACE_SAMPLES = 96;
 
 /** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
-  const state = createStore<QState>(START);
+  const state = view.keep<QState>(START);
   const scene = litScene({ x: -3, y: 6, z: 4 }, 1.5);
   const plane = buildAeroplane();
   const ghost = buildAeroplaneOutline(0x8a94a6);

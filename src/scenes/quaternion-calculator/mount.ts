@@ -6,7 +6,6 @@
 import type { Quat } from '../../math/quaternion';
 import { writeClipboard } from '../../widgets/clipboard';
 import type { MountedScene, SceneView } from '../../host/scene-types';
-import { createStore } from '../../state/store';
 import { inputCard } from './controls';
 import { computeResults, inputOf, readQuat, type QuatInput } from './logic';
 import { resultsPanel } from './readouts';
@@ -40,7 +39,7 @@ export function mount(view: SceneView): MountedScene {
     const r = readQuat(input);
     return r.ok ? r.q : Q.IDENTITY; // inputs here are START or checked by decodeInput
   };
-  const state = createStore<CalcState>({
+  const state = view.keep<CalcState>({
     inputs,
     good: [read(inputs[0]), read(inputs[1])],
     bad: [false, false],

@@ -15,7 +15,6 @@ import { degToRad, formatQuat, radToDeg } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { setOrientation, applyPose } from '../shared/three-adapter';
-import { createStore } from '../../state/store';
 import { buildAeroplane } from '../shared/aeroplane';
 import type { OrbitPose } from '../shared/orbit-camera';
 import { buildArrow } from '../shared/shapes';
@@ -58,7 +57,7 @@ const sci = (x: number) => x.toExponential(1).replace(/-/g, '−');
 
 /** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
-  const state = createStore<{ q: Quat }>({ q: START });
+  const state = view.keep<{ q: Quat }>({ q: START });
   const scene = litScene({ x: -3, y: 6, z: 4 }, 1.5);
   const plane = buildAeroplane();
   const axisArrow = buildArrow(0x1f4fd1, 0.02);

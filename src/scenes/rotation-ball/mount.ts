@@ -6,7 +6,6 @@
 import { PerspectiveCamera } from 'three';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import * as V from '../../math/vec3';
-import { createStore } from '../../state/store';
 import { button, buttonRow, describeViewport, group } from '../../widgets/controls';
 import { degToRad, formatNumber, radToDeg } from '../../widgets/numbers';
 import { animationSlot } from '../../widgets/playback';
@@ -52,7 +51,7 @@ const SHRINK_SECONDS = 5;
 
 /** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
-  const store = createStore<BallState>(BALL_START);
+  const store = view.keep<BallState>(BALL_START);
   const model = buildBallModel(2 * PATH_SAMPLES + 1, GHOST_US.length, lineOffsets(POSE, 0.007));
   const camera = new PerspectiveCamera(radToDeg(POSE.fov), 4 / 3, 0.1, 50);
   applyPose(camera, POSE);

@@ -3,7 +3,6 @@
 // over; once ij = k = −ji they cancel; with four coordinates every cross term cancels. Below: the
 // i, j, k table (each product with its reason) and the cycle i → j → k → i as the axes x → y → z.
 import type { MountedScene, SceneView } from '../../host/scene-types';
-import { createStore } from '../../state/store';
 import { tableAndCycle } from './model';
 import { expand, termNote, verdict, type Expansion, type Mode, type Term } from './logic';
 import './three-vs-four.css';
@@ -23,7 +22,7 @@ const MODES: readonly { mode: Mode; label: string }[] = [
 export function mount(view: SceneView): MountedScene {
   const doc = view.frame.ownerDocument;
   const el = elementMaker(doc);
-  const state = createStore<{ mode: Mode }>({ mode: 'three' });
+  const state = view.keep<{ mode: Mode }>({ mode: 'three' });
   view.viewport.classList.add('tvf-expansion');
 
   // The choice of number system.

@@ -7,7 +7,6 @@ import { degToRad, formatNumber } from '../../widgets/numbers';
 import * as controls from '../../widgets/controls';
 import { onArrowKeys, onDrag, type DragPoint } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
-import { createStore } from '../../state/store';
 import { runDrift, sampleAt, type DriftRun, type DriftSettings } from './drift';
 import { createDriftPlot } from './plot';
 import { operationCounts, type Precision } from './logic';
@@ -55,7 +54,7 @@ function sci(x: number): string {
 /** Mounts the scene into the view (lifecycle: see src/host/scene-types.ts). */
 export function mount(view: SceneView): MountedScene {
   const doc = view.frame.ownerDocument;
-  const state = createStore<LabState>({
+  const state = view.keep<LabState>({
     settings: { precision: 'float32', renormalize: false, steps: 5000, stepAngle: STEP_ANGLE },
     cursor: 1,
     timing: 'idle',
