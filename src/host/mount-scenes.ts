@@ -144,11 +144,18 @@ export function mountScenes(root: ParentNode, catalog: SceneCatalog): { dispose(
   // Far scenes are released (freed, their stores kept) and mount again when they come near; not
   // while the page prints, which shows every scene (they are released again once scrolled far).
   let printing = false;
+  /** True when `frame` is beyond FAR_MARGIN now (an observer's entry may be older than the mount). */
+  const farNow = (frame: Element): boolean => {
+    const box = frame.getBoundingClientRect();
+    const screen = window.innerHeight;
+    return box.bottom <= -2 * screen || box.top >= 3 * screen;
+  };
   const reach = new IntersectionObserver(
     (entries) => {
       for (const entry of entries) {
         const slot = bySlotFrame.get(entry.target);
         if (!slot || entry.isIntersecting || printing || !slot.isMounted) continue;
+        if (!farNow(slot.frame)) continue;
         slot.release(disposeGraph);
         started.delete(slot);
         record(slot.id, slot.frame, { state: 'released' });

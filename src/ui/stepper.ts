@@ -224,6 +224,8 @@ export function createStepper(
       // Scenes follow the proof (e.g. 'action' highlights the part of its picture a step is about).
       const detail = { derivation: d.id, step: state.current, stepId: d.steps[state.current]?.id };
       panel.dispatchEvent(new CustomEvent('stepchange', { bubbles: true, detail }));
+      // And the page remembers it, for a scene that mounts later (one released far from here).
+      panel.ownerDocument.documentElement.dataset.lastStep = JSON.stringify(detail);
       if (fromUser && state !== before)
         options.onUserStep?.(stepper, d.steps[state.current]?.id ?? '');
     },

@@ -39,16 +39,22 @@ describeInBrowser('scene action', () => {
     const { app, page } = await scenes.openScene(ID);
     const next = (panel: string) =>
       page.locator(`[data-derivation="${panel}"] [data-action="next"]`).click();
+    // The panels sit screens below the scene, which is released meanwhile: back at the picture,
+    // the highlight is that of the last step taken.
+    const highlightBack = async () => {
+      await scenes.showScene(page, ID);
+      return page.getAttribute(scenes.frameOf(ID), 'data-highlight');
+    };
     await next('action-on-v');
-    await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-highlight')).toBe('along');
+    await expect.poll(highlightBack).toBe('along');
     await next('action-on-w');
-    await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-highlight')).toBe('turn');
+    await expect.poll(highlightBack).toBe('turn');
     await next('finding-a-basis');
-    await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-highlight')).toBe('axis');
+    await expect.poll(highlightBack).toBe('axis');
     await next('finding-a-basis');
     await next('finding-a-basis');
     await next('finding-a-basis');
-    await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-highlight')).toBe('basis');
+    await expect.poll(highlightBack).toBe('basis');
     await scenes.showScene(page, ID);
     await scenes.settle(page, ID);
     expect(await page.locator(`${scenes.frameOf(ID)} .action-caption`).innerText()).toMatch(

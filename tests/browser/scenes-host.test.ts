@@ -19,11 +19,10 @@ describeInBrowser('scene host', { timeout: 180_000 }, () => {
   it('keeps one WebGL context while scrolling through every scene, with no context warning', async () => {
     const app = await openInstrumented('');
     const { page } = app;
-    const { height, screen } = await page.evaluate(() => ({
-      height: document.documentElement.scrollHeight,
-      screen: window.innerHeight,
-    }));
-    for (let y = 0; y <= height; y += screen) {
+    const screen = await page.evaluate(() => window.innerHeight);
+    const height = () => page.evaluate(() => document.documentElement.scrollHeight);
+    // To the very bottom: the page grows as scenes mount, so its height is read at each step.
+    for (let y = 0; y <= (await height()); y += screen) {
       // A screen at a time: every part of the page passes through the viewport.
       await page.evaluate((top) => window.scrollTo(0, top), y);
       await pageStill(page); // the scenes that came near have loaded
@@ -36,7 +35,13 @@ describeInBrowser('scene host', { timeout: 180_000 }, () => {
     const stats = await sceneStats(page);
     expect(stats.contexts).toBe(1);
     expect(await glContextCount(page)).toBe(1);
-    expect(stats.scenes['gimbal-lock']?.state).toBe('mounted');
+    // Every scene mounted on the way; those two screens behind were released again.
+    for (const id of frameIds)
+      expect([id, stats.scenes[id!]?.state]).toEqual([
+        id,
+        expect.stringMatching(/^(mounted|released)$/),
+      ]);
+    expect(stats.scenes['gimbal-lock']?.state).toBe('released');
     expect(app.warnings.join('\n')).not.toMatch(/Too many active WebGL contexts/);
     expect(app.errors).toEqual([]);
   });

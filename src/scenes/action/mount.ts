@@ -99,15 +99,19 @@ export function mount(view: SceneView): MountedScene {
     state.set((s) => ({ axis: moveAxis(s.axis, dx * step, dy * step) }));
   });
 
-  // Link to the proof: the stepper dispatches 'stepchange' { derivation, step, stepId } (src/ui/stepper.ts).
-  view.listen<CustomEvent<{ derivation: string; stepId?: string; step: number }>>(
+  // Link to the proof: the stepper dispatches 'stepchange' { derivation, step, stepId } and leaves
+  // the last one on <html data-last-step> (src/ui/stepper.ts): a step taken while this scene was
+  // released (the panels sit screens below it) shows when it mounts again.
+  const follow = (step: { derivation: string; stepId?: string; step: number }) => {
+    const part = partForStep(step.derivation, step.stepId);
+    if (part) state.set({ highlight: part, source: `${step.derivation}, step ${step.step + 1}` });
+  };
+  const last = view.frame.ownerDocument.documentElement.dataset.lastStep;
+  if (last) follow(JSON.parse(last) as Parameters<typeof follow>[0]);
+  view.listen<CustomEvent<Parameters<typeof follow>[0]>>(
     view.frame.ownerDocument,
     'stepchange',
-    (e) => {
-      const part = partForStep(e.detail.derivation, e.detail.stepId);
-      if (part)
-        state.set({ highlight: part, source: `${e.detail.derivation}, step ${e.detail.step + 1}` });
-    },
+    (e) => follow(e.detail),
   );
 
   const show = (s: ActionState) => {
