@@ -36,7 +36,8 @@ export interface ConventionsPicture {
   readonly axis: Vec3;
   readonly angleDegrees: number;
   readonly toolName: string;
-  readonly toolFrame: AxisFrame;
+  /** The tool's axes, or null when the rotation was read in the lecture's own (no second set). */
+  readonly toolFrame: AxisFrame | null;
   readonly toolHanded: 'right' | 'left';
 }
 
@@ -83,20 +84,22 @@ export function buildConventionsModel(viewport: HTMLElement): ConventionsModel {
       for (let i = 0; i < 3; i++) {
         const lectureDir = V.scale(BASIS[i]!, AXIS_LENGTH);
         lectureAxes[i]!.set(LECTURE_AXES_AT, V.add(LECTURE_AXES_AT, lectureDir));
-        const toolDir = V.scale(vectorFromFrame(BASIS[i]!, p.toolFrame), AXIS_LENGTH);
-        toolAxes[i]!.set(TOOL_AXES_AT, V.add(TOOL_AXES_AT, toolDir));
         const tip = (at: Vec3, d: Vec3) => V.add(at, V.scale(d, 1.25));
         put(`l${i}`, NAMES[i]!, tip(LECTURE_AXES_AT, lectureDir), AXIS_CLASSES[i]!);
+        toolAxes[i]!.group.visible = p.toolFrame !== null;
+        if (p.toolFrame === null) {
+          labels.label(`t${i}`, NAMES[i]!, AXIS_CLASSES[i]!).hidden = true;
+          continue;
+        }
+        const toolDir = V.scale(vectorFromFrame(BASIS[i]!, p.toolFrame), AXIS_LENGTH);
+        toolAxes[i]!.set(TOOL_AXES_AT, V.add(TOOL_AXES_AT, toolDir));
         put(`t${i}`, NAMES[i]!, tip(TOOL_AXES_AT, toolDir), AXIS_CLASSES[i]!);
       }
       const below = V.vec3(0, -0.75, 0);
       put('lname', 'lecture: right-handed', V.add(LECTURE_AXES_AT, below), 'lbl-frame');
-      put(
-        'tname',
-        `${p.toolName}: ${p.toolHanded}-handed`,
-        V.add(TOOL_AXES_AT, below),
-        'lbl-frame',
-      );
+      const name = `${p.toolName}: ${p.toolHanded}-handed`;
+      if (p.toolFrame === null) labels.label('tname', name, 'lbl-frame').hidden = true;
+      else put('tname', name, V.add(TOOL_AXES_AT, below), 'lbl-frame');
     },
     dispose() {
       labels.element.remove();

@@ -38,8 +38,8 @@ export const layout = 'below';
 
 interface ConventionsState {
   text: string;
-  /** What the reader typed before an example replaced it (null: the box holds their own text). */
-  ownText: string | null;
+  /** What the reader had before an example replaced it, with their pick (null: the box holds their own). */
+  own: { text: string; pick: Pick | null; normalised: boolean } | null;
   /** The rotation on show (lecture convention): the last paste that was read, and agreed to. */
   shown: Rotation;
   /** The tool whose syntax gave `shown` (null: a bare form, read in the lecture's axes). */
@@ -81,7 +81,7 @@ export function mount(view: SceneView): MountedScene {
   const firstParse = parsePaste(first);
   const state = view.keep<ConventionsState>({
     text: first,
-    ownText: null,
+    own: null,
     shown: agreedRotation(firstParse, null, false) ?? describeRotation(Q.IDENTITY),
     shownTool: toolOf(firstParse, null),
     pick: null,
@@ -120,17 +120,15 @@ export function mount(view: SceneView): MountedScene {
 
   const el = elementMaker(view.frame.ownerDocument);
   const paste = pastePanel(view, view.controls, {
-    setText: (text, from) =>
-      update({
-        text,
-        pick: null,
-        normalised: false,
-        // An example keeps what the reader had typed, once, for "Back to what you pasted".
-        ownText: from === 'reader' ? null : (state.get().ownText ?? ownOrNull(state.get().text)),
-      }),
+    setText: (text, from) => {
+      const s = state.get();
+      // An example keeps what the reader had (text, pick, normalising), once, for "Back to what you pasted".
+      const own = from === 'reader' ? null : (s.own ?? ownOf(s));
+      update({ text, pick: null, normalised: false, own });
+    },
     restoreOwn: () => {
-      const own = state.get().ownText;
-      if (own !== null) update({ text: own, ownText: null, pick: null, normalised: false });
+      const own = state.get().own;
+      if (own) update({ text: own.text, pick: own.pick, normalised: own.normalised, own: null });
     },
     pick: (pick) => update({ pick }),
     normalise: () => update({ normalised: true }),
@@ -153,9 +151,10 @@ export function mount(view: SceneView): MountedScene {
   const order = quatOrderSwitch(orderBody);
   view.onDispose(() => order.dispose());
 
-  /** The text the reader had, unless it was an example (nothing of theirs to go back to). */
-  function ownOrNull(text: string): string | null {
-    return text.trim() === '' || EXAMPLES.some((e) => e.text === text) ? null : text;
+  /** What the reader had, unless the box held an example (nothing of theirs to go back to). */
+  function ownOf(s: ConventionsState): ConventionsState['own'] {
+    const example = s.text.trim() === '' || EXAMPLES.some((e) => e.text === s.text);
+    return example ? null : { text: s.text, pick: s.pick, normalised: s.normalised };
   }
 
   view.watch(state, (s) => {
@@ -165,7 +164,7 @@ export function mount(view: SceneView): MountedScene {
       result,
       pick: s.pick,
       normalised: s.normalised,
-      ownText: s.ownText,
+      ownText: s.own?.text ?? null,
     });
     // Said again only when the picture still holds an earlier rotation (a failed or undecided paste).
     const agreed = agreedRotation(result, s.pick, s.normalised);
@@ -202,7 +201,7 @@ export function mount(view: SceneView): MountedScene {
           axis: s.shown.axis,
           angleDegrees: s.shown.angleDegrees,
           toolName: t.name,
-          toolFrame: t.quat.frame,
+          toolFrame: s.shownTool === null || s.shownTool === 'lecture' ? null : t.quat.frame,
           toolHanded: handedness(t.quat.frame),
         },
         s.pose,

@@ -134,7 +134,7 @@ function toolReadingOf(
   const r = reading(text, at, n, t.quat.order, t.quat, `${order} in ${t.name}'s axes`);
   const hand = handedness(t.quat.frame) === 'left' ? 'left-handed' : 'right-handed';
   const own = describeRotation(r.asWritten).description;
-  const sentence = `${shown} in the lecture's axes (x right, y up, z toward you). ${t.name}'s axes are ${hand} (${t.axes}): read as ${t.name}'s ${order}, these numbers are ${own} in ${t.name}'s axes, which is ${r.reading.description} in the lecture's, as they read pasted as ${t.quatSyntax}.`;
+  const sentence = `${shown} in the lecture's axes (x right, y up, z toward you). But ${t.name}'s axes are ${hand} (${t.axes}): in them these numbers, read ${order}, are ${own}; carried into the lecture's axes that is ${r.reading.description}, as it is when pasted as ${t.quatSyntax}.`;
   return { toolReading: { toolId: id, reading: r.reading, asWritten: r.asWritten }, sentence };
 }
 
@@ -159,7 +159,7 @@ function ambiguous(
     ];
     return recognisedNumbers(text, at, n, null, SAME_BOTH_WAYS, notes);
   }
-  const frame = toolReadingOf(text, at, n, source.sources, 'Both readings are');
+  const frame = toolReadingOf(text, at, n, source.sources, 'The first two readings are');
   const { likely, verdict, cosine } = judge(readings, source);
   return {
     ok: true,

@@ -69,7 +69,10 @@ export function pastePanel(view: SceneView, parent: HTMLElement, act: PasteActio
   const own = el('button', 'scene-button button-quiet conventions-own', 'Back to what you pasted');
   own.type = 'button';
   own.hidden = true;
-  view.listen(own, 'click', () => act.restoreOwn());
+  view.listen(own, 'click', () => {
+    act.restoreOwn();
+    box.focus(); // the button hides itself: the reader is back at their text
+  });
   parent.append(label, box, own);
   const examples = disclosure(view, parent, 'Nothing to paste? Try what a tool prints');
   const list = el('div', 'conventions-examples');

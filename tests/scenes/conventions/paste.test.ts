@@ -247,7 +247,7 @@ describe('parsePaste: bare numbers, likely, verdict and frames', () => {
     expect(log.toolReading.reading.description).toBe('90° about −y');
     expect(log.readings[1].description).toBe('90° about y');
     expect(log.hint).toMatch(
-      /Both readings are in the lecture's axes .*90° about y in Unity's axes, which is 90° about −y in the lecture's/,
+      /The first two readings are in the lecture's axes .*are 90° about y; carried into the lecture's axes that is 90° about −y/,
     );
     // A source in the lecture's axes has none.
     expect(ambiguous('[0, 0, 0, 1]').toolReading).toBeUndefined();
