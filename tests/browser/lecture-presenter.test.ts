@@ -93,9 +93,12 @@ describeInBrowser('presenter mode', () => {
     expect(await page.evaluate(() => document.body.classList.contains('presenter-blank'))).toBe(
       false,
     );
-    await page.keyboard.press('PageDown'); // the poll
+    // A clicker's PageDown still moves the deck: first the poll's reveal, then the next section.
+    const poll = page.locator(`#${section.id} [data-predict]`);
     await page.keyboard.press('PageDown');
-    expect(page.url()).not.toContain(`#${section.id}`);
+    await expect.poll(() => poll.getAttribute('data-outcome')).toBe('revealed');
+    await page.keyboard.press('PageDown');
+    await expect.poll(() => page.url()).not.toContain(`#${section.id}`);
   });
 
   it('the Present button starts presenter mode too', async () => {
