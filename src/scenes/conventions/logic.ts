@@ -23,7 +23,7 @@ import * as Q from '../../math/quaternion';
 import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
-import { formatNumber, radToDeg } from '../../widgets/numbers';
+import { formatDegrees, formatNumber } from '../../widgets/numbers';
 import { tool, type EulerConvention, type Tool, type ToolId } from './tools';
 
 /** Degrees or radians, as a tool's Euler angles are written. */
@@ -42,7 +42,7 @@ export function toolNumbers(q: Quat, t: Tool, convertAxes: boolean, digits = 4):
 
 /** An angle in the unit asked for: "45.00°" or "0.7854". */
 export const formatAngle = (radians: number, unit: AngleUnit): string =>
-  unit === 'degrees' ? `${formatNumber(radToDeg(radians), 2)}°` : formatNumber(radians, 4);
+  unit === 'degrees' ? formatDegrees(radians, 2) : formatNumber(radians, 4);
 
 /** Euler angles read off a rotation: the text, and whether the sequence is at its gimbal lock. */
 export interface EulerText {
@@ -91,12 +91,10 @@ function inToolAxes(q: Quat, t: Tool, convertAxes: boolean): Quat {
  * whatever the order they are applied in, so they are listed by axis, with the order said after.
  */
 function toolEuler(qTool: Quat, e: EulerConvention): string {
-  const d = quatToSequence(qTool, e.sequence, e.frame);
   const turns = `${e.frame} ${e.sequence}, ${e.unit}`;
-  if (e.angles === 'positional') {
-    const list = d.angles.map((a, i) => `${e.sequence[i]} ${formatAngle(a, e.unit)}`).join(', ');
-    return `${e.syntax}: ${list} (${turns})`;
-  }
+  if (e.angles === 'positional')
+    return `${e.syntax}: ${eulerText(qTool, e.sequence, e.frame, e.unit).text} (${turns})`;
+  const d = quatToSequence(qTool, e.sequence, e.frame);
   const byAxis = (['X', 'Y', 'Z'] as const).map((axis) => {
     const a = d.angles[e.sequence.indexOf(axis)]!;
     return `${axis.toLowerCase()} ${formatAngle(a, e.unit)}`;
