@@ -22,6 +22,10 @@ export const operationsSections: readonly Section[] = [
       tex`(a + bi)^* = a - bi, \qquad (a + bi)(a + bi)^* = a^2 + b^2`,
     ],
     derivations: ['complex-multiplication', 'complex-conjugation'],
+    deck: {
+      lead: tex`Complex numbers add part by part and multiply by expanding with $i^2 = -1$. A number times its conjugate is $a^2 + b^2$, its squared length: the property quaternions must keep.`,
+      formula: 3,
+    },
   },
   {
     id: 'complex-numbers-as-points',
@@ -56,6 +60,10 @@ export const operationsSections: readonly Section[] = [
         'Two complex numbers as points in the plane. Drag them: their sum is translation, their product multiplies the lengths and adds the angles.',
     },
     derivations: ['polar-multiplication', 'what-about-theta'],
+    deck: {
+      lead: tex`Multiplying complex numbers multiplies their lengths and adds their angles, so a number of length $1$ is a rotation of the plane. Drag $p_1$ and $p_2$ and watch the product turn.`,
+      formula: 5,
+    },
   },
   {
     id: 'from-three-to-four',
@@ -80,6 +88,10 @@ export const operationsSections: readonly Section[] = [
         'Multiply a number by its conjugate with three coordinates, then with four. With three a cross term is left over; with four every cross term cancels.',
     },
     derivations: ['extending-to-3d', 'fourth-coordinate', 'with-quaternions'],
+    deck: {
+      lead: tex`With three coordinates, $qq^*$ keeps a cross term $-bc\,(ij + ji)$; switch to four in the scene and every cross term cancels. That needs $ji = -ij$, with $k = ij$ as the new unit.`,
+      formula: 1,
+    },
   },
   {
     id: 'quaternion-operations',
@@ -103,6 +115,10 @@ export const operationsSections: readonly Section[] = [
         'Type two quaternions, as numbers, as axis and angle, or as 1, i, j, k, and see their sum, both products, conjugates, norms and inverses: pq and qp differ.',
     },
     derivations: ['quaternion-multiplication'],
+    deck: {
+      lead: tex`Quaternions $w + xi + yj + zk$ add component by component and multiply by the rules for $i$, $j$ and $k$. Order matters: in the calculator, $pq$ and $qp$ differ.`,
+      formula: 2,
+    },
   },
   {
     id: 'notation-and-properties',
@@ -123,6 +139,10 @@ export const operationsSections: readonly Section[] = [
       tex`(w, \vec v) + (w, \vec v)^* = (2w, \vec 0)`,
     ],
     derivations: ['quaternion-properties'],
+    deck: {
+      lead: tex`Quaternion algebra keeps most habits: associativity, distributivity, scalars that commute. It loses one, $pq \ne qp$ in general, and conjugating a product reverses the order, $(pq)^* = q^*p^*$.`,
+      formula: 3,
+    },
   },
   {
     id: 'products-of-vectors',
@@ -140,6 +160,10 @@ export const operationsSections: readonly Section[] = [
       tex`q_1q_2 = (w_1w_2 - \vec v_1 \cdot \vec v_2,\ \vec v_1 \times \vec v_2 + w_1\vec v_2 + w_2\vec v_1)`,
     ],
     derivations: ['vector-multiplication', 'more-multiplication'],
+    deck: {
+      lead: tex`Multiplying two pure quaternions gives both vector products at once: minus the dot product as the scalar part, the cross product as the vector part.`,
+      formula: 1,
+    },
   },
   {
     id: 'norm-inverse',
@@ -157,5 +181,9 @@ export const operationsSections: readonly Section[] = [
       tex`q^{-1} = \frac{q^*}{N(q)}, \qquad qq^{-1} = \frac{qq^*}{N(q)} = \frac{N(q)}{N(q)} = 1`,
     ],
     derivations: ['norm-and-inverse'],
+    deck: {
+      lead: tex`Dividing the conjugate by the norm $N(q) = qq^*$ gives the inverse of every $q \ne 0$. For a unit quaternion the inverse is just the conjugate, one reason rotations use unit quaternions.`,
+      formula: 2,
+    },
   },
 ];

@@ -35,6 +35,10 @@ export const appliedSections: readonly Section[] = [
         'Turn an aeroplane and read its quaternion as a matrix, live; then get the quaternion back from the matrix, by the trace formula and by the robust method, towards 180°.',
     },
     derivations: ['left-multiplication', 'right-multiplication', 'full-action'],
+    deck: {
+      lead: tex`Multiplying by a fixed quaternion is linear, so the sandwich $qpq^{-1}$ is a product of two $4 \times 4$ matrices. Turn the aeroplane in the scene and read its rotation matrix live.`,
+      formula: 4,
+    },
   },
   {
     id: 'back-from-a-matrix',
@@ -53,6 +57,10 @@ export const appliedSections: readonly Section[] = [
       tex`4x^2 = 1 + a_{11} - a_{22} - a_{33}, \quad 4y^2 = 1 - a_{11} + a_{22} - a_{33}, \quad 4z^2 = 1 - a_{11} - a_{22} + a_{33}`,
     ],
     derivations: ['matrix-to-quaternion'],
+    deck: {
+      lead: tex`The diagonal gives $w$ through the trace, $4w^2 = a_{11} + a_{22} + a_{33} + 1$, and differences of opposite entries give $x$, $y$, $z$. Near a half-turn $w \to 0$, so robust code starts from the largest component.`,
+      formula: 2,
+    },
   },
   {
     id: 'conventions-in-code',
@@ -76,6 +84,10 @@ export const appliedSections: readonly Section[] = [
         'Paste a quaternion, Euler angles, an axis and angle or a matrix from three.js, Unity, ROS, Eigen, SciPy, MATLAB, glTF or Blender and see which rotation it is. Copy it out again in every tool’s syntax, or compare two tools side by side.',
     },
     derivations: [],
+    deck: {
+      lead: tex`Tools write the same rotation differently: $w$ first or last, Hamilton's or JPL's product, active or passive, left- or right-handed axes. Paste one into the scene to see which rotation it is.`,
+      formula: 1,
+    },
   },
   {
     id: 'the-3-sphere',
@@ -96,6 +108,9 @@ export const appliedSections: readonly Section[] = [
         'The unit quaternions, flattened into space from the pole −1: q and −q, the great circle of one axis, slerp the short and the long way, and an arcball drag’s path.',
     },
     derivations: [],
+    deck: {
+      lead: tex`Stereographic projection from $-1$ draws the unit quaternions, the 3-sphere, in space. A steady turn about one axis shows as a line through the centre; slerp follows a great circle.`,
+    },
   },
   {
     id: 'spherical-interpolation',
@@ -121,6 +136,10 @@ export const appliedSections: readonly Section[] = [
         'Between two orientations, the aeroplane moves by slerp, by nlerp, by a lerp of matrices or of Euler angles; n equal steps mark the great circle, and the sign of q₁ picks the short or the long way.',
     },
     derivations: ['exponential-solution', 'interpolation-hack'],
+    deck: {
+      lead: tex`Slerp walks the great circle from $q_0$ to $q_1$ at constant speed, so the object turns steadily about one axis. Race it in the scene against Euler-angle and matrix interpolation.`,
+      formula: 3,
+    },
   },
   {
     id: 'arcball-controller',
@@ -144,6 +163,9 @@ export const appliedSections: readonly Section[] = [
         'Drag on a ball to turn the object: follow the cursor, or Shoemake’s double-angle arcball, where a closed loop of the cursor brings the object back.',
     },
     derivations: ['arcball-2d-to-3d'],
+    deck: {
+      lead: tex`Drag in the scene: each cursor position is scaled to $[-1, 1]$ with $y$ up, pushed onto the unit circle if outside it, and lifted onto the front of a sphere.`,
+    },
   },
   {
     id: 'arcball-quaternion',
@@ -162,6 +184,10 @@ export const appliedSections: readonly Section[] = [
       tex`qq_uq^{-1} = q_v`,
     ],
     derivations: ['arcball-computing-quaternion'],
+    deck: {
+      lead: tex`For lifted points $\vec u$ and $\vec v$, the quaternion $-q_vq_u = (\vec u \cdot \vec v,\ \vec u \times \vec v)$ turns by twice the angle between them. Its square root, $q = \sqrt{-q_vq_u}$, halves that and carries $\vec u$ onto $\vec v$.`,
+      formula: 2,
+    },
   },
   {
     id: 'arcball-double-angle',
@@ -178,5 +204,9 @@ export const appliedSections: readonly Section[] = [
       tex`(q_tq_v^{-1})(q_vq_u^{-1}) = q_tq_u^{-1}`,
     ],
     derivations: ['arcball-version'],
+    deck: {
+      lead: tex`Shoemake's arcball drops the square root, $q = q_vq_u^{-1}$, and turns by twice the angle. In return, drags compose, so a closed loop of the cursor brings the object back exactly.`,
+      formula: 1,
+    },
   },
 ];

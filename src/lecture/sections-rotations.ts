@@ -26,6 +26,9 @@ export const actionSections: readonly Section[] = [
         'Drag the axis v and set θ: the sandwich qpq⁻¹ turns the point p about v by 2θ, and the proof’s picture splits p along v and across it.',
     },
     derivations: [],
+    deck: {
+      lead: tex`The sandwich $p' = qpq^{-1}$ with $q = (\cos\theta, \vec v\sin\theta)$ turns $p$ about the axis $\vec v$ by $2\theta$. In the scene, watch $p$ swing by twice the angle inside $q$.`,
+    },
   },
   {
     id: 'lemmas-and-theorem',
@@ -47,6 +50,10 @@ export const actionSections: readonly Section[] = [
       tex`q = (k\cos\theta,\ k\vec v\sin\theta) \quad\Longrightarrow\quad q\,(w, \vec u)\,q^{-1} = (w,\ \vec u \text{ turned by } 2\theta \text{ about } \vec v)`,
     ],
     derivations: ['lemma-1', 'lemma-2', 'lemma-3', 'lemma-4', 'lemma-5', 'theorem'],
+    deck: {
+      lead: tex`Five lemmas clear the easy parts: $q$ can be scaled to unit length, scalars pass through, and vectors stay vectors of the same length. The turn comes next.`,
+      formula: 4,
+    },
   },
   {
     id: 'proof-in-a-basis',
@@ -72,6 +79,10 @@ export const actionSections: readonly Section[] = [
       tex`q\vec uq^{-1} = \cos 2\theta\,\vec u + \sin 2\theta\,(\vec v \times \vec u) + (1 - \cos 2\theta)(\vec v \cdot \vec u)\,\vec v`,
     ],
     derivations: ['finding-a-basis', 'action-on-v', 'action-on-w', 'interpretation'],
+    deck: {
+      lead: tex`Split $\vec u$ along the axis $\vec v$ and across it. The sandwich leaves the part along $\vec v$ fixed and turns the part across it by $2\theta$, one $\theta$ from each side.`,
+      formula: 2,
+    },
   },
   {
     id: 'uniqueness',
@@ -95,6 +106,9 @@ export const actionSections: readonly Section[] = [
         'Flip the quaternion q to −q and the aeroplane does not move: two unit quaternions give every rotation.',
     },
     derivations: ['minus-q'],
+    deck: {
+      lead: tex`Flip $q$ to $-q$ in the scene and the aeroplane does not move: the two signs cancel in the sandwich. Unit quaternions cover every rotation exactly twice.`,
+    },
   },
   {
     id: 'the-belt-trick',
@@ -116,6 +130,9 @@ export const actionSections: readonly Section[] = [
         'A ribbon joins a fixed frame to the object, each of its cross-sections turned as the path went. After 360° it stays twisted whatever you do; after 720° it untangles.',
     },
     derivations: [],
+    deck: {
+      lead: tex`After a $360^\circ$ turn the object is back where it began, yet the ribbon stays twisted and $q = -1$. After $720^\circ$, at $q = +1$, the ribbon can be untangled.`,
+    },
   },
   {
     id: 'ball-of-rotations',
@@ -136,6 +153,9 @@ export const actionSections: readonly Section[] = [
         'Every rotation as a point θn of a ball of radius π. Trace the path: a 360° turn jumps through the surface once and cannot be shrunk; a 720° turn can.',
     },
     derivations: [],
+    deck: {
+      lead: tex`Each turn is a point $\theta\vec n$ in a ball of radius $\pi$, opposite surface points glued together. A $360^\circ$ loop crosses the surface once and cannot shrink; a $720^\circ$ loop can.`,
+    },
   },
   {
     id: 'quaternions-versus-matrices',
@@ -158,5 +178,8 @@ export const actionSections: readonly Section[] = [
         'Many small rotations composed as a quaternion and as a matrix, side by side: how far each drifts from a true rotation, and what each costs.',
     },
     derivations: [],
+    deck: {
+      lead: tex`A quaternion is $4$ numbers and composes in $16$ multiplications, a matrix $9$ and $27$. In the scene, compare how far each drifts: dividing by its length repairs the quaternion.`,
+    },
   },
 ];

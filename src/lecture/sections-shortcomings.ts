@@ -26,6 +26,9 @@ export const shortcomingsSections: readonly Section[] = [
         'An aeroplane turned by three Euler angles. Set the middle angle to 90° and the other two angles turn it about the same axis: one degree of freedom is lost.',
     },
     derivations: [],
+    deck: {
+      lead: tex`Set the middle angle to $90^\circ$ and the first and last angles turn the aeroplane about the same axis. That is gimbal lock: one degree of freedom is gone.`,
+    },
   },
   {
     id: 'cardan-angles',
@@ -48,6 +51,10 @@ export const shortcomingsSections: readonly Section[] = [
         'One aeroplane, the same three angles, applied in different orders. Switch the order and the aeroplane ends up in a different pose.',
     },
     derivations: [],
+    deck: {
+      lead: tex`Rotations do not commute: keep the same three angles, switch the order in the scene, and the aeroplane lands in a different pose.`,
+      formula: 1,
+    },
   },
   {
     id: 'keyframes',
@@ -71,6 +78,9 @@ export const shortcomingsSections: readonly Section[] = [
         'Two keyframes, joined two ways: by sliding the three Euler angles, and by one steady quaternion turn. Scrub the timeline and compare the paths and the speeds.',
     },
     derivations: [],
+    deck: {
+      lead: tex`Both paths end at one half-turn about $z$: in the scene, the quaternion path gets there by one steady turn, while the Euler-angle path wanders off and back.`,
+    },
   },
   {
     id: 'cardan-interpolation',
@@ -87,6 +97,9 @@ export const shortcomingsSections: readonly Section[] = [
       tex`R(\alpha, 90^\circ, \gamma) = R(\alpha + \delta,\ 90^\circ,\ \gamma + \delta) \quad \text{for every } \delta`,
     ],
     derivations: [],
+    deck: {
+      lead: tex`Every orientation has at least two triples of Cardan angles. Interpolating the angles interpolates these names, not the poses, so two nearby poses can be joined by a long detour.`,
+    },
   },
   {
     id: 'great-circle-rotation',
@@ -109,5 +122,8 @@ export const shortcomingsSections: readonly Section[] = [
         'Drag u and v on a sphere: u turns onto v along the great circle, about n = u × v. A roll slider shows what two directions cannot fix.',
     },
     derivations: [],
+    deck: {
+      lead: tex`Drag $\vec v$ and the object swings along the great circle about $\vec u \times \vec v$. Two directions fix only two of three degrees of freedom: the roll about $\vec v$ is left open.`,
+    },
   },
 ];
