@@ -81,7 +81,7 @@ const pictureTop = (page: Page) =>
   );
 /** Waits until the picture stays put (a smooth scroll or late layout above it has ended). */
 const stillPicture = (page: Page): Promise<number> => pageStill(page, `${FRAME} .scene-viewport`);
-/** The degrees a cell starts with ("179.5° (step by step)" reads 179.5). */
+/** The degrees a cell starts with ("179.5° Not θ, …" reads 179.5). */
 const readDegrees = (text: string) => Number(/^[−-]?[\d.]+/.exec(text)?.[0].replace('−', '-'));
 
 async function openArcball(path = '?embed=arcball', options: OpenOptions = {}): Promise<AppPage> {
@@ -137,6 +137,7 @@ describeInBrowser('arcball scene', () => {
     ).toBeLessThanOrEqual(0.1);
     expect(Math.abs(readDegrees(mid.turnShoemake) - 2 * theta)).toBeLessThanOrEqual(0.1);
     expect(mid.text).toMatch(/speed-up, Shoemake ÷ follow: 2\.00×/);
+    expect(await page.locator(`${FRAME} .arcball-turn-note`).count()).toBe(0); // one straight move: θ
     expect(mid.text).toMatch(
       /\(x′, y′\) = \(0\.550, 0\.350\) → on the ball \(0\.550, 0\.350, 0\.758\)/,
     );
@@ -179,6 +180,58 @@ describeInBrowser('arcball scene', () => {
     );
     await settle(page, 'arcball');
     await saveScreenshot(page, FRAME, 'arcball-after-loop');
+  });
+
+  it('a curved drag: the follow-the-cursor row says, in plain words, why its turn is not θ', async () => {
+    app = await openArcball();
+    const { page } = app;
+    const p = (await panes(page)).follow!;
+    // Half a circle over the top of the ball, from left to right: θ is the end points' angle.
+    await page.mouse.move(p.cx - 0.7 * p.r, p.cy);
+    await page.mouse.down();
+    for (let i = 1; i <= 40; i++) {
+      const t = (Math.PI * i) / 40;
+      await page.mouse.move(p.cx - 0.7 * p.r * Math.cos(t), p.cy - 0.7 * p.r * Math.sin(t));
+    }
+    await page.mouse.up();
+    const s = await readScene(page);
+    const ball = readDegrees(s.ball);
+    expect(Math.abs(readDegrees(s.turnFollow) - ball)).toBeGreaterThan(1); // the figures differ…
+    const note = page.locator(`${FRAME} tr[data-controller="follow"] .arcball-turn-note`);
+    expect(await note.isVisible()).toBe(true); // …and the row says why, where the reader compares them
+    expect(await note.innerText()).toBe(
+      'Not θ, and not an error: this version is applied step by step along your curved drag, and its steps add up to a different angle.',
+    );
+    expect(s.turnShoemake).toMatch(/^\d+\.\d°$/); // Shoemake's steps telescope: no note
+    expect(s.text).not.toMatch(/NaN|Infinity|undefined/);
+    await settle(page, 'arcball');
+    await saveScreenshot(page, FRAME, 'arcball-curved-drag');
+    // A straight key step turns the follow object by θ exactly: the note goes.
+    await page.locator(`${FRAME} .scene-viewport`).focus();
+    await page.keyboard.press('ArrowRight');
+    expect(await note.count()).toBe(0);
+  });
+
+  it('past a half turn, the orientation line gives q_total’s angle and the rotation’s, and why they differ', async () => {
+    app = await openArcball();
+    const { page } = app;
+    await page.locator(`${FRAME} .scene-viewport`).focus();
+    // 14 steps of 15° for Shoemake's object: its q_total passes w = 0 (its own angle over 180°).
+    for (let i = 0; i < 14; i++) await page.keyboard.press('ArrowRight');
+    const s = await readScene(page);
+    expect(s.shoemake[0]).toBeLessThan(0);
+    const line = (await page.locator(`${FRAME} .arcball-orientation`).innerText())
+      .split('\n')
+      .find((l) => l.startsWith('Shoemake’s arcball'))!;
+    const turned = Number(/turned ([\d.]+)° from the rest pose/.exec(line)![1]);
+    const own = Number(/q_total’s own angle is ([\d.]+)°/.exec(line)![1]);
+    expect(own).toBeGreaterThan(180);
+    // The turn named is the rotation's, the smaller angle: the object's angle from the rest pose.
+    expect(Math.abs(turned - turnBetween(s.shoemake, [1, 0, 0, 0]))).toBeLessThanOrEqual(0.1);
+    expect(turned).toBeCloseTo(360 - own, 5);
+    expect(line).toContain('−q_total is the same rotation (q and −q always are: the double cover)');
+    expect(line).toContain(`the smaller one, 360° − ${own.toFixed(1)}° = ${turned.toFixed(1)}°`);
+    expect(line).not.toMatch(/NaN|Infinity|undefined/);
   });
 
   it('a drag straight across the ball turns Shoemake’s object a full 360°', async () => {

@@ -43,8 +43,9 @@ export const CONTROLLER_NAMES: Readonly<
  * The orientation as words: q_total (all drags so far composed with the start pose, scalar first),
  * and the turn it makes from the model's rest pose (the start pose, before any drag, says it is one).
  * Named q_total, not q: q is one drag's quaternion.
- * Where q_total's own angle 2θ passes 180° (w < 0), the turn from rest is 360° − 2θ about the
- * opposite axis (−q_total is the same rotation), and the line says both.
+ * Where q_total's own angle passes 180° (w < 0), the line says both angles and why they differ: q and
+ * −q are the same rotation (the double cover), and the rotation's angle is the smaller one, 360° minus
+ * q_total's, about the opposite axis. (Not "2θ": θ in this scene is the angle on the ball.)
  */
 export function describeOrientation(q: Quat): string {
   const { axis, rotationAngle } = toAxisAngle(q);
@@ -55,11 +56,12 @@ export function describeOrientation(q: Quat): string {
   if (rotationAngle < 1e-9) return `${shown}, turned ${formatDegrees(0)} from the rest pose`;
   if (rotationAngle <= Math.PI)
     return `${shown}, turned ${formatDegrees(rotationAngle)} from the rest pose about ${formatVec3(axis, 2)}`;
-  const turn = 2 * Math.PI - rotationAngle;
+  const own = formatDegrees(rotationAngle);
+  const turn = formatDegrees(2 * Math.PI - rotationAngle);
   return (
-    `${shown}, turned ${formatDegrees(turn)} from the rest pose about ${formatVec3(V.scale(axis, -1), 2)}` +
-    ` (q_total’s own angle 2θ is ${formatDegrees(rotationAngle)} about ${formatVec3(axis, 2)}:` +
-    ` the same rotation, since q and −q turn alike)`
+    `${shown}, turned ${turn} from the rest pose about ${formatVec3(V.scale(axis, -1), 2)}.` +
+    ` q_total’s own angle is ${own} about ${formatVec3(axis, 2)}, past 180°. −q_total is the same rotation` +
+    ` (q and −q always are: the double cover), and the rotation’s angle is the smaller one, 360° − ${own} = ${turn}`
   );
 }
 
@@ -122,11 +124,16 @@ export const formatSpeedUp = (speedUp: number | undefined): string =>
 /** A follow turn this far from θ (0.05°, a readout's last digit) is a curved path's, not rounding. */
 const CURVED_TOLERANCE = degToRad(0.05);
 
+/** Under the follow-the-cursor turn after a curved drag: why it differs from θ on the ball. */
+export const CURVED_NOTE =
+  'Not θ, and not an error: this version is applied step by step along your curved drag, and its steps add up to a different angle.';
+
 /** The θ / "Object turned" table and the speed-up line, as text: the drag in progress, else the last drag. */
 export interface DragTable {
   /** The table's caption: which drag the figures are from. */
   readonly caption: string;
-  readonly cells: Readonly<Record<ControllerId, { ball: string; turn: string }>>;
+  /** Per controller: θ on the ball, the object's turn, and a note under the turn ('' for none). */
+  readonly cells: Readonly<Record<ControllerId, { ball: string; turn: string; turnNote: string }>>;
   readonly speedUp: string;
   /** The figures shown (full precision), or undefined when the table shows dashes. */
   readonly readout: DragReadout | undefined;
@@ -148,12 +155,12 @@ export function dragTable(
     r !== undefined &&
     shown.includes('follow') &&
     Math.abs(r.turn.follow - r.ball.follow) > CURVED_TOLERANCE;
-  // The row says so too, where the reader compares its two figures.
+  // The row says so too, in plain words, where the reader compares its two figures (175.1° on the
+  // ball, 179.5° turned), so that the difference does not read as a fault.
   const cell = (c: ControllerId) => ({
     ball: r ? formatDegrees(r.ball[c]) : '—',
-    turn: r
-      ? `${formatDegrees(r.turn[c])}${c === 'follow' && curved ? ' (step by step)' : ''}`
-      : '—',
+    turn: r ? formatDegrees(r.turn[c]) : '—',
+    turnNote: c === 'follow' && curved ? CURVED_NOTE : '',
   });
   const caption = live
     ? 'This drag (live)'
@@ -283,6 +290,12 @@ export function buildReadouts(view: SceneView): ArcballReadouts {
         rows[c].row.hidden = !shown.includes(c);
         rows[c].ball.textContent = t.cells[c].ball;
         rows[c].turn.textContent = t.cells[c].turn;
+        if (t.cells[c].turnNote !== '') {
+          const why = doc.createElement('span');
+          why.className = 'arcball-turn-note';
+          why.textContent = ` ${t.cells[c].turnNote}`;
+          rows[c].turn.append(why);
+        }
         data[`turn${c === 'follow' ? 'Follow' : 'Shoemake'}`] = t.readout
           ? String(t.readout.turn[c])
           : '';

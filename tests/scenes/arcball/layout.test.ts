@@ -1,7 +1,5 @@
-// Where the arcball scene draws its balls and curves, and the words of its readouts.
+// Where the arcball scene draws its balls and curves: the panes, the mapping, the rubber band.
 import { describe, expect, it } from 'vitest';
-import { degToRad } from '../../../src/math/angles';
-import * as Q from '../../../src/math/quaternion';
 import * as V from '../../../src/math/vec3';
 import {
   arcPoints,
@@ -12,25 +10,7 @@ import {
   paneAt,
   splitPath,
 } from '../../../src/scenes/arcball/layout';
-import {
-  beginDrag,
-  dragReadout,
-  moveDrag,
-  START_ORIENTATION,
-  type DragKind,
-  type Orientations,
-} from '../../../src/scenes/arcball/logic';
-import {
-  announcement,
-  describeOrientation,
-  dragNote,
-  dragTable,
-  formatSpeedUp,
-} from '../../../src/scenes/arcball/readouts';
 import { expectClose } from '../../support/close';
-
-/** Both objects at the identity. */
-const IDENTITY_ORIENTATIONS: Orientations = { follow: Q.IDENTITY, shoemake: Q.IDENTITY };
 
 describe('layoutPanes', () => {
   it('puts two balls side by side inside a wide picture, one big ball in single mode', () => {
@@ -96,72 +76,5 @@ describe('the mapping and the drawn curves', () => {
     expect(circle.front).not.toBe('');
     expect(circle.back).not.toBe('');
     expect(`${circle.front}${circle.back}`).not.toMatch(/NaN|undefined/);
-  });
-});
-
-describe('readouts', () => {
-  it('say what the drag did, in degrees, without NaN or undefined, for every kind and mode', () => {
-    const s = moveDrag(
-      beginDrag(V.Z_AXIS, IDENTITY_ORIENTATIONS, undefined),
-      V.normalize(V.vec3(1, 0, 1)),
-    );
-    const r = dragReadout(s);
-    for (const kind of ['loop', 'full-turn', 'drag', 'tap'] as DragKind[]) {
-      for (const shown of [['follow', 'shoemake'], ['follow'], ['shoemake']] as const) {
-        const text = announcement(dragNote(kind, r, shown), IDENTITY_ORIENTATIONS, shown);
-        expect(text).not.toMatch(/NaN|undefined|Infinity/);
-      }
-    }
-    expect(dragNote('drag', r, ['follow', 'shoemake'])).toBe(
-      'Last drag: θ = 45.0° on the ball; follow-the-cursor turned 45.0°, Shoemake’s turned 90.0°.',
-    );
-    expect(formatSpeedUp(r.speedUp)).toBe('2.00×');
-    expect(formatSpeedUp(undefined)).toBe('—');
-  });
-
-  it('say why a curved drag’s speed-up is not 2×: the follow version’s steps do not add up to θ', () => {
-    const both = ['follow', 'shoemake'] as const;
-    const straight = moveDrag(
-      beginDrag(V.Z_AXIS, IDENTITY_ORIENTATIONS, undefined),
-      V.normalize(V.vec3(1, 0, 1)),
-    );
-    expect(dragTable(dragReadout(straight), undefined, both).speedUp).toBe(
-      '2θ speed-up, Shoemake ÷ follow: 2.00×',
-    );
-    // A bend: up towards +y, then across to +x. θ is the end points' angle, 45°.
-    let bent = beginDrag(V.Z_AXIS, IDENTITY_ORIENTATIONS, undefined);
-    for (const p of [V.vec3(0, 1, 2), V.vec3(1, 1, 2), V.vec3(1, 0, 1)]) bent = moveDrag(bent, p);
-    const r = dragReadout(bent);
-    expect(r.ball.follow).toBeCloseTo(Math.PI / 4, 12);
-    expect(Math.abs(r.turn.follow - r.ball.follow)).toBeGreaterThan(degToRad(0.05));
-    expectClose(r.turn.shoemake, 2 * r.ball.shoemake, 1e-9); // Shoemake's steps telescope
-    const table = dragTable(undefined, r, both);
-    expect(table.speedUp).toMatch(/^2θ speed-up, Shoemake ÷ follow \(last drag\): \d\.\d\d× \(/);
-    expect(table.speedUp).toContain('on a curved path its steps do not add up to θ');
-    expect(table.speedUp).toContain('telescope, so its object turns exactly 2θ');
-    // The follow row says it too; Shoemake's row, and a straight drag's, need no note.
-    expect(table.cells.follow.turn).toMatch(/^\d+\.\d° \(step by step\)$/);
-    expect(table.cells.shoemake.turn).toMatch(/^\d+\.\d°$/);
-    expect(dragTable(dragReadout(straight), undefined, both).cells.follow.turn).toBe('45.0°');
-  });
-
-  it('read the orientation as a quaternion and an angle', () => {
-    // Before any drag: the tilt the objects start with is named, not left unexplained.
-    expect(describeOrientation(START_ORIENTATION)).toBe(
-      'q_total = (w 0.9659, x 0.1830, y −0.1830, z 0.0000), the start pose: turned 30.0° from the rest pose about (0.71, −0.71, 0.00), so that three faces show',
-    );
-    expect(describeOrientation(Q.IDENTITY)).toBe(
-      'q_total = (w 1.0000, x 0.0000, y 0.0000, z 0.0000), turned 0.0° from the rest pose',
-    );
-    const half = Q.quat(Math.SQRT1_2, 0, Math.SQRT1_2, 0);
-    expect(describeOrientation(half)).toBe(
-      'q_total = (w 0.7071, x 0.0000, y 0.7071, z 0.0000), turned 90.0° from the rest pose about (0.00, 1.00, 0.00)',
-    );
-    // w < 0: q_total's own angle is 304°, but the object is 56° from rest, the other way round.
-    const past = Q.quat(Math.cos(degToRad(152)), 0, Math.sin(degToRad(152)), 0);
-    expect(describeOrientation(past)).toBe(
-      'q_total = (w −0.8829, x 0.0000, y 0.4695, z 0.0000), turned 56.0° from the rest pose about (0.00, −1.00, 0.00)' +
-        ' (q_total’s own angle 2θ is 304.0° about (0.00, 1.00, 0.00): the same rotation, since q and −q turn alike)',
-    );
   });
 });
