@@ -181,12 +181,66 @@ describeInBrowser('part-2 scenes', () => {
     await done();
   });
 
+  it('complex plane: a point dragged towards the grid’s edge stops at 1.8, and the picture says so beside it, at 1280 and 360 px', async () => {
+    for (const width of [1280, 360]) {
+      const page = await open('?embed=complex-plane', { viewport: { width, height: 900 } });
+      await mounted(page, 'complex-plane');
+      const frame = page.locator('#scene-complex-plane');
+      // Under the picture, before anything stops: how far the points go, and why.
+      expect(await frame.locator('.scene-hint').innerText()).toContain(
+        'They go out to modulus 1.8 (the grid runs further), so that the product, up to 1.8² = 3.24 from 0, stays in the picture.',
+      );
+      const rimLabel = frame.locator('.cp-rim-label');
+      expect(await rimLabel.isVisible()).toBe(false);
+      // Drag p1 out along the real axis, past the grid's 3.
+      const knob = (await frame.locator('.cp-handle-p1 .cp-knob').boundingBox())!;
+      const three = (await frame.locator('.cp-tick', { hasText: /^3$/ }).boundingBox())!;
+      const [x, y] = [knob.x + knob.width / 2, knob.y + knob.height / 2];
+      await page.mouse.move(x, y);
+      await page.mouse.down();
+      await page.mouse.move(three.x + three.width / 2, y, { steps: 8 });
+      const p1 = await pointOf(page, 'p1');
+      expect(C.modulus(p1)).toBeCloseTo(1.8, 9);
+      // On the picture, where the reader drags: the dotted rim and the words, inside the picture.
+      expect(await frame.locator('.cp-rim').isVisible()).toBe(true);
+      expect(await rimLabel.isVisible()).toBe(true);
+      expect(await rimLabel.textContent()).toBe('p₁ stops at the dotted circle, |p₁| = 1.8');
+      const svg = (await frame.locator('.cp-svg').boundingBox())!;
+      const words = (await rimLabel.boundingBox())!;
+      expect(words.x, `at ${width} px`).toBeGreaterThanOrEqual(svg.x);
+      expect(words.x + words.width, `at ${width} px`).toBeLessThanOrEqual(svg.x + svg.width);
+      expect(words.y + words.height).toBeLessThanOrEqual(svg.y + svg.height);
+      expect(await frame.locator('.cp-limit-note').innerText()).toMatch(
+        /^p₁ stops at modulus 1\.8/,
+      );
+      await saveScreenshot(page, '#scene-complex-plane', `ops-complex-plane-rim-${width}`);
+      // Back inside the rim: the rim and its words go.
+      await page.mouse.move(x, y, { steps: 8 });
+      await page.mouse.up();
+      expect(C.modulus(await pointOf(page, 'p1'))).toBeLessThan(1.8);
+      expect(await rimLabel.isVisible()).toBe(false);
+      expect(await frame.locator('.cp-rim').isVisible()).toBe(false);
+      expect(await shownText(page)).not.toMatch(BAD_TEXT);
+      await done();
+    }
+  });
+
   it('three vs four: the leftover −bc·ij − bc·ji, then cancelling, then the table and the cycle', async () => {
     const page = await open('?embed=three-vs-four');
     await mounted(page, 'three-vs-four');
     const frame = page.locator('#scene-three-vs-four');
     expect(await frame.locator('.tvf-result').innerText()).toBe('= a² + b² + c² − bc·ij − bc·ji');
     expect(await frame.locator('.tvf-leftover').count()).toBe(2);
+    // Each square's note (its tooltip, and the text a screen reader reads) names its own unit:
+    // −c²·j² is made positive by j² = −1, not i² = −1.
+    const square = async (term: string) => {
+      const cell = frame.locator(`[data-term="${term}"]`);
+      const title = await cell.getAttribute('title');
+      expect(await cell.textContent()).toContain(`(${title})`);
+      return `${await cell.locator('.tvf-written').innerText()}: ${title}`;
+    };
+    expect(await square('11')).toBe('−b²·i²: a square: i² = −1 makes it positive');
+    expect(await square('22')).toBe('−c²·j²: a square: j² = −1 makes it positive');
     await saveScreenshot(page, '#scene-three-vs-four', 'ops-three-vs-four-three');
     await frame.getByLabel('a + bi + cj, and ij = k = −ji').check();
     expect(await frame.locator('.tvf-result').innerText()).toBe('= a² + b² + c²');
@@ -194,6 +248,8 @@ describeInBrowser('part-2 scenes', () => {
     await frame.getByLabel('a + bi + cj + dk (quaternions)').check();
     expect(await frame.locator('.tvf-result').innerText()).toBe('= a² + b² + c² + d²');
     expect(await frame.locator('.tvf-term').count()).toBe(16);
+    expect(await square('22')).toBe('−c²·j²: a square: j² = −1 makes it positive');
+    expect(await square('33')).toBe('−d²·k²: a square: k² = −1 makes it positive');
     await frame.locator('[data-cell="jk"]').click();
     expect(await frame.locator('[data-cell="jk"]').getAttribute('aria-pressed')).toBe('true');
     expect(await frame.locator('.tvf-why').innerText()).toMatch(/^j·k = i\. jk = j\(−ji\)/);

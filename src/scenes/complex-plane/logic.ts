@@ -47,17 +47,44 @@ export function planeFrame(width: number, height: number): PlaneFrame {
   };
 }
 
+/** True when p is held on the rim |p| = MAX_R (the reader took it as far out as it goes). */
+export const onRim = (p: Complex): boolean => C.modulus(p) >= MAX_R - 1e-9;
+
+/** The names of the points held on the rim, p₁ first. */
+const heldNames = (p1: Complex, p2: Complex): string[] =>
+  (
+    [
+      ['p₁', p1],
+      ['p₂', p2],
+    ] as const
+  ).flatMap(([name, p]) => (onRim(p) ? [name] : []));
+
+/** Why points stop where they do: the product, up to MAX_R² from 0, must stay in the picture. */
+const limitWhy = (): string => {
+  const r = formatNumber(MAX_R, 1);
+  return `so that the product, up to ${r}² = ${formatNumber(MAX_R * MAX_R, 2)} from 0, stays in the picture`;
+};
+
+/** The hint under the picture, before any point is stopped: how far the points go, and why. */
+export const limitHint = (): string =>
+  `They go out to modulus ${formatNumber(MAX_R, 1)} (the grid runs further), ${limitWhy()}.`;
+
 /** Says which points are held on the rim |p| = MAX_R, and why; '' while none is. */
 export function limitNote(p1: Complex, p2: Complex): string {
-  const points: [string, Complex][] = [
-    ['p₁', p1],
-    ['p₂', p2],
-  ];
-  const held = points.flatMap(([name, p]) => (C.modulus(p) >= MAX_R - 1e-9 ? [name] : []));
+  const held = heldNames(p1, p2);
   if (held.length === 0) return '';
-  const r = formatNumber(MAX_R, 1);
   const who = held.length === 2 ? 'p₁ and p₂ stop' : `${held[0]} stops`;
-  return `${who} at modulus ${r}, so that the product, up to ${r}² = ${formatNumber(MAX_R * MAX_R, 2)} from 0, stays in the picture.`;
+  return `${who} at modulus ${formatNumber(MAX_R, 1)}, ${limitWhy()}.`;
+}
+
+/** The words on the picture, beside the rim circle, while a point is held on it; '' while none is. */
+export function rimLabel(p1: Complex, p2: Complex): string {
+  const held = heldNames(p1, p2);
+  const r = formatNumber(MAX_R, 1);
+  if (held.length === 0) return '';
+  return held.length === 2
+    ? `p₁ and p₂ stop at the dotted circle, |p| = ${r}`
+    : `${held[0]} stops at the dotted circle, |${held[0]}| = ${r}`;
 }
 
 /** p moved back onto the disc |p| ≤ MAX_R along its own direction. */

@@ -4,7 +4,7 @@
 import * as C from '../../math/complex';
 import type { Complex } from '../../math/complex';
 import { SVG_NS, svgMaker } from '../../widgets/controls';
-import { GRID, arcPath, type PlaneFrame } from './logic';
+import { GRID, MAX_R, arcPath, onRim, rimLabel, type PlaneFrame } from './logic';
 
 /** What the picture shows. */
 export interface PlaneShown {
@@ -68,6 +68,9 @@ export function buildPlane(doc: Document): PlanePicture {
   const conjGroup = make('g', 'cp-conj-group', art);
   const conjLine = make('line', 'cp-conj-line', conjGroup);
   const conjPointer = pointer('conj', 'p₁*', conjGroup, 'cp-conj-dot');
+  // The rim |p| = MAX_R, drawn while a point is held on it, with words beside that point.
+  const rim = make('circle', 'cp-rim', art);
+  const rimText = make('text', 'cp-rim-label', art);
   const arrow1 = make('line', 'cp-arrow cp-arrow-p1', art);
   const arrow2 = make('line', 'cp-arrow cp-arrow-p2', art);
 
@@ -162,6 +165,23 @@ export function buildPlane(doc: Document): PlanePicture {
       for (const name of ['p1', 'p2'] as const) {
         const p = frame.toPx(s[name]);
         handles[name].setAttribute('transform', `translate(${p.x.toFixed(2)} ${p.y.toFixed(2)})`);
+      }
+      // Where a point stops, said where the reader drags it: the rim, and words just outside it.
+      const rimWords = rimLabel(s.p1, s.p2);
+      rim.style.display = rimText.style.display = rimWords === '' ? 'none' : '';
+      if (rimWords !== '') {
+        dot(rim, zero, frame, MAX_R * frame.unit);
+        const theta = C.argument(onRim(s.p1) ? s.p1 : s.p2);
+        const at = frame.toPx(C.fromPolar(MAX_R + 30 / frame.unit, theta));
+        const c = Math.cos(theta);
+        rimText.textContent = rimWords;
+        // Just outside the rim, beyond the point: to its right, its left or centred, as the
+        // direction says (measured once the words are in). Where that runs off the picture (a
+        // phone's is narrow, and crowded near the rim), in its bottom left corner instead.
+        const width = rimText.getComputedTextLength();
+        const left = c > 0.3 ? at.x : c < -0.3 ? at.x - width : at.x - width / 2;
+        if (left >= 4 && left + width <= frame.width - 4) setXY(rimText, left, at.y + 4);
+        else setXY(rimText, 6, frame.height - 8);
       }
       // The sum: the parallelogram 0, p1, p1 + p2, p2; its far sides are p2 and p1 moved along.
       sumGroup.style.display = s.sum ? '' : 'none';

@@ -13,6 +13,7 @@ import {
   conjugateLine,
   dragTo,
   keyStep,
+  limitHint,
   limitNote,
   planeFrame,
   polarText,
@@ -57,7 +58,7 @@ export function mount(view: SceneView): MountedScene {
   // Controls: which constructions show, × i, reset; the readouts.
   view.controls.append(
     sceneHint(doc, {
-      drag: 'Drag p₁ or p₂ (hold Shift to snap to the grid).',
+      drag: `Drag p₁ or p₂ (hold Shift to snap to the grid). ${limitHint()}`,
       keys: 'Or press Tab to focus a point and move it with the arrow keys: Shift jumps to the next grid line, Alt moves in small steps.',
     }),
   );

@@ -113,6 +113,25 @@ describe('readouts', () => {
     expect(logic.limitNote(rim, rim)).toMatch(/^p₁ and p₂ stop at modulus 1\.8, /);
   });
 
+  it('say where the points stop, and why, where the reader drags: the hint and the picture', () => {
+    // Under the picture, before any point is stopped: the grid runs to 3, the points to 1.8.
+    expect(logic.limitHint()).toBe(
+      'They go out to modulus 1.8 (the grid runs further), so that the product, up to 1.8² = 3.24 from 0, stays in the picture.',
+    );
+    // On the picture, beside the dotted rim, only while a point is held on it.
+    const inside = C.complex(1.2, 0.5);
+    const rim = logic.dragTo(C.complex(-3, 0.2), false);
+    expect(logic.onRim(rim)).toBe(true);
+    expect(logic.onRim(inside)).toBe(false);
+    expect(logic.rimLabel(inside, inside)).toBe('');
+    expect(logic.rimLabel(rim, inside)).toBe('p₁ stops at the dotted circle, |p₁| = 1.8');
+    expect(logic.rimLabel(inside, rim)).toBe('p₂ stops at the dotted circle, |p₂| = 1.8');
+    expect(logic.rimLabel(rim, rim)).toBe('p₁ and p₂ stop at the dotted circle, |p| = 1.8');
+    // A key step outwards from the rim stays on it, and the label stays.
+    const pushed = logic.keyStep(rim, -1, 0, false, false);
+    expect(logic.rimLabel(pushed, inside)).toBe('p₁ stops at the dotted circle, |p₁| = 1.8');
+  });
+
   it('Cartesian and polar text, with a true minus and no −0', () => {
     expect(logic.cartesianText(C.complex(-0.25, -1))).toBe('−0.250 − 1.000i');
     expect(logic.cartesianText(C.complex(1, -0.0001))).toBe('1.000 + 0.000i');
