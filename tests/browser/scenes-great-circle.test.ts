@@ -69,7 +69,12 @@ describeInBrowser('scene great-circle', () => {
     await scenes.saveScreenshot(page, scenes.frameOf(ID), 'scenes-great-circle-roll');
     await page.locator(scenes.SCENES).getByRole('button', { name: 'Make v = −u' }).click();
     await expect.poll(() => check.frameText(page, ID)).toMatch(/v = −u: u × v = 0/);
-    expect(await check.frameText(page, ID)).not.toMatch(/NaN|undefined|Infinity/);
+    // The text says the half turn is about n: q_arc's numbers are (0, n), the n shown above them.
+    const opposite = await check.frameText(page, ID);
+    const [, n] = /n = u×v\/\|u×v\| = \((.+?)\) \(u ∥ v: one choice\)/.exec(opposite) ?? [];
+    const [nx, ny, nz] = (n ?? '').split(', ');
+    expect(opposite).toContain(`q_arc = (w 0.000, x ${nx}, y ${ny}, z ${nz}): u → v about n`);
+    expect(opposite).not.toMatch(/NaN|undefined|Infinity/);
     expect(app.errors).toEqual([]);
   });
 
