@@ -53,6 +53,31 @@ describeInBrowser('scene keyframe-interpolation', () => {
     expect(app.errors).toEqual([]);
   });
 
+  it('across ±180°, slerp’s (180°, 0°, 180°) for a plain 180° yaw says, in the same readout, that it is one pose under two Euler triples', async () => {
+    const { app, page } = await scenes.openScene(ID, `?embed=${ID}`);
+    await page
+      .locator(scenes.SCENES)
+      .getByRole('button', { name: /Across ±180°/ })
+      .click();
+    await expect.poll(() => check.frameText(page, ID)).toMatch(/Slerp turns 2\.0° in all/);
+    const slerpLine = async () =>
+      (await check.frameText(page, ID)).split('\n').find((l) => l.startsWith('Slerp (right)'))!;
+    // Halfway: the readout's triple and, right after it, why it is not another pose.
+    expect(await tOf(page)).toBe(0.5);
+    expect(await slerpLine()).toMatch(
+      /^Slerp \(right\): q = \(w 0\.000, x 0\.000, y 1\.000, z 0\.000\), as angles \(180\.0°, 0\.0°, 180\.0°\), which is \(0\.0°, 180\.0°, 0\.0°\) by another name: the same orientation has different Euler triples \(many names for one pose: Cardan angles are not unique\); /,
+    );
+    // At the end keyframe, yaw −179°: the same note beside slerp's end.
+    await page.locator(`${scenes.frameOf(ID)} .scene-viewport`).focus();
+    await page.keyboard.press('End');
+    await expect.poll(() => tOf(page)).toBe(1);
+    expect(await slerpLine()).toContain(
+      '(0.0°, −179.0°, 0.0°) by another name: the same orientation has different Euler triples',
+    );
+    expect(await check.frameText(page, ID)).not.toMatch(/NaN|Infinity|undefined/);
+    expect(app.errors).toEqual([]);
+  });
+
   it('plays (Space on the picture, or the button), pauses, and PRINTS the frame times while playing', async () => {
     const { app, page } = await scenes.openScene(ID);
     await page.locator(scenes.SCENES).getByLabel('Speed', { exact: true }).selectOption('0.25'); // 16 s for the whole path

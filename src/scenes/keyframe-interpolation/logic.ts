@@ -181,14 +181,17 @@ const anglesText = (a: EulerAngles) =>
   `(${formatDegrees(a.x)}, ${formatDegrees(a.y)}, ${formatDegrees(a.z)})`;
 
 /**
- * Slerp's pose as angles, with its plainer second name where it has one ("Cardan Interpolation"):
- * the readout keeps the middle angle within ±90°, so a plain 180° yaw reads (180°, 0°, 180°).
+ * Slerp's pose as angles, with its plainer second name where it has one ("Cardan Interpolation":
+ * one orientation, multiple representations): the readout keeps the middle angle within ±90°, so a
+ * plain 180° yaw reads (180°, 0°, 180°), and the line says right there that this is one pose with
+ * two Euler triples, the page's "many names for one pose", not a different pose.
  */
 function slerpAnglesText(a: EulerAngles, order: EulerOrder): string {
   const other = otherName(a, order);
   const size = (e: EulerAngles) => Math.abs(e.x) + Math.abs(e.y) + Math.abs(e.z);
   return size(other) < size(a) - 1e-6
-    ? `${anglesText(a)}, which is ${anglesText(other)} by another name (one pose, many names)`
+    ? `${anglesText(a)}, which is ${anglesText(other)} by another name: the same orientation has ` +
+        'different Euler triples (many names for one pose: Cardan angles are not unique)'
     : anglesText(a);
 }
 

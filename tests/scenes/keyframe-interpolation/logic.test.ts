@@ -149,9 +149,17 @@ describe('the slerp readout', () => {
   it('gives slerp’s angles their plainer name where they have one, and only there', () => {
     // Across ±180°, halfway: a plain 180° turn about the middle axis reads (180°, 0°, 180°).
     const half = readoutLines(across, 0.5, paths(across), speedData(across)).slerp;
+    // Next to the triple, the line says it is the same orientation under another Euler triple.
     expect(half).toContain(
-      'as angles (180.0°, 0.0°, 180.0°), which is (0.0°, 180.0°, 0.0°) by another name (one pose, many names)',
+      'as angles (180.0°, 0.0°, 180.0°), which is (0.0°, 180.0°, 0.0°) by another name: the same orientation ' +
+        'has different Euler triples (many names for one pose: Cardan angles are not unique);',
     );
+    // Its end, yaw −179°, reads (180°, −1°, −180°): the same note, with the keyframe's own name.
+    const end = readoutLines(across, 1, paths(across), speedData(across)).slerp;
+    expect(end).toContain(
+      'as angles (180.0°, −1.0°, −180.0°), which is (0.0°, −179.0°, 0.0°) by another name: the same orientation',
+    );
+    expect(end).not.toMatch(/NaN|Infinity|undefined/);
     const start = readoutLines(lecture, 0, paths(lecture), speedData(lecture)).slerp;
     expect(start).toContain('as angles (0.0°, 0.0°, 0.0°);');
     expect(start).not.toContain('another name');
