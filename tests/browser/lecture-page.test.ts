@@ -120,6 +120,31 @@ describeInBrowser('lecture page', () => {
     await expect.poll(marked).toEqual([`#${crossing}`]);
   });
 
+  it('writes the slide title “Extending to 3-D” with its hyphen: no “3−D” in the text, the labels or the content kept for later', async () => {
+    const app = await openApp('', { waitFor: 'html[data-ready="true"]' });
+    const { minus, hyphen } = await app.page.evaluate(() => {
+      const minus: string[] = [];
+      let hyphen = 0;
+      const walk = (n: Node) => {
+        // Text nodes include <noscript> content kept out of the DOM until it is shown (deferred).
+        if (n instanceof Text) {
+          if (n.data.includes('3\u2212D')) minus.push(n.data.trim().slice(0, 80));
+          if (n.data.includes('Extending to 3-D')) hyphen++;
+        }
+        if (n instanceof Element)
+          for (const a of n.attributes)
+            if (a.value.includes('3\u2212D')) minus.push(`${a.name}="${a.value.slice(0, 80)}"`);
+        for (const c of n.childNodes) walk(c);
+      };
+      walk(document.documentElement);
+      return { minus, hyphen };
+    });
+    expect(minus).toEqual([]);
+    expect(hyphen).toBeGreaterThan(0);
+    expect(await app.page.locator('body').innerText()).toContain('“Extending to 3-D”');
+    expect(app.errors).toEqual([]);
+  });
+
   it('a deep link to a step opens its derivation at that step', async () => {
     const step = longest.steps[2];
     const app = await openApp(`#${longest.id}-${step.id}`, { waitFor: 'html[data-ready="true"]' });

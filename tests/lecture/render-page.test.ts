@@ -8,6 +8,7 @@ import { errata } from '../../src/lecture/errata';
 import { proseToText, slideTitleText, texToText } from '../../src/lecture/html';
 import { parts, sections } from '../../src/lecture/sections';
 import { renderTex } from '../../src/ui/tex';
+import { SLIDE_TITLES } from '../fixtures/slide-titles';
 import { fixtureDerivation, fixtureErrata, fixtureParts, fixtureSections } from './fixtures';
 
 /** A fake TeX renderer that makes the output easy to read in assertions. */
@@ -249,6 +250,18 @@ describe('the real page, as text', () => {
     expect(attributes.filter((a) => /\\[A-Za-z]+/.test(a))).toEqual([]);
     expect(texts).toContain('“Action on v⃗”');
     expect(texts).toContain('From the slide “Action on w⃗”');
+  });
+
+  it('writes every hyphenated slide title with its hyphen: "Extending to 3-D", never "3−D"', () => {
+    // texToText turns "-" into a minus, right for TeX; slide titles are words, read by slideTitleText.
+    expect(slideTitleText('Extending to 3-D')).toBe('Extending to 3-D');
+    expect(texts).not.toContain('3−D');
+    expect(attributes.filter((a) => a.includes('3−D'))).toEqual([]);
+    expect(texts).toContain('“Extending to 3-D”');
+    for (const title of SLIDE_TITLES.filter((t) => t.includes('-'))) {
+      expect(texts).not.toContain(title.replace(/-/g, '−'));
+      expect(texts).toContain(`“${title}”`);
+    }
   });
 
   it('names errata one way on screen: "Erratum 4", never "ERRATA #4"', () => {
