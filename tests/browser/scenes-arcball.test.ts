@@ -81,7 +81,7 @@ const pictureTop = (page: Page) =>
   );
 /** Waits until the picture stays put (a smooth scroll or late layout above it has ended). */
 const stillPicture = (page: Page): Promise<number> => pageStill(page, `${FRAME} .scene-viewport`);
-/** The degrees a cell starts with ("179.5° Not θ, …" reads 179.5). */
+/** The degrees a cell starts with ("179.5°" reads 179.5). */
 const readDegrees = (text: string) => Number(/^[−-]?[\d.]+/.exec(text)?.[0].replace('−', '-'));
 
 async function openArcball(path = '?embed=arcball', options: OpenOptions = {}): Promise<AppPage> {
@@ -137,7 +137,7 @@ describeInBrowser('arcball scene', () => {
     ).toBeLessThanOrEqual(0.1);
     expect(Math.abs(readDegrees(mid.turnShoemake) - 2 * theta)).toBeLessThanOrEqual(0.1);
     expect(mid.text).toMatch(/speed-up, Shoemake ÷ follow: 2\.00×/);
-    expect(await page.locator(`${FRAME} .arcball-turn-note`).count()).toBe(0); // one straight move: θ
+    expect(await page.locator(`${FRAME} .arcball-note-row:not([hidden])`).count()).toBe(0); // one straight move: θ
     expect(mid.text).toMatch(
       /\(x′, y′\) = \(0\.550, 0\.350\) → on the ball \(0\.550, 0\.350, 0\.758\)/,
     );
@@ -197,7 +197,7 @@ describeInBrowser('arcball scene', () => {
     const s = await readScene(page);
     const ball = readDegrees(s.ball);
     expect(Math.abs(readDegrees(s.turnFollow) - ball)).toBeGreaterThan(1); // the figures differ…
-    const note = page.locator(`${FRAME} tr[data-controller="follow"] .arcball-turn-note`);
+    const note = page.locator(`${FRAME} tr[data-note-for="follow"] .arcball-turn-note`);
     expect(await note.isVisible()).toBe(true); // …and the row says why, where the reader compares them
     expect(await note.innerText()).toBe(
       'Not θ, and not an error: this version is applied step by step along your curved drag, and its steps add up to a different angle.',
@@ -206,10 +206,19 @@ describeInBrowser('arcball scene', () => {
     expect(s.text).not.toMatch(/NaN|Infinity|undefined/);
     await settle(page, 'arcball');
     await saveScreenshot(page, FRAME, 'arcball-curved-drag');
+    // The note sits just under the follow-the-cursor row, as wide as the table.
+    const [rowBox, noteBox, tableBox] = await Promise.all(
+      [`tr[data-controller="follow"]`, `tr[data-note-for="follow"]`, '.arcball-table'].map(
+        async (s) => (await page.locator(`${FRAME} ${s}`).boundingBox())!,
+      ),
+    );
+    expect(Math.abs(noteBox.y - (rowBox.y + rowBox.height))).toBeLessThan(1);
+    expect(noteBox.width).toBeCloseTo(tableBox.width, 0);
+    expect(await page.locator(`${FRAME} tr[data-note-for="shoemake"]`).isVisible()).toBe(false);
     // A straight key step turns the follow object by θ exactly: the note goes.
     await page.locator(`${FRAME} .scene-viewport`).focus();
     await page.keyboard.press('ArrowRight');
-    expect(await note.count()).toBe(0);
+    expect(await note.isVisible()).toBe(false);
   });
 
   it('past a half turn, the orientation line gives q_total’s angle and the rotation’s, and why they differ', async () => {

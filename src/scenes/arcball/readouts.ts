@@ -124,7 +124,7 @@ export const formatSpeedUp = (speedUp: number | undefined): string =>
 /** A follow turn this far from θ (0.05°, a readout's last digit) is a curved path's, not rounding. */
 const CURVED_TOLERANCE = degToRad(0.05);
 
-/** Under the follow-the-cursor turn after a curved drag: why it differs from θ on the ball. */
+/** Under the follow-the-cursor row after a curved drag: why its turn differs from θ on the ball. */
 export const CURVED_NOTE =
   'Not θ, and not an error: this version is applied step by step along your curved drag, and its steps add up to a different angle.';
 
@@ -132,7 +132,7 @@ export const CURVED_NOTE =
 export interface DragTable {
   /** The table's caption: which drag the figures are from. */
   readonly caption: string;
-  /** Per controller: θ on the ball, the object's turn, and a note under the turn ('' for none). */
+  /** Per controller: θ on the ball, the object's turn, and a note under its row ('' for none). */
   readonly cells: Readonly<Record<ControllerId, { ball: string; turn: string; turnNote: string }>>;
   readonly speedUp: string;
   /** The figures shown (full precision), or undefined when the table shows dashes. */
@@ -243,7 +243,7 @@ export function buildReadouts(view: SceneView): ArcballReadouts {
   table.append(body);
   const rows = {} as Record<
     ControllerId,
-    { row: HTMLTableRowElement; ball: HTMLElement; turn: HTMLElement }
+    { row: HTMLTableRowElement; ball: HTMLElement; turn: HTMLElement; note: HTMLElement }
   >;
   for (const c of CONTROLLERS) {
     const row = doc.createElement('tr');
@@ -254,8 +254,17 @@ export function buildReadouts(view: SceneView): ArcballReadouts {
     const ball = doc.createElement('td');
     const turn = doc.createElement('td');
     row.append(name, ball, turn);
-    body.append(row);
-    rows[c] = { row, ball, turn };
+    // The row's note, on a line of its own just under it and as wide as the table (a phone's
+    // column would be too narrow for a sentence): hidden while there is nothing to say.
+    const noteRow = doc.createElement('tr');
+    noteRow.className = 'arcball-note-row';
+    noteRow.dataset.noteFor = c;
+    const note = doc.createElement('td');
+    note.className = 'arcball-turn-note';
+    note.colSpan = 3;
+    noteRow.append(note);
+    body.append(row, noteRow);
+    rows[c] = { row, ball, turn, note };
   }
   view.controls.append(table);
   const speedUp = readout(view, view.controls, 'scene-readout arcball-speedup');
@@ -290,12 +299,8 @@ export function buildReadouts(view: SceneView): ArcballReadouts {
         rows[c].row.hidden = !shown.includes(c);
         rows[c].ball.textContent = t.cells[c].ball;
         rows[c].turn.textContent = t.cells[c].turn;
-        if (t.cells[c].turnNote !== '') {
-          const why = doc.createElement('span');
-          why.className = 'arcball-turn-note';
-          why.textContent = ` ${t.cells[c].turnNote}`;
-          rows[c].turn.append(why);
-        }
+        rows[c].note.textContent = t.cells[c].turnNote;
+        rows[c].note.parentElement!.hidden = rows[c].row.hidden || t.cells[c].turnNote === '';
         data[`turn${c === 'follow' ? 'Follow' : 'Shoemake'}`] = t.readout
           ? String(t.readout.turn[c])
           : '';
