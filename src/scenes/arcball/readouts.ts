@@ -243,7 +243,13 @@ export function buildReadouts(view: SceneView): ArcballReadouts {
   table.append(body);
   const rows = {} as Record<
     ControllerId,
-    { row: HTMLTableRowElement; ball: HTMLElement; turn: HTMLElement; note: HTMLElement }
+    {
+      row: HTMLTableRowElement;
+      ball: HTMLElement;
+      turn: HTMLElement;
+      noteRow: HTMLTableRowElement;
+      note: HTMLElement;
+    }
   >;
   for (const c of CONTROLLERS) {
     const row = doc.createElement('tr');
@@ -264,7 +270,7 @@ export function buildReadouts(view: SceneView): ArcballReadouts {
     note.colSpan = 3;
     noteRow.append(note);
     body.append(row, noteRow);
-    rows[c] = { row, ball, turn, note };
+    rows[c] = { row, ball, turn, noteRow, note };
   }
   view.controls.append(table);
   const speedUp = readout(view, view.controls, 'scene-readout arcball-speedup');
@@ -300,7 +306,7 @@ export function buildReadouts(view: SceneView): ArcballReadouts {
         rows[c].ball.textContent = t.cells[c].ball;
         rows[c].turn.textContent = t.cells[c].turn;
         rows[c].note.textContent = t.cells[c].turnNote;
-        rows[c].note.parentElement!.hidden = rows[c].row.hidden || t.cells[c].turnNote === '';
+        rows[c].noteRow.hidden = rows[c].row.hidden || t.cells[c].turnNote === '';
         data[`turn${c === 'follow' ? 'Follow' : 'Shoemake'}`] = t.readout
           ? String(t.readout.turn[c])
           : '';
