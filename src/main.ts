@@ -3,6 +3,7 @@ import 'katex/dist/katex.min.css';
 import './styles/main.css';
 import './styles/errata.css';
 import './styles/lessons.css';
+import './styles/presenter.css';
 import './styles/print.css';
 import { setUpContents } from './ui/contents';
 import { enterEmbed, embedIdFrom } from './ui/embed';
@@ -51,8 +52,8 @@ for (const panel of document.querySelectorAll<HTMLElement>('[data-derivation]'))
   );
 }
 
-/** Opens the place a hash names: scrolls there, and opens a derivation to the named step. */
-function openHash(scroll: boolean): string | undefined {
+/** Opens the place a hash names: scrolls there, and opens a derivation to the named step; returns its element. */
+function openHash(scroll: boolean): HTMLElement | undefined {
   const target = resolveHash(location.hash, readPageIndex(document));
   if (!target) return undefined;
   if (target.kind === 'step') steppers.get(target.derivation)?.show(target.index);
@@ -65,8 +66,10 @@ function openHash(scroll: boolean): string | undefined {
           ? `${target.kind}-${target.id}`
           : target.id;
   const element = document.getElementById(domId);
-  if (scroll) element?.scrollIntoView({ block: 'start', behavior: 'instant' });
-  return element?.closest<HTMLElement>('[data-section]')?.id;
+  // In presenter mode the deck shows the place (an element scrolled into view would move the slide).
+  if (scroll && !presenter?.active())
+    element?.scrollIntoView({ block: 'start', behavior: 'instant' });
+  return element ?? undefined;
 }
 
 let stopRelanding = (): void => {};
@@ -76,10 +79,10 @@ let stopRelanding = (): void => {};
  * target, move things, so for a few seconds it lands again whenever the page's height changes,
  * until the reader scrolls, taps or types. (On load, and for every link within the page.)
  */
-function landOnHash(): string | undefined {
+function landOnHash(): HTMLElement | undefined {
   stopRelanding();
-  const section = openHash(true);
-  if (!location.hash) return section;
+  const place = openHash(true);
+  if (!location.hash) return place;
   const stop = new AbortController();
   const relander = new ResizeObserver(() => openHash(true));
   const timer = setTimeout(() => stopRelanding(), 4000);
@@ -96,7 +99,7 @@ function landOnHash(): string | undefined {
       signal: stop.signal,
     });
   }
-  return section;
+  return place;
 }
 
 const notesWindow =
@@ -104,14 +107,14 @@ const notesWindow =
 if (notesWindow) setUpPresenterNotes(document);
 if (embedId === null && !notesWindow) {
   presenter = createPresenter(document, steppers);
-  const sectionOfHash = landOnHash();
+  const placeOfHash = landOnHash();
   addEventListener('hashchange', () => landOnHash());
   const presentButton = document.querySelector<HTMLButtonElement>('[data-action="present"]');
   if (presentButton) {
     presentButton.hidden = false;
     presentButton.addEventListener('click', () => presenter?.enter());
   }
-  if (new URLSearchParams(location.search).has('present')) presenter.enter(sectionOfHash);
+  if (new URLSearchParams(location.search).has('present')) presenter.enter(placeOfHash);
   setUpEmbedSnippets(document);
   setUpContents(document, location.hash);
   const contentsList = document.querySelector<HTMLElement>('nav.toc .toc-details ol');

@@ -1,6 +1,13 @@
 // One scene in its frame: builds the picture and controls elements, implements the SceneView the
 // scene sees, and gives the frame scheduler its wants (near the viewport, and dirty or animating).
-import type { AnimationTick, MountedScene, SceneKind, SceneModule, SceneView } from './scene-types';
+import {
+  SCENE_START_EVENT,
+  type AnimationTick,
+  type MountedScene,
+  type SceneKind,
+  type SceneModule,
+  type SceneView,
+} from './scene-types';
 import type { FrameClient } from './frame-scheduler';
 import type { GlHost } from './gl-host';
 import { createStore, type Store } from '../state/store';
@@ -42,6 +49,8 @@ export class SceneSlot implements FrameClient, PictureSource {
   fault: string | undefined;
   /** The scene's stores (view.keep), in the order it asked for them: they outlive a release. */
   private readonly kept: Store<object>[] = [];
+  /** The state each store was first made with (before any slide's start). */
+  private readonly firsts: object[] = [];
 
   constructor(
     readonly id: string,
@@ -65,6 +74,25 @@ export class SceneSlot implements FrameClient, PictureSource {
     this.controls.className = 'scene-controls';
     body.append(this.viewport, this.controls);
     frame.append(body);
+    frame.addEventListener(SCENE_START_EVENT, () => this.startAsAsked());
+  }
+
+  /** The frame's `data-scene-start`: a patch (or null) per store; [] when absent or unreadable. */
+  private startPatches(): readonly (object | null)[] {
+    try {
+      const parsed: unknown = JSON.parse(this.frame.dataset.sceneStart ?? '[]');
+      return Array.isArray(parsed) ? (parsed as (object | null)[]) : [];
+    } catch {
+      return [];
+    }
+  }
+
+  /** Sets each made store to its first state patched by the frame's start (SCENE_START_EVENT). */
+  private startAsAsked(): void {
+    this.startPatches().forEach((patch, i) => {
+      const store = this.kept[i];
+      if (patch && store) store.set({ ...this.firsts[i], ...patch });
+    });
   }
 
   /** True once a scene is mounted into the slot. */
@@ -250,7 +278,11 @@ export class SceneSlot implements FrameClient, PictureSource {
       },
       keep: <T extends object>(initial: T): Store<T> => {
         const i = asked++;
-        return (this.kept[i] ??= createStore(initial)) as Store<T>;
+        if (!this.kept[i]) {
+          this.firsts[i] = initial;
+          this.kept[i] = createStore({ ...initial, ...(this.startPatches()[i] ?? {}) });
+        }
+        return this.kept[i] as Store<T>;
       },
       onDispose: (cleanup) => {
         this.cleanups.push(cleanup);

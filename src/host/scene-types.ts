@@ -111,5 +111,12 @@ export interface SceneModule {
   mount(view: SceneView): MountedScene;
 }
 
+/**
+ * Dispatched on a scene's frame by presenter mode when a slide shows it (and on Reset): the host
+ * sets the scene's stores to their first state patched by the frame's `data-scene-start` (JSON, one
+ * object or null per store, in view.keep order). A store not made yet starts from it when it is made.
+ */
+export const SCENE_START_EVENT = 'quaternions:scene-start';
+
 /** The lazy catalog: scene id → the import of its file. */
 export type SceneCatalog = Readonly<Record<string, () => Promise<SceneModule>>>;

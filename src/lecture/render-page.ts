@@ -107,7 +107,15 @@ function renderSection(
     : '';
   const id = escapeHtml(section.id);
   const prose = section.prose.map((p) => `<p>${renderInline(p, tex)}</p>`).join('');
-  const formulas = section.formulas.map((f) => renderDisplay(f, tex)).join('');
+  // The deck's slide (presenter mode) shows the key formula alone, under the lead sentence.
+  const key = section.deck.formula ?? 0;
+  const formulas = section.formulas
+    .map((f, i) => renderDisplay(f, tex, i === key ? 'formula key-formula' : 'formula'))
+    .join('');
+  const lead = `<p class="slide-lead">${renderInline(section.deck.lead, tex)}</p>`;
+  const start = section.deck.sceneStart
+    ? ` data-scene-start="${escapeHtml(JSON.stringify(section.deck.sceneStart))}"`
+    : '';
   const errata = notes.map((e) => renderErratumNote(e, tex)).join('');
   const panels = section.derivations
     .map((dId) => {
@@ -120,12 +128,14 @@ function renderSection(
   // Slide titles are kept exactly as in the lecture text ("Action on \vec{v}"); shown as plain text.
   const slides = section.slides.map((s) => `“${escapeHtml(slideTitleText(s))}”`).join(', ');
   return (
-    `<section class="lecture-section" id="${id}" data-section="${id}" aria-labelledby="${id}--title">` +
+    `<section class="lecture-section" id="${id}" data-section="${id}"${start} aria-labelledby="${id}--title">` +
     `<header class="section-head"><h3 id="${id}--title">${renderInline(section.title, tex)}</h3>` +
     `<p class="slides">Slides: ${slides}</p></header>` +
     // The checkpoint comes first, before the prose and the scene: the reader predicts, then reads
     // and tries it (Crouch et al. 2004: predicting first is what makes a demonstration teach).
     checkpoints +
+    // The slide's lead: shown in presenter mode only (the article has the prose).
+    lead +
     `<div class="prose">${prose}</div>` +
     (formulas ? `<div class="formulas">${formulas}</div>` : '') +
     errata +

@@ -1,4 +1,5 @@
 // Part 1 of the registry: "Shortcomings of other rotation methods" (Euler Angles … Great Circle Rotation).
+import { degToRad } from '../math/angles';
 import type { Section } from './types';
 
 const tex = String.raw;
@@ -28,6 +29,8 @@ export const shortcomingsSections: readonly Section[] = [
     derivations: [],
     deck: {
       lead: tex`Set the middle angle to $90^\circ$ and the first and last angles turn the aeroplane about the same axis. That is gimbal lock: one degree of freedom is gone.`,
+      // The demo starts near the lock (the gimbal scene's one store: yaw, pitch, roll), one drag from it.
+      sceneStart: [{ pitch: degToRad(85) }],
     },
   },
   {

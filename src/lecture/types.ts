@@ -20,6 +20,19 @@ export interface SceneRef {
   readonly about: string;
 }
 
+/** How a section is shown in presenter mode's deck (src/ui/presenter.ts): what the room reads. */
+export interface SlideSpec {
+  /** One or two short sentences for the room, in our own words ($…$ inline TeX). The long prose stays in the article and the speaker notes. */
+  readonly lead: string;
+  /** Which of the section's `formulas` is the slide's key formula: 0 when absent; none when the section has no formulas. */
+  readonly formula?: number;
+  /**
+   * The scene's state when its slide is shown, store by store in the order the scene asks for them
+   * (view.keep), e.g. [{ pitch: degToRad(85) }]: only the fields given change. Reset returns there.
+   */
+  readonly sceneStart?: readonly Readonly<Record<string, unknown>>[];
+}
+
 /** One section of the page: a slide, or a run of slides on one idea. */
 export interface Section {
   /** Deep link (#id) and embed id; lowercase-kebab. */
@@ -35,4 +48,6 @@ export interface Section {
   readonly scene?: SceneRef;
   /** Ids of the derivation panels shown in this section (src/derivations). */
   readonly derivations: readonly string[];
+  /** Its slide in presenter mode. */
+  readonly deck: SlideSpec;
 }

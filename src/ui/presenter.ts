@@ -1,20 +1,30 @@
-// Presenter mode: one section at a time, full screen, large type. P or the Present button turns it
-// on; PageDown/PageUp and the arrows step the section's derivations, then reveal its checkpoint (a
-// poll: the room answers the question first), then move between sections; Home/End jump to the
-// first/last section; B or . blanks the screen; Esc leaves. While a scene has focus its arrows,
+// Presenter mode: the page as a deck of 16:9 slides, made from the same sections (presenter-state.ts
+// plans them): a section's checkpoint as a poll, its slide (title, key formula, lead sentence and
+// scene), and one slide per derivation, stepped one step per press. P or the Present button starts
+// it. PageDown, →, ↓ and Space (a clicker's keys) go forward press by press; PageUp, ←, ↑ back;
+// Home/End jump to the first/last slide; B or . blanks the screen; R resets the slide's scene to the
+// slide's start; Esc leaves to the same place in the article. While a scene has focus its arrows,
 // Space, Home and End are the scene's alone, and the bar says how to leave it (Tab); PageDown and
-// PageUp, a clicker's keys, stay with the deck. The URL
-// (?present#<place>) follows, so a reload keeps the place; the speaker notes window (Notes window,
-// ?present=notes: presenter-notes.ts) follows too, and moves the deck.
+// PageUp stay with the deck. The URL (?present#<place>) follows, so a reload keeps the place; the
+// speaker notes window (?present=notes: presenter-notes.ts) follows too, and moves the deck.
+import { SCENE_START_EVENT } from '../host/scene-types';
 import { REVEAL_EVENT } from './lessons/checkpoint';
 import { isPresenterMessage, openPresenterChannel } from './presenter-channel';
-import { presenterMove, presenterPositionText } from './presenter-state';
+import { fitStage, formulaWidthNeeded, roomNeeded, unfitStage } from './presenter-fit';
+import {
+  deckMove,
+  planDeck,
+  presenterPositionText,
+  pressesOf,
+  type Slide,
+} from './presenter-state';
 import type { Stepper } from './stepper';
 
 /** The running presenter: main.ts asks it whether it owns the keys. */
 export interface Presenter {
   active(): boolean;
-  enter(sectionId?: string): void;
+  /** Starts at the slide showing `place` (an element of the article), else at the section in view. */
+  enter(place?: Element | null): void;
   leave(): void;
   dispose(): void;
 }
@@ -24,25 +34,63 @@ const BACKWARD = new Set(['PageUp', 'ArrowLeft', 'ArrowUp']);
 /** The keys a focused scene keeps for itself. */
 const SCENE_KEYS = new Set(['ArrowRight', 'ArrowLeft', 'ArrowUp', 'ArrowDown', ' ', 'Home', 'End']);
 
+const pollOf = (section: Element): HTMLElement | null =>
+  section.querySelector<HTMLElement>(':scope > [data-predict]');
+const frameOf = (section: Element): HTMLElement | null =>
+  section.querySelector<HTMLElement>(':scope > figure.scene-frame');
+
 /** Sets up presenter mode over the page's sections and their steppers. */
 export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Stepper>): Presenter {
-  const sections = Array.from(doc.querySelectorAll<HTMLElement>('[data-section]'));
+  const sectionEls = new Map(
+    Array.from(doc.querySelectorAll<HTMLElement>('[data-section]')).map((s) => [s.id, s]),
+  );
+  const slides = planDeck(
+    [...sectionEls.values()].map((s) => ({
+      id: s.id,
+      poll: pollOf(s) !== null,
+      scene: frameOf(s) !== null,
+      derivations: Array.from(s.querySelectorAll<HTMLElement>(':scope > [data-derivation]'))
+        .map((p) => p.dataset.derivation ?? '')
+        .filter((id) => steppers.has(id)),
+    })),
+  );
   const abort = new AbortController();
   const listen = { signal: abort.signal };
   let current = -1;
   let bar: HTMLElement | null = null;
+  // The slide fits again when what it holds changes size (a scene mounting, a fold opening, a step).
+  const refit = new ResizeObserver(() => fit());
+  const rewatch = new MutationObserver(() => watchSlide());
   // The speaker notes window (?present=notes) follows over this channel, and can move the deck.
   const channel = openPresenterChannel();
-  const tellNotes = (): void => {
-    const section = sections[current];
-    if (section)
-      channel?.postMessage({ kind: 'place', section: section.id, place: placeOf(section) });
-  };
 
-  const panelsOf = (section: HTMLElement): Stepper[] =>
-    Array.from(section.querySelectorAll<HTMLElement>('[data-derivation]'))
-      .map((p) => steppers.get(p.dataset.derivation ?? ''))
-      .filter((s): s is Stepper => s !== undefined);
+  const sectionOf = (slide: Slide): HTMLElement => sectionEls.get(slide.section)!;
+  const stepperOf = (slide: Slide): Stepper | undefined =>
+    slide.kind === 'derivation' ? steppers.get(slide.derivation) : undefined;
+  const countOf = (slide: Slide): number =>
+    pressesOf(slide, (id) => steppers.get(id)?.state().count ?? 1);
+  /** The press the slide is at, read from the page: a poll revealed or not, a derivation's step. */
+  function pressOf(slide: Slide): number {
+    if (slide.kind === 'poll') return pollOf(sectionOf(slide))?.dataset.outcome ? 1 : 0;
+    return stepperOf(slide)?.state().current ?? 0;
+  }
+  /** The element of the article the slide shows (where Esc lands, and the URL's #place). */
+  function placeOf(slide: Slide): HTMLElement {
+    const section = sectionOf(slide);
+    if (slide.kind === 'poll') return pollOf(section) ?? section;
+    if (slide.kind === 'scene') return frameOf(section) ?? section;
+    const stepper = stepperOf(slide);
+    if (!stepper) return section;
+    const step = stepper.state().current;
+    return step > 0
+      ? (doc.getElementById(`${stepper.id}-${stepper.stepIds[step]}`) ?? stepper.element)
+      : stepper.element;
+  }
+  /** The URL's place: the section for its own slide (and a derivation at its first step), else the element's id. */
+  function hashOf(slide: Slide): string {
+    if (slide.kind === 'scene' || slide.kind === 'text') return slide.section;
+    return placeOf(slide).id || slide.section;
+  }
 
   /** The page's query without `present`, as "a=1&b=2" (or ''). */
   function queryWithoutPresent(): string {
@@ -51,80 +99,147 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
     return params.toString();
   }
 
-  function writeUrl(place: string): void {
+  function followPlace(): void {
+    const slide = slides[current];
+    if (!slide) return;
     const rest = queryWithoutPresent();
     history.replaceState(
       null,
       '',
-      `${doc.location.pathname}?present${rest ? `&${rest}` : ''}#${place}`,
+      `${doc.location.pathname}?present${rest ? `&${rest}` : ''}#${hashOf(slide)}`,
     );
-  }
-
-  function placeOf(section: HTMLElement): string {
-    for (const s of panelsOf(section).reverse()) {
-      if (s.state().current > 0) return `${s.id}-${s.stepIds[s.state().current]}`;
-    }
-    return section.id;
-  }
-
-  /** The bar's label: "Section 6/23", with "· step 3/9" while a derivation is being stepped. */
-  function updatePosition(): void {
     const label = bar?.querySelector('.presenter-position');
-    const section = sections[current];
-    if (!label || !section) return;
-    const text = presenterPositionText(
-      current,
-      sections.length,
-      panelsOf(section).map((p) => p.state()),
-    );
-    label.textContent = text;
+    if (label)
+      label.textContent = presenterPositionText(
+        current,
+        slides.length,
+        slide.kind,
+        pressOf(slide),
+        countOf(slide),
+      );
+    channel?.postMessage({ kind: 'place', section: slide.section, place: hashOf(slide) });
   }
 
-  /** Keeps the section's bottom padding equal to the bar's height, so the bar covers nothing. */
-  function reserveBarSpace(): void {
-    const height = bar?.getBoundingClientRect().height ?? 0;
-    doc.documentElement.style.setProperty('--presenter-bar-height', `${Math.ceil(height)}px`);
+  /** Lays the slide out on its 16:9 stage, zoomed to the window (presenter-fit.ts). */
+  function fit(): void {
+    const slide = slides[current];
+    if (slide) fitStage(sectionOf(slide), () => roomNeeds(sectionOf(slide)));
   }
 
-  function showSection(i: number): void {
-    current = Math.min(Math.max(0, i), sections.length - 1);
-    sections.forEach((s, j) => s.classList.toggle('presenting', j === current));
-    const section = sections[current];
-    if (!section) return;
+  /** What must fit on the slide: the scene's controls (and a dom scene's picture) in the scene's body; formulas in their width. */
+  function roomNeeds(section: HTMLElement): number[] {
+    const shown = (selector: string) =>
+      [...section.querySelectorAll<HTMLElement>(selector)].filter((e) => e.getClientRects().length);
+    const body = shown('.scene-body')[0];
+    return [
+      ...(body
+        ? shown('.scene-controls, .scene-frame[data-scene-kind="dom"] .scene-viewport').map((c) =>
+            roomNeeded(c, body),
+          )
+        : []),
+      ...shown('.formula, .step-tex').map(formulaWidthNeeded),
+    ];
+  }
+
+  /** Watches what sizes the slide: its parts of natural height, and the scene's frame for its mount. */
+  function watchSlide(): void {
+    const slide = slides[current];
+    refit.disconnect();
+    rewatch.disconnect();
+    if (!slide) return;
+    const section = sectionOf(slide);
+    for (const box of section.querySelectorAll<HTMLElement>(
+      ':scope > [data-predict], :scope > .slide-lead, :scope > .formulas, .slide-current, .scene-controls, .scene-viewport',
+    ))
+      refit.observe(box);
+    const frame = frameOf(section);
+    if (frame) rewatch.observe(frame, { childList: true, attributeFilter: ['class'] });
+  }
+
+  /** Sends the slide's scene to the slide's start (the section's data-scene-start), as Reset does. */
+  function startScene(section: HTMLElement): void {
+    const frame = frameOf(section);
+    if (!frame || !section.dataset.sceneStart) return;
+    frame.dataset.sceneStart = section.dataset.sceneStart;
+    frame.dispatchEvent(new CustomEvent(SCENE_START_EVENT));
+  }
+
+  function showSlide(i: number, at: 'first' | 'last' | number = 'first'): void {
+    const previous = slides[current];
+    current = Math.min(Math.max(0, i), slides.length - 1);
+    const slide = slides[current]!;
+    const section = sectionOf(slide);
+    if (previous && sectionOf(previous) !== section) unfitStage(sectionOf(previous));
+    for (const s of sectionEls.values()) s.classList.toggle('presenting', s === section);
+    section.dataset.slide = slide.kind;
+    for (const panel of section.querySelectorAll('[data-derivation]'))
+      panel.classList.toggle(
+        'slide-current',
+        slide.kind === 'derivation' && panel.id === slide.derivation,
+      );
+    const stepper = stepperOf(slide);
+    if (stepper) stepper.show(at === 'first' ? 0 : at === 'last' ? countOf(slide) - 1 : at);
+    const poll = pollOf(section);
+    if (slide.kind === 'poll' && poll && at === 'last' && !poll.dataset.outcome)
+      poll.dispatchEvent(new CustomEvent(REVEAL_EVENT));
+    if (slide.kind === 'scene' && previous !== slide) startScene(section);
+    watchSlide();
+    if (bar) {
+      section.append(bar);
+      bar.querySelector<HTMLElement>('[data-present="reset"]')!.hidden = !(
+        slide.kind === 'scene' && section.dataset.sceneStart
+      );
+    }
+    fit();
     section.scrollTop = 0;
     doc.defaultView?.scrollTo({ top: 0, behavior: 'instant' });
-    updatePosition();
-    reserveBarSpace();
-    writeUrl(placeOf(section));
-    tellNotes();
+    followPlace();
   }
 
   function move(dir: 1 | -1): void {
-    const section = sections[current];
-    if (!section) return;
-    const panels = panelsOf(section);
-    const m = presenterMove(
-      panels.map((p) => p.state().count),
-      panels.map((p) => p.state().current),
-      dir,
-    );
-    const poll = section.querySelector<HTMLElement>('[data-predict]:not([data-outcome])');
-    if (m.kind !== 'step' && dir === 1 && poll) {
-      // The poll's reveal: the room has answered; this press shows the answer.
-      poll.dispatchEvent(new CustomEvent(REVEAL_EVENT));
-      poll.scrollIntoView({ block: 'nearest' });
+    const slide = slides[current];
+    if (!slide) return;
+    const m = deckMove(current, pressOf(slide), countOf(slide), slides.length, dir);
+    if (m.kind === 'stay') return;
+    if (m.kind === 'slide') {
+      showSlide(m.slide, m.at);
       return;
     }
-    if (m.kind === 'step') {
-      const panel = panels[m.panel];
-      panel.show(m.index);
-      panel.element.querySelector('li.step.current')?.scrollIntoView({ block: 'nearest' });
-      updatePosition();
-      writeUrl(placeOf(section));
-      tellNotes();
-    } else if (current + m.delta >= 0 && current + m.delta < sections.length) {
-      showSection(current + m.delta);
-    }
+    if (slide.kind === 'poll') {
+      // The poll's reveal: the room has answered; this press shows the answer.
+      pollOf(sectionOf(slide))?.dispatchEvent(new CustomEvent(REVEAL_EVENT));
+    } else stepperOf(slide)?.show(m.press);
+    fit();
+    followPlace();
+  }
+
+  /** The slide that shows `place`: its poll, its derivation at the step shown, or its section's slide. */
+  function slideAt(place: Element): { slide: number; at: 'first' | number } {
+    const section = place.closest<HTMLElement>('[data-section]');
+    if (!section) return { slide: -1, at: 'first' };
+    // The section itself: its first slide (its poll, when it has one).
+    if (place === section)
+      return { slide: slides.findIndex((s) => s.section === section.id), at: 'first' };
+    const panel = place.closest<HTMLElement>('[data-derivation]');
+    const inPoll = place.closest('[data-predict]') !== null;
+    const slide = slides.findIndex(
+      (s) =>
+        s.section === section.id &&
+        (panel
+          ? s.kind === 'derivation' && s.derivation === panel.id
+          : inPoll
+            ? s.kind === 'poll'
+            : s.kind === 'scene' || s.kind === 'text'),
+    );
+    const stepper = panel ? steppers.get(panel.id) : undefined;
+    return { slide, at: stepper ? stepper.state().current : 'first' };
+  }
+
+  function openNotes(): void {
+    const url = new URL(doc.location.href);
+    url.searchParams.set('present', 'notes');
+    url.hash = '';
+    doc.defaultView?.open(url.href, 'quaternions-notes', 'popup,width=900,height=700');
   }
 
   function makeBar(): HTMLElement {
@@ -137,6 +252,7 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       '<span class="presenter-position" role="status"></span>' +
       '<span class="presenter-scene-hint" hidden>The scene has the arrow keys: Tab leaves it, PageDown moves on</span>' +
       '<button type="button" data-present="next">Next</button>' +
+      '<button type="button" data-present="reset" title="The scene as this slide starts it">Reset scene (R)</button>' +
       '<button type="button" data-present="notes">Notes window</button>' +
       '<button type="button" data-present="leave">Leave (Esc)</button>';
     el.addEventListener('click', (e) => {
@@ -144,53 +260,68 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
         .present;
       if (action === 'next') move(1);
       else if (action === 'prev') move(-1);
+      else if (action === 'reset') resetScene();
       else if (action === 'leave') presenter.leave();
-      else if (action === 'notes') {
-        const url = new URL(doc.location.href);
-        url.searchParams.set('present', 'notes');
-        url.hash = '';
-        doc.defaultView?.open(url.href, 'quaternions-notes', 'popup,width=900,height=700');
-      }
+      else if (action === 'notes') openNotes();
     });
     return el;
   }
 
+  function resetScene(): void {
+    const slide = slides[current];
+    if (slide?.kind === 'scene') startScene(sectionOf(slide));
+  }
+
   const presenter: Presenter = {
     active: () => current >= 0,
-    enter(sectionId) {
-      if (sections.length === 0) return;
-      const byId = sectionId ? sections.findIndex((s) => s.id === sectionId) : -1;
-      const visible = sections.findIndex((s) => s.getBoundingClientRect().bottom > 80);
-      doc.body.classList.add('presenter');
-      if (!bar) {
-        bar = makeBar();
-        doc.body.append(bar);
+    enter(place) {
+      if (slides.length === 0) return;
+      let target = place ? slideAt(place) : { slide: -1, at: 'first' as const };
+      if (target.slide < 0) {
+        const inView = [...sectionEls.values()].find((s) => s.getBoundingClientRect().bottom > 80);
+        target = {
+          slide: Math.max(
+            0,
+            slides.findIndex((s) => s.section === inView?.id),
+          ),
+          at: 'first',
+        };
       }
-      showSection(byId >= 0 ? byId : Math.max(0, visible));
+      doc.body.classList.add('presenter');
+      bar ??= makeBar();
+      showSlide(target.slide, target.at);
       if (!doc.fullscreenElement && doc.documentElement.requestFullscreen) {
         doc.documentElement.requestFullscreen().catch(() => undefined);
       }
     },
     leave() {
-      if (current < 0) return;
-      const section = sections[current];
+      const slide = slides[current];
+      if (!slide) return;
+      const place = placeOf(slide);
+      const section = sectionOf(slide);
       current = -1;
+      refit.disconnect();
+      rewatch.disconnect();
+      unfitStage(section);
       doc.body.classList.remove('presenter', 'presenter-blank');
-      sections.forEach((s) => s.classList.remove('presenting'));
+      for (const s of sectionEls.values()) {
+        s.classList.remove('presenting');
+        delete s.dataset.slide;
+        frameOf(s)?.removeAttribute('data-scene-start');
+      }
       bar?.remove();
       bar = null;
-      doc.documentElement.style.removeProperty('--presenter-bar-height');
       const rest = queryWithoutPresent();
       history.replaceState(
         null,
         '',
-        `${doc.location.pathname}${rest ? `?${rest}` : ''}${doc.location.hash}`,
+        `${doc.location.pathname}${rest ? `?${rest}` : ''}#${place.id || section.id}`,
       );
       // Back on the page at once: an instant jump (the page scrolls smoothly otherwise, which left the
       // screen blank while it travelled), and again once the window has left full screen and resized.
-      const land = (): void => section?.scrollIntoView({ block: 'start', behavior: 'instant' });
+      const land = (): void => place.scrollIntoView({ block: 'start', behavior: 'instant' });
       land();
-      // Scenes above it come back into view and mount, which moves the section: land again once
+      // Scenes above it come back into view and mount, which moves the place: land again once
       // that layout has settled.
       const win = doc.defaultView;
       win?.requestAnimationFrame(() => win.requestAnimationFrame(land));
@@ -204,6 +335,8 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
     },
     dispose: () => {
       abort.abort();
+      refit.disconnect();
+      rewatch.disconnect();
       channel?.close();
     },
   };
@@ -212,12 +345,12 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
     'message',
     (e) => {
       if (!isPresenterMessage(e.data) || !presenter.active()) return;
-      if (e.data.kind === 'hello') tellNotes();
+      if (e.data.kind === 'hello') followPlace();
       else if (e.data.kind === 'command') {
         const c = e.data.command;
         if (c === 'next') move(1);
         else if (c === 'previous') move(-1);
-        else showSection(c === 'first' ? 0 : sections.length - 1);
+        else showSlide(c === 'first' ? 0 : slides.length - 1);
       }
     },
     listen,
@@ -234,16 +367,17 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
         return;
       }
       // A focused scene owns its keys (arrows, Space to play, Home/End to jump): a live keyboard
-      // demo must not turn the slide. PageDown/PageUp (a clicker's), B and Esc stay with the deck.
+      // demo must not turn the slide. PageDown/PageUp (a clicker's), B, R and Esc stay with the deck.
       if (SCENE_KEYS.has(e.key) && target.closest?.('figure.scene-frame')) return;
       if (e.key === 'Escape') presenter.leave();
       else if (e.key === 'b' || e.key === 'B' || e.key === '.')
         doc.body.classList.toggle('presenter-blank');
+      else if (e.key === 'r' || e.key === 'R') resetScene();
       else if (FORWARD.has(e.key) && !(e.key === ' ' && target.closest?.('button, summary, a')))
         move(1);
       else if (BACKWARD.has(e.key)) move(-1);
-      else if (e.key === 'Home') showSection(0);
-      else if (e.key === 'End') showSection(sections.length - 1);
+      else if (e.key === 'Home') showSlide(0);
+      else if (e.key === 'End') showSlide(slides.length - 1, 'last');
       else return;
       e.preventDefault();
     },
@@ -258,6 +392,7 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
   };
   doc.addEventListener('focusin', showSceneHint, listen);
   doc.addEventListener('focusout', () => queueMicrotask(showSceneHint), listen);
+  doc.defaultView?.addEventListener('resize', () => fit(), listen);
   doc.addEventListener(
     'fullscreenchange',
     () => {

@@ -143,26 +143,25 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
     }
   });
 
-  it('presenter: the bar reserves its space, shows the step, and Esc lands back on the section at once', async () => {
+  it('presenter: the bar is the slide’s last row, shows the step, and Esc lands back on that step at once', async () => {
     const app = await openApp('?present#polar-multiplication', { waitFor: READY });
     const page = app.page;
     const position = page.locator('.presenter-position');
     const start = await position.textContent();
-    expect(start).toMatch(/^Section \d+\/\d+ · step 1\/\d+$/);
+    expect(start).toMatch(/^Slide \d+\/\d+ · step 1\/\d+$/);
     await page.keyboard.press('PageDown');
     expect(await position.textContent()).toMatch(/ · step 2\/\d+$/);
-    const space = await page.evaluate(() => {
-      const section = document.querySelector<HTMLElement>('.lecture-section.presenting')!;
+    // Nothing on the slide lies under the bar: it is below everything else the slide shows.
+    const under = await page.evaluate(() => {
       const bar = document.querySelector<HTMLElement>('.presenter-bar')!;
-      return {
-        padding: parseFloat(getComputedStyle(section).paddingBottom),
-        bar: bar.getBoundingClientRect().height,
-      };
+      const top = bar.getBoundingClientRect().top;
+      return [...document.querySelectorAll<HTMLElement>('.lecture-section.presenting > *')]
+        .filter((e) => e !== bar && e.getClientRects().length)
+        .filter((e) => e.getBoundingClientRect().bottom > top + 1)
+        .map((e) => e.className);
     });
-    expect(space.padding).toBeGreaterThanOrEqual(space.bar);
-    const sectionId = await page.evaluate(
-      () => document.querySelector<HTMLElement>('.lecture-section.presenting')!.id,
-    );
+    expect(under).toEqual([]);
+    const placeId = await page.evaluate(() => location.hash.slice(1));
     await page.keyboard.press('Escape');
     // At once: no smooth scroll travelling over the page (scenes above may mount and move it a
     // moment later; the presenter lands again then).
@@ -171,13 +170,13 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
         () =>
           page.evaluate(
             (id) => Math.abs(document.getElementById(id)!.getBoundingClientRect().top),
-            sectionId,
+            placeId,
           ),
         {
           timeout: 2_000,
         },
       )
-      .toBeLessThanOrEqual(20);
+      .toBeLessThanOrEqual(48); // at the top, less the step's scroll margin
     expect(await page.evaluate(() => document.body.classList.contains('presenter'))).toBe(false);
   });
 });

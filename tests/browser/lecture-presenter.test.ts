@@ -30,16 +30,17 @@ describeInBrowser('presenter mode', () => {
     await page.keyboard.press('PageDown');
     expect(await shown()).toEqual([sections[0].id]);
     expect(await poll.getAttribute('data-outcome')).toBe('revealed');
+    // The section's own slide, with its scene; then the next section's.
+    await page.keyboard.press('PageDown');
+    expect(await shown()).toEqual([sections[0].id]);
+    expect(await page.locator(`#${sections[0].id}`).getAttribute('data-slide')).toBe('scene');
     await page.keyboard.press('PageDown');
     expect(await shown()).toEqual([sections[1].id]);
-    // Walk to the longest derivation's section and step through it with PageDown.
-    const target = sections.findIndex((s) => s.derivations.includes(longest.id));
-    while ((await shown())[0] !== sections[target].id) await page.keyboard.press('PageDown');
-    const panelsBefore = sections[target].derivations.indexOf(longest.id);
-    for (const id of sections[target].derivations.slice(0, panelsBefore)) {
-      const d = derivations.find((x) => x.id === id);
-      for (let k = 1; k < (d?.steps.length ?? 1); k++) await page.keyboard.press('PageDown');
-    }
+    // Walk to the longest derivation's slide (it opens at its first step), then step it.
+    for (let i = 0; i < 200 && new URL(page.url()).hash !== `#${longest.id}`; i++)
+      await page.keyboard.press('PageDown');
+    expect(await shown()).toEqual([sections.find((s) => s.derivations.includes(longest.id))!.id]);
+    expect((await panelState(app, longest.id)).current).toBe(0);
     await page.keyboard.press('PageDown');
     expect((await panelState(app, longest.id)).current).toBe(1);
     expect(page.url()).toContain(`#${longest.id}-${longest.steps[1].id}`);
@@ -48,21 +49,23 @@ describeInBrowser('presenter mode', () => {
     await page.keyboard.press('ArrowRight');
     await page.reload({ waitUntil: 'load' });
     await page.waitForSelector('html[data-ready="true"]');
-    expect(await shown()).toEqual([sections[target].id]);
+    const target = sections.find((s) => s.derivations.includes(longest.id))!;
+    expect(await shown()).toEqual([target.id]);
     expect((await panelState(app, longest.id)).current).toBe(1);
     await page.keyboard.press('Escape');
     expect(await page.evaluate(() => document.body.classList.contains('presenter'))).toBe(false);
     expect(page.url()).not.toContain('present');
+    // Back in the article at the step the deck showed.
+    expect(new URL(page.url()).hash).toBe(`#${longest.id}-${longest.steps[1].id}`);
     expect((await shown()).length).toBe(sections.length);
   });
 
   it('a focused scene keeps its arrow keys (the slide stays), PageDown still moves on, and B blanks the screen', async () => {
-    const app = await openApp('?present', { waitFor: 'html[data-ready="true"]' });
+    const app = await openApp('?present#scene-gimbal-lock', { waitFor: 'html[data-ready="true"]' });
     const page = app.page;
     const section = sections.find((s) => s.scene?.id === 'gimbal-lock')!;
     const frame = `#scene-gimbal-lock`;
-    // The slide is taller than the screen (issue 17): scroll to its scene, as the lecturer does today.
-    await page.locator(frame).scrollIntoViewIfNeeded();
+    // The scene's slide, with nothing to scroll: its scene is in view at once.
     await page.waitForSelector(`${frame} .scene-angle input[type=range]`);
     const yaw = () =>
       page
@@ -93,10 +96,7 @@ describeInBrowser('presenter mode', () => {
     expect(await page.evaluate(() => document.body.classList.contains('presenter-blank'))).toBe(
       false,
     );
-    // A clicker's PageDown still moves the deck: first the poll's reveal, then the next section.
-    const poll = page.locator(`#${section.id} [data-predict]`);
-    await page.keyboard.press('PageDown');
-    await expect.poll(() => poll.getAttribute('data-outcome')).toBe('revealed');
+    // A clicker's PageDown still moves the deck: to the next section's first slide.
     await page.keyboard.press('PageDown');
     await expect.poll(() => page.url()).not.toContain(`#${section.id}`);
   });
@@ -120,7 +120,7 @@ describeInBrowser('presenter mode', () => {
     expect(await presenting()).toBe(sections[0].id);
     await page.keyboard.press('End');
     expect(await presenting()).toBe(sections[sections.length - 1].id);
-    expect(await page.locator('.presenter-position').innerText()).toContain(`${sections.length}`);
+    expect(await page.locator('.presenter-position').innerText()).toMatch(/^Slide (\d+)\/\1\b/);
     await page.keyboard.press('Home');
     expect(await presenting()).toBe(sections[0].id);
     await page.keyboard.press('Escape');
@@ -132,14 +132,14 @@ async function projectorType(page: import('playwright-core').Page) {
   return page.evaluate(() => {
     const section = document.querySelector<HTMLElement>('.lecture-section.presenting')!;
     const px = (el: Element) => parseFloat(getComputedStyle(el).fontSize);
-    const prose = px(section.querySelector(':scope > .prose > p')!);
+    const prose = px(section.querySelector(':scope > .slide-lead')!);
     const smallest: Record<string, number> = {};
     const kinds = {
       readout: '.scene-readout',
       label: '.picture-label:not([hidden])',
       field:
         '.scene-controls input:not([type="range"]):not([type="checkbox"]):not([type="radio"]), .input-field input, .scene-controls select',
-      button: '.scene-controls button, .stepper-controls button',
+      button: '.scene-controls button, .edge-values button',
       title: '.derivation-head h4, .scene-frame figcaption',
     };
     for (const [kind, selector] of Object.entries(kinds)) {
@@ -161,7 +161,7 @@ async function projectorType(page: import('playwright-core').Page) {
 
 describeInBrowser('presenter mode: projector type', () => {
   it('readouts, labels, fields, buttons and titles are at least 60% of the prose, and no field cuts off its value, at 1920×1080 and 1024×768', async () => {
-    const app = await openApp('?present#rotation-claim', {
+    const app = await openApp('?present#scene-action', {
       waitFor: 'html[data-ready="true"]',
       viewport: { width: 1920, height: 1080 },
     });
@@ -170,22 +170,24 @@ describeInBrowser('presenter mode: projector type', () => {
       { width: 1920, height: 1080 },
       { width: 1024, height: 768 },
     ];
-    // A scene with labels over its picture (the sandwich), then a section of derivation panels.
-    await page.locator('#scene-action').scrollIntoViewIfNeeded();
+    // A scene with labels over its picture (the sandwich), then a slide of a derivation panel.
     await page.waitForFunction(() => (window.__sceneStats?.scenes.action?.frames ?? 0) > 0);
     for (const size of sizes) {
       await page.setViewportSize(size);
       const m = await projectorType(page);
-      expect(Object.keys(m.smallest).sort()).toEqual(['field', 'label', 'readout', 'title']);
+      expect(Object.keys(m.smallest).sort()).toEqual(['field', 'label', 'readout']);
       for (const [kind, ratio] of Object.entries(m.smallest))
         expect({ size, kind, atLeast60: ratio >= 0.6 }).toEqual({ size, kind, atLeast60: true });
       expect({ size, cut: m.cut }).toEqual({ size, cut: [] });
     }
-    await page.keyboard.press('PageDown'); // the checkpoint's reveal
-    await page.keyboard.press('PageDown'); // the next section: the lemmas' panels
+    // Only the hash changes, so the page loads again to open the deck there.
+    await page.goto(new URL('?present#lemmas-and-theorem', page.url()).href);
+    await page.reload();
+    await page.waitForSelector('html[data-ready="true"]');
+    await page.keyboard.press('PageDown'); // the section's first derivation
     await expect
-      .poll(() => page.evaluate(() => document.querySelector('.lecture-section.presenting')?.id))
-      .toBe('lemmas-and-theorem');
+      .poll(() => page.evaluate(() => document.querySelector('.slide-current')?.id))
+      .toBe(sections.find((s) => s.id === 'lemmas-and-theorem')!.derivations[0]);
     for (const size of sizes) {
       await page.setViewportSize(size);
       const m = await projectorType(page);
@@ -221,7 +223,8 @@ describeInBrowser('presenter mode: speaker notes', () => {
       expect(
         await notes.evaluate(() => document.querySelector('.layout')?.getClientRects().length),
       ).toBe(0);
-      // The deck moves (a poll's reveal, then the next section): the notes follow.
+      // The deck moves (a poll's reveal, the section's scene, then the next section): the notes follow.
+      await deck.keyboard.press('PageDown');
       await deck.keyboard.press('PageDown');
       await deck.keyboard.press('PageDown');
       await expect.poll(noted).toBe(sections[1].id);
@@ -229,7 +232,6 @@ describeInBrowser('presenter mode: speaker notes', () => {
       await notes.keyboard.press('PageUp');
       await expect.poll(() => shownIn(deck)).toBe(sections[0].id);
       await expect.poll(noted).toBe(sections[0].id);
-      await notes.locator('.notes-actions').getByRole('button', { name: 'Next' }).click();
       await notes.locator('.notes-actions').getByRole('button', { name: 'Next' }).click();
       await expect.poll(() => shownIn(deck)).toBe(sections[1].id);
     } finally {

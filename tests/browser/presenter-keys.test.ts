@@ -23,10 +23,10 @@ describeInBrowser('presenter keys', { timeout: 300_000 }, () => {
       const module = await sceneCatalog[id]();
       if ((module.kind ?? 'webgl') === 'webgl') webgl.add(id);
       // A document of its own (the deck opens at the address's section).
-      await page.goto(new URL(`?present&scene=${id}#${section.id}`, baseUrl()).href);
+      // The scene's slide (the address names its frame); the deck opens there, its scene in view.
+      await page.goto(new URL(`?present&scene=${id}#scene-${id}`, baseUrl()).href);
       await page.waitForSelector('html[data-ready="true"]');
       const viewport = page.locator(`${frameOf(id)} .scene-viewport`);
-      await viewport.scrollIntoViewIfNeeded();
       await page.waitForFunction(
         (sid) => window.__sceneStats?.scenes[sid]?.state === 'mounted',
         id,

@@ -66,13 +66,18 @@ export const fixtureSections: Section[] = [
     part: 'shortcomings',
     slides: ['Euler Angles'],
     prose: ['Three turns about $x$, $y$ and $z$ in *some* order.', 'Costs < 1 & "more".'],
-    formulas: ['R = R_z R_y R_x'],
+    formulas: ['R = R_z R_y R_x', 'R_y(90^\\circ)'],
     scene: {
       id: 'gimbal-lock',
       title: 'Euler angles and gimbal lock',
       about: 'Three angles turn an aeroplane; at 90° two of them do the same.',
     },
     derivations: [],
+    deck: {
+      lead: 'At $90^\\circ$ two angles turn alike.',
+      formula: 1,
+      sceneStart: [{ pitch: 1.5 }],
+    },
   },
   {
     id: 'complex-operations',
@@ -87,6 +92,7 @@ export const fixtureSections: Section[] = [
       about: 'Drag two points: adding moves, multiplying turns.',
     },
     derivations: ['complex-multiplication'],
+    deck: { lead: 'Multiply like polynomials.' },
   },
   {
     id: 'uniqueness',
@@ -96,6 +102,7 @@ export const fixtureSections: Section[] = [
     prose: ['$q$ and $-q$.'],
     formulas: [],
     derivations: [],
+    deck: { lead: '$q$ and $-q$ are one rotation.' },
   },
 ];
 

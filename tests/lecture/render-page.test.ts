@@ -56,6 +56,7 @@ describe('renderPage', () => {
 
   it('typesets the slide formulas in display mode, and shows the section errata', () => {
     expect(page).toContain('<div class="formula"><D>R = R_z R_y R_x</D></div>');
+    expect(page).toContain('<div class="formula key-formula"><D>R_y(90^\\circ)</D></div>');
     expect(page).toContain(
       '<strong>Erratum 2.</strong> The slide has <I>pq = -qp</I>; correct is <I>pq \\ne qp</I> in general.',
     );
@@ -75,6 +76,18 @@ describe('renderPage', () => {
     );
     expect(page).not.toMatch(/will live/i);
     expect(page).not.toContain('data-scene="undefined"');
+  });
+
+  it('writes each section’s slide for presenter mode: its lead, its key formula marked, its scene’s start', () => {
+    const euler = page.slice(page.indexOf('data-section="euler-angles"'));
+    expect(page).toContain(
+      'data-section="euler-angles" data-scene-start="[{&quot;pitch&quot;:1.5}]"',
+    );
+    expect(euler).toContain('<p class="slide-lead">At <I>90^\\circ</I> two angles turn alike.</p>');
+    // The first formula is the key one unless the slide names another; one key per section.
+    const complex = page.slice(page.indexOf('data-section="complex-operations"'));
+    expect(complex).toContain('<p class="slide-lead">Multiply like polynomials.</p>');
+    expect(page.match(/key-formula/g)?.length).toBe(1);
   });
 
   it('gives a repeated scene a second frame with its own DOM id', () => {

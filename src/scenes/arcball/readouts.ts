@@ -279,13 +279,13 @@ export function buildReadouts(view: SceneView): ArcballReadouts {
   const note = readout(view, view.controls, 'scene-note arcball-note');
 
   const tries = doc.createElement('ul');
-  tries.className = 'arcball-tries';
+  tries.className = 'arcball-tries scene-study';
   tries.innerHTML =
     '<li><strong>A full turn:</strong> drag from the left edge of a ball straight through its centre to the right edge.</li>' +
     '<li><strong>A loop:</strong> drag round a closed loop and let go where you pressed.</li>' +
     '<li><strong>Composition:</strong> several drags in a row; each is q_total = q_drag q_start.</li>';
   const triesTitle = doc.createElement('p');
-  triesTitle.className = 'arcball-tries-title';
+  triesTitle.className = 'arcball-tries-title scene-study';
   triesTitle.textContent = 'Why is the double angle useful? Try:';
   view.controls.append(triesTitle, tries);
 

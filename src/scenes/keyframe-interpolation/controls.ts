@@ -31,6 +31,7 @@ export function keyframeControls(
   onAngle: (axis: keyof EulerAngles, degrees: number) => void,
 ): KeyframeControls {
   const fs = group(view, view.controls, legend);
+  fs.classList.add('scene-study'); // the presets set the keyframes on a projector
   const angle = (axis: keyof EulerAngles, label: string): Slider =>
     slider(view, fs, {
       beside: 'degrees',
