@@ -361,7 +361,10 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
     (e) => {
       if (e.altKey || e.ctrlKey || e.metaKey) return;
       const target = e.target as HTMLElement;
-      if (target.closest?.('input, textarea, select')) return;
+      // A field keeps its keys, but a clicker's PageDown/PageUp are the deck's even there (a slider
+      // focused by Tab would take them, and the room would see the scene move instead of the slide).
+      const clicker = presenter.active() && (e.key === 'PageDown' || e.key === 'PageUp');
+      if (target.closest?.('input, textarea, select') && !clicker) return;
       if (!presenter.active()) {
         if (e.key === 'p' || e.key === 'P') presenter.enter();
         return;
@@ -369,6 +372,15 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       // A focused scene owns its keys (arrows, Space to play, Home/End to jump): a live keyboard
       // demo must not turn the slide. PageDown/PageUp (a clicker's), B, R and Esc stay with the deck.
       if (SCENE_KEYS.has(e.key) && target.closest?.('figure.scene-frame')) return;
+      // While the screen is blank, a clicker's press brings the slide back, and does not move on unseen.
+      if (
+        doc.body.classList.contains('presenter-blank') &&
+        (FORWARD.has(e.key) || BACKWARD.has(e.key))
+      ) {
+        doc.body.classList.remove('presenter-blank');
+        e.preventDefault();
+        return;
+      }
       if (e.key === 'Escape') presenter.leave();
       else if (e.key === 'b' || e.key === 'B' || e.key === '.')
         doc.body.classList.toggle('presenter-blank');

@@ -96,9 +96,21 @@ describeInBrowser('presenter mode', () => {
     expect(await page.evaluate(() => document.body.classList.contains('presenter-blank'))).toBe(
       false,
     );
-    // A clicker's PageDown still moves the deck: to the next section's first slide.
+    // While the screen is blank, a clicker's press brings the slide back and does not move on unseen.
+    await page.keyboard.press('.');
+    await page.keyboard.press('PageDown');
+    expect(await page.evaluate(() => document.body.classList.contains('presenter-blank'))).toBe(
+      false,
+    );
+    expect(page.url()).toContain(`#${section.id}`);
+    // Tab leaves the picture for its first slider; a clicker's PageDown is still the deck's, not the
+    // slider's: the next section's first slide, the yaw as it was.
+    await page.keyboard.press('Tab');
+    expect(await page.evaluate(() => document.activeElement?.tagName)).toBe('INPUT');
+    const yawBefore = await yaw();
     await page.keyboard.press('PageDown');
     await expect.poll(() => page.url()).not.toContain(`#${section.id}`);
+    expect(await yaw()).toBe(yawBefore);
   });
 
   it('the Present button starts presenter mode too', async () => {
