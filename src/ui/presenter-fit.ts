@@ -30,13 +30,22 @@ export function formulaWidthNeeded(formula: HTMLElement): number {
 }
 
 /**
- * Sizes and zooms `stage` to the window and, when `needs()` says a part of it needs more room (any
- * value over 1), finds (by halving, six layouts at most) about the largest zoom at which all fit.
+ * Sizes and zooms `stage` to the window (or to `screen`: a printed page) and, when `needs()` says a
+ * part of it needs more room (any value over 1), finds (by halving, six layouts at most) about the
+ * largest zoom at which all fit, down to `smallest` of the plain fit.
  */
-export function fitStage(stage: HTMLElement, needs: () => readonly number[]): void {
+export function fitStage(
+  stage: HTMLElement,
+  needs: () => readonly number[],
+  screen?: { readonly width: number; readonly height: number },
+  smallest = SMALLEST_FIT,
+): void {
   const win = stage.ownerDocument.defaultView;
-  if (!win) return;
-  const toWindow = Math.min(win.innerWidth / STAGE.width, win.innerHeight / STAGE.height);
+  const into = screen ?? {
+    width: win?.innerWidth ?? STAGE.width,
+    height: win?.innerHeight ?? STAGE.height,
+  };
+  const toWindow = Math.min(into.width / STAGE.width, into.height / STAGE.height);
   const fitsAt = (content: number): boolean => {
     stage.style.setProperty('--stage-width', `${Math.round(STAGE.width / content)}px`);
     stage.style.setProperty('--stage-height', `${Math.round(STAGE.height / content)}px`);
@@ -45,7 +54,7 @@ export function fitStage(stage: HTMLElement, needs: () => readonly number[]): vo
   };
   let content = 1;
   if (!fitsAt(1)) {
-    let [fits, tooBig] = [SMALLEST_FIT, 1];
+    let [fits, tooBig] = [smallest, 1];
     for (let round = 0; round < 5; round++) {
       const mid = (fits + tooBig) / 2;
       if (fitsAt(mid)) fits = mid;

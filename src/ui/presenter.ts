@@ -11,6 +11,7 @@ import { SCENE_START_EVENT } from '../host/scene-types';
 import { REVEAL_EVENT } from './lessons/checkpoint';
 import { isPresenterMessage, openPresenterChannel } from './presenter-channel';
 import { fitStage, formulaWidthNeeded, roomNeeded, unfitStage } from './presenter-fit';
+import { buildPrintedDeck, copyPicture } from './presenter-print';
 import {
   deckMove,
   planDeck,
@@ -254,6 +255,7 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       '<button type="button" data-present="next">Next</button>' +
       '<button type="button" data-present="reset" title="The scene as this slide starts it">Reset scene (R)</button>' +
       '<button type="button" data-present="notes">Notes window</button>' +
+      '<button type="button" data-present="print" title="One 16:9 page per slide, each scene as its picture">Print the deck</button>' +
       '<button type="button" data-present="leave">Leave (Esc)</button>';
     el.addEventListener('click', (e) => {
       const action = (e.target as HTMLElement).closest<HTMLElement>('[data-present]')?.dataset
@@ -263,8 +265,90 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       else if (action === 'reset') resetScene();
       else if (action === 'leave') presenter.leave();
       else if (action === 'notes') openNotes();
+      else if (action === 'print') void printDeck();
     });
     return el;
+  }
+
+  /** True once `canvas` holds a picture: a few colours, not one blank fill (sampled small). */
+  function drawnOn(canvas: HTMLCanvasElement): boolean {
+    const sample = doc.createElement('canvas');
+    [sample.width, sample.height] = [64, 48];
+    const ctx = sample.getContext('2d', { willReadFrequently: true });
+    if (!ctx || canvas.width < 2) return false;
+    ctx.drawImage(canvas, 0, 0, 64, 48);
+    const data = ctx.getImageData(0, 0, 64, 48).data;
+    const colours = new Set<number>();
+    for (let i = 0; i < data.length; i += 4)
+      colours.add((data[i]! << 16) | (data[i + 1]! << 8) | data[i + 2]!);
+    return colours.size >= 4;
+  }
+
+  /**
+   * Resolves with `frame`'s picture once its scene has drawn at its slide's size (mounted, its canvas
+   * at that size, and a picture on it), or undefined after 4 s (a scene that cannot draw prints its words).
+   */
+  function pictureOnSlide(frame: HTMLElement): Promise<HTMLCanvasElement | undefined> {
+    const began = performance.now();
+    return new Promise((done) => {
+      const look = (): void => {
+        const canvas = frame.querySelector('canvas');
+        const viewport = frame.querySelector<HTMLElement>('.scene-viewport');
+        const sized =
+          frame.classList.contains('scene-mounted') &&
+          canvas !== null &&
+          viewport !== null &&
+          viewport.clientWidth > 1 &&
+          canvas.width >= viewport.clientWidth;
+        if (sized && drawnOn(canvas)) done(copyPicture(canvas));
+        else if (frame.classList.contains('scene-fault') || performance.now() - began > 4000)
+          done(undefined);
+        else doc.defaultView?.requestAnimationFrame(look);
+      };
+      look();
+    });
+  }
+
+  /**
+   * Print the deck: shows each scene's slide in turn so that its picture is drawn at its slide's
+   * size and kept, comes back, and prints (beforeprint lays out the pages: presenter-print.ts).
+   */
+  async function printDeck(): Promise<void> {
+    const back = slides[current];
+    if (!back) return;
+    const [backAt, backPress] = [current, pressOf(back)];
+    const label = bar?.querySelector('.presenter-position');
+    for (let i = 0; i < slides.length; i++) {
+      const frame = frameOf(sectionOf(slides[i]!));
+      if (slides[i]!.kind !== 'scene' || !frame) continue;
+      showSlide(i);
+      if (label) label.textContent = `Preparing the printed deck: slide ${i + 1}/${slides.length}…`;
+      const picture = await pictureOnSlide(frame);
+      if (picture) pictures.set(frame, picture);
+    }
+    showSlide(backAt, backPress);
+    doc.documentElement.dataset.deckPrint = 'ready';
+    doc.defaultView?.setTimeout(() => doc.defaultView?.print(), 0);
+  }
+
+  /** The pages print shows while presenting: one per slide (presenter.css). */
+  let printed: HTMLElement | undefined;
+  /** Each webgl scene's picture as its slide last drew it (Print the deck, or the slide on screen). */
+  const pictures = new Map<HTMLElement, HTMLCanvasElement>();
+  function layOutPrintedDeck(): void {
+    if (!presenter.active()) return;
+    for (const stepper of steppers.values()) stepper.openAll();
+    const frame = slides[current] ? frameOf(sectionOf(slides[current]!)) : null;
+    const canvas = frame?.querySelector('canvas');
+    if (frame && canvas && drawnOn(canvas)) pictures.set(frame, copyPicture(canvas));
+    if (!printed) {
+      printed = doc.createElement('div');
+      printed.className = 'deck-print';
+      printed.setAttribute('aria-hidden', 'true');
+      doc.body.append(printed);
+    }
+    buildPrintedDeck(printed, slides, sectionOf, roomNeeds, pictures);
+    doc.body.classList.add('printing-deck');
   }
 
   function resetScene(): void {
@@ -405,6 +489,15 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
   doc.addEventListener('focusin', showSceneHint, listen);
   doc.addEventListener('focusout', () => queueMicrotask(showSceneHint), listen);
   doc.defaultView?.addEventListener('resize', () => fit(), listen);
+  doc.defaultView?.addEventListener('beforeprint', layOutPrintedDeck, listen);
+  doc.defaultView?.addEventListener(
+    'afterprint',
+    () => {
+      doc.body.classList.remove('printing-deck');
+      printed?.replaceChildren();
+    },
+    listen,
+  );
   doc.addEventListener(
     'fullscreenchange',
     () => {

@@ -3,9 +3,11 @@
 // is in full view once it has mounted, the room's type is at least 60% of the slide's prose, no
 // field cuts off its value and no formula runs past its box. Then axe on a slide, a slide's scene
 // start and Reset, and Esc back to the same place in the article.
+import { mkdir, writeFile } from 'node:fs/promises';
 import { expect, it } from 'vitest';
 import { sections } from '../../src/lecture/sections';
 import { describeInBrowser, openApp, runAxe, saveScreenshot } from './harness';
+import { readPdf, squeezed } from './pdf-pages';
 
 /** What a press shows, and everything on it that does not fit. */
 async function slideReport(page: import('playwright-core').Page) {
@@ -154,6 +156,56 @@ describeInBrowser('presenter deck', { timeout: 300_000 }, () => {
       )
       .toBeLessThanOrEqual(20);
     expect(new URL(page.url()).hash).toBe('#scene-gimbal-lock');
+    expect(app.errors).toEqual([]);
+  });
+
+  it('Print the deck gives one 16:9 page per slide, each with its title, and each scene slide with its picture', async () => {
+    const app = await openApp('?present#scene-gimbal-lock', {
+      viewport: { width: 1280, height: 720 },
+      waitFor: 'html[data-ready="true"]',
+    });
+    const page = app.page;
+    const slideCount = Number(
+      (await page.locator('.presenter-position').innerText()).match(/\/(\d+)/)![1],
+    );
+    const webglScenes = await page.evaluate(
+      () =>
+        [...document.querySelectorAll('[data-section] > figure.scene-frame')].filter((f) =>
+          [
+            'gimbal-lock',
+            'cardan-orders',
+            'keyframe-interpolation',
+            'great-circle',
+            'action',
+            'q-and-minus-q',
+            'belt-trick',
+            'rotation-ball',
+            'quaternion-matrix',
+            'conventions',
+            'hypersphere',
+            'interpolation',
+            'arcball',
+          ].includes((f as HTMLElement).dataset.scene ?? ''),
+        ).length,
+    );
+    // The print dialog is the browser's: here page.pdf() prints, as the dialog would.
+    await page.evaluate(() => {
+      window.print = () => undefined;
+    });
+    await page.locator('[data-present="print"]').click();
+    await page.waitForSelector('html[data-deck-print="ready"]', { timeout: 120_000 });
+    const pdf = await page.pdf({ preferCSSPageSize: true });
+    await mkdir('test-results', { recursive: true });
+    await writeFile('test-results/deck.pdf', pdf);
+    const pages = await readPdf(new Uint8Array(pdf), 200);
+    expect(pages.length).toBe(slideCount);
+    // Each section's title is printed; every webgl scene's slide holds its picture.
+    for (const s of sections)
+      expect(pages.some((p) => p.text.includes(squeezed(s.title.replace(/\$/g, ''))))).toBe(true);
+    const pictured = pages.filter((p) => p.pictures.some((x) => x.colours > 8));
+    expect(pictured.length).toBe(webglScenes);
+    // The deck is back where it was, on screen.
+    expect(new URL(page.url()).hash).toBe('#euler-angles');
     expect(app.errors).toEqual([]);
   });
 });
