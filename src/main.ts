@@ -108,7 +108,11 @@ if (notesWindow) setUpPresenterNotes(document);
 if (embedId === null && !notesWindow) {
   presenter = createPresenter(document, steppers);
   const placeOfHash = landOnHash();
-  addEventListener('hashchange', () => landOnHash());
+  // A link followed while presenting opens its slide.
+  addEventListener('hashchange', () => {
+    const place = landOnHash();
+    if (presenter?.active() && place) presenter.enter(place);
+  });
   const presentButton = document.querySelector<HTMLButtonElement>('[data-action="present"]');
   if (presentButton) {
     presentButton.hidden = false;

@@ -87,12 +87,10 @@ export class SceneSlot implements FrameClient, PictureSource {
     }
   }
 
-  /** Sets each made store to its first state patched by the frame's start (SCENE_START_EVENT). */
+  /** Sets every made store to its first state, patched by the frame's start (SCENE_START_EVENT). */
   private startAsAsked(): void {
-    this.startPatches().forEach((patch, i) => {
-      const store = this.kept[i];
-      if (patch && store) store.set({ ...this.firsts[i], ...patch });
-    });
+    const patches = this.startPatches();
+    this.kept.forEach((store, i) => store.set({ ...this.firsts[i], ...(patches[i] ?? {}) }));
   }
 
   /** True once a scene is mounted into the slot. */

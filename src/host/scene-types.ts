@@ -112,9 +112,10 @@ export interface SceneModule {
 }
 
 /**
- * Dispatched on a scene's frame by presenter mode when a slide shows it (and on Reset): the host
- * sets the scene's stores to their first state patched by the frame's `data-scene-start` (JSON, one
- * object or null per store, in view.keep order). A store not made yet starts from it when it is made.
+ * Dispatched on a scene's frame by presenter mode when a slide first shows it, and on Reset scene:
+ * the host sets every store of the scene to its first state, patched by the frame's
+ * `data-scene-start` (JSON, one object or null per store, in view.keep order; absent: no patch). A
+ * store not made yet starts from it when it is made.
  */
 export const SCENE_START_EVENT = 'quaternions:scene-start';
 

@@ -9,8 +9,13 @@ export type PresenterCommand = 'next' | 'previous' | 'first' | 'last';
 
 /** What goes over the channel. */
 export type PresenterMessage =
-  /** The deck: the section on screen and its place ("#<derivation>-<step>" while stepping). */
-  | { readonly kind: 'place'; readonly section: string; readonly place: string }
+  /** The deck: the section on screen, its place ("#<derivation>-<step>" while stepping) and the bar's "Slide 6/76 · step 3/9". */
+  | {
+      readonly kind: 'place';
+      readonly section: string;
+      readonly place: string;
+      readonly position?: string;
+    }
   /** The notes: move the deck. */
   | { readonly kind: 'command'; readonly command: PresenterCommand }
   /** The notes, on opening: say where you are. */
@@ -31,7 +36,12 @@ export function isPresenterMessage(data: unknown): data is PresenterMessage {
   if (typeof data !== 'object' || data === null) return false;
   const m = data as Record<string, unknown>;
   if (m.kind === 'hello') return true;
-  if (m.kind === 'place') return typeof m.section === 'string' && typeof m.place === 'string';
+  if (m.kind === 'place')
+    return (
+      typeof m.section === 'string' &&
+      typeof m.place === 'string' &&
+      (m.position === undefined || typeof m.position === 'string')
+    );
   return m.kind === 'command' && ['next', 'previous', 'first', 'last'].includes(String(m.command));
 }
 

@@ -35,7 +35,7 @@ export function setUpPresenterNotes(doc: Document): () => void {
   const prose = view.querySelector<HTMLElement>('.notes-prose')!;
   const next = view.querySelector<HTMLElement>('.notes-next')!;
 
-  const show = (id: string | undefined) => {
+  const show = (id: string | undefined, deckPosition?: string) => {
     const i = sections.findIndex((s) => s.id === id);
     if (!channel) {
       position.textContent =
@@ -46,7 +46,8 @@ export function setUpPresenterNotes(doc: Document): () => void {
       position.textContent = 'Waiting for the presenter window: open the page and press P there.';
       return;
     }
-    position.textContent = `Section ${i + 1}/${sections.length}`;
+    // Where the deck is ("Slide 6/76 · step 3/9"), and the section it belongs to.
+    position.textContent = `${deckPosition ? `${deckPosition} · ` : ''}section ${i + 1}/${sections.length}`;
     title.textContent = titleOf(sections[i]);
     prose.replaceChildren(
       ...[...(sections[i]!.querySelector('.prose')?.children ?? [])].map((p) => p.cloneNode(true)),
@@ -61,7 +62,8 @@ export function setUpPresenterNotes(doc: Document): () => void {
   channel?.addEventListener(
     'message',
     (e) => {
-      if (isPresenterMessage(e.data) && e.data.kind === 'place') show(e.data.section);
+      if (isPresenterMessage(e.data) && e.data.kind === 'place')
+        show(e.data.section, e.data.position);
     },
     { signal: abort.signal },
   );

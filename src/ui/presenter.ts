@@ -109,16 +109,16 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       '',
       `${doc.location.pathname}?present${rest ? `&${rest}` : ''}#${hashOf(slide)}`,
     );
+    const position = presenterPositionText(
+      current,
+      slides.length,
+      slide.kind,
+      pressOf(slide),
+      countOf(slide),
+    );
     const label = bar?.querySelector('.presenter-position');
-    if (label)
-      label.textContent = presenterPositionText(
-        current,
-        slides.length,
-        slide.kind,
-        pressOf(slide),
-        countOf(slide),
-      );
-    channel?.postMessage({ kind: 'place', section: slide.section, place: hashOf(slide) });
+    if (label) label.textContent = position;
+    channel?.postMessage({ kind: 'place', section: slide.section, place: hashOf(slide), position });
   }
 
   /** Lays the slide out on its 16:9 stage, zoomed to the window (presenter-fit.ts). */
@@ -157,13 +157,15 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
     if (frame) rewatch.observe(frame, { childList: true, attributeFilter: ['class'] });
   }
 
-  /** Sends the slide's scene to the slide's start (the section's data-scene-start), as Reset does. */
+  /** Sends the slide's scene to the slide's start: its first state, patched by the section's data-scene-start. */
   function startScene(section: HTMLElement): void {
     const frame = frameOf(section);
-    if (!frame || !section.dataset.sceneStart) return;
-    frame.dataset.sceneStart = section.dataset.sceneStart;
+    if (!frame) return;
+    frame.dataset.sceneStart = section.dataset.sceneStart ?? '[]';
     frame.dispatchEvent(new CustomEvent(SCENE_START_EVENT));
   }
+  /** Slides whose scene has been started since the deck opened: coming back finds it as it was left. */
+  const started = new Set<number>();
 
   function showSlide(i: number, at: 'first' | 'last' | number = 'first'): void {
     const previous = slides[current];
@@ -183,13 +185,15 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
     const poll = pollOf(section);
     if (slide.kind === 'poll' && poll && at === 'last' && !poll.dataset.outcome)
       poll.dispatchEvent(new CustomEvent(REVEAL_EVENT));
-    if (slide.kind === 'scene' && previous !== slide) startScene(section);
+    // A slide that sets a start starts its scene there the first time the deck shows it.
+    if (slide.kind === 'scene' && section.dataset.sceneStart && !started.has(current)) {
+      started.add(current);
+      startScene(section);
+    }
     watchSlide();
     if (bar) {
       section.append(bar);
-      bar.querySelector<HTMLElement>('[data-present="reset"]')!.hidden = !(
-        slide.kind === 'scene' && section.dataset.sceneStart
-      );
+      bar.querySelector<HTMLElement>('[data-present="reset"]')!.hidden = slide.kind !== 'scene';
     }
     fit();
     section.scrollTop = 0;
@@ -207,8 +211,13 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       return;
     }
     if (slide.kind === 'poll') {
-      // The poll's reveal: the room has answered; this press shows the answer.
-      pollOf(sectionOf(slide))?.dispatchEvent(new CustomEvent(REVEAL_EVENT));
+      // The poll's reveal: the room has answered; this press shows the answer. An answer once shown
+      // stays: back from it goes to the previous slide.
+      if (dir === 1) pollOf(sectionOf(slide))?.dispatchEvent(new CustomEvent(REVEAL_EVENT));
+      else if (current > 0) {
+        showSlide(current - 1, 'last');
+        return;
+      }
     } else stepperOf(slide)?.show(m.press);
     fit();
     followPlace();
@@ -384,6 +393,7 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       const place = placeOf(slide);
       const section = sectionOf(slide);
       current = -1;
+      started.clear();
       refit.disconnect();
       rewatch.disconnect();
       unfitStage(section);

@@ -230,6 +230,10 @@ describeInBrowser('presenter mode: speaker notes', () => {
       await expect.poll(noted).toBe(sections[0].id);
       const view = notes.locator('.notes-view');
       expect(await view.locator('.notes-title').innerText()).toBe(sections[0].title);
+      // The deck's own place: its slide (here the first, a poll), and the section.
+      expect(await view.locator('.notes-position').innerText()).toMatch(
+        /^Slide 1\/\d+ · poll: the room answers · section 1\/\d+$/,
+      );
       expect(await view.locator('.notes-next').innerText()).toBe(`Next: ${sections[1].title}`);
       expect(await view.locator('.notes-prose p').count()).toBe(sections[0].prose.length);
       expect(

@@ -159,6 +159,38 @@ describeInBrowser('presenter deck', { timeout: 300_000 }, () => {
     expect(app.errors).toEqual([]);
   });
 
+  it('every scene slide has Reset scene, back to its first state; a slide shown again keeps its scene as it was left', async () => {
+    const app = await openApp('?present#scene-cardan-orders', {
+      viewport: { width: 1280, height: 720 },
+      waitFor: 'html[data-ready="true"]',
+    });
+    const page = app.page;
+    const reset = page.locator('[data-present="reset"]');
+    const readout = page.locator('#scene-cardan-orders .scene-readout').first();
+    await page.waitForFunction(
+      () => window.__sceneStats?.scenes['cardan-orders']?.state === 'mounted',
+    );
+    const first = await readout.innerText();
+    expect(await reset.isVisible()).toBe(true);
+    await page.locator('#scene-cardan-orders .scene-buttons button').nth(1).click();
+    await expect.poll(() => readout.innerText()).not.toBe(first);
+    const changed = await readout.innerText();
+    // Away and back: as it was left.
+    await page.keyboard.press('PageDown');
+    await page.keyboard.press('PageUp');
+    await expect.poll(() => page.evaluate(() => location.hash)).toBe('#cardan-angles');
+    expect(await readout.innerText()).toBe(changed);
+    await reset.click();
+    await expect.poll(() => readout.innerText()).toBe(first);
+    // A slide without a scene has no Reset: the poll before it (back onto it shows its answer).
+    await page.keyboard.press('PageUp');
+    expect(await page.locator('.lecture-section.presenting').getAttribute('data-slide')).toBe(
+      'poll',
+    );
+    expect(await reset.isVisible()).toBe(false);
+    expect(app.errors).toEqual([]);
+  });
+
   it('Print the deck gives one 16:9 page per slide, each with its title, and each scene slide with its picture', async () => {
     const app = await openApp('?present#scene-gimbal-lock', {
       viewport: { width: 1280, height: 720 },

@@ -21,12 +21,21 @@ describe('isPresenterMessage', () => {
     expect(
       isPresenterMessage({ kind: 'place', section: 'euler-angles', place: 'euler-angles' }),
     ).toBe(true);
+    expect(
+      isPresenterMessage({
+        kind: 'place',
+        section: 'euler-angles',
+        place: 'euler-angles',
+        position: 'Slide 2/76',
+      }),
+    ).toBe(true);
     expect(isPresenterMessage({ kind: 'command', command: 'next' })).toBe(true);
     for (const bad of [
       null,
       'next',
       42,
       { kind: 'place', section: 3 },
+      { kind: 'place', section: 'a', place: 'a', position: 2 },
       { kind: 'command', command: 'jump' },
       {},
     ])
