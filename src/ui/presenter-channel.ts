@@ -15,6 +15,8 @@ export type PresenterMessage =
       readonly section: string;
       readonly place: string;
       readonly position?: string;
+      /** The next slide's title ("Poll: …" for a poll), or '' at the last slide. */
+      readonly next?: string;
     }
   /** The notes: move the deck. */
   | { readonly kind: 'command'; readonly command: PresenterCommand }
@@ -40,7 +42,8 @@ export function isPresenterMessage(data: unknown): data is PresenterMessage {
     return (
       typeof m.section === 'string' &&
       typeof m.place === 'string' &&
-      (m.position === undefined || typeof m.position === 'string')
+      (m.position === undefined || typeof m.position === 'string') &&
+      (m.next === undefined || typeof m.next === 'string')
     );
   return m.kind === 'command' && ['next', 'previous', 'first', 'last'].includes(String(m.command));
 }

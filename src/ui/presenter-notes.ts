@@ -1,6 +1,6 @@
 // Speaker notes (?present=notes): a second window for the lecturer's laptop while the deck is on the
-// projector. It shows the section on screen, its full prose (the slides keep only the picture and
-// the formulas in view) and the next section's title, follows the deck over presenter-channel.ts,
+// projector. It shows where the deck is, the section's full prose (the slides keep only the lead,
+// the key formula and the picture) and the next slide's title, follows the deck over presenter-channel.ts,
 // and its keys and buttons move the deck.
 import {
   commandForKey,
@@ -35,7 +35,7 @@ export function setUpPresenterNotes(doc: Document): () => void {
   const prose = view.querySelector<HTMLElement>('.notes-prose')!;
   const next = view.querySelector<HTMLElement>('.notes-next')!;
 
-  const show = (id: string | undefined, deckPosition?: string) => {
+  const show = (id: string | undefined, deckPosition?: string, nextSlide?: string) => {
     const i = sections.findIndex((s) => s.id === id);
     if (!channel) {
       position.textContent =
@@ -53,7 +53,9 @@ export function setUpPresenterNotes(doc: Document): () => void {
       ...[...(sections[i]!.querySelector('.prose')?.children ?? [])].map((p) => p.cloneNode(true)),
     );
     const after = sections[i + 1];
-    next.textContent = after ? `Next: ${titleOf(after)}` : 'Next: the end of the lecture.';
+    // The deck names its next slide; a deck that does not, the next section.
+    const nextTitle = nextSlide ?? (after ? titleOf(after) : '');
+    next.textContent = nextTitle ? `Next: ${nextTitle}` : 'Next: the end of the lecture.';
     view.dataset.section = sections[i]!.id;
   };
   show(undefined);
@@ -63,7 +65,7 @@ export function setUpPresenterNotes(doc: Document): () => void {
     'message',
     (e) => {
       if (isPresenterMessage(e.data) && e.data.kind === 'place')
-        show(e.data.section, e.data.position);
+        show(e.data.section, e.data.position, e.data.next);
     },
     { signal: abort.signal },
   );

@@ -87,6 +87,16 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
       ? (doc.getElementById(`${stepper.id}-${stepper.stepIds[step]}`) ?? stepper.element)
       : stepper.element;
   }
+  /** A slide's title as the notes name it: its section's, its derivation's, or "Poll: " and its section's. */
+  function titleOf(slide: Slide): string {
+    const text = (el: Element | null | undefined) => el?.textContent?.trim() ?? '';
+    const section = text(sectionOf(slide).querySelector('.section-head h3'));
+    if (slide.kind === 'poll') return `Poll: ${section}`;
+    if (slide.kind === 'derivation')
+      return text(stepperOf(slide)?.element.querySelector('.derivation-head h4')) || section;
+    return section;
+  }
+
   /** The URL's place: the section for its own slide (and a derivation at its first step), else the element's id. */
   function hashOf(slide: Slide): string {
     if (slide.kind === 'scene' || slide.kind === 'text') return slide.section;
@@ -118,7 +128,14 @@ export function createPresenter(doc: Document, steppers: ReadonlyMap<string, Ste
     );
     const label = bar?.querySelector('.presenter-position');
     if (label) label.textContent = position;
-    channel?.postMessage({ kind: 'place', section: slide.section, place: hashOf(slide), position });
+    const after = slides[current + 1];
+    channel?.postMessage({
+      kind: 'place',
+      section: slide.section,
+      place: hashOf(slide),
+      position,
+      next: after ? titleOf(after) : '',
+    });
   }
 
   /** Lays the slide out on its 16:9 stage, zoomed to the window (presenter-fit.ts). */

@@ -234,7 +234,8 @@ describeInBrowser('presenter mode: speaker notes', () => {
       expect(await view.locator('.notes-position').innerText()).toMatch(
         /^Slide 1\/\d+ · poll: the room answers · section 1\/\d+$/,
       );
-      expect(await view.locator('.notes-next').innerText()).toBe(`Next: ${sections[1].title}`);
+      // The next slide: the first section's own, after its poll.
+      expect(await view.locator('.notes-next').innerText()).toBe(`Next: ${sections[0].title}`);
       expect(await view.locator('.notes-prose p').count()).toBe(sections[0].prose.length);
       expect(
         await notes.evaluate(() => document.querySelector('.layout')?.getClientRects().length),

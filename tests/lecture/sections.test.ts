@@ -1,14 +1,13 @@
 // The slide registry against the lecture's slides (tests/fixtures/slide-titles.ts): every slide has
 // a place, ids are sound and agree with the catalogs they name, and every piece of TeX (formulas,
 // inline prose, erratum notes) renders with KaTeX.
-import katex from 'katex';
 import { describe, expect, it } from 'vitest';
+import { renderStrict as render } from './strict-tex';
 import { derivations } from '../../src/derivations/index';
 import { errata, erratumNote, sectionNoting } from '../../src/lecture/errata';
 import { ERRATA_SECTION_ID } from '../../src/lecture/render-errata';
 import { parts, sections } from '../../src/lecture/sections';
 import { sceneCatalog, sceneIds } from '../../src/scenes/index';
-import { TEX_MACROS } from '../../src/ui/tex';
 import { SLIDE_TITLES } from '../fixtures/slide-titles';
 
 /** The lecture's slides, in order, with their numbers (from 1) for messages. */
@@ -16,17 +15,6 @@ const slideTitles = SLIDE_TITLES.map((title, i) => ({ line: i + 1, title }));
 
 /** The registry of derivation ids: the derivation index. */
 const DERIVATION_IDS = derivations.map((d) => d.id);
-
-/** Renders TeX as the page does, but stricter: any KaTeX warning fails too. */
-function render(tex: string, displayMode: boolean): string {
-  return katex.renderToString(tex, {
-    displayMode,
-    throwOnError: true,
-    macros: { ...TEX_MACROS },
-    trust: (context) => context.command === '\\htmlClass',
-    strict: (code: string) => (code === 'htmlExtension' ? 'ignore' : 'error'),
-  });
-}
 
 /** The $…$ pieces of a prose string; fails on an unclosed $. */
 function inlineTex(text: string): string[] {

@@ -1,21 +1,9 @@
 // Presenter mode's slides (SlideSpec, src/lecture/types.ts): every section of the registry carries
 // the lead the room reads under its title (one or two short sentences, $…$ inline TeX that renders)
 // and, when it has formulas, a valid key formula that renders with KaTeX.
-import katex from 'katex';
 import { describe, expect, it } from 'vitest';
+import { renderStrict as render } from './strict-tex';
 import { sections } from '../../src/lecture/sections';
-import { TEX_MACROS } from '../../src/ui/tex';
-
-/** Renders TeX as the page does, but stricter: any KaTeX warning fails too. */
-function render(tex: string, displayMode: boolean): string {
-  return katex.renderToString(tex, {
-    displayMode,
-    throwOnError: true,
-    macros: { ...TEX_MACROS },
-    trust: (context) => context.command === '\\htmlClass',
-    strict: (code: string) => (code === 'htmlExtension' ? 'ignore' : 'error'),
-  });
-}
 
 /** The lead split at its $…$ signs: odd pieces are TeX, even pieces are words. Fails on an unclosed $. */
 function pieces(lead: string): string[] {

@@ -27,6 +27,7 @@ describe('isPresenterMessage', () => {
         section: 'euler-angles',
         place: 'euler-angles',
         position: 'Slide 2/76',
+        next: 'Cardan angles: the order matters',
       }),
     ).toBe(true);
     expect(isPresenterMessage({ kind: 'command', command: 'next' })).toBe(true);
@@ -36,6 +37,7 @@ describe('isPresenterMessage', () => {
       42,
       { kind: 'place', section: 3 },
       { kind: 'place', section: 'a', place: 'a', position: 2 },
+      { kind: 'place', section: 'a', place: 'a', next: null },
       { kind: 'command', command: 'jump' },
       {},
     ])
