@@ -25,8 +25,16 @@ export function setUpContents(doc: Document, hash: string): void {
   });
   const back = doc.querySelector<HTMLAnchorElement>('a.to-contents');
   if (!back) return;
-  back.addEventListener('click', () => {
+  back.addEventListener('click', (event) => {
     toc.open = true;
+    // The jump itself, at once: from deep in the page the browser's own (smooth) scroll to the
+    // fragment ran long under load and could end far from the contents. The address follows, and
+    // the page's hashchange handler (main.ts landOnHash) lands there and keeps landing while
+    // scenes above move things.
+    event.preventDefault();
+    history.pushState(null, '', '#contents');
+    nav.scrollIntoView({ block: 'start', behavior: 'instant' });
+    win.dispatchEvent(new HashChangeEvent('hashchange'));
   });
   // Shown only while the contents are off screen (beside the lecture they never are: main.css
   // also hides the link there).

@@ -73,8 +73,9 @@ describeInBrowser('lecture page', () => {
     expect(box.height).toBeGreaterThanOrEqual(44);
     await back.tap();
     expect(new URL(page.url()).hash).toBe('#contents');
-    // It lands on the contents. One CI run, under load, measured 90 px off at the first still
-    // moment; the page lands again while its height changes (main.ts landOnHash), so wait for it.
+    // It lands on the contents. Under load the browser's own smooth scroll to the fragment used to
+    // end 26 to 1,581 px away (reproduced with the CPU slowed 6×); the link now jumps at once
+    // (contents.ts), and the page lands again while its height changes (main.ts landOnHash).
     await expect
       .poll(async () => Math.abs(await pageStill(page, '#contents')), { timeout: 20_000 })
       .toBeLessThanOrEqual(2);
