@@ -16,7 +16,7 @@ export function s3Link(
   a.textContent = 'Show on S³';
   a.dataset.s3Link = '';
   const p = doc.createElement('p');
-  p.className = 'scene-s3-link-row';
+  p.className = 'scene-s3-link-row scene-study'; // the deck shows S³ on its own slide
   p.append(a, ' (the 3-sphere of unit quaternions, projected into space)');
   parent.append(p);
   return {
