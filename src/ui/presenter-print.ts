@@ -20,6 +20,45 @@ export function copyPicture(canvas: HTMLCanvasElement): HTMLCanvasElement {
   return copy;
 }
 
+/** True once `canvas` holds a picture: a few colours, not one blank fill (sampled small). */
+export function drawnOn(canvas: HTMLCanvasElement): boolean {
+  const sample = canvas.ownerDocument.createElement('canvas');
+  [sample.width, sample.height] = [64, 48];
+  const ctx = sample.getContext('2d', { willReadFrequently: true });
+  if (!ctx || canvas.width < 2) return false;
+  ctx.drawImage(canvas, 0, 0, 64, 48);
+  const data = ctx.getImageData(0, 0, 64, 48).data;
+  const colours = new Set<number>();
+  for (let i = 0; i < data.length; i += 4)
+    colours.add((data[i]! << 16) | (data[i + 1]! << 8) | data[i + 2]!);
+  return colours.size >= 4;
+}
+
+/**
+ * Resolves with `frame`'s picture once its scene has drawn at its slide's size (mounted, its canvas
+ * at that size, and a picture on it), or undefined after 4 s (a scene that cannot draw prints its words).
+ */
+export function pictureOnSlide(frame: HTMLElement): Promise<HTMLCanvasElement | undefined> {
+  const began = performance.now();
+  return new Promise((done) => {
+    const look = (): void => {
+      const canvas = frame.querySelector('canvas');
+      const viewport = frame.querySelector<HTMLElement>('.scene-viewport');
+      const sized =
+        frame.classList.contains('scene-mounted') &&
+        canvas !== null &&
+        viewport !== null &&
+        viewport.clientWidth > 1 &&
+        canvas.width >= viewport.clientWidth;
+      if (sized && drawnOn(canvas)) done(copyPicture(canvas));
+      else if (frame.classList.contains('scene-fault') || performance.now() - began > 4000)
+        done(undefined);
+      else frame.ownerDocument.defaultView?.requestAnimationFrame(look);
+    };
+    look();
+  });
+}
+
 /** A copy of `section` as slide `slide` shows it, without ids (the page keeps its own). */
 function pageOf(section: HTMLElement, slide: Slide, pictures: Pictures): HTMLElement {
   const page = section.cloneNode(true) as HTMLElement;
