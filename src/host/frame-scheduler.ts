@@ -20,6 +20,8 @@ export class FrameScheduler {
   private lastTimeMs: number | undefined;
   /** Number of frame callbacks run, whether or not a client drew (for tests and ?debug). */
   ticks = 0;
+  /** With ?debug: told after each frame its rAF time and how long its draws took (JS, in ms). */
+  onTick: ((timeMs: number, jsMs: number) => void) | undefined;
 
   constructor(
     private readonly requestFrame: RequestFrame,
@@ -67,9 +69,11 @@ export class FrameScheduler {
         ? 0
         : Math.min(0.1, Math.max(0, (timeMs - this.lastTimeMs) / 1000));
     this.lastTimeMs = timeMs;
+    const start = this.onTick && performance.now();
     for (const client of [...this.clients]) {
       if (client.wantsFrame()) client.drawFrame(dt);
     }
+    if (start !== undefined) this.onTick?.(timeMs, performance.now() - start);
     this.request();
   }
 }

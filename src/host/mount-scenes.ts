@@ -212,9 +212,14 @@ export function mountScenes(root: ParentNode, catalog: SceneCatalog): { dispose(
   window.addEventListener('beforeprint', onBeforePrint);
   window.addEventListener('afterprint', onAfterPrint);
 
-  if (params.has('debug'))
+  if (params.has('debug')) {
     stats.cycle = (id, n) =>
       cycle(id, n, loadModule, async () => glNow(await loadGlCode()), disposeGraph);
+    const frameTimes: { at: number; js: number }[] = (stats.frameTimes = []);
+    scheduler.onTick = (at, js) => {
+      if (frameTimes.push({ at, js }) > 1000) frameTimes.shift();
+    };
+  }
 
   return {
     dispose() {

@@ -2,35 +2,12 @@
 // controls freed, its state kept) and mounts again, as the reader left it, when it comes back,
 // without the page moving. After a full scroll at most 4 scenes are mounted and the renderer holds
 // no more than the 4 largest scenes do. The JS heap and GPU counts are printed for the report.
-import type { Page } from 'playwright-core';
 import { expect, it } from 'vitest';
 import type { GpuCounts } from '../../src/host/stats';
 import { sceneIds } from './embed-support';
 import { describeInBrowser, expectCleanPages } from './harness';
+import { mountedIds, scrollThrough } from './page-metrics';
 import { frameOf, openInstrumented, showScene } from './scenes-support';
-
-const mountedIds = (page: Page): Promise<string[]> =>
-  page.evaluate(() =>
-    Object.entries(window.__sceneStats!.scenes)
-      .filter(([, s]) => s.state === 'mounted')
-      .map(([id]) => id),
-  );
-
-/** Scrolls the whole page down in steps of half a screen, a frame apart; returns the most mounted at once. */
-async function scrollThrough(page: Page): Promise<number> {
-  let most = 0;
-  for (let y = 0; ; y += 400) {
-    const end = await page.evaluate((top) => {
-      window.scrollTo(0, top);
-      return top >= document.documentElement.scrollHeight - window.innerHeight;
-    }, y);
-    await page.evaluate(
-      () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))),
-    );
-    most = Math.max(most, (await mountedIds(page)).length);
-    if (end) return most;
-  }
-}
 
 const total = (c: GpuCounts) => c.geometries + c.textures;
 

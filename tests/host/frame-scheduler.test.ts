@@ -134,4 +134,16 @@ describe('FrameScheduler', () => {
     f.step(0);
     expect(c.draws).toHaveLength(0);
   });
+
+  it('onTick (?debug) hears each frame: its rAF time and how long its draws took', () => {
+    const c = client({ animationFrames: 2 });
+    const { f, s } = scheduling(c);
+    const ticks: [number, number][] = [];
+    s.onTick = (at, js) => ticks.push([at, js]);
+    s.request();
+    f.step(16);
+    f.step(33);
+    expect(ticks.map(([at]) => at)).toEqual([16, 33]);
+    for (const [, js] of ticks) expect(js).toBeGreaterThanOrEqual(0);
+  });
 });
