@@ -4,6 +4,8 @@
 // "equivalent" of three.js's multiple-elements approach: one context, yet a scene that scrolls needs
 // no redraw and a scene that did not change is never drawn again.
 import { PerspectiveCamera, WebGLRenderer, type Camera, type Scene } from 'three';
+import { degToRad, radToDeg } from '../math/angles';
+import { verticalFov } from './picture-aspect';
 
 /** Why there is no WebGL, in words for the frame's message. */
 export type GlFault = 'unavailable' | 'lost';
@@ -17,6 +19,12 @@ export interface GlHost {
   fitCamera(camera: Camera, width: number, height: number): void;
   /** The renderer's counts of live GPU objects. */
   memory(): { geometries: number; textures: number; programs: number };
+  /**
+   * Milliseconds spent so far copying drawn pictures into the scenes' canvases (for ?debug). The
+   * copy reads the picture back, so it waits for the GPU to finish drawing it: in software WebGL,
+   * most of a frame's raster happens inside it.
+   */
+  readonly copyMs: number;
   /** Calls `listener` when the context is lost ('lost') or restored (undefined). */
   onFault(listener: (fault: GlFault | undefined) => void): () => void;
   /** True while the context is lost. */
@@ -63,6 +71,7 @@ export function createGlHost(): GlHost | GlFault {
 
   let bufferWidth = 0;
   let bufferHeight = 0;
+  let copyMs = 0;
 
   return {
     renderer,
@@ -86,12 +95,21 @@ export function createGlHost(): GlHost | GlFault {
       renderer.render(scene, camera);
       const ctx = target.getContext('2d');
       if (!ctx) return;
+      const start = performance.now();
       ctx.clearRect(0, 0, width, height);
       ctx.drawImage(canvas, 0, bufferHeight - height, width, height, 0, 0, width, height);
+      copyMs += performance.now() - start;
+    },
+    get copyMs() {
+      return copyMs;
     },
     fitCamera(camera, width, height) {
       if (camera instanceof PerspectiveCamera && height > 0) {
+        // The scene's fov is for a 4:3 picture; a narrower picture widens it (picture-aspect.ts).
+        const fov4x3 = (camera.userData.fov4x3 as number | undefined) ?? camera.fov;
+        camera.userData.fov4x3 = fov4x3;
         camera.aspect = width / height;
+        camera.fov = radToDeg(verticalFov(degToRad(fov4x3), camera.aspect));
         camera.updateProjectionMatrix();
       }
     },

@@ -215,9 +215,13 @@ export function mountScenes(root: ParentNode, catalog: SceneCatalog): { dispose(
   if (params.has('debug')) {
     stats.cycle = (id, n) =>
       cycle(id, n, loadModule, async () => glNow(await loadGlCode()), disposeGraph);
-    const frameTimes: { at: number; js: number }[] = (stats.frameTimes = []);
+    const frameTimes: { at: number; js: number; copy: number }[] = (stats.frameTimes = []);
+    const copied = () => (glHost && typeof glHost !== 'string' ? glHost.copyMs : 0);
+    let copiedBefore = 0;
     scheduler.onTick = (at, js) => {
-      if (frameTimes.push({ at, js }) > 1000) frameTimes.shift();
+      const copy = copied() - copiedBefore;
+      copiedBefore += copy;
+      if (frameTimes.push({ at, js, copy }) > 1000) frameTimes.shift();
     };
   }
 

@@ -58,10 +58,19 @@ export class SceneSlot implements FrameClient, PictureSource {
     private readonly host: SlotHost,
   ) {
     const doc = frame.ownerDocument;
-    const body = (this.body = doc.createElement('div'));
-    body.className = 'scene-body';
-    this.viewport = doc.createElement('div');
-    this.viewport.className = 'scene-viewport';
+    // The page writes the frame's boxes (render-page.ts), laid out before the scene loads; a frame
+    // made by script (a scratch frame) gets them here.
+    const made = (tag: string, className: string, parent: Element): HTMLElement => {
+      const found = parent.querySelector<HTMLElement>(`:scope > .${className}`);
+      if (found) return found;
+      const el = doc.createElement(tag);
+      el.className = className;
+      parent.append(el);
+      return el;
+    };
+    const body = (this.body = made('div', 'scene-body', frame));
+    this.viewport = made('div', 'scene-viewport', body);
+    this.controls = made('div', 'scene-controls', body);
     this.canvas = doc.createElement('canvas');
     this.canvas.className = 'scene-canvas';
     this.canvas.setAttribute('aria-hidden', 'true');
@@ -70,10 +79,6 @@ export class SceneSlot implements FrameClient, PictureSource {
     this.message.setAttribute('role', 'status');
     this.message.hidden = true;
     this.viewport.append(this.canvas, this.message);
-    this.controls = doc.createElement('div');
-    this.controls.className = 'scene-controls';
-    body.append(this.viewport, this.controls);
-    frame.append(body);
     frame.addEventListener(SCENE_START_EVENT, () => this.startAsAsked());
   }
 
@@ -233,9 +238,11 @@ export class SceneSlot implements FrameClient, PictureSource {
   /** Disposes the scene for good: the frame goes back to how the page wrote it. */
   dispose(disposeGraph: (m: MountedScene) => void): void {
     this.unmount(disposeGraph);
-    // The frame goes back to how the page wrote it.
-    this.body.remove();
-    this.frame.querySelector('.scene-placeholder')?.removeAttribute('hidden');
+    const placeholder = this.frame.querySelector('.scene-placeholder');
+    for (const child of [...this.viewport.children]) if (child !== placeholder) child.remove();
+    this.controls.replaceChildren();
+    this.viewport.removeAttribute('tabindex');
+    placeholder?.removeAttribute('hidden');
     this.frame.classList.remove('scene-mounted', 'scene-fault');
   }
 

@@ -98,6 +98,27 @@ export interface MountedScene {
 /** How a scene's picture and controls are laid out (see SceneModule.layout). */
 export type SceneLayout = 'beside' | 'below';
 
+/** Heights (CSS px) a frame holds for its scene before the scene mounts, at one reference screen. */
+export interface FrameReserve {
+  /** The controls' box: all the controls and readouts the scene shows with its folds closed. */
+  readonly controls: number;
+  /** A 'dom' scene's picture, which sizes to its content (a webgl picture's size follows from its width). */
+  readonly picture?: number;
+}
+
+/**
+ * How a scene's frame is laid out, declared in the scene's folder (`frame.ts`) so that the page can
+ * lay the frame out before the scene's code loads, and the page does not move when it mounts.
+ * The reserves are measured at the two reference screens, 1280 × 800 ('wide': the frame is as wide
+ * as it gets there) and 390 × 844 ('narrow': a phone, controls under the picture); the browser
+ * suite (frames-hold-still) fails when a scene's mounted size drifts from them.
+ */
+export interface SceneFrameSpec {
+  readonly kind: SceneKind;
+  readonly layout: SceneLayout;
+  readonly reserve: { readonly wide: FrameReserve; readonly narrow: FrameReserve };
+}
+
 /** A scene file: `export const kind = 'webgl'; export function mount(view) { … }`. */
 export interface SceneModule {
   /** Defaults to 'webgl'. */

@@ -35,8 +35,11 @@ export interface SceneStats {
   catalog: string[];
   /** The shared renderer's live GPU objects (zeros before it exists). */
   gpu(): GpuCounts;
-  /** Only with ?debug: the host loop's last 1,000 frames, each its rAF time and the JS its draws took (ms). */
-  frameTimes?: { at: number; js: number }[];
+  /**
+   * Only with ?debug: the host loop's last 1,000 frames, each its rAF time, the JS its draws took,
+   * and how much of that was the copy into the scenes' canvases (which waits for the GPU), in ms.
+   */
+  frameTimes?: { at: number; js: number; copy: number }[];
   /** Only with ?debug: mounts, draws and disposes scene `id` n times; GPU counts before, while the first is mounted, after. */
   cycle?: (
     id: string,

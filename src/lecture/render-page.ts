@@ -7,6 +7,8 @@ import { sectionNoting, type SlideErratum } from './errata';
 import { escapeHtml, renderDisplay, renderInline, slideTitleText } from './html';
 import { renderDerivation } from './render-derivation';
 import { renderEmbed } from './render-embed';
+import { sceneFrames } from '../scenes/frames';
+import type { SceneFrameSpec } from '../host/scene-types';
 import {
   renderCheckpoint,
   renderExercise,
@@ -57,10 +59,11 @@ function renderToc(parts: readonly Part[], sections: readonly Section[], tex: Te
     })
     .join('');
   const errata = `<li><a href="#${ERRATA_SECTION_ID}">${ERRATA_SECTION_TITLE}</a></li>`;
-  // A <details>, open as built; on narrow screens ui/contents.ts folds it so the lecture comes
-  // first, and shows the link back to it once it has scrolled away.
+  // A <details>, folded as built so the lecture comes first and opening it never moves the page
+  // (ui/contents.ts opens it beside the lecture, on wide screens, and shows the link back to it on
+  // narrow ones once it has scrolled away).
   return (
-    `<nav class="toc" id="contents" aria-labelledby="contents-title"><details class="toc-details" open>` +
+    `<nav class="toc" id="contents" aria-labelledby="contents-title"><details class="toc-details">` +
     `<summary><h2 id="contents-title">Contents</h2></summary><ol>${items}${errata}</ol></details></nav>` +
     `<a class="to-contents" href="#contents" hidden><span aria-hidden="true">↑</span>Contents</a>`
   );
@@ -73,12 +76,33 @@ function renderSceneFrame(section: Section, seen: Set<string>): string {
   seen.add(scene.id);
   const id = first ? sceneDomId(scene.id) : `${sceneDomId(scene.id)}--${section.id}`;
   const title = escapeHtml(scene.title);
+  const spec = sceneFrames[scene.id];
   return (
-    `<figure class="scene-frame" id="${escapeHtml(id)}" data-scene="${escapeHtml(scene.id)}" data-title="${title}">` +
+    `<figure class="scene-frame" id="${escapeHtml(id)}" data-scene="${escapeHtml(scene.id)}" data-title="${title}"` +
+    ` data-scene-kind="${spec.kind}" data-scene-layout="${spec.layout}" style="${reserveStyle(spec)}">` +
     `<figcaption>Scene: ${title}</figcaption>` +
-    `<p class="scene-placeholder scene-about">${escapeHtml(scene.about)}</p>` +
+    // The host's own boxes, laid out already, so the frame has its mounted size before the scene
+    // loads; the picture's box holds the scene's description until then (and in print).
+    `<div class="scene-body"><div class="scene-viewport">` +
+    `<p class="scene-placeholder scene-about">${escapeHtml(scene.about)}</p></div>` +
+    `<div class="scene-controls"></div></div>` +
     `</figure>`
   );
+}
+
+/** The frame's reserved heights as the custom properties scenes.css sizes it by. */
+function reserveStyle(spec: SceneFrameSpec): string {
+  const { wide, narrow } = spec.reserve;
+  const props: [string, number | undefined][] = [
+    ['--controls-wide', wide.controls],
+    ['--controls-narrow', narrow.controls],
+    ['--picture-wide', wide.picture],
+    ['--picture-narrow', narrow.picture],
+  ];
+  return props
+    .filter((p): p is [string, number] => p[1] !== undefined)
+    .map(([name, px]) => `${name}:${px}px`)
+    .join(';');
 }
 
 /** What inside a section embeds alone: its scene and its derivation panels. */

@@ -1,10 +1,10 @@
 /**
  * The table of contents: it marks the section the reader is in, and on narrow screens (below
- * 1100 px, where it sits above the lecture) it folds away and has a way back.
+ * 1500 px, where it sits above the lecture) it folds away and has a way back.
  */
 
 /** Where the contents stop sitting beside the lecture (main.css's breakpoint). */
-const NARROW = '(max-width: 1099px)';
+const NARROW = '(max-width: 1499px)';
 
 /**
  * On a narrow screen the contents start folded, so the lecture is the first thing on screen, unless
@@ -19,7 +19,9 @@ export function setUpContents(doc: Document, hash: string): void {
   if (!win || !nav || !toc) return;
   markCurrentSection(doc, nav);
   const narrow = win.matchMedia(NARROW);
-  if (narrow.matches && !hash) toc.open = false;
+  // Folded as written; beside the lecture it opens (that moves nothing), and above it only when
+  // the address names a place (the jump there follows).
+  if (!narrow.matches || hash) toc.open = true;
   toc.addEventListener('click', (event) => {
     if (narrow.matches && (event.target as Element).closest('a[href^="#"]')) toc.open = false;
   });

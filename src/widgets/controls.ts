@@ -211,9 +211,13 @@ export function caption(
   return p;
 }
 
+/** Which folds the reader left open or closed, by frame and summary: kept while a scene is freed. */
+const foldsLeft = new WeakMap<HTMLElement, Map<string, boolean>>();
+
 /**
  * A folded part of a scene's controls (<details class="scene-more">): its summary always shows,
- * its body only when the reader opens it. Returns the body to fill.
+ * its body only when the reader opens it. It opens (or stays closed) as the reader left it when the
+ * scene mounts again after being freed far from the viewport. Returns the body to fill.
  */
 export function disclosure(
   view: SceneView,
@@ -222,9 +226,12 @@ export function disclosure(
   open = false,
 ): HTMLElement {
   const doc = view.frame.ownerDocument;
+  const left = foldsLeft.get(view.frame) ?? new Map<string, boolean>();
+  foldsLeft.set(view.frame, left);
   const details = doc.createElement('details');
   details.className = 'scene-more';
-  details.open = open;
+  details.open = left.get(summary) ?? open;
+  view.listen(details, 'toggle', () => left.set(summary, details.open));
   const s = doc.createElement('summary');
   s.textContent = summary;
   const body = doc.createElement('div');
@@ -233,3 +240,10 @@ export function disclosure(
   parent.append(details);
   return body;
 }
+
+/**
+ * The "More controls" fold: a scene's first one or two controls sit at the picture, and the rest
+ * (fields, presets, choices of plot) wait here, folded, so the picture stays the biggest thing.
+ */
+export const moreControls = (view: SceneView, parent: HTMLElement = view.controls): HTMLElement =>
+  disclosure(view, parent, 'More controls');

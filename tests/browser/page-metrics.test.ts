@@ -14,6 +14,7 @@ import {
   pageSize,
   scrollThrough,
   taskMetrics,
+  type Spread,
 } from './page-metrics';
 
 const ms = (n: number | undefined) => (n === undefined ? 'not reported' : `${Math.round(n)} ms`);
@@ -77,10 +78,11 @@ describeInBrowser('page metrics', { timeout: 120_000 }, () => {
     await page.keyboard.press(' ');
     await expect.poll(() => scene.getAttribute('data-playing')).toBe('true');
     const split = await frameSplit(page, 3000);
+    const f = (x: Spread) => `median ${x.median.toFixed(1)} ms, p95 ${x.p95.toFixed(1)} ms`;
     console.log(
-      `[page metrics keyframe playback 1280×800] over ${split.frames} frames: JavaScript median ${split.js.median.toFixed(2)} ms, ` +
-        `p95 ${split.js.p95.toFixed(2)} ms; the rest (raster) median ${split.rest.median.toFixed(1)} ms, ` +
-        `p95 ${split.rest.p95.toFixed(1)} ms; whole frame median ${split.whole.median.toFixed(1)} ms, p95 ${split.whole.p95.toFixed(1)} ms`,
+      `[page metrics keyframe playback 1280×800] over ${split.frames} frames: JavaScript (update and render call) ${f(split.js)}; ` +
+        `raster (the rest of the frame) ${f(split.raster)}, of which the copy into the scene's canvas, waiting for the WebGL raster, ` +
+        `${f(split.copy)}; whole frame ${f(split.whole)}`,
     );
     expect(split.frames).toBeGreaterThan(3);
   });

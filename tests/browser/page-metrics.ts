@@ -161,15 +161,16 @@ const spread = (values: number[]): Spread => {
 };
 
 /**
- * Over the next `ms` of a page opened with ?debug whose loop is drawing every frame: each frame's
- * JavaScript (the host's draws: the scenes' updates and render calls) and the rest of the frame
- * until the next one began (style, layout, paint and raster, and the GPU's work), from
- * window.__sceneStats.frameTimes.
+ * Over the next `ms` of a page opened with ?debug whose loop is drawing every frame, from
+ * window.__sceneStats.frameTimes: each frame's JavaScript (the scenes' updates and render calls),
+ * the copy of the drawn picture into its canvas (which waits for the GPU to finish it: the WebGL
+ * raster, in software WebGL) and the raster, i.e. the rest of the frame until the next began (the
+ * copy, style, layout, paint and compositing).
  */
 export async function frameSplit(
   page: Page,
   ms: number,
-): Promise<{ frames: number; js: Spread; rest: Spread; whole: Spread }> {
+): Promise<{ frames: number; js: Spread; copy: Spread; raster: Spread; whole: Spread }> {
   const frames = await page.evaluate(async (wait) => {
     const stats = window.__sceneStats!;
     const from = stats.frameTimes!.length ? stats.frameTimes!.at(-1)!.at : 0;
@@ -180,11 +181,15 @@ export async function frameSplit(
     });
     return stats.frameTimes!.filter((f) => f.at > from);
   }, ms);
-  const pairs = frames.slice(1).map((f, i) => ({ js: frames[i]!.js, whole: f.at - frames[i]!.at }));
+  const split = frames.slice(1).map((f, i) => {
+    const { at, js, copy } = frames[i]!;
+    return { js: js - copy, copy, whole: f.at - at };
+  });
   return {
-    frames: pairs.length,
-    js: spread(pairs.map((p) => p.js)),
-    rest: spread(pairs.map((p) => p.whole - p.js)),
-    whole: spread(pairs.map((p) => p.whole)),
+    frames: split.length,
+    js: spread(split.map((f) => f.js)),
+    copy: spread(split.map((f) => f.copy)),
+    raster: spread(split.map((f) => f.whole - f.js)),
+    whole: spread(split.map((f) => f.whole)),
   };
 }

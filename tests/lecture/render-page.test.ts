@@ -1,4 +1,5 @@
 // The build-time page renderer: every registry entry gets its section, frame, panels and links.
+import { sceneFrames } from '../../src/scenes/frames';
 import { describe, expect, it } from 'vitest';
 import { renderDerivation, stepDomId } from '../../src/lecture/render-derivation';
 import { renderPage } from '../../src/lecture/render-page';
@@ -68,14 +69,28 @@ describe('renderPage', () => {
   it('gives each scene a labelled frame that says what the scene is about', () => {
     // data-title: what Save picture writes at the top of the picture, and into the file.
     expect(page).toContain(
-      '<figure class="scene-frame" id="scene-gimbal-lock" data-scene="gimbal-lock" data-title="Euler angles and gimbal lock">',
+      '<figure class="scene-frame" id="scene-gimbal-lock" data-scene="gimbal-lock" data-title="Euler angles and gimbal lock"',
     );
     expect(page).toContain('<figcaption>Scene: Euler angles and gimbal lock</figcaption>');
+    // The description waits in the picture's box, which is laid out before the scene loads.
     expect(page).toMatch(
-      /scene-about">Three angles turn an aeroplane; at 90° two of them do the same\.<\/p>/,
+      /<div class="scene-viewport"><p class="scene-placeholder scene-about">Three angles turn an aeroplane; at 90° two of them do the same\.<\/p><\/div>/,
     );
-    expect(page).not.toMatch(/will live/i);
-    expect(page).not.toContain('data-scene="undefined"');
+  });
+
+  it('lays each frame out from its scene’s declaration (frame.ts) before the scene loads', () => {
+    const tags = [...page.matchAll(/<figure class="scene-frame"[^>]*data-scene="([^"]+)"[^>]*>/g)];
+    expect(tags.length).toBeGreaterThan(0);
+    for (const [tag, id] of tags) {
+      const spec = sceneFrames[id as keyof typeof sceneFrames];
+      expect(tag, id).toContain(
+        `data-scene-kind="${spec.kind}" data-scene-layout="${spec.layout}"`,
+      );
+      const { wide, narrow } = spec.reserve;
+      expect(tag, id).toContain(
+        `--controls-wide:${wide.controls}px;--controls-narrow:${narrow.controls}px`,
+      );
+    }
   });
 
   it('writes each section’s slide for presenter mode: its lead, its key formula marked, its scene’s start', () => {

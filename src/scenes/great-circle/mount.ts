@@ -135,7 +135,7 @@ export function mount(view: SceneView): MountedScene {
 
   // Input: drag a handle (or the view), arrow keys for v, u and the view.
   const axes = () => cameraAxes(placeCamera(camera.get().pose));
-  const scale = () => pixelsPerUnit(camera.get().pose, size.height);
+  const scale = () => pixelsPerUnit(camera.get().pose, size.width, size.height);
   const move = (which: 'u' | 'v', dx: number, dy: number) => {
     stop();
     state.set((s) => ({ [which]: dragOnSphere(s[which], dx, dy, axes(), scale()) }));

@@ -6,6 +6,7 @@ import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
 import { clampLatitude, wrapLongitude } from './sphere-angles';
+import { verticalFov } from '../../host/picture-aspect';
 
 /** Where the camera is: turned `yaw` about the vertical, raised by `elevation`, `distance` from `target`. */
 export interface OrbitPose {
@@ -67,12 +68,12 @@ export function projectToPicture(
   const { right, up, back } = cameraAxes(placement);
   const d = V.subtract(p, placement.position);
   const depth = -V.dot(d, back);
-  const f = height / 2 / Math.tan(pose.fov / 2); // pixels per unit at depth 1
+  const f = height / 2 / Math.tan(verticalFov(pose.fov, width / height) / 2); // pixels per unit at depth 1
   const sx = depth > 0 ? (V.dot(d, right) / depth) * f : 0;
   const sy = depth > 0 ? (V.dot(d, up) / depth) * f : 0;
   return { x: width / 2 + sx, y: height / 2 - sy, depth };
 }
 
 /** How many CSS pixels one world unit at the target spans on screen (for drags that follow the cursor). */
-export const pixelsPerUnit = (pose: OrbitPose, height: number): number =>
-  height / 2 / Math.tan(pose.fov / 2) / pose.distance;
+export const pixelsPerUnit = (pose: OrbitPose, width: number, height: number): number =>
+  height / 2 / Math.tan(verticalFov(pose.fov, width / height) / 2) / pose.distance;

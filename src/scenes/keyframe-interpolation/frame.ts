@@ -1,0 +1,9 @@
+// How the keyframe-interpolation frame is laid out before its scene loads (SceneFrameSpec, measured by the browser suite).
+import type { SceneFrameSpec } from '../../host/scene-types';
+
+/** The keyframe-interpolation scene's frame: its kind, its layout and the heights the page holds for it. */
+export const frame: SceneFrameSpec = {
+  kind: 'webgl',
+  layout: 'beside',
+  reserve: { wide: { controls: 0 }, narrow: { controls: 0 } },
+};

@@ -1,0 +1,9 @@
+// How the quaternion-calculator frame is laid out before its scene loads (SceneFrameSpec, measured by the browser suite).
+import type { SceneFrameSpec } from '../../host/scene-types';
+
+/** The quaternion-calculator scene's frame: its kind, its layout and the heights the page holds for it. */
+export const frame: SceneFrameSpec = {
+  kind: 'dom',
+  layout: 'below',
+  reserve: { wide: { controls: 0, picture: 0 }, narrow: { controls: 0, picture: 0 } },
+};

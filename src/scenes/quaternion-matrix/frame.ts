@@ -1,0 +1,9 @@
+// How the quaternion-matrix frame is laid out before its scene loads (SceneFrameSpec, measured by the browser suite).
+import type { SceneFrameSpec } from '../../host/scene-types';
+
+/** The quaternion-matrix scene's frame: its kind, its layout and the heights the page holds for it. */
+export const frame: SceneFrameSpec = {
+  kind: 'webgl',
+  layout: 'beside',
+  reserve: { wide: { controls: 0 }, narrow: { controls: 0 } },
+};

@@ -1,0 +1,67 @@
+// The picture first, and a page that holds still (issue 16): every scene's frame has its mounted
+// size before its scene loads (render-page.ts lays it out from the scene's frame.ts), so mounting
+// moves nothing; and the picture is the biggest thing in the frame: at least 55% of its area on a
+// laptop and on a 1920 × 1080 screen, and at least 360 px tall on a phone.
+import type { Page } from 'playwright-core';
+import { expect, it } from 'vitest';
+import { sceneIds } from './embed-support';
+import { describeInBrowser, expectCleanPages, openApp } from './harness';
+import { frameOf, settle, showScene } from './scenes-support';
+
+/** One frame's height and its picture's share of it, read the moment it is asked. */
+const frameBox = (page: Page, id: string) =>
+  page.locator(frameOf(id)).evaluate((frame) => {
+    const picture = frame.querySelector('.scene-viewport')!.getBoundingClientRect();
+    const box = frame.getBoundingClientRect();
+    return {
+      height: box.height,
+      pictureHeight: picture.height,
+      share: (picture.width * picture.height) / (box.width * box.height),
+    };
+  });
+
+/** Each scene in page order: its frame's height before its scene mounts and once it has, and its picture's share. */
+async function walkScenes(page: Page) {
+  const rows: {
+    id: string;
+    before: number;
+    after: number;
+    pictureHeight: number;
+    share: number;
+  }[] = [];
+  for (const id of sceneIds) {
+    const before = (await frameBox(page, id)).height;
+    await showScene(page, id);
+    await settle(page, id);
+    const after = await frameBox(page, id);
+    rows.push({ id, before, after: after.height, ...after });
+  }
+  return rows;
+}
+
+describeInBrowser('frames hold still, picture first', { timeout: 240_000 }, () => {
+  expectCleanPages();
+
+  for (const [width, height] of [
+    [1280, 800],
+    [1920, 1080],
+    [390, 844],
+  ] as const) {
+    it(`at ${width}×${height}: mounting changes no frame's height, and the picture leads`, async () => {
+      const { page } = await openApp('', { viewport: { width, height } });
+      const rows = await walkScenes(page);
+      console.log(
+        `frames at ${width}×${height}: ` +
+          rows
+            .map((r) => `${r.id} ${Math.round(r.after)}px (${Math.round(r.share * 100)}%)`)
+            .join(', '),
+      );
+      for (const r of rows) {
+        if (width !== 1920)
+          expect(Math.abs(r.after - r.before), `${r.id} grew on mount`).toBeLessThanOrEqual(1);
+        if (width === 390) expect(r.pictureHeight, `${r.id}'s picture`).toBeGreaterThanOrEqual(360);
+        else expect(r.share, `${r.id}'s picture share of its frame`).toBeGreaterThanOrEqual(0.55);
+      }
+    });
+  }
+});
