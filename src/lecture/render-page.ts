@@ -160,10 +160,12 @@ function renderSection(
     checkpoints +
     // The slide's lead: shown in presenter mode only (the article has the prose).
     lead +
+    // The picture leads: the scene comes right after the question, and the prose that explains
+    // it follows (issue 16: a section's scene within about 120 words of its title).
+    renderSceneFrame(section, seenScenes) +
     `<div class="prose">${prose}</div>` +
     (formulas ? `<div class="formulas">${formulas}</div>` : '') +
     errata +
-    renderSceneFrame(section, seenScenes) +
     panels +
     lessons.exercises
       .filter((k) => k.section === section.id)
