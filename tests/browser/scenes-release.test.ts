@@ -6,7 +6,7 @@ import { expect, it } from 'vitest';
 import type { GpuCounts } from '../../src/host/stats';
 import { sceneIds } from './embed-support';
 import { describeInBrowser, expectCleanPages } from './harness';
-import { mountedIds, scrollThrough } from './page-metrics';
+import { jsHeapMb, mountedIds, scrollThrough } from './page-metrics';
 import { frameOf, openInstrumented, showScene } from './scenes-support';
 
 const total = (c: GpuCounts) => c.geometries + c.textures;
@@ -27,15 +27,14 @@ describeInBrowser('released scenes', { timeout: 300_000 }, () => {
       .slice(0, 4)
       .reduce((a, b) => a + b, 0);
     const most = await scrollThrough(page);
-    const after = await page.evaluate(() => ({
-      gpu: window.__sceneStats!.gpu(),
-      heap: (performance as unknown as { memory?: { usedJSHeapSize: number } }).memory
-        ?.usedJSHeapSize,
-    }));
+    const after = {
+      gpu: await page.evaluate(() => window.__sceneStats!.gpu()),
+      heap: await jsHeapMb(page),
+    };
     console.log(
       `after a full scroll at 1280×800: ${(await mountedIds(page)).length} mounted (at most ${most} at once), ` +
         `GPU ${JSON.stringify(after.gpu)}, the 4 largest scenes ${largest4} geometries and textures, ` +
-        `JS heap ${after.heap === undefined ? 'not reported' : `${(after.heap / 1e6).toFixed(1)} MB`}`,
+        `JS heap ${after.heap === undefined ? 'not reported' : `${after.heap.toFixed(1)} MB`}`,
     );
     expect(most).toBeLessThanOrEqual(4);
     expect((await mountedIds(page)).length).toBeLessThanOrEqual(4);
