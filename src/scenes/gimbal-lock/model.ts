@@ -1,8 +1,15 @@
 // The gimbal-lock scene's objects: the shared aeroplane (src/scenes/shared/aeroplane.ts) in a
-// three-ring gimbal on a stand. Only shapes live here; orientations are set from src/math by the scene.
+// three-ring gimbal on a stand, and beside it the quaternion twin: the same aeroplane alone in the
+// outline of its arcball, with the axis the locked rig loses. Only shapes live here; positions come
+// from layout.ts and orientations from src/math, set by the scene.
 import * as THREE from 'three';
+import * as V from '../../math/vec3';
 import { litScene } from '../shared/lights';
 import { buildAeroplane } from '../shared/aeroplane';
+import { buildArrow, buildPolyline, type Arrow } from '../shared/shapes';
+import { setPosition } from '../shared/three-adapter';
+import { BALL_RADIUS, CAMERA, RIG_CENTRE, TWIN_CENTRE } from './layout';
+import { rotateVector } from '../../math/action';
 
 /** Ring radii, outer to inner. */
 export const RING_RADIUS = { yaw: 2.05, pitch: 1.78, roll: 1.52 } as const;
@@ -15,6 +22,8 @@ export const COLORS = {
   roll: 0xd9822b,
   locked: 0xffc400,
   lockedEmissive: 0x6b4a00,
+  ball: 0x8a94a6,
+  lostAxis: 0xc77700,
 } as const;
 
 /** The built scene and the parts the scene file turns and recolours. */
@@ -27,6 +36,9 @@ export interface GimbalModel {
   pitchRing: THREE.MeshLambertMaterial;
   rollAxle: THREE.MeshLambertMaterial;
   yawAxle: THREE.MeshLambertMaterial;
+  /** The twin's aeroplane (turned by q) and the lost axis through it (placed by the scene). */
+  twin: THREE.Group;
+  lostAxis: Arrow;
 }
 
 const mesh = (
@@ -77,9 +89,27 @@ function ring(r: number, normal: 'x' | 'y' | 'z', material: THREE.MeshLambertMat
   return mesh(g, material);
 }
 
-/** Builds the whole scene: lights, stand, three rings with their axles, and the aeroplane. */
+/** The outline of the twin's ball as the camera sees it: a circle at right angles to the view. */
+function ballOutline(): THREE.Line {
+  const n = 96;
+  const { orientation } = CAMERA;
+  const right = rotateVector(orientation, V.X_AXIS);
+  const up = rotateVector(orientation, V.Y_AXIS);
+  const points = Array.from({ length: n + 1 }, (_, i) => {
+    const t = (2 * Math.PI * i) / n;
+    return V.add(V.scale(right, BALL_RADIUS * Math.cos(t)), V.scale(up, BALL_RADIUS * Math.sin(t)));
+  });
+  const outline = buildPolyline(COLORS.ball, n + 1, 0.8);
+  outline.set(points);
+  return outline.line;
+}
+
+/** Builds the whole scene: lights, the rig (stand, three rings with their axles, the aeroplane) and the twin. */
 export function buildGimbal(): GimbalModel {
   const scene = litScene({ x: 3, y: 6, z: 4 }, 1.6);
+  const rig = new THREE.Group();
+  setPosition(rig, RIG_CENTRE);
+  scene.add(rig);
 
   const metal = new THREE.MeshLambertMaterial({ color: 0x6b7280 });
   const yawRing = new THREE.MeshLambertMaterial({ color: COLORS.yaw });
@@ -93,11 +123,11 @@ export function buildGimbal(): GimbalModel {
   stand.position.y = -RING_RADIUS.yaw - 0.35;
   const topPin = rod('y', 0.2, 0.04, metal);
   topPin.position.y = RING_RADIUS.yaw + 0.15;
-  scene.add(topPin);
+  rig.add(topPin);
   const base = new THREE.CylinderGeometry(0.7, 0.8, 0.12, 32);
-  scene.add(stand, mesh(base, metal, 0, -RING_RADIUS.yaw - 0.72, 0));
+  rig.add(stand, mesh(base, metal, 0, -RING_RADIUS.yaw - 0.72, 0));
   const yawLine = rod('y', RING_RADIUS.yaw + 0.5, 0.012, yawAxle);
-  scene.add(yawLine);
+  rig.add(yawLine);
 
   // Outer ring: turns about Y; its plane holds Y and the pitch pivots on X.
   const yawGroup = new THREE.Group();
@@ -112,7 +142,26 @@ export function buildGimbal(): GimbalModel {
   rollGroup.add(ring(RING_RADIUS.roll, 'x', rollRing));
   rollGroup.add(...pins('z', RING_RADIUS.roll, RING_RADIUS.pitch, metal));
   rollGroup.add(buildAeroplane());
-  scene.add(yawGroup, pitchGroup, rollGroup);
+  rig.add(yawGroup, pitchGroup, rollGroup);
 
-  return { scene, yawGroup, pitchGroup, rollGroup, yawRing, pitchRing, rollAxle, yawAxle };
+  // The twin: the same aeroplane, free in its ball; the lost axis is set in world coordinates.
+  const twinBall = new THREE.Group();
+  setPosition(twinBall, TWIN_CENTRE);
+  const twin = buildAeroplane();
+  twinBall.add(twin, ballOutline());
+  const lostAxis = buildArrow(COLORS.lostAxis, 0.03);
+  scene.add(twinBall, lostAxis.group);
+
+  return {
+    scene,
+    yawGroup,
+    pitchGroup,
+    rollGroup,
+    yawRing,
+    pitchRing,
+    rollAxle,
+    yawAxle,
+    twin,
+    lostAxis,
+  };
 }
