@@ -47,10 +47,16 @@ export function orderedQuat(
   shown: { w: string; x: string; y: string; z: string },
   order: QuatOrder = quatOrder.get().order,
 ): string {
-  const names =
-    order === 'wxyz' ? (['w', 'x', 'y', 'z'] as const) : (['x', 'y', 'z', 'w'] as const);
-  return `(${names.map((n) => `${n} ${shown[n]}`).join(', ')})`;
+  return `(${quatNames(order)
+    .map((n) => `${n} ${shown[n]}`)
+    .join(', ')})`;
 }
+
+/** A quaternion's component names in the page's order ("Notation"): w, x, y, z, or x, y, z, w. */
+export const quatNames = (
+  order: QuatOrder = quatOrder.get().order,
+): readonly ('w' | 'x' | 'y' | 'z')[] =>
+  order === 'wxyz' ? (['w', 'x', 'y', 'z'] as const) : (['x', 'y', 'z', 'w'] as const);
 
 /** A quaternion written as (scalar, vector) in symbols, in the page's order: "(cos θ, v sin θ)" or "(v sin θ, cos θ)". */
 export const orderedParts = (
@@ -131,14 +137,21 @@ export const INPUT_LIMIT = 1e6;
 
 /**
  * Reads a bounded input box (a derivation panel's, the calculator's): parseDecimal, and a magnitude
- * of at most `limit` ("2e6 is too large: keep it between −1,000,000 and 1,000,000"; 1e400 too).
+ * of at most `limit` ("2e6 is too large: keep it between −1,000,000 and 1,000,000"; 1e400 too) and,
+ * unless 0, at least `smallest` ("1e-7 is too small: use 0 or a size of at least 0.000001").
  */
-export function parseInput(text: string, limit = INPUT_LIMIT): Parsed {
+export function parseInput(text: string, limit = INPUT_LIMIT, smallest = 0): Parsed {
   const parsed = parseDecimal(text);
   if (parsed.ok ? Math.abs(parsed.value) > limit : parsed.tooLarge) {
     return {
       ok: false,
       message: `${text.trim()} is too large: keep it between ${readableNumber(-limit)} and ${readableNumber(limit)}`,
+    };
+  }
+  if (parsed.ok && parsed.value !== 0 && Math.abs(parsed.value) < smallest) {
+    return {
+      ok: false,
+      message: `${text.trim()} is too small: use 0 or a size of at least ${readableNumber(smallest)}`,
     };
   }
   return parsed;

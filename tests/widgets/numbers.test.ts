@@ -48,6 +48,8 @@ describe('angles', () => {
       quatOrder.set({ order: 'wxyz' });
     }
     expect(N.orderedQuat({ w: 'a', x: 'b', y: 'c', z: 'd' }, 'xyzw')).toBe('(x b, y c, z d, w a)');
+    expect(N.quatNames('wxyz')).toEqual(['w', 'x', 'y', 'z']);
+    expect(N.quatNames('xyzw')).toEqual(['x', 'y', 'z', 'w']);
   });
 });
 
@@ -148,6 +150,17 @@ describe('parseInput', () => {
     expect(N.parseInput('0e0')).toEqual({ ok: true, value: 0 });
     expect(N.parseInput('+3')).toEqual({ ok: true, value: 3 });
     expect(N.parseInput('1E3')).toEqual({ ok: true, value: 1000 });
+  });
+
+  it('refuses a non-zero size below `smallest` when given one (the calculator’s 0.000001), never 0', () => {
+    expect(N.parseInput('1e-7')).toEqual({ ok: true, value: 1e-7 }); // the panels: no lower bound
+    expect(N.parseInput('1e-7', N.INPUT_LIMIT, 1e-6)).toEqual({
+      ok: false,
+      message: '1e-7 is too small: use 0 or a size of at least 0.000001',
+    });
+    expect(N.parseInput('−1e-7', N.INPUT_LIMIT, 1e-6)).toMatchObject({ ok: false });
+    expect(N.parseInput('0', N.INPUT_LIMIT, 1e-6)).toEqual({ ok: true, value: 0 });
+    expect(N.parseInput('1e-6', N.INPUT_LIMIT, 1e-6)).toEqual({ ok: true, value: 1e-6 });
   });
 
   it('says that a value beyond the double range is too large, without the word Infinity', () => {

@@ -8,16 +8,18 @@ import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
 import {
+  INPUT_LIMIT,
   degToRad,
   formatNumber,
   orderedQuat,
   parseInput,
+  quatNames,
   radToDeg,
   type Parsed,
 } from '../../widgets/numbers';
 
-/** The largest magnitude a field accepts: products and N(q) then stay far from overflow. */
-export const MAX_MAGNITUDE = 1e6;
+/** The largest magnitude a field accepts, the derivation panels' own: products and N(q) then stay far from overflow. */
+export const MAX_MAGNITUDE = INPUT_LIMIT;
 /** The smallest non-zero magnitude a field accepts: N(q) and the inverse then stay exact enough. */
 export const MIN_MAGNITUDE = 1e-6;
 
@@ -47,21 +49,11 @@ export const PRESETS: Readonly<Record<'1' | 'i' | 'j' | 'k', Quat>> = {
 export type PresetName = keyof typeof PRESETS;
 
 /**
- * Reads one typed number with the page's one grammar (parseInput, as the derivation panels: "2",
- * " -0.5 ", "−3", "+1", "1e-3"; no words, NaN, Infinity or hexadecimal; at most MAX_MAGNITUDE, 1e400
- * included), and at least MIN_MAGNITUDE unless 0; an empty field says what to type instead.
+ * Reads one typed field ("Quaternion Operations") with the derivation panels' own parser and
+ * messages (parseInput): "2", " -0.5 ", "−3", "+1", "1e-3"; no words, NaN, Infinity or
+ * hexadecimal; at most MAX_MAGNITUDE (1e400 included), and at least MIN_MAGNITUDE unless 0.
  */
-export function parseNumber(text: string): Parsed {
-  if (text.trim() === '')
-    return { ok: false, message: 'Empty: type a number (0 if this part is zero).' };
-  const parsed = parseInput(text, MAX_MAGNITUDE);
-  if (parsed.ok && parsed.value !== 0 && Math.abs(parsed.value) < MIN_MAGNITUDE)
-    return {
-      ok: false,
-      message: `${text.trim()} is too small: use 0 or a size of at least 0.000001`,
-    };
-  return parsed;
-}
+export const parseNumber = (text: string): Parsed => parseInput(text, MAX_MAGNITUDE, MIN_MAGNITUDE);
 
 /** The result of reading one quaternion's input. */
 export type ReadQuat =
@@ -321,6 +313,8 @@ export function formatPlain(x: number): string {
   return Object.is(x, -0) ? '0' : String(x);
 }
 
-/** A quaternion as plain text for the clipboard: "(w, x, y, z)" at full precision. */
+/** A quaternion as plain text for the clipboard, at full precision in the page's order: "(w, x, y, z)" or "(x, y, z, w)". */
 export const copyText = (q: Quat): string =>
-  `(${[q.w, q.x, q.y, q.z].map(formatPlain).join(', ')})`;
+  `(${quatNames()
+    .map((n) => formatPlain(q[n]))
+    .join(', ')})`;

@@ -16,6 +16,8 @@ import {
   switchMode,
   type QuatInput,
 } from '../../../src/scenes/quaternion-calculator/logic';
+import { quatOrder } from '../../../src/state/quaternion-order';
+import { parseInput } from '../../../src/widgets/numbers';
 import { SEED, expectClose } from '../../support/close';
 
 const message = (text: string): string => {
@@ -55,8 +57,8 @@ describe('parseNumber', () => {
       '1,5',
       '1.2.3',
     ].map(message);
-    expect(messages[0]).toMatch(/empty/i);
-    expect(messages[1]).toMatch(/empty/i);
+    expect(messages[0]).toBe('Type a number');
+    expect(messages[1]).toBe('Type a number');
     expect(messages[2]).toMatch(/“abc” is not a number/);
     expect(messages[3]).toMatch(/NaN/);
     expect(messages[4]).toMatch(/NaN/);
@@ -68,6 +70,39 @@ describe('parseNumber', () => {
     expect(messages[10]).toMatch(/not a number/);
     // The four kinds the issue names get four different messages.
     expect(new Set([messages[0], messages[2], messages[7], messages[3]]).size).toBe(4);
+  });
+
+  it('says what a derivation panel’s box says for the same text (the one parser, parseInput)', () => {
+    // The panels read each box with parseInput(text) (src/ui/stepper.ts).
+    const bad = [
+      '1..2',
+      'abc',
+      '',
+      '   ',
+      '1e999',
+      '-1e999',
+      '2e6',
+      'NaN',
+      'Infinity',
+      '0x10',
+      '1,5',
+    ];
+    for (const text of bad) {
+      const panel = parseInput(text);
+      expect(panel.ok, text).toBe(false);
+      expect(parseNumber(text), text).toEqual(panel);
+    }
+    expect(message('1..2')).toBe('Type a number (“1..2” is not a number)');
+    expect(message('1e999')).toBe('1e999 is too large: keep it between −1,000,000 and 1,000,000');
+    // Every number a panel takes, the calculator takes too, but for sizes below 0.000001.
+    fc.assert(
+      fc.property(fc.oneof(fc.string(), fc.double().map(String)), (text) => {
+        const panel = parseInput(text);
+        const tiny = panel.ok && panel.value !== 0 && Math.abs(panel.value) < 1e-6;
+        if (!tiny) expect(parseNumber(text)).toEqual(panel);
+      }),
+      { numRuns: 1000, seed: SEED },
+    );
   });
 
   it('rejects magnitudes outside [1e-6, 1e6] but accepts 0', () => {
@@ -134,6 +169,18 @@ describe('readQuat', () => {
     if (r.ok) throw new Error('accepted');
     expect(r.axis).toMatch(/no direction/);
     expect(r.errors).toEqual({});
+  });
+
+  it('copies a quaternion in the page’s order, (w, x, y, z) or (x, y, z, w)', () => {
+    const q = Q.quat(1, 2, 3, -0.5);
+    expect(copyText(q)).toBe('(1, 2, 3, -0.5)');
+    quatOrder.set({ order: 'xyzw' });
+    try {
+      expect(copyText(q)).toBe('(2, 3, -0.5, 1)');
+      expect(formatQuatValue(q)).toBe('(x 2, y 3, z −0.5, w 1)');
+    } finally {
+      quatOrder.set({ order: 'wxyz' });
+    }
   });
 
   it('presets and copied values read back to the same quaternion', () => {
