@@ -27,18 +27,20 @@ const wPrime = (v: Inputs): V.Vec3 => act(v, w(v));
  * The first two lines of w'·x, for x = v or w: w' written out as "Action on w" found it, then the
  * dot product distributed. Each line is evaluated as it reads.
  */
-function wPrimeDot(id: string, x: (v: Inputs) => V.Vec3, xTex: string): ChainLine[] {
+function wPrimeDot(id: string, x: (v: Inputs) => V.Vec3, xTex: string, xName: string): ChainLine[] {
   return [
     {
       id,
       tex: `\\vec{w}' \\cdot ${xTex} = (\\cos 2\\theta \\vec{w} + \\sin 2\\theta \\vec{n}) \\cdot ${xTex}`,
       why: '$\\vec w\' = q\\vec w q^{-1}$, from "Action on $\\vec w$"',
+      name: `(cos 2θ w + sin 2θ n)·${xName}`,
       value: (v) => V.dot(wPrimeFormula(v), x(v)),
     },
     {
       id: `${id}-distribute`,
       tex: `= \\hl{\\cos 2\\theta (\\vec{w} \\cdot ${xTex}) + \\sin 2\\theta (\\vec{n} \\cdot ${xTex})}`,
       why: 'the dot product distributes',
+      name: `cos 2θ (w·${xName}) + sin 2θ (n·${xName})`,
       value: (v) => c2(v) * V.dot(w(v), x(v)) + s2(v) * V.dot(n(v), x(v)),
     },
   ];
@@ -55,41 +57,48 @@ export const interpretation: Derivation = {
     ...chain(
       (v) => V.dot(wPrime(v), axis(v)),
       [
-        ...wPrimeDot('perpendicular', axis, '\\vec{v}'),
+        ...wPrimeDot('perpendicular', axis, '\\vec{v}', 'v'),
         {
           id: 'perpendicular-basis',
+          name: 'cos 2θ (0) + sin 2θ (0)',
           tex: '= \\cos 2\\theta \\hl{(0)} + \\sin 2\\theta \\hl{(0)}',
           why: '$(\\vec v, \\vec w, \\vec n)$ is ortho-normal',
           value: (v) => c2(v) * 0 + s2(v) * 0,
         },
         {
           id: 'perpendicular-zero',
+          name: '0',
           tex: '= \\hl{0}',
           why: "so $\\vec w'$ is perpendicular to $\\vec v$",
           value: () => 0,
         },
       ],
+      'w′·v, w′ = qwq⁻¹',
     ),
     ...chain(
       (v) => V.dot(wPrime(v), w(v)),
       [
-        ...wPrimeDot('cosine', w, '\\vec{w}'),
+        ...wPrimeDot('cosine', w, '\\vec{w}', 'w'),
         {
           id: 'cosine-basis',
+          name: 'cos 2θ (1) + sin 2θ (0)',
           tex: '= \\cos 2\\theta \\hl{(1)} + \\sin 2\\theta \\hl{(0)}',
           why: '$\\vec w \\cdot \\vec w = 1$, $\\vec n \\cdot \\vec w = 0$',
           value: (v) => c2(v) * 1 + s2(v) * 0,
         },
         {
           id: 'cosine-result',
+          name: 'cos 2θ',
           tex: '= \\hl{\\cos 2\\theta}',
           why: 'both are unit vectors, so this is the cosine of the angle between them',
           value: (v) => c2(v),
         },
       ],
+      'w′·w, w′ = qwq⁻¹',
     ),
     {
       id: 'angle',
+      sides: ['the angle from w to w′ about v', '2θ'],
       tex: "\\angle_{\\vec{v}}(\\vec{w}, \\vec{w}') = \\operatorname{atan2}\\big((\\vec{w} \\times \\vec{w}') \\cdot \\vec{v},\\ \\vec{w} \\cdot \\vec{w}'\\big) = 2\\theta",
       why: "the angle from $\\vec w$ to $\\vec w'$, measured about $\\vec v$, is $2\\theta$ (modulo $2\\pi$): $(\\vec w \\times \\vec w') \\cdot \\vec v = \\sin 2\\theta$",
       compare: 'angle',
@@ -100,6 +109,7 @@ export const interpretation: Derivation = {
     },
     {
       id: 'done',
+      sides: ['quq⁻¹', '(u·v)v + |u − (u·v)v| w′'],
       tex: "q\\vec{u}q^{-1} = (\\vec{u} \\cdot \\vec{v})\\vec{v} + |\\vec{u} - (\\vec{u} \\cdot \\vec{v})\\vec{v}|\\,\\vec{w}'",
       why: 'the $\\vec v$ part of $\\vec u$ is not changed and its $\\vec w$ part turns by $2\\theta$ about $\\vec v$: done',
       check: (v) => [
@@ -108,6 +118,7 @@ export const interpretation: Derivation = {
       ],
     },
   ],
+  edgeNames: ['θ = 0', 'θ = π/2', 'u along v', 'u = −v', 'u = 0, θ = π'],
   edges: [
     { theta: 0, ...vecEdge('v', 0, 0, 1), ...vecEdge('u', 1, 0, 1) },
     { theta: Math.PI / 2, ...vecEdge('v', 0, 0, 1), ...vecEdge('u', 1, 1, 0) },

@@ -45,24 +45,28 @@ export const lemma4: Derivation = {
     [
       {
         id: 'conjugate-sum',
+        name: 'p + p*',
         tex: '2p_w = p + p^*',
         why: '$(w, \\vec v) + (w, \\vec v)^* = (2w, \\vec 0)$ ("Conjugation"), with $p = q\\vec u q^{-1}$',
         value: (v) => plusConjugate(pOfU(v)),
       },
       {
         id: 'substitute',
+        name: 'quq⁻¹ + (quq⁻¹)*',
         tex: '= \\hl{q\\vec{u}q^{-1} + (q\\vec{u}q^{-1})^*}',
         why: '$p = q\\vec u q^{-1}$',
         value: (v) => plusConjugate(qmul(q(v), U(v), qInv(v))),
       },
       {
         id: 'unit-inverse',
+        name: 'quq* + (quq*)*',
         tex: '= q\\vec{u}\\hl{q^*} + (q\\vec{u}\\hl{q^*})^*',
         why: '$q^{-1} = q^*/N(q) = q^*$ for a unit $q$',
         value: (v) => plusConjugate(qmul(q(v), U(v), qStar(v))),
       },
       {
         id: 'conjugate-product',
+        name: 'quq* + q**u*q*',
         tex: '= q\\vec{u}q^* + \\hl{q^{**}\\vec{u}^*q^*}',
         why: '$(abc)^* = c^*b^*a^*$ ("Properties": $(pq)^* = q^*p^*$)',
         value: (v) =>
@@ -75,6 +79,7 @@ export const lemma4: Derivation = {
       },
       {
         id: 'double-conjugate',
+        name: 'quq* + qu*q*',
         tex: '= q\\vec{u}q^* + \\hl{q}\\vec{u}^*q^*',
         why: '$q^{**} = q$',
         value: (v) =>
@@ -82,24 +87,29 @@ export const lemma4: Derivation = {
       },
       {
         id: 'factor',
+        name: 'q(u + u*)q*',
         tex: '= q\\hl{(\\vec{u} + \\vec{u}^*)}q^*',
         why: 'distributivity: $p(q + r) = pq + pr$',
         value: (v) => qt(qmul(q(v), Q.add(U(v), Q.conjugate(U(v))), qStar(v))),
       },
       {
         id: 'vector-conjugate',
+        name: 'q0q*',
         tex: '= q\\hl{0}q^*',
         why: '$\\vec u^* = (0, -\\vec u) = -\\vec u$ for a vector',
         value: (v) => qt(qmul(q(v), Q.fromScalar(0), qStar(v))),
       },
       {
         id: 'zero',
+        name: '0',
         tex: '= \\hl{0}',
         why: 'anything times 0 is 0; so $p_w = 0$ and $p$ is a vector',
         value: () => [0, 0, 0, 0],
       },
     ],
+    '2w of p = quq⁻¹, as (2w, 0)',
   ),
+  edgeNames: ['q = 1', 'q = −1', 'u = 0', 'u on the axis'],
   edges: EDGES_4,
 };
 
@@ -126,18 +136,21 @@ export const lemma5: Derivation = {
       [
         {
           id: 'action',
+          name: 'qpq⁻¹',
           tex: "p' = qpq^{-1}",
           why: 'the action of $q$ on $p = (w, \\vec u)$',
           value: (v) => qt(pPrime(v)),
         },
         {
           id: 'split',
+          name: 'q(w + u)q⁻¹',
           tex: '= q(\\hl{w + \\vec{u}})q^{-1}',
           why: '$p = (w, \\vec u) = w + \\vec u$ ("Notation")',
           value: (v) => qt(qmul(q(v), Q.add(Q.fromScalar(w(v)), U(v)), qInv(v))),
         },
         {
           id: 'distribute',
+          name: 'qwq⁻¹ + quq⁻¹',
           tex: '= \\hl{qwq^{-1} + q\\vec{u}q^{-1}}',
           why: 'distributivity',
           value: (v) =>
@@ -145,23 +158,27 @@ export const lemma5: Derivation = {
         },
         {
           id: 'lemmas-3-4',
+          name: 'w + v',
           tex: '= \\hl{w + \\vec{v}}',
           why: 'Lemma 3: $qwq^{-1} = w$; Lemma 4: $q\\vec u q^{-1}$ is a vector $\\vec v$',
           value: (v) => pair(w(v), Q.vectorPart(pOfU(v))),
         },
       ],
+      'p′',
     ),
     ...chain(
       (v) => V.dot(Q.vectorPart(pPrime(v)), Q.vectorPart(pPrime(v))),
       [
         {
           id: 'norm-split',
+          name: 'N(p′) − w²',
           tex: "N(\\vec{v}) = N(p') - w^2",
           why: "$p' = (w, \\vec v)$, so $N(p') = w^2 + \\vec v \\cdot \\vec v$",
           value: (v) => Q.squaredNorm(pPrime(v)) - w(v) ** 2,
         },
         {
           id: 'norm-product',
+          name: 'N(q)N(p)N(q⁻¹) − w²',
           tex: '= \\hl{N(q)N(p)N(q^{-1})} - w^2',
           why: '$N(pq) = N(p)N(q)$',
           value: (v) =>
@@ -169,18 +186,22 @@ export const lemma5: Derivation = {
         },
         {
           id: 'unit-norm',
+          name: 'N(p) − w²',
           tex: '= \\hl{N(p)} - w^2',
           why: '$N(q) = N(q^{-1}) = 1$ for a unit $q$',
           value: (v) => Q.squaredNorm(P(v)) - w(v) ** 2,
         },
         {
           id: 'norm-u',
+          name: 'N(u)',
           tex: '= \\hl{N(\\vec{u})}',
           why: '$N(p) = w^2 + \\vec u \\cdot \\vec u$',
           value: (v) => V.dot(vecIn(v, 'u'), vecIn(v, 'u')),
         },
       ],
+      'N(v) = v·v',
     ),
   ],
+  edgeNames: ['q = 1', 'q = −1', 'u = 0, w = 0', 'u on the axis'],
   edges: EDGES_4.map((e, k) => ({ ...e, pw: [1, -2, 0, 0.5][k] ?? 0 })),
 };

@@ -45,6 +45,7 @@ export const lemma1: Derivation = {
   steps: [
     {
       id: 'unit',
+      sides: ['w² + x² + y² + z²', '1'],
       tex: 'N(q) = w^2 + x^2 + y^2 + z^2 = 1',
       why: '$q$ is a unit quaternion',
       check: (v) => {
@@ -54,18 +55,21 @@ export const lemma1: Derivation = {
     },
     {
       id: 'w-range',
+      sides: ['w clamped to [−1, 1]', 'w'],
       tex: '-1 \\leq w \\leq 1',
       why: '$w^2 \\leq N(q) = 1$; the check: clamping $w$ to $[-1, 1]$ leaves it as it is',
       check: (v) => [Math.max(-1, Math.min(1, q(v).w)), q(v).w],
     },
     {
       id: 'theta',
+      sides: ['cos θ', 'w'],
       tex: '\\theta = \\arccos(w), \\quad w = \\cos(\\theta)',
       why: '$\\arccos$ is defined on $[-1, 1]$',
       check: (v) => [Math.cos(theta(v)), q(v).w],
     },
     {
       id: 'axis',
+      sides: ['|v| and v sin θ', '1 and (x, y, z)'],
       tex:
         '\\vec{v} = \\begin{cases} \\left(\\frac{x}{\\sin \\theta}, \\frac{y}{\\sin \\theta}, \\frac{z}{\\sin \\theta} \\right) & \\sin\\theta \\neq 0 \\\\ ' +
         '\\text{any unit vector} & \\sin\\theta = 0 \\ (q = \\pm 1) \\end{cases}',
@@ -74,6 +78,7 @@ export const lemma1: Derivation = {
       components: ['|v⃗|', 'x', 'y', 'z'],
       check: (v) => axisCheck(axis(v), v),
       erratum: {
+        sides: ['the slide’s |v| and v sin θ', '1 and (x, y, z)'],
         number: 3,
         slideTex:
           '\\vec{v} = \\left(\\frac{x}{\\sin \\theta}, \\frac{y}{\\sin \\theta}, \\frac{z}{\\sin \\theta} \\right)',
@@ -87,6 +92,7 @@ export const lemma1: Derivation = {
       [
         {
           id: 'substitute',
+          name: '(cos θ, (x/sin θ) sin θ, …)',
           tex: '(\\cos \\theta, \\vec{v} \\sin \\theta) = \\left(\\cos \\theta, \\hl{\\frac{x}{\\sin \\theta} \\sin \\theta, \\frac{y}{\\sin \\theta} \\sin \\theta, \\frac{z}{\\sin \\theta} \\sin \\theta} \\right)',
           why: 'substitute the definition of $\\vec v$ (this divides by $\\sin\\theta$)',
           value: (v) => {
@@ -98,16 +104,18 @@ export const lemma1: Derivation = {
         },
         {
           id: 'cancel',
+          name: '(w, x, y, z)',
           tex: '= (\\hl{w, x, y, z})',
           why: '$\\cos\\theta = w$, and $\\sin\\theta$ cancels',
           value: (v) => qt(q(v)),
           assumes: SIN_NONZERO,
         },
-        { id: 'q', tex: '= \\hl{q}', why: 'that is $q$', value: (v) => qt(q(v)) },
+        { id: 'q', name: 'q', tex: '= \\hl{q}', why: 'that is $q$', value: (v) => qt(q(v)) },
       ],
       '(cos θ, v sin θ)',
     ),
   ],
+  edgeNames: ['q = 1', 'q = −1', 'q = i', 'q = k', 'θ = π/4'],
   edges: Q_EDGES,
 };
 
@@ -134,6 +142,7 @@ export const lemma2: Derivation = {
     [
       {
         id: 'action',
+        name: '(sq)p(sq)⁻¹ with s as a quaternion',
         tex: "p' = (sq) p (sq)^{-1}",
         why: 'the action of $sq$ on $p$',
         value: (v) => {
@@ -144,6 +153,7 @@ export const lemma2: Derivation = {
       },
       {
         id: 'inverse',
+        name: 'sqpq⁻¹s⁻¹',
         tex: '= \\hl{sqpq^{-1}s^{-1}}',
         why: '$(ab)^{-1} = b^{-1}a^{-1}$',
         value: (v) => qt(qmul(scalar(v), q(v), pIn(v), Q.inverse(q(v)), Q.inverse(scalar(v)))),
@@ -151,6 +161,7 @@ export const lemma2: Derivation = {
       },
       {
         id: 'commute',
+        name: 'ss⁻¹qpq⁻¹',
         tex: '= \\hl{ss^{-1}}qpq^{-1}',
         why: 'a scalar commutes with every quaternion ($sq = qs$)',
         value: (v) => qt(qmul(scalar(v), Q.inverse(scalar(v)), q(v), pIn(v), Q.inverse(q(v)))),
@@ -158,13 +169,16 @@ export const lemma2: Derivation = {
       },
       {
         id: 'cancel',
+        name: 'qpq⁻¹',
         tex: '= qpq^{-1}',
         why: '$ss^{-1} = 1$',
         value: (v) => qt(qmul(q(v), pIn(v), Q.inverse(q(v)))),
         assumes: S_NONZERO,
       },
     ],
+    'p′ = (sq)p(sq)⁻¹',
   ),
+  edgeNames: ['s = 0', 's = −1', 'q = 1, p = i', 's = 0.001'],
   edges: [
     { s: 0, ...quatEdge('q', 0.5, 0.5, -0.5, 0.5), ...quatEdge('p', 1, 2, -1, 0.5) },
     { s: -1, ...quatEdge('q', 0.5, 0.5, -0.5, 0.5), ...quatEdge('p', 1, 2, -1, 0.5) },
@@ -186,14 +200,16 @@ export const lemma3: Derivation = {
     [
       {
         id: 'commute',
+        name: 'sqq⁻¹',
         tex: 'qsq^{-1} = \\hl{s}qq^{-1}',
         why: 'a scalar commutes with every quaternion ($sq = qs$)',
         value: (v) => qt(qmul(scalar(v), q(v), Q.inverse(q(v)))),
       },
-      { id: 'cancel', tex: '= s', why: '$qq^{-1} = 1$', value: (v) => qt(scalar(v)) },
+      { id: 'cancel', name: 's', tex: '= s', why: '$qq^{-1} = 1$', value: (v) => qt(scalar(v)) },
     ],
     'qsq⁻¹',
   ),
+  edgeNames: ['q = 1', 'q = −1', 'q = j, s = 0'],
   edges: [
     { ...quatEdge('q', 1, 0, 0, 0), s: 2 },
     { ...quatEdge('q', -1, 0, 0, 0), s: -1 },

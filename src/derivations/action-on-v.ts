@@ -22,9 +22,10 @@ export const actionOnV: Derivation = {
   steps: chain(
     (v) => qt(qmul(q(v), Q.fromVector(axis(v)), Q.inverse(q(v)))),
     [
-      ...sandwichLines(axis, '\\vec{v}'),
+      ...sandwichLines(axis, '\\vec{v}', 'v'),
       {
         id: 'unit-axis',
+        name: '(−sin θ(1), sin θ(0) + cos θ v)q*',
         tex: '= (-\\sin\\theta\\hl{(1)}, \\sin\\theta\\hl{(\\vec{0})} + \\cos\\theta\\vec{v})(\\cos\\theta, -\\sin\\theta\\vec{v})',
         why: '$\\vec v \\cdot \\vec v = 1$, $\\vec v \\times \\vec v = \\vec 0$',
         value: (v) =>
@@ -32,12 +33,14 @@ export const actionOnV: Derivation = {
       },
       {
         id: 'simplify',
+        name: '(−sin θ, cos θ v)q*',
         tex: '= (\\hl{-\\sin\\theta}, \\hl{\\cos\\theta\\vec{v}})(\\cos\\theta, -\\sin\\theta\\vec{v})',
         why: 'simplify',
         value: (v) => timesQStar(v, -s(v), V.scale(axis(v), c(v))),
       },
       {
         id: 'second-product',
+        name: '(−sin θ cos θ − (cos θ v)·(−sin θ v), …)',
         // Two lines (scalar, then vector part), so that it fits the column at desktop widths.
         tex:
           '\\begin{aligned} &= \\hl{(-\\sin\\theta\\cos\\theta - (\\cos\\theta\\vec{v}) \\cdot (-\\sin\\theta\\vec{v}),} \\\\ ' +
@@ -47,6 +50,7 @@ export const actionOnV: Derivation = {
       },
       {
         id: 'pull-out-2',
+        name: '(−sin θ cos θ + sin θ cos θ(v·v), …)',
         tex: '= (-\\sin\\theta\\cos\\theta \\hl{+ \\sin\\theta\\cos\\theta(\\vec{v} \\cdot \\vec{v})}, (\\hl{-\\sin\\theta\\cos\\theta(\\vec{v} \\times \\vec{v}) + \\sin^2\\theta\\vec{v} + \\cos^2\\theta\\vec{v}}))',
         why: 'scalars come out of dot and cross products',
         value: (v) => {
@@ -62,6 +66,7 @@ export const actionOnV: Derivation = {
       },
       {
         id: 'unit-axis-2',
+        name: '(−sin θ cos θ + sin θ cos θ(1), …)',
         tex: '= (-\\sin\\theta\\cos\\theta + \\sin\\theta\\cos\\theta\\hl{(1)}, (-\\sin\\theta\\cos\\theta\\hl{(\\vec{0})} + \\sin^2\\theta\\vec{v} + \\cos^2\\theta\\vec{v}))',
         why: '$\\vec v \\cdot \\vec v = 1$, $\\vec v \\times \\vec v = \\vec 0$',
         value: (v) => {
@@ -76,24 +81,29 @@ export const actionOnV: Derivation = {
       },
       {
         id: 'collect',
+        name: '(0, (sin²θ + cos²θ)v)',
         tex: '= (\\hl{0}, \\hl{(\\sin^2\\theta + \\cos^2\\theta)\\vec{v}})',
         why: 'the scalar terms cancel; collect the $\\vec v$ terms',
         value: (v) => qt(pq(0, V.scale(axis(v), s(v) ** 2 + c(v) ** 2))),
       },
       {
         id: 'pythagoras',
+        name: '(0, 1v)',
         tex: '= (0, \\hl{1}\\vec{v})',
         why: '$\\sin^2\\theta + \\cos^2\\theta = 1$',
         value: (v) => qt(pq(0, V.scale(axis(v), 1))),
       },
       {
         id: 'result',
+        name: '(0, v)',
         tex: '= (0, \\vec{v})',
         why: 'so $q$ leaves its axis where it is',
         value: (v) => qt(Q.fromVector(axis(v))),
       },
     ],
+    'qvq⁻¹',
   ),
+  edgeNames: ['θ = 0', 'θ = π/2', 'θ = π', 'θ = −π/4'],
   edges: [
     { theta: 0, ...vecEdge('v', 0, 0, 1) },
     { theta: Math.PI / 2, ...vecEdge('v', 1, 0, 0) },

@@ -33,9 +33,10 @@ export const actionOnW: Derivation = {
   steps: chain(
     (v) => qt(qmul(q(v), Q.fromVector(w(v)), Q.inverse(q(v)))),
     [
-      ...sandwichLines(w, '\\vec{w}'),
+      ...sandwichLines(w, '\\vec{w}', 'w'),
       {
         id: 'basis',
+        name: '(−sin θ(0), sin θ(n) + cos θ w)q*',
         tex: '= (-\\sin\\theta\\hl{(0)}, \\sin\\theta\\hl{(\\vec{n})} + \\cos\\theta\\vec{w})(\\cos\\theta, -\\sin\\theta\\vec{v})',
         why: '$\\vec v \\cdot \\vec w = 0$ and $\\vec v \\times \\vec w = \\vec n$ ("Finding a Basis")',
         value: (v) =>
@@ -43,12 +44,14 @@ export const actionOnW: Derivation = {
       },
       {
         id: 'simplify',
+        name: '(0, sin θ n + cos θ w)q*',
         tex: '= (\\hl{0}, \\hl{\\sin\\theta\\vec{n} + \\cos\\theta\\vec{w}})(\\cos\\theta, -\\sin\\theta\\vec{v})',
         why: 'simplify',
         value: (v) => qt(Q.multiply(pq(0, mid(v)), qStar(v))),
       },
       {
         id: 'second-product',
+        name: '(0 cos θ − (sin θ n + cos θ w)·(−sin θ v), …)',
         tex:
           '= \\hl{\\begin{pmatrix} 0\\cos\\theta - (\\sin\\theta\\vec{n} + \\cos\\theta\\vec{w}) \\cdot (-\\sin\\theta\\vec{v}), \\\\ ' +
           '(\\sin\\theta\\vec{n} + \\cos\\theta\\vec{w}) \\times (-\\sin\\theta\\vec{v}) + 0(-\\sin\\theta\\vec{v}) + \\cos\\theta(\\sin\\theta\\vec{n} + \\cos\\theta\\vec{w}) \\end{pmatrix}}',
@@ -57,6 +60,7 @@ export const actionOnW: Derivation = {
       },
       {
         id: 'expand',
+        name: '(sin²θ(n·v) + sin θ cos θ(w·v), …)',
         tex:
           '= \\begin{pmatrix} \\hl{\\sin^2\\theta(\\vec{n} \\cdot \\vec{v}) + \\sin\\theta\\cos\\theta(\\vec{w} \\cdot \\vec{v})}, \\\\ ' +
           '\\hl{-\\sin^2\\theta(\\vec{n} \\times \\vec{v}) - \\sin\\theta\\cos\\theta(\\vec{w} \\times \\vec{v})} + 0(-\\sin\\theta\\vec{v}) + \\hl{\\sin\\theta\\cos\\theta\\vec{n} + \\cos^2\\theta\\vec{w}} \\end{pmatrix}',
@@ -77,6 +81,7 @@ export const actionOnW: Derivation = {
       },
       {
         id: 'basis-2',
+        name: '(sin²θ(0) + sin θ cos θ(0), −sin²θ(w) − …)',
         tex: '= (\\sin^2\\theta\\hl{(0)} + \\sin\\theta\\cos\\theta\\hl{(0)}, -\\sin^2\\theta\\hl{(\\vec{w})} - \\sin\\theta\\cos\\theta\\hl{(-\\vec{n})} + \\sin\\theta\\cos\\theta\\vec{n} + \\cos^2\\theta\\vec{w})',
         why: '$\\vec n \\cdot \\vec v = \\vec w \\cdot \\vec v = 0$, $\\vec n \\times \\vec v = \\vec w$, $\\vec w \\times \\vec v = -\\vec n$',
         value: (v) => {
@@ -93,6 +98,7 @@ export const actionOnW: Derivation = {
       },
       {
         id: 'collect',
+        name: '(0, (cos²θ − sin²θ)w + (2 sin θ cos θ)n)',
         tex: '= (\\hl{0}, \\hl{(\\cos^2\\theta - \\sin^2\\theta)\\vec{w} + (2\\sin\\theta\\cos\\theta)\\vec{n}})',
         why: 'collect the $\\vec w$ and $\\vec n$ terms',
         value: (v) =>
@@ -100,6 +106,7 @@ export const actionOnW: Derivation = {
       },
       {
         id: 'double-angle',
+        name: '(0, cos 2θ w + sin 2θ n)',
         tex: '= (0, \\hl{\\cos 2\\theta}\\vec{w} + \\hl{\\sin 2\\theta}\\vec{n})',
         why: 'double-angle formulas: $\\cos 2\\theta = \\cos^2\\theta - \\sin^2\\theta$, $\\sin 2\\theta = 2\\sin\\theta\\cos\\theta$',
         value: (v) =>
@@ -111,7 +118,9 @@ export const actionOnW: Derivation = {
           ),
       },
     ],
+    'qwq⁻¹',
   ),
+  edgeNames: ['θ = 0', 'θ = π/2', 'θ = π/4', 'θ = −π'],
   edges: [
     { theta: 0, ...vecEdge('v', 0, 0, 1), ...vecEdge('w', 1, 0, 0) },
     { theta: Math.PI / 2, ...vecEdge('v', 0, 0, 1), ...vecEdge('w', 1, 0, 0) },

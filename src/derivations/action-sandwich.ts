@@ -33,26 +33,30 @@ export const THETA_INPUT: InputSpec = {
 
 /**
  * The first three lines of q x q⁻¹ for x = v or w ("Action on v", "Action on w"): q⁻¹ written as
- * q*, the first product by "More Multiplication", then the scalars pulled out; `xTex` typesets x.
+ * q*, the first product by "More Multiplication", then the scalars pulled out; `xTex` typesets x,
+ * and `xName` is x in the checks' plain text ('v'); they call q* = (cos θ, −sin θ v) "q*".
  */
-export function sandwichLines(x: (v: Inputs) => V.Vec3, xTex: string): ChainLine[] {
+export function sandwichLines(x: (v: Inputs) => V.Vec3, xTex: string, xName: string): ChainLine[] {
   return [
     {
       id: 'sandwich',
       tex: `q${xTex}q^{-1} = (\\cos\\theta, \\sin\\theta\\vec{v})(0, ${xTex})(\\cos\\theta, -\\sin\\theta\\vec{v})`,
       why: '$q^{-1} = q^* = (\\cos\\theta, -\\sin\\theta\\vec v)$ for a unit $q$',
+      name: `(cos θ, sin θ v)(0, ${xName})(cos θ, −sin θ v)`,
       value: (v) => qt(qmul(q(v), Q.fromVector(x(v)), qStar(v))),
     },
     {
       id: 'first-product',
       tex: `= \\hl{(0\\cos\\theta - (\\sin\\theta\\vec{v}) \\cdot ${xTex}, (\\sin\\theta\\vec{v}) \\times ${xTex} + \\cos\\theta${xTex} + 0(\\sin\\theta\\vec{v}))}(\\cos\\theta, -\\sin\\theta\\vec{v})`,
       why: '"More Multiplication": $(w_1w_2 - \\vec v_1 \\cdot \\vec v_2,\\ \\vec v_1 \\times \\vec v_2 + w_1\\vec v_2 + w_2\\vec v_1)$',
+      name: `(0 cos θ − (sin θ v)·${xName}, (sin θ v) × ${xName} + cos θ ${xName} + 0)q*`,
       value: (v) => qt(Q.multiply(pairProduct(c(v), sv(v), 0, x(v)), qStar(v))),
     },
     {
       id: 'pull-out',
       tex: `= (\\hl{0 - \\sin\\theta(\\vec{v} \\cdot ${xTex})}, \\hl{\\sin\\theta(\\vec{v} \\times ${xTex})} + \\cos\\theta${xTex} + \\hl{\\vec{0}})(\\cos\\theta, -\\sin\\theta\\vec{v})`,
       why: 'scalars come out of dot and cross products',
+      name: `(0 − sin θ(v·${xName}), sin θ(v × ${xName}) + cos θ ${xName} + 0)q*`,
       value: (v) => {
         const left = pq(
           0 - s(v) * V.dot(axis(v), x(v)),

@@ -39,6 +39,7 @@ export const theorem: Derivation = {
   steps: [
     {
       id: 'lemma-1',
+      sides: ['q and 1', '|q|(cos θ′, v′ sin θ′) and v′·v′'],
       tex: "q = |q| \\left(\\cos\\theta', \\vec{v}' \\sin\\theta'\\right), \\quad \\vec{v}' \\cdot \\vec{v}' = 1",
       why: "by Lemma 1 applied to the unit $q/|q|$: its axis $\\vec v'$ is a unit vector",
       components: ['w', 'x', 'y', 'z', 'v⃗′·v⃗′'],
@@ -58,6 +59,7 @@ export const theorem: Derivation = {
     },
     {
       id: 'lemma-2',
+      sides: ['qpq⁻¹ for q = k(cos θ, v sin θ)', '(cos θ, v sin θ) p (cos θ, v sin θ)⁻¹'],
       tex: 'qpq^{-1} = \\hl{(\\cos \\theta, \\vec{v} \\sin \\theta)}\\, p\\, \\hl{(\\cos \\theta, \\vec{v} \\sin \\theta)}^{-1}',
       why: 'by Lemma 2 with $s = 1/k$: assume $q = (\\cos\\theta, \\vec v\\sin\\theta)$ is a unit quaternion',
       check: (v) => [qt(act(qk(v), P(v))), qt(act(qUnit(v), P(v)))],
@@ -65,6 +67,7 @@ export const theorem: Derivation = {
     },
     {
       id: 'homogeneous',
+      sides: ['quq⁻¹', '|u| qûq⁻¹'],
       tex: 'q\\vec{u}q^{-1} = |\\vec{u}|\\; q \\hl{\\hat{u}} q^{-1}, \\quad \\hat{u} = \\frac{\\vec{u}}{|\\vec{u}|}',
       why: 'the action is linear, so (as for homogeneous $p$) assume $\\vec u$ is a unit vector',
       check: (v) => [
@@ -75,6 +78,7 @@ export const theorem: Derivation = {
     },
     {
       id: 'lemma-5',
+      sides: ['qpq⁻¹', 'w + quq⁻¹'],
       tex: 'qpq^{-1} = \\hl{w + q\\vec{u}q^{-1}}',
       why: 'by Lemma 5: $w$ is unchanged, so ignore it and consider $\\vec u$',
       check: (v) => [
@@ -84,6 +88,7 @@ export const theorem: Derivation = {
     },
     {
       id: 'claim',
+      sides: ['qûq⁻¹', 'û turned about v by 2θ (Rodrigues’ formula)'],
       tex: 'q\\hat{u}q^{-1} = \\hl{\\hat{u} \\text{ turned about } \\vec{v} \\text{ by } 2\\theta}',
       why: 'to prove (next slides); checked here against Rodrigues\u2019 rotation formula',
       check: (v) => [
@@ -93,6 +98,7 @@ export const theorem: Derivation = {
       assumes: U_NONZERO,
     },
   ],
+  edgeNames: ['θ = 0', 'k = 2, θ = π/2', 'k = 0', 'k < 0, u = 0', 'u along v'],
   edges: [
     { k: 1, theta: 0, ...vecEdge('v', 0, 0, 1), pw: 1, ...vecEdge('u', 1, 0, 0) },
     { k: 2, theta: Math.PI / 2, ...vecEdge('v', 0, 0, 1), pw: 0, ...vecEdge('u', 1, 0, 0) },
@@ -117,6 +123,7 @@ export const findingABasis: Derivation = {
   steps: [
     {
       id: 'perpendicular',
+      sides: ['w·v', 'u·v − (u·v)(v·v)'],
       tex: '\\vec{w} \\cdot \\vec{v} = \\vec{u} \\cdot \\vec{v} - (\\vec{u} \\cdot \\vec{v})(\\vec{v} \\cdot \\vec{v})',
       why: 'with $\\vec w = \\vec u - (\\vec u \\cdot \\vec v)\\vec v$, the dot product distributes',
       check: (v) => [
@@ -126,18 +133,21 @@ export const findingABasis: Derivation = {
     },
     {
       id: 'unit-v',
+      sides: ['u·v − (u·v)(v·v)', '0'],
       tex: '= \\vec{u} \\cdot \\vec{v} - (\\vec{u} \\cdot \\vec{v})\\hl{(1)} = \\hl{0}',
       why: '$\\vec v$ is a unit vector, so $\\vec w \\perp \\vec v$',
       check: (v) => [V.dot(u(v), axis(v)) - V.dot(u(v), axis(v)) * V.dot(axis(v), axis(v)), 0],
     },
     {
       id: 'coplanar',
+      sides: ['u', '(u·v)v + w'],
       tex: '\\vec{u} = (\\vec{u} \\cdot \\vec{v})\\vec{v} + \\vec{w}',
       why: 'rearrange: $\\vec w$ is in the plane of $\\vec u$ and $\\vec v$',
       check: (v) => [vt(u(v)), vt(V.add(V.scale(axis(v), V.dot(u(v), axis(v))), w(v)))],
     },
     {
       id: 'unit-w',
+      sides: ['ŵ·ŵ', '1'],
       tex: '\\hat{w} = \\frac{\\vec{w}}{|\\vec{w}|}, \\quad \\hat{w} \\cdot \\hat{w} = 1',
       why: 'for simplicity, assume $\\vec w$ is a unit vector (it is $\\vec 0$ when $\\vec u = \\pm \\vec v$)',
       check: (v) => [V.dot(wHat(v), wHat(v)), 1],
@@ -145,6 +155,7 @@ export const findingABasis: Derivation = {
     },
     {
       id: 'n',
+      sides: ['n·v, n·ŵ, n·n', '0, 0, 1'],
       tex: '\\vec{n} = \\vec{v} \\times \\hat{w}: \\quad \\vec{n} \\cdot \\vec{v} = \\vec{n} \\cdot \\hat{w} = 0, \\ \\vec{n} \\cdot \\vec{n} = 1',
       why: 'a cross product is perpendicular to both factors; $|\\vec n| = |\\vec v||\\hat w| \\sin 90^\\circ = 1$',
       check: (v) => [
@@ -155,6 +166,7 @@ export const findingABasis: Derivation = {
     },
     {
       id: 'orthonormal',
+      sides: ['v·v, ŵ·ŵ, n·n, v·ŵ, v·n, ŵ·n and v × ŵ', '1, 1, 1, 0, 0, 0 and n'],
       tex: '(\\vec{v}, \\hat{w}, \\vec{n}) \\text{ is ortho-normal, and } \\vec{v} \\times \\hat{w} = \\vec{n}',
       why: 'unit lengths and zero dot products, right-handed',
       check: (v) => {
@@ -168,6 +180,7 @@ export const findingABasis: Derivation = {
       assumes: W_NONZERO,
     },
   ],
+  edgeNames: ['u = v', 'u = −v', 'u ⊥ v', 'u at 45° to v'],
   edges: [
     { ...vecEdge('v', 0, 0, 1), ...vecEdge('u', 0, 0, 1) },
     { ...vecEdge('v', 0, 0, 1), ...vecEdge('u', 0, 0, -1) },

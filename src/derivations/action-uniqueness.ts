@@ -36,24 +36,29 @@ export const minusQ: Derivation = {
     [
       {
         id: 'minus-one',
+        name: '(−1)qpq⁻¹(−1)⁻¹',
         tex: '(-q)\\,p\\,(-q)^{-1} = \\hl{(-1)\\,q\\,p\\,q^{-1}\\,(-1)^{-1}}',
         why: '$-q = (-1)q$, and $(ab)^{-1} = b^{-1}a^{-1}$',
         value: (v) => qt(qmul(MINUS_ONE, q(v), p(v), Q.inverse(q(v)), Q.inverse(MINUS_ONE))),
       },
       {
         id: 'cancel',
+        name: 'qpq⁻¹',
         tex: '= qpq^{-1}',
         why: 'the scalar $-1$ commutes and cancels against its inverse (Lemma 2 with $s = -1$)',
         value: (v) => qt(qmul(q(v), p(v), Q.inverse(q(v)))),
       },
       {
         id: 'opposite',
+        name: '(cos(θ + π), v sin(θ + π))',
+        fromName: '−q',
         tex: '-q = \\hl{\\bigl(\\cos(\\theta + \\pi),\\ \\vec v\\sin(\\theta + \\pi)\\bigr)}',
         why: '$\\cos(\\theta + \\pi) = -\\cos\\theta$ and $\\sin(\\theta + \\pi) = -\\sin\\theta$: a second unit quaternion, opposite $q$ on the sphere',
         from: (v) => qt(qneg(q(v))),
         value: (v) =>
           pair(Math.cos(theta(v) + Math.PI), V.scale(axis(v), Math.sin(theta(v) + Math.PI))),
         slide: {
+          name: 'q, as the slide has it',
           number: 4,
           slideTex: '-q = \\hl{q} \\quad \\text{(“the only unit quaternion”)}',
           note: 'The slide calls $q$ the *only* unit quaternion that gives its rotation; correct is that $-q \\ne q$ gives the same rotation, as the lines above show: every rotation has exactly two unit quaternions.',
@@ -63,6 +68,8 @@ export const minusQ: Derivation = {
       },
       {
         id: 'extra-turn',
+        name: '2θ',
+        fromName: '2(θ + π)',
         tex: '2(\\theta + \\pi) = \\hl{2\\theta + 2\\pi \\equiv 2\\theta}',
         why: '$-q$ turns by one full turn more than $q$, which ends in the same place',
         from: (v) => 2 * (theta(v) + Math.PI),
@@ -72,6 +79,7 @@ export const minusQ: Derivation = {
     ],
     '(−q)p(−q)⁻¹',
   ),
+  edgeNames: ['q = 1', 'q = j', 'p = 0'],
   edges: [
     { ...quatEdge('q', 1, 0, 0, 0), px: 1, py: 2, pz: -1 },
     { ...quatEdge('q', 0, 0, 1, 0), px: 1, py: 0, pz: 0 },

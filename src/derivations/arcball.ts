@@ -57,10 +57,12 @@ export const arcball2dTo3d: Derivation = {
   steps: [
     {
       id: 'x',
+      sides: ['u′x at ux, 0 and w', '−1 + 2ux/w, −1 and +1'],
       tex: "u'_x = \\frac{u_x}{0.5w} - 1",
       why: 'scale and translate $[0, w]$ onto $[-1, +1]$: $0 \\mapsto -1$, $w \\mapsto +1$',
       check: (v) => [atEnds(fx, px(v), width(v)), xTargets(v)],
       erratum: {
+        sides: ['the slide’s u′x at ux, 0 and w', '−1 + 2ux/w, −1 and +1'],
         number: 7,
         slideTex: "u'_x = \\hl{2.0 -} \\frac{u_x}{0.5w}",
         note: "the slide has u'x = 2.0 − ux/(0.5w), which maps [0, w] to [2, 0]; correct is u'x = ux/(0.5w) − 1.",
@@ -69,10 +71,12 @@ export const arcball2dTo3d: Derivation = {
     },
     {
       id: 'y',
+      sides: ['u′y at uy, 0 and h', '1 − 2uy/h, +1 and −1'],
       tex: "u'_y = 1 - \\frac{u_y}{0.5h}",
       why: 'screen $y$ grows downward: the top $0 \\mapsto +1$, the bottom $h \\mapsto -1$',
       check: (v) => [atEnds(fy, py(v), height(v)), yTargets(v)],
       erratum: {
+        sides: ['the slide’s u′y at uy, 0 and h', '1 − 2uy/h, +1 and −1'],
         number: 7,
         slideTex: "u'_y = \\hl{2.0 -} \\frac{u_y}{0.5h}",
         note: "the slide has u'y = 2.0 − uy/(0.5h), which maps [0, h] to [2, 0]; correct is u'y = 1 − uy/(0.5h).",
@@ -81,6 +85,10 @@ export const arcball2dTo3d: Derivation = {
     },
     {
       id: 'rim',
+      sides: [
+        'min(1, |(u′x, u′y)|) and (pushed × unpushed point)',
+        'the pushed point’s length and 0',
+      ],
       tex: "(u'_x, u'_y) \\leftarrow \\frac{(u'_x, u'_y)}{\\sqrt{u'^2_x + u'^2_y}} \\quad \\text{if } u'^2_x + u'^2_y > 1",
       why: 'push any point outside the circle onto the boundary, in the same direction',
       check: (v) => {
@@ -95,10 +103,19 @@ export const arcball2dTo3d: Derivation = {
     },
     {
       id: 'z',
+      sides: ['|(u′x, u′y, uz)|', '1'],
       tex: "u_z = \\sqrt{1 - (u'^2_x + u'^2_y)}",
       why: "so $(u'_x, u'_y, u_z)$ is a unit vector on the virtual trackball; likewise for $\\vec v$",
       check: (v) => [V.length(ballPoint(v)), 1],
     },
+  ],
+  edgeNames: [
+    'the centre',
+    'top-left corner',
+    'right edge',
+    'top edge',
+    'off the ball',
+    'wide screen',
   ],
   edges: [
     { width: 800, height: 600, ux: 400, uy: 300 },
@@ -150,27 +167,32 @@ export const arcballComputingQuaternion: Derivation = {
       [
         {
           id: 'vector-product',
+          name: '−(−v·u, v × u)',
           tex: '-q_vq_u = -(-\\vec{v} \\cdot \\vec{u}, \\vec{v} \\times \\vec{u})',
           why: 'Vector Multiplication: $\\vec v_1\\vec v_2 = (-\\vec v_1 \\cdot \\vec v_2, \\vec v_1 \\times \\vec v_2)$',
           value: (v) => qt(Q.scale(pq(-V.dot(w(v), u(v)), V.cross(w(v), u(v))), -1)),
         },
         {
           id: 'dot-cross',
+          name: '(u·v, u × v)',
           tex: '= (\\hl{\\vec{u} \\cdot \\vec{v}}, \\hl{\\vec{u} \\times \\vec{v}})',
           why: '$\\vec v \\times \\vec u = -\\vec u \\times \\vec v$',
           value: (v) => qt(pq(V.dot(u(v), w(v)), V.cross(u(v), w(v)))),
         },
         {
           id: 'polar',
+          name: '(cos θ, n sin θ)',
           tex: '= (\\hl{\\cos\\theta}, \\hl{\\vec{n}\\sin\\theta})',
           why: 'for unit vectors at angle $\\theta$: $\\vec u \\cdot \\vec v = \\cos\\theta$, $\\vec u \\times \\vec v = \\vec n \\sin\\theta$',
           value: (v) => qt(pq(Math.cos(angleUV(v)), V.scale(n(v), Math.sin(angleUV(v))))),
           assumes: NOT_PARALLEL,
         },
       ],
+      '−qᵥqᵤ',
     ),
     {
       id: 'square-root',
+      sides: ['−qᵥqᵤ', 'q² for q = (cos θ/2, n sin θ/2)'],
       tex: 'q = \\sqrt{-q_v q_u} = \\left(\\cos\\frac{\\theta}{2}, \\vec{n}\\sin\\frac{\\theta}{2}\\right)',
       why: 'halve the angle: then $q^2 = (\\cos\\theta, \\vec n \\sin\\theta) = -q_vq_u$',
       check: (v) => {
@@ -179,6 +201,7 @@ export const arcballComputingQuaternion: Derivation = {
       },
       assumes: NOT_PARALLEL,
       erratum: {
+        sides: ['−qᵥqᵤ', 'q² for the slide’s q = √(−qᵥ)√qᵤ'],
         number: 8,
         slideTex: 'q = \\sqrt{-q_v q_u} = \\hl{\\sqrt{-q_v} \\sqrt{q_u}}',
         note: 'the slide splits sqrt(−qv qu) into sqrt(−qv) sqrt(qu); correct is that sqrt(ab) ≠ sqrt(a) sqrt(b) when a and b do not commute, so that q does not square to −qv qu.',
@@ -190,17 +213,20 @@ export const arcballComputingQuaternion: Derivation = {
     },
     {
       id: 'unit-inverse',
+      sides: ['qᵤ⁻¹', '−qᵤ'],
       tex: 'q_u^{-1} = q_u^* = (0, \\vec{u})^* = (0, -\\vec{u}) = -q_u',
       why: '$N(q_u) = \\vec u \\cdot \\vec u = 1$, as $\\vec u$ is a unit vector',
       check: (v) => [qt(Q.inverse(Qu(v))), qt(Q.scale(Qu(v), -1))],
     },
     {
       id: 'turns-u-onto-v',
+      sides: ['qqᵤq⁻¹', 'qᵥ'],
       tex: 'q q_u q^{-1} = q_v',
       why: '$q$ turns $\\vec u$ about $\\vec n$ by $\\theta$, onto $\\vec v$: the object follows the cursor',
       check: (v) => [qt(act(I.sqrt(minusQvQu(v)), Qu(v))), qt(Qv(v))],
       assumes: NOT_OPPOSITE,
       erratum: {
+        sides: ['the slide’s qqᵤq', 'qᵥ'],
         number: 8,
         slideTex: 'q q_u \\hl{q} = q_v',
         note: 'the slide checks "q qu q"; correct is q qu q⁻¹ = qv (its chain through sqrt(qv) sqrt(−qu) does not hold either).',
@@ -211,6 +237,7 @@ export const arcballComputingQuaternion: Derivation = {
       },
     },
   ],
+  edgeNames: ['u = v', 'u = −v', 'u ⊥ v', 'u·v = 0.28'],
   edges: UV_EDGES,
 };
 
@@ -231,27 +258,32 @@ export const arcballVersion: Derivation = {
       [
         {
           id: 'unit-inverse',
+          name: '(0, v)(0, −u)',
           tex: 'q = q_vq_u^{-1} = (0, \\vec{v})(0, \\hl{-\\vec{u}})',
           why: '$q_u^{-1} = -q_u$ for a unit $\\vec u$',
           value: (v) => qt(Q.multiply(Qv(v), Q.fromVector(V.scale(u(v), -1)))),
         },
         {
           id: 'vector-product',
+          name: '(v·u, −v × u)',
           tex: '= (\\hl{\\vec{v} \\cdot \\vec{u}}, \\hl{-\\vec{v} \\times \\vec{u}})',
           why: 'Vector Multiplication: $\\vec v_1\\vec v_2 = (-\\vec v_1 \\cdot \\vec v_2, \\vec v_1 \\times \\vec v_2)$',
           value: (v) => qt(pq(V.dot(w(v), u(v)), V.scale(V.cross(w(v), u(v)), -1))),
         },
         {
           id: 'polar',
+          name: '(cos θ, n sin θ)',
           tex: '= (\\hl{\\cos\\theta}, \\hl{\\vec{n}\\sin\\theta})',
           why: '$-\\vec v \\times \\vec u = \\vec u \\times \\vec v = \\vec n\\sin\\theta$, with $\\theta$ the angle from $\\vec u$ to $\\vec v$',
           value: (v) => qt(pq(Math.cos(angleUV(v)), V.scale(n(v), Math.sin(angleUV(v))))),
           assumes: NOT_PARALLEL,
         },
       ],
+      'q = qᵥqᵤ⁻¹',
     ),
     {
       id: 'twice',
+      sides: ['quq⁻¹', 'u turned about n by 2θ (Rodrigues’ formula)'],
       tex: 'q\\vec{u}q^{-1} = \\vec{u} \\text{ turned about } \\vec{n} \\text{ by } \\hl{2\\theta}',
       why: 'by the Theorem, $(\\cos\\theta, \\vec n\\sin\\theta)$ turns by $2\\theta$: twice as fast as the arcball',
       check: (v) => [
@@ -262,6 +294,7 @@ export const arcballVersion: Derivation = {
     },
     {
       id: 'angle',
+      sides: ['the angle from u to quq⁻¹ about n', '2θ'],
       tex: '\\angle_{\\vec{n}}(\\vec{u}, q\\vec{u}q^{-1}) = 2\\,\\angle(\\vec{u}, \\vec{v})',
       why: 'the angle between $\\vec u$ and its image, about $\\vec n$, is twice the angle between $\\vec u$ and $\\vec v$ (mod $2\\pi$)',
       compare: 'angle',
@@ -273,6 +306,7 @@ export const arcballVersion: Derivation = {
     },
     {
       id: 'path-independent',
+      sides: ['(qₜqᵥ⁻¹)(qᵥqᵤ⁻¹)', 'qₜqᵤ⁻¹'],
       tex: '(q_tq_v^{-1})(q_vq_u^{-1}) = q_tq_u^{-1}',
       why: 'why it is useful: a drag from $\\vec u$ via $\\vec v$ to $\\vec t$ gives the same turn whatever the path',
       check: (v) => [
@@ -282,11 +316,13 @@ export const arcballVersion: Derivation = {
     },
     {
       id: 'closed-loop',
+      sides: ['(qᵤqᵥ⁻¹)(qᵥqᵤ⁻¹)', '1'],
       tex: '(q_uq_v^{-1})(q_vq_u^{-1}) = 1',
       why: 'a closed loop of the cursor brings the object back exactly',
       check: (v) => [qt(qmul(Qu(v), Q.inverse(Qv(v)), Qv(v), Q.inverse(Qu(v)))), [1, 0, 0, 0]],
     },
   ],
+  edgeNames: ['u = v = t', 'u = −v', 'u ⊥ v', 'u·v = 0.28'],
   edges: UV_EDGES.map((e, k) => ({
     ...e,
     ...[

@@ -24,18 +24,21 @@ export const complexMultiplication: Derivation = {
     [
       {
         id: 'expand',
+        name: 'a₁a₂ + a₁b₂i + b₁a₂i + b₁b₂i²',
         tex: '(a_1 + b_1i)(a_2 + b_2i) = \\hl{a_1a_2 + a_1b_2i + b_1a_2i + b_1b_2i^2}',
         why: 'multiply out: each term of the first factor times each term of the second',
         value: (v) => ct(expanded(v, iSquared())),
       },
       {
         id: 'i-squared',
+        name: 'a₁a₂ + a₁b₂i + b₁a₂i + b₁b₂(−1)',
         tex: '= a_1a_2 + a_1b_2i + b_1a_2i + b_1b_2\\hl{(-1)}',
         why: '$i^2 = -1$',
         value: (v) => ct(expanded(v, C.complex(-1, 0))),
       },
       {
         id: 'collect',
+        name: '(a₁a₂ − b₁b₂) + (a₁b₂ + b₁a₂)i',
         tex: '= \\hl{(a_1a_2 - b_1b_2) + (a_1b_2 + b_1a_2)i}',
         why: 'collect the real terms and the $i$ terms',
         value: (v) => ct(productByParts(v)),
@@ -43,6 +46,7 @@ export const complexMultiplication: Derivation = {
     ],
     '(a₁ + b₁i)(a₂ + b₂i)',
   ),
+  edgeNames: ['p₁ = p₂ = 0', 'both real', 'both imaginary', 'p₂ = 0', 'p₂ = p₁*'],
   edges: [
     edge(NAMES2, {}),
     edge(NAMES2, { a1: 1.5, a2: -2 }),
@@ -63,12 +67,15 @@ export const complexConjugation: Derivation = {
     [
       {
         id: 'definition',
+        name: 'a − bi',
         tex: '(a + bi)^* = \\hl{a - bi}',
         why: 'conjugation flips the sign of the imaginary part',
         value: (v) => ct(csum(cterm(num(v, 'a'), C1), cterm(-num(v, 'b'), CI))),
       },
       {
         id: 'product',
+        name: '(a + bi)(a − bi)',
+        fromName: '(a + bi)(a + bi)*',
         tex: '(a + bi)(a + bi)^* = (a + bi)\\hl{(a - bi)}',
         why: 'substitute the conjugate',
         from: (v) => {
@@ -84,6 +91,7 @@ export const complexConjugation: Derivation = {
       },
       {
         id: 'multiply',
+        name: '(aa − b(−b)) + (ab + (−b)a)i',
         tex: '= \\hl{(aa - b(-b)) + (ab + (-b)a)i}',
         why: 'the multiplication rule with $a_1 = a,\\ b_1 = b,\\ a_2 = a,\\ b_2 = -b$',
         value: (v) => {
@@ -93,6 +101,7 @@ export const complexConjugation: Derivation = {
       },
       {
         id: 'simplify',
+        name: 'a² + b²',
         tex: '= \\hl{a^2 + b^2}',
         why: '$ab - ba = 0$: the product is real, the squared distance from $0$',
         value: (v) => {
@@ -103,5 +112,6 @@ export const complexConjugation: Derivation = {
     ],
     '(a + bi)*',
   ),
+  edgeNames: ['a = b = 0', 'b = 0', 'a = 0'],
   edges: [edge(['a', 'b'], {}), edge(['a', 'b'], { a: 2 }), edge(['a', 'b'], { b: -1.5 })],
 };

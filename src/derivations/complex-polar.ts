@@ -34,6 +34,7 @@ export const polarMultiplication: Derivation = {
       [
         {
           id: 'product',
+          name: '(a₁a₂ − b₁b₂) + (a₁b₂ + b₁a₂)i',
           tex: 'p_3 = p_1p_2 = (a_1 + b_1i)(a_2 + b_2i) = \\hl{(a_1a_2 - b_1b_2) + (a_1b_2 + b_1a_2)i}',
           why: 'multiply (Complex Operations); so $a_3 = a_1a_2 - b_1b_2,\\ b_3 = a_1b_2 + b_1a_2$',
           value: (v) => ct(productByParts(v)),
@@ -46,6 +47,7 @@ export const polarMultiplication: Derivation = {
       [
         {
           id: 'r3',
+          name: '√(a₃² + b₃²)',
           tex: 'r_3 = \\hl{\\sqrt{a_3^2 + b_3^2}}',
           why: 'the length of $p_3$ (Spatial Interpretation)',
           value: (v) => {
@@ -55,6 +57,7 @@ export const polarMultiplication: Derivation = {
         },
         {
           id: 'substitute',
+          name: '√((a₁a₂ − b₁b₂)² + (a₁b₂ + b₁a₂)²)',
           tex: '= \\sqrt{(\\hl{a_1a_2 - b_1b_2})^2 + (\\hl{a_1b_2 + b_1a_2})^2}',
           why: 'substitute $a_3$ and $b_3$',
           value: (v) => {
@@ -64,6 +67,7 @@ export const polarMultiplication: Derivation = {
         },
         {
           id: 'expand',
+          name: '√(a₁²a₂² − 2a₁a₂b₁b₂ + … + a₂²b₁²)',
           tex: '= \\sqrt{\\hl{a_1^2a_2^2 - 2a_1a_2b_1b_2 + b_1^2b_2^2 + a_1^2b_2^2 + 2a_1a_2b_1b_2 + a_2^2b_1^2}}',
           why: 'expand both squares',
           value: (v) => {
@@ -80,6 +84,7 @@ export const polarMultiplication: Derivation = {
         },
         {
           id: 'cancel',
+          name: '√(a₁²a₂² + b₁²b₂² + a₁²b₂² + a₂²b₁²)',
           tex: '= \\sqrt{a_1^2a_2^2 + b_1^2b_2^2 + a_1^2b_2^2 + a_2^2b_1^2}',
           why: 'the $\\mp 2a_1a_2b_1b_2$ terms cancel',
           value: (v) => {
@@ -91,6 +96,7 @@ export const polarMultiplication: Derivation = {
         },
         {
           id: 'reorder',
+          name: '√(a₁²a₂² + a₁²b₂² + b₁²a₂² + b₂²b₁²)',
           tex: '= \\sqrt{a_1^2a_2^2 + \\hl{a_1^2b_2^2 + b_1^2a_2^2} + b_2^2b_1^2}',
           why: 'reorder: the $a_1^2$ terms first, then the $b_1^2$ terms',
           value: (v) => {
@@ -102,6 +108,7 @@ export const polarMultiplication: Derivation = {
         },
         {
           id: 'factor-each',
+          name: '√(a₁²(a₂² + b₂²) + b₁²(a₂² + b₂²))',
           tex: '= \\sqrt{\\hl{a_1^2(a_2^2 + b_2^2) + b_1^2(a_2^2 + b_2^2)}}',
           why: 'factor $a_1^2$ out of the first pair, $b_1^2$ out of the second',
           value: (v) => {
@@ -111,6 +118,7 @@ export const polarMultiplication: Derivation = {
         },
         {
           id: 'factor',
+          name: '√((a₁² + b₁²)(a₂² + b₂²))',
           tex: '= \\sqrt{\\hl{(a_1^2 + b_1^2)(a_2^2 + b_2^2)}}',
           why: 'factor out the common $(a_2^2 + b_2^2)$',
           value: (v) => {
@@ -120,6 +128,7 @@ export const polarMultiplication: Derivation = {
         },
         {
           id: 'split-root',
+          name: '√(a₁² + b₁²)·√(a₂² + b₂²)',
           tex: '= \\hl{\\sqrt{(a_1^2 + b_1^2)}\\sqrt{(a_2^2 + b_2^2)}}',
           why: '$\\sqrt{xy} = \\sqrt{x}\\sqrt{y}$ for $x, y \\geq 0$',
           value: (v) => {
@@ -137,6 +146,17 @@ export const polarMultiplication: Derivation = {
       ],
       'r₃',
     ),
+  ],
+  edgeNames: [
+    'p₁ = p₂ = 0',
+    'p₁ = 0',
+    'a₃ = 0',
+    'a₁ = 0',
+    'a₂ = 0',
+    'a₁ < 0',
+    'a₁, a₂ < 0',
+    'both real',
+    'θ₁, θ₂ near π',
   ],
   edges: [edge(NAMES, {}), ...edges],
 };
@@ -171,11 +191,13 @@ export const whatAboutTheta: Derivation = {
     [
       {
         id: 'start',
+        name: 'atan2(b₃, a₃)',
         tex: '\\theta_3 = \\hl{\\operatorname{atan2}(b_3, a_3)}',
         why: 'the angle of $p_3$; $\\operatorname{atan2}$ reads the quadrant from the signs of $a_3$ and $b_3$, where $\\arctan(b_3/a_3)$ sees only $b_3/a_3$',
         compare: 'angle',
         value: (v) => Math.atan2(p3(v).im, p3(v).re),
         slide: {
+          name: 'arctan(b/a) of p₁, p₂, p₃',
           number: 9,
           slideTex:
             '\\theta = \\hl{\\arctan\\left(\\frac{b}{a}\\right)} \\text{ for } p_1,\\ p_2 \\text{ and } p_3',
@@ -186,12 +208,14 @@ export const whatAboutTheta: Derivation = {
             '$\\theta_3 = \\theta_1 + \\theta_2$ holds modulo $2\\pi$.',
           // The slide's angles of p1, p2, p3 against the points' true angles: they differ by π where a < 0.
           from: (v) => [p1(v), p2(v), p3(v)].map(theta),
-          fromName: 'the angles of p₁, p₂, p₃',
+          fromName: 'θ₁, θ₂, θ₃ by atan2',
           value: (v) => [p1(v), p2(v), p3(v)].map(slideTheta),
         },
       },
       {
         id: 'tangent',
+        name: '(a₁b₂ + a₂b₁)/(a₁a₂ − b₁b₂)',
+        fromName: 'tan θ₃',
         tex: '\\tan\\theta_3 = \\hl{\\frac{b_3}{a_3}} = \\frac{\\hl{a_1b_2 + a_2b_1}}{\\hl{a_1a_2 - b_1b_2}}',
         why: '$\\tan\\theta = b/a$ in every quadrant ($\\tan$ repeats every $\\pi$); substitute $a_3$ and $b_3$ (Polar Multiplication)',
         from: (v) => Math.tan(theta(p3(v))),
@@ -203,6 +227,7 @@ export const whatAboutTheta: Derivation = {
       },
       {
         id: 'divide',
+        name: 'the fraction with top and bottom over a₁a₂',
         tex:
           '= \\frac{\\hl{\\frac{a_1b_2}{a_1a_2}} + \\hl{\\frac{a_2b_1}{a_1a_2}}}' +
           '{\\hl{\\frac{a_1a_2}{a_1a_2}} - \\hl{\\frac{b_1b_2}{a_1a_2}}}',
@@ -216,6 +241,7 @@ export const whatAboutTheta: Derivation = {
       },
       {
         id: 'cancel',
+        name: '(b₂/a₂ + b₁/a₁)/(1 − (b₁/a₁)(b₂/a₂))',
         tex: '= \\frac{\\hl{\\frac{b_2}{a_2}} + \\hl{\\frac{b_1}{a_1}}}{\\hl{1} - \\hl{\\frac{b_1}{a_1} \\frac{b_2}{a_2}}}',
         why: 'cancel $a_1$ or $a_2$ in each fraction',
         assumes: bothNonZero,
@@ -226,6 +252,7 @@ export const whatAboutTheta: Derivation = {
       },
       {
         id: 'tangents',
+        name: '(tan θ₁ + tan θ₂)/(1 − tan θ₁ tan θ₂)',
         tex: '= \\frac{\\hl{\\tan\\theta_1} + \\hl{\\tan\\theta_2}}{1 - \\hl{\\tan\\theta_1 \\tan\\theta_2}}',
         why: '$\\tan\\theta = b/a$ for $p_1$ and $p_2$ too',
         assumes: bothNonZero,
@@ -237,6 +264,7 @@ export const whatAboutTheta: Derivation = {
       },
       {
         id: 'addition',
+        name: 'tan(θ₁ + θ₂)',
         tex: '= \\hl{\\tan(\\theta_1 + \\theta_2)}',
         why: 'the tangent addition formula; equal tangents still leave $\\theta_3 = \\theta_1 + \\theta_2 + k\\pi$ open',
         assumes: bothNonZero,
@@ -244,6 +272,8 @@ export const whatAboutTheta: Derivation = {
       },
       {
         id: 'polar',
+        name: 'r₁r₂(cos(θ₁ + θ₂) + i sin(θ₁ + θ₂))',
+        fromName: 'p₃',
         tex: 'p_3 = \\hl{r_1r_2\\bigl(\\cos(\\theta_1 + \\theta_2) + i\\sin(\\theta_1 + \\theta_2)\\bigr)}',
         why:
           'with $a = r\\cos\\theta,\\ b = r\\sin\\theta$: $a_3 = a_1a_2 - b_1b_2 = r_1r_2\\cos(\\theta_1 + \\theta_2)$ and ' +
@@ -256,6 +286,8 @@ export const whatAboutTheta: Derivation = {
       },
       {
         id: 'sum',
+        name: 'θ₁ + θ₂',
+        fromName: 'θ₃ = atan2(b₃, a₃)',
         tex: '\\theta_3 = \\operatorname{atan2}(b_3, a_3) = \\hl{\\theta_1 + \\theta_2} \\pmod{2\\pi}',
         why: '$r_1r_2 > 0$, so $a_3$ and $b_3$ have the signs of $\\cos$ and $\\sin$ of $\\theta_1 + \\theta_2$: that settles $k$, up to whole turns',
         compare: 'angle',
@@ -266,6 +298,8 @@ export const whatAboutTheta: Derivation = {
         from: (v) => theta(p3(v)),
         value: thetaSum,
         slide: {
+          name: 'θ₁ + θ₂',
+          fromName: 'arctan(tan(θ₁ + θ₂))',
           number: 9,
           slideTex:
             '\\theta_3 = \\arctan(\\tan(\\theta_1 + \\theta_2)) = \\hl{\\theta_1 + \\theta_2}',
@@ -282,5 +316,15 @@ export const whatAboutTheta: Derivation = {
     ],
     'θ₃',
   ),
+  edgeNames: [
+    'p₁ = 0',
+    'a₃ = 0',
+    'a₁ = 0',
+    'a₂ = 0',
+    'a₁ < 0',
+    'a₁, a₂ < 0',
+    'both real',
+    'θ₁, θ₂ near π',
+  ],
   edges,
 };

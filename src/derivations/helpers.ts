@@ -16,8 +16,10 @@ export interface SlideLine {
   readonly value: LineValue;
   /** The left side to compare with, when it is not the step's own (e.g. a tuple of several angles). */
   readonly from?: LineValue;
-  /** What `from` is called in the check line. */
+  /** What `from` is called in the check line (plain text, e.g. 'θ₁, θ₂, θ₃'). */
   readonly fromName?: string;
+  /** What the slide's line is called in the check line, in its own terms (e.g. 'arctan(b/a) of each'). */
+  readonly name: string;
   /** The reason as the slide's line has it, where the line's own `why` does not fit it. */
   readonly why?: string;
 }
@@ -34,9 +36,9 @@ export interface ChainLine {
   readonly assumes?: Assumption;
   readonly slide?: SlideLine;
   readonly components?: readonly string[];
-  /** What this line's value is called in the checks (plain text, e.g. 'r₁r₂'); else "this line". */
-  readonly name?: string;
-  /** What `from` is called, when the line has one; else "the claim". */
+  /** What this line's value is called in the checks, in its own terms (plain text, e.g. 'r₁r₂', '√(a₃² + b₃²)'). */
+  readonly name: string;
+  /** What `from` is called, when the line has one (plain text, e.g. 'tan θ₃'). */
   readonly fromName?: string;
 }
 
@@ -44,26 +46,23 @@ export interface ChainLine {
  * The steps of a chain start = line₀ = line₁ = …: step 0 compares `start` (the claim's left side,
  * computed with src/math, called `startName` in the checks) with line₀; step k compares line k−1
  * with line k, or `from` with line k where a line starts a new claim. So each step checks exactly
- * the equality it adds, and its check line says which two: "the line before = this line".
+ * the equality it adds, and its check line names the two by the lines' names: "r₃ = 4.7698 and
+ * √(a₃² + b₃²) = 4.7698".
  */
-export function chain(
-  start: LineValue,
-  lines: readonly ChainLine[],
-  startName = 'computed directly',
-): Step[] {
+export function chain(start: LineValue, lines: readonly ChainLine[], startName: string): Step[] {
   return lines.map((line, k) => {
     const left = line.from ?? (k === 0 ? start : lines[k - 1]!.value);
     const leftName = line.from
       ? (line.fromName ?? 'the claim')
       : k === 0
         ? startName
-        : (lines[k - 1]!.name ?? 'the line before');
+        : lines[k - 1]!.name;
     const step: { -readonly [K in keyof Step]: Step[K] } = {
       id: line.id,
       tex: line.tex,
       why: line.why,
       check: (v) => [left(v), line.value(v)],
-      sides: [leftName, line.name ?? 'this line'],
+      sides: [leftName, line.name],
     };
     if (line.compare) step.compare = line.compare;
     if (line.assumes) step.assumes = line.assumes;
@@ -75,9 +74,9 @@ export function chain(
         slideTex: s.slideTex,
         note: s.note,
         check: (v) => [(s.from ?? left)(v), s.value(v)],
+        sides: [s.from ? (s.fromName ?? 'the correct values') : leftName, s.name],
       };
       if (s.why) erratum.why = s.why;
-      if (s.from) erratum.sides = [s.fromName ?? 'the correct values', 'the slide’s line'];
       step.erratum = erratum;
     }
     return step;

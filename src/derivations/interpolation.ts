@@ -67,12 +67,14 @@ export const exponentialSolution: Derivation = {
   steps: [
     {
       id: 'n-copies',
+      sides: ['r…r p r⁻¹…r⁻¹, n copies each', 'qpq⁻¹'],
       tex: COPIES_TEX,
       why: 'what we want: $n$ applications of $r$ add up to $q$ (here with $r = \\sqrt[n]{q}$)',
       check: (v) => [qt(nCopies(rootR(v), n(v), P(v))), sandwich(v)],
     },
     {
       id: 'powers',
+      sides: ['rⁿp(r⁻¹)ⁿ', 'qpq⁻¹'],
       tex: 'r^n p (r^{-1})^n = qpq^{-1}',
       why: 'associativity: group the $n$ copies into powers',
       check: (v) => [
@@ -82,12 +84,14 @@ export const exponentialSolution: Derivation = {
     },
     {
       id: 'root',
+      sides: ['rⁿ for r = ⁿ√q', 'q'],
       tex: 'r = \\sqrt[n]{q}',
       why: 'it is enough that $r^n = q$, since then $(r^{-1})^n = (r^n)^{-1} = q^{-1}$',
       check: (v) => [qt(power(rootR(v), n(v))), qt(q(v))],
     },
     {
       id: 'exp-log',
+      sides: ['ⁿ√q and exp(log q / n)', 'exp(log q / n) and (cos θ/n, v sin θ/n)'],
       tex: '\\sqrt[n]{q} = \\exp\\left(\\tfrac{1}{n} \\log q\\right) = \\left(\\cos \\frac{\\theta}{n}, \\vec{v} \\sin \\frac{\\theta}{n}\\right)',
       why: 'the "messy" part: $\\log q = (0, \\theta\\vec v)$ for a unit $q$ with $-\\pi \\leq \\theta \\leq \\pi$',
       check: (v) => {
@@ -99,6 +103,7 @@ export const exponentialSolution: Derivation = {
       },
     },
   ],
+  edgeNames: ['θ = 0', 'n = 1', 'θ = π', 'θ = −π', 'n = 100, p = 0'],
   edges: EDGES,
 };
 
@@ -113,6 +118,7 @@ export const interpolationHack: Derivation = {
   steps: [
     {
       id: 'r',
+      sides: ['(cos θ/n, v sin θ/n) and |r|²', '1/n of q’s turn and 1'],
       tex: 'r = \\left(\\cos \\frac{\\theta}{n}, \\vec{v} \\sin \\frac{\\theta}{n} \\right)',
       why: 'a unit quaternion with the same axis and $1/n$ of the angle; it needs $\\theta$, from trig. functions or tables',
       components: ['w', 'x', 'y', 'z', '|r|²'],
@@ -126,6 +132,7 @@ export const interpolationHack: Derivation = {
       [
         {
           id: 'de-moivre',
+          name: '(cos n(θ/n), v sin n(θ/n))',
           tex: 'r^n = \\left(\\cos \\hl{n}\\frac{\\theta}{n}, \\vec{v} \\sin \\hl{n}\\frac{\\theta}{n} \\right)',
           why: 'powers of $(\\cos\\phi, \\vec v\\sin\\phi)$ add angles, as for complex numbers, since $\\vec v\\vec v = -1$',
           value: (v) =>
@@ -138,6 +145,7 @@ export const interpolationHack: Derivation = {
         },
         {
           id: 'q',
+          name: '(cos θ, v sin θ) = q',
           tex: '= (\\cos \\theta, \\vec{v} \\sin \\theta) = q',
           why: '$n \\cdot \\theta/n = \\theta$',
           value: (v) => qt(q(v)),
@@ -147,10 +155,12 @@ export const interpolationHack: Derivation = {
     ),
     {
       id: 'n-copies',
+      sides: ['r…r p r⁻¹…r⁻¹, n copies each', 'qpq⁻¹'],
       tex: COPIES_TEX,
       why: "so applying $r$ $n$ times applies $q$: we're done",
       check: (v) => [qt(nCopies(hackR(v), n(v), P(v))), sandwich(v)],
     },
   ],
+  edgeNames: ['θ = 0', 'n = 1', 'θ = π', 'θ = −π', 'n = 100, p = 0'],
   edges: EDGES,
 };

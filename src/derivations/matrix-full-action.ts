@@ -79,6 +79,7 @@ export const fullAction: Derivation = {
     [
       {
         id: 'two-matrices',
+        name: 'L(q)(R(q⁻¹)p)',
         tex: `qpq^{-1} = ${L_TEX} \\left(${R_TEX} ${P_TEX} \\right)`,
         why: '$qpq^{-1} = q(pq^{-1})$: Right-Multiplication first, then Left-Multiplication',
         value: (v) => [
@@ -87,6 +88,7 @@ export const fullAction: Derivation = {
       },
       {
         id: 'associate',
+        name: '(L(q)R(q⁻¹))p',
         tex: `= \\hl{\\left(${L_TEX} ${R_TEX} \\right)} ${P_TEX}`,
         why: 'matrix multiplication is associative',
         value: (v) => [
@@ -95,12 +97,14 @@ export const fullAction: Derivation = {
       },
       {
         id: 'multiply',
+        name: 'the matrix with w² + x² − y² − z², … times p',
         tex: `= \\hl{${SQUARES_TEX}} ${P_TEX}`,
         why: 'multiply the matrices out; the corner $w^2 + x^2 + y^2 + z^2 = 1$',
         value: (v) => [...M4.apply(squaresForm(q(v)), pVec(v))],
       },
       {
         id: 'unit',
+        name: 'the matrix with 1 − 2(y² + z²), … times p',
         tex: `= \\hl{${UNIT_TEX}} ${P_TEX}`,
         why: '$w^2 = 1 - x^2 - y^2 - z^2$ for a unit $q$, so $w^2 + x^2 - y^2 - z^2 = 1 - 2(y^2 + z^2)$',
         value: (v) => [...M4.apply(unitForm(q(v)), pVec(v))],
@@ -108,6 +112,7 @@ export const fullAction: Derivation = {
     ],
     'qpq⁻¹',
   ),
+  edgeNames: ['q = 1', 'q = −1', 'q = i', '90° about z'],
   edges: [
     { ...quatEdge('q', 1, 0, 0, 0), px: 1, py: 2, pz: 3, pw: 1 },
     { ...quatEdge('q', -1, 0, 0, 0), px: 1, py: 2, pz: 3, pw: 1 },

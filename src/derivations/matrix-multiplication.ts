@@ -44,12 +44,14 @@ export const leftMultiplication: Derivation = {
     [
       {
         id: 'sums',
+        name: '(xi + yj + zk + w)(px i + py j + pz k + pw)',
         tex: 'qp = (xi + yj + zk + w) * (p_x i + p_y j + p_z k + p_w)',
         why: 'write both as sums; the point $p = (p_x, p_y, p_z, p_w)$ has $w$ last ("Quaternion to Matrix")',
         value: (v) => h(Q.multiply(sumOf(Q_TERMS, v), sumOf(P_TERMS, v))),
       },
       {
         id: 'expand',
+        name: 'the 16 products xi·pxi + xi·pyj + … + w·pw',
         tex:
           '= ' +
           hlRows(
@@ -71,6 +73,7 @@ export const leftMultiplication: Derivation = {
       },
       {
         id: 'scalars-out',
+        name: 'the 16 terms scalars first, x·px i² + x·py ij + …',
         tex:
           '= ' +
           rows(
@@ -90,6 +93,7 @@ export const leftMultiplication: Derivation = {
       },
       {
         id: 'units',
+        name: 'the 16 terms with i², ij, … worked out',
         tex:
           '= ' +
           rows(
@@ -109,6 +113,7 @@ export const leftMultiplication: Derivation = {
       },
       {
         id: 'collect',
+        name: 'the four sums (w·px − z·py + y·pz + x·pw)i + …',
         tex:
           '= ' +
           hlRows([
@@ -131,6 +136,7 @@ export const leftMultiplication: Derivation = {
       },
       {
         id: 'matrix',
+        name: 'L(q)p',
         tex: '= \\hl{' + matrixTex(L_MATRIX) + '}',
         why: 'the same four sums, as a matrix $L(q)$ times the column $p$',
         value: (v) => [...M4.apply(entries(L_MATRIX, v), pVec(v))],
@@ -138,6 +144,7 @@ export const leftMultiplication: Derivation = {
     ],
     'qp',
   ),
+  edgeNames: ['q = 1', 'q = 0', 'q = i, p = 1', 'p a vector'],
   edges: [
     { ...quatEdge('q', 1, 0, 0, 0), px: 1, py: 2, pz: 3, pw: 1 },
     { ...quatEdge('q', 0, 0, 0, 0), px: 1, py: 2, pz: 3, pw: 1 },
@@ -170,10 +177,12 @@ export const rightMultiplication: Derivation = {
     [
       {
         id: 'sums',
+        name: '(px i + py j + pz k + pw)(−xi − yj − zk + w)',
         tex: 'pq^{-1} = (p_x i + p_y j + p_z k + p_w) * (-xi - yj - zk + w)',
         why: '$q^{-1} = q^* = (w, -x, -y, -z)$ for a unit $q$',
         value: (v) => h(Q.multiply(sumOf(P_TERMS, v), sumOf(QINV_TERMS, v))),
         slide: {
+          name: 'p times the slide’s (xi − yj − zk + w)',
           number: 5,
           slideTex: 'pq^{-1} = (p_x i + p_y j + p_z k + p_w) * (\\hl{xi} - yj - zk + w)',
           note: 'the slide writes q⁻¹ as (xi − yj − zk + w); correct is q⁻¹ = q* = (−xi − yj − zk + w) for a unit q (its own next line already uses −x).',
@@ -182,6 +191,7 @@ export const rightMultiplication: Derivation = {
       },
       {
         id: 'expand',
+        name: 'the 16 products −pxi·xi − pxi·yj − … + pw·w',
         tex:
           '= ' +
           hlRows(
@@ -207,6 +217,7 @@ export const rightMultiplication: Derivation = {
       },
       {
         id: 'scalars-out',
+        name: 'the 16 terms scalars first, −px·x i² − px·y ij − …',
         tex:
           '= ' +
           rows(
@@ -230,6 +241,7 @@ export const rightMultiplication: Derivation = {
       },
       {
         id: 'units',
+        name: 'the 16 terms with i², ij, … worked out',
         tex:
           '= ' +
           rows(
@@ -249,6 +261,7 @@ export const rightMultiplication: Derivation = {
       },
       {
         id: 'collect',
+        name: 'the four sums (w·px − z·py + y·pz − x·pw)i + …',
         tex:
           '= ' +
           hlRows([
@@ -260,6 +273,7 @@ export const rightMultiplication: Derivation = {
         why: 'collect the $i$, $j$, $k$ and $1$ terms',
         value: (v) => collectR(v, false),
         slide: {
+          name: 'the slide’s four sums, the k sum ending + w·pw',
           number: 5,
           slideTex:
             '= ' +
@@ -275,6 +289,7 @@ export const rightMultiplication: Derivation = {
       },
       {
         id: 'matrix',
+        name: 'R(q⁻¹)p',
         tex: '= \\hl{' + matrixTex(R_MATRIX) + '}',
         why: 'the same four sums, as a matrix $R(q^{-1})$ times the column $p$',
         value: (v) => [...M4.apply(entries(R_MATRIX, v), pVec(v))],
@@ -282,6 +297,7 @@ export const rightMultiplication: Derivation = {
     ],
     'pq⁻¹',
   ),
+  edgeNames: ['q = 1', 'q = i, p = 1', 'q = k', 'p a vector'],
   edges: [
     { ...quatEdge('q', 1, 0, 0, 0), px: 1, py: 2, pz: 3, pw: 1 },
     { ...quatEdge('q', 0, 1, 0, 0), px: 0, py: 0, pz: 0, pw: 1 },

@@ -53,6 +53,8 @@ function component(
 ): Derivation['steps'][number] {
   const diff = (v: Inputs): number => a(v, r1, c1) - a(v, r2, c2);
   const top = `a_{${r1}${c1}} - a_{${r2}${c2}}`;
+  const sub = (n: number): string => '₀₁₂₃₄₅₆₇₈₉'[n]!;
+  const topText = `a${sub(r1)}${sub(c1)} − a${sub(r2)}${sub(c2)}`;
   // The caption says what the line does, in each version: the slide's line divides by 2w.
   const why = (k: 2 | 4): string =>
     id === 'x' ? `divide by $${k}w$` : `similarly, $${top} = ${k}w${id}$, so divide by $${k}w$`;
@@ -61,7 +63,7 @@ function component(
     tex: `${id} = \\frac{${top}}{4w}`,
     why: why(4),
     check: (v) => [q(v)[id], diff(v) / (4 * wOf(v))],
-    sides: [`${id} of q`, 'this line'],
+    sides: [`${id} of q`, `(${topText})/4w`],
     assumes: W_NONZERO,
     erratum: {
       number: 6,
@@ -69,6 +71,7 @@ function component(
       why: `${why(2)}, as the slide does`,
       note: `the slide divides by $2w$; correct is $${id} = (${top})/(4w)$, since the entries are $${ENTRIES[id]}$.`,
       check: (v) => [q(v)[id], diff(v) / (2 * wOf(v))],
+      sides: [`${id} of q`, `the slide’s (${topText})/2w`],
     },
   };
 }
@@ -88,13 +91,14 @@ export const matrixToQuaternion: Derivation = {
       why: 'the matrix of the Full Action, $L(q)R(q^{-1})$, for a unit $q$',
       check: (v) => [[...R(v)], [...unitForm(q(v))]],
       matrix: 4,
-      sides: ['L(q)R(q⁻¹)', 'the matrix in w, x, y, z'],
+      sides: ['R = L(q)R(q⁻¹)', 'R written in w, x, y, z'],
     },
     ...chain(
       trace1,
       [
         {
           id: 'trace',
+          name: '1 − 2(y² + z²) + 1 − 2(x² + z²) + 1 − 2(x² + y²) + 1',
           tex: 'a_{11} + a_{22} + a_{33} + 1 = 1 - 2(y^2 + z^2) + 1 - 2(x^2 + z^2) + 1 - 2(x^2 + y^2) + 1',
           why: 'read the diagonal of $R$',
           value: (v) => {
@@ -104,6 +108,7 @@ export const matrixToQuaternion: Derivation = {
         },
         {
           id: 'collect',
+          name: '4(1 − x² − y² − z²)',
           tex: '= \\hl{4(1 - x^2 - y^2 - z^2)}',
           why: 'each square appears twice',
           value: (v) => {
@@ -113,6 +118,7 @@ export const matrixToQuaternion: Derivation = {
         },
         {
           id: 'four-w-squared',
+          name: '4w²',
           tex: '= 4(\\hl{w^2})',
           why: '$w^2 + x^2 + y^2 + z^2 = 1$',
           value: (v) => 4 * q(v).w ** 2,
@@ -122,6 +128,7 @@ export const matrixToQuaternion: Derivation = {
     ),
     {
       id: 'w',
+      sides: ['w of q', '½√(a₁₁ + a₂₂ + a₃₃ + 1)'],
       tex: 'w = \\frac{1}{2} \\sqrt{a_{11} + a_{22} + a_{33} + 1}',
       why: 'take the root $w \\geq 0$: $q$ and $-q$ give the same $R$',
       check: (v) => [q(v).w, wOf(v)],
@@ -131,6 +138,7 @@ export const matrixToQuaternion: Derivation = {
       [
         {
           id: 'x-difference',
+          name: '2(yz + wx) − 2(yz − wx)',
           tex: 'a_{32} - a_{23} = 2(yz + wx) - 2(yz - wx)',
           why: 'read the entries of $R$',
           value: (v) => {
@@ -138,6 +146,7 @@ export const matrixToQuaternion: Derivation = {
             return 2 * (y * z + w * x) - 2 * (y * z - w * x);
           },
           slide: {
+            name: 'the slide’s (yz + wx) − (yz − wx)',
             number: 6,
             slideTex: 'a_{32} - a_{23} = (yz + wx) - (yz - wx)',
             note: 'the slide drops the factor $2$ of the entries $2(yz + wx)$ and $2(yz - wx)$; correct is $a_{32} - a_{23} = 2(yz + wx) - 2(yz - wx)$.',
@@ -149,10 +158,12 @@ export const matrixToQuaternion: Derivation = {
         },
         {
           id: 'x-product',
+          name: '4wx',
           tex: '= \\hl{4wx}',
           why: 'the $yz$ terms cancel',
           value: (v) => 4 * q(v).w * q(v).x,
           slide: {
+            name: 'the slide’s 2wx',
             number: 6,
             slideTex: '= 2wx',
             note: 'the slide has $a_{32} - a_{23} = 2wx$; correct is $4wx$.',
@@ -167,6 +178,7 @@ export const matrixToQuaternion: Derivation = {
     component('z', [2, 1, 1, 2]),
     {
       id: 'robust',
+      sides: ['q', '±q by Shepperd’s method'],
       tex:
         '\\begin{aligned} &\\text{near } w = 0 \\text{, start from the largest of:} \\\\ ' +
         '&4w^2 = 1 + a_{11} + a_{22} + a_{33}, \\quad 4x^2 = 1 + a_{11} - a_{22} - a_{33}, \\\\ ' +
@@ -181,6 +193,7 @@ export const matrixToQuaternion: Derivation = {
       },
     },
   ],
+  edgeNames: ['q = 1', 'q = i', 'w = 0', 'w = 0.001', 'w = 10⁻⁷', 'q = ½(1, 1, 1, 1)'],
   edges: [
     quatEdge('q', 1, 0, 0, 0),
     quatEdge('q', 0, 1, 0, 0),

@@ -52,12 +52,14 @@ export const quaternionMultiplication: Derivation = {
     [
       {
         id: 'claim',
+        name: '(a₁ + b₁i + c₁j + d₁k)(a₂ + b₂i + c₂j + d₂k)',
         tex: 'q_1 q_2 = \\hl{(a_1 + b_1i + c_1j + d_1k)(a_2 + b_2i + c_2j + d_2k)}',
         why: 'write each quaternion with its units, then multiply term by term',
         value: (v) => qt(termByTerm(q1(v), q2(v))),
       },
       {
         id: 'components',
+        name: '(a₁a₂ − b₁b₂ − c₁c₂ − d₁d₂)1 + (a₁b₂ + …)i + …',
         tex:
           '\\begin{aligned} &= \\hl{(a_1a_2 - b_1b_2 - c_1c_2 - d_1d_2)1} \\\\ &\\quad \\hl{+ (a_1b_2 + b_1a_2 + c_1d_2 - d_1c_2)i} \\\\ ' +
           '&\\quad \\hl{+ (a_1c_2 - b_1d_2 + c_1a_2 + d_1b_2)j} \\\\ &\\quad \\hl{+ (a_1d_2 + b_1c_2 - c_1b_2 + d_1a_2)k} \\end{aligned}',
@@ -72,6 +74,7 @@ export const quaternionMultiplication: Derivation = {
     ],
     'q₁q₂',
   ),
+  edgeNames: ['q₁ = q₂ = 0', 'both real', 'a₁ = a₂ = 0', 'q₁ = q₂', 'i times j'],
   edges: [
     edge(Q_NAMES, {}),
     edge(Q_NAMES, { a1: 1.5, a2: -0.5 }), // both real
@@ -112,12 +115,14 @@ export const vectorMultiplication: Derivation = {
     [
       {
         id: 'claim',
+        name: '(0 + x₁i + y₁j + z₁k)(0 + x₂i + y₂j + z₂k)',
         tex: '\\vec v_1 \\vec v_2 = \\hl{(0 + x_1i + y_1j + z_1k)(0 + x_2i + y_2j + z_2k)}',
         why: 'a vector is the quaternion $(0, \\vec v)$: multiply term by term',
         value: (v) => qt(termByTerm(Q.fromVector(v1(v)), Q.fromVector(v2(v)))),
       },
       {
         id: 'components',
+        name: '(0 − x₁x₂ − y₁y₂ − z₁z₂) + (0 + 0 + y₁z₂ − z₁y₂)i + …',
         tex:
           '\\begin{aligned} &= \\hl{(0 - x_1x_2 - y_1y_2 - z_1z_2)} \\\\ &\\quad \\hl{+ (0 + 0 + y_1z_2 - z_1y_2)i} \\\\ ' +
           '&\\quad \\hl{+ (0 - x_1z_2 + 0 + z_1x_2)j} \\\\ &\\quad \\hl{+ (0 + x_1y_2 - y_1x_2 + 0)k} \\end{aligned}',
@@ -129,6 +134,7 @@ export const vectorMultiplication: Derivation = {
           0 + x1 * y2 - y1 * x2 + 0,
         ],
         slide: {
+          name: 'the slide’s (… − 0 − z₁x₂)j (0 − x₁y₂ − …)k',
           number: 1,
           slideTex:
             '\\begin{aligned} &= (0 - x_1x_2 - y_1y_2 - z_1z_2) \\\\ &\\quad (0 + 0 + y_1z_2 - z_1y_2)i \\\\ ' +
@@ -144,6 +150,7 @@ export const vectorMultiplication: Derivation = {
       },
       {
         id: 'simplify',
+        name: '(−x₁x₂ − y₁y₂ − z₁z₂) + (y₁z₂ − z₁y₂)i + …',
         tex:
           '\\begin{aligned} &= (\\hl{-x_1x_2 - y_1y_2 - z_1z_2}) \\\\ &\\quad + (\\hl{y_1z_2 - z_1y_2})i \\\\ ' +
           '&\\quad + (\\hl{-x_1z_2 + z_1x_2})j \\\\ &\\quad + (\\hl{x_1y_2 - y_1x_2})k \\end{aligned}',
@@ -155,6 +162,7 @@ export const vectorMultiplication: Derivation = {
           x1 * y2 - y1 * x2,
         ],
         slide: {
+          name: 'the slide’s (−x₁x₂ − y₂y₂ − z₁z₂) + …',
           number: 1,
           slideTex:
             '\\begin{aligned} &= (-x_1x_2 - y_2y_2 - z_1z_2) \\\\ &\\quad + (y_1z_2 - z_1y_2)i \\\\ ' +
@@ -171,6 +179,7 @@ export const vectorMultiplication: Derivation = {
       },
       {
         id: 'dot-cross',
+        name: '(−v₁·v₂, v₁ × v₂)',
         tex: '= \\hl{(-\\vec v_1 \\cdot \\vec v_2, \\vec v_1 \\times \\vec v_2)}',
         why: 'the scalar is minus the dot product, the vector part the cross product',
         value: (v) => {
@@ -181,6 +190,7 @@ export const vectorMultiplication: Derivation = {
     ],
     'v₁v₂',
   ),
+  edgeNames: ['v₁ = v₂ = 0', 'v₁ ⊥ v₂', 'v₁ = v₂', 'v₁ ∥ v₂', 'v₂ = 0'],
   edges: [
     edge(V_NAMES, {}),
     edge(V_NAMES, { x1: 1, y2: 1 }), // perpendicular: v1 v2 = v1 × v2
@@ -218,12 +228,14 @@ export const moreMultiplication: Derivation = {
     [
       {
         id: 'claim',
+        name: '(w₁, v₁)(w₂, v₂)',
         tex: 'q_1 q_2 = \\hl{(w_1, \\vec v_1)(w_2, \\vec v_2)}',
         why: 'write each quaternion as (scalar, vector)',
         value: (v) => qt(Q.multiply(pair(w1(v), v1(v)), pair(w2(v), v2(v)))),
       },
       {
         id: 'split',
+        name: '((w₁, 0) + (0, v₁))((w₂, 0) + (0, v₂))',
         tex: '= \\left(\\hl{(w_1, \\vec 0) + (0, \\vec v_1)}\\right)\\left(\\hl{(w_2, \\vec 0) + (0, \\vec v_2)}\\right)',
         why: 'a quaternion is its scalar plus its vector',
         value: (v) =>
@@ -236,6 +248,7 @@ export const moreMultiplication: Derivation = {
       },
       {
         id: 'distribute',
+        name: '(w₁, 0)(w₂, 0) + (w₁, 0)(0, v₂) + … + (0, v₁)(0, v₂)',
         tex: '= \\hl{(w_1, \\vec 0)(w_2, \\vec 0) + (w_1, \\vec 0)(0, \\vec v_2) + (0, \\vec v_1)(w_2, \\vec 0) + (0, \\vec v_1)(0, \\vec v_2)}',
         why: 'distributivity (Properties)',
         value: (v) => {
@@ -250,6 +263,7 @@ export const moreMultiplication: Derivation = {
       },
       {
         id: 'each-product',
+        name: '(w₁w₂, 0) + (0, w₁v₂) + (0, w₂v₁) + (−v₁·v₂, v₁ × v₂)',
         tex:
           '= \\hl{(w_1 w_2, \\vec 0)} + \\left(\\hl{(0, w_1 \\vec v_2)} + \\hl{(0, w_2 \\vec v_1)} + ' +
           '\\hl{(-\\vec v_1 \\cdot \\vec v_2, \\vec v_1 \\times \\vec v_2)}\\right)',
@@ -266,6 +280,7 @@ export const moreMultiplication: Derivation = {
       },
       {
         id: 'collect',
+        name: '(w₁w₂ − v₁·v₂, v₁ × v₂ + w₁v₂ + w₂v₁)',
         tex: '= \\hl{(w_1 w_2 - \\vec v_1 \\cdot \\vec v_2, \\vec v_1 \\times \\vec v_2 + w_1 \\vec v_2 + w_2 \\vec v_1)}',
         why: 'add the scalar parts and the vector parts',
         value: (v) =>
@@ -279,6 +294,7 @@ export const moreMultiplication: Derivation = {
     ],
     'q₁q₂',
   ),
+  edgeNames: ['q₁ = q₂ = 0', 'w₁ = 0', 'v₂ = 0', 'v₂ ∥ v₁'],
   edges: [
     edge(M_NAMES, {}),
     edge(M_NAMES, { x1: 1, y1: -2, z1: 0.5, w2: 1.5, x2: 1, y2: 1, z2: -1 }), // w1 = 0: q1 is a vector

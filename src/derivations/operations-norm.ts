@@ -32,24 +32,28 @@ export const normAndInverse: Derivation = {
     [
       {
         id: 'definition',
+        name: 'qq*',
         tex: 'N(q) = \\hl{qq^*}',
         why: 'the norm is $q$ times its conjugate, as for complex numbers',
         value: (v) => qt(Q.multiply(q(v), Q.conjugate(q(v)))),
       },
       {
         id: 'commute',
+        name: 'q*q',
         tex: '= \\hl{q^*q}',
         why: '$q$ and $q^*$ commute: both products are $(w^2 + \\vec v \\cdot \\vec v, \\vec 0)$',
         value: (v) => qt(Q.multiply(Q.conjugate(q(v)), q(v))),
       },
       {
         id: 'components',
+        name: 'w² + x² + y² + z²',
         tex: '= \\hl{w^2 + x^2 + y^2 + z^2}',
         why: 'the cross terms cancel (With Quaternions)',
         value: (v) => qt(Q.fromScalar(normOf(v))),
       },
       {
         id: 'dot',
+        name: 'w² + v·v',
         tex: '= w^2 + \\hl{\\vec v \\cdot \\vec v}',
         why: '$x^2 + y^2 + z^2 = \\vec v \\cdot \\vec v$',
         value: (v) => {
@@ -59,6 +63,8 @@ export const normAndInverse: Derivation = {
       },
       {
         id: 'product',
+        name: 'N(p)N(q)',
+        fromName: 'N(pq)',
         tex: 'N(pq) = \\hl{N(p)N(q)}',
         why: '$N(pq) = pq\\,q^*p^* = p\\,N(q)\\,p^* = N(p)N(q)$, as $(pq)^* = q^*p^*$ and $N(q)$ is a scalar',
         from: (v) => Q.squaredNorm(Q.multiply(p(v), q(v))),
@@ -66,6 +72,8 @@ export const normAndInverse: Derivation = {
       },
       {
         id: 'conjugate',
+        name: 'N(q)',
+        fromName: 'N(q*)',
         tex: 'N(q^*) = \\hl{N(q)}',
         why: 'flipping the signs of $x, y, z$ leaves their squares',
         from: (v) => Q.squaredNorm(Q.conjugate(q(v))),
@@ -73,6 +81,8 @@ export const normAndInverse: Derivation = {
       },
       {
         id: 'inverse',
+        name: 'q*/N(q)',
+        fromName: 'q⁻¹',
         tex: 'q^{-1} = \\hl{q^*/N(q)}',
         why: 'the inverse: the conjugate divided by the norm, which must not be $0$',
         assumes: nonZero,
@@ -81,6 +91,8 @@ export const normAndInverse: Derivation = {
       },
       {
         id: 'check',
+        name: 'qq*/N(q)',
+        fromName: 'qq⁻¹',
         tex: 'qq^{-1} = \\hl{qq^*/N(q)}',
         why: 'substitute $q^{-1}$; $N(q)$ is a scalar, so it can move out',
         assumes: nonZero,
@@ -89,6 +101,7 @@ export const normAndInverse: Derivation = {
       },
       {
         id: 'ratio',
+        name: 'N(q)/N(q)',
         tex: '= \\hl{N(q)}/N(q)',
         why: '$qq^* = N(q)$',
         assumes: nonZero,
@@ -96,6 +109,7 @@ export const normAndInverse: Derivation = {
       },
       {
         id: 'one',
+        name: '1',
         tex: '= \\hl{1}',
         why: 'a non-zero number divided by itself',
         assumes: nonZero,
@@ -104,6 +118,7 @@ export const normAndInverse: Derivation = {
     ],
     'N(q)',
   ),
+  edgeNames: ['q = 0', 'q = 1', 'q = −1.5', 'w = 0, p = 0', '|q| = 1'],
   edges: [
     edge(NAMES, { pw: 1, px: 2 }), // q = 0: no inverse
     edge(NAMES, { w: 1, pw: 0.5, py: -1 }), // q = 1

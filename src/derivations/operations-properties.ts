@@ -27,18 +27,22 @@ export const quaternionProperties: Derivation = {
     [
       {
         id: 'scalar-commutes',
+        name: 'qs',
         tex: 'sq = \\hl{qs}',
         why: 'a scalar is $(s, \\vec 0)$, and the cross product with $\\vec 0$ vanishes',
         value: (v) => qt(qmul(q(v), s(v))),
       },
       {
         id: 'scalar-scales',
+        name: '(s w(q), s v(q))',
         tex: '= \\hl{(sw_q, s\\vec v_q)}',
         why: 'multiply out: $(s w_q - \\vec 0 \\cdot \\vec v_q,\\ s\\vec v_q + w_q\\vec 0 + \\vec 0 \\times \\vec v_q)$',
         value: (v) => qt(Q.scale(q(v), v['s'] ?? 0)),
       },
       {
         id: 'commutator',
+        name: '(0, 2 v(p) × v(q))',
+        fromName: 'pq − qp',
         tex: 'pq - qp = \\hl{(0,\\ 2\\,\\vec v_p \\times \\vec v_q)}',
         why: 'in the product only $\\vec v_p \\times \\vec v_q$ depends on the order (More Multiplication)',
         from: (v) => qt(Q.subtract(qmul(p(v), q(v)), qmul(q(v), p(v)))),
@@ -46,11 +50,15 @@ export const quaternionProperties: Derivation = {
       },
       {
         id: 'conjugate-product',
+        name: 'q*p*',
+        fromName: '(pq)*',
         tex: '(pq)^* = \\hl{q^*p^*}',
         why: 'the conjugate of a product is the product of the conjugates, in reverse order',
         from: (v) => qt(Q.conjugate(qmul(p(v), q(v)))),
         value: (v) => qt(qmul(Q.conjugate(q(v)), Q.conjugate(p(v)))),
         slide: {
+          name: '−qp',
+          fromName: 'pq',
           number: 2,
           slideTex: 'pq = \\hl{-qp} \\quad \\text{(anti-commutativity)}',
           note: 'The slide calls $(pq)^* = q^*p^*$ anti-commutativity; correct is that anti-commutativity would mean $pq = -qp$, which fails for most $p$ and $q$: multiplication is non-commutative, and $(pq)^* = q^*p^*$ is the rule for the conjugate of a product.',
@@ -62,6 +70,7 @@ export const quaternionProperties: Derivation = {
     ],
     'sq',
   ),
+  edgeNames: ['p = i, q = j', 'pq = qp', 's = 0, p = 0'],
   edges: [
     // Perpendicular pure quaternions, such as i and j, are the one case where pq = −qp does hold.
     { s: 1, ...quatEdge('p', 0, 1, 0, 0), ...quatEdge('q', 0, 0, 1, 0) },

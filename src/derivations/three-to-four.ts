@@ -67,6 +67,7 @@ export const extendingTo3d: Derivation = {
     [
       {
         id: 'complex',
+        name: 'r²',
         tex: '(a + bi)(a + bi)^* = (a^2 + b^2) = \\hl{r^2}',
         why: 'the complex case works: the product with the conjugate is the squared length $r^2$',
         from: (v) => {
@@ -78,6 +79,7 @@ export const extendingTo3d: Derivation = {
       },
       {
         id: 'claim',
+        name: '(a + bi + cj)(a − bi − cj)',
         tex: '(a + bi + cj)(a + bi + cj)^* = (a + bi + cj)\\hl{(a - bi - cj)}',
         why: 'does it work for three? Conjugate by flipping $i$ and $j$ (numbers: coefficients of $1, i, j, ij, ji$)',
         from: (v) => wmul(three(v), wconj(three(v))),
@@ -92,6 +94,7 @@ export const extendingTo3d: Derivation = {
       },
       {
         id: 'expand',
+        name: 'a² − abi − acj + abi − b²i² − bcij + acj − bcji − c²j²',
         tex: '= \\hl{a^2 - abi - acj + abi - b^2i^2 - bcij + acj - bcji - c^2j^2}',
         why: 'multiply out, keeping the order of $i$ and $j$ in each product',
         value: (v) => {
@@ -105,6 +108,7 @@ export const extendingTo3d: Derivation = {
       },
       {
         id: 'collect',
+        name: 'a² − b²i² − c²j² − bcij − bcji',
         tex: '= a^2 - b^2i^2 - c^2j^2 - bcij - bcji',
         why: 'the $\\mp abi$ and $\\mp acj$ terms cancel',
         value: (v) => {
@@ -120,6 +124,7 @@ export const extendingTo3d: Derivation = {
       },
       {
         id: 'squares',
+        name: 'a² + b² + c² − bcij − bcji',
         tex: '= a^2 + \\hl{b^2 + c^2} - bcij - bcji',
         why: '$i^2 = j^2 = -1$',
         value: (v) => {
@@ -129,6 +134,7 @@ export const extendingTo3d: Derivation = {
       },
       {
         id: 'leftover',
+        name: 'r² − bcij − bcji',
         tex: '= \\hl{r^2} - bcij - bcji',
         why: 'not $r^2$ alone: $-bcij - bcji$ is left over, zero only if $bc = 0$ or $ji = -ij$',
         value: (v) => {
@@ -137,7 +143,9 @@ export const extendingTo3d: Derivation = {
         },
       },
     ],
+    '(a + bi)(a + bi)*',
   ),
+  edgeNames: ['a = b = c = 0', 'b = 0', 'c = 0', 'a = 0'],
   edges: [
     edge(ABC, {}),
     edge(ABC, { a: 1.5, c: -1 }), // b = 0: the leftover vanishes
@@ -160,6 +168,9 @@ type Row = {
   why: string;
   value: (v: Inputs) => Q.Quat;
   from?: (v: Inputs) => Q.Quat;
+  /** What the checks call the line (bc times its units) and its `from`. */
+  name: string;
+  fromName?: string;
 };
 /**
  * One row of the slide "x = … = …" as steps: each step shows the row so far and checks its newest
@@ -171,6 +182,8 @@ function row(lines: readonly Row[]) {
     id: l.id,
     tex: l.tex,
     why: l.why,
+    name: l.name,
+    ...(l.fromName ? { fromName: l.fromName } : {}),
     value: (v: Inputs) => qt(l.value(v)),
     ...(l.from ? { from: (v: Inputs) => qt(l.from!(v)) } : {}),
   }));
@@ -192,18 +205,22 @@ export const fourthCoordinate: Derivation = {
       ...row([
         {
           id: 'ij',
+          name: 'bc·k',
           tex: 'ij = \\hl{k}',
           why: 'we need $bcij$ and $bcji$ to cancel: name the product $ij$ a new unit $k$ (the checks multiply $bi$ by $cj$: each line times $bc$)',
           value: (v) => qterm(bc(v), K),
         },
         {
           id: 'ji',
+          name: 'bc·(−ji)',
           tex: 'ij = k = \\hl{-ji}',
           why: 'and make $ji = -ij$, so that they cancel',
           value: (v) => qneg(qmul(cu(v, J), bu(v, I))),
         },
         {
           id: 'jk',
+          name: 'bc·j(−ji)',
+          fromName: '(bj)(ck)',
           tex: 'jk = \\hl{j(-ji)}',
           why: 'substitute $k = -ji$',
           from: (v) => qmul(bu(v, J), cu(v, K)),
@@ -211,30 +228,36 @@ export const fourthCoordinate: Derivation = {
         },
         {
           id: 'jk-square',
+          name: 'bc·(−j²i)',
           tex: 'jk = j(-ji) = \\hl{-j^2i}',
           why: 'associativity: $j(ji) = (jj)i$',
           value: (v) => qneg(qmul(qmul(bu(v, J), cu(v, J)), I)),
         },
         {
           id: 'jk-minus-one',
+          name: 'bc·(−(−1)i)',
           tex: 'jk = j(-ji) = -j^2i = \\hl{-(-1)i}',
           why: '$j^2 = -1$',
           value: (v) => qneg(qterm(-bc(v), I)),
         },
         {
           id: 'jk-i',
+          name: 'bc·i',
           tex: 'jk = j(-ji) = -j^2i = -(-1)i = \\hl{i}',
           why: '$-(-1) = 1$',
           value: (v) => qterm(bc(v), I),
         },
         {
           id: 'kj',
+          name: 'bc·(−kj)',
           tex: 'jk = j(-ji) = -j^2i = -(-1)i = i = \\hl{-kj}',
           why: 'likewise $kj = (ij)j = ij^2 = -i$',
           value: (v) => qneg(qmul(cu(v, K), bu(v, J))),
         },
         {
           id: 'ki',
+          name: 'bc·(−ji)i',
+          fromName: '(bk)(ci)',
           tex: 'ki = \\hl{(-ji)i}',
           why: 'substitute $k = -ji$',
           from: (v) => qmul(bu(v, K), cu(v, I)),
@@ -242,24 +265,28 @@ export const fourthCoordinate: Derivation = {
         },
         {
           id: 'ki-square',
+          name: 'bc·(−ji²)',
           tex: 'ki = (-ji)i = \\hl{-ji^2}',
           why: 'associativity: $(ji)i = j(ii)$',
           value: (v) => qneg(qmul(bu(v, J), qmul(I, cu(v, I)))),
         },
         {
           id: 'ki-minus-one',
+          name: 'bc·(−j(−1))',
           tex: 'ki = (-ji)i = -ji^2 = \\hl{-j(-1)}',
           why: '$i^2 = -1$',
           value: (v) => qneg(qterm(-bc(v), J)),
         },
         {
           id: 'ki-j',
+          name: 'bc·j',
           tex: 'ki = (-ji)i = -ji^2 = -j(-1) = \\hl{j}',
           why: '$-(-1) = 1$',
           value: (v) => qterm(bc(v), J),
         },
         {
           id: 'ik',
+          name: 'bc·(−ik)',
           tex: 'ki = (-ji)i = -ji^2 = -j(-1) = j = \\hl{-ik}',
           why: 'likewise $ik = i(ij) = i^2j = -j$',
           value: (v) => qneg(qmul(cu(v, I), bu(v, K))),
@@ -267,6 +294,8 @@ export const fourthCoordinate: Derivation = {
       ]),
       {
         id: 'cancel',
+        name: '−bc k + bc k',
+        fromName: '−bc ij − bc ji',
         tex: '-bc\\,ij - bc\\,ji = -bc\\,k + bc\\,k = \\hl{0}',
         why: 'so the leftover of "Extending to 3-D" now cancels',
         from: (v: Inputs) => qt(qsum(qterm(-bc(v), qmul(I, J)), qterm(-bc(v), qmul(J, I)))),
@@ -275,6 +304,7 @@ export const fourthCoordinate: Derivation = {
     ],
     '(bi)(cj)',
   ),
+  edgeNames: ['b = c = 1', 'b = c = 0', 'c = 0', 'b = 0'],
   edges: [
     edge(['b', 'c'], { b: 1, c: 1 }), // the units' own lines: ij = k, …
     edge(['b', 'c'], {}),
@@ -306,6 +336,7 @@ export const withQuaternions: Derivation = {
     [
       {
         id: 'claim',
+        name: '(a + bi + cj + dk)(a − bi − cj − dk)',
         tex: '(a + bi + cj + dk)(a + bi + cj + dk)^* = (a + bi + cj + dk)\\hl{(a - bi - cj - dk)}',
         why: 'the conjugate flips the signs of $i$, $j$ and $k$',
         value: (v) =>
@@ -313,6 +344,7 @@ export const withQuaternions: Derivation = {
       },
       {
         id: 'expand',
+        name: 'the 16 terms a² − abi − … − d²k²',
         tex:
           '\\begin{aligned} &= \\hl{a^2 - abi - acj - adk} \\\\ &\\quad \\hl{+ abi - b^2i^2 - bcij - bdik} \\\\ ' +
           '&\\quad \\hl{+ acj - bcji - c^2j^2 - cdjk} \\\\ &\\quad \\hl{+ adk - bdki - cdkj - d^2k^2} \\end{aligned}',
@@ -329,6 +361,7 @@ export const withQuaternions: Derivation = {
       },
       {
         id: 'group',
+        name: 'a² + b² + c² + d² and the pairs −abi + abi, …',
         tex:
           '\\begin{aligned} &= \\hl{a^2 + b^2 + c^2 + d^2} \\\\ &\\quad - abi + abi - cdjk - cdkj \\\\ ' +
           '&\\quad - acj - bdik + acj - bdki \\\\ &\\quad - adk - bcij - bcji + adk \\end{aligned}',
@@ -345,6 +378,7 @@ export const withQuaternions: Derivation = {
       },
       {
         id: 'cancel',
+        name: 'a² + b² + c² + d²',
         tex: '= \\hl{a^2 + b^2 + c^2 + d^2}',
         why: 'every pair cancels, as $jk = -kj$, $ik = -ki$, $ij = -ji$',
         value: (v) => {
@@ -355,6 +389,7 @@ export const withQuaternions: Derivation = {
     ],
     'qq*',
   ),
+  edgeNames: ['q = 0', 'q real', 'a = 0', 'a = b = c = d = 1'],
   edges: [
     edge(ABCD, {}),
     edge(ABCD, { a: 1.5 }), // real: just a²

@@ -85,6 +85,8 @@ export interface Derivation {
   readonly steps: readonly Step[];
   /** Edge values the slide assumes away, checked by the tests and offered in the panel. */
   readonly edges: readonly Inputs[];
+  /** Each edge's short name on its button, in the step's terms ('θ = 0', 'a₁a₂ = 0'), as many as `edges`. */
+  readonly edgeNames?: readonly string[];
   /**
    * Names of the components of its tuple values of this length, in order: ['w', 'x', 'y', 'z'] for
    * quaternions as the lecture writes them, ['x', 'y', 'z', 'w'] for the matrix slides'

@@ -27,14 +27,22 @@ function edgeNumber(x: number): string {
   return s.startsWith('-') ? `−${s.slice(1)}` : s;
 }
 
-/** "Edge case 2: a1 = 0, a2 = −1", naming the values the button sets. */
+/** An edge case's short name, as its button shows it: the derivation's ('θ = 0'), else "case 2". */
+export function edgeName(d: Derivation, index: number): string {
+  return d.edgeNames?.[index] ?? `case ${index + 1}`;
+}
+
+/**
+ * "θ = 0 (edge case 1: theta = 0, vx = 0, …)": the button's name, starting with the text it shows,
+ * then every value it sets.
+ */
 export function edgeLabel(d: Derivation, index: number): string {
   const edge = d.edges[index] ?? {};
   const values = d.inputs
     .filter((input) => input.name in edge)
     .map((input) => `${input.name} = ${edgeNumber(edge[input.name])}`)
     .join(', ');
-  return `Edge case ${index + 1}${values ? `: ${values}` : ''}`;
+  return `${edgeName(d, index)} (edge case ${index + 1}${values ? `: ${values}` : ''})`;
 }
 
 function renderInputs(d: Derivation, tex: TexRenderer): string {
@@ -58,7 +66,7 @@ function renderInputs(d: Derivation, tex: TexRenderer): string {
       const label = escapeHtml(edgeLabel(d, i));
       return (
         `<button type="button" class="button-quiet button-small" data-action="edge" data-edge="${i}" ` +
-        `aria-label="${label}" title="${label}">${i + 1}</button>`
+        `aria-label="${label}" title="${label}">${escapeHtml(edgeName(d, i))}</button>`
       );
     })
     .join('');

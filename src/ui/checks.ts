@@ -103,10 +103,14 @@ function differingParts(
   );
 }
 
-/** What a failing check adds after "fails its check": " in x and z", " in 9 of 16 entries", or ''. */
-function differingText(differ: readonly string[], total: number): string {
+/**
+ * What a failing check adds after "fails its check": " in x and z", " in 9 of 16 entries", or ''.
+ * A matrix's many differing entries are the ones its drawing underlines, and the line says so.
+ */
+function differingText(differ: readonly string[], total: number, matrix = false): string {
   if (differ.length === 0) return '';
-  if (differ.length > 4) return ` in ${differ.length} of ${total} entries`;
+  if (differ.length > 4)
+    return ` in ${differ.length} of ${total} entries${matrix ? ' (underlined)' : ''}`;
   const list = (parts: readonly string[]): string =>
     parts.length === 1 ? parts[0]! : `${parts.slice(0, -1).join(', ')} and ${parts.at(-1)!}`;
   const counted = differ.map((d) => /^entry (\d+)$/.exec(d)?.[1]);
@@ -152,7 +156,7 @@ export function checkStep(
       rhs: r,
       order: size > 0 ? '' : tupleOrder(lhs, names),
       differ,
-      where: differingText(differ, typeof lhs === 'number' ? 1 : lhs.length),
+      where: differingText(differ, typeof lhs === 'number' ? 1 : lhs.length, size > 0),
       sides,
     };
     if (size === 0 || typeof lhs === 'number' || typeof rhs === 'number') return result;

@@ -13,10 +13,15 @@ import * as S from './stepper-state';
  * side): `cells` by rows; an entry with a name in `differs` (a₁₂ …) is marked.
  */
 function matrixHtml(size: number, cells: readonly string[], differs: readonly string[]): string {
+  // Read aloud, entries are separated by commas and rows by semicolons (the grid shows neither).
+  const gap = (i: number): string =>
+    i === cells.length - 1
+      ? ''
+      : `<span class="visually-hidden">${(i + 1) % size ? ', ' : '; '}</span>`;
   const cell = (text: string, i: number): string =>
     differs[i]
-      ? `<span class="differs" title="${differs[i]} differs">${text}</span>`
-      : `<span>${text}</span>`;
+      ? `<span class="differs" title="${differs[i]} differs">${text}${gap(i)}</span>`
+      : `<span>${text}${gap(i)}</span>`;
   return (
     `<span class="visually-hidden">the ${size}×${size} matrix, by rows: </span>` +
     `<span class="check-matrix" data-size="${size}">${cells.map(cell).join('')}</span>`
@@ -125,15 +130,17 @@ export function createStepper(
       const mod = step.compare === 'angle' ? ' (mod 2π)' : '';
       const ok = result.status === 'equal';
       const m = result.matrix;
-      const [leftName, rightName] = result.sides; // "the line before", "r₁r₂", …
+      const [leftName, rightName] = result.sides; // "r₃", "√(a₃² + b₃²)", …
       const side = (text: string, cells: readonly string[] | undefined): string =>
         m && cells ? matrixHtml(m.size, cells, m.differs) : text;
+      // One sentence: "r₃ = 4.7698 and r₁r₂ = 4.7698", or "… = 0.5000, but … = −0.5000 — …".
+      const order = result.order ? ` <span class="check-order">${result.order}</span>` : '';
       out.innerHTML =
         `<span class="check-mark" aria-hidden="true">${ok ? '✓' : '✗'}</span> ` +
         `<span class="visually-hidden">${ok ? 'Check passes:' : 'Check fails:'} </span>` +
-        `${leftName}${result.order ? ` <span class="check-order">${result.order}</span> =` : ''} ` +
-        `<output class="lhs">${side(result.lhs, m?.lhs)}</output> ${ok ? '=' : '≠'} ` +
-        `${rightName} <output class="rhs">${side(result.rhs, m?.rhs)}</output>${mod}` +
+        `<span class="check-side">${leftName}${order} =&nbsp;<output class="lhs">${side(result.lhs, m?.lhs)}</output></span>` +
+        `${ok ? ' and ' : ', but '}` +
+        `<span class="check-side">${rightName} =&nbsp;<output class="rhs">${side(result.rhs, m?.rhs)}</output>${mod}</span>` +
         (ok ? '' : ` — ${who.toLowerCase()} fails its check${result.where}`);
     }
   }
@@ -246,7 +253,7 @@ export function createStepper(
       if (edge) {
         clearMessages();
         setValues({ ...values, ...edge }, true);
-        // Say what the numbered button set ("Edge case 2: a1 = 0, a2 = −1"), not only on hover.
+        // Say what the button set ("θ = 0 (edge case 1: theta = 0, …)"), not only on hover.
         setNote(`${target.title}. The checks below use these values.`);
       }
     } else if (action === 'slide-version') {

@@ -81,12 +81,27 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
     expect(await app.page.locator('[id="lemma-1--input-qw"]').inputValue()).toBe('0');
   });
 
-  it('the edge-case buttons have a visible label and name their case', async () => {
+  it('the edge-case buttons read as what they set, and say every value they set', async () => {
     const app = await openApp('#polar-multiplication', { waitFor: READY });
     const group = app.page.locator('[id="polar-multiplication"] .edge-values');
     expect(await group.textContent()).toMatch(/^Edge cases:/);
-    const first = group.locator('button').first();
-    expect(await first.getAttribute('aria-label')).toMatch(/^Edge case 1: a1 = /);
+    const buttons = group.locator('button');
+    expect(await buttons.allTextContents()).toEqual([
+      'p₁ = p₂ = 0',
+      'p₁ = 0',
+      'a₃ = 0',
+      'a₁ = 0',
+      'a₂ = 0',
+      'a₁ < 0',
+      'a₁, a₂ < 0',
+      'both real',
+      'θ₁, θ₂ near π',
+    ]);
+    const first = buttons.first();
+    // Its accessible name starts with the text it shows, then lists the values.
+    expect(await first.getAttribute('aria-label')).toMatch(
+      /^p₁ = p₂ = 0 \(edge case 1: a1 = 0, b1 = 0, a2 = 0, b2 = 0\)$/,
+    );
     expect(await first.getAttribute('title')).toBe(await first.getAttribute('aria-label'));
     // Pressed (a tap has no hover to show the title), the note under the inputs says what it set.
     await first.click();
@@ -96,6 +111,78 @@ describeInBrowser('lecture page: inputs, deep links, formulas, presenter', () =>
       `${await first.getAttribute('title')}. The checks below use these values.`,
     );
   });
+
+  it('at 390 px the named edge buttons wrap inside the panel, none wider than it or cut', async () => {
+    const app = await openApp('#what-about-theta', {
+      waitFor: READY,
+      viewport: { width: 390, height: 844 },
+    });
+    const fit = await app.page.evaluate(() =>
+      [...document.querySelectorAll<HTMLElement>('.derivation')].map((panel) => {
+        const box = panel.querySelector('.inputs')!.getBoundingClientRect();
+        const out = [...panel.querySelectorAll<HTMLElement>('.edge-values button')].filter((b) => {
+          const r = b.getBoundingClientRect();
+          return (
+            r.left < box.left - 0.5 || r.right > box.right + 0.5 || b.scrollWidth > b.clientWidth
+          );
+        });
+        return out.map((b) => `${panel.id}: ${b.textContent}`);
+      }),
+    );
+    expect(fit.flat()).toEqual([]);
+    const names = await app.page
+      .locator('[id="what-about-theta"] .edge-values button')
+      .allTextContents();
+    expect(names).not.toContain('1');
+    expect(names.every((n) => /\S/.test(n) && !/^\d+$/.test(n))).toBe(true);
+  });
+
+  for (const viewport of [
+    { width: 1280, height: 900 },
+    { width: 390, height: 844 },
+  ]) {
+    it(`at ${viewport.width} px a long message wraps under its field: the row keeps its width and nothing leaves the panel`, async () => {
+      const app = await openApp('#polar-multiplication', { waitFor: READY, viewport });
+      const page = app.page;
+      const measure = () =>
+        page.evaluate(() => {
+          const panel = document.getElementById('polar-multiplication')!;
+          const row = panel.querySelector<HTMLElement>('.input-fields')!;
+          const box = panel.getBoundingClientRect();
+          const outside = [...panel.querySelectorAll<HTMLElement>('.inputs *')].filter((e) => {
+            const r = e.getBoundingClientRect();
+            return r.width > 0 && (r.left < box.left - 0.5 || r.right > box.right + 0.5);
+          });
+          return {
+            row: row.getBoundingClientRect().width,
+            rowScroll: row.scrollWidth - row.clientWidth,
+            panelScroll: panel.scrollWidth - panel.clientWidth,
+            outside: outside.map((e) => e.id || e.className),
+          };
+        });
+      const before = await measure();
+      // The longest message a box gives: what was typed is quoted in it, here one long word.
+      const typed = '1234567890'.repeat(6) + 'x';
+      await page.locator('[id="polar-multiplication--input-b2"]').fill(typed);
+      const message = page.locator('[id="polar-multiplication--input-b2-message"]');
+      expect(await message.textContent()).toBe(`Type a number (“${typed}” is not a number)`);
+      const after = await measure();
+      expect(after.row).toBe(before.row);
+      expect(after).toMatchObject({ rowScroll: 0, panelScroll: 0, outside: [] });
+      // It sits under its own box, no wider than the field.
+      const places = await page.evaluate(() => {
+        const box = document.getElementById('polar-multiplication--input-b2')!;
+        const field = box.closest('.input-field')!.getBoundingClientRect();
+        const m = document.getElementById('polar-multiplication--input-b2-message')!;
+        const r = m.getBoundingClientRect();
+        return {
+          below: r.top >= box.getBoundingClientRect().bottom,
+          within: r.right <= field.right + 0.5,
+        };
+      });
+      expect(places).toEqual({ below: true, within: true });
+    });
+  }
 
   for (const viewport of [
     { width: 1280, height: 900 },

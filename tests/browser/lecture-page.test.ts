@@ -321,7 +321,7 @@ describeInBrowser('lecture page', () => {
     if (expected.status !== 'equal' || !expected.matrix) throw new Error('R = R should pass');
     const cells = await page
       .locator('[id="matrix-to-quaternion-matrix"] .check-matrix')
-      .evaluateAll((ms) => ms.map((m) => Array.from(m.children, (c) => c.textContent)));
+      .evaluateAll((ms) => ms.map((m) => Array.from(m.children, (c) => c.firstChild?.textContent)));
     expect(cells).toEqual([expected.matrix.lhs, expected.matrix.rhs]); // 4×4 a side, by rows
     expect(cells[0]).toHaveLength(16);
     // The slide's sign slip in the vector product: the line names the component that comes out wrong.
@@ -481,16 +481,16 @@ describeInBrowser('lecture page', () => {
     it('every 4-tuple a check prints names its order: (x, y, z, w) for L(q) and R(q⁻¹), (w, x, y, z) for the lemmas', async () => {
       const app = loaded();
       const page = app.page;
-      // The text each check prints: the left side's name ("the line before", "left"), then the order.
+      // The text each check prints: the left side's name ("qp", "p′ = (sq)p(sq)⁻¹"), then the order.
       const seen = (selector: string) => page.locator(selector).first().textContent();
       expect(await seen('[id="left-multiplication-sums"] [data-check]')).toMatch(
-        /passes: [^(]+ \(x, y, z, w\) = \(/,
+        /passes: qp \(x, y, z, w\) =\s\(/,
       );
       expect(await seen('[id="full-action"] li.step [data-check]')).toMatch(
-        /passes: [^(]+ \(x, y, z, w\) = \(/,
+        /passes: qpq⁻¹ \(x, y, z, w\) =\s\(/,
       );
       expect(await seen('[id="lemma-2"] li.step [data-check]')).toMatch(
-        /passes: [^(]+ \(w, x, y, z\) = \(/,
+        /passes: p′ = \(sq\)p\(sq\)⁻¹ \(w, x, y, z\) =\s\(/,
       );
       await page.evaluate(() =>
         document

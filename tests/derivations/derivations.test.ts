@@ -158,7 +158,7 @@ describe.each(derivations.map((d) => [d.id, d] as const))('derivation %s', (_id,
       const before = d.steps[k - 1];
       if (!step.sides || !before?.sides || !continues.test(step.tex)) return;
       const [, previous] = before.sides;
-      expect(step.sides[0], step.id).toBe(previous === 'this line' ? 'the line before' : previous);
+      expect(step.sides[0], step.id).toBe(previous);
     });
   });
 
@@ -226,20 +226,20 @@ describe.each(derivations.map((d) => [d.id, d] as const))('derivation %s', (_id,
 
 // The edges are where the slides assume things away; they must really be tested, not skipped.
 describe('check lines that say what they compare', () => {
-  it('"Polar Multiplication" checks r₃ against the first line, and the last line as r₁r₂', () => {
+  it('"Polar Multiplication" checks r₃ against its first line, and each line by the last one’s name', () => {
     const polar = derivations.find((x) => x.id === 'polar-multiplication')!;
     const sides = (id: string) => polar.steps.find((st) => st.id === id)!.sides;
-    expect(sides('product')).toEqual(['p₁p₂', 'this line']);
-    expect(sides('r3')).toEqual(['r₃', 'this line']);
-    expect(sides('expand')).toEqual(['the line before', 'this line']);
-    expect(sides('r1r2')).toEqual(['the line before', 'r₁r₂']);
+    expect(sides('product')).toEqual(['p₁p₂', '(a₁a₂ − b₁b₂) + (a₁b₂ + b₁a₂)i']);
+    expect(sides('r3')).toEqual(['r₃', '√(a₃² + b₃²)']);
+    expect(sides('substitute')).toEqual(['√(a₃² + b₃²)', '√((a₁a₂ − b₁b₂)² + (a₁b₂ + b₁a₂)²)']);
+    expect(sides('r1r2')?.[1]).toBe('r₁r₂');
   });
 
-  it('a slide version with a left side of its own names it: the three angles against the slide’s line', () => {
+  it('a slide version with a left side of its own names it: the three angles against the slide’s arctan', () => {
     const theta = derivations.find((x) => x.id === 'what-about-theta')!;
     const start = theta.steps.find((st) => st.id === 'start')!;
-    expect(start.sides).toEqual(['θ₃', 'this line']);
-    expect(start.erratum?.sides).toEqual(['the angles of p₁, p₂, p₃', 'the slide’s line']);
+    expect(start.sides).toEqual(['θ₃', 'atan2(b₃, a₃)']);
+    expect(start.erratum?.sides).toEqual(['θ₁, θ₂, θ₃ by atan2', 'arctan(b/a) of p₁, p₂, p₃']);
   });
 });
 

@@ -40,7 +40,9 @@ export const fixtureDerivation: Derivation = {
       tex: '= (a_1^2 \\hl{- b_1^2}) + 2a_1b_1 i',
       why: '$i^2 = -1$',
       check: (v) => [v.a1 ** 2 - v.b1 ** 2, v.a1 * v.a1 - v.b1 * v.b1],
+      sides: ['a₁² + b₁²i²', 'a₁² − b₁²'],
       erratum: {
+        sides: ['a₁² + b₁²i²', 'the slide’s a₁² + b₁²'],
         number: 9,
         slideTex: '= (a_1^2 + b_1^2) + 2a_1b_1 i',
         note: 'the slide has $+b_1^2$; correct is $-b_1^2$.',
@@ -57,6 +59,7 @@ export const fixtureDerivation: Derivation = {
     },
   ],
   edges: [{ a1: 0, b1: 1 }],
+  edgeNames: ['a₁ = 0'],
 };
 
 export const fixtureSections: Section[] = [

@@ -239,7 +239,7 @@ describe('renderDerivation', () => {
     expect(html).toContain('<span class="assumption-tex" hidden><I>a_1 \\neq 0</I></span>');
     expect(html).toMatch(/<label for="complex-multiplication--input-a1"><I>a_1<\/I>/);
     expect(html).toMatch(
-      /data-action="edge" data-edge="0" aria-label="Edge case 1[^"]*" title="Edge case 1[^"]*">1<\/button>/,
+      /data-action="edge" data-edge="0" aria-label="a₁ = 0 \(edge case 1: a1 = 0, b1 = 1\)" title="[^"]+">a₁ = 0<\/button>/,
     );
     expect(html).toContain('>Edge cases:</span>');
     expect(html).toMatch(

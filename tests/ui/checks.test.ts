@@ -58,8 +58,8 @@ describe('checks', () => {
     const r = checkStep(iSquared, v, true);
     expect(r.status).toBe('differ');
     if (r.status === 'differ') expect(r.lhs).not.toBe(r.rhs);
-    // The slide's version is named as such; a step without names says left and right.
-    expect(r).toMatchObject({ sides: [iSquared.sides?.[0] ?? 'left', 'the slide’s line'] });
+    // The slide's version is named by its own expression.
+    expect(r).toMatchObject({ sides: iSquared.erratum?.sides ?? iSquared.sides });
     expect(checkStep(stepOf([1], [1]), {})).toMatchObject({ sides: ['left', 'right'] });
   });
 
