@@ -3,6 +3,7 @@
 // index.html at dev and build time, so the browser receives finished HTML and no KaTeX JavaScript.
 import { createHash } from 'node:crypto';
 import { availableParallelism } from 'node:os';
+import { resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { runnerImport, type Plugin } from 'vite';
 import { defineConfig } from 'vitest/config';
@@ -56,6 +57,35 @@ function contentSecurityPolicy(html: string): string {
   ].join('; ');
 }
 
+/**
+ * After the build is written: each scene's poster, taken from the built page in headless Chromium
+ * (src/lecture/posters.ts). Without Chromium the build says so, and the frames show their sentence
+ * alone until their scenes mount. POSTERS=0 skips them.
+ */
+function scenePosters(): Plugin {
+  let outDir = '';
+  return {
+    name: 'scene-posters',
+    apply: 'build',
+    configResolved(config) {
+      outDir = resolve(config.root, config.build.outDir);
+    },
+    async closeBundle() {
+      if (process.env.POSTERS === '0') return;
+      const { posterBrowser, writePosters } = await import('./src/lecture/posters');
+      const chromium = posterBrowser();
+      if (!chromium) {
+        this.warn('no Chromium (set CHROMIUM_PATH): the scenes have no posters in this build');
+        return;
+      }
+      const start = performance.now();
+      const posters = await writePosters(outDir, chromium);
+      const ms = Math.round(performance.now() - start);
+      this.info(`${posters.length} scene posters taken in ${ms} ms`);
+    },
+  };
+}
+
 /** Puts the policy first in the built page's head, before anything it governs. */
 function lockedDown(): Plugin {
   return {
@@ -75,7 +105,7 @@ function lockedDown(): Plugin {
 
 export default defineConfig({
   base: './',
-  plugins: [lecturePage(), lockedDown()],
+  plugins: [lecturePage(), lockedDown(), scenePosters()],
   build: {
     outDir: 'dist',
     target: 'es2022',

@@ -125,7 +125,14 @@ export class SceneSlot implements FrameClient, PictureSource {
 
   /** Hides the frame's description of the scene (shown before it mounts): the scene or its message takes its place. */
   private hidePlaceholder(): void {
-    this.frame.querySelector('.scene-placeholder')?.setAttribute('hidden', '');
+    for (const el of this.placeholders()) el.setAttribute('hidden', '');
+  }
+
+  /** What the page wrote in the picture's box: the poster (posters.ts) and the sentence. */
+  private placeholders(): Element[] {
+    return [
+      ...this.viewport.querySelectorAll(':scope > .scene-poster, :scope > .scene-placeholder'),
+    ];
   }
 
   /** Shows `text` in the frame instead of the picture (undefined hides it and redraws). */
@@ -230,19 +237,20 @@ export class SceneSlot implements FrameClient, PictureSource {
     if (!this.mounted) return;
     this.frame.style.minHeight = `${this.frame.offsetHeight}px`;
     this.unmount(disposeGraph);
-    for (const child of [...this.viewport.children])
-      if (child !== this.canvas && child !== this.message) child.remove();
+    const kept = [this.canvas, this.message, ...this.placeholders()];
+    for (const child of [...this.viewport.children]) if (!kept.includes(child)) child.remove();
     this.controls.replaceChildren();
   }
 
   /** Disposes the scene for good: the frame goes back to how the page wrote it. */
   dispose(disposeGraph: (m: MountedScene) => void): void {
     this.unmount(disposeGraph);
-    const placeholder = this.frame.querySelector('.scene-placeholder');
-    for (const child of [...this.viewport.children]) if (child !== placeholder) child.remove();
+    const placeholders = this.placeholders();
+    for (const child of [...this.viewport.children])
+      if (!placeholders.includes(child)) child.remove();
     this.controls.replaceChildren();
     this.viewport.removeAttribute('tabindex');
-    placeholder?.removeAttribute('hidden');
+    for (const el of placeholders) el.removeAttribute('hidden');
     this.frame.classList.remove('scene-mounted', 'scene-fault');
   }
 

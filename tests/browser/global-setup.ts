@@ -7,7 +7,7 @@ import { join } from 'node:path';
 import { chromium, type BrowserServer } from 'playwright-core';
 import { build, preview, type PreviewServer } from 'vite';
 import type { TestProject } from 'vitest/node';
-import { CHROMIUM_ARGS } from './chromium-args';
+import { CHROMIUM_ARGS } from '../../src/lecture/chromium';
 
 declare module 'vitest' {
   export interface ProvidedContext {

@@ -11,7 +11,7 @@ import {
   type Request,
 } from 'playwright-core';
 import { afterAll, afterEach, beforeAll, describe, expect, inject, onTestFinished } from 'vitest';
-import { CHROMIUM_ARGS } from './chromium-args';
+import { CHROMIUM_ARGS } from '../../src/lecture/chromium';
 
 /** True when a Chromium was found; under CI=true the global setup fails instead of returning false. */
 export const hasBrowser = inject('chromiumPath') !== '';

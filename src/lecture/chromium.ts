@@ -1,4 +1,5 @@
-// The flags for headless Chromium on a machine with no network and no GPU (WebGL via SwiftShader).
+// The flags for headless Chromium on a machine with no network and no GPU (WebGL via SwiftShader):
+// the build takes the scenes' posters with them (posters.ts), and the browser tests run with them.
 export const CHROMIUM_ARGS = [
   '--no-sandbox',
   '--disable-gpu',
