@@ -7,6 +7,7 @@ import * as C from '../../src/math/complex';
 import * as Q from '../../src/math/quaternion';
 import { cartesianText } from '../../src/scenes/complex-plane/logic';
 import { formatQuatValue } from '../../src/scenes/quaternion-calculator/logic';
+import { parseInput } from '../../src/widgets/numbers';
 import { describeInBrowser, openApp, runAxe, type AppPage, type OpenOptions } from './harness';
 import { overlappingPairs, saveScreenshot, SCENES } from './scenes-support';
 
@@ -37,6 +38,12 @@ const shownText = (page: Page): Promise<string> =>
       if (e.innerText) text = text.replace(e.innerText, '');
     return text;
   });
+
+/** What the one parser (parseInput, the derivation panels' own) says about `text` ('' if nothing). */
+const parserMessage = (text: string): string => {
+  const parsed = parseInput(text);
+  return parsed.ok ? '' : parsed.message;
+};
 
 const productReadout = (page: Page) => page.locator('#scene-complex-plane .cp-product').innerText();
 
@@ -154,6 +161,8 @@ describeInBrowser('part-2 scenes', () => {
     const turned = await pointOf(page, 'p1');
     expect(turned.re).toBeCloseTo(-snapped.im, 12);
     expect(turned.im).toBeCloseTo(snapped.re, 12);
+    // Which constructions show is under "More controls": opened as a reader does.
+    await page.locator('#scene-complex-plane').getByText('More controls', { exact: true }).click();
     await page.locator('#scene-complex-plane [data-toggle="conjugate"]').check();
     expect(await page.locator('#scene-complex-plane .cp-conj').innerText()).toMatch(
       /p₁p₁\* = [0-9.]+ \+ 0\.000i = r²/,
@@ -250,6 +259,7 @@ describeInBrowser('part-2 scenes', () => {
     expect(await frame.locator('.tvf-term').count()).toBe(16);
     expect(await square('22')).toBe('−c²·j²: a square: j² = −1 makes it positive');
     expect(await square('33')).toBe('−d²·k²: a square: k² = −1 makes it positive');
+    await frame.getByText('More controls', { exact: true }).click(); // the table and the cycle
     await frame.locator('[data-cell="jk"]').click();
     expect(await frame.locator('[data-cell="jk"]').getAttribute('aria-pressed')).toBe('true');
     expect(await frame.locator('.tvf-why').innerText()).toMatch(/^j·k = i\. jk = j\(−ji\)/);
@@ -282,7 +292,7 @@ describeInBrowser('part-2 scenes', () => {
     const good = Q.multiply(Q.quat(1, 2, 3, 4), Q.J);
     expect(await product()).toBe(`q₁q₂ = ${formatQuatValue(good)}`);
     const cases: [string, string, RegExp][] = [
-      ['w', '', /Empty/],
+      ['w', '', /^Type a number$/],
       ['x', 'abc', /“abc” is not a number/],
       ['y', '1e400', /^1e400 is too large: keep it between −1,000,000 and 1,000,000$/],
       ['z', 'NaN', /NaN/],
@@ -381,40 +391,149 @@ describeInBrowser('part-2 scenes', () => {
     await done();
   });
 
-  it('calculator on a phone: while the reader types in q₁, both products stay on screen, in (w, x, y, z)', async () => {
-    const page = await open('#quaternion-calculator', {
-      viewport: { width: 390, height: 600 },
-      isMobile: true,
-      hasTouch: true,
-    });
-    await mounted(page, 'quaternion-calculator');
-    const frame = page.locator('#scene-quaternion-calculator');
-    const x1 = frame.locator('[data-quat="q1"] [data-field="x"]');
-    await x1.scrollIntoViewIfNeeded();
-    await x1.fill('2'); // q₁ = 2i, q₂ = j: q₁q₂ = 2k, q₂q₁ = −2k
-    const live = frame.locator('.calc-live');
-    await expect
-      .poll(() => live.innerText())
-      .toBe(
-        `q₁q₂ = ${formatQuatValue(Q.multiply(Q.quat(0, 2, 0, 0), Q.J))} · ` +
-          `q₂q₁ = ${formatQuatValue(Q.multiply(Q.J, Q.quat(0, 2, 0, 0)))}`,
-      );
-    // The products themselves start below the screen; the line sits inside it, under the field.
-    const inView = (selector: string) =>
-      page.locator(selector).evaluate((e) => {
-        const r = e.getBoundingClientRect();
-        return { top: Math.round(r.top), bottom: Math.round(r.bottom), height: innerHeight };
+  it('calculator on a phone, keyboard up or not: what a field changes is on screen while the reader types in it', async () => {
+    for (const viewport of [
+      { width: 390, height: 844 },
+      { width: 390, height: 500 }, // the phone's keyboard up
+    ]) {
+      const page = await open('?embed=quaternion-calculator', {
+        viewport,
+        isMobile: true,
+        hasTouch: true,
       });
-    const line = await inView('#scene-quaternion-calculator .calc-live');
-    expect(line.bottom).toBeLessThanOrEqual(line.height);
-    expect(line.top).toBeGreaterThan((await x1.boundingBox())!.y);
-    const products = await inView('#scene-quaternion-calculator [data-value="q1q2"]');
-    expect(products.top).toBeGreaterThan(products.height);
-    expect(await frame.locator('.calc-order').innerText()).toContain('(w, x, y, z)');
-    await page.screenshot({ path: 'test-results/screenshots/ops-calculator-phone-typing.png' });
-    // A wide screen has the results right under the fields: no extra line there.
-    await page.setViewportSize({ width: 1280, height: 900 });
-    expect(await live.isVisible()).toBe(false);
+      await mounted(page, 'quaternion-calculator');
+      const frame = page.locator('#scene-quaternion-calculator');
+      const box = (selector: string) =>
+        page.locator(selector).evaluate((e) => {
+          const r = e.getBoundingClientRect();
+          return { top: Math.round(r.top), bottom: Math.round(r.bottom), screen: innerHeight };
+        });
+      const onScreen = async (selector: string) => {
+        const b = await box(selector);
+        return b.top >= 0 && b.bottom <= b.screen;
+      };
+      let q1 = Q.I;
+      let q2 = Q.J;
+      const edits = [
+        ['q1', 'x', '2'], // q₁ = 2i
+        ['q2', 'z', '3'], // q₂ = j + 3k
+      ] as const;
+      for (const [quat, f, text] of edits) {
+        const field = `#scene-quaternion-calculator [data-quat="${quat}"] [data-field="${f}"]`;
+        const row = `#scene-quaternion-calculator .calc-card-result[data-quat="${quat}"]`;
+        // From below the screen where it can be (as when reading down to it), the reader taps the
+        // field: the browser scrolls it into view.
+        await page.evaluate((s) => {
+          const r = document.querySelector(s)!.getBoundingClientRect();
+          if (r.top < innerHeight) scrollBy({ top: r.top - innerHeight - 20, behavior: 'instant' });
+        }, field);
+        await page.locator(field).focus();
+        await expect.poll(() => onScreen(field)).toBe(true);
+        await page.keyboard.press('End');
+        await page.keyboard.press('Backspace');
+        await page.keyboard.type(text);
+        if (quat === 'q1') q1 = Q.quat(0, 2, 0, 0);
+        else q2 = Q.quat(0, 0, 1, 3);
+        // Right under the fields: both products, the sum and this quaternion's inverse, as typed.
+        const line = (key: string) =>
+          frame.locator(`.calc-card-result[data-quat="${quat}"] [data-live="${key}"]`);
+        await expect
+          .poll(() => line('q1q2').innerText())
+          .toBe(`q₁q₂ = ${formatQuatValue(Q.multiply(q1, q2))}`);
+        expect(await line('q2q1').innerText()).toBe(
+          `q₂q₁ = ${formatQuatValue(Q.multiply(q2, q1))}`,
+        );
+        expect(await line('sum').innerText()).toBe(`q₁ + q₂ = ${formatQuatValue(Q.add(q1, q2))}`);
+        const mine = quat === 'q1' ? q1 : q2;
+        expect(await line('inverse').innerText()).toContain(formatQuatValue(Q.inverse(mine)));
+        // The field, still focused, and every line of what it changed are on screen together.
+        expect(await page.locator(field).evaluate((e) => e === document.activeElement)).toBe(true);
+        expect(await onScreen(field), `${quat}.${f} at ${viewport.height}`).toBe(true);
+        expect(await onScreen(row), `${quat}'s results at ${viewport.height}`).toBe(true);
+        // Typing in q₁, the results panel's products are below the screen: without the row the
+        // reader would type blind.
+        if (quat === 'q1') {
+          const products = await box('#scene-quaternion-calculator [data-value="q1q2"]');
+          expect(products.top).toBeGreaterThan(products.screen);
+        }
+      }
+      // A bad value: its message under the field, the row says it holds the last good values,
+      // and both stay on screen.
+      const x1 = '#scene-quaternion-calculator [data-quat="q1"] [data-field="x"]';
+      await page.locator(x1).focus();
+      await expect.poll(() => onScreen(x1)).toBe(true);
+      await page.keyboard.press('End');
+      await page.keyboard.type('.');
+      await page.keyboard.type('.');
+      const error = `[id="${await page.locator(x1).getAttribute('id')}-error"]`;
+      await expect.poll(() => page.locator(error).innerText()).toBe(parserMessage('2..'));
+      const row1 = frame.locator('.calc-card-result[data-quat="q1"]');
+      expect(await row1.innerText()).toMatch(/^For the last good values/);
+      expect(await row1.locator('[data-live="q1q2"]').innerText()).toBe(
+        `q₁q₂ = ${formatQuatValue(Q.multiply(q1, q2))}`,
+      );
+      expect(await frame.locator('.calc-card-result[data-quat="q2"]').innerText()).toMatch(
+        /^For q₁’s last good value/,
+      );
+      expect(await onScreen(x1)).toBe(true);
+      expect(await onScreen(error)).toBe(true);
+      expect(await onScreen('#scene-quaternion-calculator .calc-card-result[data-quat="q1"]')).toBe(
+        true,
+      );
+      expect(await frame.locator('.calc-order').innerText()).toContain('(w, x, y, z)');
+      expect(await shownText(page)).not.toMatch(BAD_TEXT);
+      await page.screenshot({
+        path: `test-results/screenshots/ops-calculator-phone-${viewport.width}x${viewport.height}.png`,
+      });
+      // A wide screen has the results right under the fields: no rows there.
+      await page.setViewportSize({ width: 1280, height: 900 });
+      expect(await row1.isVisible()).toBe(false);
+    }
+    await done();
+  });
+
+  it('calculator and derivation panels give the same bad text the same message, next to its field', async () => {
+    const texts = ['1..2', 'abc', '', '1e999'];
+    const messages = async (page: Page, field: string, message: string) => {
+      const out: string[] = [];
+      for (const text of texts) {
+        await page.locator(field).fill(text);
+        await expect.poll(() => page.locator(message).isVisible()).toBe(true);
+        // Next to its field: right under it, overlapping it across.
+        const [f, m] = await Promise.all(
+          [field, message].map((s) =>
+            page.locator(s).evaluate((e) => {
+              const r = e.getBoundingClientRect();
+              return { left: r.left, right: r.right, top: r.top, bottom: r.bottom };
+            }),
+          ),
+        );
+        expect(m!.top).toBeGreaterThanOrEqual(f!.bottom - 1);
+        expect(m!.top - f!.bottom).toBeLessThan(24);
+        expect(Math.min(m!.right, f!.right) - Math.max(m!.left, f!.left)).toBeGreaterThan(0);
+        out.push(await page.locator(message).innerText());
+      }
+      return out;
+    };
+    let page = await open('?embed=polar-multiplication', { waitFor: 'html[data-ready="true"]' });
+    const panel = await messages(
+      page,
+      '[id="polar-multiplication--input-a2"]',
+      '[id="polar-multiplication--input-a2-message"]',
+    );
+    page = await open('?embed=quaternion-calculator');
+    await mounted(page, 'quaternion-calculator');
+    const x = page.locator('#scene-quaternion-calculator [data-quat="q1"] [data-field="x"]');
+    const id = await x.getAttribute('id');
+    const calculator = await messages(page, `[id="${id}"]`, `[id="${id}-error"]`);
+    expect(calculator).toEqual(panel);
+    expect(panel).toEqual(texts.map(parserMessage));
+    expect(panel).toEqual([
+      'Type a number (“1..2” is not a number)',
+      'Type a number (“abc” is not a number)',
+      'Type a number',
+      '1e999 is too large: keep it between −1,000,000 and 1,000,000',
+    ]);
     await done();
   });
 

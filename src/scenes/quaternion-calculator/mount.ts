@@ -2,7 +2,7 @@
 // as numbers, as axis + angle, or picked from 1, i, j, k; their sum, both products, the product by
 // parts, conjugates, norms, inverses and the vector product. Bad input gets a message on its field
 // and the last good results stay. The state lives in the query (calc-q1, calc-q2), so a link
-// reproduces it. Logic: quaternion-calculator-logic.ts; URL: quaternion-calculator-url.ts.
+// reproduces it. Logic: logic.ts; URL: url-state.ts; the results: readouts.ts.
 import type { Quat } from '../../math/quaternion';
 import { writeClipboard } from '../../widgets/clipboard';
 import type { MountedScene, SceneView } from '../../host/scene-types';
@@ -65,7 +65,6 @@ export function mount(view: SceneView): MountedScene {
     const card = cards[index];
     if (r.ok) card.showErrors({});
     else card.showErrors(r.errors, r.axis);
-    card.showAxisResult(input.mode === 'axis-angle' && r.ok ? r.q : null);
     state.set((s) => {
       const nextInputs: [QuatInput, QuatInput] = [...s.inputs];
       nextInputs[index] = input;
@@ -80,10 +79,6 @@ export function mount(view: SceneView): MountedScene {
     inputCard(view, 1, inputs[0], onChange(0)),
     inputCard(view, 2, inputs[1], onChange(1)),
   ] as const;
-  inputs.forEach((input, i) => {
-    const r = readQuat(input);
-    cards[i as 0 | 1].showAxisResult(input.mode === 'axis-angle' && r.ok ? r.q : null);
-  });
 
   // Sharing: copy a value, or the link that reproduces the calculator.
   const copyNote = doc.createElement('p');
@@ -114,7 +109,30 @@ export function mount(view: SceneView): MountedScene {
   view.listen(linkButton, 'click', () => copy(linkHere(), 'the link'));
   share.append(linkButton, copyNote);
   const panel = resultsPanel(view, copy);
-  view.viewport.append(linkNote, cards[0].element, cards[1].element, share, panel.live);
+  view.viewport.append(linkNote, cards[0].element, cards[1].element, share);
+  // The results each quaternion changes, right under its fields (shown on narrow screens). A field
+  // the browser brings into view on focus lands mid-screen, its row in the half below; a field
+  // tapped at the foot of the screen (or hidden by the keyboard coming up) is not moved, so the
+  // page scrolls just enough to show its row too, when it is focused, typed in or the screen shrinks.
+  cards.forEach((card, i) => {
+    const row = panel.rows[i]!;
+    card.element.append(row);
+    const focused = () => {
+      const field = doc.activeElement;
+      const typed = field instanceof HTMLInputElement && field.type === 'text';
+      return typed && card.element.contains(field) ? field : null;
+    };
+    const reveal = () => {
+      const field = focused();
+      if (win && field) revealBelow(win, field, row);
+    };
+    view.listen(card.element, 'input', reveal);
+    view.listen(card.element, 'focusin', () => {
+      const field = focused();
+      if (win && field && onScreen(win, field)) revealBelow(win, field, row);
+    });
+    if (win?.visualViewport) view.listen(win.visualViewport, 'resize', reveal);
+  });
   view.controls.append(status, panel.element);
 
   // The URL follows the good input (the hash, the page's deep link, is kept).
@@ -137,8 +155,12 @@ export function mount(view: SceneView): MountedScene {
   };
 
   const show = (s: CalcState) => {
-    panel.show(computeResults(s.good[0], s.good[1]));
     const bad = s.bad[0] || s.bad[1];
+    panel.show(computeResults(s.good[0], s.good[1]), s.bad);
+    // Here, not on each edit, so that it follows the page's order too.
+    cards.forEach((card, i) =>
+      card.showAxisResult(s.inputs[i]?.mode === 'axis-angle' && !s.bad[i] ? s.good[i]! : null),
+    );
     view.frame.dataset.calcBad = String(bad);
     status.textContent = bad
       ? 'Not every field can be used (see the message beside it): the results below are for the last good values.'
@@ -153,4 +175,28 @@ export function mount(view: SceneView): MountedScene {
       // listeners and the store subscription are removed by the host
     },
   };
+}
+
+/** The part of the layout viewport the reader sees (the visual viewport: less, with a keyboard up). */
+function seen(win: Window): { top: number; bottom: number } {
+  const vv = win.visualViewport;
+  const top = vv ? vv.offsetTop : 0;
+  return { top, bottom: top + (vv ? vv.height : win.innerHeight) };
+}
+
+/** True when all of `el` is on screen. */
+function onScreen(win: Window, el: Element): boolean {
+  const r = el.getBoundingClientRect();
+  const view = seen(win);
+  return r.top >= view.top && r.bottom <= view.bottom;
+}
+
+/** Scrolls the page just enough to show `row` below the focused `field`, never `field` off the top. */
+function revealBelow(win: Window, field: Element, row: Element): void {
+  if (row.getClientRects().length === 0) return; // not shown (a wide screen)
+  const view = seen(win);
+  const short = row.getBoundingClientRect().bottom + 8 - view.bottom;
+  const room = field.getBoundingClientRect().top - 8 - view.top;
+  const by = Math.min(short, room);
+  if (by > 0) win.scrollBy({ top: by, behavior: 'instant' });
 }

@@ -1,6 +1,8 @@
 // The calculator's results panel: the sum, q1q2 and q2q1 side by side (differing parts marked),
 // the product built from (w1w2 − v1·v2, v1×v2 + w1v2 + w2v1), conjugate, N(q), inverse, q q⁻¹ and
-// the product of the vector parts. Every value has a Copy button.
+// the product of the vector parts. Every value has a Copy button, and every quaternion is written
+// with its parts named, in the page's order (formatQuatValue). Each input card gets a short row of
+// the results its quaternion changes, under its fields (the phone's view while typing).
 import type { Quat } from '../../math/quaternion';
 import type { Vec3 } from '../../math/vec3';
 import type { SceneView } from '../../host/scene-types';
@@ -13,21 +15,32 @@ import {
   type Results,
 } from './logic';
 import { elementMaker } from '../../widgets/controls';
+import { orderedParts, quatNames } from '../../widgets/numbers';
 
 /** The results panel, as the scene drives it. */
 export interface ResultsPanel {
   readonly element: HTMLElement;
   /**
-   * The two products in one line, for the inputs' side: on a phone the results start far below
-   * the fields, so this line stays at the foot of the screen while the reader types (the CSS).
+   * For each input card, the results its quaternion changes (sum, both products, its inverse), to
+   * sit right under its fields: on a phone the panel starts far below them (the CSS shows the rows
+   * on narrow screens only).
    */
-  readonly live: HTMLElement;
-  show(results: Results): void;
+  readonly rows: readonly [HTMLElement, HTMLElement];
+  /** Shows the results; `bad` says which input holds a bad field (the results keep its last good value). */
+  show(results: Results, bad?: readonly [boolean, boolean]): void;
 }
 
 /** How every quaternion in the results prints: each part named, in the page-wide order. */
-const ORDER_NOTE =
-  'Each part of a quaternion is named. The scalar part w comes first, (w, x, y, z), as on the slides, unless the page is switched to (x, y, z, w).';
+const orderNote = (): string =>
+  quatNames()[0] === 'w'
+    ? 'Each part of a quaternion is named. The scalar part w comes first, (w, x, y, z), as on the slides, unless the page is switched to (x, y, z, w).'
+    : 'Each part of a quaternion is named. The scalar part w comes last, (x, y, z, w), as three.js, Unity and ROS store it; the slides write (w, x, y, z).';
+
+/** The page's order as a label, "(w, x, y, z)" or "(x, y, z, w)", for what is copied. */
+const orderLabel = (): string => orderedParts('w', 'x, y, z');
+
+/** The basis element each component multiplies (q = w + xi + yj + zk), beside its name. */
+const BASIS = { w: 'w', x: 'x (i)', y: 'y (j)', z: 'z (k)' } as const;
 
 /** Copies `text`; the promise says whether it worked (clipboards can be refused). */
 export type CopyFn = (text: string, what: string) => void;
@@ -39,20 +52,22 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
   const doc = view.frame.ownerDocument;
   const el = elementMaker(doc);
   const root = el('div', 'calc-results');
-  root.append(el('p', 'calc-hint calc-order', ORDER_NOTE));
-  // The same numbers as the products below, so screen readers hear them there, once.
-  const live = el('p', 'calc-live');
-  live.setAttribute('aria-hidden', 'true');
-  const section = (title: string, key: string) => {
+  const note = el('p', 'calc-hint calc-order');
+  root.append(note);
+  /** A section; `title` is called on each show, as a title can follow the page's order. */
+  const titles: (() => void)[] = [];
+  const section = (title: string | (() => string), key: string) => {
     const s = el('section', 'calc-section');
     s.dataset.result = key;
-    s.append(el('h3', 'calc-section-title', title));
+    const h = el('h3', 'calc-section-title', typeof title === 'string' ? title : '');
+    if (typeof title !== 'string') titles.push(() => (h.textContent = title()));
+    s.append(h);
     root.append(s);
     return s;
   };
 
-  /** A "label = value [Copy]" line; returns the setter of its value. */
-  const line = (parent: HTMLElement, label: string, key: string, copyable = true) => {
+  /** A "label = value [Copy]" line (a quaternion's copy names its order); returns the setter of its value. */
+  const line = (parent: HTMLElement, label: string, key: string, copyable = true, quat = false) => {
     const row = el('div', 'calc-line');
     row.dataset.value = key;
     const name = el('span', 'calc-line-label', label);
@@ -63,7 +78,7 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
       const b = el('button', 'calc-copy', 'Copy');
       b.type = 'button';
       b.setAttribute('aria-label', `Copy ${label}`);
-      view.listen(b, 'click', () => copy(plain, label));
+      view.listen(b, 'click', () => copy(plain, quat ? `${label} as ${orderLabel()}` : label));
       row.append(b);
     }
     parent.append(row);
@@ -81,7 +96,7 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
   const fq = (q: Quat) => formatQuatValue(q, floorOf(q.w, q.x, q.y, q.z));
   const fvec = (v: Vec3) => formatVecValue(v, floorOf(v.x, v.y, v.z));
   const quatLine = (parent: HTMLElement, label: string, key: string) => {
-    const set = line(parent, label, key);
+    const set = line(parent, label, key, true, true);
     return (q: Quat) => set(fq(q), copyText(q));
   };
 
@@ -96,28 +111,26 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
     box.dataset.value = key;
     box.append(el('p', 'calc-product-title', label));
     const list = el('dl', 'calc-components');
-    const cells = COMPONENTS.map((c) => {
-      const dt = el('dt', '', c === 'w' ? '1' : c === 'x' ? 'i' : c === 'y' ? 'j' : 'k');
-      const dd = el('dd');
-      list.append(dt, dd);
-      return dd;
-    });
     const b = el('button', 'calc-copy', 'Copy');
     b.type = 'button';
     b.setAttribute('aria-label', `Copy ${label}`);
     let plain = '';
-    view.listen(b, 'click', () => copy(plain, label));
+    view.listen(b, 'click', () => copy(plain, `${label} as ${orderLabel()}`));
     box.append(list, b);
     pair.append(box);
     return (q: Quat, differs: readonly boolean[]) => {
       plain = copyText(q);
       box.setAttribute('aria-label', `${label} = ${fq(q)}`);
       const floor = floorOf(q.w, q.x, q.y, q.z);
-      COMPONENTS.forEach((c, i) => {
-        const dd = cells[i]!;
-        dd.textContent = formatValue(q[c], floor);
-        dd.classList.toggle('calc-differs', differs[i] === true);
-      });
+      // Each component named, in the page's order, like every other quaternion readout.
+      list.replaceChildren(
+        ...quatNames().flatMap((c) => {
+          const dd = el('dd', '', formatValue(q[c], floor));
+          dd.dataset.component = c;
+          dd.classList.toggle('calc-differs', differs[COMPONENTS.indexOf(c)] === true);
+          return [el('dt', '', BASIS[c]), dd];
+        }),
+      );
     };
   };
   const q1q2 = productBox('q₁q₂', 'q1q2');
@@ -126,7 +139,10 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
   products.append(verdict);
 
   // The product by parts.
-  const partsSection = section('q₁q₂ by parts: (w₁w₂ − v₁·v₂, v₁×v₂ + w₁v₂ + w₂v₁)', 'parts');
+  const partsSection = section(
+    () => `q₁q₂ by parts: ${orderedParts('w₁w₂ − v₁·v₂', 'v₁×v₂ + w₁v₂ + w₂v₁')}`,
+    'parts',
+  );
   const partsList = el('div', 'calc-parts');
   const scalarCol = el('div', 'calc-parts-col');
   const vectorCol = el('div', 'calc-parts-col');
@@ -149,9 +165,9 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
   const singles = ([1, 2] as const).map((n) => {
     const s = section(`q${n === 1 ? '₁' : '₂'}: conjugate, norm, inverse`, `single-q${n}`);
     const sub = n === 1 ? '₁' : '₂';
-    const conj = line(s, `q${sub}*`, `conjugate-q${n}`);
+    const conj = line(s, `q${sub}*`, `conjugate-q${n}`, true, true);
     const norm = line(s, `N(q${sub}) = q${sub}q${sub}*`, `norm-q${n}`);
-    const inv = line(s, `q${sub}⁻¹ = q${sub}*/N(q${sub})`, `inverse-q${n}`);
+    const inv = line(s, `q${sub}⁻¹ = q${sub}*/N(q${sub})`, `inverse-q${n}`, true, true);
     const check = line(s, `q${sub}q${sub}⁻¹`, `check-q${n}`, false);
     const reason = el('p', 'calc-reason');
     reason.setAttribute('role', 'status');
@@ -160,25 +176,31 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
   });
 
   // The vector parts as pure quaternions.
-  const vecSection = section('Vector multiplication: v₁v₂ = (−v₁·v₂, v₁×v₂)', 'vectors');
+  const vecSection = section(
+    () => `Vector multiplication: v₁v₂ = ${orderedParts('−v₁·v₂', 'v₁×v₂')}`,
+    'vectors',
+  );
   const vecNote = el('p', 'calc-hint');
   vecSection.append(vecNote);
   const setVec = quatLine(vecSection, 'v₁v₂', 'vector-product');
 
+  const rows = [cardRow(el, 1), cardRow(el, 2)] as const;
+
   return {
     element: root,
-    live,
-    show(r) {
+    rows: [rows[0].element, rows[1].element],
+    show(r, bad = [false, false]) {
       noise = r.noise;
       const fv = (x: number) => formatValue(x, noise);
-      live.textContent = `q₁q₂ = ${fq(r.q1q2)} · q₂q₁ = ${fq(r.q2q1)}`;
+      note.textContent = orderNote();
+      for (const t of titles) t();
       sum(r.sum);
       q1q2(r.q1q2, r.differs);
       q2q1(r.q2q1, r.differs);
       const differ = r.differs.some(Boolean);
       verdict.classList.toggle('calc-verdict-differ', differ);
       verdict.textContent = differ
-        ? `They differ (marked): q₁q₂ − q₂q₁ = 2 (0, v₁×v₂) = ${fq(r.commutator)}. Only the cross product cares about order.`
+        ? `They differ (marked): q₁q₂ − q₂q₁ = 2 ${orderedParts('0', 'v₁×v₂')} = ${fq(r.commutator)}. Only the cross product cares about order.`
         : 'Here q₁q₂ = q₂q₁: the vector parts are parallel (or one is zero), so v₁×v₂ = 0.';
       const p = r.parts;
       setW1W2(fv(p.w1w2));
@@ -188,7 +210,7 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
       setW1V2(fvec(p.w1v2));
       setW2V1(fvec(p.w2v1));
       setVector(fvec(p.vector));
-      partsCheck.textContent = `So q₁q₂ = (${fv(p.scalar)}, ${fvec(p.vector)}), the same as the 16-term product ${fq(r.q1q2)}.`;
+      partsCheck.textContent = `So q₁q₂ = ${fq({ w: p.scalar, ...p.vector })}, the same as the 16-term product ${fq(r.q1q2)}.`;
       r.single.forEach((s, i) => {
         const view = singles[i]!;
         view.conj(formatQuatValue(s.conjugate), copyText(s.conjugate));
@@ -210,8 +232,52 @@ export function resultsPanel(view: SceneView, copy: CopyFn): ResultsPanel {
       const fv2 = formatVecValue(r.vectors.v2, noiseOf(r.single[1].q));
       vecNote.textContent = r.vectors.bothPure
         ? `Both are pure quaternions (w = 0): v₁ = ${fv1}, v₂ = ${fv2}.`
-        : `Using the vector parts v₁ = ${fv1}, v₂ = ${fv2} as pure quaternions (0, v); set w = 0 to make q₁q₂ this product.`;
+        : `Using the vector parts v₁ = ${fv1}, v₂ = ${fv2} as pure quaternions ${orderedParts('0', 'v')}; set w = 0 to make q₁q₂ this product.`;
       setVec(r.vectors.product);
+      for (const row of rows) row.show(r, fq, bad);
+    },
+  };
+}
+
+/**
+ * The results q_n changes, in a few lines to sit under its card's fields: q₁ + q₂, q₁q₂, q₂q₁,
+ * N(q_n) and q_n⁻¹ (formatted as the panel formats them, `fq`).
+ */
+function cardRow(el: ReturnType<typeof elementMaker>, n: 1 | 2) {
+  const sub = n === 1 ? '₁' : '₂';
+  const element = el('div', 'calc-card-result');
+  element.dataset.quat = `q${n}`;
+  const caption = el('p', 'calc-card-result-title');
+  const lines = new Map<string, HTMLElement>();
+  element.append(caption);
+  for (const key of ['sum', 'q1q2', 'q2q1', 'inverse']) {
+    const p = el('p', 'calc-card-line');
+    p.dataset.live = key;
+    lines.set(key, p);
+    element.append(p);
+  }
+  const set = (key: string, text: string) => {
+    const p = lines.get(key);
+    if (p) p.textContent = text;
+  };
+  return {
+    element,
+    show(r: Results, fq: (q: Quat) => string, bad: readonly [boolean, boolean]) {
+      const other = n === 1 ? '₂' : '₁';
+      caption.textContent = bad[n - 1]
+        ? 'For the last good values (a field above needs a number):'
+        : bad[2 - n]
+          ? `For q${other}’s last good value (a field of q${other} needs a number):`
+          : 'As you type (every result is below):';
+      element.classList.toggle('calc-stale', bad[0] || bad[1]);
+      set('sum', `q₁ + q₂ = ${fq(r.sum)}`);
+      set('q1q2', `q₁q₂ = ${fq(r.q1q2)}`);
+      set('q2q1', `q₂q₁ = ${fq(r.q2q1)}`);
+      const s = r.single[n - 1]!;
+      set(
+        'inverse',
+        `N(q${sub}) = ${formatValue(s.norm)}, q${sub}⁻¹ = ${s.inverse.ok ? formatQuatValue(s.inverse.inverse) : 'none'}`,
+      );
     },
   };
 }
