@@ -19,7 +19,7 @@ import {
 
 const ms = (n: number | undefined) => (n === undefined ? 'not reported' : `${Math.round(n)} ms`);
 
-describeInBrowser('page metrics', { timeout: 120_000 }, () => {
+describeInBrowser('page metrics', () => {
   expectCleanPages();
 
   for (const viewport of [
