@@ -19,13 +19,14 @@ describeInBrowser('scene cardan-orders', () => {
     const text = await check.frameText(page, ID);
     expect(text).toMatch(/equal up to sign/);
     expect(text).toMatch(/q_A = \(w 0\.000, x 0\.000, y 0\.000, z −1\.000\)/);
-    expect(text).toMatch(
-      /q_B = \(w 0\.000, x 0\.000, y 0\.000, z 1\.000\)\s+q_B = −q_A: equal up to sign/,
-    );
+    expect(text).toMatch(/q_B = \(w 0\.000, x 0\.000, y 0\.000, z 1\.000\)/);
+    expect(text).toMatch(/the quaternions are equal up to sign: q_B = −q_A/);
   });
 
   it('typing a different roll for B separates the ghosts; switching orders of the same triple too', async () => {
     const { app, page } = await scenes.openScene(ID, `?embed=${ID}`); // the scene alone: what it shows, not the page
+    // The angles and orders wait in the fold, as a reader finds them.
+    await page.locator(scenes.frameOf(ID)).getByText('More controls', { exact: true }).click();
     await check.typeInto(page, 'Roll B in degrees', '150');
     await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-overlap')).toBe('false');
     expect(await check.frameText(page, ID)).toMatch(/a turn of 30\.0° takes A onto B/);

@@ -107,8 +107,8 @@ export function comparisonMessage(s: CardanState, c: Comparison): string {
     const signs =
       c.relation === 'equal'
         ? 'the quaternions are equal too.'
-        : 'the quaternions are equal up to sign: q_B = −q_A, the same rotation written the other way round the 4-D sphere.';
-    return `Same orientation: the two objects overlap. Both rotation matrices are the same, and ${signs}`;
+        : 'the quaternions are equal up to sign: q_B = −q_A, the same rotation.';
+    return `Same orientation: the two objects overlap. Equal matrices, and ${signs}`;
   }
   const orders =
     s.a.order === s.b.order ? '' : ` (A turns in order ${s.a.order}, B in order ${s.b.order})`;

@@ -59,24 +59,26 @@ export function mount(view: SceneView): MountedScene {
     view,
     'Two ghost aeroplanes, A see-through and B an orange outline, on the x (red), y (green) and z (blue) axes',
     {
-      drag:
-        'The objects overlap when the two triples give the same orientation. Drag the picture to look ' +
-        'from another side.',
-      keys: 'Or focus it and use the arrow keys (Shift for small steps).',
+      drag: 'Drag the picture to look from another side.',
+      keys: 'Or use the arrow keys (Shift: small steps).',
     },
   );
 
+  // At the picture: the presets, whether A and B overlap, and both quaternions. The rest is folded.
   const presets = controls.buttonRow(view);
   for (const p of PRESETS) controls.button(view, presets, p.label, () => state.set(p.state));
+  const note = controls.liveNote(view, view.controls);
+  const quats = controls.readout(view, view.controls, 'scene-readout scene-lines');
+  const more = controls.moreControls(view);
 
-  const frameSelect = controls.selectControl(view, view.controls, 'Axes', FRAMES, (frame) =>
+  const frameSelect = controls.selectControl(view, more, 'Axes', FRAMES, (frame) =>
     state.set({ frame }),
   );
 
   // One group per ghost: its order and its three angles.
   type Key = 'a' | 'b';
   const ghostControls = (key: Key, legend: string) => {
-    const fs = controls.group(view, view.controls, legend);
+    const fs = controls.group(view, more, legend);
     const order = controls.selectControl(view, fs, 'Order', ORDERS, (o: EulerOrder) =>
       state.set((s) => ({ [key]: { ...s[key], order: o } })),
     );
@@ -106,10 +108,8 @@ export function mount(view: SceneView): MountedScene {
   swatch.style.background = `#${OUTLINE_COLOR.toString(16).padStart(6, '0')}`;
   controlsB.order.element.parentElement?.querySelector('legend')?.prepend(swatch);
 
-  const note = controls.liveNote(view, view.controls);
-  const orderNotes = controls.readout(view, view.controls, 'scene-hint');
-  const matrices = controls.readout(view, view.controls, 'scene-readout scene-matrix');
-  const quats = controls.readout(view, view.controls, 'scene-readout scene-lines');
+  const orderNotes = controls.readout(view, more, 'scene-hint');
+  const matrices = controls.readout(view, more, 'scene-readout scene-matrix');
 
   const nudgeView = (dYawDeg: number, dElevDeg: number) =>
     camera.set((c) => ({ pose: orbitBy(c.pose, degToRad(dYawDeg), degToRad(dElevDeg)) }));
@@ -139,13 +139,8 @@ export function mount(view: SceneView): MountedScene {
     view.frame.dataset.relation = c.relation;
     orderNotes.textContent = `${orderNote('A', s.a.angles, s.frame)} ${orderNote('B', s.b.angles, s.frame)}`;
     matrices.textContent = `${formatMatrix('M_A', c.ma)}\n${formatMatrix('M_B', c.mb)}`;
-    const sign =
-      c.relation === 'equal'
-        ? 'q_B = q_A: equal'
-        : c.relation === 'opposite'
-          ? 'q_B = −q_A: equal up to sign'
-          : 'q_B ≠ ±q_A: different rotations';
-    quats.textContent = `q_A = ${formatQuat(c.qa, 3)}\nq_B = ${formatQuat(c.qb, 3)}\n${sign}`;
+    // How they relate (equal, up to sign, different) is the note's, just above.
+    quats.textContent = `q_A = ${formatQuat(c.qa, 3)}\nq_B = ${formatQuat(c.qb, 3)}`;
   };
   view.watch(state, showState);
 
