@@ -13,21 +13,26 @@ vi.setConfig({ testTimeout: 150_000 }); // the shared 2-core machine is slow; no
 
 describeInBrowser('scene great-circle', () => {
   const ID = 'great-circle';
-  /** The "u = (…)   v = (…)" readout line. */
+  /** Opens the fold with u, v, n and w in numbers, as a reader would. */
+  const openMore = (page: Page) =>
+    page.locator(scenes.frameOf(ID)).getByText('More controls', { exact: true }).click();
+  /** The "u = (…)   v = (…)" readout line (in the fold: open it first). */
   const vectors = async (page: Page) =>
     (await check.frameText(page, ID)).match(/u = \([^)]*\)\s+v = \([^)]*\)/)?.[0] ?? '';
 
   it('draws the sphere, the vectors and the circle, and idles', async () => {
     const app = await scenes.openInstrumented('');
     await check.drawsAndIdles(app, ID, 'scenes-great-circle');
+    await openMore(app.page);
     const text = await check.frameText(app.page, ID);
     expect(text).toMatch(/n = u×v\/\|u×v\| = \(/);
     expect(text).toMatch(/w = v×n = \(/);
-    expect(text).toMatch(/What if we want to roll at the same time\?/);
+    expect(text).toMatch(/What if we want to roll at the same time\? Try the roll slider/);
   });
 
   it('dragging the v handle moves v; dragging elsewhere turns the view; arrows move v and Shift+arrows u', async () => {
     const { app, page } = await scenes.openScene(ID);
+    await openMore(page); // first: opening it may scroll the page
     const box = (await page.locator(`${scenes.frameOf(ID)} .scene-viewport`).boundingBox())!;
     // Where v's handle is, from the scene's own projection (pure module, same numbers as the page).
     const at = projectToPicture(START_VIEW, START.v, box.width, box.height);
@@ -53,6 +58,7 @@ describeInBrowser('scene great-circle', () => {
 
   it('the roll slider: u still lands on v, and the message says why two vectors are not enough', async () => {
     const { app, page } = await scenes.openScene(ID, `?embed=${ID}`); // the scene alone: what it shows, not the page
+    await openMore(page);
     // Halfway along (the start), without roll: the readout says the turn so far, half of the whole.
     const [, sofar, whole] =
       /now, at 50%: q_t = \(.+\), turned (\d+\.\d)° of (\d+\.\d)°/.exec(

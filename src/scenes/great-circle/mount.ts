@@ -77,8 +77,8 @@ export function mount(view: SceneView): MountedScene {
     view,
     'Unit sphere with the vectors u (blue) and v (orange), n = u × v (purple), w = v × n (green), and the great circle',
     {
-      drag: 'Drag the blue or orange dot to move u or v (drag elsewhere to turn the view).',
-      keys: 'Keys, with the picture focused: arrows move v, Shift+arrows move u, Alt+arrows turn the view.',
+      drag: 'Drag the blue or orange dot to move u or v; elsewhere, to turn the view.',
+      keys: 'Keys: arrows move v, Shift+arrows u, Alt+arrows the view.',
     },
   );
 
@@ -100,11 +100,6 @@ export function mount(view: SceneView): MountedScene {
     stop();
     state.set((s) => ({ v: V.scale(s.u, -1) }));
   });
-  controls.button(view, buttons, 'Reset', () => {
-    stop();
-    state.set(START);
-    camera.set({ pose: START_VIEW });
-  });
 
   const turn = slider(view, view.controls, {
     label: 'Turned',
@@ -117,12 +112,8 @@ export function mount(view: SceneView): MountedScene {
     },
   });
 
-  const rollGroup = controls.group(
-    view,
-    view.controls,
-    'What if we want to roll at the same time?',
-  );
-  const roll = slider(view, rollGroup, {
+  // The slide's question, "what if we want to roll at the same time?", is asked by the note below.
+  const roll = slider(view, view.controls, {
     beside: 'degrees',
     label: 'Roll about v',
     min: -180,
@@ -130,8 +121,16 @@ export function mount(view: SceneView): MountedScene {
     onInput: (d) => state.set({ roll: degToRad(d) }),
   });
   const note = controls.liveNote(view, view.controls);
-  const vectors = controls.readout(view, view.controls, 'scene-readout scene-lines');
-  const quats = controls.readout(view, view.controls, 'scene-readout scene-lines');
+  const now = controls.readout(view, view.controls, 'scene-readout scene-lines');
+  // Folded: u, v, n and w in numbers (the picture labels them), φ, the whole turn, and Reset.
+  const more = controls.moreControls(view);
+  const vectors = controls.readout(view, more, 'scene-readout scene-lines');
+  const quats = controls.readout(view, more, 'scene-readout scene-lines');
+  controls.button(view, controls.buttonRow(view, more), 'Reset', () => {
+    stop();
+    state.set(START);
+    camera.set({ pose: START_VIEW });
+  });
 
   // Input: drag a handle (or the view), arrow keys for v, u and the view.
   const axes = () => cameraAxes(placeCamera(camera.get().pose));
@@ -181,7 +180,8 @@ export function mount(view: SceneView): MountedScene {
       `q_arc = ${formatQuat(f.qArc)}: u → v about n\n` +
       `q = q_roll(v)·q_arc\n  = ${formatQuat(f.q)}\n` +
       `one turn of ${formatDegrees(f.single.rotationAngle)} about ${formatVec3(f.single.axis)}\n` +
-      `|q u q⁻¹ − v| = ${formatNumber(f.landingError, 6)}: at 100%, u lands on v\n` +
+      `|q u q⁻¹ − v| = ${formatNumber(f.landingError, 6)}: at 100%, u lands on v`;
+    now.textContent =
       `now, at ${formatNumber(s.t * 100, 0)}%: q_t = ${formatQuat(f.qAt)}, turned ` +
       `${formatDegrees(toAxisAngle(f.qAt).rotationAngle)} of ${formatDegrees(f.single.rotationAngle)}`;
     view.frame.dataset.roll = formatNumber(radToDeg(s.roll), 1);
