@@ -12,10 +12,14 @@ vi.setConfig({ testTimeout: 150_000 }); // the shared 2-core machine is slow; no
 describeInBrowser('scene keyframe-interpolation', () => {
   const ID = 'keyframe-interpolation';
   const tOf = async (page: Page) => Number(await page.getAttribute(scenes.frameOf(ID), 'data-t'));
+  /** Opens the fold with the presets, the plot and the keyframes, as a reader would. */
+  const openMore = (page: Page) =>
+    page.locator(scenes.frameOf(ID)).getByText('More controls', { exact: true }).click();
 
   it('draws both aeroplanes with their traces, halfway through the lecture example, and idles', async () => {
     const app = await scenes.openInstrumented('');
     await check.drawsAndIdles(app, ID, 'scenes-keyframe-interpolation');
+    await openMore(app.page);
     const text = await check.frameText(app.page, ID);
     expect(text).toMatch(
       /Euler \(left\): angles \(90\.0°, 90\.0°, 0\.0°\), q = \(w 0\.500, x 0\.500, y 0\.500, z −0\.500\); 120\.0° from the start/,
@@ -36,6 +40,7 @@ describeInBrowser('scene keyframe-interpolation', () => {
     await expect.poll(() => tOf(page)).toBe(1);
     expect(await check.keysRedraw(page, ID, ['ArrowLeft', 'ArrowLeft'])).toBeGreaterThan(0);
     expect(await tOf(page)).toBeCloseTo(0.9, 6);
+    await openMore(page);
     await check.typeInto(page, 'Roll end in degrees', '90');
     await expect.poll(() => check.frameText(page, ID)).toMatch(/Pitch end|Roll end/);
     await page
@@ -55,6 +60,7 @@ describeInBrowser('scene keyframe-interpolation', () => {
 
   it('across ±180°, slerp’s (180°, 0°, 180°) for a plain 180° yaw says, in the same readout, that it is one pose under two Euler triples', async () => {
     const { app, page } = await scenes.openScene(ID, `?embed=${ID}`);
+    await openMore(page);
     await page
       .locator(scenes.SCENES)
       .getByRole('button', { name: /Across ±180°/ })
@@ -121,6 +127,38 @@ describeInBrowser('scene keyframe-interpolation', () => {
     const t = Number(await page.getAttribute(scenes.frameOf(ID), 'data-t'));
     expect(t).toBeGreaterThan(0);
     expect(t).toBeLessThan(1);
+    expect(app.errors).toEqual([]);
+  });
+
+  it('on a 390 × 844 phone the captions keep off the drawn spheres, and "t = 0.50" keeps to one line', async () => {
+    const app = await scenes.openInstrumented('', { viewport: { width: 390, height: 844 } });
+    const { page } = app;
+    await scenes.showScene(page, ID);
+    await scenes.settle(page, ID);
+    // Drawn pixels (alpha > 0: the spheres, aeroplanes and traces; the stage is clear) under each caption.
+    const under = await page.evaluate((frame) => {
+      const canvas = document.querySelector<HTMLCanvasElement>(`${frame} .scene-canvas`)!;
+      const box = canvas.getBoundingClientRect();
+      const sx = canvas.width / box.width;
+      const sy = canvas.height / box.height;
+      const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
+      return [...document.querySelectorAll(`${frame} .scene-caption`)].map((c) => {
+        const r = c.getBoundingClientRect();
+        let drawn = 0;
+        for (let y = Math.floor((r.top - box.top) * sy); y < (r.bottom - box.top) * sy; y++)
+          for (let x = Math.floor((r.left - box.left) * sx); x < (r.right - box.left) * sx; x++)
+            if (data[(y * canvas.width + x) * 4 + 3]! > 0) drawn++;
+        return `${c.textContent}: ${drawn}`;
+      });
+    }, scenes.frameOf(ID));
+    expect(under).toEqual(['Euler angles, lerpedEuler lerp: 0', 'Quaternion slerpSlerp: 0']);
+    const output = page.locator(`${scenes.frameOf(ID)} .scene-timeline output`);
+    expect(await output.innerText()).toBe('t = 0.50');
+    const ems = await output.evaluate(
+      (e) => e.getBoundingClientRect().height / parseFloat(getComputedStyle(e).fontSize),
+    );
+    expect(ems).toBeLessThan(1.9); // one line (two would be 2.4 em and more)
+    await scenes.saveScreenshot(page, scenes.frameOf(ID), 'scenes-keyframe-interpolation-390');
     expect(app.errors).toEqual([]);
   });
 

@@ -16,6 +16,11 @@ describeInBrowser('plot text', () => {
         'quaternion-matrix',
       ]) {
         await showScene(app.page, id);
+        // A plot folded under "More controls" is measured as a reader sees it: opened.
+        for (const fold of await app.page
+          .locator(`#scene-${id} details.scene-more:not([open]) > summary`)
+          .all())
+          await fold.click();
         expect(await smallestPlotText(app.page, id), `${id} at ${width} px`).toBeGreaterThanOrEqual(
           PLOT_TEXT_PX,
         );

@@ -23,14 +23,15 @@ export const timeScrub = (
 /** A keyframe's pitch, yaw and roll controls ("Keyframe Interpolation"). */
 export type KeyframeControls = Record<keyof EulerAngles, Slider>;
 
-/** Builds a keyframe's three angle controls in a group; `onAngle` gets the axis and degrees. */
+/** Builds a keyframe's three angle controls in a group in `parent`; `onAngle` gets the axis and degrees. */
 export function keyframeControls(
   view: SceneView,
+  parent: HTMLElement,
   which: 'start' | 'end',
   legend: string,
   onAngle: (axis: keyof EulerAngles, degrees: number) => void,
 ): KeyframeControls {
-  const fs = group(view, view.controls, legend);
+  const fs = group(view, parent, legend);
   fs.classList.add('scene-study'); // the presets set the keyframes on a projector
   const angle = (axis: keyof EulerAngles, label: string): Slider =>
     slider(view, fs, {

@@ -94,23 +94,14 @@ export function mount(view: SceneView): MountedScene {
     view,
     'Two aeroplanes on one timeline: left, Euler angles lerped; right, quaternion slerp; nose and wingtip paths traced on a sphere round each',
     {
-      drag: 'Drag the picture left or right to scrub the timeline. Red: the nose’s path; green: the right wingtip’s.',
-      keys: 'Or focus it and use ←/→ (Shift for small steps), Home/End, and Space to play or pause.',
+      drag: 'Drag the picture sideways to scrub. Red: the nose’s path; green: the right wingtip’s.',
+      keys: 'Keys: ←/→ (Shift: small steps), Home/End, Space plays.',
     },
   );
 
-  // Presets.
-  const presets = controls.buttonRow(view);
+  // At the picture: the shared timeline (play/pause, scrub, speed) and both aeroplanes' numbers at t.
   const playback = timelinePlayback(view, state, (t, dt) => advance(t, dt, state.get().speed));
   const pause = playback.pause;
-  for (const p of PRESETS) {
-    controls.button(view, presets, p.label, () => {
-      pause();
-      state.set({ keys: p.keys, t: 0.5 });
-    });
-  }
-
-  // The shared timeline: play/pause, scrub, speed.
   const timeline = controls.group(view, view.controls, 'Timeline (both aeroplanes)');
   const buttons = controls.buttonRow(view, timeline);
   const playButton = controls.button(view, buttons, 'Play', playback.toggle);
@@ -122,33 +113,32 @@ export function mount(view: SceneView): MountedScene {
   const speedSelect = controls.selectControl(view, timeline, 'Speed', SPEEDS, (v) =>
     state.set({ speed: Number(v) }),
   );
-
-  const plotSelect = controls.selectControl(
-    view,
-    view.controls,
-    'Plot',
-    PLOT_MODES,
-    (plot: PlotMode) => state.set({ plot }),
-  );
-  const plot = createSpeedPlot(view, view.controls);
   const eulerLine = controls.readout(view, view.controls);
   const slerpLine = controls.readout(view, view.controls);
-  const totals = controls.readout(view, view.controls, 'scene-hint');
-  const note = controls.liveNote(view, view.controls);
+
+  // Folded: the presets, the plot, and the keyframes themselves.
+  const more = controls.moreControls(view);
+  const presets = controls.buttonRow(view, more);
+  for (const p of PRESETS) {
+    controls.button(view, presets, p.label, () => {
+      pause();
+      state.set({ keys: p.keys, t: 0.5 });
+    });
+  }
+  const plotSelect = controls.selectControl(view, more, 'Plot', PLOT_MODES, (plot: PlotMode) =>
+    state.set({ plot }),
+  );
+  const plot = createSpeedPlot(view, more);
+  const totals = controls.readout(view, more, 'scene-hint');
+  const note = controls.liveNote(view, more);
 
   // Keyframes: order, then start and end angles (sliders to drag, fields to type).
-  const orderSelect = controls.selectControl(
-    view,
-    view.controls,
-    'Order',
-    ORDERS,
-    (order: EulerOrder) => {
-      pause();
-      state.set((s) => ({ keys: { ...s.keys, order } }));
-    },
-  );
+  const orderSelect = controls.selectControl(view, more, 'Order', ORDERS, (order: EulerOrder) => {
+    pause();
+    state.set((s) => ({ keys: { ...s.keys, order } }));
+  });
   const keyControls = (which: 'start' | 'end', legend: string) =>
-    keyframeControls(view, which, legend, (axis, d) => {
+    keyframeControls(view, more, which, legend, (axis, d) => {
       pause();
       state.set((s) => ({
         keys: { ...s.keys, [which]: { ...s.keys[which], [axis]: degToRad(d) } },
