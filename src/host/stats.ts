@@ -28,6 +28,7 @@ export interface SceneStats {
   ticks: number;
   /** True while the host's loop has a frame pending; false once every scene is idle. */
   readonly pending: boolean;
+  /** By frame: the scene id for its first frame, `<id>--<section>` for a repeated one. */
   scenes: Record<string, SceneCounts>;
   /** True once every scene's code has loaded while the page was idle: printing can then draw them all. */
   printReady: boolean;
@@ -88,7 +89,9 @@ export function createStats(
   return {
     stats,
     record(id, frame, counts) {
-      const entry = (stats.scenes[id] ??= { frames: 0, state: 'waiting', near: false });
+      // Keyed by frame: a scene's second frame (`scene-action--<section>`) counts as 'action--<section>'.
+      const key = frame.id.startsWith('scene-') ? frame.id.slice('scene-'.length) : id;
+      const entry = (stats.scenes[key] ??= { frames: 0, state: 'waiting', near: false });
       Object.assign(entry, counts);
       frame.dataset.frames = String(entry.frames);
       frame.dataset.sceneState = entry.state;

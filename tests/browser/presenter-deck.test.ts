@@ -67,7 +67,7 @@ async function slideReport(page: import('playwright-core').Page) {
     let scene: string | undefined;
     if (picture) {
       const r = picture.getBoundingClientRect();
-      scene = frame!.dataset.scene;
+      scene = frame!.id.replace(/^scene-/, ''); // __sceneStats' key: a repeated scene's is 'action--<section>'
       if (r.top < box.top - 1 || r.bottom > box.bottom + 1 || r.height < 100)
         problems.push(
           `the scene is not in full view: ${Math.round(r.top)}–${Math.round(r.bottom)}`,
