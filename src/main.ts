@@ -5,6 +5,8 @@ import './styles/errata.css';
 import './styles/lessons.css';
 import './styles/presenter.css';
 import './styles/print.css';
+// The action scene's pinned copies beside its proof panels, laid out before the scene loads.
+import './scenes/action/copy.css';
 import { setUpContents } from './ui/contents';
 import { enterEmbed, embedIdFrom } from './ui/embed';
 import { setUpEmbedSnippets } from './ui/embed-snippets';

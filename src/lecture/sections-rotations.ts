@@ -49,6 +49,13 @@ export const actionSections: readonly Section[] = [
       tex`qpq^{-1} = q(w + \vec u)q^{-1} = w + \vec u', \qquad N(\vec u') = N(p') - w^2 = N(p) - w^2 = N(\vec u)`,
       tex`q = (k\cos\theta,\ k\vec v\sin\theta) \quad\Longrightarrow\quad q\,(w, \vec u)\,q^{-1} = (w,\ \vec u \text{ turned by } 2\theta \text{ about } \vec v)`,
     ],
+    // The action scene again, beside these panels: each step lights the part of the picture it is about.
+    scene: {
+      id: 'action',
+      title: 'The action scene again, kept beside the lemmas',
+      about:
+        'The action scene again, kept in view while you step the lemmas and the theorem: each step lights the part of the picture it talks about.',
+    },
     derivations: ['lemma-1', 'lemma-2', 'lemma-3', 'lemma-4', 'lemma-5', 'theorem'],
     deck: {
       lead: tex`Five lemmas clear the easy parts: $q$ can be scaled to unit length, scalars pass through, and vectors stay vectors of the same length. The turn comes next.`,
@@ -69,7 +76,7 @@ export const actionSections: readonly Section[] = [
     prose: [
       tex`To see the rotation, split $\vec u$ into the part along the axis and the part across it. $\vec w = \vec u - (\vec u \cdot \vec v)\vec v$ is what is left of $\vec u$ once its shadow on $\vec v$ is removed; normalize it, and $\vec n = \vec v \times \vec w$ completes a right-handed orthonormal basis $(\vec v, \vec w, \vec n)$. If $\vec u$ lies on the axis there is no $\vec w$, and nothing to prove: the axis stays put.`,
       tex`Now multiply out. The axis is fixed, $q\vec vq^{-1} = \vec v$, because $\vec v \times \vec v = \vec 0$ kills every term that could move it. The direction across the axis turns: $q\vec wq^{-1} = \cos 2\theta\,\vec w + \sin 2\theta\,\vec n$. The double angle arrives through $\cos^2\theta - \sin^2\theta = \cos 2\theta$ and $2\sin\theta\cos\theta = \sin 2\theta$, one factor of $\theta$ from each side of the sandwich.`,
-      tex`The image $\vec w'$ is still perpendicular to $\vec v$, makes the angle $2\theta$ with $\vec w$, and leans towards $\vec n$ by $\sin 2\theta$: a turn by $2\theta$, anticlockwise seen from the tip of $\vec v$. The sandwich is linear in $\vec u$, so the whole vector goes along: the part on the axis stays, the part across it turns. Written out in general, that is Rodrigues' rotation formula. In the scene above, watch both parts of the point ($p$ in the scene): $(p\cdot\vec v)\vec v$ stays, $\vec w$ turns by $2\theta$.`,
+      tex`The image $\vec w'$ is still perpendicular to $\vec v$, makes the angle $2\theta$ with $\vec w$, and leans towards $\vec n$ by $\sin 2\theta$: a turn by $2\theta$, anticlockwise seen from the tip of $\vec v$. The sandwich is linear in $\vec u$, so the whole vector goes along: the part on the axis stays, the part across it turns. Written out in general, that is Rodrigues' rotation formula. In the picture that stays at the top of the screen while you step the panels below, watch both parts of the point ($p$ in the scene): $(p\cdot\vec v)\vec v$ stays, $\vec w$ turns by $2\theta$, and each step lights the part it is about.`,
     ],
     formulas: [
       tex`\vec w = \frac{\vec u - (\vec u \cdot \vec v)\vec v}{\lVert \vec u - (\vec u \cdot \vec v)\vec v \rVert}, \qquad \vec n = \vec v \times \vec w`,
@@ -78,6 +85,13 @@ export const actionSections: readonly Section[] = [
       tex`\vec w' \cdot \vec v = 0, \qquad \vec w' \cdot \vec w = \cos 2\theta, \qquad \vec w' \cdot \vec n = \sin 2\theta`,
       tex`q\vec uq^{-1} = \cos 2\theta\,\vec u + \sin 2\theta\,(\vec v \times \vec u) + (1 - \cos 2\theta)(\vec v \cdot \vec u)\,\vec v`,
     ],
+    // The action scene again, beside these panels: each step lights the part of the picture it is about.
+    scene: {
+      id: 'action',
+      title: 'The action scene again, kept beside the proof',
+      about:
+        'The action scene again, kept in view while you step the proof: the part along v, w across it, the basis (v, ŵ, n̂) and the turn by 2θ light up as the steps reach them.',
+    },
     derivations: ['finding-a-basis', 'action-on-v', 'action-on-w', 'interpretation'],
     deck: {
       lead: tex`Split $\vec u$ along the axis $\vec v$ and across it. The sandwich leaves the part along $\vec v$ fixed and turns the part across it by $2\theta$, one $\theta$ from each side.`,

@@ -1,10 +1,52 @@
 // The action scene in the real Chromium: the readout's turn is 2θ for the slider's θ; stepping a
-// proof panel highlights the matching part of the picture; labels do not overlap; it renders alone
-// in embed mode (also at 360 px), draws no frame while idle, shows no NaN, logs no errors.
+// proof panel highlights the matching part of the picture, and the picture pinned beside the panels
+// shows it in view while the reader steps (at 1280×800 and 390×844); labels do not overlap; it
+// renders alone in embed mode (also at 360 px), draws no frame while idle, shows no NaN, logs no errors.
+import type { Page } from 'playwright-core';
 import { expect, it } from 'vitest';
-import { describeInBrowser } from './harness';
+import { derivations } from '../../src/derivations';
+import { partForStep } from '../../src/scenes/action/logic';
+import { describeInBrowser, openApp, saveScreenshot } from './harness';
 import * as scenes from './scenes-support';
 import { typeInto, embedAlone, aloneAt360 } from './scene-checks';
+
+/** What the reader sees of the action scene just after stepping `panel`: the frame whose picture is in the window. */
+function pictureInView(page: Page, panel: string) {
+  return page.evaluate((panel) => {
+    const inWindow = (r: DOMRect) =>
+      r.height > 0 && r.top >= 0 && r.left >= 0 && r.bottom <= innerHeight && r.right <= innerWidth;
+    const within = (r: DOMRect, box: DOMRect) =>
+      r.top >= box.top && r.bottom <= box.bottom && r.left >= box.left && r.right <= box.right;
+    const frame = [
+      ...document.querySelectorAll<HTMLElement>('figure.scene-frame[data-scene="action"]'),
+    ].find((f) => inWindow(f.querySelector('.scene-viewport')!.getBoundingClientRect()));
+    if (!frame) return { frame: 'none in view' };
+    const picture = frame.querySelector('.scene-viewport')!.getBoundingClientRect();
+    // The lit part's labels, drawn in the picture, in the window and not covered by anything else.
+    const lit = [...frame.querySelectorAll<HTMLElement>('.picture-label.is-highlighted')].filter(
+      (label) => {
+        const r = label.getBoundingClientRect();
+        if (label.hidden || getComputedStyle(label).visibility !== 'visible') return false;
+        if (!inWindow(r) || !within(r, picture)) return false;
+        // Labels let the pointer through: what is hit there must be the picture, not a cover on it.
+        const hit = document.elementFromPoint((r.left + r.right) / 2, (r.top + r.bottom) / 2);
+        return hit !== null && frame.querySelector('.scene-viewport')!.contains(hit);
+      },
+    );
+    // And the step just taken, at least partly visible below the pinned picture.
+    const step = document
+      .querySelector(`[data-derivation="${panel}"] .step.current`)!
+      .getBoundingClientRect();
+    const below = frame.getBoundingClientRect().bottom;
+    return {
+      frame: frame.id,
+      state: frame.dataset.sceneState,
+      highlight: frame.dataset.highlight,
+      lit: lit.length > 0,
+      stepSeen: step.bottom > below + 20 && step.top < innerHeight,
+    };
+  }, panel);
+}
 
 describeInBrowser('scene action', () => {
   const ID = 'action';
@@ -63,6 +105,56 @@ describeInBrowser('scene action', () => {
     await scenes.saveScreenshot(page, scenes.frameOf(ID), 'scenes-action-highlight-basis');
     expect(app.errors).toEqual([]);
   });
+
+  // Each proof panel the scene follows, the presses taken there, and the section whose pinned picture lights up.
+  const STEPS: readonly [panel: string, presses: number, section: string][] = [
+    ['lemma-1', 1, 'lemmas-and-theorem'],
+    ['lemma-2', 1, 'lemmas-and-theorem'],
+    ['lemma-3', 1, 'lemmas-and-theorem'],
+    ['theorem', 1, 'lemmas-and-theorem'],
+    ['finding-a-basis', 1, 'proof-in-a-basis'],
+    ['action-on-v', 1, 'proof-in-a-basis'],
+    ['action-on-w', 3, 'proof-in-a-basis'],
+    ['action-on-w', 1, 'proof-in-a-basis'],
+    ['interpretation', 1, 'proof-in-a-basis'],
+  ];
+  for (const viewport of [
+    { width: 1280, height: 800 },
+    { width: 390, height: 844 },
+  ])
+    it(`while the reader steps a proof, the picture beside it is in view and lights the step's part, at ${viewport.width}×${viewport.height}`, async () => {
+      const phone = viewport.width < 500;
+      const app = await openApp('', { viewport, isMobile: phone, hasTouch: phone });
+      const page = app.page;
+      const taken = new Map<string, number>();
+      for (const [panel, presses, section] of STEPS) {
+        const next = page.locator(`[data-derivation="${panel}"] [data-action="next"]`);
+        for (let i = 0; i < presses; i++) await next.click();
+        const at = (taken.get(panel) ?? 0) + presses;
+        taken.set(panel, at);
+        const stepId = derivations.find((d) => d.id === panel)!.steps[at]!.id;
+        await expect
+          .poll(() => pictureInView(page, panel), {
+            message: `${panel}, step ${at + 1}`,
+            timeout: 60_000,
+          })
+          .toEqual({
+            frame: `scene-action--${section}`,
+            state: 'mounted',
+            highlight: partForStep(panel, stepId),
+            lit: true,
+            stepSeen: true,
+          });
+        if (panel === 'action-on-w')
+          await saveScreenshot(page, `scenes-action-beside-proof-${viewport.width}-${stepId}`);
+      }
+      // The caption beside the picture names the step and the part.
+      const caption = page.locator('#scene-action--proof-in-a-basis .action-caption');
+      await expect
+        .poll(() => caption.innerText(), { timeout: 30_000 })
+        .toContain('interpretation, step 2): w, the part of p across the axis');
+      expect(app.errors).toEqual([]);
+    });
 
   it('renders alone at 360 px without overflowing', async () => {
     const app = await aloneAt360(ID, 'scenes-action-360');

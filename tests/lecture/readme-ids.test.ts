@@ -17,7 +17,9 @@ function listed(label: string): string[] {
 
 describe('README.md', () => {
   it('lists the embed ids of the registry, in page order', () => {
-    expect(listed('Scenes')).toEqual(sections.flatMap((s) => (s.scene ? [s.scene.id] : [])));
+    // A scene shown in several sections (the action scene beside its proofs) is listed once.
+    const scenes = new Set(sections.flatMap((s) => (s.scene ? [s.scene.id] : [])));
+    expect(listed('Scenes')).toEqual([...scenes]);
     expect(listed('Derivations')).toEqual(derivations.map((d) => d.id));
     expect(listed('Sections')).toEqual([...sections.map((s) => s.id), ERRATA_SECTION_ID]);
     expect(listed('Checkpoints')).toEqual(checkpoints.map((c) => `predict-${c.id}`));

@@ -147,14 +147,16 @@ export function mount(view: SceneView): MountedScene {
       paint(s.highlight);
       const width = view.viewport.clientWidth;
       const height = view.viewport.clientHeight;
-      const hl = (part: ActionPart) => (s.highlight === part ? 'is-highlighted' : '');
+      const hl = (...parts: ActionPart[]) =>
+        s.highlight !== undefined && parts.includes(s.highlight) ? 'is-highlighted' : '';
       const put = (key: string, text: string, at: V.Vec3, cls: string, dx = 0, dy = 0) => {
         labels.label(key, text, cls);
         labels.place(key, at, POSE, width, height, dx, dy);
       };
       put('v', 'v', V.scale(pic.axis, 1.75), `lbl-axis ${hl('axis')}`);
-      put('p', 'p', P, `lbl-p ${hl('points')}`, 12, -12);
-      put('p2', 'p′', pic.image, `lbl-image ${hl('points')}`, 12, -12);
+      // p and p′ are the picture of both 'points' and 'sandwich' (model.ts colours the same dots).
+      put('p', 'p', P, `lbl-p ${hl('points', 'sandwich')}`, 12, -12);
+      put('p2', 'p′', pic.image, `lbl-image ${hl('points', 'sandwich')}`, 12, -12);
       put(
         'w',
         'w',

@@ -13,6 +13,7 @@ import {
   turnArc,
 } from '../../../src/scenes/action/logic';
 import { derivations } from '../../../src/derivations';
+import { sections } from '../../../src/lecture/sections';
 import { MAX_LATITUDE } from '../../../src/scenes/shared/sphere-angles';
 import { EPS, SEED, expectClose } from '../../support/close';
 
@@ -102,6 +103,17 @@ describe('link to the proof', () => {
       const d = derivations.find((x) => x.id === id)!;
       for (const step of d.steps) expect(PART_NAMES[partForStep(id, step.id)!]).toBeTruthy();
     }
+  });
+  it('every linked panel sits in a section that shows the scene again, so the lit part is on screen', () => {
+    // The first section with the scene holds its full frame; each later one holds the copy that
+    // stays pinned beside its panels (scene-action--<section>, src/scenes/action/copy.css).
+    const withScene = sections.filter((s) => s.scene?.id === 'action').map((s) => s.id);
+    expect(withScene[0]).toBe('rotation-claim');
+    for (const id of LINKED_PANELS) {
+      const home = sections.find((s) => s.derivations.includes(id));
+      expect(home?.scene?.id, `${id} in ${home?.id}`).toBe('action');
+    }
+    expect(withScene).toEqual(['rotation-claim', 'lemmas-and-theorem', 'proof-in-a-basis']);
   });
   it('picks the part each step is about, and ignores other panels', () => {
     expect(partForStep('lemma-1', 'theta')).toBe('axis');
