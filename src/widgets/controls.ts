@@ -3,6 +3,7 @@
 // and the makers of the HTML and SVG elements they and the scenes' pictures are built from.
 // Every listener goes through view.listen, so the host removes it on dispose.
 import type { SceneView } from '../host/scene-types';
+import './widgets.css';
 
 let uid = 0;
 /** A page-unique id for label/for and aria-describedby. */
@@ -146,6 +147,17 @@ export function readout(
   p.className = className;
   parent.append(p);
   return p;
+}
+
+/**
+ * The short readouts a reader watches while dragging (the angles, q), drawn over the picture's foot
+ * where the eye already is; fill it with readout(view, box). It takes no room in the controls.
+ */
+export function pictureReadouts(view: SceneView): HTMLElement {
+  const box = view.frame.ownerDocument.createElement('div');
+  box.className = 'scene-picture-readouts';
+  view.viewport.append(box);
+  return box;
 }
 
 /** A polite live region: screen readers announce its text when it changes. */

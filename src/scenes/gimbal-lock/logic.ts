@@ -111,11 +111,7 @@ export function lockMessage(a: GimbalAngles): string {
   if (gapDeg <= 20) {
     return `Close to lock: the roll axis is ${gapDeg}° from the yaw axis. At pitch ±90° they line up.`;
   }
-  return (
-    'Three independent turns: yaw about the vertical axis, pitch about the wings, roll about the nose. ' +
-    'Pitch is the middle turn here (yaw, then pitch, then roll), so this rig locks at pitch ±90°; ' +
-    'in any order it is the middle angle at ±90° that locks.'
-  );
+  return 'Three independent turns: yaw, then pitch (the middle one), then roll. The middle angle at ±90° locks.';
 }
 
 /** Length of the "play into the lock" animation, in seconds. */

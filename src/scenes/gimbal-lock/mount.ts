@@ -11,7 +11,14 @@ import type { Quat } from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
 import { slider } from '../../widgets/slider';
-import { button, describeViewport, liveNote, readout, buttonRow } from '../../widgets/controls';
+import {
+  button,
+  describeViewport,
+  liveNote,
+  pictureReadouts,
+  readout,
+  buttonRow,
+} from '../../widgets/controls';
 import { degToRad, formatDegrees, formatQuat, radToDeg } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import { animationSlot } from '../../widgets/playback';
@@ -68,7 +75,7 @@ const DRAG_DEG_PER_PX = 0.5;
 const AXIS_HALF = 1.8;
 /** What the follow line says before the twin has been turned. */
 const FOLLOW_HINT =
-  'Drag the aeroplane on the right to turn q itself (an arcball); the rig then shows q’s angles.';
+  'Drag the aeroplane on the right to turn q itself: the rig follows with q’s angles.';
 
 const clampDeg = (deg: number, [lo, hi]: readonly [number, number]) =>
   Math.min(hi, Math.max(lo, deg));
@@ -137,9 +144,11 @@ export function mount(view: SceneView): MountedScene {
     state.set(START);
   });
   const note = liveNote(view, view.controls);
-  const angles = readout(view, view.controls);
   const follow = readout(view, view.controls, 'scene-readout gimbal-follow');
-  const quaternion = readout(view, view.controls);
+  // The angles and q, on the picture: what the reader watches while turning either side.
+  const onPicture = pictureReadouts(view);
+  const angles = readout(view, onPicture);
+  const quaternion = readout(view, onPicture);
   describeViewport(
     view,
     'Aeroplane in a three-ring gimbal (the Euler rig, left) and its quaternion twin (right): one orientation, held as three angles and as q',

@@ -129,7 +129,7 @@ describe('lockMessage', () => {
       /Close to lock: the roll axis is 10° from the yaw axis/,
     );
     expect(lockMessage(angles(0, 10, 0))).toMatch(/independent/);
-    expect(lockMessage(angles(0, 10, 0))).toMatch(/middle angle at ±90° that locks/); // as the keyframe scene says for its order
+    expect(lockMessage(angles(0, 10, 0))).toMatch(/middle angle at ±90° locks/); // as the keyframe scene says for its order
   });
 });
 
