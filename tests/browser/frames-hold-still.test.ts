@@ -39,6 +39,12 @@ async function walkScenes(page: Page) {
   return rows;
 }
 
+/**
+ * The calculator draws no picture: its quaternion cards stand in the picture's place and its results
+ * are the scene, so the picture's share is no measure of it (its height is still held).
+ */
+const NO_PICTURE = new Set(['quaternion-calculator']);
+
 describeInBrowser('frames hold still, picture first', { timeout: 240_000 }, () => {
   expectCleanPages();
 
@@ -60,7 +66,8 @@ describeInBrowser('frames hold still, picture first', { timeout: 240_000 }, () =
         if (width !== 1920)
           expect(Math.abs(r.after - r.before), `${r.id} grew on mount`).toBeLessThanOrEqual(1);
         if (width === 390) expect(r.pictureHeight, `${r.id}'s picture`).toBeGreaterThanOrEqual(360);
-        else expect(r.share, `${r.id}'s picture share of its frame`).toBeGreaterThanOrEqual(0.55);
+        else if (!NO_PICTURE.has(r.id))
+          expect(r.share, `${r.id}'s picture share of its frame`).toBeGreaterThanOrEqual(0.55);
       }
     });
   }

@@ -5,5 +5,5 @@ import type { SceneFrameSpec } from '../../host/scene-types';
 export const frame: SceneFrameSpec = {
   kind: 'dom',
   layout: 'below',
-  reserve: { wide: { controls: 0, picture: 0 }, narrow: { controls: 0, picture: 0 } },
+  reserve: { wide: { controls: 836, picture: 311 }, narrow: { controls: 1774, picture: 896 } },
 };
