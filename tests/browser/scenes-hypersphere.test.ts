@@ -29,6 +29,7 @@ describeInBrowser('scene hypersphere', () => {
     expect(await data(page, 'pole')).toBe('-1');
     expect(await frameText(page, ID)).toMatch(/−q is near the pole: off the map/);
     const before = await scenes.canvasPixels(page, ID);
+    await page.locator(scenes.frameOf(ID)).getByText('More controls', { exact: true }).click();
     await page.locator(scenes.SCENES).getByLabel('Project from').selectOption('1');
     await expect.poll(() => data(page, 'pole')).toBe('1');
     await scenes.settle(page, ID);
@@ -64,6 +65,10 @@ describeInBrowser('scene hypersphere', () => {
     await expect
       .poll(() => link.getAttribute('href'))
       .toMatch(/^\?embed=hypersphere&s3=-0\.766044,/);
+    await page
+      .locator(scenes.frameOf('q-and-minus-q'))
+      .getByText('More controls', { exact: true })
+      .click(); // the link waits in the fold
     await followLink(page, 'q-and-minus-q');
     expect(await data(page, 'mode')).toBe('slerp');
     const text = await frameText(page, ID);
@@ -79,6 +84,7 @@ describeInBrowser('scene hypersphere', () => {
     const from = 'interpolation';
     const link = page.locator(`${scenes.frameOf(from)} a[data-s3-link]`);
     const short = await link.getAttribute('href');
+    await page.locator(scenes.frameOf(from)).getByText('More controls', { exact: true }).click();
     await page.locator(scenes.frameOf(from)).getByLabel('Way round').selectOption('long');
     await expect.poll(() => link.getAttribute('href')).not.toBe(short);
     const keys = (await frameText(page, from)).match(/q₀ = (\([^)]*\)), q₁ = (\([^)]*\))/)!;

@@ -29,6 +29,10 @@ describeInBrowser('scene interpolation', () => {
           .first()
           .innerText(),
       ).toBe(`n = ${n}`);
+      // On the picture: the whole turn and its n steps (the 120° preset).
+      expect(
+        await page.locator(`${scenes.frameOf(ID)} .scene-caption .caption-full`).textContent(),
+      ).toBe(`2θ = 120.0°, in ${n} step${n === 1 ? '' : 's'} of ${(120 / n).toFixed(1)}°`);
     }
     await scenes.settle(page, ID);
     await scenes.saveScreenshot(page, scenes.frameOf(ID), 'part3b-interpolation-n24');
@@ -65,6 +69,8 @@ describeInBrowser('scene interpolation', () => {
   it('each method and the long way round show, with det and orthogonality live, never NaN', async () => {
     const { app, page } = await scenes.openScene(ID, `?embed=${ID}`);
     const frame = page.locator(scenes.frameOf(ID));
+    // The way round, the presets and the plot wait in the fold, as a reader finds them.
+    await frame.getByText('More controls', { exact: true }).click();
     await frame.getByLabel('Method').selectOption('matrix');
     await expect.poll(() => page.getAttribute(scenes.frameOf(ID), 'data-method')).toBe('matrix');
     const det = Number(await page.getAttribute(scenes.frameOf(ID), 'data-determinant'));

@@ -1,5 +1,5 @@
-// The interpolation scene's controls (DOM): the legend, the presets, which keyframe a drag turns,
-// the n and t sliders, Play, the method and the way round. Built once; `show` sets them from the
+// The interpolation scene's controls (DOM): at the picture the n and t sliders, Play and the method;
+// folded (`more`) the presets, which keyframe a drag turns, the way round and the legend. Built once; `show` sets them from the
 // state, and the handlers are the only way they change it. Listeners go through view.listen.
 import { button, readout, selectControl, buttonRow } from '../../widgets/controls';
 import { formatNumber } from '../../widgets/numbers';
@@ -41,19 +41,15 @@ export interface ControlHandlers {
   arc(arc: Arc): void;
 }
 
-/** Builds the controls into view.controls; returns `show`, which sets them from the state. */
+/**
+ * Builds the first controls into view.controls and the rest into `more` (the fold, which the
+ * readouts also fill: see buildReadouts); returns `show`, which sets them from the state.
+ */
 export function buildControls(
   view: SceneView,
+  more: HTMLElement,
   on: ControlHandlers,
 ): { show(s: ControlsState): void } {
-  const legend = readout(view, view.controls, 'ip-legend');
-  legend.textContent =
-    'Small aeroplanes: grey the start q₀, blue the steps r q₀, r² q₀, …, green the end rⁿ q₀ = q₁. ' +
-    'Blue line: the nose on slerp’s great circle; orange line and dots: the chosen method at t = 0, 1/n, …, 1. ' +
-    'For any method but slerp, a see-through aeroplane flies slerp at the same t, so the two race.';
-  const presets = buttonRow(view);
-  for (const p of PRESETS) button(view, presets, p.label, () => on.preset(p.keys));
-  const turning = selectControl(view, view.controls, 'Drag turns', TURNING, on.turning);
   const n = slider(view, view.controls, {
     label: 'Steps n',
     min: 1,
@@ -68,9 +64,16 @@ export function buildControls(
     className: 'ip-range',
     onInput: (v) => on.t(v / 1000),
   });
-  const play = button(view, view.controls, 'Play', on.togglePlay);
+  const play = button(view, buttonRow(view), 'Play', on.togglePlay);
   const method = selectControl(view, view.controls, 'Method', METHODS, on.method);
-  const arc = selectControl(view, view.controls, 'Way round', ARCS, on.arc);
+  const presets = buttonRow(view, more);
+  for (const p of PRESETS) button(view, presets, p.label, () => on.preset(p.keys));
+  const turning = selectControl(view, more, 'Drag turns', TURNING, on.turning);
+  const arc = selectControl(view, more, 'Way round', ARCS, on.arc);
+  readout(view, more, 'ip-legend').textContent =
+    'Small aeroplanes: grey the start q₀, blue the steps r q₀, r² q₀, …, green the end rⁿ q₀ = q₁. ' +
+    'Blue line: the nose on slerp’s great circle; orange line and dots: the chosen method at t = 0, 1/n, …, 1. ' +
+    'For any method but slerp, a see-through aeroplane flies slerp at the same t, so the two race.';
   return {
     show(s) {
       n.show(s.n, `n = ${s.n}`);

@@ -5,7 +5,7 @@
 // numbers in logic.ts, the drawing in model.ts, the panel in controls.ts and readouts.ts.
 import { PerspectiveCamera } from 'three';
 import * as V from '../../math/vec3';
-import { describeViewport } from '../../widgets/controls';
+import { describeViewport, moreControls } from '../../widgets/controls';
 import { degToRad } from '../../widgets/numbers';
 import { onArrowKeys, onDrag } from '../../widgets/picture-input';
 import { timelinePlayback } from '../../widgets/playback';
@@ -59,10 +59,8 @@ export function mount(view: SceneView): MountedScene {
     view,
     'An aeroplane moving between two orientations; small ghost copies show the n equal steps r on the great circle',
     {
-      drag: 'Drag the picture to turn the chosen keyframe.',
-      keys:
-        'Or focus it and use the arrows (Shift: 1°) to turn it; +/− change n, PageUp/PageDown move t, ' +
-        'Home/End jump to the ends, Space plays.',
+      drag: 'Drag the picture to turn the end keyframe (or the one chosen under More controls).',
+      keys: 'Keys: arrows turn it (Shift: 1°), +/− n, PageUp/PageDown t, Home/End, Space plays.',
     },
   );
   const playback = timelinePlayback(
@@ -72,7 +70,8 @@ export function mount(view: SceneView): MountedScene {
     true,
   );
   const pause = playback.pause;
-  const controls = buildControls(view, {
+  const more = moreControls(view);
+  const controls = buildControls(view, more, {
     preset: (keys) => (pause(), state.set({ keys, arc: 'short' })), // a preset's angle is the short way
     turning: (turning) => state.set({ turning }),
     n: (n) => state.set({ n }),
@@ -81,8 +80,9 @@ export function mount(view: SceneView): MountedScene {
     method: (method) => state.set({ method }),
     arc: (arc) => state.set({ arc }),
   });
-  const readouts = buildReadouts(view);
-  const onS3 = s3Link(view); // the hypersphere scene, on slerp from q₀ to q₁ the chosen way round
+  const readouts = buildReadouts(view, more);
+  view.controls.append(more.parentElement!); // the fold goes after the readouts at the picture
+  const onS3 = s3Link(view, more); // the hypersphere scene, on slerp from q₀ to q₁ the chosen way round
 
   // Input on the picture.
   const turnBy = (dx: number, dy: number) =>

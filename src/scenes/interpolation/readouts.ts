@@ -2,7 +2,7 @@
 // the chosen method's pose at t, how evenly it spaces the n steps and what the method does; the speed
 // plot; and the frame's data attributes. Numbers come from logic.ts and src/math; this file words them.
 import { dot } from '../../math/quaternion';
-import { group, liveNote, readout } from '../../widgets/controls';
+import { caption, group, liveNote, readout } from '../../widgets/controls';
 import { formatDegrees, formatNumber, formatQuat, orderedParts } from '../../widgets/numbers';
 import type { SceneView } from '../../host/scene-types';
 import {
@@ -95,13 +95,19 @@ export interface ReadoutState {
 }
 
 /**
- * Builds the readouts into view.controls: four lines, the speed plot and the live note. `show` fills
- * them and the frame's data attributes (ghosts, method, arc, stepRotation, determinant).
+ * Builds the readouts: the step and the pose at t into view.controls, by the picture; the keyframes,
+ * the spacing, the speed plot and the live note into `more` (the fold). `show` fills them and the
+ * frame's data attributes (ghosts, method, arc, stepRotation, determinant).
  */
-export function buildReadouts(view: SceneView): { show(s: ReadoutState): void } {
-  const lines = [0, 1, 2, 3].map(() => readout(view, view.controls));
-  const plot = createInterpolationPlot(view, group(view, view.controls, 'Speed along the way'));
-  const note = liveNote(view, view.controls);
+export function buildReadouts(view: SceneView, more: HTMLElement): { show(s: ReadoutState): void } {
+  const [step, pose] = [0, 1].map(() => readout(view, view.controls));
+  const [keys, spacing] = [0, 1].map(() => readout(view, more));
+  const lines = [keys!, step!, pose!, spacing!];
+  const plot = createInterpolationPlot(view, group(view, more, 'Speed along the way'));
+  const note = liveNote(view, more);
+  // On the picture, where the eye is: the whole turn 2θ and the n steps it is cut into.
+  const turn = caption(view, '', 'left');
+  const [turnFull, turnShort] = [...turn.children] as HTMLElement[];
   let plotted: { keys: Keys; arc: Arc } | undefined;
   let lastNote = '';
   return {
@@ -115,13 +121,17 @@ export function buildReadouts(view: SceneView): { show(s: ReadoutState): void } 
         plotted = { keys: s.keys, arc: s.arc };
       }
       plot.cursor(s.t);
+      const st = steps(s.keys, s.arc, s.n);
+      const whole = `2θ = ${formatDegrees(2 * st.halfAngle)}`;
+      turnFull!.textContent = `${whole}, in ${s.n} step${s.n === 1 ? '' : 's'} of ${formatDegrees(st.stepRotation)}`;
+      turnShort!.textContent = `${whole}, n = ${s.n}`;
       const message = methodNote(s.method, s.keys, s.arc);
       if (message !== lastNote) note.textContent = lastNote = message;
       const data = view.frame.dataset;
       data.ghosts = String(s.n);
       data.method = s.method;
       data.arc = s.arc;
-      data.stepRotation = String(steps(s.keys, s.arc, s.n).stepRotation);
+      data.stepRotation = String(st.stepRotation);
       data.determinant = String(poseAt(s.method, s.keys, s.arc, s.t).determinant);
     },
   };
