@@ -14,6 +14,7 @@ describeInBrowser('scene belt-trick', () => {
     const { page } = app;
     const frame = page.locator(scenes.frameOf(ID));
     const untangle = frame.getByRole('slider', { name: 'Untangle' });
+    await frame.getByText('More controls', { exact: true }).click(); // the object's q waits there
     await typeInto(page, 'Turned in degrees', '360');
     await expect.poll(() => frame.getAttribute('data-sign')).toBe('−1');
     expect(await frame.getAttribute('data-untangle')).toBe('object-turns');

@@ -7,9 +7,10 @@ import * as V from '../../math/vec3';
 import {
   button,
   buttonRow,
+  caption,
   describeViewport,
-  group,
   liveNote,
+  moreControls,
   readout,
 } from '../../widgets/controls';
 import { degToRad, formatNumber, formatQuat, radToDeg } from '../../widgets/numbers';
@@ -55,11 +56,14 @@ export function mount(view: SceneView): MountedScene {
   applyPose(camera, POSE);
 
   describeViewport(view, 'A ribbon from a fixed frame to a turning object', PATH_HINT);
-  const path = pathControls(view, state);
+  // At the picture: the turn (its slider, 360° and 720°) and the untangling, the angle so far and
+  // q's sign over the picture; which path, about which axis and q itself wait in the fold, last.
+  const onPicture = caption(view, '', 'left');
+  const more = moreControls(view);
+  const path = pathControls(view, state, view.controls, more);
 
-  const untangleGroup = group(view, view.controls, 'Untangle');
   const animation = animationSlot(view);
-  const amount = slider(view, untangleGroup, {
+  const amount = slider(view, view.controls, {
     label: 'Untangle',
     min: 0,
     max: 100,
@@ -68,7 +72,7 @@ export function mount(view: SceneView): MountedScene {
       state.set({ untangle: p / 100 });
     },
   });
-  const untangleButtons = buttonRow(view, untangleGroup);
+  const untangleButtons = buttonRow(view);
   const play = button(view, untangleButtons, 'Play the untangling', () => {
     if (untangling(state.get()).kind === 'none') return;
     if (view.reducedMotion) return void state.set({ untangle: 1 });
@@ -81,8 +85,9 @@ export function mount(view: SceneView): MountedScene {
     });
   });
   const note = liveNote(view, view.controls);
-  const qLine = readout(view, view.controls);
   const turnLine = readout(view, view.controls);
+  view.controls.append(more.parentElement!); // the fold goes last
+  const qLine = readout(view, more);
 
   // Any change of the path starts the ribbon tangled again: the untangling belongs to one path.
   let lastPath = '';
@@ -114,6 +119,7 @@ export function mount(view: SceneView): MountedScene {
       (moved > 1e-6
         ? `; the object is ${formatNumber(moved, 1)}° off its place`
         : '; the object is held in place');
+    onPicture.textContent = `turned ${formatNumber(turnedDegrees(s), 1)}° · q ${objectSign ? `= ${objectSign}` : '≠ ±1'}`;
     view.frame.dataset.sign = sign ?? 'neither';
     view.frame.dataset.untangle = can.kind;
     view.frame.dataset.flat = String(twist < 1e-3);

@@ -33,11 +33,16 @@ export interface PathControls {
   show(state: PathState): void;
 }
 
-/** Builds the path controls in `parent` and wires the picture's drag and keys to `store`. */
+/**
+ * Builds the path controls in `parent` and wires the picture's drag and keys to `store`. The choices
+ * a reader makes once (which path, about which axis) go into `more` when it is given (a scene's
+ * "More controls" fold): the turn's slider and its 360° and 720° stay at the picture.
+ */
 export function pathControls(
   view: SceneView,
   store: Store<PathState>,
   parent: HTMLElement = view.controls,
+  more: HTMLElement = parent,
 ): PathControls {
   const animation = animationSlot(view);
   const stop = () => {
@@ -46,7 +51,7 @@ export function pathControls(
   };
   const mode = selectControl<PathMode>(
     view,
-    parent,
+    more,
     'Path',
     [
       ['turn', 'A turn about one axis'],
@@ -62,7 +67,7 @@ export function pathControls(
   const turn = group(view, parent, 'Turn');
   const axis = selectControl<AxisName>(
     view,
-    turn,
+    more === parent ? turn : more,
     'About',
     [
       ['x', 'the x-axis'],
@@ -96,7 +101,7 @@ export function pathControls(
       return going;
     });
   };
-  button(view, turnButtons, 'Play 0° → 720°', () => {
+  button(view, turnButtons, 'Play to 720°', () => {
     if (view.reducedMotion) return void store.set({ degrees: MAX_DEGREES });
     store.set({ degrees: 0 });
     play((dt) => {
@@ -202,6 +207,6 @@ export function pathControls(
 
 /** The picture's hint for the shared path: what a drag and the keys do. */
 export const PATH_HINT = {
-  drag: 'Drag the picture: an arcball drag (Shoemake’s) that continues the path.',
-  keys: 'Or focus it: ←/→ turn by 15° (Shift: 1°), or move t along a slerp.',
+  drag: 'Drag the picture: an arcball drag that continues the path.',
+  keys: 'Keys: ←/→ turn 15° (Shift: 1°), or move t along a slerp.',
 } as const;
