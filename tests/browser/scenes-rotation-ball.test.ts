@@ -29,7 +29,7 @@ describeInBrowser('scene rotation-ball', () => {
     expect(await page.getAttribute(FRAME, 'data-shrinkable')).toBe('false');
     expect(await page.getAttribute(FRAME, 'data-end-sign')).toBe('−1');
     const at360 = await frameText(page, ID);
-    expect(at360).toMatch(/the path crosses the surface: 1 \(odd\)/);
+    expect(at360).toMatch(/crosses the surface: 1 \(odd\)/);
     expect(at360).toMatch(/shrinkable to a point: no/);
     expect(at360).toMatch(/crosses the surface once.*never shrink/s);
     expect(at360).not.toMatch(BAD_TEXT);
@@ -47,7 +47,7 @@ describeInBrowser('scene rotation-ball', () => {
     expect(await shrink.inputValue()).toBe('0'); // a new loop starts unshrunk
     expect(await page.getAttribute(FRAME, 'data-shrinkable')).toBe('true');
     expect(await page.getAttribute(FRAME, 'data-end-sign')).toBe('+1');
-    expect(await frameText(page, ID)).toMatch(/the path crosses the surface: 2 \(even\)/);
+    expect(await frameText(page, ID)).toMatch(/crosses the surface: 2 \(even\)/);
     expect(await shrink.isDisabled()).toBe(false);
     expect(await scenes.settle(page, ID)).toBeGreaterThan(frames360);
     expect((await scenes.canvasPixels(page, ID)).hash).not.toBe(pixels360.hash);

@@ -6,7 +6,7 @@
 import { PerspectiveCamera } from 'three';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import * as V from '../../math/vec3';
-import { button, buttonRow, describeViewport, group } from '../../widgets/controls';
+import { button, buttonRow, caption, describeViewport, moreControls } from '../../widgets/controls';
 import { degToRad, formatNumber, radToDeg } from '../../widgets/numbers';
 import { animationSlot } from '../../widgets/playback';
 import { slider } from '../../widgets/slider';
@@ -64,12 +64,15 @@ export function mount(view: SceneView): MountedScene {
     'The ball of rotations: each rotation is the point θn̂, and opposite points of the surface are one rotation. The path is traced in red, its jumps across the surface marked in orange.',
     PATH_HINT,
   );
-  const path = pathControls(view, store);
+  // At the picture: the turn (its slider, 360° and 720°) and the shrinking, the angle so far and
+  // the crossings over the picture; which path and axis, q and its sign wait in the fold.
+  const onPicture = caption(view, '', 'left');
+  const more = moreControls(view);
+  const path = pathControls(view, store, view.controls, more);
 
   // The shrinking family, for the 720° loop (and the 360° one, which cannot): a slider and a Play.
-  const shrinkGroup = group(view, view.controls, 'Shrink the loop');
   const shrink = animationSlot(view);
-  const u = slider(view, shrinkGroup, {
+  const u = slider(view, view.controls, {
     label: 'Shrink the loop',
     min: 0,
     max: 100,
@@ -78,7 +81,7 @@ export function mount(view: SceneView): MountedScene {
       store.set({ u: p / 100 });
     },
   });
-  button(view, buttonRow(view, shrinkGroup), 'Play: shrink the 720° loop', () => {
+  button(view, buttonRow(view), 'Play: shrink the 720° loop', () => {
     shrink.stop();
     store.set({ mode: 'turn', degrees: MAX_DEGREES });
     if (view.reducedMotion) return void store.set({ u: 1 });
@@ -92,7 +95,8 @@ export function mount(view: SceneView): MountedScene {
       return next < 1;
     });
   });
-  const readouts = ballReadouts(view, view.controls);
+  const readouts = ballReadouts(view, view.controls, more, onPicture);
+  view.controls.append(more.parentElement!); // the fold goes last
 
   // One picture per state (the store gives a new object on each change).
   let seen: BallState | undefined;

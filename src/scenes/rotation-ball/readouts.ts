@@ -26,12 +26,20 @@ export interface BallReadouts {
   show(s: BallState, pic: BallPicture): void;
 }
 
-/** Builds the note and the readouts in `parent`. */
-export function ballReadouts(view: SceneView, parent: HTMLElement): BallReadouts {
+/**
+ * Builds the note and the readouts in `parent`, q, its sign and θn̂ in `more` (the fold), and writes
+ * the angle so far and the crossings into `onPicture` (a caption over the picture).
+ */
+export function ballReadouts(
+  view: SceneView,
+  parent: HTMLElement,
+  more: HTMLElement,
+  onPicture: HTMLElement,
+): BallReadouts {
   const note = liveNote(view, parent);
-  const quat = readout(view, parent, 'scene-readout scene-lines');
   const counts = readout(view, parent, 'scene-readout scene-lines');
   const loop = readout(view, parent, 'scene-readout scene-lines');
+  const quat = readout(view, more, 'scene-readout scene-lines');
   let lastMessage = '';
   return {
     show(s, pic) {
@@ -44,21 +52,22 @@ export function ballReadouts(view: SceneView, parent: HTMLElement): BallReadouts
       const answer = shrinkable(sign);
       const axis = theta > 1e-9 ? formatVec3(V.scale(r, 1 / theta)) : 'any (no turn)';
       quat.textContent =
+        `turned so far: ${formatNumber(turned, 1)}°; ${SIGN_TEXT[sign ?? 'neither']}\n` +
         `q(t) = ${formatQuat(q, 4)}\n` +
         `θn̂ = ${formatVec3(r)} (θ in radians, so |θn̂| ≤ π)\n` +
         `θ = ${formatDegrees(theta)} about n̂ = ${axis}`;
       counts.textContent =
-        `turned so far: ${formatNumber(turned, 1)}°\n` +
-        `the path crosses the surface: ${crossings} (${crossings % 2 === 0 ? 'even' : 'odd'})\n` +
-        `${SIGN_TEXT[sign ?? 'neither']}\n` +
+        `crosses the surface: ${crossings} (${crossings % 2 === 0 ? 'even' : 'odd'})\n` +
         `shrinkable to a point: ${answer}`;
+      onPicture.textContent = `turned ${formatNumber(turned, 1)}° · crosses ${crossings}`;
       const k = pic.shown.jumps.length;
       loop.textContent = pic.shrinking
         ? `shrunk by u = ${formatNumber(s.u, 2)}: the shrinking loop crosses it ${k} time${k === 1 ? '' : 's'}` +
           ` and reaches θ = ${formatDegrees(pic.shown.reach)}` +
           (pic.shown.reach < 1e-9 ? ': a single point' : '') +
           (pic.turns === 1 ? `; its end is ${formatNumber(pic.endMoved, 1)}° from no turn` : '')
-        : 'shrink: press 360° or 720° first';
+        : '';
+      loop.hidden = !pic.shrinking; // the note says what to press first
       const message = ballMessage(s, pic, sign, turned);
       if (message !== lastMessage) note.textContent = lastMessage = message;
       note.classList.toggle('scene-note-alert', sign === '−1');
