@@ -5,5 +5,5 @@ import type { SceneFrameSpec } from '../../host/scene-types';
 export const frame: SceneFrameSpec = {
   kind: 'webgl',
   layout: 'beside',
-  reserve: { wide: { controls: 553 }, narrow: { controls: 530 } },
+  reserve: { wide: { controls: 553 }, narrow: { controls: 553 } },
 };
