@@ -43,6 +43,7 @@ describeInBrowser('scene quaternion-matrix', () => {
     const app = await embedAlone(ID);
     const { page } = app;
     const q0 = await expectMatchesMath(page);
+    await page.locator(frameOf(ID)).getByText('More controls', { exact: true }).click(); // the matrices
     const box = (await page.locator(`${frameOf(ID)} .scene-viewport`).boundingBox())!;
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
     await page.mouse.down();
@@ -84,6 +85,7 @@ describeInBrowser('scene quaternion-matrix', () => {
     const app = await embedAlone(ID);
     const { page } = app;
     const slider = page.locator(SCENES).getByRole('slider', { name: 'Toward 180°' });
+    await page.locator(frameOf(ID)).getByText('More controls', { exact: true }).click(); // the matrices
     await page
       .locator(`${frameOf(ID)} table[data-matrix="L"] td`)
       .first()

@@ -4,7 +4,7 @@
 // formula (ERRATA #6) and by the robust method. A slider moves the rotation toward 180° (w → 0) and a
 // plot shows the trace formula's error growing there while the robust method's stays flat.
 import { PerspectiveCamera } from 'three';
-import { button, describeViewport, readout, buttonRow } from '../../widgets/controls';
+import { button, buttonRow, describeViewport, moreControls, readout } from '../../widgets/controls';
 import { slider } from '../../widgets/slider';
 import { litScene } from '../shared/lights';
 import { fromAxisRotationAngle } from '../../math/action';
@@ -66,9 +66,11 @@ export function mount(view: SceneView): MountedScene {
   applyPose(camera, POSE);
 
   describeViewport(view, 'An aeroplane turned by q; the blue arrow is q’s axis', {
-    drag: 'Drag the picture to turn the aeroplane (left–right about the vertical, up–down about the horizontal).',
-    keys: 'Or focus it and use the arrow keys (5° steps).',
+    drag: 'Drag the picture to turn the aeroplane.',
+    keys: 'Or focus it: arrow keys, 5° a press.',
   });
+  // At the picture: the slider toward 180° with the rotation angle under it, q and the two
+  // recoveries; the matrices and the error plot wait in the fold.
   const toward = slider(view, view.controls, {
     label: 'Toward 180°',
     min: 0,
@@ -80,13 +82,14 @@ export function mount(view: SceneView): MountedScene {
   const buttons = buttonRow(view);
   button(view, buttons, 'Reset', () => state.set({ q: START }));
   const qLine = readout(view, view.controls);
-  const matrices = buildMatrices(view, view.controls, () => state.get().q);
   const recoveries = view.frame.ownerDocument.createElement('div');
   recoveries.className = 'qm-recoveries';
   view.controls.append(recoveries);
   const trace = recoveryBox(recoveries, 'Trace formula, corrected (÷ 4w)', 'trace');
   const robust = recoveryBox(recoveries, 'Robust: largest of 4w², 4x², 4y², 4z²', 'robust');
-  const plot = buildPlot(view.controls);
+  const more = moreControls(view);
+  const matrices = buildMatrices(view, more, () => state.get().q);
+  const plot = buildPlot(more);
 
   const turn = (dYaw: number, dPitch: number) =>
     state.set((s) => ({
