@@ -66,6 +66,8 @@ describeInBrowser('scene q-and-minus-q', () => {
     expect(await page.locator(scenes.frameOf(ID)).innerText()).toMatch(
       /turned from q so far: 360\.0°/,
     );
+    expect(await page.locator(scenes.frameOf(ID)).innerText()).not.toMatch(/Erratum 4/); // folded
+    await page.locator(scenes.frameOf(ID)).getByText('More controls', { exact: true }).click();
     expect(await page.locator(scenes.frameOf(ID)).innerText()).toMatch(/Erratum 4/);
     expect(app.errors).toEqual([]);
   });

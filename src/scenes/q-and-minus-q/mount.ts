@@ -3,7 +3,15 @@
 // turns it a full 360°, its nose tracing a whole circle. The note corrects the slide's "only" (ERRATA #4).
 import { PerspectiveCamera } from 'three';
 import { slider } from '../../widgets/slider';
-import { button, describeViewport, readout, toggleButton, buttonRow } from '../../widgets/controls';
+import {
+  button,
+  buttonRow,
+  caption,
+  describeViewport,
+  moreControls,
+  readout,
+  toggleButton,
+} from '../../widgets/controls';
 import { formatMatrix } from '../shared/matrix-text';
 import { litScene } from '../shared/lights';
 import * as V from '../../math/vec3';
@@ -52,19 +60,11 @@ export function mount(view: SceneView): MountedScene {
   applyPose(camera, POSE);
 
   describeViewport(view, 'An aeroplane turned by q or −q', {
-    drag:
-      'Switch q to −q: the aeroplane stays put. Drag left–right to move slerp from q to −q: the ' +
-      'aeroplane turns a full 360° (grey outline: where it started).',
-    keys: 'Or focus the picture and press ←/→ to move slerp.',
+    drag: 'Switch q to −q: the aeroplane stays put. Drag left–right to slerp from q to −q: it turns a full 360°.',
+    keys: 'Or focus the picture and press ←/→.',
   });
-  const theta = slider(view, view.controls, {
-    beside: 'degrees',
-    label: 'θ of q',
-    min: 0,
-    max: 180,
-    step: 1,
-    onInput: (d) => state.set({ halfAngle: degToRad(d) }),
-  });
+  // At the picture: the switch, the slerp and the numbers they change; the rest waits in the fold.
+  const onPicture = caption(view, '', 'left');
   const buttons = buttonRow(view);
   const toggle = toggleButton(view, buttons, 'Use −q instead of q', (on) =>
     state.set({ sign: on ? -1 : 1 }),
@@ -94,17 +94,26 @@ export function mount(view: SceneView): MountedScene {
       state.set({ t });
     },
   });
-  const qLine = readout(view, view.controls);
-  const shownLine = readout(view, view.controls);
-  const matrixLine = readout(view, view.controls, 'scene-readout qpm-matrix');
-  matrixLine.style.whiteSpace = 'pre';
-  const identicalLine = readout(view, view.controls);
   const turnLine = readout(view, view.controls);
-  const note = readout(view, view.controls, 'scene-note qpm-note');
+  const qLine = readout(view, view.controls);
+  const identicalLine = readout(view, view.controls);
+  const more = moreControls(view);
+  const theta = slider(view, more, {
+    beside: 'degrees',
+    label: 'θ of q',
+    min: 0,
+    max: 180,
+    step: 1,
+    onInput: (d) => state.set({ halfAngle: degToRad(d) }),
+  });
+  const shownLine = readout(view, more);
+  const matrixLine = readout(view, more, 'scene-readout qpm-matrix');
+  matrixLine.style.whiteSpace = 'pre';
+  const note = readout(view, more, 'scene-note qpm-note');
   note.textContent =
     'The slide calls q “the only” unit quaternion for its rotation. Not so (Erratum 4): −q gives the same ' +
     'rotation, since (−q) p (−q)⁻¹ = q p q⁻¹. Each rotation has exactly two unit quaternions, q and −q.';
-  const onS3 = s3Link(view); // the hypersphere scene, on the slerp from the shown ±q to its negative
+  const onS3 = s3Link(view, more); // the hypersphere scene, on the slerp from the shown ±q to its negative
 
   const nudgeT = (dt: number) => {
     stop();
@@ -126,7 +135,9 @@ export function mount(view: SceneView): MountedScene {
     identicalLine.textContent = identical
       ? 'M(s) and M(−s): identical, entry for entry'
       : 'M(s) and M(−s) differ (should not happen)';
-    turnLine.textContent = `turned from q so far: ${formatDegrees(turnSoFar(q, s.t))} (= 360° × t along the long arc)`;
+    const turned = formatDegrees(turnSoFar(q, s.t));
+    turnLine.textContent = `turned from q so far: ${turned} (= 360° × t along the long arc)`;
+    onPicture.textContent = `turned from q: ${turned}`; // the same for q and −q, as the picture is
     view.frame.dataset.sign = String(s.sign);
     onS3.show(s.sign === 1 ? q : negate(q), s.sign === 1 ? negate(q) : q);
     view.frame.dataset.turnDeg = String(radToDeg(turnSoFar(q, s.t)));
