@@ -9,12 +9,18 @@ import * as Q from '../../math/quaternion';
 import * as V from '../../math/vec3';
 import type { Vec3 } from '../../math/vec3';
 import type { MountedScene, SceneView } from '../../host/scene-types';
-import { describeViewport, readout, selectControl } from '../../widgets/controls';
-import { degToRad, radToDeg } from '../../widgets/numbers';
+import {
+  caption,
+  describeViewport,
+  moreControls,
+  readout,
+  selectControl,
+} from '../../widgets/controls';
+import { degToRad, formatNumber, radToDeg } from '../../widgets/numbers';
 import { onDrag } from '../../widgets/picture-input';
 import type { OrbitPose } from '../shared/orbit-camera';
 import { PATH_HINT, pathControls } from '../shared/path-controls';
-import { PATH_START, pathEnd } from '../shared/path-state';
+import { PATH_START, endSign, pathEnd, turnedDegrees } from '../shared/path-state';
 import { createLabels } from '../shared/shapes';
 import { applyPose } from '../shared/three-adapter';
 import { AWAY, MAP_RADIUS, distance4, framingDistance, gridRuns, s3Figure } from './logic';
@@ -25,8 +31,8 @@ import '../shared/labels.css';
 import './hypersphere.css';
 
 export const kind = 'webgl';
-/** A full-width picture with the controls below it: the picture is the biggest thing here. */
-export const layout = 'below';
+/** The picture with its controls beside it (as frame.ts): the picture is the biggest thing here. */
+export const layout = 'beside';
 
 /** The fixed camera (a drag on the picture is the shared arcball drag, not the view). */
 const POSE: Omit<OrbitPose, 'distance'> = {
@@ -76,9 +82,13 @@ export function mount(view: SceneView): MountedScene {
   linkNote.hidden = linkNote.textContent === '';
   view.controls.prepend(linkNote); // first, where the reader looks for what the link did
 
+  // At the picture: the turn (or the slerp), q and −q, the note; the pole, which path, the colours'
+  // legend and the map's formula wait in the fold. The angle so far sits on the picture.
+  const onPicture = caption(view, '', 'left');
+  const more = moreControls(view);
   const pole = selectControl<'-1' | '1'>(
     view,
-    view.controls,
+    more,
     'Project from',
     [
       ['-1', 'the pole −1 (1 at the centre)'],
@@ -86,7 +96,7 @@ export function mount(view: SceneView): MountedScene {
     ],
     (p) => store.set({ pole: Number(p) as Pole }),
   );
-  const path = pathControls(view, store);
+  const path = pathControls(view, store, view.controls, more);
   // Where each drag began, for "the path has come back to its start" (after the shared drag's start).
   onDrag(view, {
     start() {
@@ -98,17 +108,20 @@ export function mount(view: SceneView): MountedScene {
         store.set({ dragAway: true });
     },
   });
-  const legend = readout(view, view.controls, 'scene-readout s3-legend');
+  const legend = readout(view, more, 'scene-readout s3-legend');
   legend.textContent =
     'Grey: great circles of S³ — the lines pass through the pole, the circles miss it. ' +
     'Purple: every turn about the axis. Orange: slerp from q₀ to q₁, the way taken strong. ' +
     'Crimson: the path so far. Blue: q; red: −q.';
-  const readouts = buildReadouts(view, view.controls);
+  const readouts = buildReadouts(view, view.controls, more);
+  view.controls.append(more.parentElement!); // the fold goes last
 
   view.watch(store, (s) => {
     pole.show(String(s.pole) as '-1' | '1');
     path.show(s);
     readouts.show(s, s3Figure(s, s.pole));
+    const sign = endSign(s);
+    onPicture.textContent = `turned ${formatNumber(turnedDegrees(s), 1)}° · q ${sign ? `= ${sign}` : '≠ ±1'}`;
   });
 
   let gridPole: Pole | undefined;

@@ -72,7 +72,7 @@ export function hypersphereWords(s: HypersphereState, f: S3Figure): HypersphereW
           : '';
     note =
       `Turns about ${AXIS_WORDS[s.axis]} run on the great circle through 1 and −1: ` +
-      `from either pole a straight line through the centre, along ${formatVec3(axis, 2)}.${where}`;
+      `a line through the centre along ${formatVec3(axis, 2)}.${where}`;
   } else if (s.mode === 'slerp') {
     const d = Q.dot(s.from, s.to);
     const other = s.way === 'short' ? 'long' : 'short';
@@ -107,17 +107,21 @@ export function hypersphereWords(s: HypersphereState, f: S3Figure): HypersphereW
   };
 }
 
-/** Builds the readouts into `parent`; `show` fills them and the frame's data attributes. */
+/**
+ * Builds the readouts into `parent` (the map's formula into `more`, the fold beside the pole's
+ * choice); `show` fills them and the frame's data attributes.
+ */
 export function buildReadouts(
   view: SceneView,
   parent: HTMLElement,
+  more: HTMLElement = parent,
 ): { show(s: HypersphereState, f: S3Figure): void } {
   const note = liveNote(view, parent);
   const lines = {
     q: readout(view, parent),
     minusQ: readout(view, parent),
     turn: readout(view, parent),
-    pole: readout(view, parent),
+    pole: readout(view, more),
   };
   let lastNote = '';
   return {
