@@ -163,13 +163,8 @@ export function mountScenes(root: ParentNode, catalog: SceneCatalog): { dispose(
     },
     { rootMargin: FAR_MARGIN },
   );
-  // Only a mounted scene is measured: measuring sizes its canvas, which lays the page out again
-  // before the next frame is read (on a load, each of the page's frames in turn forced a layout).
   const resizes = new ResizeObserver((entries) => {
-    for (const entry of entries) {
-      const slot = bySlotFrame.get(entry.target);
-      if (slot?.isMounted) slot.measure();
-    }
+    for (const entry of entries) bySlotFrame.get(entry.target)?.measure();
   });
 
   for (const frame of root.querySelectorAll<HTMLElement>('figure.scene-frame[data-scene]')) {
