@@ -9,7 +9,6 @@ import { CONTEXT_LOST_MESSAGE, NO_WEBGL_MESSAGE, sceneFailedMessage } from './me
 import { SceneSlot, type SlotHost } from './scene-slot';
 import type { MountedScene, SceneCatalog, SceneModule } from './scene-types';
 import { createStats, type GpuCounts, type SceneState } from './stats';
-import './scenes.css';
 
 /** The renderer's module (loaded on first need). */
 type GlHostCode = typeof import('./gl-host');
