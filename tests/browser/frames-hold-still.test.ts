@@ -20,21 +20,44 @@ const frameBox = (page: Page, id: string) =>
     };
   });
 
-/** Each scene in page order: its frame's height before its scene mounts and once it has, and its picture's share. */
+/** Every scene's first frame: its height now, and whether its scene is mounted. */
+const heights = (page: Page) =>
+  page.evaluate((ids) => {
+    const out: Record<string, { height: number; mounted: boolean }> = {};
+    for (const id of ids) {
+      const frame = document.getElementById(`scene-${id}`)!;
+      out[id] = {
+        height: frame.getBoundingClientRect().height,
+        mounted: frame.classList.contains('scene-mounted'),
+      };
+    }
+    return out;
+  }, sceneIds);
+
+/**
+ * Each scene in page order: its frame's height as the page loaded (before any scene's code), once
+ * every scene's code and CSS has loaded ahead (printReady) while it still waits, and once mounted.
+ */
 async function walkScenes(page: Page) {
-  const rows: {
-    id: string;
-    before: number;
-    after: number;
-    pictureHeight: number;
-    share: number;
-  }[] = [];
+  const atLoad = await heights(page);
+  await page.waitForFunction(() => window.__sceneStats?.printReady === true, undefined, {
+    timeout: 120_000,
+  });
+  const loadedAhead = await heights(page);
+  const rows = [];
   for (const id of sceneIds) {
-    const before = (await frameBox(page, id)).height;
     await showScene(page, id);
     await settle(page, id);
     const after = await frameBox(page, id);
-    rows.push({ id, before, after: after.height, ...after });
+    const ahead = loadedAhead[id]!;
+    rows.push({
+      id,
+      before: atLoad[id]!.height,
+      ahead: ahead.mounted ? undefined : ahead.height,
+      after: after.height,
+      pictureHeight: after.pictureHeight,
+      share: after.share,
+    });
   }
   return rows;
 }
@@ -63,8 +86,15 @@ describeInBrowser('frames hold still, picture first', { timeout: 240_000 }, () =
             .join(', '),
       );
       for (const r of rows) {
-        if (width !== 1920)
-          expect(Math.abs(r.after - r.before), `${r.id} grew on mount`).toBeLessThanOrEqual(1);
+        if (width !== 1920) {
+          expect(
+            Math.abs(r.after - r.before),
+            `${r.id}: mounted against as loaded`,
+          ).toBeLessThanOrEqual(1);
+          // A scene's own CSS, loaded ahead, must not move its frame before it mounts.
+          if (r.ahead !== undefined)
+            expect(Math.abs(r.ahead - r.before), `${r.id}: its code loaded`).toBeLessThanOrEqual(1);
+        }
         if (width === 390) expect(r.pictureHeight, `${r.id}'s picture`).toBeGreaterThanOrEqual(360);
         else if (!NO_PICTURE.has(r.id))
           expect(r.share, `${r.id}'s picture share of its frame`).toBeGreaterThanOrEqual(0.55);
