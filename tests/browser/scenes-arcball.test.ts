@@ -21,6 +21,10 @@ import {
 import { saveScreenshot, settle, showScene } from './scenes-support';
 
 const FRAME = '#scene-arcball';
+
+/** Opens the "More controls" fold the way a reader does: the objects, constraint and inertia are there. */
+const openMore = (page: Page) =>
+  page.locator(FRAME).getByText('More controls', { exact: true }).click();
 const deg = (rad: number) => (rad * 180) / Math.PI;
 
 /** The balls' geometry in page pixels (the picture's offset added). */
@@ -229,6 +233,7 @@ describeInBrowser('arcball scene', () => {
     for (let i = 0; i < 14; i++) await page.keyboard.press('ArrowRight');
     const s = await readScene(page);
     expect(s.shoemake[0]).toBeLessThan(0);
+    await openMore(page);
     const line = (await page.locator(`${FRAME} .arcball-orientation`).innerText())
       .split('\n')
       .find((l) => l.startsWith('Shoemake’s arcball'))!;
@@ -339,6 +344,7 @@ describeInBrowser('arcball scene', () => {
   it('with inertia on, a flick keeps the objects turning after release, slowing until the spin stops; a press stops it', async () => {
     app = await openArcball();
     const { page } = app;
+    await openMore(page);
     await page.locator(FRAME).getByLabel('Keep spinning after release (inertia)').check();
     // The flick runs inside the page, so its last move and the release come within one frame (a
     // release later than 80 ms after the last move is a stop, not a flick), however busy the machine.
@@ -396,6 +402,7 @@ describeInBrowser('arcball scene', () => {
 
   it('inertia is off and cannot be switched on when the system asks for reduced motion', async () => {
     app = await openArcball('?embed=arcball', { reducedMotion: 'reduce' });
+    await openMore(app.page);
     const box = app.page.locator(FRAME).getByRole('checkbox');
     await expect.poll(() => box.isDisabled()).toBe(true);
     expect(await app.page.locator(FRAME).innerText()).toContain(
@@ -414,6 +421,7 @@ describeInBrowser('arcball scene', () => {
     await page.mouse.wheel(0, 0);
     expect(Math.abs((await pictureTop(page)) - topBefore)).toBeLessThan(1);
     await page.mouse.up();
+    await openMore(page);
     await page.locator(FRAME).getByLabel('Shoemake’s only').check();
     expect(Object.keys(await panes(page))).toEqual(['shoemake']);
     await settle(page, 'arcball');

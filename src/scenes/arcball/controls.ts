@@ -1,5 +1,6 @@
-// The arcball scene's controls (DOM): the picture's hint, which objects, the axis constraint, inertia
-// and Reset. Built once; they change the state only through the handlers. The readouts: readouts.ts.
+// The arcball scene's controls (DOM): the picture's hint and Reset at the picture; which objects, the
+// axis constraint and inertia in the fold. Built once; they change the state only through the
+// handlers. The readouts: readouts.ts.
 import type { SceneView } from '../../host/scene-types';
 import { button, describeViewport, buttonRow } from '../../widgets/controls';
 import type { ConstraintSetting, ShowMode } from './logic';
@@ -30,9 +31,10 @@ const CONSTRAINTS: readonly [ConstraintSetting, string][] = [
 
 let uid = 0;
 
-/** Builds the controls into view.controls. */
+/** Builds the controls ("Arcball Controller"): the hint and Reset into view.controls, the settings into `more`. */
 export function buildControls(
   view: SceneView,
+  more: HTMLElement,
   handlers: ControlHandlers,
   inertiaAllowed: boolean,
 ): void {
@@ -82,7 +84,7 @@ export function buildControls(
       : ' Inertia is off: your system asks for reduced motion',
   );
 
-  view.controls.append(modes, constraintRow, inertiaLabel);
+  more.append(modes, constraintRow, inertiaLabel);
   const buttons = buttonRow(view);
   button(view, buttons, 'Reset', () => {
     inertia.checked = false;

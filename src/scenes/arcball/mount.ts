@@ -7,6 +7,7 @@ import { composeDrag } from '../../math/arcball';
 import * as Q from '../../math/quaternion';
 import { onArrowKeys, onDrag, type DragPoint } from '../../widgets/picture-input';
 import { animationSlot } from '../../widgets/playback';
+import { moreControls } from '../../widgets/controls';
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { setOrientation } from '../shared/three-adapter';
 import { buildControls } from './controls';
@@ -84,8 +85,11 @@ export function mount(view: SceneView): MountedScene {
 
   const spinning = animationSlot(view);
   const stop = spinning.stop;
+  // At the picture: the hint, Reset, the θ table and the note; the rest waits in the fold, last.
+  const more = moreControls(view);
   buildControls(
     view,
+    more,
     {
       setMode: (mode) => {
         state.set({ mode });
@@ -112,7 +116,8 @@ export function mount(view: SceneView): MountedScene {
     !view.reducedMotion,
   );
 
-  const readouts = buildReadouts(view);
+  const readouts = buildReadouts(view, more);
+  view.controls.append(more.parentElement!);
   const announce = (note: string) => readouts.announce(note, state.get());
 
   // Input changes state only; drawing follows from the state (view.watch invalidates).

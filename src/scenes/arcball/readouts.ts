@@ -226,13 +226,13 @@ export interface ArcballReadouts {
 const full = (q: Quat) => [q.w, q.x, q.y, q.z].map(String).join(' ');
 
 /**
- * Builds the readouts into view.controls: the mapping, the θ / "Object turned" table, the speed-up,
- * the composition, the orientations, the note, the things to try, and the live region. `show` also
- * sets the frame's data attributes (qFollow, qShoemake, dragging, turnFollow, turnShoemake).
+ * Builds the readouts ("Arcball Version"): the θ / "Object turned" table and the note into
+ * view.controls, at the picture; the mapping, the speed-up, the composition, the orientations and
+ * the things to try into `more`; and the live region. `show` also sets the frame's data attributes
+ * (qFollow, qShoemake, dragging, turnFollow, turnShoemake).
  */
-export function buildReadouts(view: SceneView): ArcballReadouts {
+export function buildReadouts(view: SceneView, more: HTMLElement): ArcballReadouts {
   const doc = view.frame.ownerDocument;
-  const mapping = readout(view, view.controls, 'scene-readout arcball-mapping');
   const table = doc.createElement('table');
   table.className = 'arcball-table';
   table.innerHTML =
@@ -273,10 +273,11 @@ export function buildReadouts(view: SceneView): ArcballReadouts {
     rows[c] = { row, ball, turn, noteRow, note };
   }
   view.controls.append(table);
-  const speedUp = readout(view, view.controls, 'scene-readout arcball-speedup');
-  const composition = readout(view, view.controls, 'scene-readout arcball-composition');
-  const orientation = readout(view, view.controls, 'scene-readout arcball-orientation');
   const note = readout(view, view.controls, 'scene-note arcball-note');
+  const speedUp = readout(view, more, 'scene-readout arcball-speedup');
+  const mapping = readout(view, more, 'scene-readout arcball-mapping');
+  const composition = readout(view, more, 'scene-readout arcball-composition');
+  const orientation = readout(view, more, 'scene-readout arcball-orientation');
 
   const tries = doc.createElement('ul');
   tries.className = 'arcball-tries scene-study';
@@ -287,7 +288,7 @@ export function buildReadouts(view: SceneView): ArcballReadouts {
   const triesTitle = doc.createElement('p');
   triesTitle.className = 'arcball-tries-title scene-study';
   triesTitle.textContent = 'Why is the double angle useful? Try:';
-  view.controls.append(triesTitle, tries);
+  more.append(triesTitle, tries);
 
   const live = liveNote(view, view.controls);
   live.classList.add('arcball-live', 'visually-hidden');
