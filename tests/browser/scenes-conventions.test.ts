@@ -31,6 +31,9 @@ async function paste(page: Page, text: string): Promise<void> {
     .fill(text);
 }
 
+/** Opens the "More controls" fold the way a reader does: the tool's axes, copying, the panels. */
+const openMore = (page: Page) => frame(page).getByText('More controls', { exact: true }).click();
+
 const resultText = (page: Page) => frame(page).locator('.conventions-result').innerText();
 
 /** Polls until the picture shows q (up to sign, within eps). */
@@ -62,6 +65,7 @@ describeInBrowser('the conventions scene', { timeout: 240_000 }, () => {
   it('reads four bare numbers both ways and waits for the reader to say which their tool prints', async () => {
     const { page } = await openInstrumented(`?embed=${ID}`);
     await showScene(page, ID);
+    await openMore(page); // the tool's axes, read below, are in the fold
     for (const b of BARE_FIXTURES) {
       const before = await shownQ(page);
       await paste(page, b.text);
@@ -128,6 +132,7 @@ describeInBrowser('the conventions scene', { timeout: 240_000 }, () => {
     await paste(page, 'new Quaternion(0.1f, 0.2f, 0.3f, 0.927362f)'); // Unity: left-handed axes
     await expect.poll(() => resultText(page)).toMatch(/^Recognised: Unity/);
     const q = await shownQ(page);
+    await openMore(page);
     await frame(page).getByRole('button', { name: 'Copy it for every tool' }).click();
     await expect
       .poll(() => frame(page).locator('.conventions-copy-note').innerText())
@@ -173,6 +178,7 @@ describeInBrowser('the conventions scene', { timeout: 240_000 }, () => {
 
     const said = frame(page).locator('.conventions-rotation');
     expect(await said.innerText()).toMatch(/\(w 0\.9239, x 0\.0000, y 0\.3827, z 0\.0000\)/);
+    await openMore(page);
     await frame(page).locator('summary', { hasText: 'w first or w last' }).click();
     await frame(page)
       .getByRole('radio', { name: /\(x, y, z, w\)/ })

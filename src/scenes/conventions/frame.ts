@@ -4,6 +4,6 @@ import type { SceneFrameSpec } from '../../host/scene-types';
 /** The conventions scene's frame: its kind, its layout and the heights the page holds for it. */
 export const frame: SceneFrameSpec = {
   kind: 'webgl',
-  layout: 'below',
-  reserve: { wide: { controls: 0 }, narrow: { controls: 0 } },
+  layout: 'beside',
+  reserve: { wide: { controls: 584 }, narrow: { controls: 584 } },
 };

@@ -2,8 +2,9 @@
 // three.js, Unity, ROS, Eigen, SciPy, MATLAB, glTF or Blender; the scene says whose syntax it
 // recognised and shows the rotation on the aeroplane, beside the lecture's axes and the tool's.
 // Four bare numbers are read both ways until the reader says which their tool prints. Drag the
-// picture to look round it. Folded below: the lines it copies, two tools side by side, all 12
-// Euler orders, the three checks, and the page-wide order.
+// picture to look round it. Beside the picture: the paste box and what it recognised; under "More
+// controls": the tool's axes, the lines it copies, two tools side by side, all 12 Euler orders, the
+// three checks, and the page-wide order.
 import { PerspectiveCamera } from 'three';
 import { handedness } from '../../math/conventions';
 import type { EulerFrame, EulerSequence } from '../../math/euler';
@@ -14,6 +15,7 @@ import {
   describeViewport,
   disclosure,
   elementMaker,
+  moreControls,
   readout,
 } from '../../widgets/controls';
 import { degToRad, formatQuat, radToDeg } from '../../widgets/numbers';
@@ -34,7 +36,8 @@ import '../shared/labels.css';
 import './conventions.css';
 
 export const kind = 'webgl';
-export const layout = 'below';
+/** The picture with the paste box in a column beside it (see SceneModule.layout). */
+export const layout = 'beside';
 
 interface ConventionsState {
   text: string;
@@ -134,13 +137,10 @@ export function mount(view: SceneView): MountedScene {
     normalise: () => update({ normalised: true }),
   });
   const shownLine = readout(view, view.controls, 'scene-readout conventions-shown');
-  const frameLine = readout(view, view.controls, 'scene-readout conventions-frame');
-  const panels = buildPanels(view, view.controls, { set: (patch) => update(patch) });
-  const orderBody = disclosure(
-    view,
-    view.controls,
-    'Show every quaternion on the page w first or w last',
-  );
+  const more = moreControls(view);
+  const frameLine = readout(view, more, 'scene-readout conventions-frame');
+  const panels = buildPanels(view, more, { set: (patch) => update(patch) });
+  const orderBody = disclosure(view, more, 'Show every quaternion on the page w first or w last');
   orderBody.append(
     el(
       'p',
