@@ -4,6 +4,6 @@ import type { SceneFrameSpec } from '../../host/scene-types';
 /** The complex-plane scene's frame: its kind, its layout and the heights the page holds for it. */
 export const frame: SceneFrameSpec = {
   kind: 'dom',
-  layout: 'below',
-  reserve: { wide: { controls: 0, picture: 0 }, narrow: { controls: 0, picture: 0 } },
+  layout: 'beside',
+  reserve: { wide: { controls: 570, picture: 560 }, narrow: { controls: 570, picture: 390 } },
 };

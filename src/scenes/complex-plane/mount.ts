@@ -3,7 +3,14 @@
 // r3 = r1 r2 and θ3 = θ1 + θ2, drawn as arcs; p1* mirrors p1 and p1 p1* = r1². "× i" turns a point
 // by 90°. Shift snaps to the grid; each point takes focus and moves with the arrow keys.
 import * as C from '../../math/complex';
-import { button, liveNote, readout, buttonRow, sceneHint } from '../../widgets/controls';
+import {
+  button,
+  liveNote,
+  moreControls,
+  readout,
+  buttonRow,
+  sceneHint,
+} from '../../widgets/controls';
 import type { Complex } from '../../math/complex';
 import { onDrag } from '../../widgets/picture-input';
 import type { MountedScene, SceneView } from '../../host/scene-types';
@@ -26,8 +33,8 @@ import {
 import './complex-plane.css';
 
 export const kind = 'dom';
-/** A full-width picture with the controls below it (see SceneModule.layout). */
-export const layout = 'below';
+/** The plane with its readouts in a column beside it (see SceneModule.layout). */
+export const layout = 'beside';
 
 /** The two points the scene starts with: p1 = 1.2 + 0.5i, p2 = 0.6 + 1.1i. */
 export const START = { p1: C.complex(1.2, 0.5), p2: C.complex(0.6, 1.1) } as const;
@@ -55,7 +62,7 @@ export function mount(view: SceneView): MountedScene {
   view.viewport.append(picture.svg);
   view.viewport.classList.add('cp-viewport');
 
-  // Controls: which constructions show, × i, reset; the readouts.
+  // At the plane: the hint, × i and Reset, the readouts; in the fold: which constructions show.
   view.controls.append(
     sceneHint(doc, {
       drag: `Drag p₁ or p₂ (hold Shift to snap to the grid). ${limitHint()}`,
@@ -82,14 +89,15 @@ export function mount(view: SceneView): MountedScene {
     product: toggle('product', 'product p₁p₂'),
     conjugate: toggle('conjugate', 'conjugate p₁*'),
   };
-  view.controls.append(toggles);
   const buttons = buttonRow(view);
-  button(view, buttons, 'p₁ × i (turn 90°)', () =>
-    state.set((s) => ({ p1: timesI(s.p1) })),
-  ).dataset.action = 'p1-times-i';
-  button(view, buttons, 'p₂ × i (turn 90°)', () =>
-    state.set((s) => ({ p2: timesI(s.p2) })),
-  ).dataset.action = 'p2-times-i';
+  // Short labels, so that the three buttons share one row beside the plane; the title says what × i does.
+  for (const name of ['p1', 'p2'] as const) {
+    const b = button(view, buttons, `${NAMES[name]} × i`, () =>
+      state.set((s) => ({ [name]: timesI(s[name]) })),
+    );
+    b.dataset.action = `${name}-times-i`;
+    b.title = `Multiply ${NAMES[name]} by i: it turns 90° about 0`;
+  }
   button(view, buttons, 'Reset', () => state.set({ ...START })).dataset.action = 'reset';
   const lines = {
     p1: readout(view, view.controls, 'scene-readout cp-line cp-p1'),
@@ -102,6 +110,7 @@ export function mount(view: SceneView): MountedScene {
   };
   const slideNote = readout(view, view.controls, 'scene-note cp-slide-note');
   const limitLine = readout(view, view.controls, 'scene-note cp-limit-note');
+  moreControls(view).append(toggles);
   const announce = liveNote(view, view.controls);
   announce.classList.add('cp-announce');
 
