@@ -48,6 +48,8 @@ describeInBrowser('scene why-quaternions', () => {
     await page.keyboard.press('ArrowRight');
     await expect.poll(() => frameText(page, ID)).toMatch(/After 50 steps/);
     expect(await frameText(page, ID)).not.toBe(readout);
+    // The cost table and "Time it" are under "More controls": opened as a reader does.
+    await page.locator(scenes.frameOf(ID)).getByText('More controls', { exact: true }).click();
     // Before timing, a time cell says what to do, not a placeholder dash.
     expect(
       (

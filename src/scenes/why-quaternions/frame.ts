@@ -5,5 +5,5 @@ import type { SceneFrameSpec } from '../../host/scene-types';
 export const frame: SceneFrameSpec = {
   kind: 'dom',
   layout: 'beside',
-  reserve: { wide: { controls: 0, picture: 0 }, narrow: { controls: 0, picture: 0 } },
+  reserve: { wide: { controls: 456, picture: 499 }, narrow: { controls: 456, picture: 366 } },
 };

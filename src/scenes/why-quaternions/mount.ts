@@ -76,7 +76,10 @@ export function mount(view: SceneView): MountedScene {
   view.viewport.classList.add('wq-viewport');
   view.viewport.style.touchAction = 'none';
 
-  // Settings.
+  // Beside the plot: the readouts at the cursor, then precision and repair; the rest in the fold.
+  const atLine = controls.readout(view, view.controls);
+  const quatOut = controls.readout(view, view.controls);
+  const matOut = controls.readout(view, view.controls);
   const drift = controls.group(
     view,
     view.controls,
@@ -84,9 +87,6 @@ export function mount(view: SceneView): MountedScene {
   );
   const precision = controls.selectControl(view, drift, 'Precision', PRECISIONS, (p: Precision) =>
     state.set((s) => ({ settings: { ...s.settings, precision: p } })),
-  );
-  const steps = controls.selectControl(view, drift, 'Steps', STEP_COUNTS, (v) =>
-    state.set((s) => ({ settings: { ...s.settings, steps: Number(v) } })),
   );
   const renormRow = doc.createElement('label');
   renormRow.className = 'wq-check';
@@ -97,13 +97,16 @@ export function mount(view: SceneView): MountedScene {
   view.listen(renorm, 'change', () =>
     state.set((s) => ({ settings: { ...s.settings, renormalize: renorm.checked } })),
   );
-  const atLine = controls.readout(view, view.controls);
-  const quatOut = controls.readout(view, view.controls);
-  const matOut = controls.readout(view, view.controls);
+  // The run's summary is spoken (and is the plot's name); on screen the readouts above say the same.
   const note = controls.liveNote(view, view.controls);
+  note.classList.add('visually-hidden');
+  const more = controls.moreControls(view);
+  const steps = controls.selectControl(view, more, 'Steps', STEP_COUNTS, (v) =>
+    state.set((s) => ({ settings: { ...s.settings, steps: Number(v) } })),
+  );
 
   // Cost: counts (computed once) and live timing.
-  const cost = controls.group(view, view.controls, 'Cost of one operation');
+  const cost = controls.group(view, more, 'Cost of one operation');
   const table = doc.createElement('table');
   table.className = 'wq-table';
   table.innerHTML =

@@ -31,8 +31,8 @@ export function createDriftPlot(view: SceneView, parent: HTMLElement): DriftPlot
   const axes = createPlotAxes(view, parent, {
     className: 'scene-plot wq-plot',
     left: 44,
-    boxAspect: 0.5,
-    minBoxHeight: 110,
+    boxAspect: 0.6,
+    minBoxHeight: 310,
     titled: false,
     initialWidth: 340,
     yTicks: TICKS.map((e) => ({
