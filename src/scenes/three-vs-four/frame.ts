@@ -5,5 +5,5 @@ import type { SceneFrameSpec } from '../../host/scene-types';
 export const frame: SceneFrameSpec = {
   kind: 'dom',
   layout: 'below',
-  reserve: { wide: { controls: 0, picture: 0 }, narrow: { controls: 0, picture: 0 } },
+  reserve: { wide: { controls: 61, picture: 422 }, narrow: { controls: 61, picture: 564 } },
 };

@@ -1,12 +1,13 @@
 // Scene "three-vs-four" ("Extending to 3-D", "The Fourth Coordinate", "With Quaternions"): a number
 // times its conjugate, expanded term by term. With only i and j the terms −bc·ij − bc·ji are left
-// over; once ij = k = −ji they cancel; with four coordinates every cross term cancels. Below: the
-// i, j, k table (each product with its reason) and the cycle i → j → k → i as the axes x → y → z.
+// over; once ij = k = −ji they cancel; with four coordinates every cross term cancels. Below, under
+// "More controls": the i, j, k table (each product with its reason) and the cycle i → j → k → i as
+// the axes x → y → z.
 import type { MountedScene, SceneView } from '../../host/scene-types';
 import { tableAndCycle } from './model';
 import { expand, termNote, verdict, type Expansion, type Mode, type Term } from './logic';
 import './three-vs-four.css';
-import { elementMaker } from '../../widgets/controls';
+import { elementMaker, moreControls } from '../../widgets/controls';
 
 export const kind = 'dom';
 /** A full-width picture with the controls below it (see SceneModule.layout). */
@@ -105,9 +106,9 @@ export function mount(view: SceneView): MountedScene {
   };
   view.watch(state, (s) => show(expand(s.mode)));
 
-  // The table and the cycle.
+  // The table and the cycle, folded under the expansion so that the expansion stays the picture.
   view.controls.classList.add('tvf-controls');
-  tableAndCycle(view, view.controls);
+  tableAndCycle(view, moreControls(view));
 
   return {
     dispose() {
