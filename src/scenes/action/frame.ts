@@ -5,5 +5,5 @@ import type { SceneFrameSpec } from '../../host/scene-types';
 export const frame: SceneFrameSpec = {
   kind: 'webgl',
   layout: 'beside',
-  reserve: { wide: { controls: 0 }, narrow: { controls: 0 } },
+  reserve: { wide: { controls: 563 }, narrow: { controls: 563 } },
 };
