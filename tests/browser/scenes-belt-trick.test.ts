@@ -60,6 +60,7 @@ describeInBrowser('scene belt-trick', () => {
     await page.mouse.down();
     await page.mouse.move(box.x + box.width * 0.7, box.y + box.height * 0.45, { steps: 8 });
     await page.mouse.up();
+    await frame.getByText('More controls', { exact: true }).click(); // the path's choice is there
     await expect
       .poll(() => frame.getByRole('combobox', { name: 'Path' }).inputValue())
       .toBe('drag');
