@@ -1,7 +1,8 @@
 // The whole page as a reader's browser measures it, at 1280×800 and 390×844: load, largest
 // contentful paint, long tasks, layout shift over a full scroll, DOM size, scenes and GPU memory
 // left after it, JS heap; and a frame of keyframe playback split into its JavaScript and the rest.
-// PRINTED for the report, one line each: they are timings, not asserted.
+// PRINTED for the report, one line each: they are timings, not asserted; only the layout shift,
+// which is no timing, is held to at most 0.005.
 import { expect, it } from 'vitest';
 import { describeInBrowser, expectCleanPages, openApp } from './harness';
 import { frameOf, SCENES, showScene } from './scenes-support';
@@ -64,6 +65,11 @@ describeInBrowser('page metrics', () => {
           `JS heap ${heap === undefined ? 'not reported' : `${heap.toFixed(1)} MB`}`,
       );
       expect(scrolled.height).toBeGreaterThan(viewport.height); // it did scroll a page
+      // The page holds still (issue 16 §2): frames have their size before their scenes mount.
+      expect(
+        atLoad.cls + shift.cls,
+        'layout shift over the load and a full scroll',
+      ).toBeLessThanOrEqual(0.005);
     });
   }
 
