@@ -23,9 +23,12 @@ export function sceneTitle(frame: HTMLElement): string {
   return frame.dataset.title ?? frame.querySelector('figcaption')?.textContent ?? '';
 }
 
-/** The readouts the scene shows now, one per line, in order (hidden and empty ones left out). */
-export function sceneReadouts(controls: HTMLElement): string[] {
-  return [...controls.querySelectorAll<HTMLElement>('.scene-readout')]
+/**
+ * The readouts the scene shows now, one per line, in order (hidden and empty ones left out): those
+ * drawn on the picture first (widgets/controls.ts pictureReadouts), then the controls'.
+ */
+export function sceneReadouts(body: HTMLElement): string[] {
+  return [...body.querySelectorAll<HTMLElement>('.scene-readout')]
     .filter((el) => el.getClientRects().length > 0)
     .map((el) => el.innerText.trim())
     .filter((text) => text !== '');
@@ -40,7 +43,7 @@ export const pictureFileName = (id: string): string => `quaternions-${id}.png`;
 /** The PNG bytes of the scene's picture, with its title and readouts written in as text. */
 export async function scenePicture(source: PictureSource): Promise<Uint8Array> {
   const title = sceneTitle(source.frame);
-  const readouts = sceneReadouts(source.controls);
+  const readouts = sceneReadouts(source.controls.parentElement ?? source.controls);
   const drawn = source.renderAt(PICTURE_SCALE);
   const canvas = await composePicture({
     title,
