@@ -477,9 +477,9 @@ describeInBrowser('part-2 scenes', () => {
       );
       expect(await onScreen(x1)).toBe(true);
       expect(await onScreen(error)).toBe(true);
-      expect(await onScreen('#scene-quaternion-calculator .calc-card-result[data-quat="q1"]')).toBe(
-        true,
-      );
+      await expect
+        .poll(() => onScreen('#scene-quaternion-calculator .calc-card-result[data-quat="q1"]'))
+        .toBe(true);
       expect(await frame.locator('.calc-order').innerText()).toContain('(w, x, y, z)');
       expect(await shownText(page)).not.toMatch(BAD_TEXT);
       await page.screenshot({

@@ -126,7 +126,10 @@ export function mount(view: SceneView): MountedScene {
       const field = focused();
       if (win && field) revealBelow(win, field, row);
     };
-    view.listen(card.element, 'input', reveal);
+    // After the results and any message have been written (the store batches into the next
+    // frame), so the scroll measures the lines as they now are.
+    const revealSoon = () => win?.requestAnimationFrame(() => win.requestAnimationFrame(reveal));
+    view.listen(card.element, 'input', revealSoon);
     view.listen(card.element, 'focusin', () => {
       const field = focused();
       if (win && field && onScreen(win, field)) revealBelow(win, field, row);
