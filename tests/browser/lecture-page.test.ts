@@ -90,7 +90,11 @@ describeInBrowser('lecture page', () => {
   });
 
   it('#arcball (a scene id, as ?embed= takes it) lands on its frame; on a wide screen there is no corner link', async () => {
-    const app = await openApp('#arcball', { waitFor: 'html[data-ready="true"]' });
+    // Wide: 1500 px and up, where the contents sit beside the lecture (main.css).
+    const app = await openApp('#arcball', {
+      waitFor: 'html[data-ready="true"]',
+      viewport: { width: 1600, height: 900 },
+    });
     const top = await pageStill(app.page, '#scene-arcball');
     expect(Math.abs(top)).toBeLessThanOrEqual(4);
     // The contents sit beside the lecture, so the link back to them never shows.

@@ -29,11 +29,10 @@ describeInBrowser('the page-wide quaternion order', { timeout: 240_000 }, () => 
       if (count > 0) before.set(id, count);
     }
     // The scenes that show a quaternion from the start (a scene that stops showing one fails here).
+    // The arcball, the belt trick and the ball of rotations keep theirs under "More controls".
     expect([...before.keys()].sort()).toEqual(
       [
         'action',
-        'arcball',
-        'belt-trick',
         'cardan-orders',
         'conventions',
         'gimbal-lock',
@@ -44,10 +43,11 @@ describeInBrowser('the page-wide quaternion order', { timeout: 240_000 }, () => 
         'q-and-minus-q',
         'quaternion-calculator',
         'quaternion-matrix',
-        'rotation-ball',
       ].sort(),
     );
 
+    // The switch is in the contents, folded above the lecture below 1500 px: opened first.
+    await page.locator('nav.toc summary').click();
     await page
       .locator('nav.toc')
       .getByRole('radio', { name: /\(x, y, z, w\)/ })

@@ -389,7 +389,9 @@ describeInBrowser('arcball scene', () => {
     expect(fromPose((await readScene(page)).shoemake, stopped)).toBeLessThan(1e-12); // and it stays stopped
     expect(stopped.every(Number.isFinite)).toBe(true);
 
-    // A new press ends a spin at once.
+    // A new press ends a spin at once (on the picture, brought back into view: checking the
+    // inertia box in "More controls" scrolled the page).
+    await page.locator(`${FRAME} .scene-viewport`).scrollIntoViewIfNeeded();
     await flick();
     const p = (await panes(page)).shoemake!;
     await page.mouse.move(p.cx, p.cy + 0.4 * p.r);

@@ -13,7 +13,8 @@ describeInBrowser('scene why-quaternions', () => {
     const { app, page, frames } = await scenes.openScene(ID);
     const idle = await scenes.idleWindow(page, ID, frames, 1500); // the checks until the first input run inside the window
     const row = (op: string) =>
-      page.locator(`${scenes.frameOf(ID)} tr[data-op="${op}"] td`).allInnerTexts();
+      page.locator(`${scenes.frameOf(ID)} tr[data-op="${op}"] td`).allTextContents();
+    // The counts' table waits folded under "More controls": its numbers are there to be read.
     expect((await row('compose-quat')).slice(0, 2)).toEqual(['16', '12']);
     expect((await row('compose-matrix')).slice(0, 2)).toEqual(['27', '18']);
     expect((await row('rotate-matrix')).slice(0, 2)).toEqual(['9', '6']);
