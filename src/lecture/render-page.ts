@@ -7,7 +7,7 @@ import { sectionNoting, type SlideErratum } from './errata';
 import { escapeHtml, renderDisplay, renderInline, slideTitleText } from './html';
 import { renderDerivation } from './render-derivation';
 import { renderEmbed } from './render-embed';
-import { sceneFrames } from '../scenes/frames';
+import { sceneFrames } from '../scenes/index';
 import type { SceneFrameSpec } from '../host/scene-types';
 import {
   renderCheckpoint,

@@ -1,5 +1,5 @@
 // The build-time page renderer: every registry entry gets its section, frame, panels and links.
-import { sceneFrames } from '../../src/scenes/frames';
+import { sceneFrames } from '../../src/scenes/index';
 import { describe, expect, it } from 'vitest';
 import { renderDerivation, stepDomId } from '../../src/lecture/render-derivation';
 import { renderPage } from '../../src/lecture/render-page';
